@@ -1,0 +1,145 @@
+//! Errors: every bad input names its field, the index (station, patch, frequency…) and the
+//! offending value (spec overview.md §4). Nothing panics; callers get one of these instead.
+
+/// The input field an [`Error::Invalid`] refers to. The C ABI gives each one its own status.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Field {
+    /// Soil shear modulus G, Pa: finite and > 0.
+    SoilShearModulus,
+    /// Soil Poisson ratio ν: −1 < ν < 0.5.
+    SoilPoissonRatio,
+    /// Soil density ρ, kg/m³: finite and > 0.
+    SoilDensity,
+    /// Soil hysteretic damping ratio β_s: finite, 0 ≤ β_s < 1.
+    SoilHystereticDamping,
+    /// Soil preset code: one of the four of the paper's Table 1.
+    SoilKind,
+    /// Contact-patch length along the ship, m: finite and > 0.
+    PatchLength,
+    /// Contact-patch breadth across the ship, m: finite and > 0.
+    PatchBreadth,
+    /// Embedment depth E, m: finite and ≥ 0.
+    PatchEmbedment,
+    /// Contact-patch centre position, m: finite.
+    PatchPosition,
+    /// Circular frequency ω, rad/s: finite and ≥ 0 (> 0 where the physics needs it).
+    Frequency,
+    /// Water density, kg/m³: finite and > 0.
+    WaterDensity,
+    /// Gravitational acceleration, m/s²: finite and > 0.
+    Gravity,
+    /// Water depth, m: 0 (deep) or finite and > 0.
+    WaterDepth,
+    /// Sectional waterline beam, m: finite and ≥ 0.
+    SectionBeam,
+    /// Sectional draft, m: finite and ≥ 0.
+    SectionDraft,
+    /// Sectional area, m²: finite and ≥ 0.
+    SectionArea,
+    /// Number of multipoles: 0 (default) or 1 ..= capacity.
+    MultipoleCount,
+    /// An entry of a matrix handed to the solver: finite.
+    MatrixEntry,
+    /// An entry of a right-hand side: finite.
+    RightHandSide,
+    /// A point (vertical position) for a coefficient transfer: finite.
+    TransferPoint,
+}
+
+impl Field {
+    /// The field's name as a user sees it (`struct.field`), for messages.
+    pub const fn name(self) -> &'static str {
+        match self {
+            Field::SoilShearModulus => "soil.shear_modulus_pa",
+            Field::SoilPoissonRatio => "soil.poisson_ratio",
+            Field::SoilDensity => "soil.density_kg_m3",
+            Field::SoilHystereticDamping => "soil.hysteretic_damping",
+            Field::SoilKind => "soil_kind",
+            Field::PatchLength => "patch.length_m",
+            Field::PatchBreadth => "patch.breadth_m",
+            Field::PatchEmbedment => "patch.embedment_m",
+            Field::PatchPosition => "patch.x_m/y_m/z_m",
+            Field::Frequency => "omega_rad_s",
+            Field::WaterDensity => "env.water_density_kg_m3",
+            Field::Gravity => "env.gravity_m_s2",
+            Field::WaterDepth => "env.water_depth_m",
+            Field::SectionBeam => "shape.beam_m",
+            Field::SectionDraft => "shape.draft_m",
+            Field::SectionArea => "shape.area_m2",
+            Field::MultipoleCount => "n_multipoles",
+            Field::MatrixEntry => "matrix entry",
+            Field::RightHandSide => "right-hand side",
+            Field::TransferPoint => "transfer point",
+        }
+    }
+}
+
+/// What went wrong. `index` is the position of the offending item where the input is an
+/// array (a matrix entry `row * 6 + col`, a station…), else 0.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub enum Error {
+    /// An input is outside its allowed range, or not finite.
+    Invalid {
+        /// Which input.
+        field: Field,
+        /// Index within an array input, else 0.
+        index: u32,
+        /// The offending value.
+        value: f64,
+    },
+    /// The linear system is singular to working precision; `column` is the pivot column.
+    Singular {
+        /// Zero-based pivot column at which elimination broke down.
+        column: u32,
+        /// Magnitude of the best pivot found, relative to the matrix norm.
+        relative_pivot: f64,
+    },
+    /// The requested functionality is not implemented for this input (e.g. finite depth).
+    Unsupported {
+        /// Which input asked for it.
+        field: Field,
+        /// The offending value.
+        value: f64,
+    },
+}
+
+impl Error {
+    /// Shorthand for an [`Error::Invalid`] at index 0.
+    pub const fn invalid(field: Field, value: f64) -> Self {
+        Error::Invalid {
+            field,
+            index: 0,
+            value,
+        }
+    }
+}
+
+/// Result type of the core.
+pub type Result<T> = core::result::Result<T, Error>;
+
+/// `Ok(v)` if `v` is finite and `v > 0`, else the error for `field`.
+pub fn positive(field: Field, v: f64) -> Result<f64> {
+    if v.is_finite() && v > 0.0 {
+        Ok(v)
+    } else {
+        Err(Error::invalid(field, v))
+    }
+}
+
+/// `Ok(v)` if `v` is finite and `v >= 0`, else the error for `field`.
+pub fn non_negative(field: Field, v: f64) -> Result<f64> {
+    if v.is_finite() && v >= 0.0 {
+        Ok(v)
+    } else {
+        Err(Error::invalid(field, v))
+    }
+}
+
+/// `Ok(v)` if `v` is finite, else the error for `field`.
+pub fn finite(field: Field, v: f64) -> Result<f64> {
+    if v.is_finite() {
+        Ok(v)
+    } else {
+        Err(Error::invalid(field, v))
+    }
+}

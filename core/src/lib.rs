@@ -1,0 +1,49 @@
+//! # ssmlp-core
+//!
+//! The numerical core of ssmlp, the Stranded Ship Motion and Loads Program: the steady-state
+//! motions and loads of a ship aground in waves, after Simbulan, Brown, McQuillan &
+//! Gutierrez, *Modeling Motion and Loads on Stranded Ships in Waves*, with the corrections of
+//! the ssmlp specification.
+//!
+//! `#![no_std]`, no `alloc`, no `unsafe`: every function works on fixed-size data and
+//! caller-owned buffers, returns a [`error::Result`], and never panics on bad input. SI units
+//! throughout; conversions live in [`units`].
+//!
+//! Modules, by physical concept:
+//! - [`units`], [`conventions`], [`environment`]: units, axes and DOF order, the water.
+//! - [`linalg`]: the hand-written 6×6 complex LU.
+//! - [`kinematics`]: rigid-body transfer of impedances, loads and motions between points.
+//! - [`soil`]: Pais & Kausel soil impedance of the contact patch.
+//!
+//! ```
+//! use ssmlp_core::soil::{impedance, ContactPatch, Soil, SoilKind};
+//! use ssmlp_core::conventions::Vec3;
+//! use ssmlp_core::units::ft_to_m;
+//!
+//! // The paper's barge in clay, 10 ft × 59.06 ft, 1 ft embedment (spec soil.md §11).
+//! let patch = ContactPatch {
+//!     length_m: ft_to_m(10.0),
+//!     breadth_m: ft_to_m(59.06),
+//!     embedment_m: ft_to_m(1.0),
+//!     position: Vec3::default(),
+//! };
+//! let k = impedance(&Soil::preset(SoilKind::Clay), &patch, 1.0).unwrap();
+//! let k33_kip_ft = k.at_base[2][2].re / ssmlp_core::units::KIP_N * ssmlp_core::units::FOOT_M;
+//! assert!((k33_kip_ft / 2.2739e5 - 1.0).abs() < 1e-4);
+//! ```
+#![no_std]
+#![forbid(unsafe_code)]
+#![deny(missing_docs)]
+
+pub mod conventions;
+pub mod environment;
+pub mod error;
+pub mod kinematics;
+pub mod linalg;
+pub mod soil;
+pub mod units;
+
+#[cfg(test)]
+mod testutil;
+
+pub use error::{Error, Field, Result};
