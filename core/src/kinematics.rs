@@ -100,7 +100,11 @@ mod tests {
                 *v = rng.complex();
             }
         }
-        let r = Vec3::new(rng.range(-50.0, 50.0), rng.range(-5.0, 5.0), rng.range(-5.0, 5.0));
+        let r = Vec3::new(
+            rng.range(-50.0, 50.0),
+            rng.range(-5.0, 5.0),
+            rng.range(-5.0, 5.0),
+        );
         let neg = Vec3::new(-r.x, -r.y, -r.z);
         let back = impedance_about(&impedance_about(&k, r), neg);
         let mut diff = back;

@@ -34,6 +34,8 @@
 #![no_std]
 #![forbid(unsafe_code)]
 #![deny(missing_docs)]
+// Tests compare floats exactly where the result must be bit-identical (same inputs, same path).
+#![cfg_attr(test, allow(clippy::float_cmp))]
 
 pub mod conventions;
 pub mod environment;

@@ -128,7 +128,11 @@ impl Lu6 {
                     p = i;
                 }
             }
-            let relative_pivot = if scale > 0.0 { libm::sqrt(best) / scale } else { 0.0 };
+            let relative_pivot = if scale > 0.0 {
+                libm::sqrt(best) / scale
+            } else {
+                0.0
+            };
             if relative_pivot <= SINGULAR_THRESHOLD {
                 return Err(Error::Singular {
                     column: k as u32,
@@ -136,6 +140,8 @@ impl Lu6 {
                 });
             }
             if p != k {
+                // p < 6 always; `min` lets the compiler see it (no panic path survives).
+                let p = p.min(5);
                 lu.swap(p, k);
                 perm.swap(p, k);
             }
@@ -166,7 +172,8 @@ impl Lu6 {
     pub fn solve(&self, b: &Vec6) -> Vec6 {
         let mut x = VEC6_ZERO;
         for (xi, &p) in x.iter_mut().zip(self.perm.iter()) {
-            *xi = b[p as usize];
+            // `perm` holds 0..6 by construction; `get` keeps the path panic-free.
+            *xi = b.get(usize::from(p)).copied().unwrap_or(C0);
         }
         // Forward: L y = P b.
         for i in 1..6 {

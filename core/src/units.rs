@@ -119,8 +119,8 @@ mod tests {
     // The spec's printed conversion values (overview.md §2), at their printed precision.
     #[test]
     fn printed_values_of_the_spec() {
-        assert_relative_eq!(LONG_TON_MASS_KG, 1016.046_908_8, max_relative = 1e-12);
-        assert_relative_eq!(LONG_TON_FORCE_N, 9964.016_42, max_relative = 1e-9);
+        assert_relative_eq!(LONG_TON_MASS_KG, 1_016.046_908_8, max_relative = 1e-12);
+        assert_relative_eq!(LONG_TON_FORCE_N, 9_964.016_42, max_relative = 1e-9);
         assert_relative_eq!(SHORT_TON_FORCE_N, 8896.44, max_relative = 1e-6);
         assert_relative_eq!(LONG_TON_FOOT_NM, 3037.032, max_relative = 1e-6);
     }
@@ -137,13 +137,21 @@ mod tests {
         for v in [0.0, 1.0, -3.5, 1.0e6] {
             assert_relative_eq!(m_to_ft(ft_to_m(v)), v, max_relative = 1e-15);
             assert_relative_eq!(n_to_long_tons(long_tons_to_n(v)), v, max_relative = 1e-15);
-            assert_relative_eq!(nm_to_long_ton_ft(long_ton_ft_to_nm(v)), v, max_relative = 1e-15);
+            assert_relative_eq!(
+                nm_to_long_ton_ft(long_ton_ft_to_nm(v)),
+                v,
+                max_relative = 1e-15
+            );
             assert_relative_eq!(n_to_kn(kn_to_n(v)), v, max_relative = 1e-15);
             assert_relative_eq!(nm_to_mnm(mnm_to_nm(v)), v, max_relative = 1e-15);
             assert_relative_eq!(kg_to_long_tons(long_tons_to_kg(v)), v, max_relative = 1e-15);
             assert_relative_eq!(kg_to_tonnes(tonnes_to_kg(v)), v, max_relative = 1e-15);
             assert_relative_eq!(n_to_kip(kip_to_n(v)), v, max_relative = 1e-15);
         }
-        assert_relative_eq!(n_to_short_tons(SHORT_TON_FORCE_N), 1.0, max_relative = 1e-15);
+        assert_relative_eq!(
+            n_to_short_tons(SHORT_TON_FORCE_N),
+            1.0,
+            max_relative = 1e-15
+        );
     }
 }

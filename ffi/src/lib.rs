@@ -1,2 +1,57 @@
-//! C ABI.
+//! # ssmlp-ffi — the C ABI of ssmlp
+//!
+//! Conventions (spec abi.md §1): functions `ssmlp_<concept>_<verb>`, types `Ssmlp<Name>`,
+//! constants `SSMLP_<NAME>`; every fallible function returns an [`SsmlpStatus`] (`int32_t`:
+//! 0 success, negative caller errors, positive numerical outcomes); every pointer is checked;
+//! outputs are written only on success; an optional caller-owned [`SsmlpDiagnostics`] names
+//! the offending argument, index and value. There are no globals and no heap: every call is
+//! reentrant. The header `include/ssmlp.h` is generated from this crate by cbindgen.
+//!
+//! The C static library is this crate built with `--features panic-handler` under the
+//! `release-lto` profile (panic = "abort"): see the README.
 #![no_std]
+#![deny(missing_docs)]
+
+mod ptr;
+pub mod soil;
+pub mod solve;
+pub mod status;
+pub mod types;
+pub mod units;
+pub mod version;
+
+pub use soil::*;
+pub use solve::*;
+pub use status::*;
+pub use types::*;
+pub use units::*;
+pub use version::*;
+
+#[cfg(all(feature = "panic-handler", not(panic = "abort")))]
+compile_error!(
+    "the panic-handler feature needs panic = \"abort\": unwinding into C is undefined behaviour"
+);
+
+/// The panic handler of the static library. CI proves it unreachable (abi.md §2 item 4): with
+/// `panic-never`, it calls a symbol that does not exist, so any surviving panic path fails the
+/// link check.
+#[cfg(feature = "panic-handler")]
+#[panic_handler]
+fn panic(_info: &core::panic::PanicInfo) -> ! {
+    #[cfg(feature = "panic-never")]
+    {
+        extern "C" {
+            fn ssmlp_ffi_panic_path_reachable() -> !;
+        }
+        // SAFETY: never defined; its presence in the link is the failure this feature detects.
+        unsafe { ssmlp_ffi_panic_path_reachable() }
+    }
+    #[cfg(not(feature = "panic-never"))]
+    {
+        extern "C" {
+            fn abort() -> !;
+        }
+        // SAFETY: C's abort() takes no arguments and does not return.
+        unsafe { abort() }
+    }
+}

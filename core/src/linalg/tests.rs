@@ -80,7 +80,11 @@ fn multiple_right_hand_sides_match_single_solves() {
     let mut rng = Rng::new(2);
     let a = random_matrix(&mut rng);
     let lu = Lu6::factor(&a).unwrap();
-    let mut many = [random_vec(&mut rng), random_vec(&mut rng), random_vec(&mut rng)];
+    let mut many = [
+        random_vec(&mut rng),
+        random_vec(&mut rng),
+        random_vec(&mut rng),
+    ];
     let singles = many.map(|b| lu.solve(&b));
     let originals = many;
     lu.solve_many(&mut many);
@@ -252,7 +256,11 @@ fn non_finite_input_is_named() {
     let mut a = mat6_identity();
     a[2][4] = C64::new(0.0, f64::NAN);
     match Lu6::factor(&a) {
-        Err(Error::Invalid { field, index, value }) => {
+        Err(Error::Invalid {
+            field,
+            index,
+            value,
+        }) => {
             assert_eq!(field, Field::MatrixEntry);
             assert_eq!(index, 2 * 6 + 4);
             assert!(value.is_nan());

@@ -108,8 +108,8 @@ pub fn dynamic_coefficients(s: Shape, psi: f64, a0: f64, kb: &[f64; 6]) -> ([f64
     let c_rx = split(n_rx, d_rx, f_rx, kb[RX]);
 
     let f_ry = 1.8 / (1.0 + 1.75 * (lam - 1.0));
-    let n_ry = (4.0 / 3.0)
-        * (psi * lam3 + 3.0 * lam * lam * dlt + lam3 * dlt + lam * d3 + psi * d3);
+    let n_ry =
+        (4.0 / 3.0) * (psi * lam3 + 3.0 * lam * lam * dlt + lam3 * dlt + lam * d3 + psi * d3);
     let d_ry = (4.0 / 3.0) * (lam + psi) * d3;
     let c_ry = split(n_ry, d_ry, f_ry, kb[RY]);
 

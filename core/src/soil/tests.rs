@@ -21,7 +21,10 @@ fn at_printed(a: f64, b: f64, decimals: i32) {
 fn at_sig(a: f64, b: f64, sig: i32) {
     let e = libm::floor(libm::log10(b.abs()));
     let half = 0.5 * libm::pow(10.0, e - f64::from(sig - 1));
-    assert!((a - b).abs() <= half * (1.0 + 1e-9), "{a:e} vs printed {b:e} ({sig} sf)");
+    assert!(
+        (a - b).abs() <= half * (1.0 + 1e-9),
+        "{a:e} vs printed {b:e} ({sig} sf)"
+    );
 }
 
 #[test]
@@ -29,11 +32,27 @@ fn reference_a_surface_static_stiffness() {
     // reference/soil.md (a): L/B, nu, X, Y, Z, RX, RY, T
     let rows: [(f64, f64, [f64; 6]); 6] = [
         (1.0, 0.25, [5.2571, 5.2571, 6.2667, 5.3333, 5.3333, 8.3100]),
-        (2.0, 0.25, [7.4688, 7.9259, 9.0847, 9.6000, 26.6094, 27.2827]),
-        (5.9, 0.25, [13.6890, 15.9290, 17.7806, 26.2400, 352.4814, 332.8937]),
+        (
+            2.0,
+            0.25,
+            [7.4688, 7.9259, 9.0847, 9.6000, 26.6094, 27.2827],
+        ),
+        (
+            5.9,
+            0.25,
+            [13.6890, 15.9290, 17.7806, 26.2400, 352.4814, 332.8937],
+        ),
         (1.0, 0.45, [5.9355, 5.9355, 8.5455, 7.2727, 7.2727, 8.3100]),
-        (2.0, 0.45, [8.4325, 8.9486, 12.3883, 13.0909, 36.2856, 27.2827]),
-        (5.9, 0.45, [15.4553, 17.9843, 24.2463, 35.7818, 480.6564, 332.8937]),
+        (
+            2.0,
+            0.45,
+            [8.4325, 8.9486, 12.3883, 13.0909, 36.2856, 27.2827],
+        ),
+        (
+            5.9,
+            0.45,
+            [15.4553, 17.9843, 24.2463, 35.7818, 480.6564, 332.8937],
+        ),
     ];
     for (lam, nu, want) in rows {
         let got = surface_static(lam, nu);
@@ -87,18 +106,76 @@ fn coefficients(lam: f64, nu: f64, a0: f64) -> ([f64; 6], [f64; 6]) {
 fn reference_c_dynamic_coefficients() {
     // reference/soil.md (c): columns k_X c_X k_Y c_Y k_Z c_Z | k_RX c_RX k_RY c_RY k_T c_T
     let square: [(f64, [f64; 12]); 5] = [
-        (0.0, [1.0, 0.72464, 1.0, 0.72464, 1.0, 1.13475, 1.0, 0.0, 1.0, 0.0, 1.0, 0.0]),
-        (0.5, [1.0, 0.72464, 1.0, 0.72464, 0.98537, 1.13475, 0.93889, 0.05420, 0.93889, 0.05420, 0.92143, 0.04862]),
-        (1.0, [1.0, 0.72464, 1.0, 0.72464, 0.94545, 1.13475, 0.81667, 0.15873, 0.81667, 0.15873, 0.81667, 0.13371]),
-        (1.5, [1.0, 0.72464, 1.0, 0.72464, 0.88980, 1.13475, 0.70882, 0.24691, 0.70882, 0.24691, 0.75656, 0.19781]),
-        (2.0, [1.0, 0.72464, 1.0, 0.72464, 0.82857, 1.13475, 0.63333, 0.30651, 0.63333, 0.30651, 0.72500, 0.23770]),
+        (
+            0.0,
+            [
+                1.0, 0.72464, 1.0, 0.72464, 1.0, 1.13475, 1.0, 0.0, 1.0, 0.0, 1.0, 0.0,
+            ],
+        ),
+        (
+            0.5,
+            [
+                1.0, 0.72464, 1.0, 0.72464, 0.98537, 1.13475, 0.93889, 0.05420, 0.93889, 0.05420,
+                0.92143, 0.04862,
+            ],
+        ),
+        (
+            1.0,
+            [
+                1.0, 0.72464, 1.0, 0.72464, 0.94545, 1.13475, 0.81667, 0.15873, 0.81667, 0.15873,
+                0.81667, 0.13371,
+            ],
+        ),
+        (
+            1.5,
+            [
+                1.0, 0.72464, 1.0, 0.72464, 0.88980, 1.13475, 0.70882, 0.24691, 0.70882, 0.24691,
+                0.75656, 0.19781,
+            ],
+        ),
+        (
+            2.0,
+            [
+                1.0, 0.72464, 1.0, 0.72464, 0.82857, 1.13475, 0.63333, 0.30651, 0.63333, 0.30651,
+                0.72500, 0.23770,
+            ],
+        ),
     ];
     let two: [(f64, [f64; 12]); 5] = [
-        (0.0, [1.0, 1.07113, 1.0, 1.00935, 1.0, 1.52524, 1.0, 0.0, 1.0, 0.0, 1.0, 0.0]),
-        (0.5, [1.0, 1.07113, 1.0, 1.00935, 0.95455, 1.52524, 0.94615, 0.05012, 0.86585, 0.19190, 0.91192, 0.20363]),
-        (1.0, [1.0, 1.07113, 1.0, 1.00935, 0.85714, 1.52524, 0.83284, 0.15274, 0.69014, 0.41964, 0.81268, 0.36201]),
-        (1.5, [1.0, 1.07113, 1.0, 1.00935, 0.76316, 1.52524, 0.72609, 0.24603, 0.59091, 0.53785, 0.76328, 0.42292]),
-        (2.0, [1.0, 1.07113, 1.0, 1.00935, 0.69231, 1.52524, 0.64724, 0.31293, 0.53927, 0.59667, 0.73922, 0.44939]),
+        (
+            0.0,
+            [
+                1.0, 1.07113, 1.0, 1.00935, 1.0, 1.52524, 1.0, 0.0, 1.0, 0.0, 1.0, 0.0,
+            ],
+        ),
+        (
+            0.5,
+            [
+                1.0, 1.07113, 1.0, 1.00935, 0.95455, 1.52524, 0.94615, 0.05012, 0.86585, 0.19190,
+                0.91192, 0.20363,
+            ],
+        ),
+        (
+            1.0,
+            [
+                1.0, 1.07113, 1.0, 1.00935, 0.85714, 1.52524, 0.83284, 0.15274, 0.69014, 0.41964,
+                0.81268, 0.36201,
+            ],
+        ),
+        (
+            1.5,
+            [
+                1.0, 1.07113, 1.0, 1.00935, 0.76316, 1.52524, 0.72609, 0.24603, 0.59091, 0.53785,
+                0.76328, 0.42292,
+            ],
+        ),
+        (
+            2.0,
+            [
+                1.0, 1.07113, 1.0, 1.00935, 0.69231, 1.52524, 0.64724, 0.31293, 0.53927, 0.59667,
+                0.73922, 0.44939,
+            ],
+        ),
     ];
     for (lam, nu, table) in [(1.0, 1.0 / 3.0, square), (2.0, 0.25, two)] {
         for (a0, w) in table {
@@ -235,7 +312,8 @@ fn transferred_static_matrix_is_symmetric_positive_definite() {
                 }
                 // Scale to unit diagonal before Cholesky (the entries span 10 decades).
                 let d: [f64; 6] = core::array::from_fn(|i| 1.0 / libm::sqrt(re[i][i]));
-                let scaled = core::array::from_fn(|i| core::array::from_fn(|j| re[i][j] * d[i] * d[j]));
+                let scaled =
+                    core::array::from_fn(|i| core::array::from_fn(|j| re[i][j] * d[i] * d[j]));
                 assert!(is_positive_definite(&scaled), "{kind:?} E = {e_ft} ft");
             }
         }
@@ -259,15 +337,24 @@ fn transfer_contains_the_paper_eq24_terms_and_the_second_order_ones() {
         (c[4][2], -a[2][2] * x),
         (c[5][0], -a[0][0] * y),
         (c[5][1], a[1][1] * x),
-        (c[3][3], a[3][3] + a[1][1] * (z * z) + a[2][2] * (y * y) - c24 * (2.0 * z)),
-        (c[4][4], a[4][4] + a[0][0] * (z * z) + a[2][2] * (x * x) + c15 * (2.0 * z)),
+        (
+            c[3][3],
+            a[3][3] + a[1][1] * (z * z) + a[2][2] * (y * y) - c24 * (2.0 * z),
+        ),
+        (
+            c[4][4],
+            a[4][4] + a[0][0] * (z * z) + a[2][2] * (x * x) + c15 * (2.0 * z),
+        ),
         (c[5][5], a[5][5] + a[1][1] * (x * x) + a[0][0] * (y * y)),
         (c[3][4], -a[2][2] * (x * y)),
         (c[3][5], -a[1][1] * (x * z) + c24 * x),
         (c[4][5], -a[0][0] * (y * z) - c15 * y),
     ];
     for (got, want) in checks {
-        assert!((got - want).norm() <= 1e-9 * want.norm().max(1.0), "{got} vs {want}");
+        assert!(
+            (got - want).norm() <= 1e-9 * want.norm().max(1.0),
+            "{got} vs {want}"
+        );
     }
     for i in 0..6 {
         for j in 0..6 {
@@ -362,9 +449,9 @@ fn plane_wave_bracket(lam: f64, dlt: f64, psi: f64, m: usize) -> f64 {
             0 => [1.0, 0.0, 0.0],
             1 => [0.0, 1.0, 0.0],
             2 => [0.0, 0.0, 1.0],
-            3 => [0.0, -p[2], p[1]],  // θ = e_x: θ × p
-            4 => [p[2], 0.0, -p[0]],  // θ = e_y
-            _ => [-p[1], p[0], 0.0],  // θ = e_z
+            3 => [0.0, -p[2], p[1]], // θ = e_x: θ × p
+            4 => [p[2], 0.0, -p[0]], // θ = e_y
+            _ => [-p[1], p[0], 0.0], // θ = e_z
         }
     };
     // A face: fixed coordinate `axis` at `at`, spanning the other two over [lo, hi].
@@ -412,7 +499,11 @@ fn high_frequency_dashpots_equal_the_plane_wave_sums() {
         let (_, c_inf) = dynamic_coefficients(shape, psi, 1e7, &kb);
         for m in 0..6 {
             let n = plane_wave_bracket(lam, dlt, psi, m);
-            assert!((c_inf[m] - n).abs() <= 1e-9 * n.max(1.0), "mode {m}: {} vs {n}", c_inf[m]);
+            assert!(
+                (c_inf[m] - n).abs() <= 1e-9 * n.max(1.0),
+                "mode {m}: {} vs {n}",
+                c_inf[m]
+            );
         }
         let (_, c0) = dynamic_coefficients(shape, psi, 0.0, &kb);
         let d3 = dlt * dlt * dlt;
@@ -483,38 +574,93 @@ fn bad_input_names_the_field() {
         Err(crate::Error::Invalid { field, .. }) => Some(field),
         _ => None,
     };
-    for (nu, ok) in [(0.5, false), (-1.0, false), (0.499, true), (f64::NAN, false), (-0.2, true)] {
-        let s = Soil { poisson_ratio: nu, ..good };
-        assert_eq!(field_of(impedance(&s, &p, 1.0)), if ok { None } else { Some(Field::SoilPoissonRatio) });
+    for (nu, ok) in [
+        (0.5, false),
+        (-1.0, false),
+        (0.499, true),
+        (f64::NAN, false),
+        (-0.2, true),
+    ] {
+        let s = Soil {
+            poisson_ratio: nu,
+            ..good
+        };
+        assert_eq!(
+            field_of(impedance(&s, &p, 1.0)),
+            if ok {
+                None
+            } else {
+                Some(Field::SoilPoissonRatio)
+            }
+        );
     }
     for g in [0.0, -1.0, f64::INFINITY, f64::NAN] {
-        let s = Soil { shear_modulus_pa: g, ..good };
-        assert_eq!(field_of(impedance(&s, &p, 1.0)), Some(Field::SoilShearModulus));
-        let s = Soil { density_kg_m3: g, ..good };
+        let s = Soil {
+            shear_modulus_pa: g,
+            ..good
+        };
+        assert_eq!(
+            field_of(impedance(&s, &p, 1.0)),
+            Some(Field::SoilShearModulus)
+        );
+        let s = Soil {
+            density_kg_m3: g,
+            ..good
+        };
         assert_eq!(field_of(impedance(&s, &p, 1.0)), Some(Field::SoilDensity));
     }
-    let s = Soil { hysteretic_damping: -0.1, ..good };
-    assert_eq!(field_of(impedance(&s, &p, 1.0)), Some(Field::SoilHystereticDamping));
+    let s = Soil {
+        hysteretic_damping: -0.1,
+        ..good
+    };
+    assert_eq!(
+        field_of(impedance(&s, &p, 1.0)),
+        Some(Field::SoilHystereticDamping)
+    );
     for v in [0.0, -2.0, f64::NAN] {
         let q = ContactPatch { length_m: v, ..p };
-        assert_eq!(field_of(impedance(&good, &q, 1.0)), Some(Field::PatchLength));
+        assert_eq!(
+            field_of(impedance(&good, &q, 1.0)),
+            Some(Field::PatchLength)
+        );
         let q = ContactPatch { breadth_m: v, ..p };
-        assert_eq!(field_of(impedance(&good, &q, 1.0)), Some(Field::PatchBreadth));
+        assert_eq!(
+            field_of(impedance(&good, &q, 1.0)),
+            Some(Field::PatchBreadth)
+        );
     }
-    let q = ContactPatch { embedment_m: -0.1, ..p };
-    assert_eq!(field_of(impedance(&good, &q, 1.0)), Some(Field::PatchEmbedment));
-    let q = ContactPatch { position: Vec3::new(0.0, f64::NAN, 0.0), ..p };
-    assert_eq!(field_of(impedance(&good, &q, 1.0)), Some(Field::PatchPosition));
+    let q = ContactPatch {
+        embedment_m: -0.1,
+        ..p
+    };
+    assert_eq!(
+        field_of(impedance(&good, &q, 1.0)),
+        Some(Field::PatchEmbedment)
+    );
+    let q = ContactPatch {
+        position: Vec3::new(0.0, f64::NAN, 0.0),
+        ..p
+    };
+    assert_eq!(
+        field_of(impedance(&good, &q, 1.0)),
+        Some(Field::PatchPosition)
+    );
     for w in [-0.1, f64::NAN, f64::INFINITY] {
         assert_eq!(field_of(impedance(&good, &p, w)), Some(Field::Frequency));
     }
     // The foundation routine itself rejects L < B.
     assert!(matches!(
         foundation::impedance(&good, 1.0, 2.0, 0.0, 1.0),
-        Err(crate::Error::Invalid { field: Field::PatchLength, .. })
+        Err(crate::Error::Invalid {
+            field: Field::PatchLength,
+            ..
+        })
     ));
     // Deep embedment is flagged, not refused.
-    let deep = ContactPatch { embedment_m: ft_to_m(11.0), ..p };
+    let deep = ContactPatch {
+        embedment_m: ft_to_m(11.0),
+        ..p
+    };
     let k = impedance(&good, &deep, 1.0).unwrap();
     assert_ne!(k.flags & foundation::FLAG_EMBEDMENT_EXTRAPOLATED, 0);
 }

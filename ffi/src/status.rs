@@ -1,0 +1,286 @@
+//! Status codes (abi.md §1 "Status"): 0 success, negative caller errors, positive numerical
+//! outcomes, as LAPACK's INFO. Values are append-only and never renumbered.
+
+use crate::ptr;
+use crate::types::SsmlpDiagnostics;
+use core::ffi::c_char;
+use ssmlp_core::{Error, Field};
+
+/// All statuses, for lookups and tests.
+const ALL: [SsmlpStatus; 29] = [
+    SsmlpStatus::Ok,
+    SsmlpStatus::NullArgument,
+    SsmlpStatus::InvalidArgument,
+    SsmlpStatus::BufferTooSmall,
+    SsmlpStatus::VersionMismatch,
+    SsmlpStatus::Unsupported,
+    SsmlpStatus::InvalidShearModulus,
+    SsmlpStatus::InvalidPoissonRatio,
+    SsmlpStatus::InvalidSoilDensity,
+    SsmlpStatus::InvalidHystereticDamping,
+    SsmlpStatus::InvalidSoilKind,
+    SsmlpStatus::InvalidPatchLength,
+    SsmlpStatus::InvalidPatchBreadth,
+    SsmlpStatus::InvalidEmbedment,
+    SsmlpStatus::InvalidPatchPosition,
+    SsmlpStatus::InvalidFrequency,
+    SsmlpStatus::InvalidWaterDensity,
+    SsmlpStatus::InvalidGravity,
+    SsmlpStatus::InvalidWaterDepth,
+    SsmlpStatus::InvalidBeam,
+    SsmlpStatus::InvalidDraft,
+    SsmlpStatus::InvalidArea,
+    SsmlpStatus::InvalidMultipoleCount,
+    SsmlpStatus::InvalidMatrix,
+    SsmlpStatus::InvalidRightHandSide,
+    SsmlpStatus::InvalidTransferPoint,
+    SsmlpStatus::Singular,
+    SsmlpStatus::NoConvergence,
+    SsmlpStatus::OutOfValidityRange,
+];
+
+/// Every status an ssmlp function returns (`typedef int32_t SsmlpStatus` in C).
+#[repr(i32)]
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum SsmlpStatus {
+    /// Success.
+    Ok = 0,
+    /// A required pointer argument was NULL.
+    NullArgument = -1,
+    /// An argument is invalid in a way no more specific status names.
+    InvalidArgument = -2,
+    /// An output buffer is too small; the needed length was written to `*out_len`.
+    BufferTooSmall = -3,
+    /// The caller was compiled against an incompatible ABI version or struct size.
+    VersionMismatch = -4,
+    /// The input asks for something not implemented (e.g. finite water depth).
+    Unsupported = -5,
+    /// Soil shear modulus not finite and > 0.
+    InvalidShearModulus = -10,
+    /// Soil Poisson ratio not in (−1, 0.5).
+    InvalidPoissonRatio = -11,
+    /// Soil density not finite and > 0.
+    InvalidSoilDensity = -12,
+    /// Soil hysteretic damping not in [0, 1).
+    InvalidHystereticDamping = -13,
+    /// Unknown soil preset code.
+    InvalidSoilKind = -14,
+    /// Contact-patch length not finite and > 0.
+    InvalidPatchLength = -15,
+    /// Contact-patch breadth not finite and > 0.
+    InvalidPatchBreadth = -16,
+    /// Embedment depth not finite and ≥ 0.
+    InvalidEmbedment = -17,
+    /// Contact-patch position not finite.
+    InvalidPatchPosition = -18,
+    /// Frequency not finite, or negative (or zero where the physics needs ω > 0).
+    InvalidFrequency = -19,
+    /// Water density not finite and > 0.
+    InvalidWaterDensity = -20,
+    /// Gravity not finite and > 0.
+    InvalidGravity = -21,
+    /// Water depth negative or not finite.
+    InvalidWaterDepth = -22,
+    /// Section beam negative or not finite.
+    InvalidBeam = -23,
+    /// Section draft negative or not finite.
+    InvalidDraft = -24,
+    /// Section area negative or not finite.
+    InvalidArea = -25,
+    /// Number of multipoles above the capacity.
+    InvalidMultipoleCount = -26,
+    /// A matrix entry is not finite.
+    InvalidMatrix = -27,
+    /// A right-hand-side entry is not finite.
+    InvalidRightHandSide = -28,
+    /// A transfer point is not finite.
+    InvalidTransferPoint = -29,
+    /// The matrix is singular to working precision (diagnostics: pivot column).
+    Singular = 1,
+    /// An iteration did not converge.
+    NoConvergence = 2,
+    /// The input is outside the validity range of the method and was refused.
+    OutOfValidityRange = 3,
+}
+
+impl SsmlpStatus {
+    /// The status for an invalid `field`.
+    pub const fn for_field(field: Field) -> SsmlpStatus {
+        match field {
+            Field::SoilShearModulus => SsmlpStatus::InvalidShearModulus,
+            Field::SoilPoissonRatio => SsmlpStatus::InvalidPoissonRatio,
+            Field::SoilDensity => SsmlpStatus::InvalidSoilDensity,
+            Field::SoilHystereticDamping => SsmlpStatus::InvalidHystereticDamping,
+            Field::SoilKind => SsmlpStatus::InvalidSoilKind,
+            Field::PatchLength => SsmlpStatus::InvalidPatchLength,
+            Field::PatchBreadth => SsmlpStatus::InvalidPatchBreadth,
+            Field::PatchEmbedment => SsmlpStatus::InvalidEmbedment,
+            Field::PatchPosition => SsmlpStatus::InvalidPatchPosition,
+            Field::Frequency => SsmlpStatus::InvalidFrequency,
+            Field::WaterDensity => SsmlpStatus::InvalidWaterDensity,
+            Field::Gravity => SsmlpStatus::InvalidGravity,
+            Field::WaterDepth => SsmlpStatus::InvalidWaterDepth,
+            Field::SectionBeam => SsmlpStatus::InvalidBeam,
+            Field::SectionDraft => SsmlpStatus::InvalidDraft,
+            Field::SectionArea => SsmlpStatus::InvalidArea,
+            Field::MultipoleCount => SsmlpStatus::InvalidMultipoleCount,
+            Field::MatrixEntry => SsmlpStatus::InvalidMatrix,
+            Field::RightHandSide => SsmlpStatus::InvalidRightHandSide,
+            Field::TransferPoint => SsmlpStatus::InvalidTransferPoint,
+        }
+    }
+
+    /// A static, NUL-terminated description naming the field and what is allowed.
+    pub const fn message(self) -> &'static core::ffi::CStr {
+        match self {
+            SsmlpStatus::Ok => c"ok",
+            SsmlpStatus::NullArgument => c"a required pointer argument is NULL",
+            SsmlpStatus::InvalidArgument => c"invalid argument",
+            SsmlpStatus::BufferTooSmall => c"output buffer too small (needed length in *out_len)",
+            SsmlpStatus::VersionMismatch => c"ABI version or struct size mismatch",
+            SsmlpStatus::Unsupported => {
+                c"unsupported input (e.g. finite water depth: deep water only)"
+            }
+            SsmlpStatus::InvalidShearModulus => c"soil.shear_modulus_pa must be finite and > 0",
+            SsmlpStatus::InvalidPoissonRatio => {
+                c"soil.poisson_ratio must be finite, > -1 and < 0.5"
+            }
+            SsmlpStatus::InvalidSoilDensity => c"soil.density_kg_m3 must be finite and > 0",
+            SsmlpStatus::InvalidHystereticDamping => {
+                c"soil.hysteretic_damping must be finite, >= 0 and < 1"
+            }
+            SsmlpStatus::InvalidSoilKind => {
+                c"soil_kind must be SSMLP_SOIL_CLAY, _SAND, _SOFT_ROCK or _HARD_ROCK"
+            }
+            SsmlpStatus::InvalidPatchLength => c"patch.length_m must be finite and > 0",
+            SsmlpStatus::InvalidPatchBreadth => c"patch.breadth_m must be finite and > 0",
+            SsmlpStatus::InvalidEmbedment => c"patch.embedment_m must be finite and >= 0",
+            SsmlpStatus::InvalidPatchPosition => c"patch.x_m, y_m and z_m must be finite",
+            SsmlpStatus::InvalidFrequency => {
+                c"omega_rad_s must be finite and >= 0 (> 0 for hydrodynamics)"
+            }
+            SsmlpStatus::InvalidWaterDensity => c"env.water_density_kg_m3 must be finite and > 0",
+            SsmlpStatus::InvalidGravity => c"env.gravity_m_s2 must be finite and > 0",
+            SsmlpStatus::InvalidWaterDepth => {
+                c"env.water_depth_m must be 0 (deep) or finite and > 0"
+            }
+            SsmlpStatus::InvalidBeam => c"shape.beam_m must be finite and >= 0",
+            SsmlpStatus::InvalidDraft => c"shape.draft_m must be finite and >= 0",
+            SsmlpStatus::InvalidArea => c"shape.area_m2 must be finite and >= 0",
+            SsmlpStatus::InvalidMultipoleCount => {
+                c"n_multipoles must be 0 (default) or 1..SSMLP_MAX_MULTIPOLES"
+            }
+            SsmlpStatus::InvalidMatrix => {
+                c"matrix entries must be finite (diagnostics: index row*6+col)"
+            }
+            SsmlpStatus::InvalidRightHandSide => {
+                c"right-hand-side entries must be finite (diagnostics: index)"
+            }
+            SsmlpStatus::InvalidTransferPoint => c"transfer point must be finite",
+            SsmlpStatus::Singular => {
+                c"matrix singular to working precision (diagnostics: pivot column)"
+            }
+            SsmlpStatus::NoConvergence => c"iteration did not converge",
+            SsmlpStatus::OutOfValidityRange => c"input outside the validity range of the method",
+        }
+    }
+
+    /// Every status, in declaration order.
+    pub fn all() -> &'static [SsmlpStatus] {
+        &ALL
+    }
+
+    /// The status with this code, if any (C hands us integers, never Rust enums).
+    pub fn from_code(code: i32) -> Option<SsmlpStatus> {
+        ALL.iter().copied().find(|s| *s as i32 == code)
+    }
+}
+
+/// A static, NUL-terminated description of `status`; never NULL; unknown codes give
+/// "unknown status".
+#[no_mangle]
+pub extern "C" fn ssmlp_status_str(status: i32) -> *const c_char {
+    match SsmlpStatus::from_code(status) {
+        Some(s) => s.message().as_ptr(),
+        None => c"unknown status".as_ptr(),
+    }
+}
+
+/// Turn a core error into a status, filling the optional diagnostics. `arg_of` gives the
+/// 1-based argument position that holds a field in the calling function.
+///
+/// # Safety
+/// `diag` must be NULL or valid for one write.
+pub(crate) unsafe fn fail(
+    err: Error,
+    arg_of: impl Fn(Field) -> u32,
+    diag: *mut SsmlpDiagnostics,
+) -> SsmlpStatus {
+    let (status, d) = match err {
+        Error::Invalid {
+            field,
+            index,
+            value,
+        } => (SsmlpStatus::for_field(field), (arg_of(field), index, value)),
+        Error::Unsupported { field, value } => {
+            (SsmlpStatus::Unsupported, (arg_of(field), 0, value))
+        }
+        Error::Singular {
+            column,
+            relative_pivot,
+        } => (SsmlpStatus::Singular, (1, column, relative_pivot)),
+    };
+    // SAFETY: forwarded contract.
+    unsafe {
+        ptr::write_opt(
+            diag,
+            SsmlpDiagnostics {
+                status: status as i32,
+                arg_index: d.0,
+                index: d.1,
+                value: d.2,
+            },
+        )
+    };
+    status
+}
+
+/// Report a NULL required argument at 1-based position `arg`.
+///
+/// # Safety
+/// `diag` must be NULL or valid for one write.
+pub(crate) unsafe fn null_arg(arg: u32, diag: *mut SsmlpDiagnostics) -> SsmlpStatus {
+    // SAFETY: forwarded contract.
+    unsafe {
+        ptr::write_opt(
+            diag,
+            SsmlpDiagnostics {
+                status: SsmlpStatus::NullArgument as i32,
+                arg_index: arg,
+                index: 0,
+                value: f64::NAN,
+            },
+        )
+    };
+    SsmlpStatus::NullArgument
+}
+
+/// Success: clear the optional diagnostics.
+///
+/// # Safety
+/// `diag` must be NULL or valid for one write.
+pub(crate) unsafe fn succeed(diag: *mut SsmlpDiagnostics) -> SsmlpStatus {
+    // SAFETY: forwarded contract.
+    unsafe {
+        ptr::write_opt(
+            diag,
+            SsmlpDiagnostics {
+                status: 0,
+                arg_index: 0,
+                index: 0,
+                value: f64::NAN,
+            },
+        )
+    };
+    SsmlpStatus::Ok
+}

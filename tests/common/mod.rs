@@ -1,0 +1,179 @@
+//! Shared helpers for the tests that build and run the C examples: the static library, the
+//! compiler invocation, and `key=value` output parsing.
+#![allow(dead_code)]
+
+use std::collections::BTreeMap;
+use std::path::{Path, PathBuf};
+use std::process::Command;
+use std::sync::OnceLock;
+
+/// The workspace root.
+pub fn root() -> &'static Path {
+    Path::new(env!("CARGO_MANIFEST_DIR"))
+}
+
+/// The release (LTO, panic = abort) static library: `$SSMLP_STATICLIB` when `.ci/run` built
+/// it, otherwise built here by a nested cargo into `target/capi`.
+pub fn staticlib() -> &'static Path {
+    static LIB: OnceLock<PathBuf> = OnceLock::new();
+    LIB.get_or_init(|| {
+        if let Some(p) = std::env::var_os("SSMLP_STATICLIB") {
+            let p = PathBuf::from(p);
+            assert!(
+                p.is_file(),
+                "SSMLP_STATICLIB={} does not exist",
+                p.display()
+            );
+            return p;
+        }
+        let target_dir = root().join("target").join("capi");
+        let cargo = std::env::var_os("CARGO").unwrap_or_else(|| "cargo".into());
+        let status = Command::new(cargo)
+            .current_dir(root())
+            .args([
+                "rustc",
+                "-p",
+                "ssmlp-ffi",
+                "--profile",
+                "release-lto",
+                "--features",
+                "panic-handler",
+                "--crate-type",
+                "staticlib",
+                "--target-dir",
+            ])
+            .arg(&target_dir)
+            .status()
+            .expect("run cargo to build the static library");
+        assert!(status.success(), "building the static library failed");
+        target_dir.join("release-lto").join("libssmlp_ffi.a")
+    })
+}
+
+/// The C compiler: `$CC` or `cc`.
+pub fn cc() -> String {
+    std::env::var("CC").unwrap_or_else(|_| "cc".into())
+}
+
+/// Where test binaries go.
+pub fn out_dir() -> PathBuf {
+    let d = root().join("target").join("c-examples");
+    std::fs::create_dir_all(&d).expect("create target/c-examples");
+    d
+}
+
+/// Compile `c-examples/<name>` (C, with `-std=c99 -Wall -Wextra -Werror -pedantic`) plus
+/// `extra` flags into `target/c-examples/<stem><suffix>`, linked with the static library.
+pub fn build_c(name: &str, suffix: &str, extra: &[&str]) -> PathBuf {
+    let src = root().join("c-examples").join(name);
+    let stem = Path::new(name)
+        .file_stem()
+        .unwrap()
+        .to_string_lossy()
+        .to_string();
+    let exe = out_dir().join(format!("{stem}{suffix}"));
+    let out = Command::new(cc())
+        .args([
+            "-std=c99",
+            "-Wall",
+            "-Wextra",
+            "-Werror",
+            "-pedantic",
+            "-O1",
+        ])
+        .args(extra)
+        .arg("-I")
+        .arg(root().join("include"))
+        .arg(&src)
+        .arg(staticlib())
+        .arg("-o")
+        .arg(&exe)
+        .output()
+        .expect("run the C compiler");
+    assert!(
+        out.status.success(),
+        "compiling {name} failed:\n{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    exe
+}
+
+/// Run a program and return its stdout; fails the test on a non-zero exit.
+pub fn run(cmd: &mut Command) -> String {
+    let out = cmd.output().expect("run the program");
+    assert!(
+        out.status.success(),
+        "{cmd:?} failed ({}):\nstdout:\n{}\nstderr:\n{}",
+        out.status,
+        String::from_utf8_lossy(&out.stdout),
+        String::from_utf8_lossy(&out.stderr)
+    );
+    String::from_utf8(out.stdout).expect("UTF-8 output")
+}
+
+/// Build and run a C example three ways — plain, with AddressSanitizer and UBSan, and under
+/// valgrind (`--error-exitcode=1`) — and check that all three print the same; returns it.
+pub fn run_c_example_checked(name: &str) -> String {
+    let plain = build_c(name, "", &[]);
+    let output = run(&mut Command::new(&plain));
+    let asan = build_c(
+        name,
+        "-asan",
+        &[
+            "-fsanitize=address,undefined",
+            "-fno-sanitize-recover=all",
+            "-fno-omit-frame-pointer",
+        ],
+    );
+    let sanitized = run(Command::new(&asan).env("ASAN_OPTIONS", "detect_leaks=1"));
+    assert_eq!(
+        output, sanitized,
+        "{name}: sanitized build printed something else"
+    );
+    if Command::new("valgrind").arg("--version").output().is_ok() {
+        let under = run(Command::new("valgrind")
+            .args(["-q", "--error-exitcode=1"])
+            .arg(&plain));
+        assert_eq!(output, under, "{name}: output under valgrind differs");
+    }
+    output
+}
+
+/// One output line's `key=value` pairs (values may be "quoted").
+pub fn fields(line: &str) -> BTreeMap<String, String> {
+    let mut map = BTreeMap::new();
+    let mut rest = line.trim();
+    while let Some(eq) = rest.find('=') {
+        // Bare words before the key (labels such as `bad_input`) are kept with no value.
+        let mut words: Vec<&str> = rest[..eq].split_whitespace().collect();
+        let key = words.pop().unwrap_or_default().to_string();
+        for w in words {
+            map.insert(w.to_string(), String::new());
+        }
+        let after = &rest[eq + 1..];
+        let (value, next) = if let Some(q) = after.strip_prefix('"') {
+            let end = q.find('"').expect("closing quote");
+            (q[..end].to_string(), &q[end + 1..])
+        } else {
+            let end = after.find(' ').unwrap_or(after.len());
+            (after[..end].to_string(), &after[end..])
+        };
+        map.insert(key, value);
+        rest = next.trim_start();
+    }
+    map
+}
+
+/// A numeric field.
+pub fn num(map: &BTreeMap<String, String>, key: &str) -> f64 {
+    map.get(key)
+        .unwrap_or_else(|| panic!("no {key} in {map:?}"))
+        .parse()
+        .unwrap_or_else(|_| panic!("{key} is not a number in {map:?}"))
+}
+
+/// Relative agreement at `sig` significant figures of the printed reference value `b`.
+pub fn at_sig(a: f64, b: f64, sig: i32) -> bool {
+    let e = b.abs().log10().floor();
+    (a - b).abs() <= 0.5 * 10f64.powf(e - f64::from(sig - 1)) * (1.0 + 1e-9)
+}
