@@ -66,4 +66,57 @@ fn main() {
     println!("lu6 solve (factored, 1 rhs)       {back:>9.1} ns");
     println!("lu6 rcond (exact 1-norm)          {rcond:>9.1} ns");
     println!("soil impedance (6x6 + transfer)   {imp:>9.1} ns");
+    sections();
+}
+
+/// Section hydrodynamics: one section-frequency with N multipoles, and the free-floating box
+/// barge set of the issue: 40 stations × 196 frequencies (0.10–4.00 rad/s), B = 59.06 ft,
+/// T = 8.98 ft (σ = 1).
+fn sections() {
+    use ssmlp_core::environment::Environment;
+    use ssmlp_core::section::{section_coefficients, SectionShape, SectionSolver};
+    let env = Environment::default();
+    let (b, t) = (59.06 * 0.3048, 8.98 * 0.3048);
+    let shape = SectionShape {
+        beam_m: b,
+        draft_m: t,
+        area_m2: b * t,
+    };
+    println!();
+    println!("section hydrodynamics, barge midsection B = 18.0 m, T = 2.74 m, omega = 1 rad/s");
+    for n in [20u32, 30, 40, 60] {
+        let one_shot = time_ns(200, || {
+            black_box(section_coefficients(&env, black_box(&shape), 1.0, n).unwrap());
+        });
+        let mut solver = Box::new(SectionSolver::EMPTY);
+        solver.prepare_shape(&shape, n, 25.0).unwrap();
+        let fast = time_ns(400, || {
+            black_box(solver.coefficients(&env, black_box(1.0), None).unwrap());
+        });
+        let prep = time_ns(50, || {
+            solver.prepare_shape(black_box(&shape), n, 25.0).unwrap();
+        });
+        println!("N = {n:>2}: one-shot {:>8.1} us, prepared {:>8.1} us per frequency, prepare {:>8.1} us per section",
+            one_shot / 1e3, fast / 1e3, prep / 1e3);
+    }
+    // The whole free-floating barge set, default N (chosen from the largest ξ of the grid).
+    let omegas: Vec<f64> = (0..196).map(|i| 0.10 + 0.02 * i as f64).collect();
+    let mut solver = Box::new(SectionSolver::EMPTY);
+    let t0 = Instant::now();
+    let mut checksum = 0.0;
+    let mut poor = 0;
+    for _station in 0..40 {
+        let xi_max = 4.0f64 * 4.0 * b / (2.0 * env.gravity_m_s2);
+        solver.prepare_shape(&shape, 0, xi_max).unwrap();
+        for &w in &omegas {
+            let c = solver.coefficients(&env, w, None).unwrap();
+            checksum += c.a33;
+            if c.flags & ssmlp_core::section::FLAG_POOR_CONVERGENCE != 0 {
+                poor += 1;
+            }
+        }
+    }
+    let total = t0.elapsed().as_secs_f64();
+    println!("barge set 40 stations x 196 frequencies, default N = {}: {:.3} s ({:.1} us per section-frequency; {} flagged; checksum {:.3e})",
+        solver.multipoles(), total, total / 7840.0 * 1e6, poor, checksum);
 }

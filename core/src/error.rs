@@ -94,6 +94,12 @@ pub enum Error {
         /// Magnitude of the best pivot found, relative to the matrix norm.
         relative_pivot: f64,
     },
+    /// A numerical method did not converge or broke down (e.g. a least-squares Gram matrix
+    /// that lost positive definiteness); `index` says where (a column, an iteration…).
+    NoConvergence {
+        /// Where it failed.
+        index: u32,
+    },
     /// The requested functionality is not implemented for this input (e.g. finite depth).
     Unsupported {
         /// Which input asked for it.

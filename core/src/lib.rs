@@ -42,7 +42,9 @@ pub mod environment;
 pub mod error;
 pub mod kinematics;
 pub mod linalg;
+pub mod section;
 pub mod soil;
+pub mod special;
 pub mod units;
 
 #[cfg(test)]

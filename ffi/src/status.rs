@@ -225,6 +225,7 @@ pub(crate) unsafe fn fail(
         Error::Unsupported { field, value } => {
             (SsmlpStatus::Unsupported, (arg_of(field), 0, value))
         }
+        Error::NoConvergence { index } => (SsmlpStatus::NoConvergence, (0, index, f64::NAN)),
         Error::Singular {
             column,
             relative_pivot,

@@ -1,0 +1,1083 @@
+//! Ursell–Tasai multipole solution of the 2-D radiation problems of a Lewis form in deep
+//! water (spec hydro.md §2), in the 2-D section frame: x₂ across, y₂ down, fluid y₂ > 0, roll
+//! positive from +x₂ towards +y₂, heave positive down.
+//!
+//! For each problem (symmetric: heave; antisymmetric: sway and roll about the waterline
+//! centre O) the stream function on the right half contour is fitted in weighted least
+//! squares at Gauss–Legendre nodes 0 < θ < π/2 (θ = 0 keel), with unknowns: the complex
+//! wave amplitude c0, N complex multipole coefficients p_m and, for the antisymmetric
+//! problem, a complex constant (hydro.md §2.3):
+//!
+//! ```text
+//! ψ(θ) = c0 Ψ0(θ) + Σ_m p_m ψ_m(θ) [+ C] = ψ_body(θ)
+//! heave ψ_body = −x₂,  sway ψ_body = y₂,  roll ψ_body = −(x₂² + y₂²)/2
+//! ```
+//!
+//! The multipoles are linear in K = ω²/g, ψ_m = Im P_m + K Im Q_m (hydro.md §2.1), so the
+//! Gram matrix of the least squares is `G0 + K G1 + K² G2` with frequency-independent
+//! parts: [`SectionSolver`] computes them once per section, and each frequency then costs
+//! one pass over the nodes for the wave terms (E1) plus an N×N Cholesky. The wave term is
+//! eliminated by its Schur complement, so the only factorisation is of the real, symmetric
+//! positive definite Gram matrix.
+
+use super::lewis::LewisForm;
+use crate::error::{Error, Result};
+use crate::linalg::C64;
+use crate::special::{e1::exp_e1_given, gauss};
+use core::f64::consts::{FRAC_PI_2, FRAC_PI_4, PI};
+
+/// Capacity: the largest number of multipoles per problem.
+pub const MAX_MULTIPOLES: usize = 60;
+/// Capacity: the largest number of quadrature nodes on the half contour (4 × multipoles).
+pub const MAX_NODES: usize = 4 * MAX_MULTIPOLES;
+/// Fewest nodes used (hydro.md §2.3: nq = max(4N, 96)).
+pub const MIN_NODES: usize = 96;
+const MAX_COLS: usize = MAX_MULTIPOLES + 1;
+const PACKED: usize = MAX_COLS * (MAX_COLS + 1) / 2;
+const MAX_POWER: usize = 2 * MAX_MULTIPOLES + 4;
+
+/// Index of a lower-triangle entry (i ≥ j) in a packed symmetric matrix.
+#[inline]
+fn idx(i: usize, j: usize) -> usize {
+    i * (i + 1) / 2 + j
+}
+
+/// The symmetry class of a radiation problem.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Symmetry {
+    /// Heave: φ even in x₂.
+    Symmetric,
+    /// Sway and roll: φ odd in x₂.
+    Antisymmetric,
+}
+
+/// Geometry at one quadrature node of the right half contour.
+#[derive(Debug, Clone, Copy, Default)]
+struct Node {
+    /// Quadrature weight in θ.
+    w: f64,
+    /// θ (0 keel … π/2 waterline).
+    theta: f64,
+    /// ζ⁻¹ = e^{−iα}, α = π/2 − θ (|ζ| = 1 on the contour).
+    zeta_inv: C64,
+    /// z₂ = x₂ + i y₂.
+    z: C64,
+    /// Generalised normals × dθ: N2 = −y₂', N3 = x₂', N4 = x₂x₂' + y₂y₂'.
+    n2: f64,
+    n3: f64,
+    n4: f64,
+}
+
+fn node(lewis: &LewisForm, theta: f64, w: f64) -> Node {
+    let (x, y) = lewis.point(theta);
+    let (dx, dy) = lewis.tangent(theta);
+    let alpha = FRAC_PI_2 - theta;
+    Node {
+        w,
+        theta,
+        zeta_inv: C64::new(libm::cos(alpha), -libm::sin(alpha)),
+        z: C64::new(x, y),
+        n2: -dy,
+        n3: dx,
+        n4: x * dx + y * dy,
+    }
+}
+
+/// Body stream functions per unit velocity (hydro.md §2.3): heave, sway, roll.
+fn body_psi(z: C64) -> [f64; 3] {
+    [-z.re, z.im, -0.5 * z.norm_sqr()]
+}
+
+/// The quadrature nodes of `nq` Gauss–Legendre points on 0 < θ < π/2.
+struct NodeSet {
+    nq: usize,
+    nodes: [Node; MAX_NODES],
+}
+
+impl NodeSet {
+    fn new(lewis: &LewisForm, nq: usize) -> NodeSet {
+        let mut t = [0.0; MAX_NODES];
+        let mut w = [0.0; MAX_NODES];
+        let nq = gauss::nodes_into(nq, &mut t, &mut w);
+        let mut nodes = [Node::default(); MAX_NODES];
+        for ((n, ti), wi) in nodes.iter_mut().zip(t.iter()).zip(w.iter()).take(nq) {
+            *n = node(lewis, FRAC_PI_4 * (ti + 1.0), FRAC_PI_4 * wi);
+        }
+        NodeSet { nq, nodes }
+    }
+
+    fn iter(&self) -> impl Iterator<Item = &Node> {
+        self.nodes.iter().take(self.nq)
+    }
+}
+
+/// Multipole basis values at a node for one problem: ψ and φ, split into the part
+/// independent of K (a) and the part proportional to K (b). Column `n` of the
+/// antisymmetric problem is the free constant of the stream function (ψ = 1, φ = 0).
+#[derive(Clone, Copy)]
+struct Rows {
+    a_psi: [f64; MAX_COLS],
+    b_psi: [f64; MAX_COLS],
+    a_phi: [f64; MAX_COLS],
+    b_phi: [f64; MAX_COLS],
+}
+
+const ROWS_ZERO: Rows = Rows {
+    a_psi: [0.0; MAX_COLS],
+    b_psi: [0.0; MAX_COLS],
+    a_phi: [0.0; MAX_COLS],
+    b_phi: [0.0; MAX_COLS],
+};
+
+/// Number of unknown real-coefficient columns of a problem with `n` multipoles.
+fn columns(sym: Symmetry, n: usize) -> usize {
+    match sym {
+        Symmetry::Symmetric => n,
+        Symmetry::Antisymmetric => n + 1,
+    }
+}
+
+/// cos kα and sin kα at a node for k = 0 … 2N+4, split by parity so that each problem's
+/// loops run over contiguous memory: `ce[j] = cos 2jα`, `co[j] = cos (2j+1)α`, and the same
+/// for sin.
+#[derive(Clone, Copy)]
+struct TrigRow {
+    ce: [f64; TRIG],
+    co: [f64; TRIG],
+    se: [f64; TRIG],
+    so: [f64; TRIG],
+}
+
+const TRIG: usize = MAX_MULTIPOLES + 3;
+const TRIG_ZERO: TrigRow = TrigRow {
+    ce: [0.0; TRIG],
+    co: [0.0; TRIG],
+    se: [0.0; TRIG],
+    so: [0.0; TRIG],
+};
+
+/// The trigonometric row of a node with ζ⁻¹ = e^{−iα}, by repeated rotation
+/// (ζ^{−k} = cos kα − i sin kα on |ζ| = 1).
+fn trig_row(n: usize, zeta_inv: C64) -> TrigRow {
+    let mut t = TRIG_ZERO;
+    let kmax = (2 * n + 4).min(MAX_POWER);
+    let mut p = C64::new(1.0, 0.0);
+    t.ce[0] = 1.0;
+    for k in 1..=kmax {
+        p *= zeta_inv;
+        let j = k / 2;
+        if k % 2 == 0 {
+            t.ce[j] = p.re;
+            t.se[j] = -p.im;
+        } else {
+            t.co[j] = p.re;
+            t.so[j] = -p.im;
+        }
+    }
+    t
+}
+
+/// Tasai's multipoles (hydro.md §2.1) from a node's trigonometric row:
+/// heave `W_m = ζ^{−2m} + iKM Σ_n (2n−1)/(2m+2n−1) a_{2n−1} ζ^{−(2m+2n−1)}`,
+/// sway/roll `W_m = ζ^{−(2m+1)} + iKM Σ_n (2n−1)/(2m+2n) a_{2n−1} ζ^{−(2m+2n)}`,
+/// a_{−1} = 1, n = 0, 1, 2. With ζ^{−k} = cos kα − i sin kα: Im P = −sin, Re P = cos,
+/// Im Q = M Σ c cos, Re Q = M Σ c sin.
+fn rows_from_trig(lewis: &LewisForm, n: usize, t: &TrigRow, sym: &mut Rows, anti: &mut Rows) {
+    let (a1, a3, m_scale) = (lewis.a1, lewis.a3, lewis.m);
+    for m in 1..=n.min(MAX_MULTIPOLES) {
+        let col = m - 1;
+        let (c1, c2, c3) = multipole_factors(Symmetry::Symmetric, m, a1, a3);
+        sym.a_psi[col] = -t.se[m];
+        sym.a_phi[col] = t.ce[m];
+        sym.b_psi[col] = m_scale * (c1 * t.co[m - 1] + c2 * t.co[m] + c3 * t.co[m + 1]);
+        sym.b_phi[col] = m_scale * (c1 * t.so[m - 1] + c2 * t.so[m] + c3 * t.so[m + 1]);
+        let (c1, c2, c3) = multipole_factors(Symmetry::Antisymmetric, m, a1, a3);
+        anti.a_psi[col] = -t.so[m];
+        anti.a_phi[col] = t.co[m];
+        anti.b_psi[col] = m_scale * (c1 * t.ce[m] + c2 * t.ce[m + 1] + c3 * t.ce[m + 2]);
+        anti.b_phi[col] = m_scale * (c1 * t.se[m] + c2 * t.se[m + 1] + c3 * t.se[m + 2]);
+    }
+    if n < MAX_COLS {
+        anti.a_psi[n] = 1.0;
+        anti.b_psi[n] = 0.0;
+        anti.a_phi[n] = 0.0;
+        anti.b_phi[n] = 0.0;
+    }
+}
+
+/// The three factors of the K-part of multipole m: heave (−1/(2m−1), a1/(2m+1),
+/// 3a3/(2m+3)); sway/roll (−1/(2m), a1/(2m+2), 3a3/(2m+4)).
+fn multipole_factors(sym: Symmetry, m: usize, a1: f64, a3: f64) -> (f64, f64, f64) {
+    let mf = m as f64;
+    match sym {
+        Symmetry::Symmetric => (
+            -1.0 / (2.0 * mf - 1.0),
+            a1 / (2.0 * mf + 1.0),
+            3.0 * a3 / (2.0 * mf + 3.0),
+        ),
+        Symmetry::Antisymmetric => (
+            -1.0 / (2.0 * mf),
+            a1 / (2.0 * mf + 2.0),
+            3.0 * a3 / (2.0 * mf + 4.0),
+        ),
+    }
+}
+
+/// Rows of both problems at a node (one-shot path: the trigonometric row is not kept).
+fn basis_rows(lewis: &LewisForm, n: usize, zeta_inv: C64, sym: &mut Rows, anti: &mut Rows) {
+    rows_from_trig(lewis, n, &trig_row(n, zeta_inv), sym, anti);
+}
+
+/// The outgoing wave terms at a node (hydro.md §2.2), time-complex (e^{iωt}), far field
+/// `e^{−Ky} e^{−iK|x|}`: potential and stream function of the heave source and the sway
+/// dipole. `u = iKz`, `W_s = −e^u E1(u) − iπ e^u`, `W_r = e^u`,
+/// `W_d = −iK e^u E1(u) + 1/z + πK e^u`, `W_ra = −i e^u`.
+#[derive(Clone, Copy)]
+struct Wave {
+    phi_h: C64,
+    psi_h: C64,
+    phi_s: C64,
+    psi_s: C64,
+}
+
+fn wave_terms(k: f64, z: C64) -> Wave {
+    let u = C64::new(-k * z.im, k * z.re);
+    let eu = u.exp();
+    let ee = exp_e1_given(u, eu);
+    // W_s = −Ee − iπ e^u
+    let ws = C64::new(-ee.re + PI * eu.im, -ee.im - PI * eu.re);
+    // W_d = −iK Ee + 1/z + πK e^u
+    let zi = z.finv();
+    let wd = C64::new(
+        k * ee.im + zi.re + PI * k * eu.re,
+        -k * ee.re + zi.im + PI * k * eu.im,
+    );
+    let pk = PI * k;
+    Wave {
+        // Φ0 = Re W_r − (i/π) Re W_s ; Ψ0 = Im W_r − (i/π) Im W_s
+        phi_h: C64::new(eu.re, -ws.re / PI),
+        psi_h: C64::new(eu.im, -ws.im / PI),
+        // Φ0 = Re W_d/(πK) − i Re W_ra ; Ψ0 = Im W_d/(πK) − i Im W_ra, W_ra = −i e^u
+        phi_s: C64::new(wd.re / pk, -eu.im),
+        psi_s: C64::new(wd.im / pk, eu.re),
+    }
+}
+
+/// The error of a Gram matrix that is not positive definite at `column`.
+fn not_positive(column: usize) -> Error {
+    Error::NoConvergence {
+        index: column as u32,
+    }
+}
+
+/// Dot product with four partial sums (independent chains, so the multiply-adds overlap).
+#[inline]
+fn dot(a: &[f64], b: &[f64]) -> f64 {
+    let n = a.len().min(b.len());
+    let (a, b) = (&a[..n], &b[..n]);
+    let mut acc = [0.0; 4];
+    let mut ca = a.chunks_exact(4);
+    let mut cb = b.chunks_exact(4);
+    for (x, y) in (&mut ca).zip(&mut cb) {
+        acc[0] += x[0] * y[0];
+        acc[1] += x[1] * y[1];
+        acc[2] += x[2] * y[2];
+        acc[3] += x[3] * y[3];
+    }
+    let tail: f64 = ca
+        .remainder()
+        .iter()
+        .zip(cb.remainder())
+        .map(|(x, y)| x * y)
+        .sum();
+    (acc[0] + acc[1]) + (acc[2] + acc[3]) + tail
+}
+
+/// A symmetric positive definite matrix in packed column-major lower storage (column j
+/// holds rows j..n contiguously), factored in place by a left-looking Cholesky whose inner
+/// loops are contiguous multiply-adds.
+struct SpdMatrix {
+    n: usize,
+    a: [f64; PACKED],
+}
+
+impl SpdMatrix {
+    /// From a packed row-major lower triangle (the storage of the Gram accumulations),
+    /// `a_ij = f(e)` for the row-major index e of (i, j), i ≥ j.
+    fn from_row_packed(n: usize, f: impl Fn(usize) -> f64) -> SpdMatrix {
+        let mut m = SpdMatrix {
+            n,
+            a: [0.0; PACKED],
+        };
+        for j in 0..n {
+            let s = m.start(j);
+            for i in j..n {
+                if let Some(v) = m.a.get_mut(s + i - j) {
+                    *v = f(idx(i, j));
+                }
+            }
+        }
+        m
+    }
+
+    #[inline]
+    fn start(&self, j: usize) -> usize {
+        j * self.n - j * j.saturating_sub(1) / 2
+    }
+
+    /// L Lᵀ = A in place. Err(column) when a pivot is not positive.
+    fn factor(&mut self) -> core::result::Result<(), usize> {
+        let n = self.n;
+        for j in 0..n {
+            let sj = self.start(j);
+            let (done, rest) = self.a.split_at_mut(sj);
+            let Some(col_j) = rest.get_mut(..n - j) else {
+                return Err(j);
+            };
+            for k in 0..j {
+                let sk = k * n - k * k.saturating_sub(1) / 2;
+                let Some(col_k) = done.get(sk + (j - k)..sk + (n - k)) else {
+                    return Err(j);
+                };
+                let ljk = col_k[0];
+                for (x, y) in col_j.iter_mut().zip(col_k) {
+                    *x -= ljk * y;
+                }
+            }
+            let d = col_j[0];
+            if d.is_nan() || d <= 0.0 {
+                return Err(j);
+            }
+            let d = libm::sqrt(d);
+            col_j[0] = d;
+            let inv = 1.0 / d;
+            for x in col_j.iter_mut().skip(1) {
+                *x *= inv;
+            }
+        }
+        Ok(())
+    }
+
+    /// Solve L Lᵀ x = b in place (after [`SpdMatrix::factor`]).
+    fn solve(&self, b: &mut [f64]) {
+        let n = self.n.min(b.len());
+        for j in 0..n {
+            let s = self.start(j);
+            let col = &self.a[s..s + (self.n - j)];
+            b[j] /= col[0];
+            let bj = b[j];
+            for (x, l) in b[j + 1..n].iter_mut().zip(&col[1..]) {
+                *x -= bj * l;
+            }
+        }
+        for j in (0..n).rev() {
+            let s = self.start(j);
+            let col = &self.a[s..s + (self.n - j)];
+            b[j] = (b[j] - dot(&col[1..], &b[j + 1..n])) / col[0];
+        }
+    }
+}
+
+/// The 2-D radiation integrals of one frequency, 2-D frame, per unit velocity:
+/// `I_jk = 2 ∫_0^{π/2} φ^(k) N_j dθ` (hydro.md §2.4), and the far-field amplitudes c0.
+#[derive(Debug, Clone, Copy, PartialEq, Default)]
+pub struct Radiation2d {
+    /// Heave force from heave motion.
+    pub i33: C64,
+    /// Sway force from sway motion.
+    pub i22: C64,
+    /// Roll moment from sway motion.
+    pub i42: C64,
+    /// Sway force from roll motion.
+    pub i24: C64,
+    /// Roll moment from roll motion.
+    pub i44: C64,
+    /// Far-field wave amplitude of the heave potential.
+    pub c0_heave: C64,
+    /// Far-field amplitude of the sway potential.
+    pub c0_sway: C64,
+    /// Far-field amplitude of the roll potential.
+    pub c0_roll: C64,
+}
+
+/// The radiation potentials at the contour nodes (right half, 2-D frame, per unit velocity),
+/// for the diffraction forces (hydro.md §5.2).
+#[derive(Debug, Clone, Copy)]
+pub struct Potentials {
+    /// Number of nodes filled.
+    pub len: usize,
+    /// θ of each node (0 keel … π/2 waterline).
+    pub theta: [f64; MAX_NODES],
+    /// Quadrature weight of each node in θ.
+    pub weight: [f64; MAX_NODES],
+    /// Heave potential (2-D heave, positive down).
+    pub heave: [C64; MAX_NODES],
+    /// Sway potential.
+    pub sway: [C64; MAX_NODES],
+    /// Roll potential (2-D roll sense, about O).
+    pub roll: [C64; MAX_NODES],
+}
+
+impl Potentials {
+    /// Empty (all zero).
+    pub const EMPTY: Potentials = Potentials {
+        len: 0,
+        theta: [0.0; MAX_NODES],
+        weight: [0.0; MAX_NODES],
+        heave: [C64::new(0.0, 0.0); MAX_NODES],
+        sway: [C64::new(0.0, 0.0); MAX_NODES],
+        roll: [C64::new(0.0, 0.0); MAX_NODES],
+    };
+}
+
+/// Frequency-independent parts of one problem's least squares.
+#[derive(Clone, Copy)]
+struct Problem {
+    cols: usize,
+    /// G0, G1, G2 packed.
+    g: [[f64; PACKED]; 3],
+    /// Projections of the body stream functions: [rhs][col] for the a and b parts.
+    r0: [[f64; MAX_COLS]; 2],
+    r1: [[f64; MAX_COLS]; 2],
+    /// Force projections 2Σ w φ_m N_j: [normal][col], a and b parts.
+    f0: [[f64; MAX_COLS]; 2],
+    f1: [[f64; MAX_COLS]; 2],
+    /// Infinite-frequency integrals I∞[normal][rhs] (real).
+    inf: [[f64; 2]; 2],
+}
+
+const PROBLEM_ZERO: Problem = Problem {
+    cols: 0,
+    g: [[0.0; PACKED]; 3],
+    r0: [[0.0; MAX_COLS]; 2],
+    r1: [[0.0; MAX_COLS]; 2],
+    f0: [[0.0; MAX_COLS]; 2],
+    f1: [[0.0; MAX_COLS]; 2],
+    inf: [[0.0; 2]; 2],
+};
+
+/// Per-frequency projections of one problem (the wave column and the assembled system).
+struct Projections {
+    /// v = ΦᵀWΨ0 (complex) per column.
+    v: [C64; MAX_COLS],
+    /// s = ΨᴴWΨ.
+    s: f64,
+    /// t = ΨᴴWψ_b per rhs.
+    t: [C64; 2],
+    /// 2Σ w Φ0 N_j per normal.
+    fw: [C64; 2],
+}
+
+const PROJ_ZERO: Projections = Projections {
+    v: [C64::new(0.0, 0.0); MAX_COLS],
+    s: 0.0,
+    t: [C64::new(0.0, 0.0); 2],
+    fw: [C64::new(0.0, 0.0); 2],
+};
+
+/// The normals and right-hand sides of each problem: heave uses N3 and ψ_heave; the
+/// antisymmetric problem N2, N4 and ψ_sway, ψ_roll.
+fn normals(sym: Symmetry, nd: &Node) -> [f64; 2] {
+    match sym {
+        Symmetry::Symmetric => [nd.n3, 0.0],
+        Symmetry::Antisymmetric => [nd.n2, nd.n4],
+    }
+}
+
+fn rhs(sym: Symmetry, nd: &Node) -> [f64; 2] {
+    let b = body_psi(nd.z);
+    match sym {
+        Symmetry::Symmetric => [b[0], 0.0],
+        Symmetry::Antisymmetric => [b[1], b[2]],
+    }
+}
+
+fn n_rhs(sym: Symmetry) -> usize {
+    match sym {
+        Symmetry::Symmetric => 1,
+        Symmetry::Antisymmetric => 2,
+    }
+}
+
+/// Result of solving one problem at one frequency.
+struct Solved {
+    /// c0 per rhs.
+    c0: [C64; 2],
+    /// I[normal][rhs].
+    i: [[C64; 2]; 2],
+    /// Multipole coefficients per rhs (for the potentials).
+    p: [[C64; MAX_COLS]; 2],
+}
+
+/// Eliminate the wave column and solve (hydro.md §2.3 least squares, normal equations with
+/// the Schur complement of the wave unknown). `l` is the Cholesky factor of G(K); `r` the
+/// K-combined rhs projections; `f` the K-combined force projections.
+fn solve_problem(
+    sym: Symmetry,
+    cols: usize,
+    l: &SpdMatrix,
+    r: &[[f64; MAX_COLS]; 2],
+    f: &[[f64; MAX_COLS]; 2],
+    pr: &Projections,
+) -> Solved {
+    // g = G⁻¹ v (complex: real and imaginary parts separately).
+    let mut gre = [0.0; MAX_COLS];
+    let mut gim = [0.0; MAX_COLS];
+    for c in 0..cols {
+        gre[c] = pr.v[c].re;
+        gim[c] = pr.v[c].im;
+    }
+    l.solve(&mut gre[..cols]);
+    l.solve(&mut gim[..cols]);
+    // vᴴ g
+    let mut vg = C64::new(0.0, 0.0);
+    for c in 0..cols {
+        vg += pr.v[c].conj() * C64::new(gre[c], gim[c]);
+    }
+    let denom = C64::new(pr.s, 0.0) - vg;
+    let mut out = Solved {
+        c0: [C64::new(0.0, 0.0); 2],
+        i: [[C64::new(0.0, 0.0); 2]; 2],
+        p: [[C64::new(0.0, 0.0); MAX_COLS]; 2],
+    };
+    for k in 0..n_rhs(sym) {
+        let mut h = r[k];
+        l.solve(&mut h[..cols]);
+        let mut vh = C64::new(0.0, 0.0);
+        for c in 0..cols {
+            vh += pr.v[c].conj() * h[c];
+        }
+        let c0 = (pr.t[k] - vh).fdiv(denom);
+        out.c0[k] = c0;
+        for c in 0..cols {
+            out.p[k][c] = C64::new(h[c], 0.0) - c0 * C64::new(gre[c], gim[c]);
+        }
+        for j in 0..n_rhs(sym) {
+            let mut s = c0 * pr.fw[j];
+            for c in 0..cols {
+                s += out.p[k][c] * f[j][c];
+            }
+            out.i[j][k] = s;
+        }
+    }
+    out
+}
+
+/// Frequency-independent precomputation for one section, reused at every frequency: the
+/// node geometry and, for both problems, the Gram parts G0, G1, G2, the right-hand-side and
+/// force projections, and the infinite-frequency solution. About 110 kB: keep one per
+/// thread in static or heap memory and refill it per section with [`SectionSolver::prepare`].
+pub struct SectionSolver {
+    lewis: LewisForm,
+    n: usize,
+    nodes: NodeSet,
+    /// cos kα, sin kα at every node (k ≤ 2N+4): the whole frequency dependence of the
+    /// multipoles is then in K, and each frequency is a pass of real multiply-adds.
+    trig: [TrigRow; MAX_NODES],
+    problems: [Problem; 2],
+}
+
+impl SectionSolver {
+    /// An empty solver (for static placement); call [`SectionSolver::prepare`].
+    pub const EMPTY: SectionSolver = SectionSolver {
+        lewis: LewisForm {
+            a1: 0.0,
+            a3: 0.0,
+            m: 0.0,
+            beam: 0.0,
+            draft: 0.0,
+            sigma_requested: 0.0,
+            sigma_used: 0.0,
+            sigma_range: (0.0, 0.0),
+            area_error: 0.0,
+            flags: 0,
+        },
+        n: 0,
+        nodes: NodeSet {
+            nq: 0,
+            nodes: [Node {
+                w: 0.0,
+                theta: 0.0,
+                zeta_inv: C64::new(0.0, 0.0),
+                z: C64::new(0.0, 0.0),
+                n2: 0.0,
+                n3: 0.0,
+                n4: 0.0,
+            }; MAX_NODES],
+        },
+        trig: [TRIG_ZERO; MAX_NODES],
+        problems: [PROBLEM_ZERO; 2],
+    };
+
+    /// The number of nodes used with `n` multipoles: max(4n, 96), at most [`MAX_NODES`].
+    pub fn node_count(n: usize) -> usize {
+        (4 * n).clamp(MIN_NODES, MAX_NODES)
+    }
+
+    /// Precompute for `lewis` with `n` multipoles (1 ..= [`MAX_MULTIPOLES`]).
+    pub fn prepare(&mut self, lewis: &LewisForm, n: usize) {
+        let n = n.clamp(1, MAX_MULTIPOLES);
+        self.lewis = *lewis;
+        self.n = n;
+        self.nodes = NodeSet::new(lewis, Self::node_count(n));
+        let mut rows = [ROWS_ZERO; 2];
+        for (p, sym) in self
+            .problems
+            .iter_mut()
+            .zip([Symmetry::Symmetric, Symmetry::Antisymmetric])
+        {
+            *p = PROBLEM_ZERO;
+            p.cols = columns(sym, n);
+        }
+        for (nd, tr) in self
+            .nodes
+            .nodes
+            .iter()
+            .zip(self.trig.iter_mut())
+            .take(self.nodes.nq)
+        {
+            *tr = trig_row(n, nd.zeta_inv);
+            let [rs, ra] = &mut rows;
+            rows_from_trig(lewis, n, tr, rs, ra);
+            for (k, sym) in [Symmetry::Symmetric, Symmetry::Antisymmetric]
+                .into_iter()
+                .enumerate()
+            {
+                let p = &mut self.problems[k];
+                let rw = &rows[k];
+                let cols = p.cols;
+                let w = nd.w;
+                for i in 0..cols {
+                    let (ai, bi) = (rw.a_psi[i] * w, rw.b_psi[i] * w);
+                    let base = idx(i, 0);
+                    for j in 0..=i {
+                        let (aj, bj) = (rw.a_psi[j], rw.b_psi[j]);
+                        p.g[0][base + j] += ai * aj;
+                        p.g[1][base + j] += ai * bj + bi * aj;
+                        p.g[2][base + j] += bi * bj;
+                    }
+                }
+                let b = rhs(sym, nd);
+                let nn = normals(sym, nd);
+                for q in 0..n_rhs(sym) {
+                    for i in 0..cols {
+                        p.r0[q][i] += w * rw.a_psi[i] * b[q];
+                        p.r1[q][i] += w * rw.b_psi[i] * b[q];
+                        p.f0[q][i] += 2.0 * w * rw.a_phi[i] * nn[q];
+                        p.f1[q][i] += 2.0 * w * rw.b_phi[i] * nn[q];
+                    }
+                }
+            }
+        }
+        for (k, sym) in [Symmetry::Symmetric, Symmetry::Antisymmetric]
+            .into_iter()
+            .enumerate()
+        {
+            self.problems[k].inf = infinite_frequency(sym, lewis, n, &self.nodes);
+        }
+    }
+
+    /// Mark the solver as holding a dry section (no draft): every coefficient is zero.
+    pub fn prepare_dry(&mut self, shape: &super::lewis::SectionShape) {
+        self.n = 0;
+        self.nodes.nq = 0;
+        self.lewis = SectionSolver::EMPTY.lewis;
+        self.lewis.beam = shape.beam_m;
+        self.lewis.draft = shape.draft_m;
+    }
+
+    /// True when the prepared section is dry.
+    pub fn is_dry(&self) -> bool {
+        self.n == 0
+    }
+
+    /// The Lewis form prepared.
+    pub fn lewis(&self) -> &LewisForm {
+        &self.lewis
+    }
+
+    /// Multipoles per problem.
+    pub fn multipoles(&self) -> usize {
+        self.n
+    }
+
+    /// Solve both problems at wave number `k` = ω²/g (> 0); optionally fill the potentials.
+    /// [`Error::NoConvergence`] (index: the Gram column) if the Gram matrix is not positive
+    /// definite, which does not happen for admissible Lewis forms.
+    pub fn solve(&self, k: f64, potentials: Option<&mut Potentials>) -> Result<Radiation2d> {
+        let n = self.n;
+        let nt = n + 3;
+        // Σ_q w Ψ0 × (sin, cos) at the parities each problem uses, real and imaginary parts.
+        let mut sums = WaveSums::ZERO;
+        let mut proj = [PROJ_ZERO, PROJ_ZERO];
+        for (nd, tr) in self
+            .nodes
+            .nodes
+            .iter()
+            .zip(self.trig.iter())
+            .take(self.nodes.nq)
+        {
+            let wave = wave_terms(k, nd.z);
+            let (h, a) = (wave.psi_h * nd.w, wave.psi_s * nd.w);
+            sums.add(h, a, tr, nt);
+            wave_scalars(
+                &mut proj[0],
+                Symmetry::Symmetric,
+                nd,
+                wave.psi_h,
+                wave.phi_h,
+            );
+            wave_scalars(
+                &mut proj[1],
+                Symmetry::Antisymmetric,
+                nd,
+                wave.psi_s,
+                wave.phi_s,
+            );
+        }
+        sums.projections(&self.lewis, n, k, &mut proj);
+        let mut solved = [None, None];
+        for (q, sym) in [Symmetry::Symmetric, Symmetry::Antisymmetric]
+            .into_iter()
+            .enumerate()
+        {
+            let p = &self.problems[q];
+            let cols = p.cols;
+            let mut l =
+                SpdMatrix::from_row_packed(cols, |e| p.g[0][e] + k * (p.g[1][e] + k * p.g[2][e]));
+            l.factor().map_err(not_positive)?;
+            let mut r = [[0.0; MAX_COLS]; 2];
+            let mut f = [[0.0; MAX_COLS]; 2];
+            for j in 0..2 {
+                for c in 0..cols {
+                    r[j][c] = p.r0[j][c] + k * p.r1[j][c];
+                    f[j][c] = p.f0[j][c] + k * p.f1[j][c];
+                }
+            }
+            solved[q] = Some(solve_problem(sym, cols, &l, &r, &f, &proj[q]));
+        }
+        let (Some(h), Some(a)) = (solved[0].as_ref(), solved[1].as_ref()) else {
+            return Err(Error::NoConvergence { index: 0 });
+        };
+        if let Some(pot) = potentials {
+            self.fill_potentials(k, h, a, pot);
+        }
+        Ok(radiation(h, a))
+    }
+
+    /// The infinite-frequency integrals (φ = 0 on the free surface; real): heave I33, and
+    /// sway/roll I22, I42, I24, I44.
+    pub fn infinite_frequency(&self) -> Radiation2d {
+        let h = &self.problems[0].inf;
+        let a = &self.problems[1].inf;
+        let c = |v: f64| C64::new(v, 0.0);
+        Radiation2d {
+            i33: c(h[0][0]),
+            i22: c(a[0][0]),
+            i42: c(a[1][0]),
+            i24: c(a[0][1]),
+            i44: c(a[1][1]),
+            ..Radiation2d::default()
+        }
+    }
+
+    fn fill_potentials(&self, k: f64, h: &Solved, a: &Solved, pot: &mut Potentials) {
+        // φ = c0 Φ0 + Σ_j (β_j cos + γ_j sin) at the parities of each problem.
+        let n = self.n;
+        let nt = n + 3;
+        let (a1, a3, ms) = (self.lewis.a1, self.lewis.a3, self.lewis.m);
+        let zero = C64::new(0.0, 0.0);
+        // Heave: cos 2mα (even) and K M Σ c sin (odd); sway/roll: cos (2m+1)α (odd) and
+        // K M Σ c sin (even).
+        let mut heave_ce = [zero; TRIG];
+        let mut heave_so = [zero; TRIG];
+        let mut anti_co = [[zero; TRIG]; 2];
+        let mut anti_se = [[zero; TRIG]; 2];
+        for m in 1..=n {
+            let pm = h.p[0][m - 1];
+            let (c1, c2, c3) = multipole_factors(Symmetry::Symmetric, m, a1, a3);
+            heave_ce[m] += pm;
+            let kp = pm * (k * ms);
+            heave_so[m - 1] += kp * c1;
+            heave_so[m] += kp * c2;
+            heave_so[m + 1] += kp * c3;
+            let (c1, c2, c3) = multipole_factors(Symmetry::Antisymmetric, m, a1, a3);
+            for r in 0..2 {
+                let pm = a.p[r][m - 1];
+                anti_co[r][m] += pm;
+                let kp = pm * (k * ms);
+                anti_se[r][m] += kp * c1;
+                anti_se[r][m + 1] += kp * c2;
+                anti_se[r][m + 2] += kp * c3;
+            }
+        }
+        pot.len = self.nodes.nq;
+        for (q, (nd, tr)) in self
+            .nodes
+            .nodes
+            .iter()
+            .zip(self.trig.iter())
+            .take(self.nodes.nq)
+            .enumerate()
+        {
+            let wave = wave_terms(k, nd.z);
+            let mut ph = h.c0[0] * wave.phi_h;
+            let mut ps = a.c0[0] * wave.phi_s;
+            let mut pr = a.c0[1] * wave.phi_s;
+            for j in 0..nt {
+                ph += heave_ce[j] * tr.ce[j] + heave_so[j] * tr.so[j];
+                ps += anti_co[0][j] * tr.co[j] + anti_se[0][j] * tr.se[j];
+                pr += anti_co[1][j] * tr.co[j] + anti_se[1][j] * tr.se[j];
+            }
+            pot.theta[q] = nd.theta;
+            pot.weight[q] = nd.w;
+            pot.heave[q] = ph;
+            pot.sway[q] = ps;
+            pot.roll[q] = pr;
+        }
+    }
+}
+
+/// Σ_q w Ψ0 × (trigonometric row) for the wave column of both problems: heave needs
+/// sin at even k and cos at odd k of its Ψ0; sway/roll sin at odd and cos at even k.
+struct WaveSums {
+    h_se: [[f64; TRIG]; 2],
+    h_co: [[f64; TRIG]; 2],
+    a_so: [[f64; TRIG]; 2],
+    a_ce: [[f64; TRIG]; 2],
+}
+
+impl WaveSums {
+    const ZERO: WaveSums = WaveSums {
+        h_se: [[0.0; TRIG]; 2],
+        h_co: [[0.0; TRIG]; 2],
+        a_so: [[0.0; TRIG]; 2],
+        a_ce: [[0.0; TRIG]; 2],
+    };
+
+    /// Add one node (weighted wave stream functions `h`, `a`); `nt` entries per table.
+    #[inline]
+    fn add(&mut self, h: C64, a: C64, t: &TrigRow, nt: usize) {
+        let nt = nt.min(TRIG);
+        axpy2(&mut self.h_se, h, &t.se[..nt]);
+        axpy2(&mut self.h_co, h, &t.co[..nt]);
+        axpy2(&mut self.a_so, a, &t.so[..nt]);
+        axpy2(&mut self.a_ce, a, &t.ce[..nt]);
+    }
+
+    /// v = ΦᵀWΨ0 of both problems from the sums (the multipoles' a and b parts, §2.1).
+    fn projections(&self, lewis: &LewisForm, n: usize, k: f64, proj: &mut [Projections; 2]) {
+        let c = |t: &[[f64; TRIG]; 2], j: usize| C64::new(t[0][j], t[1][j]);
+        let km = k * lewis.m;
+        for m in 1..=n {
+            let (c1, c2, c3) = multipole_factors(Symmetry::Symmetric, m, lewis.a1, lewis.a3);
+            proj[0].v[m - 1] = -c(&self.h_se, m)
+                + (c(&self.h_co, m - 1) * c1 + c(&self.h_co, m) * c2 + c(&self.h_co, m + 1) * c3)
+                    * km;
+            let (c1, c2, c3) = multipole_factors(Symmetry::Antisymmetric, m, lewis.a1, lewis.a3);
+            proj[1].v[m - 1] = -c(&self.a_so, m)
+                + (c(&self.a_ce, m) * c1 + c(&self.a_ce, m + 1) * c2 + c(&self.a_ce, m + 2) * c3)
+                    * km;
+        }
+        // The free constant of the antisymmetric stream function: ⟨1, Ψ0⟩ = Σ w Ψ0 cos 0.
+        proj[1].v[n] = c(&self.a_ce, 0);
+    }
+}
+
+/// `acc[0] += Re(c)·x`, `acc[1] += Im(c)·x` (contiguous, vectorisable).
+#[inline]
+fn axpy2(acc: &mut [[f64; TRIG]; 2], c: C64, x: &[f64]) {
+    let [re, im] = acc;
+    for (r, v) in re.iter_mut().zip(x) {
+        *r += c.re * v;
+    }
+    for (i, v) in im.iter_mut().zip(x) {
+        *i += c.im * v;
+    }
+}
+
+/// The wave column's scalar products at one node: s, t and the wave force projections.
+fn wave_scalars(pr: &mut Projections, sym: Symmetry, nd: &Node, psi0: C64, phi0: C64) {
+    let w = nd.w;
+    pr.s += w * psi0.norm_sqr();
+    let b = rhs(sym, nd);
+    let nn = normals(sym, nd);
+    for q in 0..n_rhs(sym) {
+        pr.t[q] += psi0.conj() * (w * b[q]);
+        pr.fw[q] += phi0 * (2.0 * w * nn[q]);
+    }
+}
+
+/// How the rows of the least squares are formed from the a (K-free) and b (∝ K) parts.
+#[derive(Clone, Copy)]
+enum Rows2 {
+    /// Finite frequency: a + K b, with the wave column.
+    Finite(f64),
+    /// K → ∞: φ = 0 on the free surface; rows b (the constant column keeps a), no wave.
+    Infinite,
+}
+
+/// A least-squares system assembled at one K (or at K → ∞) for one problem.
+struct Fixed {
+    cols: usize,
+    g: [f64; PACKED],
+    r: [[f64; MAX_COLS]; 2],
+    f: [[f64; MAX_COLS]; 2],
+    proj: Projections,
+}
+
+/// Assemble one problem's normal equations over the nodes at one K (or K → ∞) directly,
+/// without the G0/G1/G2 split: the allocation-light path of one-shot calls (about 16 kB).
+fn assemble_fixed(
+    sym: Symmetry,
+    lewis: &LewisForm,
+    n: usize,
+    nodes: &NodeSet,
+    mode: Rows2,
+) -> Fixed {
+    let cols = columns(sym, n);
+    let mut fx = Fixed {
+        cols,
+        g: [0.0; PACKED],
+        r: [[0.0; MAX_COLS]; 2],
+        f: [[0.0; MAX_COLS]; 2],
+        proj: PROJ_ZERO,
+    };
+    let mut rows = [ROWS_ZERO; 2];
+    let q = match sym {
+        Symmetry::Symmetric => 0,
+        Symmetry::Antisymmetric => 1,
+    };
+    for nd in nodes.iter() {
+        let [rs, ra] = &mut rows;
+        basis_rows(lewis, n, nd.zeta_inv, rs, ra);
+        let rw = &rows[q];
+        let mut psi = [0.0; MAX_COLS];
+        let mut phi = [0.0; MAX_COLS];
+        for c in 0..cols {
+            (psi[c], phi[c]) = match mode {
+                Rows2::Finite(k) => (rw.a_psi[c] + k * rw.b_psi[c], rw.a_phi[c] + k * rw.b_phi[c]),
+                Rows2::Infinite if sym == Symmetry::Antisymmetric && c == n => (rw.a_psi[c], 0.0),
+                Rows2::Infinite => (rw.b_psi[c], rw.b_phi[c]),
+            };
+        }
+        let w = nd.w;
+        for i in 0..cols {
+            let wi = w * psi[i];
+            let base = idx(i, 0);
+            for j in 0..=i {
+                fx.g[base + j] += wi * psi[j];
+            }
+        }
+        let b = rhs(sym, nd);
+        let nn = normals(sym, nd);
+        for k in 0..n_rhs(sym) {
+            for c in 0..cols {
+                fx.r[k][c] += w * psi[c] * b[k];
+                fx.f[k][c] += 2.0 * w * phi[c] * nn[k];
+            }
+        }
+        if let Rows2::Finite(k) = mode {
+            let wave = wave_terms(k, nd.z);
+            let (psi0, phi0) = match sym {
+                Symmetry::Symmetric => (wave.psi_h, wave.phi_h),
+                Symmetry::Antisymmetric => (wave.psi_s, wave.phi_s),
+            };
+            let wpsi = psi0 * w;
+            for c in 0..cols {
+                fx.proj.v[c] += wpsi * psi[c];
+            }
+            fx.proj.s += w * psi0.norm_sqr();
+            for k in 0..n_rhs(sym) {
+                fx.proj.t[k] += psi0.conj() * (w * b[k]);
+                fx.proj.fw[k] += phi0 * (2.0 * w * nn[k]);
+            }
+        }
+    }
+    fx
+}
+
+/// Solve an assembled system. Without the wave column (K → ∞) the multipole solve alone.
+fn solve_fixed(sym: Symmetry, fx: Fixed, with_wave: bool) -> Result<Solved> {
+    let mut l = SpdMatrix::from_row_packed(fx.cols, |e| fx.g[e]);
+    l.factor().map_err(not_positive)?;
+    if with_wave {
+        return Ok(solve_problem(sym, fx.cols, &l, &fx.r, &fx.f, &fx.proj));
+    }
+    let mut out = Solved {
+        c0: [C64::new(0.0, 0.0); 2],
+        i: [[C64::new(0.0, 0.0); 2]; 2],
+        p: [[C64::new(0.0, 0.0); MAX_COLS]; 2],
+    };
+    for k in 0..n_rhs(sym) {
+        let mut h = fx.r[k];
+        l.solve(&mut h[..fx.cols]);
+        for j in 0..n_rhs(sym) {
+            out.i[j][k] = C64::new((0..fx.cols).map(|c| h[c] * fx.f[j][c]).sum(), 0.0);
+        }
+        for c in 0..fx.cols {
+            out.p[k][c] = C64::new(h[c], 0.0);
+        }
+    }
+    Ok(out)
+}
+
+/// The K → ∞ integrals of one problem: [normal][rhs].
+fn infinite_frequency(
+    sym: Symmetry,
+    lewis: &LewisForm,
+    n: usize,
+    nodes: &NodeSet,
+) -> [[f64; 2]; 2] {
+    let mut out = [[0.0; 2]; 2];
+    if let Ok(s) = solve_fixed(
+        sym,
+        assemble_fixed(sym, lewis, n, nodes, Rows2::Infinite),
+        false,
+    ) {
+        for j in 0..2 {
+            for k in 0..2 {
+                out[j][k] = s.i[j][k].re;
+            }
+        }
+    }
+    out
+}
+
+fn radiation(h: &Solved, a: &Solved) -> Radiation2d {
+    Radiation2d {
+        i33: h.i[0][0],
+        i22: a.i[0][0],
+        i42: a.i[1][0],
+        i24: a.i[0][1],
+        i44: a.i[1][1],
+        c0_heave: h.c0[0],
+        c0_sway: a.c0[0],
+        c0_roll: a.c0[1],
+    }
+}
+
+/// One-shot solve of both problems at `k` (no precomputation kept; modest stack): the path
+/// of single calls such as `ssmlp_section_coefficients`. `k = None` gives K → ∞.
+pub fn solve_once(lewis: &LewisForm, n: usize, k: Option<f64>) -> Result<Radiation2d> {
+    let n = n.clamp(1, MAX_MULTIPOLES);
+    let nodes = NodeSet::new(lewis, SectionSolver::node_count(n));
+    let mode = match k {
+        Some(k) => Rows2::Finite(k),
+        None => Rows2::Infinite,
+    };
+    let h = solve_fixed(
+        Symmetry::Symmetric,
+        assemble_fixed(Symmetry::Symmetric, lewis, n, &nodes, mode),
+        k.is_some(),
+    )?;
+    let a = solve_fixed(
+        Symmetry::Antisymmetric,
+        assemble_fixed(Symmetry::Antisymmetric, lewis, n, &nodes, mode),
+        k.is_some(),
+    )?;
+    Ok(radiation(&h, &a))
+}
+
+#[cfg(test)]
+mod tests;

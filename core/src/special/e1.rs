@@ -1,0 +1,110 @@
+//! The complex exponential integral E1(u), principal branch (cut along the negative real
+//! axis), for the free-surface source of the multipole method (spec hydro.md §2.2).
+//!
+//! Two algorithms, switched on `|u| + Re u` as the spec says, so that the series is used near
+//! the negative real axis (where the continued fraction converges slowly or fails) and the
+//! continued fraction everywhere else:
+//! - series (A&S 5.1.11): `E1(u) = −γ − ln u − Σ_{n≥1} (−u)ⁿ / (n·n!)`;
+//! - continued fraction (A&S 5.1.22, even form, modified Lentz):
+//!   `E1(u) = e^{−u} / (u + 1 − 1²/(u + 3 − 2²/(u + 5 − …)))`.
+//!
+//! The solver needs `e^u E1(u)`, which the continued fraction gives without the exponential.
+
+use crate::linalg::C64;
+
+/// Euler–Mascheroni constant γ.
+pub const EULER_GAMMA: f64 = 0.577_215_664_901_532_9;
+
+/// Use the series when `|u| + Re u` is below this, or when `|u|` is below [`SERIES_RADIUS`].
+const SERIES_CUT_DISTANCE: f64 = 6.0;
+/// Use the series for all `|u|` below this.
+const SERIES_RADIUS: f64 = 2.0;
+const MAX_TERMS: usize = 1000;
+
+/// 1/n for the series (a division per term is the series' largest cost).
+const RECIP_LEN: usize = 256;
+const RECIP: [f64; RECIP_LEN] = {
+    let mut t = [0.0; RECIP_LEN];
+    let mut n = 1;
+    while n < RECIP_LEN {
+        t[n] = 1.0 / n as f64;
+        n += 1;
+    }
+    t
+};
+
+/// Which algorithm [`exp_e1`] takes at `u` (for tests and cost accounting).
+pub fn uses_series(u: C64) -> bool {
+    // |u| < R, or |u| + Re u < D ⇔ |u|² < (D − Re u)² with D − Re u > 0 (no square root).
+    let r2 = u.norm_sqr();
+    let d = SERIES_CUT_DISTANCE - u.re;
+    r2 < SERIES_RADIUS * SERIES_RADIUS || (d > 0.0 && r2 < d * d)
+}
+
+/// `E1(u)` by the power series (accurate near the branch cut and for small |u|).
+pub fn e1_series(u: C64) -> C64 {
+    // Σ_{n≥1} (−u)ⁿ/(n·n!), term_n = (−u)ⁿ/n!.
+    let mu = -u;
+    let mut term = C64::new(1.0, 0.0);
+    let mut sum = C64::new(0.0, 0.0);
+    for n in 1..MAX_TERMS {
+        let inv = match RECIP.get(n) {
+            Some(r) => *r,
+            None => 1.0 / n as f64,
+        };
+        term = term * mu * inv;
+        let add = term * inv;
+        sum += add;
+        if add.norm_sqr() <= (f64::EPSILON * f64::EPSILON * 0.0625) * sum.norm_sqr() {
+            break;
+        }
+    }
+    C64::new(-EULER_GAMMA, 0.0) - u.ln() - sum
+}
+
+/// `e^u E1(u)` by the continued fraction (accurate away from the negative real axis).
+pub fn exp_e1_continued_fraction(u: C64) -> C64 {
+    let tiny = 1e-300;
+    let mut b = u + 1.0;
+    let mut c = C64::new(1.0 / tiny, 0.0);
+    let mut d = C64::new(1.0, 0.0) / b;
+    let mut h = d;
+    for i in 1..MAX_TERMS {
+        let an = -((i * i) as f64);
+        b += 2.0;
+        d = C64::new(1.0, 0.0) / (d * an + b);
+        c = b + C64::new(an, 0.0) / c;
+        let del = c * d;
+        h *= del;
+        if (del - 1.0).norm_sqr() <= f64::EPSILON * f64::EPSILON {
+            break;
+        }
+    }
+    h
+}
+
+/// `e^u E1(u)`, principal branch; `u ≠ 0`.
+pub fn exp_e1(u: C64) -> C64 {
+    exp_e1_given(u, u.exp())
+}
+
+/// `e^u E1(u)` when the caller already has `eu = e^u` (the multipole wave terms need both).
+pub fn exp_e1_given(u: C64, eu: C64) -> C64 {
+    if uses_series(u) {
+        eu * e1_series(u)
+    } else {
+        exp_e1_continued_fraction(u)
+    }
+}
+
+/// `E1(u)`, principal branch; `u ≠ 0`.
+pub fn e1(u: C64) -> C64 {
+    if uses_series(u) {
+        e1_series(u)
+    } else {
+        exp_e1_continued_fraction(u) * (-u).exp()
+    }
+}
+
+#[cfg(test)]
+mod tests;

@@ -1,0 +1,4 @@
+//! Special functions the hydrodynamics need.
+
+pub mod e1;
+pub mod gauss;
