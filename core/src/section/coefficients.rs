@@ -241,7 +241,7 @@ impl SectionSolver {
     /// optionally the radiation potentials at the nodes (left unfilled when dry or asymptotic,
     /// `len` = 0).
     pub fn coefficients(
-        &self,
+        &mut self,
         env: &Environment,
         omega_rad_s: f64,
         potentials: Option<&mut Potentials>,

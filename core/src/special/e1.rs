@@ -42,24 +42,50 @@ pub fn uses_series(u: C64) -> bool {
 }
 
 /// `E1(u)` by the power series (accurate near the branch cut and for small |u|).
+///
+/// The terms `t_n = (−u)ⁿ/n!` are generated in two interleaved chains (odd and even n,
+/// `t_{n+2} = t_n u²/((n+1)(n+2))`), so that consecutive complex multiplications do not wait
+/// on each other; the sum is `Σ t_n / n`.
 pub fn e1_series(u: C64) -> C64 {
-    // Σ_{n≥1} (−u)ⁿ/(n·n!), term_n = (−u)ⁿ/n!.
-    let mu = -u;
-    let mut term = C64::new(1.0, 0.0);
-    let mut sum = C64::new(0.0, 0.0);
-    for n in 1..MAX_TERMS {
-        let inv = match RECIP.get(n) {
-            Some(r) => *r,
-            None => 1.0 / n as f64,
-        };
-        term = term * mu * inv;
-        let add = term * inv;
-        sum += add;
-        if add.norm_sqr() <= (f64::EPSILON * f64::EPSILON * 0.0625) * sum.norm_sqr() {
+    e1_series_with_log(u, u.ln())
+}
+
+/// [`e1_series`] with `ln u` supplied.
+pub fn e1_series_with_log(u: C64, ln_u: C64) -> C64 {
+    let u2 = u * u;
+    let mut odd = -u; // t_1
+    let mut even = u2 * 0.5; // t_2
+    let mut sum = odd + even * 0.5;
+    let tol = f64::EPSILON * f64::EPSILON * 0.0625;
+    let mut n = 1;
+    while n + 3 < MAX_TERMS {
+        // Advance both chains by two: t_{n+2}, t_{n+3}.
+        let (ro, re) = (pair_recip(n), pair_recip(n + 1));
+        odd *= u2 * ro;
+        even *= u2 * re;
+        let (ao, ae) = (odd * recip(n + 2), even * recip(n + 3));
+        sum += ao + ae;
+        n += 2;
+        if ao.norm_sqr() + ae.norm_sqr() <= tol * sum.norm_sqr() {
             break;
         }
     }
-    C64::new(-EULER_GAMMA, 0.0) - u.ln() - sum
+    C64::new(-EULER_GAMMA, 0.0) - ln_u - sum
+}
+
+/// 1/n.
+#[inline]
+fn recip(n: usize) -> f64 {
+    match RECIP.get(n) {
+        Some(r) => *r,
+        None => 1.0 / n as f64,
+    }
+}
+
+/// 1/((n+1)(n+2)).
+#[inline]
+fn pair_recip(n: usize) -> f64 {
+    recip(n + 1) * recip(n + 2)
 }
 
 /// `e^u E1(u)` by the continued fraction (accurate away from the negative real axis).
@@ -85,13 +111,14 @@ pub fn exp_e1_continued_fraction(u: C64) -> C64 {
 
 /// `e^u E1(u)`, principal branch; `u ≠ 0`.
 pub fn exp_e1(u: C64) -> C64 {
-    exp_e1_given(u, u.exp())
+    exp_e1_given(u, u.exp(), || u.ln())
 }
 
-/// `e^u E1(u)` when the caller already has `eu = e^u` (the multipole wave terms need both).
-pub fn exp_e1_given(u: C64, eu: C64) -> C64 {
+/// `e^u E1(u)` when the caller already has `eu = e^u` and a cheap way to `ln u` (the
+/// multipole wave terms have both: u = iKz with ln(iz) kept per node).
+pub fn exp_e1_given(u: C64, eu: C64, ln_u: impl FnOnce() -> C64) -> C64 {
     if uses_series(u) {
-        eu * e1_series(u)
+        eu * e1_series_with_log(u, ln_u())
     } else {
         exp_e1_continued_fraction(u)
     }

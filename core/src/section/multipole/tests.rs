@@ -734,3 +734,46 @@ fn potentials_are_returned_on_request() {
     let a33 = -env().water_density_kg_m3 * i33.re;
     assert!((a33 - c.a33).abs() <= 1e-10 * c.a33);
 }
+
+#[test]
+fn quadrature_oversampling_does_not_change_the_answer() {
+    // The least squares are discretised at Gauss nodes; the answer must not depend on how
+    // many (hydro.md §2.3 suggests 4N): default nodes vs 4N, over shapes and frequencies.
+    let mut worst = 0.0f64;
+    for (bt, sigma) in [
+        (0.5, 0.75),
+        (1.0, 0.6),
+        (2.0, 0.9),
+        (6.577, 1.0),
+        (10.0, 0.85),
+        (2.0, 0.3),
+    ] {
+        let shape = SectionShape {
+            beam_m: bt,
+            draft_m: 1.0,
+            area_m2: sigma * bt,
+        };
+        let lewis = LewisForm::fit(&shape).unwrap();
+        for n in [10usize, 30, 60] {
+            let mut a = SectionSolver::EMPTY;
+            let mut b = SectionSolver::EMPTY;
+            a.prepare(&lewis, n);
+            b.prepare_with_nodes(&lewis, n, 4 * n);
+            for xi in [0.05, 0.5, 1.0, 2.0, 5.0, 12.0] {
+                let k = 2.0 * xi / bt;
+                let (ra, rb) = (a.solve(k, None).unwrap(), b.solve(k, None).unwrap());
+                for (x, y) in [
+                    (ra.i33, rb.i33),
+                    (ra.i22, rb.i22),
+                    (ra.i44, rb.i44),
+                    (ra.i24, rb.i24),
+                ] {
+                    let scale = y.norm().max(1e-3 * rb.i22.norm());
+                    worst = worst.max((x - y).norm() / scale);
+                }
+            }
+        }
+    }
+    // Measured 5e-10; 1e-8 leaves room for other shapes without hiding a real dependence.
+    assert!(worst <= 1e-8, "largest relative change {worst:e}");
+}
