@@ -16,6 +16,46 @@
 #include <stdint.h>
 
 /*
+ Capacity: the largest number of multipoles per problem.
+ */
+#define SSMLP_MAX_MULTIPOLES 60
+
+/*
+ Default number of multipoles (used for `n_multipoles = 0`).
+ */
+#define SSMLP_DEFAULT_MULTIPOLES 30
+
+/*
+ Flag: σ outside the Lewis range, clipped to just inside it.
+ */
+#define SSMLP_SECTION_FLAG_SIGMA_CLIPPED 1
+
+/*
+ Flag: concave bottom (deepest point off the centre line).
+ */
+#define SSMLP_SECTION_FLAG_CONCAVE_BOTTOM 2
+
+/*
+ Flag: tumblehome (widest point below the waterline).
+ */
+#define SSMLP_SECTION_FLAG_TUMBLEHOME 4
+
+/*
+ Flag: above the solver's range; infinite-frequency limit used (damping 0).
+ */
+#define SSMLP_SECTION_FLAG_ASYMPTOTE 8
+
+/*
+ Flag: no draft or no beam: all coefficients zero.
+ */
+#define SSMLP_SECTION_FLAG_NO_DRAFT 16
+
+/*
+ Flag: energy residual above 1e-3 (more multipoles would help).
+ */
+#define SSMLP_SECTION_FLAG_POOR_CONVERGENCE 32
+
+/*
  Preset code: clay of the paper's Table 1.
  */
 #define SSMLP_SOIL_CLAY 0
@@ -234,6 +274,159 @@ typedef int32_t SsmlpStatus;
 #endif // __cplusplus
 
 /*
+ The water: density, gravity, depth (0 = deep water, the only depth the hydrodynamics
+ support).
+ */
+typedef struct {
+    /*
+     Water density, kg/m³ (sea water 1025).
+     */
+    double water_density_kg_m3;
+    /*
+     Gravitational acceleration, m/s² (9.80665).
+     */
+    double gravity_m_s2;
+    /*
+     Water depth, m; 0 means deep water.
+     */
+    double water_depth_m;
+} SsmlpEnvironment;
+
+/*
+ A grounded section as the strip theory sees it.
+ */
+typedef struct {
+    /*
+     Waterline beam, m.
+     */
+    double beam_m;
+    /*
+     Draft, m.
+     */
+    double draft_m;
+    /*
+     Immersed area, m².
+     */
+    double area_m2;
+} SsmlpSectionShape;
+
+/*
+ 2-D added mass and damping per unit length, SI, ship axes (y to port, z up), roll about
+ the waterline point on the centre line.
+ */
+typedef struct {
+    /*
+     Sway added mass, kg/m.
+     */
+    double a22;
+    /*
+     Sway damping, kg/(m·s).
+     */
+    double b22;
+    /*
+     Sway–roll added mass, kg.
+     */
+    double a24;
+    /*
+     Sway–roll damping, kg/s.
+     */
+    double b24;
+    /*
+     Roll added inertia, kg·m.
+     */
+    double a44;
+    /*
+     Roll damping, kg·m/s.
+     */
+    double b44;
+    /*
+     Heave added mass, kg/m.
+     */
+    double a33;
+    /*
+     Heave damping, kg/(m·s).
+     */
+    double b33;
+    /*
+     Area coefficient actually fitted (σ clipped into the Lewis range if needed).
+     */
+    double sigma_used;
+    /*
+     `SSMLP_SECTION_FLAG_*`.
+     */
+    uint32_t flags;
+    /*
+     Largest energy-balance residual (see the Rust docs of `energy_residual`).
+     */
+    double energy_residual;
+} SsmlpSectionCoefficients;
+
+/*
+ The built-in checks of one solve (hydro.md §2.5), for callers who want them.
+ */
+typedef struct {
+    /*
+     Heave energy residual b/(ρω|c0|²) − 1.
+     */
+    double residual_heave;
+    /*
+     Sway energy residual.
+     */
+    double residual_sway;
+    /*
+     Roll energy residual.
+     */
+    double residual_roll;
+    /*
+     Reciprocity residual (a24 − a42)/max(|a24|, |a42|), 2-D frame.
+     */
+    double reciprocity_residual;
+    /*
+     Radiated wave amplitude per unit heave amplitude.
+     */
+    double wave_ratio_heave;
+    /*
+     Radiated wave amplitude per unit sway amplitude.
+     */
+    double wave_ratio_sway;
+    /*
+     Radiated wave amplitude per unit roll amplitude (per radian).
+     */
+    double wave_ratio_roll;
+    /*
+     ξ = ω²B/(2g).
+     */
+    double xi;
+    /*
+     Multipoles used per problem (0 when dry or asymptotic).
+     */
+    uint32_t multipoles;
+} SsmlpSectionChecks;
+
+/*
+ Details of a failure, written (when the pointer is not NULL) by functions that take one.
+ No global "last error": the caller owns this.
+ */
+typedef struct {
+    /*
+     The status the call returned.
+     */
+    int32_t status;
+    /*
+     1-based position of the offending argument in the call, 0 if none.
+     */
+    uint32_t arg_index;
+    /*
+     Index within that argument (array element, matrix entry row*6+col, pivot column…).
+     */
+    uint32_t index;
+    /*
+     The offending value (NaN where there is none).
+     */
+    double value;
+} SsmlpDiagnostics;
+
+/*
  A homogeneous elastic half-space (SI). `hysteretic_damping` is β_s, 0 for the paper's
  elastic soil.
  */
@@ -312,32 +505,48 @@ typedef struct {
     SsmlpComplex m[6][6];
 } SsmlpMat6;
 
-/*
- Details of a failure, written (when the pointer is not NULL) by functions that take one.
- No global "last error": the caller owns this.
- */
-typedef struct {
-    /*
-     The status the call returned.
-     */
-    int32_t status;
-    /*
-     1-based position of the offending argument in the call, 0 if none.
-     */
-    uint32_t arg_index;
-    /*
-     Index within that argument (array element, matrix entry row*6+col, pivot column…).
-     */
-    uint32_t index;
-    /*
-     The offending value (NaN where there is none).
-     */
-    double value;
-} SsmlpDiagnostics;
-
 #ifdef __cplusplus
 extern "C" {
 #endif // __cplusplus
+
+/*
+ Fill `*out` with sea water (1025 kg/m³), standard gravity and deep water.
+
+ # Safety
+ `out` must be NULL or valid for one write.
+ */
+SsmlpStatus ssmlp_environment_default(SsmlpEnvironment *out);
+
+/*
+ Added mass and damping of one section at `omega_rad_s` (> 0), deep water, by Lewis form
+ and Ursell–Tasai multipoles. `n_multipoles` 0 takes `SSMLP_DEFAULT_MULTIPOLES`; at most
+ `SSMLP_MAX_MULTIPOLES`. A section with no draft gives zeros and
+ `SSMLP_SECTION_FLAG_NO_DRAFT`; above the solver's range the infinite-frequency limit is
+ returned with `SSMLP_SECTION_FLAG_ASYMPTOTE`.
+
+ # Safety
+ Each pointer must be NULL or valid for one read (inputs) or write (`out`).
+ */
+SsmlpStatus ssmlp_section_coefficients(const SsmlpEnvironment *env, const SsmlpSectionShape *shape, double omega_rad_s, uint32_t n_multipoles, SsmlpSectionCoefficients *out);
+
+/*
+ As [`ssmlp_section_coefficients`], with optional outputs (each may be NULL): the
+ built-in checks of the solve and diagnostics.
+
+ # Safety
+ Each pointer must be NULL or valid for one read (inputs) or write (outputs).
+ */
+SsmlpStatus ssmlp_section_coefficients_ex(const SsmlpEnvironment *env, const SsmlpSectionShape *shape, double omega_rad_s, uint32_t n_multipoles, SsmlpSectionCoefficients *out, SsmlpSectionChecks *out_checks, SsmlpDiagnostics *diag);
+
+/*
+ Roll coefficients of `*input` moved to a point on the centre line `z_m` metres above the
+ waterline (hydro.md §2.4): `a24' = a24 − z a22`, `a44' = a44 − 2 z a24 + z² a22`, and the
+ same for damping. `out` may equal `input`.
+
+ # Safety
+ `input` must be NULL or valid for one read, `out` NULL or valid for one write.
+ */
+SsmlpStatus ssmlp_section_transfer_roll(const SsmlpSectionCoefficients *input, double z_m, SsmlpSectionCoefficients *out);
 
 /*
  Fill `*out` with the Table 1 soil `soil_kind` (`SSMLP_SOIL_*`) in SI: G, ν and Vs as

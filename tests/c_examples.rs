@@ -88,3 +88,82 @@ fn soil_impedance_example_matches_the_reference() {
         .unwrap();
     assert_eq!(version["ssmlp_abi_version"], version["header"]);
 }
+
+/// `c-examples/section_coefficients.c`: the barge midsection over 0.2–4 rad/s. The C values
+/// equal the core's (printed to 10 figures, compared at 1e-9), the physics holds (b ≥ 0,
+/// a33 approaching the Lewis limit 3.0053 ρA of hydro.md §7.2 from below at high ξ, concave
+/// bottom flagged), and bad input gets its own status.
+#[test]
+fn section_coefficients_example_matches_the_core() {
+    use ssmlp_core::environment::Environment;
+    use ssmlp_core::section::{
+        section_coefficients, transfer_roll, SectionShape, FLAG_CONCAVE_BOTTOM,
+    };
+    let out = run_c_example_checked("section_coefficients.c");
+    let lines: Vec<_> = out.lines().map(fields).collect();
+    let env = Environment::default();
+    let (b, t) = (59.06 * 0.3048, 8.98 * 0.3048);
+    let shape = SectionShape {
+        beam_m: b,
+        draft_m: t,
+        area_m2: b * t,
+    };
+    let rows: Vec<_> = lines
+        .iter()
+        .filter(|m| m.contains_key("omega_rad_s"))
+        .collect();
+    assert_eq!(rows.len(), 20);
+    let rel = |a: f64, b: f64| (a - b).abs() <= 1e-9 * b.abs().max(1e-300);
+    let rho_a = env.water_density_kg_m3 * b * t;
+    let mut last_a33 = 0.0;
+    for m in &rows {
+        let omega = num(m, "omega_rad_s");
+        let c = section_coefficients(&env, &shape, omega, 0).unwrap();
+        for (key, want) in [
+            ("a33", c.a33),
+            ("b33", c.b33),
+            ("a22", c.a22),
+            ("b22", c.b22),
+            ("a24", c.a24),
+            ("b24", c.b24),
+            ("a44", c.a44),
+            ("b44", c.b44),
+            ("xi", c.xi),
+        ] {
+            assert!(
+                rel(num(m, key), want),
+                "ω {omega} {key}: C {} vs core {want}",
+                num(m, key)
+            );
+        }
+        assert_eq!(num(m, "flags") as u32, c.flags);
+        assert!(c.flags & FLAG_CONCAVE_BOTTOM != 0);
+        assert!(num(m, "b33") >= 0.0 && num(m, "b22") >= 0.0 && num(m, "b44") >= 0.0);
+        if omega >= 1.6 {
+            // Past the minimum of a33, it rises towards the Lewis limit from below.
+            let a33 = num(m, "a33") / rho_a;
+            assert!(
+                a33 > last_a33 && a33 < 3.0053,
+                "ω {omega}: a33/(ρA) = {a33}"
+            );
+            last_a33 = a33;
+        }
+        assert_eq!(num(m, "multipoles") as usize, 30);
+    }
+    assert!(last_a33 > 0.9 * 3.0053);
+    let tr = lines.iter().find(|m| m.contains_key("transfer")).unwrap();
+    assert_eq!(tr["status"], "0");
+    let c = section_coefficients(&env, &shape, 1.0, 0).unwrap();
+    let g = transfer_roll(&c, num(tr, "z_m")).unwrap();
+    assert!(rel(num(tr, "a44"), g.a44) && rel(num(tr, "a24"), g.a24));
+    let dry = lines.iter().find(|m| m.contains_key("dry")).unwrap();
+    assert_eq!(dry["status"], "0");
+    assert_eq!(num(dry, "flags") as u32, ssmlp_core::section::FLAG_NO_DRAFT);
+    let bad = lines.iter().find(|m| m.contains_key("bad")).unwrap();
+    assert_eq!(
+        num(bad, "status") as i32,
+        ssmlp_ffi::SsmlpStatus::InvalidDraft as i32
+    );
+    assert_eq!(bad["arg_index"], "2");
+    assert!(bad["message"].contains("shape.draft_m"));
+}

@@ -13,6 +13,7 @@
 #![deny(missing_docs)]
 
 mod ptr;
+pub mod section;
 pub mod soil;
 pub mod solve;
 pub mod status;
@@ -20,6 +21,7 @@ pub mod types;
 pub mod units;
 pub mod version;
 
+pub use section::*;
 pub use soil::*;
 pub use solve::*;
 pub use status::*;

@@ -10,7 +10,10 @@ pub mod coefficients;
 pub mod lewis;
 pub mod multipole;
 
-pub use coefficients::{section_coefficients, transfer_roll, SectionCoefficients};
+pub use coefficients::{
+    default_multipoles, section_coefficients, transfer_roll, SectionCoefficients,
+    DEFAULT_MULTIPOLES, XI_MAX,
+};
 pub use lewis::{LewisForm, SectionShape};
 pub use multipole::{SectionSolver, MAX_MULTIPOLES, MAX_NODES};
 

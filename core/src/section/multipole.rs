@@ -339,7 +339,9 @@ impl SpdMatrix {
         let n = self.n;
         for j in 0..n {
             let sj = self.start(j);
-            let (done, rest) = self.a.split_at_mut(sj);
+            let Some((done, rest)) = self.a.split_at_mut_checked(sj) else {
+                return Err(j);
+            };
             let Some(col_j) = rest.get_mut(..n - j) else {
                 return Err(j);
             };
@@ -390,33 +392,58 @@ impl SpdMatrix {
     fn solve_many(&self, bs: &mut [[f64; MAX_COLS]; 4], count: usize) {
         let n = self.n.min(MAX_COLS);
         let count = count.min(4);
+        let [b0, b1, b2, b3] = bs;
         for j in 0..n {
             let s = self.start(j);
-            let col = &self.a[s..s + (self.n - j)];
+            let Some(col) = self.a.get(s..s + (n - j)) else {
+                return;
+            };
             let inv = 1.0 / col[0];
-            let mut bj = [0.0; 4];
-            for r in 0..count {
-                bs[r][j] *= inv;
-                bj[r] = bs[r][j];
+            for b in [&mut *b0, &mut *b1, &mut *b2, &mut *b3]
+                .into_iter()
+                .take(count)
+            {
+                b[j] *= inv;
             }
-            for (i, l) in (j + 1..n).zip(&col[1..]) {
-                for r in 0..4 {
-                    bs[r][i] -= bj[r] * l;
-                }
+            let (y0, y1, y2, y3) = (b0[j], b1[j], b2[j], b3[j]);
+            let rows = b0[j + 1..n]
+                .iter_mut()
+                .zip(b1[j + 1..n].iter_mut())
+                .zip(b2[j + 1..n].iter_mut())
+                .zip(b3[j + 1..n].iter_mut())
+                .zip(&col[1..]);
+            for ((((x0, x1), x2), x3), l) in rows {
+                *x0 -= y0 * l;
+                *x1 -= y1 * l;
+                *x2 -= y2 * l;
+                *x3 -= y3 * l;
             }
         }
         for j in (0..n).rev() {
             let s = self.start(j);
-            let col = &self.a[s..s + (self.n - j)];
+            let Some(col) = self.a.get(s..s + (n - j)) else {
+                return;
+            };
             let mut acc = [0.0; 4];
-            for (i, l) in (j + 1..n).zip(&col[1..]) {
-                for r in 0..4 {
-                    acc[r] += l * bs[r][i];
-                }
+            let rows = b0[j + 1..n]
+                .iter()
+                .zip(&b1[j + 1..n])
+                .zip(&b2[j + 1..n])
+                .zip(&b3[j + 1..n])
+                .zip(&col[1..]);
+            for ((((x0, x1), x2), x3), l) in rows {
+                acc[0] += l * x0;
+                acc[1] += l * x1;
+                acc[2] += l * x2;
+                acc[3] += l * x3;
             }
             let inv = 1.0 / col[0];
-            for r in 0..count {
-                bs[r][j] = (bs[r][j] - acc[r]) * inv;
+            for (b, a) in [&mut *b0, &mut *b1, &mut *b2, &mut *b3]
+                .into_iter()
+                .zip(acc)
+                .take(count)
+            {
+                b[j] = (b[j] - a) * inv;
             }
         }
     }
@@ -426,7 +453,9 @@ impl SpdMatrix {
         let n = self.n.min(b.len());
         for j in 0..n {
             let s = self.start(j);
-            let col = &self.a[s..s + (self.n - j)];
+            let Some(col) = self.a.get(s..s + (self.n - j)) else {
+                return;
+            };
             b[j] /= col[0];
             let bj = b[j];
             for (x, l) in b[j + 1..n].iter_mut().zip(&col[1..]) {
@@ -435,7 +464,9 @@ impl SpdMatrix {
         }
         for j in (0..n).rev() {
             let s = self.start(j);
-            let col = &self.a[s..s + (self.n - j)];
+            let Some(col) = self.a.get(s..s + (self.n - j)) else {
+                return;
+            };
             b[j] = (b[j] - dot(&col[1..], &b[j + 1..n])) / col[0];
         }
     }
@@ -583,6 +614,7 @@ fn solve_problem(
     f: &[[f64; MAX_COLS]; 2],
     pr: &Projections,
 ) -> Solved {
+    let cols = cols.min(MAX_COLS);
     // g = G⁻¹ v (real and imaginary parts) and h_k = G⁻¹ r_k, in one pass over L.
     let nr = n_rhs(sym);
     let mut rhs = [[0.0; MAX_COLS]; 4];
@@ -1080,7 +1112,8 @@ fn assemble_fixed(
     nodes: &NodeSet,
     mode: Rows2,
 ) -> Fixed {
-    let cols = columns(sym, n);
+    let n = n.min(MAX_MULTIPOLES);
+    let cols = columns(sym, n).min(MAX_COLS);
     let mut fx = Fixed {
         cols,
         g: [0.0; PACKED],
@@ -1107,11 +1140,13 @@ fn assemble_fixed(
             };
         }
         let w = nd.w;
+        // Row-major packed lower triangle, walked in order (no index arithmetic to check).
+        let mut g = fx.g.iter_mut();
         for i in 0..cols {
             let wi = w * psi[i];
-            let base = idx(i, 0);
-            for j in 0..=i {
-                fx.g[base + j] += wi * psi[j];
+            // psi first: zip stops on it without taking an extra element from g.
+            for (pj, x) in psi[..=i].iter().zip(&mut g) {
+                *x += wi * pj;
             }
         }
         let b = rhs(sym, nd);
@@ -1144,7 +1179,7 @@ fn assemble_fixed(
 
 /// Solve an assembled system. Without the wave column (K → ∞) the multipole solve alone.
 fn solve_fixed(sym: Symmetry, fx: Fixed, with_wave: bool) -> Result<Solved> {
-    let mut l = SpdMatrix::from_row_packed(fx.cols, |e| fx.g[e]);
+    let mut l = SpdMatrix::from_row_packed(fx.cols, |e| fx.g.get(e).copied().unwrap_or(0.0));
     l.factor().map_err(not_positive)?;
     if with_wave {
         return Ok(solve_problem(sym, fx.cols, &l, &fx.r, &fx.f, &fx.proj));
@@ -1154,13 +1189,14 @@ fn solve_fixed(sym: Symmetry, fx: Fixed, with_wave: bool) -> Result<Solved> {
         i: [[C64::new(0.0, 0.0); 2]; 2],
         p: [[C64::new(0.0, 0.0); MAX_COLS]; 2],
     };
+    let cols = fx.cols.min(MAX_COLS);
     for k in 0..n_rhs(sym) {
         let mut h = fx.r[k];
-        l.solve(&mut h[..fx.cols]);
+        l.solve(&mut h[..cols]);
         for j in 0..n_rhs(sym) {
-            out.i[j][k] = C64::new((0..fx.cols).map(|c| h[c] * fx.f[j][c]).sum(), 0.0);
+            out.i[j][k] = C64::new((0..cols).map(|c| h[c] * fx.f[j][c]).sum(), 0.0);
         }
-        for c in 0..fx.cols {
+        for c in 0..cols {
             out.p[k][c] = C64::new(h[c], 0.0);
         }
     }

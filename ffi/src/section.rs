@@ -1,0 +1,313 @@
+//! Section hydrodynamics through the C ABI (spec hydro.md §1–3, §6; issue "Section
+//! hydrodynamics").
+
+use crate::ptr;
+use crate::status::{fail, null_arg, succeed, SsmlpStatus};
+use crate::types::SsmlpDiagnostics;
+use ssmlp_core::environment::Environment;
+use ssmlp_core::section::{self, SectionCoefficients, SectionShape};
+use ssmlp_core::Field;
+
+/// The water: density, gravity, depth (0 = deep water, the only depth the hydrodynamics
+/// support).
+#[repr(C)]
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct SsmlpEnvironment {
+    /// Water density, kg/m³ (sea water 1025).
+    pub water_density_kg_m3: f64,
+    /// Gravitational acceleration, m/s² (9.80665).
+    pub gravity_m_s2: f64,
+    /// Water depth, m; 0 means deep water.
+    pub water_depth_m: f64,
+}
+
+/// A grounded section as the strip theory sees it.
+#[repr(C)]
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct SsmlpSectionShape {
+    /// Waterline beam, m.
+    pub beam_m: f64,
+    /// Draft, m.
+    pub draft_m: f64,
+    /// Immersed area, m².
+    pub area_m2: f64,
+}
+
+/// 2-D added mass and damping per unit length, SI, ship axes (y to port, z up), roll about
+/// the waterline point on the centre line.
+#[repr(C)]
+#[derive(Debug, Clone, Copy, PartialEq, Default)]
+pub struct SsmlpSectionCoefficients {
+    /// Sway added mass, kg/m.
+    pub a22: f64,
+    /// Sway damping, kg/(m·s).
+    pub b22: f64,
+    /// Sway–roll added mass, kg.
+    pub a24: f64,
+    /// Sway–roll damping, kg/s.
+    pub b24: f64,
+    /// Roll added inertia, kg·m.
+    pub a44: f64,
+    /// Roll damping, kg·m/s.
+    pub b44: f64,
+    /// Heave added mass, kg/m.
+    pub a33: f64,
+    /// Heave damping, kg/(m·s).
+    pub b33: f64,
+    /// Area coefficient actually fitted (σ clipped into the Lewis range if needed).
+    pub sigma_used: f64,
+    /// `SSMLP_SECTION_FLAG_*`.
+    pub flags: u32,
+    /// Largest energy-balance residual (see the Rust docs of `energy_residual`).
+    pub energy_residual: f64,
+}
+
+/// The built-in checks of one solve (hydro.md §2.5), for callers who want them.
+#[repr(C)]
+#[derive(Debug, Clone, Copy, PartialEq, Default)]
+pub struct SsmlpSectionChecks {
+    /// Heave energy residual b/(ρω|c0|²) − 1.
+    pub residual_heave: f64,
+    /// Sway energy residual.
+    pub residual_sway: f64,
+    /// Roll energy residual.
+    pub residual_roll: f64,
+    /// Reciprocity residual (a24 − a42)/max(|a24|, |a42|), 2-D frame.
+    pub reciprocity_residual: f64,
+    /// Radiated wave amplitude per unit heave amplitude.
+    pub wave_ratio_heave: f64,
+    /// Radiated wave amplitude per unit sway amplitude.
+    pub wave_ratio_sway: f64,
+    /// Radiated wave amplitude per unit roll amplitude (per radian).
+    pub wave_ratio_roll: f64,
+    /// ξ = ω²B/(2g).
+    pub xi: f64,
+    /// Multipoles used per problem (0 when dry or asymptotic).
+    pub multipoles: u32,
+}
+
+/// Capacity: the largest number of multipoles per problem.
+pub const SSMLP_MAX_MULTIPOLES: u32 = 60;
+/// Default number of multipoles (used for `n_multipoles = 0`).
+pub const SSMLP_DEFAULT_MULTIPOLES: u32 = 30;
+const _: () = assert!(SSMLP_MAX_MULTIPOLES as usize == section::MAX_MULTIPOLES);
+const _: () =
+    assert!(SSMLP_DEFAULT_MULTIPOLES as usize == section::coefficients::DEFAULT_MULTIPOLES);
+
+/// Flag: σ outside the Lewis range, clipped to just inside it.
+pub const SSMLP_SECTION_FLAG_SIGMA_CLIPPED: u32 = 1;
+/// Flag: concave bottom (deepest point off the centre line).
+pub const SSMLP_SECTION_FLAG_CONCAVE_BOTTOM: u32 = 2;
+/// Flag: tumblehome (widest point below the waterline).
+pub const SSMLP_SECTION_FLAG_TUMBLEHOME: u32 = 4;
+/// Flag: above the solver's range; infinite-frequency limit used (damping 0).
+pub const SSMLP_SECTION_FLAG_ASYMPTOTE: u32 = 8;
+/// Flag: no draft or no beam: all coefficients zero.
+pub const SSMLP_SECTION_FLAG_NO_DRAFT: u32 = 16;
+/// Flag: energy residual above 1e-3 (more multipoles would help).
+pub const SSMLP_SECTION_FLAG_POOR_CONVERGENCE: u32 = 32;
+const _: () = assert!(SSMLP_SECTION_FLAG_SIGMA_CLIPPED == section::FLAG_SIGMA_CLIPPED);
+const _: () = assert!(SSMLP_SECTION_FLAG_CONCAVE_BOTTOM == section::FLAG_CONCAVE_BOTTOM);
+const _: () = assert!(SSMLP_SECTION_FLAG_TUMBLEHOME == section::FLAG_TUMBLEHOME);
+const _: () = assert!(SSMLP_SECTION_FLAG_ASYMPTOTE == section::FLAG_ASYMPTOTE);
+const _: () = assert!(SSMLP_SECTION_FLAG_NO_DRAFT == section::FLAG_NO_DRAFT);
+const _: () = assert!(SSMLP_SECTION_FLAG_POOR_CONVERGENCE == section::FLAG_POOR_CONVERGENCE);
+
+impl From<SsmlpEnvironment> for Environment {
+    fn from(e: SsmlpEnvironment) -> Self {
+        Environment {
+            water_density_kg_m3: e.water_density_kg_m3,
+            gravity_m_s2: e.gravity_m_s2,
+            water_depth_m: e.water_depth_m,
+        }
+    }
+}
+
+impl From<Environment> for SsmlpEnvironment {
+    fn from(e: Environment) -> Self {
+        SsmlpEnvironment {
+            water_density_kg_m3: e.water_density_kg_m3,
+            gravity_m_s2: e.gravity_m_s2,
+            water_depth_m: e.water_depth_m,
+        }
+    }
+}
+
+impl From<SsmlpSectionShape> for SectionShape {
+    fn from(s: SsmlpSectionShape) -> Self {
+        SectionShape {
+            beam_m: s.beam_m,
+            draft_m: s.draft_m,
+            area_m2: s.area_m2,
+        }
+    }
+}
+
+impl From<&SectionCoefficients> for SsmlpSectionCoefficients {
+    fn from(c: &SectionCoefficients) -> Self {
+        SsmlpSectionCoefficients {
+            a22: c.a22,
+            b22: c.b22,
+            a24: c.a24,
+            b24: c.b24,
+            a44: c.a44,
+            b44: c.b44,
+            a33: c.a33,
+            b33: c.b33,
+            sigma_used: c.sigma_used,
+            flags: c.flags,
+            energy_residual: c.energy_residual,
+        }
+    }
+}
+
+impl From<&SsmlpSectionCoefficients> for SectionCoefficients {
+    fn from(c: &SsmlpSectionCoefficients) -> Self {
+        SectionCoefficients {
+            a22: c.a22,
+            b22: c.b22,
+            a24: c.a24,
+            b24: c.b24,
+            a44: c.a44,
+            b44: c.b44,
+            a33: c.a33,
+            b33: c.b33,
+            sigma_used: c.sigma_used,
+            flags: c.flags,
+            energy_residual: c.energy_residual,
+            ..SectionCoefficients::default()
+        }
+    }
+}
+
+/// Fill `*out` with sea water (1025 kg/m³), standard gravity and deep water.
+///
+/// # Safety
+/// `out` must be NULL or valid for one write.
+#[no_mangle]
+pub unsafe extern "C" fn ssmlp_environment_default(out: *mut SsmlpEnvironment) -> SsmlpStatus {
+    if out.is_null() {
+        return SsmlpStatus::NullArgument;
+    }
+    // SAFETY: non-NULL and writable per the contract.
+    unsafe { out.write(Environment::default().into()) };
+    SsmlpStatus::Ok
+}
+
+/// Added mass and damping of one section at `omega_rad_s` (> 0), deep water, by Lewis form
+/// and Ursell–Tasai multipoles. `n_multipoles` 0 takes `SSMLP_DEFAULT_MULTIPOLES`; at most
+/// `SSMLP_MAX_MULTIPOLES`. A section with no draft gives zeros and
+/// `SSMLP_SECTION_FLAG_NO_DRAFT`; above the solver's range the infinite-frequency limit is
+/// returned with `SSMLP_SECTION_FLAG_ASYMPTOTE`.
+///
+/// # Safety
+/// Each pointer must be NULL or valid for one read (inputs) or write (`out`).
+#[no_mangle]
+pub unsafe extern "C" fn ssmlp_section_coefficients(
+    env: *const SsmlpEnvironment,
+    shape: *const SsmlpSectionShape,
+    omega_rad_s: f64,
+    n_multipoles: u32,
+    out: *mut SsmlpSectionCoefficients,
+) -> SsmlpStatus {
+    // SAFETY: forwarded contract; optional outputs NULL.
+    unsafe {
+        ssmlp_section_coefficients_ex(
+            env,
+            shape,
+            omega_rad_s,
+            n_multipoles,
+            out,
+            core::ptr::null_mut(),
+            core::ptr::null_mut(),
+        )
+    }
+}
+
+/// As [`ssmlp_section_coefficients`], with optional outputs (each may be NULL): the
+/// built-in checks of the solve and diagnostics.
+///
+/// # Safety
+/// Each pointer must be NULL or valid for one read (inputs) or write (outputs).
+#[no_mangle]
+pub unsafe extern "C" fn ssmlp_section_coefficients_ex(
+    env: *const SsmlpEnvironment,
+    shape: *const SsmlpSectionShape,
+    omega_rad_s: f64,
+    n_multipoles: u32,
+    out: *mut SsmlpSectionCoefficients,
+    out_checks: *mut SsmlpSectionChecks,
+    diag: *mut SsmlpDiagnostics,
+) -> SsmlpStatus {
+    // SAFETY: the inputs are NULL or readable per the contract.
+    let (e, s) = match unsafe { (ptr::read(env), ptr::read(shape)) } {
+        (Some(e), Some(s)) if !out.is_null() => (e, s),
+        // SAFETY: `diag` is NULL or writable.
+        (None, _) => return unsafe { null_arg(1, diag) },
+        // SAFETY: as above.
+        (_, None) => return unsafe { null_arg(2, diag) },
+        // SAFETY: as above.
+        _ => return unsafe { null_arg(5, diag) },
+    };
+    let arg_of = |f: Field| match f {
+        Field::WaterDensity | Field::Gravity | Field::WaterDepth => 1,
+        Field::SectionBeam | Field::SectionDraft | Field::SectionArea => 2,
+        Field::Frequency => 3,
+        Field::MultipoleCount => 4,
+        _ => 0,
+    };
+    match section::section_coefficients(&e.into(), &s.into(), omega_rad_s, n_multipoles) {
+        Ok(c) => {
+            let checks = SsmlpSectionChecks {
+                residual_heave: c.residual_heave,
+                residual_sway: c.residual_sway,
+                residual_roll: c.residual_roll,
+                reciprocity_residual: c.reciprocity_residual,
+                wave_ratio_heave: c.wave_ratio_heave,
+                wave_ratio_sway: c.wave_ratio_sway,
+                wave_ratio_roll: c.wave_ratio_roll,
+                xi: c.xi,
+                multipoles: c.multipoles,
+            };
+            // SAFETY: `out` non-NULL and writable; optional outputs NULL or writable.
+            unsafe {
+                out.write((&c).into());
+                ptr::write_opt(out_checks, checks);
+                succeed(diag)
+            }
+        }
+        // SAFETY: `diag` is NULL or writable.
+        Err(err) => unsafe { fail(err, arg_of, diag) },
+    }
+}
+
+/// Roll coefficients of `*input` moved to a point on the centre line `z_m` metres above the
+/// waterline (hydro.md §2.4): `a24' = a24 − z a22`, `a44' = a44 − 2 z a24 + z² a22`, and the
+/// same for damping. `out` may equal `input`.
+///
+/// # Safety
+/// `input` must be NULL or valid for one read, `out` NULL or valid for one write.
+#[no_mangle]
+pub unsafe extern "C" fn ssmlp_section_transfer_roll(
+    input: *const SsmlpSectionCoefficients,
+    z_m: f64,
+    out: *mut SsmlpSectionCoefficients,
+) -> SsmlpStatus {
+    // SAFETY: `input` is NULL or readable.
+    let Some(c) = (unsafe { ptr::read(input) }) else {
+        return SsmlpStatus::NullArgument;
+    };
+    if out.is_null() {
+        return SsmlpStatus::NullArgument;
+    }
+    match section::transfer_roll(&(&c).into(), z_m) {
+        Ok(t) => {
+            let mut r = SsmlpSectionCoefficients::from(&t);
+            r.flags = c.flags;
+            // SAFETY: non-NULL and writable; `c` was copied out before this write.
+            unsafe { out.write(r) };
+            SsmlpStatus::Ok
+        }
+        Err(_) => SsmlpStatus::InvalidTransferPoint,
+    }
+}
