@@ -253,6 +253,22 @@ enum SsmlpStatus
      */
     SSMLP_STATUS_INVALID_TRANSFER_POINT = -29,
     /*
+     A station position is not finite or not strictly increasing.
+     */
+    SSMLP_STATUS_INVALID_STATION_POSITION = -30,
+    /*
+     A volume is not finite and > 0.
+     */
+    SSMLP_STATUS_INVALID_VOLUME = -31,
+    /*
+     A length is not finite and > 0.
+     */
+    SSMLP_STATUS_INVALID_LENGTH = -32,
+    /*
+     A count or capacity is invalid (too large, or zero where items are needed).
+     */
+    SSMLP_STATUS_INVALID_COUNT = -33,
+    /*
      The matrix is singular to working precision (diagnostics: pivot column).
      */
     SSMLP_STATUS_SINGULAR = 1,
@@ -427,6 +443,21 @@ typedef struct {
 } SsmlpDiagnostics;
 
 /*
+ A complex double, `{ re, im }`: the layout of C99 `double _Complex` and Fortran
+ `complex(c_double_complex)`. Only ever passed behind a pointer.
+ */
+typedef struct {
+    /*
+     Real part.
+     */
+    double re;
+    /*
+     Imaginary part.
+     */
+    double im;
+} SsmlpComplex;
+
+/*
  A homogeneous elastic half-space (SI). `hysteretic_damping` is β_s, 0 for the paper's
  elastic soil.
  */
@@ -478,21 +509,6 @@ typedef struct {
      */
     double z_m;
 } SsmlpContactPatch;
-
-/*
- A complex double, `{ re, im }`: the layout of C99 `double _Complex` and Fortran
- `complex(c_double_complex)`. Only ever passed behind a pointer.
- */
-typedef struct {
-    /*
-     Real part.
-     */
-    double re;
-    /*
-     Imaginary part.
-     */
-    double im;
-} SsmlpComplex;
 
 /*
  A complex 6×6 matrix in ship axes, row-major: `m[j][k]` is force j per unit displacement
@@ -547,6 +563,34 @@ SsmlpStatus ssmlp_section_coefficients_ex(const SsmlpEnvironment *env, const Ssm
  `input` must be NULL or valid for one read, `out` NULL or valid for one write.
  */
 SsmlpStatus ssmlp_section_transfer_roll(const SsmlpSectionCoefficients *input, double z_m, SsmlpSectionCoefficients *out);
+
+/*
+ Söding's surge added mass `2.7 ρ ∇^{5/3} / L²` (hydro.md §3), kg.
+
+ # Safety
+ `out_kg` must be NULL or valid for one write.
+ */
+SsmlpStatus ssmlp_surge_added_mass(double water_density_kg_m3, double volume_m3, double length_m, double *out_kg);
+
+/*
+ The Froude–Krylov surge exciting force per unit wave amplitude (N/m, complex, phase
+ relative to the crest at x = 0) at heading `heading_rad` (µ: 0 following, π head seas),
+ from `n_stations` stations at `x_m[i]` (strictly increasing) with sections `shapes[i]`.
+
+ # Safety
+ `env` NULL or readable; `x_m`, `shapes` NULL or valid for `n_stations` reads; `out` NULL
+ or writable; `diag` NULL or writable.
+ */
+SsmlpStatus ssmlp_surge_excitation(const SsmlpEnvironment *env, const double *x_m, const SsmlpSectionShape *shapes, size_t n_stations, double omega_rad_s, double heading_rad, SsmlpComplex *out, SsmlpDiagnostics *diag);
+
+/*
+ Surge radiation damping by the Haskind relation on the Froude–Krylov surge force
+ (hydro.md §3), kg/s, from the same station arrays as [`ssmlp_surge_excitation`].
+
+ # Safety
+ As [`ssmlp_surge_excitation`].
+ */
+SsmlpStatus ssmlp_surge_damping(const SsmlpEnvironment *env, const double *x_m, const SsmlpSectionShape *shapes, size_t n_stations, double omega_rad_s, double *out_kg_s, SsmlpDiagnostics *diag);
 
 /*
  Fill `*out` with the Table 1 soil `soil_kind` (`SSMLP_SOIL_*`) in SI: G, ν and Vs as

@@ -323,3 +323,193 @@ fn status_strings_are_static_distinct_and_never_null() {
     assert!((SsmlpStatus::InvalidPoissonRatio as i32) < 0);
     assert!((SsmlpStatus::Singular as i32) > 0);
 }
+
+#[test]
+fn surge_through_the_abi_equals_the_core() {
+    use ssmlp_core::environment::Environment;
+    use ssmlp_core::section::SectionShape;
+    use ssmlp_core::surge::{haskind_surge_damping, surge_exciting_force, Station};
+    let mut env = SsmlpEnvironment {
+        water_density_kg_m3: 0.0,
+        gravity_m_s2: 0.0,
+        water_depth_m: 0.0,
+    };
+    assert_eq!(
+        unsafe { ssmlp_environment_default(&mut env) },
+        SsmlpStatus::Ok
+    );
+    let n = 21;
+    let x: Vec<f64> = (0..n)
+        .map(|i| -27.0 + 54.0 * i as f64 / (n - 1) as f64)
+        .collect();
+    let shapes: Vec<SsmlpSectionShape> = (0..n)
+        .map(|_| SsmlpSectionShape {
+            beam_m: 18.0,
+            draft_m: 2.737,
+            area_m2: 18.0 * 2.737,
+        })
+        .collect();
+    let core_st: Vec<Station> = x
+        .iter()
+        .map(|&x_m| Station {
+            x_m,
+            shape: SectionShape {
+                beam_m: 18.0,
+                draft_m: 2.737,
+                area_m2: 18.0 * 2.737,
+            },
+        })
+        .collect();
+    let mut f = SsmlpComplex::default();
+    let mut d = SsmlpDiagnostics::default();
+    let st = unsafe {
+        ssmlp_surge_excitation(
+            &env,
+            x.as_ptr(),
+            shapes.as_ptr(),
+            n,
+            0.8,
+            3.0,
+            &mut f,
+            &mut d,
+        )
+    };
+    assert_eq!(st, SsmlpStatus::Ok);
+    let want = surge_exciting_force(&Environment::default(), core_st.as_slice(), 0.8, 3.0).unwrap();
+    assert_eq!((f.re, f.im), (want.re, want.im));
+    let mut b = 0.0;
+    assert_eq!(
+        unsafe { ssmlp_surge_damping(&env, x.as_ptr(), shapes.as_ptr(), n, 0.8, &mut b, &mut d) },
+        SsmlpStatus::Ok
+    );
+    assert_eq!(
+        b,
+        haskind_surge_damping(&Environment::default(), core_st.as_slice(), 0.8).unwrap()
+    );
+    // Out-of-order stations: named, index reported, output untouched.
+    let mut bad = x.clone();
+    bad[7] = bad[3];
+    let mut b2 = -1.0;
+    let st = unsafe {
+        ssmlp_surge_damping(&env, bad.as_ptr(), shapes.as_ptr(), n, 0.8, &mut b2, &mut d)
+    };
+    assert_eq!(st, SsmlpStatus::InvalidStationPosition);
+    assert_eq!((d.arg_index, d.index, b2), (2, 7, -1.0));
+    // A bad section names its station.
+    let mut bad_shapes = shapes.clone();
+    bad_shapes[4].draft_m = f64::NAN;
+    let st = unsafe {
+        ssmlp_surge_damping(
+            &env,
+            x.as_ptr(),
+            bad_shapes.as_ptr(),
+            n,
+            0.8,
+            &mut b2,
+            &mut d,
+        )
+    };
+    assert_eq!(
+        (st, d.arg_index, d.index),
+        (SsmlpStatus::InvalidDraft, 3, 4)
+    );
+    assert_eq!(
+        unsafe {
+            ssmlp_surge_damping(
+                &env,
+                std::ptr::null(),
+                shapes.as_ptr(),
+                n,
+                0.8,
+                &mut b2,
+                &mut d,
+            )
+        },
+        SsmlpStatus::NullArgument
+    );
+    let mut a = 0.0;
+    assert_eq!(
+        unsafe { ssmlp_surge_added_mass(1025.0, 2663.0, 54.0, &mut a) },
+        SsmlpStatus::Ok
+    );
+    assert!((a - 2.7 * 1025.0 * 2663f64.powf(5.0 / 3.0) / (54.0 * 54.0)).abs() < 1e-6 * a);
+    assert_eq!(
+        unsafe { ssmlp_surge_added_mass(1025.0, -1.0, 54.0, &mut a) },
+        SsmlpStatus::InvalidVolume
+    );
+}
+
+#[test]
+fn section_coefficients_through_the_abi() {
+    use ssmlp_core::environment::Environment;
+    use ssmlp_core::section::{section_coefficients, SectionShape};
+    let mut env = SsmlpEnvironment {
+        water_density_kg_m3: 0.0,
+        gravity_m_s2: 0.0,
+        water_depth_m: 0.0,
+    };
+    unsafe { ssmlp_environment_default(&mut env) };
+    let shape = SsmlpSectionShape {
+        beam_m: 2.0,
+        draft_m: 1.0,
+        area_m2: 1.8,
+    };
+    let mut out = SsmlpSectionCoefficients::default();
+    let mut checks = SsmlpSectionChecks::default();
+    let mut d = SsmlpDiagnostics::default();
+    let st = unsafe {
+        ssmlp_section_coefficients_ex(&env, &shape, 1.5, 20, &mut out, &mut checks, &mut d)
+    };
+    assert_eq!(st, SsmlpStatus::Ok);
+    let c = section_coefficients(
+        &Environment::default(),
+        &SectionShape {
+            beam_m: 2.0,
+            draft_m: 1.0,
+            area_m2: 1.8,
+        },
+        1.5,
+        20,
+    )
+    .unwrap();
+    assert_eq!(
+        (out.a33, out.b33, out.a44, out.flags),
+        (c.a33, c.b33, c.a44, c.flags)
+    );
+    assert_eq!((checks.multipoles, checks.xi), (20, c.xi));
+    let sentinel = SsmlpSectionCoefficients {
+        a33: 42.0,
+        ..Default::default()
+    };
+    for (omega, n, env_mod, want, arg) in [
+        (0.0, 0u32, 0, SsmlpStatus::InvalidFrequency, 3u32),
+        (1.0, 61, 0, SsmlpStatus::InvalidMultipoleCount, 4),
+        (1.0, 0, 1, SsmlpStatus::Unsupported, 1),
+        (1.0, 0, 2, SsmlpStatus::InvalidGravity, 1),
+    ] {
+        let mut e = env;
+        if env_mod == 1 {
+            e.water_depth_m = 15.0;
+        } else if env_mod == 2 {
+            e.gravity_m_s2 = 0.0;
+        }
+        let mut o = sentinel;
+        let st = unsafe {
+            ssmlp_section_coefficients_ex(
+                &e,
+                &shape,
+                omega,
+                n,
+                &mut o,
+                std::ptr::null_mut(),
+                &mut d,
+            )
+        };
+        assert_eq!((st, d.arg_index), (want, arg));
+        assert_eq!(o, sentinel);
+    }
+    assert_eq!(
+        unsafe { ssmlp_section_coefficients(&env, std::ptr::null(), 1.0, 0, &mut out) },
+        SsmlpStatus::NullArgument
+    );
+}

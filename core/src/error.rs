@@ -44,6 +44,14 @@ pub enum Field {
     RightHandSide,
     /// A point (vertical position) for a coefficient transfer: finite.
     TransferPoint,
+    /// A station position along the ship, m: finite and strictly increasing.
+    StationPosition,
+    /// A displaced volume, m³: finite and > 0.
+    Volume,
+    /// A length (of the ship, of a hull), m: finite and > 0.
+    Length,
+    /// A number of items (stations, right-hand sides…) or a buffer capacity.
+    Count,
 }
 
 impl Field {
@@ -70,6 +78,10 @@ impl Field {
             Field::MatrixEntry => "matrix entry",
             Field::RightHandSide => "right-hand side",
             Field::TransferPoint => "transfer point",
+            Field::StationPosition => "x_m (station position)",
+            Field::Volume => "volume_m3",
+            Field::Length => "length_m",
+            Field::Count => "count",
         }
     }
 }

@@ -45,6 +45,7 @@ pub mod linalg;
 pub mod section;
 pub mod soil;
 pub mod special;
+pub mod surge;
 pub mod units;
 
 #[cfg(test)]

@@ -20,3 +20,18 @@ pub(crate) unsafe fn write_opt<T>(p: *mut T, v: T) {
         unsafe { p.write(v) }
     }
 }
+
+/// A slice of `n` items at `p`; `(NULL, 0)` is the empty slice; `(NULL, n > 0)` is `None`.
+///
+/// # Safety
+/// A non-NULL `p` must be valid for reads of `n` properly aligned `T`s for `'a`.
+pub(crate) unsafe fn slice<'a, T>(p: *const T, n: usize) -> Option<&'a [T]> {
+    if n == 0 {
+        Some(&[])
+    } else if p.is_null() {
+        None
+    } else {
+        // SAFETY: non-NULL, valid for `n` reads per the contract.
+        Some(unsafe { core::slice::from_raw_parts(p, n) })
+    }
+}

@@ -311,3 +311,171 @@ pub unsafe extern "C" fn ssmlp_section_transfer_roll(
         Err(_) => SsmlpStatus::InvalidTransferPoint,
     }
 }
+
+/// The hull's stations as the C caller passes them: positions and shapes, struct of arrays.
+struct CStations<'a> {
+    x: &'a [f64],
+    shapes: &'a [SsmlpSectionShape],
+}
+
+impl ssmlp_core::surge::Stations for CStations<'_> {
+    fn len(&self) -> usize {
+        self.x.len().min(self.shapes.len())
+    }
+    fn station(&self, i: usize) -> ssmlp_core::surge::Station {
+        match (self.x.get(i), self.shapes.get(i)) {
+            (Some(x), Some(s)) => ssmlp_core::surge::Station {
+                x_m: *x,
+                shape: (*s).into(),
+            },
+            _ => ssmlp_core::surge::Station {
+                x_m: f64::NAN,
+                shape: SectionShape {
+                    beam_m: 0.0,
+                    draft_m: 0.0,
+                    area_m2: 0.0,
+                },
+            },
+        }
+    }
+}
+
+/// Read the station arrays; `None` for NULL with a non-zero count.
+///
+/// # Safety
+/// Non-NULL pointers must be valid for `n` reads.
+unsafe fn stations<'a>(
+    x_m: *const f64,
+    shapes: *const SsmlpSectionShape,
+    n: usize,
+) -> Option<CStations<'a>> {
+    // SAFETY: forwarded contract.
+    let (x, s) = unsafe { (ptr::slice(x_m, n)?, ptr::slice(shapes, n)?) };
+    Some(CStations { x, shapes: s })
+}
+
+/// Söding's surge added mass `2.7 ρ ∇^{5/3} / L²` (hydro.md §3), kg.
+///
+/// # Safety
+/// `out_kg` must be NULL or valid for one write.
+#[no_mangle]
+pub unsafe extern "C" fn ssmlp_surge_added_mass(
+    water_density_kg_m3: f64,
+    volume_m3: f64,
+    length_m: f64,
+    out_kg: *mut f64,
+) -> SsmlpStatus {
+    if out_kg.is_null() {
+        return SsmlpStatus::NullArgument;
+    }
+    match ssmlp_core::surge::soding_added_mass(water_density_kg_m3, volume_m3, length_m) {
+        Ok(a) => {
+            // SAFETY: non-NULL, writable.
+            unsafe { out_kg.write(a) };
+            SsmlpStatus::Ok
+        }
+        Err(ssmlp_core::Error::Invalid { field, .. }) => SsmlpStatus::for_field(field),
+        Err(_) => SsmlpStatus::InvalidArgument,
+    }
+}
+
+/// The Froude–Krylov surge exciting force per unit wave amplitude (N/m, complex, phase
+/// relative to the crest at x = 0) at heading `heading_rad` (µ: 0 following, π head seas),
+/// from `n_stations` stations at `x_m[i]` (strictly increasing) with sections `shapes[i]`.
+///
+/// # Safety
+/// `env` NULL or readable; `x_m`, `shapes` NULL or valid for `n_stations` reads; `out` NULL
+/// or writable; `diag` NULL or writable.
+#[no_mangle]
+pub unsafe extern "C" fn ssmlp_surge_excitation(
+    env: *const SsmlpEnvironment,
+    x_m: *const f64,
+    shapes: *const SsmlpSectionShape,
+    n_stations: usize,
+    omega_rad_s: f64,
+    heading_rad: f64,
+    out: *mut crate::types::SsmlpComplex,
+    diag: *mut SsmlpDiagnostics,
+) -> SsmlpStatus {
+    // SAFETY: forwarded contracts.
+    let Some(e) = (unsafe { ptr::read(env) }) else {
+        // SAFETY: `diag` NULL or writable.
+        return unsafe { null_arg(1, diag) };
+    };
+    // SAFETY: forwarded contracts.
+    let Some(st) = (unsafe { stations(x_m, shapes, n_stations) }) else {
+        // SAFETY: `diag` NULL or writable.
+        return unsafe { null_arg(if x_m.is_null() { 2 } else { 3 }, diag) };
+    };
+    if out.is_null() {
+        // SAFETY: `diag` NULL or writable.
+        return unsafe { null_arg(7, diag) };
+    }
+    let arg_of = |f: Field| match f {
+        Field::WaterDensity | Field::Gravity | Field::WaterDepth => 1,
+        Field::StationPosition => 2,
+        Field::SectionBeam | Field::SectionDraft | Field::SectionArea => 3,
+        Field::Frequency => 5,
+        _ => 0,
+    };
+    match ssmlp_core::surge::surge_exciting_force(&e.into(), &st, omega_rad_s, heading_rad) {
+        Ok(x) => {
+            // SAFETY: non-NULL, writable; `diag` NULL or writable.
+            unsafe {
+                out.write(x.into());
+                succeed(diag)
+            }
+        }
+        // SAFETY: `diag` NULL or writable.
+        Err(err) => unsafe { fail(err, arg_of, diag) },
+    }
+}
+
+/// Surge radiation damping by the Haskind relation on the Froude–Krylov surge force
+/// (hydro.md §3), kg/s, from the same station arrays as [`ssmlp_surge_excitation`].
+///
+/// # Safety
+/// As [`ssmlp_surge_excitation`].
+#[no_mangle]
+pub unsafe extern "C" fn ssmlp_surge_damping(
+    env: *const SsmlpEnvironment,
+    x_m: *const f64,
+    shapes: *const SsmlpSectionShape,
+    n_stations: usize,
+    omega_rad_s: f64,
+    out_kg_s: *mut f64,
+    diag: *mut SsmlpDiagnostics,
+) -> SsmlpStatus {
+    // SAFETY: forwarded contracts.
+    let Some(e) = (unsafe { ptr::read(env) }) else {
+        // SAFETY: `diag` NULL or writable.
+        return unsafe { null_arg(1, diag) };
+    };
+    // SAFETY: forwarded contracts.
+    let Some(st) = (unsafe { stations(x_m, shapes, n_stations) }) else {
+        // SAFETY: `diag` NULL or writable.
+        return unsafe { null_arg(if x_m.is_null() { 2 } else { 3 }, diag) };
+    };
+    if out_kg_s.is_null() {
+        // SAFETY: `diag` NULL or writable.
+        return unsafe { null_arg(6, diag) };
+    }
+    let arg_of = |f: Field| match f {
+        Field::WaterDensity | Field::Gravity | Field::WaterDepth => 1,
+        Field::StationPosition => 2,
+        Field::SectionBeam | Field::SectionDraft | Field::SectionArea => 3,
+        Field::Frequency => 5,
+        _ => 0,
+    };
+    match ssmlp_core::surge::haskind_surge_damping(&e.into(), &st, omega_rad_s) {
+        Ok(b) => {
+            // SAFETY: non-NULL, writable; `diag` NULL or writable.
+            unsafe {
+                out_kg_s.write(b);
+                succeed(diag)
+            }
+        }
+        // SAFETY: `diag` NULL or writable.
+        Err(err) => unsafe { fail(err, arg_of, diag) },
+    }
+}

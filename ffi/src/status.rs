@@ -7,7 +7,7 @@ use core::ffi::c_char;
 use ssmlp_core::{Error, Field};
 
 /// All statuses, for lookups and tests.
-const ALL: [SsmlpStatus; 29] = [
+const ALL: [SsmlpStatus; 33] = [
     SsmlpStatus::Ok,
     SsmlpStatus::NullArgument,
     SsmlpStatus::InvalidArgument,
@@ -34,6 +34,10 @@ const ALL: [SsmlpStatus; 29] = [
     SsmlpStatus::InvalidMatrix,
     SsmlpStatus::InvalidRightHandSide,
     SsmlpStatus::InvalidTransferPoint,
+    SsmlpStatus::InvalidStationPosition,
+    SsmlpStatus::InvalidVolume,
+    SsmlpStatus::InvalidLength,
+    SsmlpStatus::InvalidCount,
     SsmlpStatus::Singular,
     SsmlpStatus::NoConvergence,
     SsmlpStatus::OutOfValidityRange,
@@ -95,6 +99,14 @@ pub enum SsmlpStatus {
     InvalidRightHandSide = -28,
     /// A transfer point is not finite.
     InvalidTransferPoint = -29,
+    /// A station position is not finite or not strictly increasing.
+    InvalidStationPosition = -30,
+    /// A volume is not finite and > 0.
+    InvalidVolume = -31,
+    /// A length is not finite and > 0.
+    InvalidLength = -32,
+    /// A count or capacity is invalid (too large, or zero where items are needed).
+    InvalidCount = -33,
     /// The matrix is singular to working precision (diagnostics: pivot column).
     Singular = 1,
     /// An iteration did not converge.
@@ -127,6 +139,10 @@ impl SsmlpStatus {
             Field::MatrixEntry => SsmlpStatus::InvalidMatrix,
             Field::RightHandSide => SsmlpStatus::InvalidRightHandSide,
             Field::TransferPoint => SsmlpStatus::InvalidTransferPoint,
+            Field::StationPosition => SsmlpStatus::InvalidStationPosition,
+            Field::Volume => SsmlpStatus::InvalidVolume,
+            Field::Length => SsmlpStatus::InvalidLength,
+            Field::Count => SsmlpStatus::InvalidCount,
         }
     }
 
@@ -177,6 +193,12 @@ impl SsmlpStatus {
                 c"right-hand-side entries must be finite (diagnostics: index)"
             }
             SsmlpStatus::InvalidTransferPoint => c"transfer point must be finite",
+            SsmlpStatus::InvalidStationPosition => {
+                c"x_m: station positions must be finite and strictly increasing (diagnostics: index)"
+            }
+            SsmlpStatus::InvalidVolume => c"volume_m3 must be finite and > 0",
+            SsmlpStatus::InvalidLength => c"length_m must be finite and > 0",
+            SsmlpStatus::InvalidCount => c"count or capacity out of range",
             SsmlpStatus::Singular => {
                 c"matrix singular to working precision (diagnostics: pivot column)"
             }

@@ -7,6 +7,7 @@
 //! - [`coefficients`]: the per-unit-length coefficients in ship axes, their transfer.
 
 pub mod coefficients;
+pub mod excitation;
 pub mod lewis;
 pub mod multipole;
 
@@ -14,8 +15,9 @@ pub use coefficients::{
     default_multipoles, section_coefficients, transfer_roll, SectionCoefficients,
     DEFAULT_MULTIPOLES, XI_MAX,
 };
+pub use excitation::{exciting_force, SectionalForce};
 pub use lewis::{LewisForm, SectionShape};
-pub use multipole::{SectionSolver, MAX_MULTIPOLES, MAX_NODES};
+pub use multipole::{Potentials, SectionSolver, MAX_MULTIPOLES, MAX_NODES};
 
 /// Flag: σ was outside the Lewis range and clipped to just inside it (area error reported).
 pub const FLAG_SIGMA_CLIPPED: u32 = 1 << 0;

@@ -1,0 +1,314 @@
+//! Surge hydrodynamics of the whole hull (spec hydro.md §3, §5.3). The paper takes surge from
+//! Journée's empirical "equivalent longitudinal section"; its factors could not be confirmed
+//! (hydro.md §3, §12 item 1), so ssmlp uses the public, standard pair the spec recommends:
+//!
+//! - added mass, Söding (1982): `A11 = 2.7 ρ ∇^{5/3} / L²`, frequency independent;
+//! - damping, the deep-water Haskind relation on the Froude–Krylov surge force:
+//!   `B11(ω) = ω³/(4πρg³) ∫_0^{2π} |X1(µ)|² dµ` (Newman 1962 with c_g = g/2ω), consistent
+//!   with the excitation, and → 0 as ω → 0 and ω → ∞;
+//! - excitation `X1 = ik cos µ ∫_L ∫∫_{A(x)} p0 dA dx`, `p0 = ρgζa e^{kz} e^{−ik(x cos µ + y sin µ)}`
+//!   (hydro.md §5.3, Froude–Krylov only).
+//!
+//! For a grounded ship the soil dominates surge; these terms must only be positive and sane.
+
+use crate::environment::Environment;
+use crate::error::{positive, Error, Field, Result};
+use crate::linalg::C64;
+use crate::section::lewis::{LewisForm, SectionShape};
+use crate::special::gauss;
+use core::f64::consts::{FRAC_PI_4, PI};
+
+/// Söding's surge added mass `2.7 ρ ∇^{5/3} / L²`, kg.
+pub fn soding_added_mass(water_density_kg_m3: f64, volume_m3: f64, length_m: f64) -> Result<f64> {
+    positive(Field::WaterDensity, water_density_kg_m3)?;
+    positive(Field::Volume, volume_m3)?;
+    positive(Field::Length, length_m)?;
+    Ok(2.7 * water_density_kg_m3 * libm::pow(volume_m3, 5.0 / 3.0) / (length_m * length_m))
+}
+
+/// Nodes of the contour quadrature of the section pressure integral.
+const NODES: usize = 32;
+
+/// `∫∫_A e^{kz} cos(q y) dA` over a Lewis section (z up from the waterline), by Green's
+/// theorem on the contour: with `F = (1 − e^{kz})/k · cos(q y)` (∂F/∂z = −e^{kz}cos qy, F = 0 on
+/// the waterline), the area integral is `2 ∫_0^{π/2} F(x₂, −y₂) x₂'(θ) dθ`. Exact for any
+/// admissible Lewis form, tumblehome included; `k → 0` is handled by expm1.
+pub fn section_pressure_integral(lewis: &LewisForm, k: f64, q: f64) -> f64 {
+    let mut t = [0.0; NODES];
+    let mut w = [0.0; NODES];
+    let n = gauss::nodes_into(NODES, &mut t, &mut w);
+    let mut s = 0.0;
+    for (ti, wi) in t.iter().zip(w.iter()).take(n) {
+        let theta = FRAC_PI_4 * (ti + 1.0);
+        let (x, y) = lewis.point(theta);
+        let (dx, _) = lewis.tangent(theta);
+        // (1 − e^{−k y₂})/k, → y₂ as k → 0.
+        let depth = if k > 0.0 { -libm::expm1(-k * y) / k } else { y };
+        s += FRAC_PI_4 * wi * depth * libm::cos(q * x) * dx;
+    }
+    2.0 * s
+}
+
+/// One station of the hull for the surge integrals: position and the (grounded) section.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Station {
+    /// Position along the ship, m (x forward, any datum).
+    pub x_m: f64,
+    /// The section at that station.
+    pub shape: SectionShape,
+}
+
+/// The stations of a hull, by index (so that callers with arrays of positions and shapes,
+/// such as the C ABI, need not copy them).
+pub trait Stations {
+    /// Number of stations.
+    fn len(&self) -> usize;
+    /// True when there are none.
+    fn is_empty(&self) -> bool {
+        self.len() == 0
+    }
+    /// Station `i` (< len).
+    fn station(&self, i: usize) -> Station;
+}
+
+impl Stations for [Station] {
+    fn len(&self) -> usize {
+        <[Station]>::len(self)
+    }
+    fn station(&self, i: usize) -> Station {
+        self.get(i).copied().unwrap_or(Station {
+            x_m: f64::NAN,
+            shape: SectionShape {
+                beam_m: 0.0,
+                draft_m: 0.0,
+                area_m2: 0.0,
+            },
+        })
+    }
+}
+
+/// Fitted Lewis form of a wet station, or None for a dry one.
+fn lewis_of(s: &Station, i: usize) -> Result<Option<LewisForm>> {
+    s.shape.validate().map_err(|e| with_index(e, i))?;
+    if s.shape.is_dry() {
+        Ok(None)
+    } else {
+        LewisForm::fit(&s.shape)
+            .map(Some)
+            .map_err(|e| with_index(e, i))
+    }
+}
+
+fn with_index(e: Error, i: usize) -> Error {
+    match e {
+        Error::Invalid { field, value, .. } => Error::Invalid {
+            field,
+            index: i as u32,
+            value,
+        },
+        other => other,
+    }
+}
+
+fn check_stations<S: Stations + ?Sized>(stations: &S) -> Result<()> {
+    let mut prev = f64::NEG_INFINITY;
+    for i in 0..stations.len() {
+        let x = stations.station(i).x_m;
+        if !(x.is_finite() && x > prev) {
+            return Err(Error::Invalid {
+                field: Field::StationPosition,
+                index: i as u32,
+                value: x,
+            });
+        }
+        prev = x;
+    }
+    Ok(())
+}
+
+/// The Froude–Krylov surge exciting force per unit wave amplitude, N/m, at heading `mu_rad`
+/// (hydro.md §5.3), phase relative to the crest at x = 0; trapezoidal rule over the
+/// stations (the strip theory's rule). Stations strictly increasing in x.
+pub fn surge_exciting_force<S: Stations + ?Sized>(
+    env: &Environment,
+    stations: &S,
+    omega_rad_s: f64,
+    mu_rad: f64,
+) -> Result<C64> {
+    env.validate()?;
+    positive(Field::Frequency, omega_rad_s)?;
+    check_stations(stations)?;
+    let k = env.deep_water_wave_number(omega_rad_s);
+    let (kc, ks) = (k * libm::cos(mu_rad), k * libm::sin(mu_rad));
+    let integrand = |s: &Station, i: usize| -> Result<C64> {
+        Ok(match lewis_of(s, i)? {
+            Some(l) => C64::from_polar(section_pressure_integral(&l, k, ks), -kc * s.x_m),
+            None => C64::new(0.0, 0.0),
+        })
+    };
+    let mut total = C64::new(0.0, 0.0);
+    let mut prev: Option<(f64, C64)> = None;
+    for i in 0..stations.len() {
+        let s = &stations.station(i);
+        let f = integrand(s, i)?;
+        if let Some((x0, f0)) = prev {
+            total += (f0 + f) * (0.5 * (s.x_m - x0));
+        }
+        prev = Some((s.x_m, f));
+    }
+    let rho_g = env.water_density_kg_m3 * env.gravity_m_s2;
+    Ok(C64::new(0.0, kc * rho_g) * total)
+}
+
+/// Headings of the Haskind integral (trapezoidal rule on a periodic integrand: spectrally
+/// accurate).
+const HEADINGS: usize = 72;
+
+/// Surge radiation damping by the Haskind relation, kg/s:
+/// `B11 = ω³/(4πρg³) ∫_0^{2π} |X1(µ)|² dµ`.
+pub fn haskind_surge_damping<S: Stations + ?Sized>(
+    env: &Environment,
+    stations: &S,
+    omega_rad_s: f64,
+) -> Result<f64> {
+    let mut sum = 0.0;
+    for i in 0..HEADINGS {
+        let mu = 2.0 * PI * i as f64 / HEADINGS as f64;
+        sum += surge_exciting_force(env, stations, omega_rad_s, mu)?.norm_sqr();
+    }
+    let integral = sum * 2.0 * PI / HEADINGS as f64;
+    let (rho, g) = (env.water_density_kg_m3, env.gravity_m_s2);
+    Ok(omega_rad_s * omega_rad_s * omega_rad_s / (4.0 * PI * rho * g * g * g) * integral)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn semicircle(r: f64) -> SectionShape {
+        SectionShape {
+            beam_m: 2.0 * r,
+            draft_m: r,
+            area_m2: 0.5 * PI * r * r,
+        }
+    }
+
+    /// Independent oracle: ∫∫ e^{kz} cos(qy) dA over the half disc as an area integral in
+    /// polar coordinates (80 × 80 Gauss points; not the contour route of the code).
+    fn half_disc_integral(r: f64, k: f64, q: f64) -> f64 {
+        let mut t = [0.0; 80];
+        let mut w = [0.0; 80];
+        let n = gauss::nodes_into(80, &mut t, &mut w);
+        let mut s = 0.0;
+        for i in 0..n {
+            let rho = 0.5 * r * (t[i] + 1.0);
+            for j in 0..n {
+                let phi = PI + 0.5 * PI * (t[j] + 1.0); // lower half plane
+                let (y, z) = (rho * libm::cos(phi), rho * libm::sin(phi));
+                s += w[i] * w[j] * libm::exp(k * z) * libm::cos(q * y) * rho;
+            }
+        }
+        s * (0.5 * r) * (0.5 * PI)
+    }
+
+    #[test]
+    fn pressure_integral_of_a_semicircle_matches_direct_quadrature() {
+        let r = 3.0;
+        let lewis = LewisForm::fit(&semicircle(r)).unwrap();
+        for (k, q) in [(0.0, 0.0), (0.05, 0.0), (0.3, 0.2), (1.0, 0.7), (2.0, 2.0)] {
+            let got = section_pressure_integral(&lewis, k, q);
+            let want = half_disc_integral(r, k, q);
+            // Both are Gauss rules on smooth integrands: agreement to 1e-11.
+            assert!(
+                (got - want).abs() <= 1e-11 * want.abs().max(1e-3),
+                "k {k} q {q}: {got} vs {want}"
+            );
+        }
+        // k → 0, q = 0: the area.
+        assert!((section_pressure_integral(&lewis, 0.0, 0.0) - 0.5 * PI * r * r).abs() < 1e-12);
+    }
+
+    fn box_hull(l: f64, b: f64, t: f64, n: usize) -> heapless_stations::Stations {
+        heapless_stations::Stations::new(l, b, t, n)
+    }
+
+    /// A fixed-size station list for the tests (no allocation in the core).
+    mod heapless_stations {
+        use super::*;
+        pub struct Stations {
+            pub s: [Station; 41],
+            pub n: usize,
+        }
+        impl Stations {
+            pub fn new(l: f64, b: f64, t: f64, n: usize) -> Stations {
+                let shape = SectionShape {
+                    beam_m: b,
+                    draft_m: t,
+                    area_m2: b * t,
+                };
+                let mut s = [Station { x_m: 0.0, shape }; 41];
+                for (i, st) in s.iter_mut().enumerate().take(n) {
+                    st.x_m = -0.5 * l + l * i as f64 / (n - 1) as f64;
+                }
+                Stations { s, n }
+            }
+            pub fn slice(&self) -> &[Station] {
+                &self.s[..self.n]
+            }
+        }
+    }
+
+    #[test]
+    fn low_frequency_surge_force_is_the_pressure_gradient_on_the_volume() {
+        // k → 0: X1 → ik cos µ ρ g ∇ (the FK force of a uniform horizontal pressure gradient).
+        let env = Environment::default();
+        let h = box_hull(54.0, 18.0, 2.737, 41);
+        let omega = 0.02;
+        let k = env.deep_water_wave_number(omega);
+        let x = surge_exciting_force(&env, h.slice(), omega, 0.0).unwrap();
+        let volume = 54.0 * 18.0 * 2.737;
+        let want = k * env.water_density_kg_m3 * env.gravity_m_s2 * volume;
+        assert!((x.im / want - 1.0).abs() < 1e-3 && x.re.abs() < 1e-3 * want);
+        // Beam seas: no surge force.
+        let xb = surge_exciting_force(&env, h.slice(), 0.7, core::f64::consts::FRAC_PI_2).unwrap();
+        assert!(xb.norm() <= 1e-9 * want.max(1.0) * 1e3);
+    }
+
+    #[test]
+    fn haskind_damping_vanishes_at_both_ends_and_is_positive() {
+        let env = Environment::default();
+        let h = box_hull(54.0, 18.0, 2.737, 41);
+        let mut prev = 0.0;
+        let mut peak = 0.0f64;
+        for omega in [0.05, 0.2, 0.5, 0.8, 1.2, 2.0, 3.0, 5.0] {
+            let b = haskind_surge_damping(&env, h.slice(), omega).unwrap();
+            assert!(b >= 0.0);
+            peak = peak.max(b);
+            prev = b;
+        }
+        let low = haskind_surge_damping(&env, h.slice(), 0.05).unwrap();
+        assert!(
+            low < 1e-3 * peak && prev < 1e-2 * peak,
+            "low {low:e} high {prev:e} peak {peak:e}"
+        );
+    }
+
+    #[test]
+    fn soding_formula() {
+        let a = soding_added_mass(1025.0, 2663.0, 54.0).unwrap();
+        let want = 2.7 * 1025.0 * libm::pow(2663.0, 5.0 / 3.0) / (54.0 * 54.0);
+        assert!((a - want).abs() <= 1e-12 * want);
+        assert!(soding_added_mass(1025.0, -1.0, 54.0).is_err());
+    }
+
+    #[test]
+    fn stations_must_increase() {
+        let env = Environment::default();
+        let mut h = box_hull(54.0, 18.0, 2.737, 5);
+        h.s[3].x_m = h.s[1].x_m;
+        assert!(matches!(
+            surge_exciting_force(&env, h.slice(), 1.0, 0.0),
+            Err(Error::Invalid { index: 3, .. })
+        ));
+    }
+}
