@@ -52,6 +52,26 @@ pub enum Field {
     Length,
     /// A number of items (stations, right-hand sides…) or a buffer capacity.
     Count,
+    /// An offset height, m: finite, strictly increasing within a station.
+    OffsetHeight,
+    /// An offset half-breadth, m: finite and ≥ 0.
+    HalfBreadth,
+    /// The perpendiculars: finite, forward after aft.
+    Perpendiculars,
+    /// A draft, m: finite.
+    Draft,
+    /// A mass, kg: finite and > 0 (or ≥ 0 where stated).
+    Mass,
+    /// A height of the centre of gravity or a radius of gyration, m: finite, > 0.
+    CentreOfGravity,
+    /// The grounding scenario or its observation kind.
+    Scenario,
+    /// A contact position, m: finite and on the hull.
+    ContactPosition,
+    /// A water depth at a contact point, m: finite and > 0.
+    ContactDepth,
+    /// A friction coefficient, slope or soil strength: finite and ≥ 0.
+    Friction,
 }
 
 impl Field {
@@ -82,6 +102,16 @@ impl Field {
             Field::Volume => "volume_m3",
             Field::Length => "length_m",
             Field::Count => "count",
+            Field::OffsetHeight => "z_m (offset height)",
+            Field::HalfBreadth => "y_m (offset half-breadth)",
+            Field::Perpendiculars => "x_ap_m/x_fp_m",
+            Field::Draft => "draft_m",
+            Field::Mass => "mass_kg",
+            Field::CentreOfGravity => "kg_m/radius_m",
+            Field::Scenario => "scenario",
+            Field::ContactPosition => "contact x_m",
+            Field::ContactDepth => "contact depth_m",
+            Field::Friction => "friction/slope/strength",
         }
     }
 }
@@ -111,6 +141,21 @@ pub enum Error {
     NoConvergence {
         /// Where it failed.
         index: u32,
+    },
+    /// The centre of ground reaction lies outside the contact (statics.md §2.1: the
+    /// observations are not consistent with the scenario).
+    ReactionOutsideContact {
+        /// Centre of the reaction, m.
+        x: f64,
+        /// Aft end of the contact, m.
+        start: f64,
+        /// Forward end of the contact, m.
+        end: f64,
+    },
+    /// Not aground: the reaction for these observations is not positive (N).
+    NotAground {
+        /// The reaction W − ρg∇ that came out, N.
+        reaction: f64,
     },
     /// The requested functionality is not implemented for this input (e.g. finite depth).
     Unsupported {

@@ -40,11 +40,15 @@
 pub mod conventions;
 pub mod environment;
 pub mod error;
+pub mod hull;
 pub mod kinematics;
 pub mod linalg;
+pub mod loading;
+pub mod rules;
 pub mod section;
 pub mod soil;
 pub mod special;
+pub mod statics;
 pub mod surge;
 pub mod units;
 

@@ -7,7 +7,7 @@ use core::ffi::c_char;
 use ssmlp_core::{Error, Field};
 
 /// All statuses, for lookups and tests.
-const ALL: [SsmlpStatus; 33] = [
+const ALL: [SsmlpStatus; 45] = [
     SsmlpStatus::Ok,
     SsmlpStatus::NullArgument,
     SsmlpStatus::InvalidArgument,
@@ -38,9 +38,21 @@ const ALL: [SsmlpStatus; 33] = [
     SsmlpStatus::InvalidVolume,
     SsmlpStatus::InvalidLength,
     SsmlpStatus::InvalidCount,
+    SsmlpStatus::InvalidOffsetHeight,
+    SsmlpStatus::InvalidHalfBreadth,
+    SsmlpStatus::InvalidPerpendiculars,
+    SsmlpStatus::InvalidDraftValue,
+    SsmlpStatus::InvalidMass,
+    SsmlpStatus::InvalidCentreOfGravity,
+    SsmlpStatus::InvalidScenario,
+    SsmlpStatus::InvalidContactPosition,
+    SsmlpStatus::InvalidContactDepth,
+    SsmlpStatus::InvalidFriction,
     SsmlpStatus::Singular,
     SsmlpStatus::NoConvergence,
     SsmlpStatus::OutOfValidityRange,
+    SsmlpStatus::ReactionOutsideContact,
+    SsmlpStatus::NotAground,
 ];
 
 /// Every status an ssmlp function returns (`typedef int32_t SsmlpStatus` in C).
@@ -107,6 +119,31 @@ pub enum SsmlpStatus {
     InvalidLength = -32,
     /// A count or capacity is invalid (too large, or zero where items are needed).
     InvalidCount = -33,
+    /// An offset height is not finite or not strictly increasing within its station.
+    InvalidOffsetHeight = -34,
+    /// An offset half-breadth is negative or not finite.
+    InvalidHalfBreadth = -35,
+    /// The perpendiculars are not finite or the forward one is not ahead of the aft one.
+    InvalidPerpendiculars = -36,
+    /// A draft is not finite.
+    InvalidDraftValue = -37,
+    /// A mass is not finite and > 0.
+    InvalidMass = -38,
+    /// A KG or radius of gyration is not finite and > 0.
+    InvalidCentreOfGravity = -39,
+    /// Unknown grounding scenario or observation kind.
+    InvalidScenario = -40,
+    /// A contact position is not finite or lies off the hull.
+    InvalidContactPosition = -41,
+    /// A water depth at a contact point is not finite and > 0.
+    InvalidContactDepth = -42,
+    /// A friction coefficient, slope or soil strength is invalid.
+    InvalidFriction = -43,
+    /// The centre of ground reaction lies outside the contact (the observations are not
+    /// consistent with the scenario: the paper's rule).
+    ReactionOutsideContact = 4,
+    /// The ship is not aground for these observations (the reaction would be negative).
+    NotAground = 5,
     /// The matrix is singular to working precision (diagnostics: pivot column).
     Singular = 1,
     /// An iteration did not converge.
@@ -143,6 +180,16 @@ impl SsmlpStatus {
             Field::Volume => SsmlpStatus::InvalidVolume,
             Field::Length => SsmlpStatus::InvalidLength,
             Field::Count => SsmlpStatus::InvalidCount,
+            Field::OffsetHeight => SsmlpStatus::InvalidOffsetHeight,
+            Field::HalfBreadth => SsmlpStatus::InvalidHalfBreadth,
+            Field::Perpendiculars => SsmlpStatus::InvalidPerpendiculars,
+            Field::Draft => SsmlpStatus::InvalidDraftValue,
+            Field::Mass => SsmlpStatus::InvalidMass,
+            Field::CentreOfGravity => SsmlpStatus::InvalidCentreOfGravity,
+            Field::Scenario => SsmlpStatus::InvalidScenario,
+            Field::ContactPosition => SsmlpStatus::InvalidContactPosition,
+            Field::ContactDepth => SsmlpStatus::InvalidContactDepth,
+            Field::Friction => SsmlpStatus::InvalidFriction,
         }
     }
 
@@ -199,6 +246,22 @@ impl SsmlpStatus {
             SsmlpStatus::InvalidVolume => c"volume_m3 must be finite and > 0",
             SsmlpStatus::InvalidLength => c"length_m must be finite and > 0",
             SsmlpStatus::InvalidCount => c"count or capacity out of range",
+            SsmlpStatus::InvalidOffsetHeight => {
+                c"hull z_m: offset heights must be finite and strictly increasing per station"
+            }
+            SsmlpStatus::InvalidHalfBreadth => c"hull y_m: offset half-breadths must be finite and >= 0",
+            SsmlpStatus::InvalidPerpendiculars => c"hull x_ap_m/x_fp_m: finite, with x_fp_m > x_ap_m",
+            SsmlpStatus::InvalidDraftValue => c"draft_m must be finite",
+            SsmlpStatus::InvalidMass => c"mass_kg must be finite and > 0",
+            SsmlpStatus::InvalidCentreOfGravity => c"kg_m and radii of gyration must be finite and > 0",
+            SsmlpStatus::InvalidScenario => c"unknown grounding scenario or observation kind",
+            SsmlpStatus::InvalidContactPosition => c"contact x_m must be finite and on the hull",
+            SsmlpStatus::InvalidContactDepth => c"contact depth_m must be finite and > 0",
+            SsmlpStatus::InvalidFriction => c"friction, slope and soil strength must be finite and >= 0",
+            SsmlpStatus::ReactionOutsideContact => {
+                c"centre of ground reaction outside the contact: observations inconsistent with the scenario"
+            }
+            SsmlpStatus::NotAground => c"not aground: the ground reaction would be negative",
             SsmlpStatus::Singular => {
                 c"matrix singular to working precision (diagnostics: pivot column)"
             }
@@ -248,6 +311,8 @@ pub(crate) unsafe fn fail(
             (SsmlpStatus::Unsupported, (arg_of(field), 0, value))
         }
         Error::NoConvergence { index } => (SsmlpStatus::NoConvergence, (0, index, f64::NAN)),
+        Error::ReactionOutsideContact { x, .. } => (SsmlpStatus::ReactionOutsideContact, (0, 0, x)),
+        Error::NotAground { reaction } => (SsmlpStatus::NotAground, (0, 0, reaction)),
         Error::Singular {
             column,
             relative_pivot,

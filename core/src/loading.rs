@@ -1,0 +1,143 @@
+//! The ship's loading: mass along the hull, KG and radii of gyration (spec statics.md §2;
+//! issue "The grounded ship at rest" item 3).
+//!
+//! Mass is stored per interval between consecutive hull stations (kg/m, constant within an
+//! interval): blocks of cargo, tanks and lightweight spread over intervals exactly, and the
+//! still-water loads integrate it exactly alongside the piecewise-linear buoyancy.
+
+use crate::environment::Environment;
+use crate::error::{finite, positive, Error, Field, Result};
+use crate::hull::{Hull, MAX_STATIONS};
+
+/// Mass distribution and inertia of the ship.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Loading {
+    /// Mass per unit length in interval i (between stations i and i+1), kg/m, ≥ 0.
+    pub mass_per_length: [f64; MAX_STATIONS],
+    /// Height of the centre of gravity above the baseline, m.
+    pub kg: f64,
+    /// Radii of gyration about the centre of gravity, m: roll, pitch, yaw.
+    pub gyradius: [f64; 3],
+}
+
+impl Loading {
+    /// No mass yet, KG and radii as given (then add items).
+    pub fn empty(kg: f64, gyradius: [f64; 3]) -> Loading {
+        Loading {
+            mass_per_length: [0.0; MAX_STATIONS],
+            kg,
+            gyradius,
+        }
+    }
+
+    /// `mass` spread uniformly from the first to the last station.
+    pub fn uniform(hull: &Hull, mass: f64, kg: f64, gyradius: [f64; 3]) -> Result<Loading> {
+        hull.validate()?;
+        positive(Field::Mass, mass)?;
+        let xs = hull.stations();
+        let len = xs[xs.len() - 1] - xs[0];
+        let mut l = Loading::empty(kg, gyradius);
+        for w in l.mass_per_length.iter_mut().take(xs.len() - 1) {
+            *w = mass / len;
+        }
+        l.validate(hull)?;
+        Ok(l)
+    }
+
+    /// Weight equal to the free-floating displacement at drafts `t_a`, `t_f`, spread
+    /// uniformly along the length (`uniform` true, the paper's barge) or in proportion to the
+    /// buoyancy (interval mean of the sectional area; a ship in calm-water balance at those
+    /// drafts up to the interval discretisation).
+    pub fn displacement_at(
+        hull: &Hull,
+        env: &Environment,
+        t_a: f64,
+        t_f: f64,
+        uniform: bool,
+        kg: f64,
+        gyradius: [f64; 3],
+    ) -> Result<Loading> {
+        let h = hull.hydrostatics(env, t_a, t_f)?;
+        if uniform {
+            return Loading::uniform(hull, h.displacement, kg, gyradius);
+        }
+        let mut l = Loading::empty(kg, gyradius);
+        let n = hull.n_stations;
+        for i in 0..n - 1 {
+            let (a0, a1) = (
+                hull.section_at(i, t_a, t_f).area,
+                hull.section_at(i + 1, t_a, t_f).area,
+            );
+            l.mass_per_length[i] = env.water_density_kg_m3 * 0.5 * (a0 + a1);
+        }
+        l.validate(hull)?;
+        Ok(l)
+    }
+
+    /// Add `mass` (kg; negative removes) spread uniformly over [x_start, x_end] (m), split
+    /// over the intervals it overlaps (exact mass; the moment is exact for items that span
+    /// whole intervals).
+    pub fn add_item(&mut self, hull: &Hull, mass: f64, x_start: f64, x_end: f64) -> Result<()> {
+        finite(Field::Mass, mass)?;
+        let xs = hull.stations();
+        if !(x_start.is_finite() && x_end.is_finite() && x_end > x_start)
+            || x_start < xs[0]
+            || x_end > xs[xs.len() - 1]
+        {
+            return Err(Error::invalid(Field::ContactPosition, x_start));
+        }
+        let q = mass / (x_end - x_start);
+        for i in 0..xs.len() - 1 {
+            let overlap = f64::min(x_end, xs[i + 1]) - f64::max(x_start, xs[i]);
+            if overlap > 0.0 {
+                self.mass_per_length[i] += q * overlap / (xs[i + 1] - xs[i]);
+            }
+        }
+        Ok(())
+    }
+
+    /// Check against the hull: finite, non-negative masses, some mass, KG and radii > 0.
+    pub fn validate(&self, hull: &Hull) -> Result<()> {
+        for (i, w) in self
+            .mass_per_length
+            .iter()
+            .take(hull.n_stations.saturating_sub(1))
+            .enumerate()
+        {
+            if !(w.is_finite() && *w >= 0.0) {
+                return Err(Error::Invalid {
+                    field: Field::Mass,
+                    index: i as u32,
+                    value: *w,
+                });
+            }
+        }
+        positive(Field::Mass, self.total_mass(hull))?;
+        positive(Field::CentreOfGravity, self.kg)?;
+        for r in self.gyradius {
+            positive(Field::CentreOfGravity, r)?;
+        }
+        Ok(())
+    }
+
+    /// Total mass, kg.
+    pub fn total_mass(&self, hull: &Hull) -> f64 {
+        let xs = hull.stations();
+        (0..xs.len().saturating_sub(1))
+            .map(|i| self.mass_per_length[i] * (xs[i + 1] - xs[i]))
+            .sum()
+    }
+
+    /// Longitudinal centre of gravity, m (x datum).
+    pub fn lcg(&self, hull: &Hull) -> f64 {
+        let xs = hull.stations();
+        let m: f64 = self.total_mass(hull);
+        if m <= 0.0 {
+            return 0.0;
+        }
+        (0..xs.len().saturating_sub(1))
+            .map(|i| self.mass_per_length[i] * (xs[i + 1] - xs[i]) * 0.5 * (xs[i] + xs[i + 1]))
+            .sum::<f64>()
+            / m
+    }
+}

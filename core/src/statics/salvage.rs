@@ -1,0 +1,258 @@
+//! Salvage figures of the grounded ship (statics.md §2.3–2.5, §2.7): the reaction over a tide
+//! table and the refloat level, lightering and the neutral loading point, stability aground,
+//! and the freeing force.
+
+use super::grounding::{
+    equilibrium, equilibrium_for, free_floating, pinned_trim, Equilibrium, Grounding, Observation,
+    Scenario,
+};
+use crate::environment::Environment;
+use crate::error::{finite, non_negative, Error, Field, Result};
+use crate::hull::Hull;
+use crate::loading::Loading;
+use crate::units::{n_to_kn, n_to_long_tons, n_to_short_tons};
+
+/// The reaction after a change of water level `h` (m, rise positive) from the observed
+/// grounded state, the contact held fixed: one pinnacle keeps the keel height at the pinnacle
+/// and trims freely; two pinnacles and shelves keep the keel on both contact points, so the
+/// waterline moves parallel (statics.md §2.3). Observations by depth work the same way.
+pub fn tide_equilibrium(
+    hull: &Hull,
+    loading: &Loading,
+    env: &Environment,
+    grounding: &Grounding,
+    h: f64,
+) -> Result<Equilibrium> {
+    finite(Field::Draft, h)?;
+    let base = equilibrium(hull, loading, env, grounding)?;
+    shifted(hull, env, grounding, &base, h, base.weight, base.lcg)
+}
+
+/// Equilibrium with weight `w` at `x_g` and the water `h` higher than in `base`, contact held.
+fn shifted(
+    hull: &Hull,
+    env: &Environment,
+    grounding: &Grounding,
+    base: &Equilibrium,
+    h: f64,
+    w: f64,
+    x_g: f64,
+) -> Result<Equilibrium> {
+    let (ta, tf) = (base.hydro.draft_aft, base.hydro.draft_fwd);
+    let observation = match grounding.scenario {
+        Scenario::Pinnacle { x, .. } => {
+            let z = hull.waterline_at(x, ta, tf) + h;
+            let (a, f, _, _) = pinned_trim(hull, env, w, x_g, x, z)?;
+            Observation::Drafts { aft: a, fwd: f }
+        }
+        _ => Observation::Drafts {
+            aft: ta + h,
+            fwd: tf + h,
+        },
+    };
+    let mut eq = equilibrium_for(
+        hull,
+        env,
+        &Grounding {
+            observation,
+            ..*grounding
+        },
+        w,
+        x_g,
+    )?;
+    if let Scenario::Pinnacle { x, .. } = grounding.scenario {
+        // Solved about the pinnacle: the reaction acts there.
+        eq.reaction_x = x;
+        eq.distribution = super::Distribution::point(x, eq.reaction);
+    }
+    Ok(eq)
+}
+
+/// The water-level rise at which the ship floats free (the reaction reaches zero): the
+/// free-floating waterline must clear every contact point (statics.md §2.3).
+pub fn refloat_rise(
+    hull: &Hull,
+    loading: &Loading,
+    env: &Environment,
+    grounding: &Grounding,
+) -> Result<f64> {
+    let base = equilibrium(hull, loading, env, grounding)?;
+    let (fa, ff, _) = free_floating(hull, env, base.weight, base.lcg)?;
+    let (ta, tf) = (base.hydro.draft_aft, base.hydro.draft_fwd);
+    let points: [f64; 2] = match grounding.scenario {
+        Scenario::Pinnacle { x, .. } => [x, x],
+        s => {
+            let (a, b) = s.contact();
+            [a, b]
+        }
+    };
+    // Keel height on the ground at each point = grounded waterline − its draft there; the
+    // ship is free when the floating waterline minus the rise reaches the keel: rise needed
+    // is (floating waterline height) − (grounded waterline height) at the point.
+    Ok(points
+        .iter()
+        .map(|&x| hull.waterline_at(x, fa, ff) - hull.waterline_at(x, ta, tf))
+        .fold(f64::NEG_INFINITY, f64::max))
+}
+
+/// Change of the reaction when `mass` (kg) is removed at `x` (m), the contact held
+/// (statics.md §2.4): positive when the reaction grows.
+pub fn lightering_change(
+    hull: &Hull,
+    loading: &Loading,
+    env: &Environment,
+    grounding: &Grounding,
+    mass: f64,
+    x: f64,
+) -> Result<f64> {
+    finite(Field::Mass, mass)?;
+    finite(Field::ContactPosition, x)?;
+    let base = equilibrium(hull, loading, env, grounding)?;
+    let g = env.gravity_m_s2;
+    let w2 = base.weight - mass * g;
+    let xg2 = (base.weight * base.lcg - mass * g * x) / w2;
+    let eq = shifted(hull, env, grounding, &base, 0.0, w2, xg2)?;
+    Ok(eq.reaction - base.reaction)
+}
+
+/// The neutral loading point of a ship on one pinnacle, m (x datum): removing weight there
+/// leaves the reaction unchanged, `x_n = x_F − I_L/(A_w d)`, d = x_p − x_F (statics.md §2.4).
+pub fn neutral_loading_point(eq: &Equilibrium, x_contact: f64) -> f64 {
+    let d = x_contact - eq.hydro.lcf;
+    eq.hydro.lcf - eq.hydro.i_l / (eq.hydro.waterplane_area * d)
+}
+
+/// The Navy form of the neutral loading point, `x_n = x_F − MT1·L/(TPI·d)` with MT1 from GM_L
+/// = KM_L − KG (statics.md §2.4; the paper barge's 31.0 ft uses KG = 8 ft), m.
+pub fn neutral_loading_point_navy(eq: &Equilibrium, x_contact: f64, kg: f64) -> f64 {
+    let h = &eq.hydro;
+    let d = x_contact - h.lcf;
+    let (tpi, mt1) = (h.tpi_lt_per_in, h.mt1_with_kg(kg));
+    // MT1·L/(TPI d) in feet (MT1 LT·ft/in, TPI LT/in) → metres.
+    let l_ft = h.lpp / crate::units::FOOT_M;
+    let d_ft = d / crate::units::FOOT_M;
+    h.lcf - mt1 * l_ft / (tpi * d_ft) * crate::units::FOOT_M
+}
+
+/// Stability aground (statics.md §2.5).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct StabilityAground {
+    /// Virtual KG, m: W·KG/(W − R).
+    pub kg_virtual: f64,
+    /// Virtual GM (method 1), m: KM − KG_v.
+    pub gm_virtual: f64,
+    /// Virtual GM (method 2, loss of KM), m: KM − KG − R·KM/W.
+    pub gm_virtual_km: f64,
+    /// Righting moment per radian of heel (small angles), N·m: (W − R)·GM_v.
+    pub righting_per_rad: f64,
+}
+
+/// Virtual rise of G as the reaction grows.
+pub fn stability_aground(eq: &Equilibrium, kg: f64) -> StabilityAground {
+    let (w, r) = (eq.weight, eq.reaction);
+    let km = eq.hydro.km_t;
+    let kg_v = w * kg / (w - r);
+    StabilityAground {
+        kg_virtual: kg_v,
+        gm_virtual: km - kg_v,
+        gm_virtual_km: km - kg - r * km / w,
+        righting_per_rad: (w - r) * (km - kg_v),
+    }
+}
+
+/// Bottom types of the freeing-force table.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Bottom {
+    /// Soft mud or clay (friction is a poor model: prefer s_u·A).
+    MudClay = 0,
+    /// Sand.
+    Sand = 1,
+    /// Gravel or shingle.
+    Gravel = 2,
+    /// Coral (soft rock).
+    Coral = 3,
+    /// Rock.
+    Rock = 4,
+}
+
+impl Bottom {
+    /// From the C code.
+    pub fn from_code(c: i32) -> Result<Bottom> {
+        Ok(match c {
+            0 => Bottom::MudClay,
+            1 => Bottom::Sand,
+            2 => Bottom::Gravel,
+            3 => Bottom::Coral,
+            4 => Bottom::Rock,
+            _ => return Err(Error::invalid(Field::Scenario, f64::from(c))),
+        })
+    }
+
+    /// Typical friction coefficient of a steel hull (statics.md §2.7, mid-range of the
+    /// [recalled] table: *typical values, verify and override*).
+    pub fn typical_friction(self) -> f64 {
+        match self {
+            Bottom::MudClay => 0.2,
+            Bottom::Sand => 0.4,
+            Bottom::Gravel => 0.5,
+            Bottom::Coral => 0.7,
+            Bottom::Rock => 1.0,
+        }
+    }
+}
+
+/// The force to pull the ship free.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct FreeingForce {
+    /// Friction coefficient used.
+    pub mu: f64,
+    /// Friction part μ·R, N.
+    pub friction: f64,
+    /// Slope part R·sin β (pulling up a slope of angle β), N.
+    pub slope: f64,
+    /// Mud/clay adhesion s_u·A, N (0 unless given).
+    pub adhesion: f64,
+    /// Total, N.
+    pub total: f64,
+    /// Total in long tons force.
+    pub total_lt: f64,
+    /// Total in short tons force (the Navy's pulling unit).
+    pub total_short_tons: f64,
+    /// Total in kN.
+    pub total_kn: f64,
+}
+
+/// Freeing force `μ R + R sin β + s_u A` (statics.md §2.7); `mu` ≤ 0 or NaN takes the typical
+/// value of `bottom`.
+pub fn freeing_force(
+    reaction: f64,
+    bottom: Bottom,
+    mu: f64,
+    slope_rad: f64,
+    su_pa: f64,
+    area_m2: f64,
+) -> Result<FreeingForce> {
+    non_negative(Field::Friction, reaction)?;
+    let mu = if mu.is_finite() && mu > 0.0 {
+        mu
+    } else {
+        bottom.typical_friction()
+    };
+    finite(Field::Friction, slope_rad)?;
+    non_negative(Field::Friction, su_pa)?;
+    non_negative(Field::Friction, area_m2)?;
+    let friction = mu * reaction;
+    let slope = reaction * libm::sin(slope_rad);
+    let adhesion = su_pa * area_m2;
+    let total = friction + slope + adhesion;
+    Ok(FreeingForce {
+        mu,
+        friction,
+        slope,
+        adhesion,
+        total,
+        total_lt: n_to_long_tons(total),
+        total_short_tons: n_to_short_tons(total),
+        total_kn: n_to_kn(total),
+    })
+}
