@@ -269,6 +269,55 @@ enum SsmlpStatus
      */
     SSMLP_STATUS_INVALID_COUNT = -33,
     /*
+     An offset height is not finite or not strictly increasing within its station.
+     */
+    SSMLP_STATUS_INVALID_OFFSET_HEIGHT = -34,
+    /*
+     An offset half-breadth is negative or not finite.
+     */
+    SSMLP_STATUS_INVALID_HALF_BREADTH = -35,
+    /*
+     The perpendiculars are not finite or the forward one is not ahead of the aft one.
+     */
+    SSMLP_STATUS_INVALID_PERPENDICULARS = -36,
+    /*
+     A draft is not finite.
+     */
+    SSMLP_STATUS_INVALID_DRAFT_VALUE = -37,
+    /*
+     A mass is not finite and > 0.
+     */
+    SSMLP_STATUS_INVALID_MASS = -38,
+    /*
+     A KG or radius of gyration is not finite and > 0.
+     */
+    SSMLP_STATUS_INVALID_CENTRE_OF_GRAVITY = -39,
+    /*
+     Unknown grounding scenario or observation kind.
+     */
+    SSMLP_STATUS_INVALID_SCENARIO = -40,
+    /*
+     A contact position is not finite or lies off the hull.
+     */
+    SSMLP_STATUS_INVALID_CONTACT_POSITION = -41,
+    /*
+     A water depth at a contact point is not finite and > 0.
+     */
+    SSMLP_STATUS_INVALID_CONTACT_DEPTH = -42,
+    /*
+     A friction coefficient, slope or soil strength is invalid.
+     */
+    SSMLP_STATUS_INVALID_FRICTION = -43,
+    /*
+     The centre of ground reaction lies outside the contact (the observations are not
+     consistent with the scenario: the paper's rule).
+     */
+    SSMLP_STATUS_REACTION_OUTSIDE_CONTACT = 4,
+    /*
+     The ship is not aground for these observations (the reaction would be negative).
+     */
+    SSMLP_STATUS_NOT_AGROUND = 5,
+    /*
      The matrix is singular to working precision (diagnostics: pivot column).
      */
     SSMLP_STATUS_SINGULAR = 1,

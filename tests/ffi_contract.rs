@@ -315,7 +315,7 @@ fn status_strings_are_static_distinct_and_never_null() {
         assert!(seen.insert(msg.clone()), "duplicate message {msg}");
         assert_eq!(SsmlpStatus::from_code(*s as i32), Some(*s));
     }
-    for code in [-1000, 4, 1000, i32::MIN, i32::MAX] {
+    for code in [-1000, 99, 1000, i32::MIN, i32::MAX] {
         let msg = unsafe { CStr::from_ptr(ssmlp_status_str(code)) };
         assert_eq!(msg.to_str().unwrap(), "unknown status");
     }
