@@ -96,6 +96,76 @@
 #define SSMLP_SOIL_FLAG_PSI_CAPPED 8
 
 /*
+ Capacity: stations per hull.
+ */
+#define SSMLP_MAX_STATIONS 64
+
+/*
+ Capacity: offset points per station.
+ */
+#define SSMLP_MAX_OFFSETS 32
+
+/*
+ Scenario: one pinnacle at `x1_m`, contact length `contact_length_m`.
+ */
+#define SSMLP_GROUNDING_PINNACLE 0
+
+/*
+ Scenario: two pinnacles at `x1_m` < `x2_m`.
+ */
+#define SSMLP_GROUNDING_TWO_PINNACLES 1
+
+/*
+ Scenario: a shelf from `x1_m` to `x2_m`.
+ */
+#define SSMLP_GROUNDING_SHELF 2
+
+/*
+ Scenario: a shelf from `x1_m` to `x2_m` penetrated by `embedment_m`.
+ */
+#define SSMLP_GROUNDING_PENETRABLE 3
+
+/*
+ Observation: drafts at the perpendiculars (lost buoyancy).
+ */
+#define SSMLP_OBSERVED_DRAFTS 0
+
+/*
+ Observation: water depths at the contact points.
+ */
+#define SSMLP_OBSERVED_DEPTHS 1
+
+/*
+ Flag: rule length outside 90–500 m (C1 extrapolated).
+ */
+#define SSMLP_RULE_FLAG_LENGTH_OUT_OF_RANGE 1
+
+/*
+ Bottom: soft mud or clay.
+ */
+#define SSMLP_BOTTOM_MUD_CLAY 0
+
+/*
+ Bottom: sand.
+ */
+#define SSMLP_BOTTOM_SAND 1
+
+/*
+ Bottom: gravel.
+ */
+#define SSMLP_BOTTOM_GRAVEL 2
+
+/*
+ Bottom: coral (soft rock).
+ */
+#define SSMLP_BOTTOM_CORAL 3
+
+/*
+ Bottom: rock.
+ */
+#define SSMLP_BOTTOM_ROCK 4
+
+/*
  International foot, m.
  */
 #define SSMLP_FOOT_M 0.3048
@@ -570,6 +640,353 @@ typedef struct {
     SsmlpComplex m[6][6];
 } SsmlpMat6;
 
+/*
+ A hull: stations with offsets (half-breadth `y_m` against height `z_m` above the baseline),
+ perpendiculars and depth, SI. Plain data; fill it or use `ssmlp_hull_box` /
+ `ssmlp_hull_from_arrays`.
+ */
+typedef struct {
+    /*
+     Stations used (2 ..= SSMLP_MAX_STATIONS).
+     */
+    uint32_t n_stations;
+    /*
+     Offset points used at each station (2 ..= SSMLP_MAX_OFFSETS).
+     */
+    uint32_t n_points[SSMLP_MAX_STATIONS];
+    /*
+     Station positions, m, strictly increasing.
+     */
+    double x_m[SSMLP_MAX_STATIONS];
+    /*
+     Heights above the baseline, m, strictly increasing per station.
+     */
+    double z_m[SSMLP_MAX_STATIONS][SSMLP_MAX_OFFSETS];
+    /*
+     Half-breadths, m.
+     */
+    double y_m[SSMLP_MAX_STATIONS][SSMLP_MAX_OFFSETS];
+    /*
+     Aft perpendicular, m.
+     */
+    double x_ap_m;
+    /*
+     Forward perpendicular, m.
+     */
+    double x_fp_m;
+    /*
+     Depth, m.
+     */
+    double depth_m;
+} SsmlpHull;
+
+/*
+ Hydrostatic particulars at a straight waterline (SI, plus TPI and MT1 in the salvor's
+ units as their names say).
+ */
+typedef struct {
+    /*
+     Draft at the aft perpendicular, m.
+     */
+    double draft_aft_m;
+    /*
+     Draft at the forward perpendicular, m.
+     */
+    double draft_fwd_m;
+    /*
+     Displaced volume, m³.
+     */
+    double volume_m3;
+    /*
+     Displacement (mass), kg.
+     */
+    double displacement_kg;
+    /*
+     LCB, m.
+     */
+    double lcb_m;
+    /*
+     VCB above the baseline, m.
+     */
+    double vcb_m;
+    /*
+     Waterplane area, m².
+     */
+    double waterplane_area_m2;
+    /*
+     LCF, m.
+     */
+    double lcf_m;
+    /*
+     Transverse waterplane inertia, m⁴.
+     */
+    double i_t_m4;
+    /*
+     Longitudinal waterplane inertia about the LCF, m⁴.
+     */
+    double i_l_m4;
+    /*
+     KM transverse, m.
+     */
+    double km_t_m;
+    /*
+     KM longitudinal, m.
+     */
+    double km_l_m;
+    /*
+     Tons per inch, LT/in.
+     */
+    double tpi_lt_per_in;
+    /*
+     Moment to trim one inch from BM_L, LT·ft/in.
+     */
+    double mt1_lt_ft_per_in;
+} SsmlpHydrostatics;
+
+/*
+ Mass along the hull per interval between stations, KG and radii of gyration.
+ */
+typedef struct {
+    /*
+     Mass per unit length in interval i (stations i to i+1), kg/m.
+     */
+    double mass_per_length_kg_m[SSMLP_MAX_STATIONS];
+    /*
+     KG above the baseline, m.
+     */
+    double kg_m;
+    /*
+     Radius of gyration in roll, m.
+     */
+    double gyradius_roll_m;
+    /*
+     Radius of gyration in pitch, m.
+     */
+    double gyradius_pitch_m;
+    /*
+     Radius of gyration in yaw, m.
+     */
+    double gyradius_yaw_m;
+} SsmlpLoading;
+
+/*
+ A grounding: scenario, observation, contact geometry.
+ */
+typedef struct {
+    /*
+     `SSMLP_GROUNDING_*`.
+     */
+    int32_t scenario;
+    /*
+     `SSMLP_OBSERVED_*`.
+     */
+    int32_t observation;
+    /*
+     Pinnacle position, or the aft pinnacle / aft end of the shelf, m.
+     */
+    double x1_m;
+    /*
+     Forward pinnacle / forward end of the shelf, m (unused for one pinnacle).
+     */
+    double x2_m;
+    /*
+     Contact length along the ship of a pinnacle, m.
+     */
+    double contact_length_m;
+    /*
+     Contact breadth for the soil patch, m (0: the hull's bottom breadth).
+     */
+    double contact_breadth_m;
+    /*
+     Embedment of a penetrable shelf, m.
+     */
+    double embedment_m;
+    /*
+     Observed draft at the aft perpendicular, m (drafts).
+     */
+    double draft_aft_m;
+    /*
+     Observed draft at the forward perpendicular, m (drafts).
+     */
+    double draft_fwd_m;
+    /*
+     Water depth at the first contact point, m (depths).
+     */
+    double depth1_m;
+    /*
+     Water depth at the second contact point, m (depths).
+     */
+    double depth2_m;
+} SsmlpGrounding;
+
+/*
+ The grounded equilibrium.
+ */
+typedef struct {
+    /*
+     Hydrostatics at the grounded waterline.
+     */
+    SsmlpHydrostatics hydro;
+    /*
+     Weight, N.
+     */
+    double weight_n;
+    /*
+     LCG, m.
+     */
+    double lcg_m;
+    /*
+     Ground reaction, N.
+     */
+    double reaction_n;
+    /*
+     Centre of the reaction, m.
+     */
+    double reaction_x_m;
+    /*
+     Point loads of the distribution: positions, m.
+     */
+    double point_x_m[2];
+    /*
+     Point loads of the distribution: forces, N (two pinnacles: the lever rule).
+     */
+    double point_n[2];
+    /*
+     Line load of the distribution: from, to (m), and values there (N/m).
+     */
+    double line_x0_m;
+    /*
+     End of the line load, m.
+     */
+    double line_x1_m;
+    /*
+     Line load at its start, N/m.
+     */
+    double line_q0_n_m;
+    /*
+     Line load at its end, N/m.
+     */
+    double line_q1_n_m;
+    /*
+     Contact patch for the soil model: length along the ship, m.
+     */
+    double patch_length_m;
+    /*
+     Contact breadth, m.
+     */
+    double patch_breadth_m;
+    /*
+     Embedment, m.
+     */
+    double patch_embedment_m;
+    /*
+     Patch base centre, x, m.
+     */
+    double patch_x_m;
+    /*
+     Patch base height above the baseline, m.
+     */
+    double patch_z_m;
+    /*
+     Newton iterations (0 when the waterline was given).
+     */
+    uint32_t iterations;
+    /*
+     Final moment residual relative to W·Lpp.
+     */
+    double residual;
+} SsmlpEquilibrium;
+
+/*
+ IACS UR S11 / ABS rule bending moments, N·m (hogging positive).
+ */
+typedef struct {
+    /*
+     Wave coefficient C1.
+     */
+    double c1;
+    /*
+     Wave hogging moment, N·m.
+     */
+    double wave_hog_nm;
+    /*
+     Wave sagging moment, N·m.
+     */
+    double wave_sag_nm;
+    /*
+     Design still-water hogging moment, N·m.
+     */
+    double still_water_hog_nm;
+    /*
+     Design still-water sagging moment, N·m.
+     */
+    double still_water_sag_nm;
+    /*
+     `SSMLP_RULE_FLAG_LENGTH_OUT_OF_RANGE` when L is outside 90–500 m.
+     */
+    uint32_t flags;
+} SsmlpRuleBending;
+
+/*
+ Stability aground.
+ */
+typedef struct {
+    /*
+     Virtual KG, m.
+     */
+    double kg_virtual_m;
+    /*
+     Virtual GM (R as weight removed at the keel), m.
+     */
+    double gm_virtual_m;
+    /*
+     Virtual GM (loss of KM), m.
+     */
+    double gm_virtual_km_m;
+    /*
+     Righting moment per radian, N·m.
+     */
+    double righting_per_rad_nm;
+} SsmlpStabilityAground;
+
+/*
+ Freeing force.
+ */
+typedef struct {
+    /*
+     Friction coefficient used.
+     */
+    double mu;
+    /*
+     Friction part, N.
+     */
+    double friction_n;
+    /*
+     Slope part, N.
+     */
+    double slope_n;
+    /*
+     Adhesion part s_u·A, N.
+     */
+    double adhesion_n;
+    /*
+     Total, N.
+     */
+    double total_n;
+    /*
+     Total, long tons force.
+     */
+    double total_lt;
+    /*
+     Total, short tons force.
+     */
+    double total_short_tons;
+    /*
+     Total, kN.
+     */
+    double total_kn;
+} SsmlpFreeingForce;
+
 #ifdef __cplusplus
 extern "C" {
 #endif // __cplusplus
@@ -692,10 +1109,149 @@ SsmlpStatus ssmlp_lu6_solve(const SsmlpMat6 *a, const SsmlpComplex *b, SsmlpComp
 SsmlpStatus ssmlp_lu6_solve_many(const SsmlpMat6 *a, const SsmlpComplex *b, size_t n_rhs, SsmlpComplex *x, double *rcond, SsmlpDiagnostics *diag);
 
 /*
+ A box barge of length × breadth × depth with `n_stations` equally spaced stations from
+ −L/2 (AP) to +L/2 (FP), datum midships.
+
+ # Safety
+ `out` must be NULL or writable.
+ */
+SsmlpStatus ssmlp_hull_box(double length_m, double breadth_m, double depth_m, uint32_t n_stations, SsmlpHull *out);
+
+/*
+ A hull from plain arrays: `n_stations` positions `x_m`; station i has `n_points[i]`
+ offsets, stored consecutively in `z_m` and `y_m` (station 0's first). Validates.
+
+ # Safety
+ Arrays NULL or valid for the stated reads; `out`, `diag` NULL or writable.
+ */
+SsmlpStatus ssmlp_hull_from_arrays(const double *x_m, const uint32_t *n_points, size_t n_stations, const double *z_m, const double *y_m, double x_ap_m, double x_fp_m, double depth_m, SsmlpHull *out, SsmlpDiagnostics *diag);
+
+/*
+ Hydrostatics at drafts `draft_aft_m`, `draft_fwd_m` at the perpendiculars.
+
+ # Safety
+ Inputs NULL or readable; `out` NULL or writable.
+ */
+SsmlpStatus ssmlp_hydrostatics(const SsmlpHull *hull, const SsmlpEnvironment *env, double draft_aft_m, double draft_fwd_m, SsmlpHydrostatics *out);
+
+/*
+ A loading whose weight equals the free-floating displacement at the drafts, spread
+ uniformly (`uniform` ≠ 0) or with the buoyancy; KG and radii of gyration as given.
+
+ # Safety
+ Inputs NULL or readable; `out` NULL or writable.
+ */
+SsmlpStatus ssmlp_loading_displacement(const SsmlpHull *hull, const SsmlpEnvironment *env, double draft_aft_m, double draft_fwd_m, int32_t uniform, double kg_m, const double *gyradius_m, SsmlpLoading *out);
+
+/*
+ `mass_kg` spread uniformly from the first to the last station, KG and radii as given
+ (`gyradius_m[3]`: roll, pitch, yaw).
+
+ # Safety
+ Inputs NULL or readable; `out` NULL or writable.
+ */
+SsmlpStatus ssmlp_loading_uniform(const SsmlpHull *hull, double mass_kg, double kg_m, const double *gyradius_m, SsmlpLoading *out);
+
+/*
+ `*out` = `*input` with `mass_kg` (negative removes) spread over [x_start_m, x_end_m];
+ `out` may equal `input`.
+
+ # Safety
+ Inputs NULL or readable; `out` NULL or writable.
+ */
+SsmlpStatus ssmlp_loading_add_item(const SsmlpHull *hull, const SsmlpLoading *input, double mass_kg, double x_start_m, double x_end_m, SsmlpLoading *out);
+
+/*
+ The grounded equilibrium: ground reaction, its centre and distribution, the grounded
+ waterline and the contact patch. `SSMLP_STATUS_REACTION_OUTSIDE_CONTACT` when the
+ observations put the centre of reaction outside the contact; `SSMLP_STATUS_NOT_AGROUND`
+ when the reaction would be negative.
+
+ # Safety
+ Inputs NULL or readable; `out`, `diag` NULL or writable.
+ */
+SsmlpStatus ssmlp_ground_equilibrium(const SsmlpHull *hull, const SsmlpLoading *loading, const SsmlpEnvironment *env, const SsmlpGrounding *grounding, SsmlpEquilibrium *out, SsmlpDiagnostics *diag);
+
+/*
+ Still-water shear (N) and bending moment (N·m, hogging positive) at every station of the
+ grounded ship. `capacity` entries in each output; `*out_len` = stations (also on
+ `SSMLP_STATUS_BUFFER_TOO_SMALL`). Optional `closure` (may be NULL) receives the shear and
+ moment left at the bow relative to W and W·Lpp.
+
+ # Safety
+ Inputs NULL or readable; outputs NULL or valid for `capacity` writes; `out_len`,
+ `closure` (2 doubles) NULL or writable.
+ */
+SsmlpStatus ssmlp_still_water_loads(const SsmlpHull *hull, const SsmlpLoading *loading, const SsmlpEnvironment *env, const SsmlpEquilibrium *equilibrium, double *shear_n, double *moment_nm, size_t capacity, size_t *out_len, double *closure);
+
+/*
+ IACS UR S11 / ABS rule bending moments for length, breadth (m) and block coefficient.
+
+ # Safety
+ `out` NULL or writable.
+ */
+SsmlpStatus ssmlp_rule_bending(double length_m, double breadth_m, double block_coefficient, SsmlpRuleBending *out);
+
+/*
+ Paik & Pedersen's static grounding moment at every station (N·m) for a vertical
+ displacement `z_m` of the point `x_g_m`, hull at drafts (t_a, t_f); `stiffness_n_m` and
+ `reaction_n` may be NULL.
+
+ # Safety
+ Inputs NULL or readable; `moment_nm` NULL or valid for `capacity` writes; the rest NULL or
+ writable.
+ */
+SsmlpStatus ssmlp_paik_pedersen(const SsmlpHull *hull, const SsmlpEnvironment *env, double draft_aft_m, double draft_fwd_m, double x_g_m, double z_m, double *moment_nm, size_t capacity, size_t *out_len, double *reaction_n);
+
+/*
+ The ground reaction (N) after each water-level change `rise_m[i]` (rise positive) from the
+ grounded state, contact held; levels at or above the refloat rise give 0. Optional
+ `refloat_rise_m` (may be NULL) receives the rise at which the ship floats free.
+
+ # Safety
+ Inputs NULL or readable (`rise_m` for `n` reads); `reaction_n` NULL or valid for `n`
+ writes; `refloat_rise_m`, `diag` NULL or writable.
+ */
+SsmlpStatus ssmlp_tide_reaction(const SsmlpHull *hull, const SsmlpLoading *loading, const SsmlpEnvironment *env, const SsmlpGrounding *grounding, const double *rise_m, size_t n, double *reaction_n, double *refloat_rise_m, SsmlpDiagnostics *diag);
+
+/*
+ Change of the ground reaction (N, positive = grows) when `mass_kg` is removed at `x_m`,
+ contact held; `neutral_x_m` (may be NULL) receives the neutral loading point of a single
+ contact (exact hydrostatics, x_F − I_L/(A_w d)).
+
+ # Safety
+ Inputs NULL or readable; outputs NULL or writable.
+ */
+SsmlpStatus ssmlp_lightering_change(const SsmlpHull *hull, const SsmlpLoading *loading, const SsmlpEnvironment *env, const SsmlpGrounding *grounding, double mass_kg, double x_m, double *delta_reaction_n, double *neutral_x_m);
+
+/*
+ Stability aground of an equilibrium for a KG (m).
+
+ # Safety
+ `equilibrium` NULL or readable; `out` NULL or writable.
+ */
+SsmlpStatus ssmlp_stability_aground(const SsmlpEquilibrium *equilibrium, double kg_m, SsmlpStabilityAground *out);
+
+/*
+ Freeing force μR + R sin β + s_u A for a reaction (N) on a bottom (`SSMLP_BOTTOM_*`); `mu`
+ ≤ 0 takes the bottom's typical value (overridable defaults, statics.md §2.7).
+
+ # Safety
+ `out` NULL or writable.
+ */
+SsmlpStatus ssmlp_freeing_force(double reaction_n, int32_t bottom, double mu, double slope_rad, double undrained_shear_strength_pa, double contact_area_m2, SsmlpFreeingForce *out);
+
+/*
  A static, NUL-terminated description of `status`; never NULL; unknown codes give
  "unknown status".
  */
 const char *ssmlp_status_str(int32_t status);
+
+/*
+ The C name of a status (`"SSMLP_STATUS_OK"`, …), static and never NULL; unknown codes
+ give "SSMLP_STATUS_UNKNOWN".
+ */
+const char *ssmlp_status_name(int32_t status);
 
 /*
  The loaded library's ABI version, `(major << 16) | minor`: compare with

@@ -167,3 +167,63 @@ fn section_coefficients_example_matches_the_core() {
     assert_eq!(bad["arg_index"], "2");
     assert!(bad["message"].contains("shape.draft_m"));
 }
+
+/// `c-examples/barge_aground.c`: the paper's barge on the 10 ft bow shelf for the Table 2
+/// drafts. Rows 2–3 give R within 3 % of 162 and 247 LT (statics.md §5.1, the tolerance it
+/// gives); row 1's printed drafts put the centre of its small reaction off the shelf, which
+/// the paper's rule refuses (statics.md §5.1 finds row 1 inconsistent too). The loads close,
+/// and the maximum moment matches the box closed form of Paik & Pedersen for a point load at
+/// the computed centre (statics.md §3, within 3 %: the shelf spreads the load).
+#[test]
+fn barge_aground_example_reproduces_table2() {
+    let out = run_c_example_checked("barge_aground.c");
+    let lines: Vec<_> = out.lines().map(fields).collect();
+    let row = |n: &str, key: &str| {
+        lines
+            .iter()
+            .find(|m| m.get("row").map(String::as_str) == Some(n) && m.contains_key(key))
+            .unwrap_or_else(|| panic!("no row {n} with {key}"))
+            .clone()
+    };
+    assert_eq!(
+        row("1", "status")["status"],
+        "SSMLP_STATUS_REACTION_OUTSIDE_CONTACT"
+    );
+    let l = 177.15;
+    for (n, want) in [("2", 162.0), ("3", 247.0)] {
+        let r = row(n, "status");
+        assert_eq!(r["status"], "SSMLP_STATUS_OK");
+        let reaction = num(&r, "reaction_lt");
+        assert!(
+            (reaction / want - 1.0).abs() <= 0.03,
+            "row {n}: {reaction} LT"
+        );
+        let x = num(&r, "centre_ft");
+        assert!(
+            (78.575..=88.575).contains(&x),
+            "row {n}: centre {x} ft off the shelf"
+        );
+        let m = row(n, "midships_bm_lt_ft");
+        assert!(num(&m, "closure_shear").abs() < 1e-9 && num(&m, "closure_moment").abs() < 1e-9);
+        // Box closed form, point load at a = (x + L/2)/L: M(ξ)/(RL) = ξ²/2 + (a − ½)(2ξ³ − 3ξ²) − (ξ − a)⁺.
+        let a = (x + 0.5 * l) / l;
+        let pp = |xi: f64| {
+            xi * xi / 2.0 + (a - 0.5) * (2.0 * xi.powi(3) - 3.0 * xi * xi) - (xi - a).max(0.0)
+        };
+        let max_pp = (0..=4000)
+            .map(|i| pp(i as f64 / 4000.0))
+            .fold(0.0f64, |m, v| if v.abs() > m.abs() { v } else { m });
+        let max_bm = num(&m, "max_bm_lt_ft");
+        assert!(
+            (max_bm / (max_pp * reaction * l) - 1.0).abs() < 0.03,
+            "row {n}: {max_bm} vs {}",
+            max_pp * reaction * l
+        );
+        let mid = num(&m, "midships_bm_lt_ft");
+        assert!(
+            (mid / (pp(0.5) * reaction * l) - 1.0).abs() < 0.03,
+            "row {n}: midships {mid}"
+        );
+        assert!(max_bm < 0.0, "grounded at the bow: sagging");
+    }
+}

@@ -2,6 +2,9 @@
 //! `ffi/` (abi.md §2 item 7, rustls-ffi's `ensure-header-updated`). Set `SSMLP_BLESS=1` to
 //! rewrite it.
 
+// The status-name test calls the C function with valid codes only.
+#![allow(clippy::undocumented_unsafe_blocks)]
+
 use std::path::Path;
 
 #[test]
@@ -40,5 +43,24 @@ fn exported_names_fit_fortran_identifiers() {
         if word.starts_with("ssmlp_") || word.starts_with("Ssmlp") {
             assert!(word.len() <= 31, "{word} is {} characters", word.len());
         }
+    }
+}
+
+#[test]
+fn status_names_match_the_header() {
+    // ssmlp_status_name is written by hand: every name must be the header's for that value.
+    let header = std::fs::read_to_string(
+        Path::new(env!("CARGO_MANIFEST_DIR"))
+            .join("include")
+            .join("ssmlp.h"),
+    )
+    .expect("header");
+    for s in ssmlp_ffi::SsmlpStatus::all() {
+        let name = unsafe { std::ffi::CStr::from_ptr(ssmlp_ffi::ssmlp_status_name(*s as i32)) }
+            .to_str()
+            .unwrap()
+            .to_owned();
+        let line = format!("{name} = {},", *s as i32);
+        assert!(header.contains(&line), "header lacks `{line}`");
     }
 }

@@ -192,8 +192,17 @@ impl Hull {
             }
             h.x[i] = xi;
             h.n_points[i] = np;
-            h.z[i][..np].copy_from_slice(&z[k..k + np]);
-            h.y[i][..np].copy_from_slice(&y[k..k + np]);
+            let (Some(zs), Some(ys)) = (z.get(k..k + np), y.get(k..k + np)) else {
+                return Err(Error::invalid(Field::Count, total as f64));
+            };
+            for ((hz, hy), (zv, yv)) in h.z[i]
+                .iter_mut()
+                .zip(h.y[i].iter_mut())
+                .zip(zs.iter().zip(ys))
+            {
+                *hz = *zv;
+                *hy = *yv;
+            }
             k += np;
         }
         h.x_ap = x_ap;
@@ -209,15 +218,17 @@ impl Hull {
         if !(2..=MAX_STATIONS).contains(&n) {
             return Err(Error::invalid(Field::Count, n as f64));
         }
-        for i in 0..n {
+        let mut prev = f64::NEG_INFINITY;
+        for i in 0..n.min(MAX_STATIONS) {
             let x = self.x[i];
-            if !x.is_finite() || (i > 0 && x <= self.x[i - 1]) {
+            if !x.is_finite() || x <= prev {
                 return Err(Error::Invalid {
                     field: Field::StationPosition,
                     index: i as u32,
                     value: x,
                 });
             }
+            prev = x;
             let np = self.n_points[i];
             if !(2..=MAX_OFFSETS).contains(&np) {
                 return Err(Error::Invalid {
@@ -226,15 +237,17 @@ impl Hull {
                     value: np as f64,
                 });
             }
-            for j in 0..np {
+            let mut zprev = f64::NEG_INFINITY;
+            for j in 0..np.min(MAX_OFFSETS) {
                 let (z, y) = (self.z[i][j], self.y[i][j]);
-                if !z.is_finite() || (j > 0 && z <= self.z[i][j - 1]) {
+                if !z.is_finite() || z <= zprev {
                     return Err(Error::Invalid {
                         field: Field::OffsetHeight,
                         index: (i * MAX_OFFSETS + j) as u32,
                         value: z,
                     });
                 }
+                zprev = z;
                 if !(y.is_finite() && y >= 0.0) {
                     return Err(Error::Invalid {
                         field: Field::HalfBreadth,
@@ -270,16 +283,19 @@ impl Hull {
     /// top point; 0 below the keel).
     pub fn half_breadth(&self, i: usize, z: f64) -> f64 {
         let (zs, ys) = self.offsets(i);
-        if zs.is_empty() || z < zs[0] {
+        let (Some(&z0), Some(&y_top)) = (zs.first(), ys.last()) else {
+            return 0.0;
+        };
+        if z < z0 {
             return 0.0;
         }
-        for j in 1..zs.len() {
-            if z <= zs[j] {
-                let t = (z - zs[j - 1]) / (zs[j] - zs[j - 1]);
-                return ys[j - 1] + t * (ys[j] - ys[j - 1]);
+        for (zw, yw) in zs.windows(2).zip(ys.windows(2)) {
+            if z <= zw[1] {
+                let t = (z - zw[0]) / (zw[1] - zw[0]);
+                return yw[0] + t * (yw[1] - yw[0]);
             }
         }
-        ys[ys.len() - 1]
+        y_top
     }
 
     fn offsets(&self, i: usize) -> (&[f64], &[f64]) {
@@ -288,22 +304,33 @@ impl Hull {
         (&self.z[i][..np], &self.y[i][..np])
     }
 
+    /// Consecutive station pairs (x_i, x_{i+1}) with their index i.
+    pub fn intervals(&self) -> impl Iterator<Item = (usize, f64, f64)> + '_ {
+        self.stations()
+            .windows(2)
+            .enumerate()
+            .map(|(i, w)| (i, w[0], w[1]))
+    }
+
     /// Section `i` cut at waterline height `zw` above the baseline: beam, draft, area and the
     /// area's centroid, exact for the piecewise-linear offsets. A station wholly out of the
     /// water gives zeros; one partly out gives its immersed part.
     pub fn section(&self, i: usize, zw: f64) -> SectionCut {
         let (zs, ys) = self.offsets(i);
-        if zs.is_empty() || zw <= zs[0] {
+        let (Some(&z0), Some(&top), Some(&y_top)) = (zs.first(), zs.last(), ys.last()) else {
+            return SectionCut::default();
+        };
+        if zw <= z0 {
             return SectionCut::default();
         }
         let (mut area, mut moment) = (0.0, 0.0);
-        for j in 1..zs.len() {
-            let (za, ya) = (zs[j - 1], ys[j - 1]);
+        for (zp, yp) in zs.windows(2).zip(ys.windows(2)) {
+            let (za, ya) = (zp[0], yp[0]);
             if za >= zw {
                 break;
             }
-            let (zb, yb) = if zs[j] <= zw {
-                (zs[j], ys[j])
+            let (zb, yb) = if zp[1] <= zw {
+                (zp[1], yp[1])
             } else {
                 (zw, self.half_breadth(i, zw))
             };
@@ -312,16 +339,14 @@ impl Hull {
             area += dz * (ya + yb);
             moment += dz * (ya * (2.0 * za + zb) + yb * (za + 2.0 * zb)) / 3.0;
         }
-        let top = zs[zs.len() - 1];
         if zw > top {
             // Wall-sided above the last offset point.
-            let y = ys[ys.len() - 1];
-            area += 2.0 * y * (zw - top);
-            moment += y * (zw * zw - top * top);
+            area += 2.0 * y_top * (zw - top);
+            moment += y_top * (zw * zw - top * top);
         }
         SectionCut {
             beam: 2.0 * self.half_breadth(i, zw),
-            draft: zw - zs[0],
+            draft: zw - z0,
             area,
             z_centroid: if area > 0.0 { moment / area } else { 0.0 },
         }
@@ -342,10 +367,8 @@ impl Hull {
         env.validate()?;
         crate::error::finite(Field::Draft, t_a)?;
         crate::error::finite(Field::Draft, t_f)?;
-        let n = self.n_stations;
         let mut s = [0.0f64; 7]; // ∇, ∇x, ∇z, Aw, Aw x, ∫b³/12, ∫b x²
-        for i in 0..n.saturating_sub(1) {
-            let (x0, x1) = (self.x[i], self.x[i + 1]);
+        for (i, x0, x1) in self.intervals() {
             let (c0, c1) = (
                 self.section_at(i, t_a, t_f),
                 self.section_at(i + 1, t_a, t_f),

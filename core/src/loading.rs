@@ -9,6 +9,12 @@ use crate::environment::Environment;
 use crate::error::{finite, positive, Error, Field, Result};
 use crate::hull::{Hull, MAX_STATIONS};
 
+/// Length from the first to the last station.
+fn span(hull: &Hull) -> f64 {
+    let xs = hull.stations();
+    xs.last().copied().unwrap_or(0.0) - xs.first().copied().unwrap_or(0.0)
+}
+
 /// Mass distribution and inertia of the ship.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct Loading {
@@ -34,10 +40,13 @@ impl Loading {
     pub fn uniform(hull: &Hull, mass: f64, kg: f64, gyradius: [f64; 3]) -> Result<Loading> {
         hull.validate()?;
         positive(Field::Mass, mass)?;
-        let xs = hull.stations();
-        let len = xs[xs.len() - 1] - xs[0];
+        let len = span(hull);
         let mut l = Loading::empty(kg, gyradius);
-        for w in l.mass_per_length.iter_mut().take(xs.len() - 1) {
+        for w in l
+            .mass_per_length
+            .iter_mut()
+            .take(hull.stations().len().saturating_sub(1))
+        {
             *w = mass / len;
         }
         l.validate(hull)?;
@@ -62,13 +71,12 @@ impl Loading {
             return Loading::uniform(hull, h.displacement, kg, gyradius);
         }
         let mut l = Loading::empty(kg, gyradius);
-        let n = hull.n_stations;
-        for i in 0..n - 1 {
+        for ((i, _, _), w) in hull.intervals().zip(l.mass_per_length.iter_mut()) {
             let (a0, a1) = (
                 hull.section_at(i, t_a, t_f).area,
                 hull.section_at(i + 1, t_a, t_f).area,
             );
-            l.mass_per_length[i] = env.water_density_kg_m3 * 0.5 * (a0 + a1);
+            *w = env.water_density_kg_m3 * 0.5 * (a0 + a1);
         }
         l.validate(hull)?;
         Ok(l)
@@ -80,17 +88,21 @@ impl Loading {
     pub fn add_item(&mut self, hull: &Hull, mass: f64, x_start: f64, x_end: f64) -> Result<()> {
         finite(Field::Mass, mass)?;
         let xs = hull.stations();
+        let (lo, hi) = (
+            xs.first().copied().unwrap_or(0.0),
+            xs.last().copied().unwrap_or(0.0),
+        );
         if !(x_start.is_finite() && x_end.is_finite() && x_end > x_start)
-            || x_start < xs[0]
-            || x_end > xs[xs.len() - 1]
+            || x_start < lo
+            || x_end > hi
         {
             return Err(Error::invalid(Field::ContactPosition, x_start));
         }
         let q = mass / (x_end - x_start);
-        for i in 0..xs.len() - 1 {
-            let overlap = f64::min(x_end, xs[i + 1]) - f64::max(x_start, xs[i]);
+        for ((_, x0, x1), w) in hull.intervals().zip(self.mass_per_length.iter_mut()) {
+            let overlap = f64::min(x_end, x1) - f64::max(x_start, x0);
             if overlap > 0.0 {
-                self.mass_per_length[i] += q * overlap / (xs[i + 1] - xs[i]);
+                *w += q * overlap / (x1 - x0);
             }
         }
         Ok(())
@@ -122,21 +134,21 @@ impl Loading {
 
     /// Total mass, kg.
     pub fn total_mass(&self, hull: &Hull) -> f64 {
-        let xs = hull.stations();
-        (0..xs.len().saturating_sub(1))
-            .map(|i| self.mass_per_length[i] * (xs[i + 1] - xs[i]))
+        hull.intervals()
+            .zip(self.mass_per_length.iter())
+            .map(|((_, x0, x1), w)| w * (x1 - x0))
             .sum()
     }
 
     /// Longitudinal centre of gravity, m (x datum).
     pub fn lcg(&self, hull: &Hull) -> f64 {
-        let xs = hull.stations();
         let m: f64 = self.total_mass(hull);
         if m <= 0.0 {
             return 0.0;
         }
-        (0..xs.len().saturating_sub(1))
-            .map(|i| self.mass_per_length[i] * (xs[i + 1] - xs[i]) * 0.5 * (xs[i] + xs[i + 1]))
+        hull.intervals()
+            .zip(self.mass_per_length.iter())
+            .map(|((_, x0, x1), w)| w * (x1 - x0) * 0.5 * (x0 + x1))
             .sum::<f64>()
             / m
     }

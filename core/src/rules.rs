@@ -103,9 +103,9 @@ pub fn paik_pedersen(
     let w0 = r / (rho_g * h.waterplane_area);
     let theta = r * d / (rho_g * h.i_l);
     let mut lin = [0.0; MAX_STATIONS];
-    for i in 0..hull.n_stations {
+    for (i, (l, x)) in lin.iter_mut().zip(hull.stations()).enumerate() {
         let b = hull.section_at(i, t_a, t_f).beam;
-        lin[i] = -rho_g * b * (w0 + theta * (hull.x[i] - h.lcf));
+        *l = -rho_g * b * (w0 + theta * (x - h.lcf));
     }
     let con = [0.0; MAX_STATIONS];
     Ok((

@@ -275,6 +275,57 @@ impl SsmlpStatus {
         &ALL
     }
 
+    /// The C name of the status (`SSMLP_STATUS_…`), as in the header.
+    pub const fn name(self) -> &'static core::ffi::CStr {
+        match self {
+            SsmlpStatus::Ok => c"SSMLP_STATUS_OK",
+            SsmlpStatus::NullArgument => c"SSMLP_STATUS_NULL_ARGUMENT",
+            SsmlpStatus::InvalidArgument => c"SSMLP_STATUS_INVALID_ARGUMENT",
+            SsmlpStatus::BufferTooSmall => c"SSMLP_STATUS_BUFFER_TOO_SMALL",
+            SsmlpStatus::VersionMismatch => c"SSMLP_STATUS_VERSION_MISMATCH",
+            SsmlpStatus::Unsupported => c"SSMLP_STATUS_UNSUPPORTED",
+            SsmlpStatus::InvalidShearModulus => c"SSMLP_STATUS_INVALID_SHEAR_MODULUS",
+            SsmlpStatus::InvalidPoissonRatio => c"SSMLP_STATUS_INVALID_POISSON_RATIO",
+            SsmlpStatus::InvalidSoilDensity => c"SSMLP_STATUS_INVALID_SOIL_DENSITY",
+            SsmlpStatus::InvalidHystereticDamping => c"SSMLP_STATUS_INVALID_HYSTERETIC_DAMPING",
+            SsmlpStatus::InvalidSoilKind => c"SSMLP_STATUS_INVALID_SOIL_KIND",
+            SsmlpStatus::InvalidPatchLength => c"SSMLP_STATUS_INVALID_PATCH_LENGTH",
+            SsmlpStatus::InvalidPatchBreadth => c"SSMLP_STATUS_INVALID_PATCH_BREADTH",
+            SsmlpStatus::InvalidEmbedment => c"SSMLP_STATUS_INVALID_EMBEDMENT",
+            SsmlpStatus::InvalidPatchPosition => c"SSMLP_STATUS_INVALID_PATCH_POSITION",
+            SsmlpStatus::InvalidFrequency => c"SSMLP_STATUS_INVALID_FREQUENCY",
+            SsmlpStatus::InvalidWaterDensity => c"SSMLP_STATUS_INVALID_WATER_DENSITY",
+            SsmlpStatus::InvalidGravity => c"SSMLP_STATUS_INVALID_GRAVITY",
+            SsmlpStatus::InvalidWaterDepth => c"SSMLP_STATUS_INVALID_WATER_DEPTH",
+            SsmlpStatus::InvalidBeam => c"SSMLP_STATUS_INVALID_BEAM",
+            SsmlpStatus::InvalidDraft => c"SSMLP_STATUS_INVALID_DRAFT",
+            SsmlpStatus::InvalidArea => c"SSMLP_STATUS_INVALID_AREA",
+            SsmlpStatus::InvalidMultipoleCount => c"SSMLP_STATUS_INVALID_MULTIPOLE_COUNT",
+            SsmlpStatus::InvalidMatrix => c"SSMLP_STATUS_INVALID_MATRIX",
+            SsmlpStatus::InvalidRightHandSide => c"SSMLP_STATUS_INVALID_RIGHT_HAND_SIDE",
+            SsmlpStatus::InvalidTransferPoint => c"SSMLP_STATUS_INVALID_TRANSFER_POINT",
+            SsmlpStatus::InvalidStationPosition => c"SSMLP_STATUS_INVALID_STATION_POSITION",
+            SsmlpStatus::InvalidVolume => c"SSMLP_STATUS_INVALID_VOLUME",
+            SsmlpStatus::InvalidLength => c"SSMLP_STATUS_INVALID_LENGTH",
+            SsmlpStatus::InvalidCount => c"SSMLP_STATUS_INVALID_COUNT",
+            SsmlpStatus::InvalidOffsetHeight => c"SSMLP_STATUS_INVALID_OFFSET_HEIGHT",
+            SsmlpStatus::InvalidHalfBreadth => c"SSMLP_STATUS_INVALID_HALF_BREADTH",
+            SsmlpStatus::InvalidPerpendiculars => c"SSMLP_STATUS_INVALID_PERPENDICULARS",
+            SsmlpStatus::InvalidDraftValue => c"SSMLP_STATUS_INVALID_DRAFT_VALUE",
+            SsmlpStatus::InvalidMass => c"SSMLP_STATUS_INVALID_MASS",
+            SsmlpStatus::InvalidCentreOfGravity => c"SSMLP_STATUS_INVALID_CENTRE_OF_GRAVITY",
+            SsmlpStatus::InvalidScenario => c"SSMLP_STATUS_INVALID_SCENARIO",
+            SsmlpStatus::InvalidContactPosition => c"SSMLP_STATUS_INVALID_CONTACT_POSITION",
+            SsmlpStatus::InvalidContactDepth => c"SSMLP_STATUS_INVALID_CONTACT_DEPTH",
+            SsmlpStatus::InvalidFriction => c"SSMLP_STATUS_INVALID_FRICTION",
+            SsmlpStatus::Singular => c"SSMLP_STATUS_SINGULAR",
+            SsmlpStatus::NoConvergence => c"SSMLP_STATUS_NO_CONVERGENCE",
+            SsmlpStatus::OutOfValidityRange => c"SSMLP_STATUS_OUT_OF_VALIDITY_RANGE",
+            SsmlpStatus::ReactionOutsideContact => c"SSMLP_STATUS_REACTION_OUTSIDE_CONTACT",
+            SsmlpStatus::NotAground => c"SSMLP_STATUS_NOT_AGROUND",
+        }
+    }
+
     /// The status with this code, if any (C hands us integers, never Rust enums).
     pub fn from_code(code: i32) -> Option<SsmlpStatus> {
         ALL.iter().copied().find(|s| *s as i32 == code)
@@ -288,6 +339,16 @@ pub extern "C" fn ssmlp_status_str(status: i32) -> *const c_char {
     match SsmlpStatus::from_code(status) {
         Some(s) => s.message().as_ptr(),
         None => c"unknown status".as_ptr(),
+    }
+}
+
+/// The C name of a status (`"SSMLP_STATUS_OK"`, …), static and never NULL; unknown codes
+/// give "SSMLP_STATUS_UNKNOWN".
+#[no_mangle]
+pub extern "C" fn ssmlp_status_name(status: i32) -> *const c_char {
+    match SsmlpStatus::from_code(status) {
+        Some(s) => s.name().as_ptr(),
+        None => c"SSMLP_STATUS_UNKNOWN".as_ptr(),
     }
 }
 

@@ -138,7 +138,10 @@ impl Scenario {
 
     fn validate(&self, hull: &Hull) -> Result<()> {
         let xs = hull.stations();
-        let (lo, hi) = (xs[0], xs[xs.len() - 1]);
+        let (lo, hi) = (
+            xs.first().copied().unwrap_or(0.0),
+            xs.last().copied().unwrap_or(0.0),
+        );
         let on_hull = |x: f64| x.is_finite() && x >= lo && x <= hi;
         let (a, b) = self.contact();
         let ok = match *self {
@@ -359,16 +362,13 @@ pub fn equilibrium_for(
 
 /// Breadth of the hull bottom and the keel height at x (nearest station).
 fn bottom_at(hull: &Hull, x: f64) -> (f64, f64) {
-    let xs = hull.stations();
-    let mut best = 0;
-    for (i, xi) in xs.iter().enumerate() {
-        if (xi - x).abs() < (xs[best] - x).abs() {
-            best = i;
+    let mut best = (0, f64::INFINITY);
+    for (i, xi) in hull.stations().iter().enumerate() {
+        if (xi - x).abs() < best.1 {
+            best = (i, (xi - x).abs());
         }
     }
-    let z0 = hull.z[best][0];
-    (
-        2.0 * hull.y[best][0].max(hull.half_breadth(best, z0 + 1e-9)),
-        z0,
-    )
+    let i = best.0.min(crate::hull::MAX_STATIONS - 1);
+    let z0 = hull.z[i][0];
+    (2.0 * hull.y[i][0].max(hull.half_breadth(i, z0 + 1e-9)), z0)
 }

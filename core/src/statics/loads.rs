@@ -56,16 +56,18 @@ pub fn integrate(
     };
     let (mut v, mut m) = (0.0, 0.0);
     // Points at the first station count in the first interval.
-    for k in 0..n.saturating_sub(1) {
-        let (x0, x1) = (xs[k], xs[k + 1]);
+    for (k, x0, x1) in hull.intervals() {
+        let (Some(&l0), Some(&l1), Some(&ck)) = (lin.get(k), lin.get(k + 1), con.get(k)) else {
+            break;
+        };
         let h = x1 - x0;
         let mut iv = 0.0; // ∫ q over the interval
         let mut im = 0.0; // ∫ (x − x1) q over the interval
-        let lm = linear_moments(x0, x1, lin[k], lin[k + 1]);
+        let lm = linear_moments(x0, x1, l0, l1);
         iv += lm[0];
         im += lm[1] - x1 * lm[0];
-        iv += con[k] * h;
-        im += -0.5 * con[k] * h * h;
+        iv += ck * h;
+        im += -0.5 * ck * h * h;
         for &(xp, f) in reaction.points.iter() {
             let inside = if k == 0 {
                 xp >= x0 && xp <= x1
@@ -87,16 +89,20 @@ pub fn integrate(
         // M(x1) = M(x0) − h V(x0) + ∫ (x − x1) q over the interval.
         m = m - h * v + im;
         v += iv;
-        out.shear[k + 1] = v;
-        out.moment[k + 1] = m;
+        if let (Some(sv), Some(sm)) = (out.shear.get_mut(k + 1), out.moment.get_mut(k + 1)) {
+            *sv = v;
+            *sm = m;
+        }
     }
     let lpp = hull.lpp();
     if scale_force != 0.0 {
         out.closure_shear = v / scale_force;
         out.closure_moment = m / (scale_force * lpp);
     }
-    for i in 0..n {
-        if out.moment[i].abs() > out.moment[out.max_index].abs() {
+    let mut best = 0.0f64;
+    for (i, m) in out.moment.iter().take(n).enumerate() {
+        if m.abs() > best {
+            best = m.abs();
             out.max_index = i;
         }
     }
@@ -117,11 +123,11 @@ pub fn still_water_loads(
     let mut lin = [0.0; MAX_STATIONS];
     let mut con = [0.0; MAX_STATIONS];
     let (ta, tf) = (eq.hydro.draft_aft, eq.hydro.draft_fwd);
-    for i in 0..hull.n_stations {
-        lin[i] = rho_g * hull.section_at(i, ta, tf).area;
+    for (i, l) in lin.iter_mut().enumerate().take(hull.stations().len()) {
+        *l = rho_g * hull.section_at(i, ta, tf).area;
     }
-    for i in 0..hull.n_stations.saturating_sub(1) {
-        con[i] = -env.gravity_m_s2 * loading.mass_per_length[i];
+    for (c, w) in con.iter_mut().zip(loading.mass_per_length.iter()) {
+        *c = -env.gravity_m_s2 * w;
     }
     Ok(integrate(hull, &lin, &con, &eq.distribution, eq.weight))
 }
