@@ -45,17 +45,16 @@ int main(void) {
     g.embedment_m = 0.0;
     g.depth1_m = g.depth2_m = 0.0;
     for (row = 1; row <= 3; row++) {
+        double r_lost, x_lost;
         g.draft_fwd_m = drafts[row - 1][0] * FT;
         g.draft_aft_m = drafts[row - 1][1] * FT;
+        /* The salvor's first sum (lost buoyancy), then the scenario with its contact check. */
+        st = ssmlp_lost_buoyancy(&hull, &loading, &env, g.draft_aft_m, g.draft_fwd_m, &r_lost, &x_lost);
+        if (st != SSMLP_STATUS_OK) { fprintf(stderr, "lost buoyancy: %s\n", ssmlp_status_str(st)); return 1; }
         st = ssmlp_ground_equilibrium(&hull, &loading, &env, &g, &eq, &diag);
-        if (st == SSMLP_STATUS_OK) {
-            printf("row=%d reaction_lt=%.2f centre_ft=%.2f status=%s\n", row, eq.reaction_n / LT,
-                   eq.reaction_x_m / FT, ssmlp_status_name(st));
-        } else {
-            printf("row=%d reaction_lt=nan centre_ft=%.2f status=%s\n", row, diag.value / FT,
-                   ssmlp_status_name(st));
-            continue;
-        }
+        printf("row=%d reaction_lt=%.2f centre_ft=%.2f status=%s\n", row, r_lost / LT, x_lost / FT,
+               ssmlp_status_name(st));
+        if (st != SSMLP_STATUS_OK) continue;
         st = ssmlp_still_water_loads(&hull, &loading, &env, &eq, shear, moment, SSMLP_MAX_STATIONS,
                                      &n, closure);
         if (st != SSMLP_STATUS_OK || n != 41) { fprintf(stderr, "loads: %s\n", ssmlp_status_str(st)); return 1; }
@@ -66,6 +65,12 @@ int main(void) {
             printf("row=%d midships_bm_lt_ft=%.1f max_bm_lt_ft=%.1f max_at_ft=%.2f closure_shear=%.1e closure_moment=%.1e\n",
                    row, moment[n / 2] / LTFT, moment[imax] / LTFT, hull.x_m[imax] / FT, closure[0], closure[1]);
         }
+    }
+    {
+        SsmlpRuleBending rb;
+        st = ssmlp_rule_bending(177.15 * FT, 59.06 * FT, 1.0, &rb);
+        printf("rule status=%d wave_sag_lt_ft=%.1f wave_hog_lt_ft=%.1f length_out_of_range=%d\n", (int)st,
+               rb.wave_sag_lt_ft, rb.wave_hog_lt_ft, (rb.flags & SSMLP_RULE_FLAG_LENGTH_OUT_OF_RANGE) != 0);
     }
     return 0;
 }

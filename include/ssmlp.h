@@ -922,6 +922,22 @@ typedef struct {
      */
     double still_water_sag_nm;
     /*
+     Wave hogging moment, LT·ft.
+     */
+    double wave_hog_lt_ft;
+    /*
+     Wave sagging moment, LT·ft.
+     */
+    double wave_sag_lt_ft;
+    /*
+     Design still-water hogging moment, LT·ft.
+     */
+    double still_water_hog_lt_ft;
+    /*
+     Design still-water sagging moment, LT·ft.
+     */
+    double still_water_sag_lt_ft;
+    /*
      `SSMLP_RULE_FLAG_LENGTH_OUT_OF_RANGE` when L is outside 90–500 m.
      */
     uint32_t flags;
@@ -1171,6 +1187,15 @@ SsmlpStatus ssmlp_loading_add_item(const SsmlpHull *hull, const SsmlpLoading *in
  Inputs NULL or readable; `out`, `diag` NULL or writable.
  */
 SsmlpStatus ssmlp_ground_equilibrium(const SsmlpHull *hull, const SsmlpLoading *loading, const SsmlpEnvironment *env, const SsmlpGrounding *grounding, SsmlpEquilibrium *out, SsmlpDiagnostics *diag);
+
+/*
+ The lost-buoyancy reaction at observed drafts, before any contact check: `R = W − ρg∇` (N)
+ and its centre by moment balance (m; NaN when R = 0). R may come out negative (afloat).
+
+ # Safety
+ Inputs NULL or readable; outputs NULL or writable.
+ */
+SsmlpStatus ssmlp_lost_buoyancy(const SsmlpHull *hull, const SsmlpLoading *loading, const SsmlpEnvironment *env, double draft_aft_m, double draft_fwd_m, double *reaction_n, double *centre_x_m);
 
 /*
  Still-water shear (N) and bending moment (N·m, hogging positive) at every station of the

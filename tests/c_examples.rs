@@ -169,9 +169,10 @@ fn section_coefficients_example_matches_the_core() {
 }
 
 /// `c-examples/barge_aground.c`: the paper's barge on the 10 ft bow shelf for the Table 2
-/// drafts. Rows 2–3 give R within 3 % of 162 and 247 LT (statics.md §5.1, the tolerance it
-/// gives); row 1's printed drafts put the centre of its small reaction off the shelf, which
-/// the paper's rule refuses (statics.md §5.1 finds row 1 inconsistent too). The loads close,
+/// drafts. The lost buoyancy gives R within 3 % of 32 / 162 / 247 LT (statics.md §5.1, the
+/// tolerance it gives); row 1's printed drafts put the centre of its small reaction beyond the
+/// shelf, which the paper's rule refuses (statics.md §5.1 finds row 1 inconsistent too),
+/// and the rule value −22216 LT·ft comes with the out-of-range flag. The loads close,
 /// and the maximum moment matches the box closed form of Paik & Pedersen for a point load at
 /// the computed centre (statics.md §3, within 3 %: the shelf spreads the load).
 #[test]

@@ -10,6 +10,7 @@ use ssmlp_core::hull::{Hull, Hydrostatics, MAX_OFFSETS, MAX_STATIONS};
 use ssmlp_core::loading::Loading;
 use ssmlp_core::statics::grounding::{self, Equilibrium, Grounding, Observation, Scenario};
 use ssmlp_core::statics::{loads, salvage, Distribution};
+use ssmlp_core::units::nm_to_long_ton_ft;
 use ssmlp_core::{rules, Field};
 
 /// Capacity: stations per hull.
@@ -190,6 +191,14 @@ pub struct SsmlpRuleBending {
     pub still_water_hog_nm: f64,
     /// Design still-water sagging moment, N·m.
     pub still_water_sag_nm: f64,
+    /// Wave hogging moment, LT·ft.
+    pub wave_hog_lt_ft: f64,
+    /// Wave sagging moment, LT·ft.
+    pub wave_sag_lt_ft: f64,
+    /// Design still-water hogging moment, LT·ft.
+    pub still_water_hog_lt_ft: f64,
+    /// Design still-water sagging moment, LT·ft.
+    pub still_water_sag_lt_ft: f64,
     /// `SSMLP_RULE_FLAG_LENGTH_OUT_OF_RANGE` when L is outside 90–500 m.
     pub flags: u32,
 }
@@ -770,6 +779,44 @@ pub unsafe extern "C" fn ssmlp_ground_equilibrium(
     unsafe { finish(r, |q| q.into(), out, diag, statics_arg) }
 }
 
+/// The lost-buoyancy reaction at observed drafts, before any contact check: `R = W − ρg∇` (N)
+/// and its centre by moment balance (m; NaN when R = 0). R may come out negative (afloat).
+///
+/// # Safety
+/// Inputs NULL or readable; outputs NULL or writable.
+#[no_mangle]
+pub unsafe extern "C" fn ssmlp_lost_buoyancy(
+    hull: *const SsmlpHull,
+    loading: *const SsmlpLoading,
+    env: *const SsmlpEnvironment,
+    draft_aft_m: f64,
+    draft_fwd_m: f64,
+    reaction_n: *mut f64,
+    centre_x_m: *mut f64,
+) -> SsmlpStatus {
+    // SAFETY: forwarded contract.
+    let parts = unsafe { (hull.as_ref(), loading.as_ref(), ptr::read(env)) };
+    let (Some(h), Some(l), Some(e)) = parts else {
+        return SsmlpStatus::NullArgument;
+    };
+    if reaction_n.is_null() || centre_x_m.is_null() {
+        return SsmlpStatus::NullArgument;
+    }
+    let hull: Hull = h.into();
+    match grounding::lost_buoyancy(&hull, &l.into(), &e.into(), draft_aft_m, draft_fwd_m) {
+        Ok((r, x, _)) => {
+            // SAFETY: non-NULL, writable.
+            unsafe {
+                reaction_n.write(r);
+                centre_x_m.write(x);
+            }
+            SsmlpStatus::Ok
+        }
+        // SAFETY: no diagnostics.
+        Err(err) => unsafe { fail(err, statics_arg, core::ptr::null_mut()) },
+    }
+}
+
 /// Still-water shear (N) and bending moment (N·m, hogging positive) at every station of the
 /// grounded ship. `capacity` entries in each output; `*out_len` = stations (also on
 /// `SSMLP_STATUS_BUFFER_TOO_SMALL`). Optional `closure` (may be NULL) receives the shear and
@@ -855,6 +902,10 @@ pub unsafe extern "C" fn ssmlp_rule_bending(
         wave_sag_nm: r.wave_sag,
         still_water_hog_nm: r.still_water_hog,
         still_water_sag_nm: r.still_water_sag,
+        wave_hog_lt_ft: nm_to_long_ton_ft(r.wave_hog),
+        wave_sag_lt_ft: nm_to_long_ton_ft(r.wave_sag),
+        still_water_hog_lt_ft: nm_to_long_ton_ft(r.still_water_hog),
+        still_water_sag_lt_ft: nm_to_long_ton_ft(r.still_water_sag),
         flags: r.flags,
     };
     // SAFETY: `out` non-NULL.

@@ -262,6 +262,26 @@ pub fn free_floating(hull: &Hull, env: &Environment, w: f64, x_g: f64) -> Result
     })
 }
 
+/// The lost-buoyancy reaction at observed drafts, before any check against a contact
+/// (statics.md §2.1): `R = W − ρg∇` and `x_R = (W x_G − ρg∇ x_B)/R`, with the hydrostatics.
+/// This is the salvor's first sum; [`equilibrium`] adds the scenario and its checks.
+pub fn lost_buoyancy(
+    hull: &Hull,
+    loading: &Loading,
+    env: &Environment,
+    t_a: f64,
+    t_f: f64,
+) -> Result<(f64, f64, Hydrostatics)> {
+    hull.validate()?;
+    env.validate()?;
+    loading.validate(hull)?;
+    crate::error::finite(Field::Draft, t_a)?;
+    crate::error::finite(Field::Draft, t_f)?;
+    let w = loading.total_mass(hull) * env.gravity_m_s2;
+    let (r, m, h) = unbalance(hull, env, w, loading.lcg(hull), t_a, t_f)?;
+    Ok((r, if r != 0.0 { m / r } else { f64::NAN }, h))
+}
+
 /// The grounded equilibrium of `hull` with `loading` for `grounding`.
 pub fn equilibrium(
     hull: &Hull,
