@@ -189,7 +189,7 @@ impl Bottom {
     }
 
     /// Typical friction coefficient of a steel hull (statics.md §2.7, mid-range of the
-    /// [recalled] table: *typical values, verify and override*).
+    /// recalled table: *typical values, verify and override*).
     pub fn typical_friction(self) -> f64 {
         match self {
             Bottom::MudClay => 0.2,
