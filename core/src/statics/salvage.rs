@@ -39,33 +39,66 @@ fn shifted(
     x_g: f64,
 ) -> Result<Equilibrium> {
     let (ta, tf) = (base.hydro.draft_aft, base.hydro.draft_fwd);
-    let observation = match grounding.scenario {
-        Scenario::Pinnacle { x, .. } => {
-            let z = hull.waterline_at(x, ta, tf) + h;
-            let (a, f, _, _) = pinned_trim(hull, env, w, x_g, x, z)?;
-            Observation::Drafts { aft: a, fwd: f }
-        }
-        _ => Observation::Drafts {
-            aft: ta + h,
-            fwd: tf + h,
-        },
-    };
-    let mut eq = equilibrium_for(
-        hull,
-        env,
-        &Grounding {
-            observation,
-            ..*grounding
-        },
-        w,
-        x_g,
-    )?;
-    if let Scenario::Pinnacle { x, .. } = grounding.scenario {
-        // Solved about the pinnacle: the reaction acts there.
+    // About a single point: the keel height there is held and the trim follows.
+    let pivot = |x: f64| -> Result<Equilibrium> {
+        let z = hull.waterline_at(x, ta, tf) + h;
+        let (a, f, _, _) = pinned_trim(hull, env, w, x_g, x, z)?;
+        let observation = Observation::Drafts { aft: a, fwd: f };
+        let scenario = Scenario::Pinnacle {
+            x,
+            length: base.patch_length.max(1e-6 * hull.lpp()),
+        };
+        let mut eq = equilibrium_for(
+            hull,
+            env,
+            &Grounding {
+                scenario,
+                observation,
+                ..*grounding
+            },
+            w,
+            x_g,
+        )?;
         eq.reaction_x = x;
         eq.distribution = super::Distribution::point(x, eq.reaction);
+        Ok(eq)
+    };
+    match grounding.scenario {
+        Scenario::Pinnacle { x, .. } => {
+            let mut eq = pivot(x)?;
+            // Keep the scenario's own contact patch.
+            eq.patch_length = base.patch_length;
+            Ok(eq)
+        }
+        _ => {
+            // Both contact points held: the waterline moves parallel. When the centre of the
+            // reaction leaves the contact, the ship lifts off at one end and pivots on the
+            // other (the end nearest the centre).
+            let observation = Observation::Drafts {
+                aft: ta + h,
+                fwd: tf + h,
+            };
+            match equilibrium_for(
+                hull,
+                env,
+                &Grounding {
+                    observation,
+                    ..*grounding
+                },
+                w,
+                x_g,
+            ) {
+                Err(Error::ReactionOutsideContact { x, start, end }) => {
+                    pivot(if (x - start).abs() < (x - end).abs() {
+                        start
+                    } else {
+                        end
+                    })
+                }
+                other => other,
+            }
+        }
     }
-    Ok(eq)
 }
 
 /// The water-level rise at which the ship floats free (the reaction reaches zero): the
@@ -86,13 +119,33 @@ pub fn refloat_rise(
             [a, b]
         }
     };
-    // Keel height on the ground at each point = grounded waterline − its draft there; the
-    // ship is free when the floating waterline minus the rise reaches the keel: rise needed
-    // is (floating waterline height) − (grounded waterline height) at the point.
-    Ok(points
-        .iter()
-        .map(|&x| hull.waterline_at(x, fa, ff) - hull.waterline_at(x, ta, tf))
-        .fold(f64::NEG_INFINITY, f64::max))
+    // The rise needed at a contact point is the floating waterline's height there minus the
+    // grounded one's. One pinnacle: that is the answer. Two contacts: the largest is an upper
+    // bound (the ship may lift off one end and pivot on the other first), so the level where
+    // R(h) reaches 0 along the real path is found by bisection on [0, bound].
+    let need = |x: f64| hull.waterline_at(x, fa, ff) - hull.waterline_at(x, ta, tf);
+    let bound = need(points[0]).max(need(points[1]));
+    if points[0] == points[1] {
+        return Ok(bound);
+    }
+    let grounded = |h: f64| match shifted(hull, env, grounding, &base, h, base.weight, base.lcg) {
+        Ok(eq) => Ok(eq.reaction > 0.0),
+        Err(Error::NotAground { .. }) => Ok(false),
+        Err(e) => Err(e),
+    };
+    let (mut lo, mut hi) = (0.0, bound);
+    for _ in 0..60 {
+        let mid = 0.5 * (lo + hi);
+        if grounded(mid)? {
+            lo = mid;
+        } else {
+            hi = mid;
+        }
+        if hi - lo <= 1e-12 * hull.depth {
+            break;
+        }
+    }
+    Ok(hi)
 }
 
 /// Change of the reaction when `mass` (kg) is removed at `x` (m), the contact held

@@ -422,3 +422,33 @@ fn bad_scenarios_are_named() {
     assert!(equilibrium(&hull, &loading, &env, &nan).is_err());
     let _ = nm_to_long_ton_ft(0.0);
 }
+
+#[test]
+fn a_rising_tide_on_a_shelf_ends_on_the_shelf_edge() {
+    // Parallel rise first; once the centre of reaction would leave the shelf, the ship pivots
+    // on its forward edge (the reaction then acts there), until it floats free.
+    let (hull, loading, env) = barge();
+    let g = bow_shelf(Observation::Drafts {
+        aft: ft_to_m(10.60),
+        fwd: ft_to_m(5.70),
+    });
+    let base = equilibrium(&hull, &loading, &env, &g).unwrap();
+    let rise = refloat_rise(&hull, &loading, &env, &g).unwrap();
+    let mut last = base.reaction;
+    let mut pivoted = false;
+    for k in 1..20 {
+        let h = rise * k as f64 / 20.0;
+        let eq = tide_equilibrium(&hull, &loading, &env, &g, h).unwrap();
+        assert!(eq.reaction < last, "R must fall as the water rises");
+        last = eq.reaction;
+        if (eq.reaction_x - ft_to_m(88.575)).abs() < 1e-9 {
+            pivoted = true;
+        } else {
+            assert!(eq.reaction_x >= ft_to_m(78.575) && eq.reaction_x <= ft_to_m(88.575));
+        }
+    }
+    assert!(
+        pivoted,
+        "the centre should reach the shelf edge before refloating"
+    );
+}
