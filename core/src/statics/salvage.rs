@@ -125,7 +125,7 @@ pub fn refloat_rise(
     // R(h) reaches 0 along the real path is found by bisection on [0, bound].
     let need = |x: f64| hull.waterline_at(x, fa, ff) - hull.waterline_at(x, ta, tf);
     let bound = need(points[0]).max(need(points[1]));
-    if points[0] == points[1] {
+    if matches!(grounding.scenario, Scenario::Pinnacle { .. }) {
         return Ok(bound);
     }
     let grounded = |h: f64| match shifted(hull, env, grounding, &base, h, base.weight, base.lcg) {
