@@ -20,15 +20,17 @@ pub const MAX_STATIONS: usize = 64;
 pub const MAX_OFFSETS: usize = 32;
 
 /// A hull: stations with offsets, perpendiculars and depth. Plain data with fixed capacity
-/// (≈ 33 kB), so a C program can keep it in static memory.
+/// (≈ 33 kB), so a C program can keep it in static memory; `#[repr(C)]` with the layout of
+/// the C ABI's `SsmlpHull`, so C hulls are used in place, not copied.
+#[repr(C)]
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct Hull {
     /// Number of stations used.
-    pub n_stations: usize,
+    pub n_stations: u32,
+    /// Offset points used at each station.
+    pub n_points: [u32; MAX_STATIONS],
     /// Station positions, m, strictly increasing.
     pub x: [f64; MAX_STATIONS],
-    /// Offset points used at each station.
-    pub n_points: [usize; MAX_STATIONS],
     /// Heights above the baseline, m, strictly increasing within a station.
     pub z: [[f64; MAX_OFFSETS]; MAX_STATIONS],
     /// Half-breadths, m, ≥ 0.
@@ -125,8 +127,8 @@ impl Hull {
     /// An empty hull (for static placement).
     pub const EMPTY: Hull = Hull {
         n_stations: 0,
-        x: [0.0; MAX_STATIONS],
         n_points: [0; MAX_STATIONS],
+        x: [0.0; MAX_STATIONS],
         z: [[0.0; MAX_OFFSETS]; MAX_STATIONS],
         y: [[0.0; MAX_OFFSETS]; MAX_STATIONS],
         x_ap: 0.0,
@@ -138,15 +140,36 @@ impl Hull {
     /// stations from x = −L/2 (AP) to +L/2 (FP), datum midships; two offset points per
     /// station (keel and deck).
     pub fn box_barge(length: f64, breadth: f64, depth: f64, n_stations: usize) -> Result<Hull> {
+        let mut h = Hull::EMPTY;
+        h.fill_box(length, breadth, depth, n_stations)?;
+        Ok(h)
+    }
+
+    /// The argument checks of [`Hull::box_barge`], without building anything.
+    pub fn box_barge_check(length: f64, breadth: f64, depth: f64, n_stations: usize) -> Result<()> {
         crate::error::positive(Field::Length, length)?;
         crate::error::positive(Field::SectionBeam, breadth)?;
         crate::error::positive(Field::Length, depth)?;
         if !(2..=MAX_STATIONS).contains(&n_stations) {
             return Err(Error::invalid(Field::Count, n_stations as f64));
         }
-        let mut h = Hull::EMPTY;
-        h.n_stations = n_stations;
-        for i in 0..n_stations {
+        Ok(())
+    }
+
+    /// [`Hull::box_barge`] written in place (the arguments are checked before anything is
+    /// written, so `self` is unchanged on error).
+    pub fn fill_box(
+        &mut self,
+        length: f64,
+        breadth: f64,
+        depth: f64,
+        n_stations: usize,
+    ) -> Result<()> {
+        Hull::box_barge_check(length, breadth, depth, n_stations)?;
+        let h = self;
+        *h = Hull::EMPTY;
+        h.n_stations = n_stations as u32;
+        for i in 0..n_stations.min(MAX_STATIONS) {
             h.x[i] = -0.5 * length + length * i as f64 / (n_stations - 1) as f64;
             h.n_points[i] = 2;
             h.z[i][0] = 0.0;
@@ -157,8 +180,7 @@ impl Hull {
         h.x_ap = -0.5 * length;
         h.x_fp = 0.5 * length;
         h.depth = depth;
-        h.validate()?;
-        Ok(h)
+        h.validate()
     }
 
     /// A hull from plain arrays: `x[i]` station positions; station i has `n_points[i]` offset
@@ -180,7 +202,7 @@ impl Hull {
             return Err(Error::invalid(Field::Count, total as f64));
         }
         let mut h = Hull::EMPTY;
-        h.n_stations = x.len();
+        h.n_stations = x.len() as u32;
         let mut k = 0;
         for (i, (&xi, &np)) in x.iter().zip(n_points.iter()).enumerate() {
             if !(2..=MAX_OFFSETS).contains(&np) {
@@ -191,7 +213,7 @@ impl Hull {
                 });
             }
             h.x[i] = xi;
-            h.n_points[i] = np;
+            h.n_points[i] = np as u32;
             let (Some(zs), Some(ys)) = (z.get(k..k + np), y.get(k..k + np)) else {
                 return Err(Error::invalid(Field::Count, total as f64));
             };
@@ -214,7 +236,7 @@ impl Hull {
 
     /// Check capacities, order and signs; errors name the station (index) and value.
     pub fn validate(&self) -> Result<()> {
-        let n = self.n_stations;
+        let n = self.n_stations as usize;
         if !(2..=MAX_STATIONS).contains(&n) {
             return Err(Error::invalid(Field::Count, n as f64));
         }
@@ -229,7 +251,7 @@ impl Hull {
                 });
             }
             prev = x;
-            let np = self.n_points[i];
+            let np = self.n_points[i] as usize;
             if !(2..=MAX_OFFSETS).contains(&np) {
                 return Err(Error::Invalid {
                     field: Field::Count,
@@ -266,7 +288,7 @@ impl Hull {
 
     /// Stations used.
     pub fn stations(&self) -> &[f64] {
-        &self.x[..self.n_stations.min(MAX_STATIONS)]
+        &self.x[..(self.n_stations as usize).min(MAX_STATIONS)]
     }
 
     /// Length between perpendiculars, m.
@@ -300,7 +322,7 @@ impl Hull {
 
     fn offsets(&self, i: usize) -> (&[f64], &[f64]) {
         let i = i.min(MAX_STATIONS - 1);
-        let np = self.n_points[i].min(MAX_OFFSETS);
+        let np = (self.n_points[i] as usize).min(MAX_OFFSETS);
         (&self.z[i][..np], &self.y[i][..np])
     }
 

@@ -113,7 +113,7 @@ impl Loading {
         for (i, w) in self
             .mass_per_length
             .iter()
-            .take(hull.n_stations.saturating_sub(1))
+            .take(hull.stations().len().saturating_sub(1))
             .enumerate()
         {
             if !(w.is_finite() && *w >= 0.0) {

@@ -258,40 +258,36 @@ const _: () = assert!(
         && SSMLP_BOTTOM_SAND == salvage::Bottom::Sand as i32
 );
 
-impl From<&SsmlpHull> for Hull {
-    fn from(h: &SsmlpHull) -> Hull {
-        let mut out = Hull::EMPTY;
-        out.n_stations = h.n_stations as usize;
-        out.x = h.x_m;
-        for (o, n) in out.n_points.iter_mut().zip(h.n_points.iter()) {
-            *o = *n as usize;
-        }
-        out.z = h.z_m;
-        out.y = h.y_m;
-        out.x_ap = h.x_ap_m;
-        out.x_fp = h.x_fp_m;
-        out.depth = h.depth_m;
-        out
-    }
+// SsmlpHull and the core's Hull are the same #[repr(C)] layout (checked here field by
+// field), so C hulls are used in place: a 33 kB copy per call would double the stack.
+const _: () = {
+    use core::mem::{align_of, offset_of, size_of};
+    assert!(size_of::<SsmlpHull>() == size_of::<Hull>());
+    assert!(align_of::<SsmlpHull>() == align_of::<Hull>());
+    assert!(offset_of!(SsmlpHull, n_stations) == offset_of!(Hull, n_stations));
+    assert!(offset_of!(SsmlpHull, n_points) == offset_of!(Hull, n_points));
+    assert!(offset_of!(SsmlpHull, x_m) == offset_of!(Hull, x));
+    assert!(offset_of!(SsmlpHull, z_m) == offset_of!(Hull, z));
+    assert!(offset_of!(SsmlpHull, y_m) == offset_of!(Hull, y));
+    assert!(offset_of!(SsmlpHull, x_ap_m) == offset_of!(Hull, x_ap));
+    assert!(offset_of!(SsmlpHull, x_fp_m) == offset_of!(Hull, x_fp));
+    assert!(offset_of!(SsmlpHull, depth_m) == offset_of!(Hull, depth));
+};
+
+/// The core view of a C hull, without copying.
+fn core_hull(h: &SsmlpHull) -> &Hull {
+    // SAFETY: identical #[repr(C)] layouts (asserted above) of plain u32/f64 fields, every
+    // bit pattern valid; the lifetime is the borrow of `h`.
+    unsafe { &*(h as *const SsmlpHull).cast::<Hull>() }
 }
 
-impl From<&Hull> for SsmlpHull {
-    fn from(h: &Hull) -> SsmlpHull {
-        let mut n_points = [0u32; SSMLP_MAX_STATIONS];
-        for (o, n) in n_points.iter_mut().zip(h.n_points.iter()) {
-            *o = *n as u32;
-        }
-        SsmlpHull {
-            n_stations: h.n_stations as u32,
-            n_points,
-            x_m: h.x,
-            z_m: h.z,
-            y_m: h.y,
-            x_ap_m: h.x_ap,
-            x_fp_m: h.x_fp,
-            depth_m: h.depth,
-        }
-    }
+/// Write a core hull to a C hull pointer.
+///
+/// # Safety
+/// `out` must be non-NULL and valid for one write of an `SsmlpHull`.
+unsafe fn write_hull(out: *mut SsmlpHull, h: &Hull) {
+    // SAFETY: identical layouts (asserted above); `out` valid per the contract.
+    unsafe { out.cast::<Hull>().write(*h) }
 }
 
 impl From<&Hydrostatics> for SsmlpHydrostatics {
@@ -510,14 +506,22 @@ pub unsafe extern "C" fn ssmlp_hull_box(
         return SsmlpStatus::NullArgument;
     }
     // SAFETY: non-NULL, writable.
-    unsafe {
-        finish(
-            Hull::box_barge(length_m, breadth_m, depth_m, n_stations as usize),
-            |h| h.into(),
-            out,
-            core::ptr::null_mut(),
-            |_| 1,
-        )
+    // Check the arguments on a scratch-free path first (outputs only on success), then fill
+    // the caller's hull in place: no 33 kB temporary.
+    if let Err(e) = Hull::box_barge_check(length_m, breadth_m, depth_m, n_stations as usize) {
+        // SAFETY: no diagnostics.
+        return unsafe { fail(e, |_| 1, core::ptr::null_mut()) };
+    }
+    // SAFETY: `out` valid for one SsmlpHull; zero bytes are a valid Hull (u32/f64 fields),
+    // and the layouts are identical (asserted above).
+    let h = unsafe {
+        core::ptr::write_bytes(out, 0, 1);
+        &mut *out.cast::<Hull>()
+    };
+    match h.fill_box(length_m, breadth_m, depth_m, n_stations as usize) {
+        Ok(()) => SsmlpStatus::Ok,
+        // SAFETY: no diagnostics.
+        Err(e) => unsafe { fail(e, |_| 1, core::ptr::null_mut()) },
     }
 }
 
@@ -589,7 +593,15 @@ pub unsafe extern "C" fn ssmlp_hull_from_arrays(
         _ => 6,
     };
     // SAFETY: `out` non-NULL; `diag` NULL or writable.
-    unsafe { finish(r, |h| h.into(), out, diag, arg) }
+    unsafe {
+        match r {
+            Ok(h) => {
+                write_hull(out, &h);
+                succeed(diag)
+            }
+            Err(e) => fail(e, arg, diag),
+        }
+    }
 }
 
 /// Hydrostatics at drafts `draft_aft_m`, `draft_fwd_m` at the perpendiculars.
@@ -611,7 +623,7 @@ pub unsafe extern "C" fn ssmlp_hydrostatics(
     if out.is_null() {
         return SsmlpStatus::NullArgument;
     }
-    let hull: Hull = h.into();
+    let hull = core_hull(h);
     // SAFETY: `out` non-NULL.
     unsafe {
         finish(
@@ -651,9 +663,9 @@ pub unsafe extern "C" fn ssmlp_loading_displacement(
     if out.is_null() {
         return SsmlpStatus::NullArgument;
     }
-    let hull: Hull = h.into();
+    let hull = core_hull(h);
     let r = Loading::displacement_at(
-        &hull,
+        hull,
         &e.into(),
         draft_aft_m,
         draft_fwd_m,
@@ -687,11 +699,11 @@ pub unsafe extern "C" fn ssmlp_loading_uniform(
     if out.is_null() {
         return SsmlpStatus::NullArgument;
     }
-    let hull: Hull = h.into();
+    let hull = core_hull(h);
     // SAFETY: `out` non-NULL.
     unsafe {
         finish(
-            Loading::uniform(&hull, mass_kg, kg_m, [g[0], g[1], g[2]]),
+            Loading::uniform(hull, mass_kg, kg_m, [g[0], g[1], g[2]]),
             |l| l.into(),
             out,
             core::ptr::null_mut(),
@@ -721,10 +733,10 @@ pub unsafe extern "C" fn ssmlp_loading_add_item(
     if out.is_null() {
         return SsmlpStatus::NullArgument;
     }
-    let hull: Hull = h.into();
+    let hull = core_hull(h);
     let mut loading: Loading = l.into();
     let r = loading
-        .add_item(&hull, mass_kg, x_start_m, x_end_m)
+        .add_item(hull, mass_kg, x_start_m, x_end_m)
         .map(|_| loading);
     // SAFETY: `out` non-NULL; the input was copied before this write.
     unsafe { finish(r, |l| l.into(), out, core::ptr::null_mut(), statics_arg) }
@@ -772,9 +784,9 @@ pub unsafe extern "C" fn ssmlp_ground_equilibrium(
         // SAFETY: `diag` NULL or writable.
         return unsafe { null_arg(5, diag) };
     }
-    let hull: Hull = h.into();
+    let hull = core_hull(h);
     let r = Grounding::try_from(g)
-        .and_then(|g| grounding::equilibrium(&hull, &l.into(), &e.into(), &g));
+        .and_then(|g| grounding::equilibrium(hull, &l.into(), &e.into(), &g));
     // SAFETY: `out` non-NULL; `diag` NULL or writable.
     unsafe { finish(r, |q| q.into(), out, diag, statics_arg) }
 }
@@ -802,8 +814,8 @@ pub unsafe extern "C" fn ssmlp_lost_buoyancy(
     if reaction_n.is_null() || centre_x_m.is_null() {
         return SsmlpStatus::NullArgument;
     }
-    let hull: Hull = h.into();
-    match grounding::lost_buoyancy(&hull, &l.into(), &e.into(), draft_aft_m, draft_fwd_m) {
+    let hull = core_hull(h);
+    match grounding::lost_buoyancy(hull, &l.into(), &e.into(), draft_aft_m, draft_fwd_m) {
         Ok((r, x, _)) => {
             // SAFETY: non-NULL, writable.
             unsafe {
@@ -852,14 +864,14 @@ pub unsafe extern "C" fn ssmlp_still_water_loads(
     if out_len.is_null() || shear_n.is_null() || moment_nm.is_null() {
         return SsmlpStatus::NullArgument;
     }
-    let hull: Hull = h.into();
-    let n = hull.n_stations;
+    let hull = core_hull(h);
+    let n = hull.stations().len();
     // SAFETY: `out_len` non-NULL.
     unsafe { out_len.write(n) };
     if capacity < n {
         return SsmlpStatus::BufferTooSmall;
     }
-    match loads::still_water_loads(&hull, &l.into(), &e.into(), &equilibrium_from(q, &hull)) {
+    match loads::still_water_loads(hull, &l.into(), &e.into(), &equilibrium_from(q, hull)) {
         Ok(sl) => {
             for (i, (v, m)) in sl.shear.iter().zip(sl.moment.iter()).take(n).enumerate() {
                 // SAFETY: i < n ≤ capacity.
@@ -947,14 +959,14 @@ pub unsafe extern "C" fn ssmlp_paik_pedersen(
     if out_len.is_null() || moment_nm.is_null() {
         return SsmlpStatus::NullArgument;
     }
-    let hull: Hull = h.into();
-    let n = hull.n_stations;
+    let hull = core_hull(h);
+    let n = hull.stations().len();
     // SAFETY: non-NULL.
     unsafe { out_len.write(n) };
     if capacity < n {
         return SsmlpStatus::BufferTooSmall;
     }
-    match rules::paik_pedersen(&hull, &e.into(), draft_aft_m, draft_fwd_m, x_g_m, z_m) {
+    match rules::paik_pedersen(hull, &e.into(), draft_aft_m, draft_fwd_m, x_g_m, z_m) {
         Ok((_, r, sl)) => {
             for (i, m) in sl.moment.iter().take(n).enumerate() {
                 // SAFETY: i < n ≤ capacity.
@@ -1006,14 +1018,14 @@ pub unsafe extern "C" fn ssmlp_tide_reaction(
         // SAFETY: `diag` NULL or writable.
         return unsafe { null_arg(7, diag) };
     }
-    let hull: Hull = h.into();
+    let hull = core_hull(h);
     let (loading, env): (Loading, _) = (l.into(), e.into());
     let g = match Grounding::try_from(g) {
         Ok(g) => g,
         // SAFETY: `diag` NULL or writable.
         Err(err) => return unsafe { fail(err, statics_arg, diag) },
     };
-    let refloat = match salvage::refloat_rise(&hull, &loading, &env, &g) {
+    let refloat = match salvage::refloat_rise(hull, &loading, &env, &g) {
         Ok(r) => r,
         // SAFETY: `diag` NULL or writable.
         Err(err) => return unsafe { fail(err, statics_arg, diag) },
@@ -1034,7 +1046,7 @@ pub unsafe extern "C" fn ssmlp_tide_reaction(
         *v = if h >= refloat {
             0.0
         } else {
-            match salvage::tide_equilibrium(&hull, &loading, &env, &g, h) {
+            match salvage::tide_equilibrium(hull, &loading, &env, &g, h) {
                 Ok(eq) => eq.reaction,
                 Err(ssmlp_core::Error::NotAground { .. }) => 0.0,
                 // SAFETY: `diag` NULL or writable.
@@ -1085,11 +1097,11 @@ pub unsafe extern "C" fn ssmlp_lightering_change(
     if delta_reaction_n.is_null() {
         return SsmlpStatus::NullArgument;
     }
-    let hull: Hull = h.into();
+    let hull = core_hull(h);
     let (loading, env): (Loading, _) = (l.into(), e.into());
     let r = Grounding::try_from(g).and_then(|g| {
-        let d = salvage::lightering_change(&hull, &loading, &env, &g, mass_kg, x_m)?;
-        let eq = grounding::equilibrium(&hull, &loading, &env, &g)?;
+        let d = salvage::lightering_change(hull, &loading, &env, &g, mass_kg, x_m)?;
+        let eq = grounding::equilibrium(hull, &loading, &env, &g)?;
         Ok((d, salvage::neutral_loading_point(&eq, eq.reaction_x)))
     });
     match r {

@@ -28,19 +28,14 @@ use core::f64::consts::{FRAC_PI_2, FRAC_PI_4, PI};
 
 /// Capacity: the largest number of multipoles per problem.
 pub const MAX_MULTIPOLES: usize = 60;
-/// Capacity: the largest number of quadrature nodes on the half contour (4 × multipoles).
-pub const MAX_NODES: usize = 4 * MAX_MULTIPOLES;
-/// Fewest nodes used (hydro.md §2.3: nq = max(4N, 96)).
-pub const MIN_NODES: usize = 96;
+/// Capacity: the largest number of quadrature nodes on the half contour (the default rule
+/// 2N + 16 at N = [`MAX_MULTIPOLES`]).
+pub const MAX_NODES: usize = 2 * MAX_MULTIPOLES + 16;
+/// Fewest nodes used.
+pub const MIN_NODES: usize = 64;
 const MAX_COLS: usize = MAX_MULTIPOLES + 1;
 const PACKED: usize = MAX_COLS * (MAX_COLS + 1) / 2;
 const MAX_POWER: usize = 2 * MAX_MULTIPOLES + 4;
-
-/// Index of a lower-triangle entry (i ≥ j) in a packed symmetric matrix.
-#[inline]
-fn idx(i: usize, j: usize) -> usize {
-    i * (i + 1) / 2 + j
-}
 
 /// The symmetry class of a radiation problem.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
@@ -311,24 +306,6 @@ struct SpdMatrix {
 }
 
 impl SpdMatrix {
-    /// From a packed row-major lower triangle (the storage of the Gram accumulations),
-    /// `a_ij = f(e)` for the row-major index e of (i, j), i ≥ j.
-    fn from_row_packed(n: usize, f: impl Fn(usize) -> f64) -> SpdMatrix {
-        let mut m = SpdMatrix {
-            n,
-            a: [0.0; PACKED],
-        };
-        for j in 0..n {
-            let s = m.start(j);
-            for i in j..n {
-                if let Some(v) = m.a.get_mut(s + i - j) {
-                    *v = f(idx(i, j));
-                }
-            }
-        }
-        m
-    }
-
     #[inline]
     fn start(&self, j: usize) -> usize {
         j * self.n - j * j.saturating_sub(1) / 2
@@ -728,7 +705,7 @@ impl SectionSolver {
     /// coefficients with 2n + 16 agree with those of 4n nodes to better than 1e-6 relative
     /// (test `quadrature_oversampling_does_not_change_the_answer`) at 60 % of the cost.
     pub fn node_count(n: usize) -> usize {
-        (2 * n + 16).clamp(64, MAX_NODES)
+        (2 * n + 16).clamp(MIN_NODES, MAX_NODES)
     }
 
     /// [`SectionSolver::prepare`] with an explicit number of nodes (n+2 ..= [`MAX_NODES`]).
@@ -1097,7 +1074,8 @@ enum Rows2 {
 /// A least-squares system assembled at one K (or at K → ∞) for one problem.
 struct Fixed {
     cols: usize,
-    g: [f64; PACKED],
+    /// The Gram matrix, column-packed, factored in place by `solve_fixed`.
+    g: SpdMatrix,
     r: [[f64; MAX_COLS]; 2],
     f: [[f64; MAX_COLS]; 2],
     proj: Projections,
@@ -1109,14 +1087,17 @@ fn assemble_fixed(
     sym: Symmetry,
     lewis: &LewisForm,
     n: usize,
-    nodes: &NodeSet,
+    nodes: impl Iterator<Item = Node>,
     mode: Rows2,
 ) -> Fixed {
     let n = n.min(MAX_MULTIPOLES);
     let cols = columns(sym, n).min(MAX_COLS);
     let mut fx = Fixed {
         cols,
-        g: [0.0; PACKED],
+        g: SpdMatrix {
+            n: cols,
+            a: [0.0; PACKED],
+        },
         r: [[0.0; MAX_COLS]; 2],
         f: [[0.0; MAX_COLS]; 2],
         proj: PROJ_ZERO,
@@ -1126,7 +1107,8 @@ fn assemble_fixed(
         Symmetry::Symmetric => 0,
         Symmetry::Antisymmetric => 1,
     };
-    for nd in nodes.iter() {
+    for nd in nodes {
+        let nd = &nd;
         let [rs, ra] = &mut rows;
         basis_rows(lewis, n, nd.zeta_inv, rs, ra);
         let rw = &rows[q];
@@ -1140,13 +1122,13 @@ fn assemble_fixed(
             };
         }
         let w = nd.w;
-        // Row-major packed lower triangle, walked in order (no index arithmetic to check).
-        let mut g = fx.g.iter_mut();
-        for i in 0..cols {
-            let wi = w * psi[i];
+        // Column-packed lower triangle, walked in order (no index arithmetic to check).
+        let mut g = fx.g.a.iter_mut();
+        for j in 0..cols {
+            let wj = w * psi[j];
             // psi first: zip stops on it without taking an extra element from g.
-            for (pj, x) in psi[..=i].iter().zip(&mut g) {
-                *x += wi * pj;
+            for (pi, x) in psi[j..cols].iter().zip(&mut g) {
+                *x += wj * pi;
             }
         }
         let b = rhs(sym, nd);
@@ -1178,11 +1160,11 @@ fn assemble_fixed(
 }
 
 /// Solve an assembled system. Without the wave column (K → ∞) the multipole solve alone.
-fn solve_fixed(sym: Symmetry, fx: Fixed, with_wave: bool) -> Result<Solved> {
-    let mut l = SpdMatrix::from_row_packed(fx.cols, |e| fx.g.get(e).copied().unwrap_or(0.0));
-    l.factor().map_err(not_positive)?;
+fn solve_fixed(sym: Symmetry, fx: &mut Fixed, with_wave: bool) -> Result<Solved> {
+    fx.g.factor().map_err(not_positive)?;
+    let l = &fx.g;
     if with_wave {
-        return Ok(solve_problem(sym, fx.cols, &l, &fx.r, &fx.f, &fx.proj));
+        return Ok(solve_problem(sym, fx.cols, l, &fx.r, &fx.f, &fx.proj));
     }
     let mut out = Solved {
         c0: [C64::new(0.0, 0.0); 2],
@@ -1210,10 +1192,11 @@ fn infinite_frequency(
     n: usize,
     nodes: &NodeSet,
 ) -> [[f64; 2]; 2] {
+    let nodes = nodes.iter().copied();
     let mut out = [[0.0; 2]; 2];
     if let Ok(s) = solve_fixed(
         sym,
-        assemble_fixed(sym, lewis, n, nodes, Rows2::Infinite),
+        &mut assemble_fixed(sym, lewis, n, nodes, Rows2::Infinite),
         false,
     ) {
         for j in 0..2 {
@@ -1242,19 +1225,28 @@ fn radiation(h: &Solved, a: &Solved) -> Radiation2d {
 /// of single calls such as `ssmlp_section_coefficients`. `k = None` gives K → ∞.
 pub fn solve_once(lewis: &LewisForm, n: usize, k: Option<f64>) -> Result<Radiation2d> {
     let n = n.clamp(1, MAX_MULTIPOLES);
-    let nodes = NodeSet::new(lewis, SectionSolver::node_count(n));
+    // The nodes are generated on the fly from the Gauss rule (2 kB) rather than stored (12 kB).
+    let mut t = [0.0; MAX_NODES];
+    let mut w = [0.0; MAX_NODES];
+    let nq = gauss::nodes_into(SectionSolver::node_count(n), &mut t, &mut w);
+    let nodes = || {
+        t.iter()
+            .zip(w.iter())
+            .take(nq)
+            .map(|(ti, wi)| node(lewis, FRAC_PI_4 * (ti + 1.0), FRAC_PI_4 * wi))
+    };
     let mode = match k {
         Some(k) => Rows2::Finite(k),
         None => Rows2::Infinite,
     };
     let h = solve_fixed(
         Symmetry::Symmetric,
-        assemble_fixed(Symmetry::Symmetric, lewis, n, &nodes, mode),
+        &mut assemble_fixed(Symmetry::Symmetric, lewis, n, nodes(), mode),
         k.is_some(),
     )?;
     let a = solve_fixed(
         Symmetry::Antisymmetric,
-        assemble_fixed(Symmetry::Antisymmetric, lewis, n, &nodes, mode),
+        &mut assemble_fixed(Symmetry::Antisymmetric, lewis, n, nodes(), mode),
         k.is_some(),
     )?;
     Ok(radiation(&h, &a))

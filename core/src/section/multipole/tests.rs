@@ -754,7 +754,8 @@ fn quadrature_oversampling_does_not_change_the_answer() {
             area_m2: sigma * bt,
         };
         let lewis = LewisForm::fit(&shape).unwrap();
-        for n in [10usize, 30, 60] {
+        // 4N nodes fit the capacity (2·60 + 16) up to N = 34.
+        for n in [10usize, 20, 30, 34] {
             let mut a = SectionSolver::EMPTY;
             let mut b = SectionSolver::EMPTY;
             a.prepare(&lewis, n);
