@@ -785,8 +785,8 @@ pub unsafe extern "C" fn ssmlp_ground_equilibrium(
         return unsafe { null_arg(5, diag) };
     }
     let hull = core_hull(h);
-    let r = Grounding::try_from(g)
-        .and_then(|g| grounding::equilibrium(hull, &l.into(), &e.into(), &g));
+    let r =
+        Grounding::try_from(g).and_then(|g| grounding::equilibrium(hull, &l.into(), &e.into(), &g));
     // SAFETY: `out` non-NULL; `diag` NULL or writable.
     unsafe { finish(r, |q| q.into(), out, diag, statics_arg) }
 }
