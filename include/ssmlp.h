@@ -1267,6 +1267,25 @@ SsmlpStatus ssmlp_stability_aground(const SsmlpEquilibrium *equilibrium, double 
 SsmlpStatus ssmlp_freeing_force(double reaction_n, int32_t bottom, double mu, double slope_rad, double undrained_shear_strength_pa, double contact_area_m2, SsmlpFreeingForce *out);
 
 /*
+ Station `station` of the hull cut at a waterline `waterline_m` above the baseline: beam,
+ draft (to the lowest offset) and immersed area, the section the hydrodynamics take; zeros
+ when it is out of the water. `station` < n_stations.
+
+ # Safety
+ `hull` NULL or readable; `out` NULL or writable.
+ */
+SsmlpStatus ssmlp_hull_section(const SsmlpHull *hull, uint32_t station, double waterline_m, SsmlpSectionShape *out);
+
+/*
+ The free-floating waterline of the loaded hull (no contact): drafts at the
+ perpendiculars such that the displacement equals the mass and LCB = LCG (Newton).
+
+ # Safety
+ Inputs NULL or readable; outputs NULL or writable.
+ */
+SsmlpStatus ssmlp_free_floating(const SsmlpHull *hull, const SsmlpLoading *loading, const SsmlpEnvironment *env, double *draft_aft_m, double *draft_fwd_m);
+
+/*
  A static, NUL-terminated description of `status`; never NULL; unknown codes give
  "unknown status".
  */

@@ -228,3 +228,43 @@ fn barge_aground_example_reproduces_table2() {
         assert!(max_bm < 0.0, "grounded at the bow: sagging");
     }
 }
+
+/// `c-examples/bits.c` prints exact results (%a) for the ARM comparison of `.ci/arm.sh`; here it
+/// must run cleanly and agree with the core's own values, bit for bit.
+#[test]
+fn bits_example_prints_the_core_values_exactly() {
+    let out = run_c_example_checked("bits.c");
+    let soil = ssmlp_core::soil::Soil::preset(ssmlp_core::soil::SoilKind::Clay);
+    let ft = 0.3048;
+    let patch = ssmlp_core::soil::ContactPatch {
+        length_m: 10.0 * ft,
+        breadth_m: 59.06 * ft,
+        embedment_m: 1.0 * ft,
+        position: ssmlp_core::conventions::Vec3::new(83.5 * ft, 0.0, -6.58 * ft),
+    };
+    let k = ssmlp_core::soil::impedance(&soil, &patch, 1.0)
+        .unwrap()
+        .about_reference;
+    let line = out.lines().find(|l| l.starts_with("k33 ")).unwrap();
+    let parse = |s: &str| -> f64 {
+        // C99 hex float, e.g. 0x1.8bf2cp+31
+        let s = s.trim();
+        let (neg, s) = s.strip_prefix('-').map_or((false, s), |r| (true, r));
+        let s = s.strip_prefix("0x").unwrap();
+        let (mant, exp) = s.split_once('p').unwrap();
+        let (int, frac) = mant.split_once('.').unwrap_or((mant, ""));
+        let mut m = u64::from_str_radix(int, 16).unwrap() as f64;
+        for (i, c) in frac.chars().enumerate() {
+            m += c.to_digit(16).unwrap() as f64 / 16f64.powi(i as i32 + 1);
+        }
+        let v = m * 2f64.powi(exp.parse().unwrap());
+        if neg {
+            -v
+        } else {
+            v
+        }
+    };
+    let parts: Vec<_> = line.split_whitespace().collect();
+    assert_eq!(parse(parts[1]).to_bits(), k[2][2].re.to_bits());
+    assert_eq!(parse(parts[2]).to_bits(), k[2][2].im.to_bits());
+}

@@ -275,3 +275,40 @@ fn statics_errors_are_named() {
     let st = unsafe { ssmlp_hull_box(10.0, 2.0, 1.0, 1000, &mut *h) };
     assert_eq!(st, SsmlpStatus::InvalidCount);
 }
+
+#[test]
+fn sections_and_the_free_waterline_through_the_abi() {
+    let (hull, loading, env) = barge();
+    let mut s = SsmlpSectionShape {
+        beam_m: 0.0,
+        draft_m: 0.0,
+        area_m2: 0.0,
+    };
+    assert_eq!(
+        unsafe { ssmlp_hull_section(&*hull, 20, 8.98 * FT, &mut s) },
+        SsmlpStatus::Ok
+    );
+    assert!((s.beam_m / FT - 59.06).abs() < 1e-9 && (s.draft_m / FT - 8.98).abs() < 1e-9);
+    assert!((s.area_m2 - 59.06 * 8.98 * FT * FT).abs() < 1e-9);
+    assert_eq!(
+        unsafe { ssmlp_hull_section(&*hull, 20, -1.0, &mut s) },
+        SsmlpStatus::Ok
+    );
+    assert_eq!((s.beam_m, s.draft_m, s.area_m2), (0.0, 0.0, 0.0));
+    assert_eq!(
+        unsafe { ssmlp_hull_section(&*hull, 41, 1.0, &mut s) },
+        SsmlpStatus::InvalidCount
+    );
+    let (mut ta, mut tf) = (0.0, 0.0);
+    assert_eq!(
+        unsafe { ssmlp_free_floating(&*hull, &*loading, &env, &mut ta, &mut tf) },
+        SsmlpStatus::Ok
+    );
+    // The loading is the displacement at 8.98 ft level: it floats there.
+    assert!(
+        (ta / FT - 8.98).abs() < 1e-9 && (tf / FT - 8.98).abs() < 1e-9,
+        "{} {}",
+        ta / FT,
+        tf / FT
+    );
+}

@@ -1192,3 +1192,96 @@ pub unsafe extern "C" fn ssmlp_freeing_force(
     // SAFETY: `out` non-NULL.
     unsafe { finish(r, conv, out, core::ptr::null_mut(), |_| 1) }
 }
+
+/// Station `station` of the hull cut at a waterline `waterline_m` above the baseline: beam,
+/// draft (to the lowest offset) and immersed area, the section the hydrodynamics take; zeros
+/// when it is out of the water. `station` < n_stations.
+///
+/// # Safety
+/// `hull` NULL or readable; `out` NULL or writable.
+#[no_mangle]
+pub unsafe extern "C" fn ssmlp_hull_section(
+    hull: *const SsmlpHull,
+    station: u32,
+    waterline_m: f64,
+    out: *mut crate::section::SsmlpSectionShape,
+) -> SsmlpStatus {
+    // SAFETY: forwarded contract.
+    let Some(h) = (unsafe { hull.as_ref() }) else {
+        return SsmlpStatus::NullArgument;
+    };
+    if out.is_null() {
+        return SsmlpStatus::NullArgument;
+    }
+    let hull = core_hull(h);
+    if let Err(e) = hull.validate() {
+        // SAFETY: no diagnostics.
+        return unsafe { fail(e, |_| 1, core::ptr::null_mut()) };
+    }
+    if station as usize >= hull.stations().len() {
+        return SsmlpStatus::InvalidCount;
+    }
+    if !waterline_m.is_finite() {
+        return SsmlpStatus::InvalidDraftValue;
+    }
+    let c = hull.section(station as usize, waterline_m);
+    // SAFETY: non-NULL, writable.
+    unsafe {
+        out.write(crate::section::SsmlpSectionShape {
+            beam_m: c.beam,
+            draft_m: c.draft,
+            area_m2: c.area,
+        })
+    };
+    SsmlpStatus::Ok
+}
+
+/// The free-floating waterline of the loaded hull (no contact): drafts at the
+/// perpendiculars such that the displacement equals the mass and LCB = LCG (Newton).
+///
+/// # Safety
+/// Inputs NULL or readable; outputs NULL or writable.
+#[no_mangle]
+pub unsafe extern "C" fn ssmlp_free_floating(
+    hull: *const SsmlpHull,
+    loading: *const SsmlpLoading,
+    env: *const SsmlpEnvironment,
+    draft_aft_m: *mut f64,
+    draft_fwd_m: *mut f64,
+) -> SsmlpStatus {
+    // SAFETY: forwarded contract.
+    let parts = unsafe { (hull.as_ref(), loading.as_ref(), ptr::read(env)) };
+    let (Some(h), Some(l), Some(e)) = parts else {
+        return SsmlpStatus::NullArgument;
+    };
+    if draft_aft_m.is_null() || draft_fwd_m.is_null() {
+        return SsmlpStatus::NullArgument;
+    }
+    let hull = core_hull(h);
+    let loading: Loading = l.into();
+    let env: ssmlp_core::environment::Environment = e.into();
+    let r = hull
+        .validate()
+        .and_then(|_| env.validate())
+        .and_then(|_| loading.validate(hull))
+        .and_then(|_| {
+            grounding::free_floating(
+                hull,
+                &env,
+                loading.total_mass(hull) * env.gravity_m_s2,
+                loading.lcg(hull),
+            )
+        });
+    match r {
+        Ok((ta, tf, _)) => {
+            // SAFETY: non-NULL, writable.
+            unsafe {
+                draft_aft_m.write(ta);
+                draft_fwd_m.write(tf);
+            }
+            SsmlpStatus::Ok
+        }
+        // SAFETY: no diagnostics.
+        Err(err) => unsafe { fail(err, statics_arg, core::ptr::null_mut()) },
+    }
+}
