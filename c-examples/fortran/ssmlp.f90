@@ -1,0 +1,479 @@
+! ssmlp: Fortran 2008 interfaces to the C ABI (ISO_C_BINDING), for include/ssmlp.h.
+!
+! Conventions: every function returns an integer(c_int32_t) status (0 = SSMLP_STATUS_OK);
+! Types are the C ones with _t (ssmlp_hull_t for SsmlpHull). Optional outputs (diagnostics,
+! checks, closure ...) are type(c_ptr), value: pass c_null_ptr or
+! c_loc(x) of a target. C's row-major SsmlpMat6 m[j][k] is m(k+1, j+1) here, and the hull's
+! z_m[station][point] is z_m(point, station). The constants below must equal the header's:
+! tests/fortran_examples.rs checks every one of them.
+module ssmlp
+  use, intrinsic :: iso_c_binding
+  implicit none
+
+  integer(c_int32_t), parameter :: SSMLP_MAX_MULTIPOLES = 60
+  integer(c_int32_t), parameter :: SSMLP_DEFAULT_MULTIPOLES = 30
+  integer(c_int32_t), parameter :: SSMLP_SECTION_FLAG_SIGMA_CLIPPED = 1
+  integer(c_int32_t), parameter :: SSMLP_SECTION_FLAG_CONCAVE_BOTTOM = 2
+  integer(c_int32_t), parameter :: SSMLP_SECTION_FLAG_TUMBLEHOME = 4
+  integer(c_int32_t), parameter :: SSMLP_SECTION_FLAG_ASYMPTOTE = 8
+  integer(c_int32_t), parameter :: SSMLP_SECTION_FLAG_NO_DRAFT = 16
+  integer(c_int32_t), parameter :: SSMLP_SECTION_FLAG_POOR_CONVERGENCE = 32
+  integer(c_int32_t), parameter :: SSMLP_SOIL_CLAY = 0
+  integer(c_int32_t), parameter :: SSMLP_SOIL_SAND = 1
+  integer(c_int32_t), parameter :: SSMLP_SOIL_SOFT_ROCK = 2
+  integer(c_int32_t), parameter :: SSMLP_SOIL_HARD_ROCK = 3
+  integer(c_int32_t), parameter :: SSMLP_SOIL_FLAG_EMBEDMENT = 1
+  integer(c_int32_t), parameter :: SSMLP_SOIL_FLAG_ASPECT = 2
+  integer(c_int32_t), parameter :: SSMLP_SOIL_FLAG_FREQUENCY = 4
+  integer(c_int32_t), parameter :: SSMLP_SOIL_FLAG_PSI_CAPPED = 8
+  integer(c_int32_t), parameter :: SSMLP_MAX_STATIONS = 64
+  integer(c_int32_t), parameter :: SSMLP_MAX_OFFSETS = 32
+  integer(c_int32_t), parameter :: SSMLP_GROUNDING_PINNACLE = 0
+  integer(c_int32_t), parameter :: SSMLP_GROUNDING_TWO_PINNACLES = 1
+  integer(c_int32_t), parameter :: SSMLP_GROUNDING_SHELF = 2
+  integer(c_int32_t), parameter :: SSMLP_GROUNDING_PENETRABLE = 3
+  integer(c_int32_t), parameter :: SSMLP_OBSERVED_DRAFTS = 0
+  integer(c_int32_t), parameter :: SSMLP_OBSERVED_DEPTHS = 1
+  integer(c_int32_t), parameter :: SSMLP_RULE_FLAG_LENGTH_OUT_OF_RANGE = 1
+  integer(c_int32_t), parameter :: SSMLP_BOTTOM_MUD_CLAY = 0
+  integer(c_int32_t), parameter :: SSMLP_BOTTOM_SAND = 1
+  integer(c_int32_t), parameter :: SSMLP_BOTTOM_GRAVEL = 2
+  integer(c_int32_t), parameter :: SSMLP_BOTTOM_CORAL = 3
+  integer(c_int32_t), parameter :: SSMLP_BOTTOM_ROCK = 4
+  integer(c_int32_t), parameter :: SSMLP_ABI_VERSION_MAJOR = 0
+  integer(c_int32_t), parameter :: SSMLP_ABI_VERSION_MINOR = 1
+  real(c_double), parameter :: SSMLP_FOOT_M = 0.3048_c_double
+  real(c_double), parameter :: SSMLP_KIP_N = 4448.2216152605_c_double
+  real(c_double), parameter :: SSMLP_LONG_TON_FORCE_N = 9964.01641818352_c_double
+  real(c_double), parameter :: SSMLP_LONG_TON_MASS_KG = 1016.0469088_c_double
+  real(c_double), parameter :: SSMLP_SHORT_TON_FORCE_N = 8896.443230521_c_double
+  real(c_double), parameter :: SSMLP_LONG_TON_FOOT_NM = 3037.0322042623375_c_double
+  real(c_double), parameter :: SSMLP_STANDARD_GRAVITY_M_S2 = 9.80665_c_double
+  ! SsmlpStatus
+  integer(c_int32_t), parameter :: SSMLP_STATUS_OK = 0
+  integer(c_int32_t), parameter :: SSMLP_STATUS_NULL_ARGUMENT = -1
+  integer(c_int32_t), parameter :: SSMLP_STATUS_INVALID_ARGUMENT = -2
+  integer(c_int32_t), parameter :: SSMLP_STATUS_BUFFER_TOO_SMALL = -3
+  integer(c_int32_t), parameter :: SSMLP_STATUS_VERSION_MISMATCH = -4
+  integer(c_int32_t), parameter :: SSMLP_STATUS_UNSUPPORTED = -5
+  integer(c_int32_t), parameter :: SSMLP_STATUS_INVALID_SHEAR_MODULUS = -10
+  integer(c_int32_t), parameter :: SSMLP_STATUS_INVALID_POISSON_RATIO = -11
+  integer(c_int32_t), parameter :: SSMLP_STATUS_INVALID_SOIL_DENSITY = -12
+  integer(c_int32_t), parameter :: SSMLP_STATUS_INVALID_HYSTERETIC_DAMPING = -13
+  integer(c_int32_t), parameter :: SSMLP_STATUS_INVALID_SOIL_KIND = -14
+  integer(c_int32_t), parameter :: SSMLP_STATUS_INVALID_PATCH_LENGTH = -15
+  integer(c_int32_t), parameter :: SSMLP_STATUS_INVALID_PATCH_BREADTH = -16
+  integer(c_int32_t), parameter :: SSMLP_STATUS_INVALID_EMBEDMENT = -17
+  integer(c_int32_t), parameter :: SSMLP_STATUS_INVALID_PATCH_POSITION = -18
+  integer(c_int32_t), parameter :: SSMLP_STATUS_INVALID_FREQUENCY = -19
+  integer(c_int32_t), parameter :: SSMLP_STATUS_INVALID_WATER_DENSITY = -20
+  integer(c_int32_t), parameter :: SSMLP_STATUS_INVALID_GRAVITY = -21
+  integer(c_int32_t), parameter :: SSMLP_STATUS_INVALID_WATER_DEPTH = -22
+  integer(c_int32_t), parameter :: SSMLP_STATUS_INVALID_BEAM = -23
+  integer(c_int32_t), parameter :: SSMLP_STATUS_INVALID_DRAFT = -24
+  integer(c_int32_t), parameter :: SSMLP_STATUS_INVALID_AREA = -25
+  integer(c_int32_t), parameter :: SSMLP_STATUS_INVALID_MULTIPOLE_COUNT = -26
+  integer(c_int32_t), parameter :: SSMLP_STATUS_INVALID_MATRIX = -27
+  integer(c_int32_t), parameter :: SSMLP_STATUS_INVALID_RIGHT_HAND_SIDE = -28
+  integer(c_int32_t), parameter :: SSMLP_STATUS_INVALID_TRANSFER_POINT = -29
+  integer(c_int32_t), parameter :: SSMLP_STATUS_INVALID_STATION_POSITION = -30
+  integer(c_int32_t), parameter :: SSMLP_STATUS_INVALID_VOLUME = -31
+  integer(c_int32_t), parameter :: SSMLP_STATUS_INVALID_LENGTH = -32
+  integer(c_int32_t), parameter :: SSMLP_STATUS_INVALID_COUNT = -33
+  integer(c_int32_t), parameter :: SSMLP_STATUS_INVALID_OFFSET_HEIGHT = -34
+  integer(c_int32_t), parameter :: SSMLP_STATUS_INVALID_HALF_BREADTH = -35
+  integer(c_int32_t), parameter :: SSMLP_STATUS_INVALID_PERPENDICULARS = -36
+  integer(c_int32_t), parameter :: SSMLP_STATUS_INVALID_DRAFT_VALUE = -37
+  integer(c_int32_t), parameter :: SSMLP_STATUS_INVALID_MASS = -38
+  integer(c_int32_t), parameter :: SSMLP_STATUS_INVALID_CENTRE_OF_GRAVITY = -39
+  integer(c_int32_t), parameter :: SSMLP_STATUS_INVALID_SCENARIO = -40
+  integer(c_int32_t), parameter :: SSMLP_STATUS_INVALID_CONTACT_POSITION = -41
+  integer(c_int32_t), parameter :: SSMLP_STATUS_INVALID_CONTACT_DEPTH = -42
+  integer(c_int32_t), parameter :: SSMLP_STATUS_INVALID_FRICTION = -43
+  integer(c_int32_t), parameter :: SSMLP_STATUS_REACTION_OUTSIDE_CONTACT = 4
+  integer(c_int32_t), parameter :: SSMLP_STATUS_NOT_AGROUND = 5
+  integer(c_int32_t), parameter :: SSMLP_STATUS_SINGULAR = 1
+  integer(c_int32_t), parameter :: SSMLP_STATUS_NO_CONVERGENCE = 2
+  integer(c_int32_t), parameter :: SSMLP_STATUS_OUT_OF_VALIDITY_RANGE = 3
+
+  type, bind(c) :: ssmlp_diagnostics_t
+    integer(c_int32_t) :: status
+    integer(c_int32_t) :: arg_index
+    integer(c_int32_t) :: index
+    real(c_double) :: value
+  end type
+
+  type, bind(c) :: ssmlp_mat6_t
+    complex(c_double_complex) :: m(6, 6)   ! m(k, j) = C m[j-1][k-1]
+  end type
+
+  type, bind(c) :: ssmlp_soil_t
+    real(c_double) :: shear_modulus_pa, poisson_ratio, density_kg_m3, hysteretic_damping
+  end type
+
+  type, bind(c) :: ssmlp_contact_patch_t
+    real(c_double) :: length_m, breadth_m, embedment_m, x_m, y_m, z_m
+  end type
+
+  type, bind(c) :: ssmlp_environment_t
+    real(c_double) :: water_density_kg_m3, gravity_m_s2, water_depth_m
+  end type
+
+  type, bind(c) :: ssmlp_section_shape_t
+    real(c_double) :: beam_m, draft_m, area_m2
+  end type
+
+  type, bind(c) :: ssmlp_section_coefficients_t
+    real(c_double) :: a22, b22, a24, b24, a44, b44, a33, b33, sigma_used
+    integer(c_int32_t) :: flags
+    real(c_double) :: energy_residual
+  end type
+
+  type, bind(c) :: ssmlp_section_checks_t
+    real(c_double) :: residual_heave, residual_sway, residual_roll, reciprocity_residual
+    real(c_double) :: wave_ratio_heave, wave_ratio_sway, wave_ratio_roll, xi
+    integer(c_int32_t) :: multipoles
+  end type
+
+  type, bind(c) :: ssmlp_hull_t
+    integer(c_int32_t) :: n_stations
+    integer(c_int32_t) :: n_points(SSMLP_MAX_STATIONS)
+    real(c_double) :: x_m(SSMLP_MAX_STATIONS)
+    real(c_double) :: z_m(SSMLP_MAX_OFFSETS, SSMLP_MAX_STATIONS)
+    real(c_double) :: y_m(SSMLP_MAX_OFFSETS, SSMLP_MAX_STATIONS)
+    real(c_double) :: x_ap_m, x_fp_m, depth_m
+  end type
+
+  type, bind(c) :: ssmlp_hydrostatics_t
+    real(c_double) :: draft_aft_m, draft_fwd_m, volume_m3, displacement_kg, lcb_m, vcb_m
+    real(c_double) :: waterplane_area_m2, lcf_m, i_t_m4, i_l_m4, km_t_m, km_l_m
+    real(c_double) :: tpi_lt_per_in, mt1_lt_ft_per_in
+  end type
+
+  type, bind(c) :: ssmlp_loading_t
+    real(c_double) :: mass_per_length_kg_m(SSMLP_MAX_STATIONS)
+    real(c_double) :: kg_m, gyradius_roll_m, gyradius_pitch_m, gyradius_yaw_m
+  end type
+
+  type, bind(c) :: ssmlp_grounding_t
+    integer(c_int32_t) :: scenario, observation
+    real(c_double) :: x1_m, x2_m, contact_length_m, contact_breadth_m, embedment_m
+    real(c_double) :: draft_aft_m, draft_fwd_m, depth1_m, depth2_m
+  end type
+
+  type, bind(c) :: ssmlp_equilibrium_t
+    type(ssmlp_hydrostatics_t) :: hydro
+    real(c_double) :: weight_n, lcg_m, reaction_n, reaction_x_m
+    real(c_double) :: point_x_m(2), point_n(2)
+    real(c_double) :: line_x0_m, line_x1_m, line_q0_n_m, line_q1_n_m
+    real(c_double) :: patch_length_m, patch_breadth_m, patch_embedment_m, patch_x_m, patch_z_m
+    integer(c_int32_t) :: iterations
+    real(c_double) :: residual
+  end type
+
+  type, bind(c) :: ssmlp_rule_bending_t
+    real(c_double) :: c1, wave_hog_nm, wave_sag_nm, still_water_hog_nm, still_water_sag_nm
+    real(c_double) :: wave_hog_lt_ft, wave_sag_lt_ft, still_water_hog_lt_ft, still_water_sag_lt_ft
+    integer(c_int32_t) :: flags
+  end type
+
+  type, bind(c) :: ssmlp_stability_aground_t
+    real(c_double) :: kg_virtual_m, gm_virtual_m, gm_virtual_km_m, righting_per_rad_nm
+  end type
+
+  type, bind(c) :: ssmlp_freeing_force_t
+    real(c_double) :: mu, friction_n, slope_n, adhesion_n, total_n, total_lt, total_short_tons
+    real(c_double) :: total_kn
+  end type
+
+  interface
+    integer(c_int32_t) function ssmlp_abi_version() bind(c, name="ssmlp_abi_version")
+      import :: c_int32_t
+    end function
+    type(c_ptr) function ssmlp_status_str(status) bind(c, name="ssmlp_status_str")
+      import :: c_ptr, c_int32_t
+      integer(c_int32_t), value :: status
+    end function
+    type(c_ptr) function ssmlp_status_name(status) bind(c, name="ssmlp_status_name")
+      import :: c_ptr, c_int32_t
+      integer(c_int32_t), value :: status
+    end function
+    integer(c_int32_t) function ssmlp_environment_default(out) bind(c, name="ssmlp_environment_default")
+      import :: c_int32_t, ssmlp_environment_t
+      type(ssmlp_environment_t), intent(out) :: out
+    end function
+    integer(c_int32_t) function ssmlp_soil_preset(kind, out) bind(c, name="ssmlp_soil_preset")
+      import :: c_int32_t, ssmlp_soil_t
+      integer(c_int32_t), value :: kind
+      type(ssmlp_soil_t), intent(out) :: out
+    end function
+    integer(c_int32_t) function ssmlp_soil_impedance(soil, patch, omega, out) &
+        bind(c, name="ssmlp_soil_impedance")
+      import :: c_int32_t, c_double, ssmlp_soil_t, ssmlp_contact_patch_t, ssmlp_mat6_t
+      type(ssmlp_soil_t), intent(in) :: soil
+      type(ssmlp_contact_patch_t), intent(in) :: patch
+      real(c_double), value :: omega
+      type(ssmlp_mat6_t), intent(out) :: out
+    end function
+    integer(c_int32_t) function ssmlp_soil_impedance_ex(soil, patch, omega, out, out_at_base, &
+        out_flags, diag) bind(c, name="ssmlp_soil_impedance_ex")
+      import :: c_int32_t, c_double, c_ptr, ssmlp_soil_t, ssmlp_contact_patch_t, ssmlp_mat6_t
+      type(ssmlp_soil_t), intent(in) :: soil
+      type(ssmlp_contact_patch_t), intent(in) :: patch
+      real(c_double), value :: omega
+      type(ssmlp_mat6_t), intent(out) :: out
+      type(c_ptr), value :: out_at_base, out_flags, diag
+    end function
+    integer(c_int32_t) function ssmlp_lu6_solve(a, b, x) bind(c, name="ssmlp_lu6_solve")
+      import :: c_int32_t, c_double_complex, ssmlp_mat6_t
+      type(ssmlp_mat6_t), intent(in) :: a
+      complex(c_double_complex), intent(in) :: b(6)
+      complex(c_double_complex), intent(out) :: x(6)
+    end function
+    integer(c_int32_t) function ssmlp_lu6_solve_many(a, b, n_rhs, x, rcond, diag) &
+        bind(c, name="ssmlp_lu6_solve_many")
+      import :: c_int32_t, c_double_complex, c_size_t, c_ptr, ssmlp_mat6_t
+      type(ssmlp_mat6_t), intent(in) :: a
+      complex(c_double_complex), intent(in) :: b(*)
+      integer(c_size_t), value :: n_rhs
+      complex(c_double_complex), intent(out) :: x(*)
+      type(c_ptr), value :: rcond, diag
+    end function
+    integer(c_int32_t) function ssmlp_section_coefficients(env, shape, omega, n_multipoles, out) &
+        bind(c, name="ssmlp_section_coefficients")
+      import :: c_int32_t, c_double, ssmlp_environment_t, ssmlp_section_shape_t, ssmlp_section_coefficients_t
+      type(ssmlp_environment_t), intent(in) :: env
+      type(ssmlp_section_shape_t), intent(in) :: shape
+      real(c_double), value :: omega
+      integer(c_int32_t), value :: n_multipoles
+      type(ssmlp_section_coefficients_t), intent(out) :: out
+    end function
+    integer(c_int32_t) function ssmlp_section_coefficients_ex(env, shape, omega, n_multipoles, out, &
+        out_checks, diag) bind(c, name="ssmlp_section_coefficients_ex")
+      import :: c_int32_t, c_double, c_ptr, ssmlp_environment_t, ssmlp_section_shape_t, &
+          ssmlp_section_coefficients_t
+      type(ssmlp_environment_t), intent(in) :: env
+      type(ssmlp_section_shape_t), intent(in) :: shape
+      real(c_double), value :: omega
+      integer(c_int32_t), value :: n_multipoles
+      type(ssmlp_section_coefficients_t), intent(out) :: out
+      type(c_ptr), value :: out_checks, diag
+    end function
+    integer(c_int32_t) function ssmlp_section_transfer_roll(input, z_m, out) &
+        bind(c, name="ssmlp_section_transfer_roll")
+      import :: c_int32_t, c_double, ssmlp_section_coefficients_t
+      type(ssmlp_section_coefficients_t), intent(in) :: input
+      real(c_double), value :: z_m
+      type(ssmlp_section_coefficients_t), intent(out) :: out
+    end function
+    integer(c_int32_t) function ssmlp_surge_added_mass(rho, volume_m3, length_m, out_kg) &
+        bind(c, name="ssmlp_surge_added_mass")
+      import :: c_int32_t, c_double
+      real(c_double), value :: rho, volume_m3, length_m
+      real(c_double), intent(out) :: out_kg
+    end function
+    integer(c_int32_t) function ssmlp_surge_excitation(env, x_m, shapes, n, omega, heading, out, diag) &
+        bind(c, name="ssmlp_surge_excitation")
+      import :: c_int32_t, c_double, c_size_t, c_double_complex, c_ptr, ssmlp_environment_t, &
+          ssmlp_section_shape_t
+      type(ssmlp_environment_t), intent(in) :: env
+      real(c_double), intent(in) :: x_m(*)
+      type(ssmlp_section_shape_t), intent(in) :: shapes(*)
+      integer(c_size_t), value :: n
+      real(c_double), value :: omega, heading
+      complex(c_double_complex), intent(out) :: out
+      type(c_ptr), value :: diag
+    end function
+    integer(c_int32_t) function ssmlp_surge_damping(env, x_m, shapes, n, omega, out_kg_s, diag) &
+        bind(c, name="ssmlp_surge_damping")
+      import :: c_int32_t, c_double, c_size_t, c_ptr, ssmlp_environment_t, ssmlp_section_shape_t
+      type(ssmlp_environment_t), intent(in) :: env
+      real(c_double), intent(in) :: x_m(*)
+      type(ssmlp_section_shape_t), intent(in) :: shapes(*)
+      integer(c_size_t), value :: n
+      real(c_double), value :: omega
+      real(c_double), intent(out) :: out_kg_s
+      type(c_ptr), value :: diag
+    end function
+    integer(c_int32_t) function ssmlp_hull_box(length_m, breadth_m, depth_m, n_stations, out) &
+        bind(c, name="ssmlp_hull_box")
+      import :: c_int32_t, c_double, ssmlp_hull_t
+      real(c_double), value :: length_m, breadth_m, depth_m
+      integer(c_int32_t), value :: n_stations
+      type(ssmlp_hull_t), intent(out) :: out
+    end function
+    integer(c_int32_t) function ssmlp_hull_from_arrays(x_m, n_points, n_stations, z_m, y_m, x_ap_m, &
+        x_fp_m, depth_m, out, diag) bind(c, name="ssmlp_hull_from_arrays")
+      import :: c_int32_t, c_double, c_size_t, c_ptr, ssmlp_hull_t
+      real(c_double), intent(in) :: x_m(*)
+      integer(c_int32_t), intent(in) :: n_points(*)
+      integer(c_size_t), value :: n_stations
+      real(c_double), intent(in) :: z_m(*), y_m(*)
+      real(c_double), value :: x_ap_m, x_fp_m, depth_m
+      type(ssmlp_hull_t), intent(out) :: out
+      type(c_ptr), value :: diag
+    end function
+    integer(c_int32_t) function ssmlp_hull_section(hull, station, waterline_m, out) &
+        bind(c, name="ssmlp_hull_section")
+      import :: c_int32_t, c_double, ssmlp_hull_t, ssmlp_section_shape_t
+      type(ssmlp_hull_t), intent(in) :: hull
+      integer(c_int32_t), value :: station
+      real(c_double), value :: waterline_m
+      type(ssmlp_section_shape_t), intent(out) :: out
+    end function
+    integer(c_int32_t) function ssmlp_hydrostatics(hull, env, draft_aft_m, draft_fwd_m, out) &
+        bind(c, name="ssmlp_hydrostatics")
+      import :: c_int32_t, c_double, ssmlp_hull_t, ssmlp_environment_t, ssmlp_hydrostatics_t
+      type(ssmlp_hull_t), intent(in) :: hull
+      type(ssmlp_environment_t), intent(in) :: env
+      real(c_double), value :: draft_aft_m, draft_fwd_m
+      type(ssmlp_hydrostatics_t), intent(out) :: out
+    end function
+    integer(c_int32_t) function ssmlp_loading_displacement(hull, env, draft_aft_m, draft_fwd_m, &
+        uniform, kg_m, gyradius_m, out) bind(c, name="ssmlp_loading_displacement")
+      import :: c_int32_t, c_double, ssmlp_hull_t, ssmlp_environment_t, ssmlp_loading_t
+      type(ssmlp_hull_t), intent(in) :: hull
+      type(ssmlp_environment_t), intent(in) :: env
+      real(c_double), value :: draft_aft_m, draft_fwd_m
+      integer(c_int32_t), value :: uniform
+      real(c_double), value :: kg_m
+      real(c_double), intent(in) :: gyradius_m(3)
+      type(ssmlp_loading_t), intent(out) :: out
+    end function
+    integer(c_int32_t) function ssmlp_loading_uniform(hull, mass_kg, kg_m, gyradius_m, out) &
+        bind(c, name="ssmlp_loading_uniform")
+      import :: c_int32_t, c_double, ssmlp_hull_t, ssmlp_loading_t
+      type(ssmlp_hull_t), intent(in) :: hull
+      real(c_double), value :: mass_kg, kg_m
+      real(c_double), intent(in) :: gyradius_m(3)
+      type(ssmlp_loading_t), intent(out) :: out
+    end function
+    integer(c_int32_t) function ssmlp_loading_add_item(hull, input, mass_kg, x_start_m, x_end_m, out) &
+        bind(c, name="ssmlp_loading_add_item")
+      import :: c_int32_t, c_double, ssmlp_hull_t, ssmlp_loading_t
+      type(ssmlp_hull_t), intent(in) :: hull
+      type(ssmlp_loading_t), intent(in) :: input
+      real(c_double), value :: mass_kg, x_start_m, x_end_m
+      type(ssmlp_loading_t), intent(inout) :: out
+    end function
+    integer(c_int32_t) function ssmlp_free_floating(hull, loading, env, draft_aft_m, draft_fwd_m) &
+        bind(c, name="ssmlp_free_floating")
+      import :: c_int32_t, c_double, ssmlp_hull_t, ssmlp_loading_t, ssmlp_environment_t
+      type(ssmlp_hull_t), intent(in) :: hull
+      type(ssmlp_loading_t), intent(in) :: loading
+      type(ssmlp_environment_t), intent(in) :: env
+      real(c_double), intent(out) :: draft_aft_m, draft_fwd_m
+    end function
+    integer(c_int32_t) function ssmlp_ground_equilibrium(hull, loading, env, grounding, out, diag) &
+        bind(c, name="ssmlp_ground_equilibrium")
+      import :: c_int32_t, c_ptr, ssmlp_hull_t, ssmlp_loading_t, ssmlp_environment_t, ssmlp_grounding_t, &
+          ssmlp_equilibrium_t
+      type(ssmlp_hull_t), intent(in) :: hull
+      type(ssmlp_loading_t), intent(in) :: loading
+      type(ssmlp_environment_t), intent(in) :: env
+      type(ssmlp_grounding_t), intent(in) :: grounding
+      type(ssmlp_equilibrium_t), intent(out) :: out
+      type(c_ptr), value :: diag
+    end function
+    integer(c_int32_t) function ssmlp_lost_buoyancy(hull, loading, env, draft_aft_m, draft_fwd_m, &
+        reaction_n, centre_x_m) bind(c, name="ssmlp_lost_buoyancy")
+      import :: c_int32_t, c_double, ssmlp_hull_t, ssmlp_loading_t, ssmlp_environment_t
+      type(ssmlp_hull_t), intent(in) :: hull
+      type(ssmlp_loading_t), intent(in) :: loading
+      type(ssmlp_environment_t), intent(in) :: env
+      real(c_double), value :: draft_aft_m, draft_fwd_m
+      real(c_double), intent(out) :: reaction_n, centre_x_m
+    end function
+    integer(c_int32_t) function ssmlp_still_water_loads(hull, loading, env, equilibrium, shear_n, &
+        moment_nm, capacity, out_len, closure) bind(c, name="ssmlp_still_water_loads")
+      import :: c_int32_t, c_double, c_size_t, c_ptr, ssmlp_hull_t, ssmlp_loading_t, ssmlp_environment_t, &
+          ssmlp_equilibrium_t
+      type(ssmlp_hull_t), intent(in) :: hull
+      type(ssmlp_loading_t), intent(in) :: loading
+      type(ssmlp_environment_t), intent(in) :: env
+      type(ssmlp_equilibrium_t), intent(in) :: equilibrium
+      real(c_double), intent(out) :: shear_n(*), moment_nm(*)
+      integer(c_size_t), value :: capacity
+      integer(c_size_t), intent(out) :: out_len
+      type(c_ptr), value :: closure
+    end function
+    integer(c_int32_t) function ssmlp_rule_bending(length_m, breadth_m, cb, out) &
+        bind(c, name="ssmlp_rule_bending")
+      import :: c_int32_t, c_double, ssmlp_rule_bending_t
+      real(c_double), value :: length_m, breadth_m, cb
+      type(ssmlp_rule_bending_t), intent(out) :: out
+    end function
+    integer(c_int32_t) function ssmlp_paik_pedersen(hull, env, draft_aft_m, draft_fwd_m, x_g_m, z_m, &
+        moment_nm, capacity, out_len, reaction_n) bind(c, name="ssmlp_paik_pedersen")
+      import :: c_int32_t, c_double, c_size_t, c_ptr, ssmlp_hull_t, ssmlp_environment_t
+      type(ssmlp_hull_t), intent(in) :: hull
+      type(ssmlp_environment_t), intent(in) :: env
+      real(c_double), value :: draft_aft_m, draft_fwd_m, x_g_m, z_m
+      real(c_double), intent(out) :: moment_nm(*)
+      integer(c_size_t), value :: capacity
+      integer(c_size_t), intent(out) :: out_len
+      type(c_ptr), value :: reaction_n
+    end function
+    integer(c_int32_t) function ssmlp_tide_reaction(hull, loading, env, grounding, rise_m, n, &
+        reaction_n, refloat_rise_m, diag) bind(c, name="ssmlp_tide_reaction")
+      import :: c_int32_t, c_double, c_size_t, c_ptr, ssmlp_hull_t, ssmlp_loading_t, ssmlp_environment_t, &
+          ssmlp_grounding_t
+      type(ssmlp_hull_t), intent(in) :: hull
+      type(ssmlp_loading_t), intent(in) :: loading
+      type(ssmlp_environment_t), intent(in) :: env
+      type(ssmlp_grounding_t), intent(in) :: grounding
+      real(c_double), intent(in) :: rise_m(*)
+      integer(c_size_t), value :: n
+      real(c_double), intent(out) :: reaction_n(*)
+      type(c_ptr), value :: refloat_rise_m, diag
+    end function
+    integer(c_int32_t) function ssmlp_lightering_change(hull, loading, env, grounding, mass_kg, x_m, &
+        delta_reaction_n, neutral_x_m) bind(c, name="ssmlp_lightering_change")
+      import :: c_int32_t, c_double, c_ptr, ssmlp_hull_t, ssmlp_loading_t, ssmlp_environment_t, &
+          ssmlp_grounding_t
+      type(ssmlp_hull_t), intent(in) :: hull
+      type(ssmlp_loading_t), intent(in) :: loading
+      type(ssmlp_environment_t), intent(in) :: env
+      type(ssmlp_grounding_t), intent(in) :: grounding
+      real(c_double), value :: mass_kg, x_m
+      real(c_double), intent(out) :: delta_reaction_n
+      type(c_ptr), value :: neutral_x_m
+    end function
+    integer(c_int32_t) function ssmlp_stability_aground(equilibrium, kg_m, out) &
+        bind(c, name="ssmlp_stability_aground")
+      import :: c_int32_t, c_double, ssmlp_equilibrium_t, ssmlp_stability_aground_t
+      type(ssmlp_equilibrium_t), intent(in) :: equilibrium
+      real(c_double), value :: kg_m
+      type(ssmlp_stability_aground_t), intent(out) :: out
+    end function
+    integer(c_int32_t) function ssmlp_freeing_force(reaction_n, bottom, mu, slope_rad, su_pa, area_m2, &
+        out) bind(c, name="ssmlp_freeing_force")
+      import :: c_int32_t, c_double, ssmlp_freeing_force_t
+      real(c_double), value :: reaction_n
+      integer(c_int32_t), value :: bottom
+      real(c_double), value :: mu, slope_rad, su_pa, area_m2
+      type(ssmlp_freeing_force_t), intent(out) :: out
+    end function
+    integer(c_size_t) function c_strlen(s) bind(c, name="strlen")
+      import :: c_size_t, c_ptr
+      type(c_ptr), value :: s
+    end function
+  end interface
+
+contains
+
+  !> The static C string of a status as a Fortran string (ssmlp_status_str / _name).
+  function ssmlp_string(p) result(s)
+    type(c_ptr), intent(in) :: p
+    character(len=:), allocatable :: s
+    character(kind=c_char), pointer :: chars(:)
+    integer(c_size_t) :: n, i
+    n = c_strlen(p)
+    call c_f_pointer(p, chars, [n])
+    allocate(character(len=n) :: s)
+    do i = 1, n
+      s(i:i) = chars(i)
+    end do
+  end function
+
+end module ssmlp

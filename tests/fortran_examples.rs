@@ -1,0 +1,102 @@
+//! Fortran callers: `c-examples/fortran/ssmlp.f90` (ISO_C_BINDING interfaces to the whole C
+//! ABI) and a program running the paper's barge, built with `gfortran -std=f2008 -Wall -Werror`
+//! (abi.md §2 item 7); and the module's constants checked one by one against the header.
+
+mod common;
+use common::*;
+use std::collections::BTreeMap;
+use std::process::Command;
+
+fn header_constants() -> BTreeMap<String, f64> {
+    let h = std::fs::read_to_string(root().join("include/ssmlp.h")).unwrap();
+    let mut map = BTreeMap::new();
+    for line in h.lines() {
+        let t = line.trim();
+        if let Some(rest) = t.strip_prefix("#define SSMLP_") {
+            let mut it = rest.split_whitespace();
+            if let (Some(name), Some(v)) = (it.next(), it.next()) {
+                if let Ok(v) = v.parse::<f64>() {
+                    map.insert(format!("SSMLP_{name}"), v);
+                }
+            }
+        } else if t.starts_with("SSMLP_STATUS_") && t.contains(" = ") {
+            let (name, v) = t.trim_end_matches(',').split_once(" = ").unwrap();
+            map.insert(name.to_string(), v.parse().unwrap());
+        }
+    }
+    map
+}
+
+#[test]
+fn fortran_constants_equal_the_header() {
+    let f = std::fs::read_to_string(root().join("c-examples/fortran/ssmlp.f90")).unwrap();
+    let mut fortran = BTreeMap::new();
+    for line in f.lines() {
+        if let Some((_, rest)) = line.split_once(", parameter :: ") {
+            let (name, v) = rest.split_once(" = ").unwrap();
+            let v = v.trim().trim_end_matches("_c_double");
+            fortran.insert(name.trim().to_string(), v.parse::<f64>().unwrap());
+        }
+    }
+    let header = header_constants();
+    assert!(header.len() > 50);
+    for (name, v) in &header {
+        let f = fortran
+            .get(name)
+            .unwrap_or_else(|| panic!("{name} missing from ssmlp.f90"));
+        assert_eq!(f, v, "{name}");
+    }
+}
+
+#[test]
+fn fortran_program_runs_the_barge() {
+    let dir = out_dir().join("fortran");
+    std::fs::create_dir_all(&dir).unwrap();
+    let exe = dir.join("barge");
+    let fc = std::env::var("FC").unwrap_or_else(|_| "gfortran".into());
+    let o = Command::new(fc)
+        .args(["-std=f2008", "-Wall", "-Werror", "-J"])
+        .arg(&dir)
+        .arg(root().join("c-examples/fortran/ssmlp.f90"))
+        .arg(root().join("c-examples/fortran/barge.f90"))
+        .arg(staticlib())
+        .arg("-o")
+        .arg(&exe)
+        .output()
+        .expect("run gfortran (apt-get install gfortran)");
+    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+    let out = run(&mut Command::new(&exe)).replace("= ", "=");
+    let lines: Vec<_> = out.lines().map(fields).collect();
+    let get = |k: &str| {
+        lines
+            .iter()
+            .find(|m| m.contains_key(k))
+            .unwrap_or_else(|| panic!("no {k}"))[k]
+            .clone()
+    };
+    let n = |k: &str| get(k).parse::<f64>().unwrap();
+    // Row 3 of Table 2: 248.1 LT (paper 247, 3 %), centre on the shelf.
+    assert!((n("reaction_lt") / 247.0 - 1.0).abs() < 0.03);
+    assert!((78.575..=88.575).contains(&n("centre_ft")));
+    assert_eq!(get("stations"), "41");
+    // soil.md §11 at ω = 1: K33 = 2.2739e5 + 4.0818e3 i kip/ft; K15 = +5.6015e4 kip/rad, read
+    // through the transposed Fortran view m(5, 1).
+    assert!(at_sig(n("k33_kip_ft"), 2.2739e5, 5) && at_sig(n("k33_im"), 4.0818e3, 5));
+    assert!(at_sig(n("k15_kip"), 5.6015e4, 5));
+    // The same section coefficients as the core.
+    let env = ssmlp_core::environment::Environment::default();
+    let (b, t) = (59.06 * 0.3048, 8.98 * 0.3048);
+    let shape = ssmlp_core::section::SectionShape {
+        beam_m: b,
+        draft_m: t,
+        area_m2: b * t,
+    };
+    let c = ssmlp_core::section::section_coefficients(&env, &shape, 1.0, 0).unwrap();
+    assert!((n("a33") / c.a33 - 1.0).abs() < 1e-9 && (n("b33") / c.b33 - 1.0).abs() < 1e-9);
+    assert_eq!(n("flags") as u32, c.flags);
+    assert!((n("wave_sag_lt_ft") / -22216.0 - 1.0).abs() < 5e-3);
+    assert_eq!(get("rule_flags"), "1");
+    assert_eq!(get("bad_status"), "-41");
+    assert_eq!(get("name"), "SSMLP_STATUS_INVALID_CONTACT_POSITION");
+    assert_eq!(get("arg_index"), "4");
+}
