@@ -157,6 +157,14 @@ pub enum Error {
         /// The reaction W − ρg∇ that came out, N.
         reaction: f64,
     },
+    /// The inputs are finite but so extreme that the result is not (overflow): refused rather
+    /// than returning infinities or NaN. `field` names the input judged responsible.
+    OutOfRange {
+        /// The input judged responsible.
+        field: Field,
+        /// Its value.
+        value: f64,
+    },
     /// The requested functionality is not implemented for this input (e.g. finite depth).
     Unsupported {
         /// Which input asked for it.
@@ -195,6 +203,15 @@ pub fn non_negative(field: Field, v: f64) -> Result<f64> {
         Ok(v)
     } else {
         Err(Error::invalid(field, v))
+    }
+}
+
+/// `Ok(())` when every value is finite, else [`Error::OutOfRange`] naming `field` and `value`.
+pub fn all_finite(values: impl IntoIterator<Item = f64>, field: Field, value: f64) -> Result<()> {
+    if values.into_iter().all(f64::is_finite) {
+        Ok(())
+    } else {
+        Err(Error::OutOfRange { field, value })
     }
 }
 

@@ -427,6 +427,11 @@ impl Hull {
         } else {
             0.0
         };
+        crate::error::all_finite(
+            [volume, aw, lcb, vcb, lcf, i_t, i_l, km_t, km_l, mt1],
+            Field::Draft,
+            t_a,
+        )?;
         Ok(Hydrostatics {
             draft_aft: t_a,
             draft_fwd: t_f,

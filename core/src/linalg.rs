@@ -229,7 +229,22 @@ impl Lu6 {
 /// Solve `A x = b` once (factor and solve); checks `b` is finite.
 pub fn solve6(a: &Mat6, b: &Vec6) -> Result<Vec6> {
     check_rhs(b)?;
-    Ok(Lu6::factor(a)?.solve(b))
+    let x = Lu6::factor(a)?.solve(b);
+    check_solution(&x)?;
+    Ok(x)
+}
+
+/// Refuse a solution that overflowed (finite but extreme systems), naming the entry.
+pub fn check_solution(x: &Vec6) -> Result<()> {
+    for (i, v) in x.iter().enumerate() {
+        if !(v.re.is_finite() && v.im.is_finite()) {
+            return Err(Error::OutOfRange {
+                field: Field::RightHandSide,
+                value: i as f64,
+            });
+        }
+    }
+    Ok(())
 }
 
 /// Reject a non-finite right-hand side, naming the entry.

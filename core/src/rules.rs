@@ -69,7 +69,7 @@ pub fn rule_bending(l: f64, b: f64, cb: f64) -> Result<RuleBending> {
     let (c1, flags) = wave_coefficient(l);
     let cb = f64::max(cb, 0.6);
     let base = c1 * l * l * b; // kN·m per unit factor
-    Ok(RuleBending {
+    let r = RuleBending {
         c1,
         cb,
         wave_hog: 190.0 * base * cb * 1e-3 * 1e3,
@@ -77,7 +77,13 @@ pub fn rule_bending(l: f64, b: f64, cb: f64) -> Result<RuleBending> {
         still_water_hog: base * (0.1225 - 0.015 * cb) * 1e3,
         still_water_sag: -0.065 * base * (cb + 0.7) * 1e3,
         flags,
-    })
+    };
+    crate::error::all_finite(
+        [r.wave_hog, r.wave_sag, r.still_water_hog, r.still_water_sag],
+        Field::Length,
+        l,
+    )?;
+    Ok(r)
 }
 
 /// Paik & Pedersen's static grounding moment (statics.md §3, as rebuilt there): a point
@@ -108,11 +114,9 @@ pub fn paik_pedersen(
         *l = -rho_g * b * (w0 + theta * (x - h.lcf));
     }
     let con = [0.0; MAX_STATIONS];
-    Ok((
-        k,
-        r,
-        integrate(hull, &lin, &con, &Distribution::point(x_g, r), r),
-    ))
+    let loads = integrate(hull, &lin, &con, &Distribution::point(x_g, r), r);
+    crate::error::all_finite(loads.moment.iter().copied().chain([k, r]), Field::Draft, z)?;
+    Ok((k, r, loads))
 }
 
 #[cfg(test)]

@@ -85,6 +85,15 @@ pub unsafe extern "C" fn ssmlp_lu6_solve_many(
             return unsafe { fail(e, arg_of, diag) };
         }
     }
+    // Solve everything first (x may alias b), refusing any overflowed solution, then write.
+    for k in 0..n_rhs {
+        // SAFETY: k < n_rhs and `b` is valid for 6*n_rhs reads.
+        let sol = lu.solve(&unsafe { read_vec6(b, k) });
+        if let Err(e) = ssmlp_core::linalg::check_solution(&sol) {
+            // SAFETY: `diag` is NULL or writable.
+            return unsafe { fail(e, arg_of, diag) };
+        }
+    }
     for k in 0..n_rhs {
         // SAFETY: k < n_rhs and `b` is valid for 6*n_rhs reads.
         let sol = lu.solve(&unsafe { read_vec6(b, k) });

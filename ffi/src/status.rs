@@ -372,6 +372,9 @@ pub(crate) unsafe fn fail(
             (SsmlpStatus::Unsupported, (arg_of(field), 0, value))
         }
         Error::NoConvergence { index } => (SsmlpStatus::NoConvergence, (0, index, f64::NAN)),
+        Error::OutOfRange { field, value } => {
+            (SsmlpStatus::OutOfValidityRange, (arg_of(field), 0, value))
+        }
         Error::ReactionOutsideContact { x, .. } => (SsmlpStatus::ReactionOutsideContact, (0, 0, x)),
         Error::NotAground { reaction } => (SsmlpStatus::NotAground, (0, 0, reaction)),
         Error::Singular {

@@ -197,11 +197,34 @@ pub fn section_coefficients(
     let n = if n == 0 { default_multipoles(xi) } else { n };
     if range_parameter(xi, lewis.beam, lewis.draft) > XI_MAX {
         let r = solve_once(&lewis, n, None)?;
-        return Ok(finish(&lewis, env, omega_rad_s, &r, FLAG_ASYMPTOTE, n));
+        return checked(
+            finish(&lewis, env, omega_rad_s, &r, FLAG_ASYMPTOTE, n),
+            omega_rad_s,
+        );
     }
     let k = env.deep_water_wave_number(omega_rad_s);
     let r = solve_once(&lewis, n, Some(k))?;
-    Ok(finish(&lewis, env, omega_rad_s, &r, 0, n))
+    checked(finish(&lewis, env, omega_rad_s, &r, 0, n), omega_rad_s)
+}
+
+/// Refuse a non-finite result (extreme but finite inputs) instead of passing it on.
+fn checked(c: SectionCoefficients, omega: f64) -> Result<SectionCoefficients> {
+    crate::error::all_finite(
+        [
+            c.a22,
+            c.b22,
+            c.a24,
+            c.b24,
+            c.a44,
+            c.b44,
+            c.a33,
+            c.b33,
+            c.energy_residual,
+        ],
+        Field::Frequency,
+        omega,
+    )?;
+    Ok(c)
 }
 
 fn checked_multipoles(n: u32) -> Result<usize> {
@@ -279,7 +302,10 @@ impl SectionSolver {
         }
         let k = env.deep_water_wave_number(omega_rad_s);
         let r = self.solve(k, potentials)?;
-        Ok(finish(&lewis, env, omega_rad_s, &r, 0, self.multipoles()))
+        checked(
+            finish(&lewis, env, omega_rad_s, &r, 0, self.multipoles()),
+            omega_rad_s,
+        )
     }
 }
 

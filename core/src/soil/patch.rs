@@ -120,8 +120,27 @@ pub fn impedance_at_base(
 /// `Tᵀ K T`, soil.md §6; the paper's Eq. 24 keeps only four first-order terms).
 pub fn impedance(soil: &Soil, patch: &ContactPatch, omega_rad_s: f64) -> Result<SoilImpedance> {
     let (at_base, f) = impedance_at_base(soil, patch, omega_rad_s)?;
+    let about_reference = impedance_about(&at_base, patch.position);
+    let entries = |m: &Mat6| -> [f64; 72] {
+        let mut v = [0.0; 72];
+        for (i, c) in m.iter().flat_map(|r| r.iter()).enumerate() {
+            v[2 * i] = c.re;
+            v[2 * i + 1] = c.im;
+        }
+        v
+    };
+    crate::error::all_finite(
+        entries(&at_base),
+        Field::SoilShearModulus,
+        soil.shear_modulus_pa,
+    )?;
+    crate::error::all_finite(
+        entries(&about_reference),
+        Field::PatchPosition,
+        patch.position.x,
+    )?;
     Ok(SoilImpedance {
-        about_reference: impedance_about(&at_base, patch.position),
+        about_reference,
         at_base,
         foundation: f,
         flags: f.flags,

@@ -359,6 +359,21 @@ pub fn equilibrium_for(
         _ => 0.5 * (lo + hi),
     };
     let (breadth, keel) = bottom_at(hull, patch_x);
+    let (x0, x1, q0, q1) = distribution.line;
+    crate::error::all_finite(
+        [
+            r,
+            x_r,
+            x0,
+            x1,
+            q0,
+            q1,
+            distribution.points[0].1,
+            distribution.points[1].1,
+        ],
+        Field::Draft,
+        t_a,
+    )?;
     Ok(Equilibrium {
         hydro,
         weight: w,

@@ -129,5 +129,11 @@ pub fn still_water_loads(
     for (c, w) in con.iter_mut().zip(loading.mass_per_length.iter()) {
         *c = -env.gravity_m_s2 * w;
     }
-    Ok(integrate(hull, &lin, &con, &eq.distribution, eq.weight))
+    let loads = integrate(hull, &lin, &con, &eq.distribution, eq.weight);
+    crate::error::all_finite(
+        loads.moment.iter().chain(loads.shear.iter()).copied(),
+        crate::Field::Mass,
+        eq.weight,
+    )?;
+    Ok(loads)
 }

@@ -298,6 +298,7 @@ pub fn freeing_force(
     let slope = reaction * libm::sin(slope_rad);
     let adhesion = su_pa * area_m2;
     let total = friction + slope + adhesion;
+    crate::error::all_finite([total], Field::Friction, reaction)?;
     Ok(FreeingForce {
         mu,
         friction,
