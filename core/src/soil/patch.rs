@@ -123,9 +123,9 @@ pub fn impedance(soil: &Soil, patch: &ContactPatch, omega_rad_s: f64) -> Result<
     let about_reference = impedance_about(&at_base, patch.position);
     let entries = |m: &Mat6| -> [f64; 72] {
         let mut v = [0.0; 72];
-        for (i, c) in m.iter().flat_map(|r| r.iter()).enumerate() {
-            v[2 * i] = c.re;
-            v[2 * i + 1] = c.im;
+        for (pair, c) in v.chunks_exact_mut(2).zip(m.iter().flat_map(|r| r.iter())) {
+            pair[0] = c.re;
+            pair[1] = c.im;
         }
         v
     };
