@@ -1,0 +1,21 @@
+//! The firmware's workload (`fw/src/workload.rs`) run on the host, for the bit-for-bit
+//! comparison in `.ci/firmware.sh`.
+
+#[path = "../fw/src/workload.rs"]
+mod workload;
+
+struct Stdout;
+
+impl core::fmt::Write for Stdout {
+    fn write_str(&mut self, s: &str) -> core::fmt::Result {
+        print!("{s}");
+        Ok(())
+    }
+}
+
+fn main() {
+    if let Err(e) = workload::run(&mut Stdout) {
+        eprintln!("workload failed: {e:?}");
+        std::process::exit(1);
+    }
+}

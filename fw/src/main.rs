@@ -1,0 +1,66 @@
+//! ssmlp on a Cortex-M4F (mps2-an386 under QEMU): runs the shared workload, measures the peak
+//! stack by painting, prints through semihosting and exits 0 on success, 1 on failure.
+#![no_std]
+#![no_main]
+
+mod workload;
+
+use core::fmt::Write;
+use cortex_m_rt::entry;
+use cortex_m_semihosting::{debug, hio};
+
+struct Host(hio::HostStream);
+
+impl Write for Host {
+    fn write_str(&mut self, s: &str) -> core::fmt::Result {
+        self.0.write_all(s.as_bytes()).map_err(|_| core::fmt::Error)
+    }
+}
+
+extern "C" {
+    static mut __sheap: u8;
+}
+
+const PAINT: u8 = 0xA5;
+
+#[entry]
+fn main() -> ! {
+    let Ok(stdout) = hio::hstdout() else {
+        debug::exit(debug::EXIT_FAILURE);
+        loop {}
+    };
+    let mut out = Host(stdout);
+    // Paint from the end of .bss (where the stack may grow to) up to just below this frame.
+    let marker = 0u32;
+    let top = core::ptr::addr_of!(marker) as usize - 256;
+    // __sheap is the linker's end of .bss; the region from there up to `top` is unused stack.
+    let bottom = core::ptr::addr_of_mut!(__sheap) as usize;
+    for a in bottom..top {
+        // SAFETY: within RAM between the heap start and the live stack, unused.
+        unsafe { core::ptr::write_volatile(a as *mut u8, PAINT) };
+    }
+    let ok = workload::run(&mut out).is_ok();
+    let mut first = bottom;
+    // SAFETY: reading back the painted region.
+    while first < top && unsafe { core::ptr::read_volatile(first as *const u8) } == PAINT {
+        first += 1;
+    }
+    let _ = writeln!(
+        out,
+        "fw: stack_bytes={} result={}",
+        top + 256 - first,
+        if ok { "PASS" } else { "FAIL" }
+    );
+    debug::exit(if ok {
+        debug::EXIT_SUCCESS
+    } else {
+        debug::EXIT_FAILURE
+    });
+    loop {}
+}
+
+#[panic_handler]
+fn panic(_: &core::panic::PanicInfo) -> ! {
+    debug::exit(debug::EXIT_FAILURE);
+    loop {}
+}

@@ -1,0 +1,75 @@
+//! The analysis the firmware runs, shared word for word with the host run it is compared
+//! with (`examples/fw_workload.rs`): the paper barge's clay soil impedance, its midsection's
+//! added mass and damping, and its grounded equilibrium and still-water moments. Every number
+//! is printed with `{:e}` (the shortest representation that reads back to the same f64), so
+//! equal text means equal bits.
+
+use core::fmt::Write;
+use ssmlp_core::conventions::Vec3;
+use ssmlp_core::environment::Environment;
+use ssmlp_core::hull::Hull;
+use ssmlp_core::loading::Loading;
+use ssmlp_core::section::{section_coefficients, SectionShape};
+use ssmlp_core::soil::{impedance, ContactPatch, Soil, SoilKind};
+use ssmlp_core::statics::{equilibrium, still_water_loads, Grounding, Observation, Scenario};
+use ssmlp_core::units::ft_to_m;
+
+/// Run everything, writing one line per result; Err on any failure.
+pub fn run(out: &mut impl Write) -> Result<(), ssmlp_core::Error> {
+    let env = Environment::default();
+    let patch = ContactPatch {
+        length_m: ft_to_m(10.0),
+        breadth_m: ft_to_m(59.06),
+        embedment_m: ft_to_m(1.0),
+        position: Vec3::new(ft_to_m(83.5), 0.0, -ft_to_m(6.58)),
+    };
+    let k = impedance(&Soil::preset(SoilKind::Clay), &patch, 1.0)?.about_reference;
+    let _ = writeln!(
+        out,
+        "soil k33 {:e} {:e} k55 {:e} k35 {:e}",
+        k[2][2].re, k[2][2].im, k[4][4].re, k[2][4].re
+    );
+    let (b, t) = (ft_to_m(59.06), ft_to_m(8.98));
+    let mid = SectionShape {
+        beam_m: b,
+        draft_m: t,
+        area_m2: b * t,
+    };
+    for omega in [0.5, 1.0, 1.5] {
+        let c = section_coefficients(&env, &mid, omega, 0)?;
+        let _ = writeln!(
+            out,
+            "section {omega:e} a33 {:e} b33 {:e} a22 {:e} b22 {:e} a44 {:e}",
+            c.a33, c.b33, c.a22, c.b22, c.a44
+        );
+    }
+    let hull = Hull::box_barge(ft_to_m(177.15), ft_to_m(59.06), ft_to_m(13.153), 41)?;
+    let loading =
+        Loading::displacement_at(&hull, &env, t, t, true, ft_to_m(6.58), [6.3, 13.5, 13.5])?;
+    let g = Grounding {
+        scenario: Scenario::Shelf {
+            x_start: ft_to_m(78.575),
+            x_end: ft_to_m(88.575),
+        },
+        observation: Observation::Drafts {
+            aft: ft_to_m(10.60),
+            fwd: ft_to_m(5.70),
+        },
+        contact_breadth: 0.0,
+    };
+    let eq = equilibrium(&hull, &loading, &env, &g)?;
+    let _ = writeln!(
+        out,
+        "equilibrium reaction {:e} centre {:e}",
+        eq.reaction, eq.reaction_x
+    );
+    let sl = still_water_loads(&hull, &loading, &env, &eq)?;
+    let _ = writeln!(
+        out,
+        "loads midships {:e} max {:e} closure {:e}",
+        sl.moment[20],
+        sl.max_moment(),
+        sl.closure_moment
+    );
+    Ok(())
+}
