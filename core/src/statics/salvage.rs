@@ -72,8 +72,9 @@ fn shifted(
         }
         _ => {
             // Both contact points held: the waterline moves parallel. When the centre of the
-            // reaction leaves the contact, the ship lifts off at one end and pivots on the
-            // other (the end nearest the centre).
+            // reaction leaves the contact (or the parallel state would float), the ship lifts
+            // off at one end and pivots on the other: the end whose pivot leaves the other
+            // end's keel clear of the ground.
             let observation = Observation::Drafts {
                 aft: ta + h,
                 fwd: tf + h,
@@ -88,12 +89,22 @@ fn shifted(
                 w,
                 x_g,
             ) {
-                Err(Error::ReactionOutsideContact { x, start, end }) => {
-                    pivot(if (x - start).abs() < (x - end).abs() {
-                        start
-                    } else {
-                        end
-                    })
+                Err(Error::ReactionOutsideContact { .. } | Error::NotAground { .. }) => {
+                    let (start, end) = grounding.scenario.contact();
+                    let clear = |eq: &Equilibrium, other: f64| {
+                        let (a, f) = (eq.hydro.draft_aft, eq.hydro.draft_fwd);
+                        hull.waterline_at(other, a, f)
+                            <= hull.waterline_at(other, ta, tf) + h + 1e-9 * hull.depth
+                    };
+                    let mut last = Err(Error::NotAground { reaction: 0.0 });
+                    for (pin, other) in [(end, start), (start, end)] {
+                        match pivot(pin) {
+                            Ok(eq) if clear(&eq, other) => return Ok(eq),
+                            Ok(_) => {}
+                            Err(e) => last = Err(e),
+                        }
+                    }
+                    last
                 }
                 other => other,
             }
