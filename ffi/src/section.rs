@@ -282,7 +282,7 @@ pub unsafe extern "C" fn ssmlp_section_coefficients_ex(
 }
 
 /// Roll coefficients of `*input` moved to a point on the centre line `z_m` metres above the
-/// waterline (hydro.md §2.4): `a24' = a24 − z a22`, `a44' = a44 − 2 z a24 + z² a22`, and the
+/// waterline (hydro.md §2.4, ship signs): `a24' = a24 + z a22`, `a44' = a44 + 2 z a24 + z² a22`, and the
 /// same for damping. `out` may equal `input`.
 ///
 /// # Safety

@@ -310,17 +310,19 @@ impl SectionSolver {
 }
 
 /// Roll coefficients about another point on the centre line, `z_point` metres above the
-/// waterline (ship axes, z up): hydro.md §2.4 with y_G = −z_point in the 2-D frame, in ship
-/// signs `a24(P) = a24(O) − z a22`, `a44(P) = a44(O) − 2 z a24(O) + z² a22` (same for b).
+/// waterline (ship axes, z up): hydro.md §2.4 with y_G = −z_point in the 2-D frame and
+/// a24(ship) = −a24(2-D), so in ship signs `a24(P) = a24(O) + z a22`,
+/// `a44(P) = a44(O) + 2 z a24(O) + z² a22` (same for b): a roll φ about P is a roll φ about O
+/// plus a sway z·φ of O (O lies z below P).
 pub fn transfer_roll(c: &SectionCoefficients, z_point: f64) -> Result<SectionCoefficients> {
     if !z_point.is_finite() {
         return Err(Error::invalid(Field::TransferPoint, z_point));
     }
     let z = z_point;
     let mut out = *c;
-    out.a24 = c.a24 - z * c.a22;
-    out.b24 = c.b24 - z * c.b22;
-    out.a44 = c.a44 - 2.0 * z * c.a24 + z * z * c.a22;
-    out.b44 = c.b44 - 2.0 * z * c.b24 + z * z * c.b22;
+    out.a24 = c.a24 + z * c.a22;
+    out.b24 = c.b24 + z * c.b22;
+    out.a44 = c.a44 + 2.0 * z * c.a24 + z * z * c.a22;
+    out.b44 = c.b44 + 2.0 * z * c.b24 + z * z * c.b22;
     Ok(out)
 }

@@ -695,19 +695,55 @@ fn bad_input_has_distinct_errors() {
 #[test]
 fn roll_transfer_moves_the_axis() {
     // For a semicircle, roll about O is zero, so about a point z above O it is pure sway
-    // of O: a44(P) = z² a22, a24(P) = −z a22; and there and back is the identity.
+    // of O (O lies z below P, so a roll φ about P sways O by +zφ): a44(P) = z² a22,
+    // a24(P) = +z a22; and there and back is the identity.
     let shape = semicircle(2.0);
     let c = section_coefficients(&env(), &shape, omega_at(0.7, 4.0), 0).unwrap();
     let z = 1.3;
     let t = transfer_roll(&c, z).unwrap();
     assert!((t.a44 - z * z * c.a22).abs() <= 1e-9 * t.a44);
-    assert!((t.a24 + z * c.a22).abs() <= 1e-9 * t.a24.abs());
+    assert!((t.a24 - z * c.a22).abs() <= 1e-9 * t.a24.abs());
     assert!((t.b44 - z * z * c.b22).abs() <= 1e-9 * t.b44);
     let back = transfer_roll(&t, -z).unwrap();
     assert!(
         (back.a44 - c.a44).abs() <= 1e-9 * t.a44 && (back.a24 - c.a24).abs() <= 1e-9 * t.a24.abs()
     );
     assert!(transfer_roll(&c, f64::NAN).is_err());
+}
+
+#[test]
+fn roll_transfer_agrees_with_rigid_body_kinematics() {
+    // Independent of §2.4: the sway–roll block about O moved to P = O + z·e_z by the 6×6
+    // rigid-body transfer Tᵀ A T (kinematics.rs, O at r = (0, 0, −z) from P).
+    use crate::conventions::Vec3;
+    use crate::kinematics::impedance_about;
+    use crate::linalg::{C64, MAT6_ZERO};
+    let shape = SectionShape {
+        beam_m: 12.0,
+        draft_m: 4.0,
+        area_m2: 0.9 * 48.0,
+    };
+    let c = section_coefficients(&env(), &shape, 0.9, 0).unwrap();
+    let mut a = MAT6_ZERO;
+    a[1][1] = C64::new(c.a22, c.b22);
+    a[1][3] = C64::new(c.a24, c.b24);
+    a[3][1] = a[1][3];
+    a[3][3] = C64::new(c.a44, c.b44);
+    let z = 2.7;
+    let moved = impedance_about(
+        &a,
+        Vec3 {
+            x: 0.0,
+            y: 0.0,
+            z: -z,
+        },
+    );
+    let t = transfer_roll(&c, z).unwrap();
+    let scale = c.a44.abs() + z * z * c.a22;
+    assert!((moved[1][3].re - t.a24).abs() <= 1e-12 * scale);
+    assert!((moved[3][3].re - t.a44).abs() <= 1e-12 * scale);
+    assert!((moved[3][3].im - t.b44).abs() <= 1e-12 * scale);
+    assert!((moved[1][3].im - t.b24).abs() <= 1e-12 * scale);
 }
 
 #[test]
