@@ -67,6 +67,50 @@ fn main() {
     println!("lu6 rcond (exact 1-norm)          {rcond:>9.1} ns");
     println!("soil impedance (6x6 + transfer)   {imp:>9.1} ns");
     sections();
+    motions();
+}
+
+/// One free-floating barge frequency-heading through the whole motion solve
+/// (`dynamics::solve_motions`: 41 stations prepared and solved, surge, restoring, 6×6 LU).
+/// This first increment prepares every section at every call (no reuse across headings or
+/// frequencies yet), so the figure is the upper bound of the assembled pipeline.
+fn motions() {
+    use ssmlp_core::dynamics::{solve_motions, Condition, RigidBody, Workspace};
+    use ssmlp_core::environment::Environment;
+    use ssmlp_core::hull::Hull;
+    let (l, b, t) = (177.15 * 0.3048, 59.06 * 0.3048, 8.98 * 0.3048);
+    let hull = Hull::box_barge(l, b, 13.153 * 0.3048, 41).unwrap();
+    let env = Environment::default();
+    let cond = Condition {
+        env,
+        hull: &hull,
+        draft_aft_m: t,
+        draft_fwd_m: t,
+        body: RigidBody {
+            mass_kg: env.water_density_kg_m3 * l * b * t,
+            cog_x_m: hull.x_ap + 0.5 * l,
+            cog_z_m: t,
+            gyradius_roll_m: 0.35 * b,
+            gyradius_pitch_m: 0.25 * l,
+            gyradius_yaw_m: 0.25 * l,
+        },
+        contacts: &[],
+        reference_x_m: hull.x_ap + 0.5 * l,
+        multipoles: 0,
+    };
+    let mut ws = Box::new(Workspace::EMPTY);
+    let mut omega = 0.1;
+    let per_call = time_ns(20, || {
+        omega = if omega > 4.0 { 0.1 } else { omega + 0.05 };
+        black_box(solve_motions(&cond, black_box(omega), 0.5, &mut ws).unwrap());
+    });
+    println!();
+    println!(
+        "motions, free-floating barge, 41 stations: {:.2} ms per frequency-heading \
+         (40 x 196 x 7 grid at this rate: {:.1} s)",
+        per_call / 1e6,
+        per_call * 196.0 * 7.0 / 1e9
+    );
 }
 
 /// Section hydrodynamics: one section-frequency with N multipoles, and the free-floating box

@@ -379,6 +379,18 @@ enum SsmlpStatus
      */
     SSMLP_STATUS_INVALID_FRICTION = -43,
     /*
+     A wave heading is not finite.
+     */
+    SSMLP_STATUS_INVALID_HEADING = -44,
+    /*
+     The reference point's x is not finite.
+     */
+    SSMLP_STATUS_INVALID_REFERENCE_POINT = -45,
+    /*
+     A static ground reaction is negative or not finite.
+     */
+    SSMLP_STATUS_INVALID_GROUND_REACTION = -46,
+    /*
      The centre of ground reaction lies outside the contact (the observations are not
      consistent with the scenario: the paper's rule).
      */

@@ -90,6 +90,9 @@ module ssmlp
   integer(c_int32_t), parameter :: SSMLP_STATUS_INVALID_CONTACT_POSITION = -41
   integer(c_int32_t), parameter :: SSMLP_STATUS_INVALID_CONTACT_DEPTH = -42
   integer(c_int32_t), parameter :: SSMLP_STATUS_INVALID_FRICTION = -43
+  integer(c_int32_t), parameter :: SSMLP_STATUS_INVALID_HEADING = -44
+  integer(c_int32_t), parameter :: SSMLP_STATUS_INVALID_REFERENCE_POINT = -45
+  integer(c_int32_t), parameter :: SSMLP_STATUS_INVALID_GROUND_REACTION = -46
   integer(c_int32_t), parameter :: SSMLP_STATUS_REACTION_OUTSIDE_CONTACT = 4
   integer(c_int32_t), parameter :: SSMLP_STATUS_NOT_AGROUND = 5
   integer(c_int32_t), parameter :: SSMLP_STATUS_SINGULAR = 1

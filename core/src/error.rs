@@ -72,6 +72,12 @@ pub enum Field {
     ContactDepth,
     /// A friction coefficient, slope or soil strength: finite and ≥ 0.
     Friction,
+    /// A wave heading, rad: finite.
+    Heading,
+    /// The reference point's x, m: finite.
+    ReferencePoint,
+    /// A static ground reaction, N: finite and ≥ 0.
+    GroundReaction,
 }
 
 impl Field {
@@ -112,6 +118,9 @@ impl Field {
             Field::ContactPosition => "contact x_m",
             Field::ContactDepth => "contact depth_m",
             Field::Friction => "friction/slope/strength",
+            Field::Heading => "heading_rad",
+            Field::ReferencePoint => "reference_x_m",
+            Field::GroundReaction => "static_reaction_n",
         }
     }
 }

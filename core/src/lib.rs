@@ -14,6 +14,10 @@
 //! - [`linalg`]: the hand-written 6×6 complex LU.
 //! - [`kinematics`]: rigid-body transfer of impedances, loads and motions between points.
 //! - [`soil`]: Pais & Kausel soil impedance of the contact patch.
+//! - [`section`], [`surge`]: 2-D added mass, damping and exciting forces of a section.
+//! - [`hull`], [`loading`], [`statics`], [`rules`]: hydrostatics, grounding, still-water
+//!   loads, salvage sums and the rule moments.
+//! - [`dynamics`]: the strip-theory assembly and the motion solve in waves.
 //!
 //! ```
 //! use ssmlp_core::soil::{impedance, ContactPatch, Soil, SoilKind};
@@ -38,6 +42,7 @@
 #![cfg_attr(test, allow(clippy::float_cmp))]
 
 pub mod conventions;
+pub mod dynamics;
 pub mod environment;
 pub mod error;
 pub mod hull;

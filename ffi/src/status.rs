@@ -7,7 +7,7 @@ use core::ffi::c_char;
 use ssmlp_core::{Error, Field};
 
 /// All statuses, for lookups and tests.
-const ALL: [SsmlpStatus; 45] = [
+const ALL: [SsmlpStatus; 48] = [
     SsmlpStatus::Ok,
     SsmlpStatus::NullArgument,
     SsmlpStatus::InvalidArgument,
@@ -48,6 +48,9 @@ const ALL: [SsmlpStatus; 45] = [
     SsmlpStatus::InvalidContactPosition,
     SsmlpStatus::InvalidContactDepth,
     SsmlpStatus::InvalidFriction,
+    SsmlpStatus::InvalidHeading,
+    SsmlpStatus::InvalidReferencePoint,
+    SsmlpStatus::InvalidGroundReaction,
     SsmlpStatus::Singular,
     SsmlpStatus::NoConvergence,
     SsmlpStatus::OutOfValidityRange,
@@ -139,6 +142,12 @@ pub enum SsmlpStatus {
     InvalidContactDepth = -42,
     /// A friction coefficient, slope or soil strength is invalid.
     InvalidFriction = -43,
+    /// A wave heading is not finite.
+    InvalidHeading = -44,
+    /// The reference point's x is not finite.
+    InvalidReferencePoint = -45,
+    /// A static ground reaction is negative or not finite.
+    InvalidGroundReaction = -46,
     /// The centre of ground reaction lies outside the contact (the observations are not
     /// consistent with the scenario: the paper's rule).
     ReactionOutsideContact = 4,
@@ -190,6 +199,9 @@ impl SsmlpStatus {
             Field::ContactPosition => SsmlpStatus::InvalidContactPosition,
             Field::ContactDepth => SsmlpStatus::InvalidContactDepth,
             Field::Friction => SsmlpStatus::InvalidFriction,
+            Field::Heading => SsmlpStatus::InvalidHeading,
+            Field::ReferencePoint => SsmlpStatus::InvalidReferencePoint,
+            Field::GroundReaction => SsmlpStatus::InvalidGroundReaction,
         }
     }
 
@@ -258,6 +270,9 @@ impl SsmlpStatus {
             SsmlpStatus::InvalidContactPosition => c"contact x_m must be finite and on the hull",
             SsmlpStatus::InvalidContactDepth => c"contact depth_m must be finite and > 0",
             SsmlpStatus::InvalidFriction => c"friction, slope and soil strength must be finite and >= 0",
+            SsmlpStatus::InvalidHeading => c"heading_rad must be finite",
+            SsmlpStatus::InvalidReferencePoint => c"reference_x_m must be finite",
+            SsmlpStatus::InvalidGroundReaction => c"static_reaction_n must be finite and >= 0",
             SsmlpStatus::ReactionOutsideContact => {
                 c"centre of ground reaction outside the contact: observations inconsistent with the scenario"
             }
@@ -318,6 +333,9 @@ impl SsmlpStatus {
             SsmlpStatus::InvalidContactPosition => c"SSMLP_STATUS_INVALID_CONTACT_POSITION",
             SsmlpStatus::InvalidContactDepth => c"SSMLP_STATUS_INVALID_CONTACT_DEPTH",
             SsmlpStatus::InvalidFriction => c"SSMLP_STATUS_INVALID_FRICTION",
+            SsmlpStatus::InvalidHeading => c"SSMLP_STATUS_INVALID_HEADING",
+            SsmlpStatus::InvalidReferencePoint => c"SSMLP_STATUS_INVALID_REFERENCE_POINT",
+            SsmlpStatus::InvalidGroundReaction => c"SSMLP_STATUS_INVALID_GROUND_REACTION",
             SsmlpStatus::Singular => c"SSMLP_STATUS_SINGULAR",
             SsmlpStatus::NoConvergence => c"SSMLP_STATUS_NO_CONVERGENCE",
             SsmlpStatus::OutOfValidityRange => c"SSMLP_STATUS_OUT_OF_VALIDITY_RANGE",

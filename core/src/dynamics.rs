@@ -1,0 +1,483 @@
+//! The ship in regular waves: zero-speed strip-theory assembly about a reference point R,
+//! wave excitation at any heading, and the 6×6 complex motion solve (spec hydro.md §4–5).
+//!
+//! Axes (hydro.md §0): x forward, y to port, z up, origin at R on the still waterline above
+//! `reference_x_m`. Every integral along the hull uses the one rule the statics use, the
+//! trapezoidal rule over the hull's stations, so the restoring matrix and the static
+//! equilibrium it linearises are consistent.
+//!
+//! Equation of motion (hydro.md §4): `[−ω²(M + A) + iω B + C + Kd] x = F`, with Kd the soil
+//! impedance of every contact patch moved to R by `Tᵀ K T` (kinematics.rs).
+//!
+//! Not yet here (issue 5): sectional load RAOs, spectra and statistics, viscous roll damping,
+//! the C ABI of this stage, and the reuse of coefficients across soils and headings.
+
+use crate::conventions::Vec3;
+use crate::environment::Environment;
+use crate::error::{all_finite, finite, positive, Error, Field, Result};
+use crate::hull::Hull;
+use crate::kinematics::{impedance_about, point_motion};
+use crate::linalg::{check_solution, mat6_mul_vec, Lu6, Mat6, Vec6, C64, MAT6_ZERO, VEC6_ZERO};
+use crate::section::excitation::exciting_force;
+use crate::section::multipole::{Potentials, SectionSolver};
+use crate::section::transfer_roll;
+use crate::soil::{impedance, ContactPatch, Soil};
+use crate::surge::{
+    haskind_surge_damping, section_pressure_integral, soding_added_mass, surge_exciting_force,
+    Station, Stations,
+};
+
+/// Most contact patches of one grounding (two pinnacles).
+pub const MAX_CONTACTS: usize = 2;
+
+/// The ship as a rigid body: mass, centre of gravity and radii of gyration about G.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct RigidBody {
+    /// Mass, kg.
+    pub mass_kg: f64,
+    /// Longitudinal centre of gravity, m, in the hull's x datum.
+    pub cog_x_m: f64,
+    /// Vertical centre of gravity above the baseline (KG), m.
+    pub cog_z_m: f64,
+    /// Roll radius of gyration about G, m.
+    pub gyradius_roll_m: f64,
+    /// Pitch radius of gyration about G, m.
+    pub gyradius_pitch_m: f64,
+    /// Yaw radius of gyration about G, m.
+    pub gyradius_yaw_m: f64,
+}
+
+/// One contact with the ground: the soil, its patch (position in hull coordinates: x in the
+/// hull's datum, y to port, z above the baseline, at the centre of the contact base) and the
+/// static ground reaction it carries.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Contact {
+    /// The soil under the patch.
+    pub soil: Soil,
+    /// The patch; `position` in hull coordinates.
+    pub patch: ContactPatch,
+    /// Static ground reaction carried by this patch, N (upward on the ship, ≥ 0).
+    pub static_reaction_n: f64,
+}
+
+/// One loading condition of the ship in waves.
+#[derive(Debug, Clone, Copy)]
+pub struct Condition<'a> {
+    /// The water.
+    pub env: Environment,
+    /// The hull.
+    pub hull: &'a Hull,
+    /// Draft at the aft perpendicular, m (grounded or floating).
+    pub draft_aft_m: f64,
+    /// Draft at the forward perpendicular, m.
+    pub draft_fwd_m: f64,
+    /// The ship's mass and inertia.
+    pub body: RigidBody,
+    /// The contacts (empty: free floating).
+    pub contacts: &'a [Contact],
+    /// x of the reference point R in the hull's datum, m; R lies on the waterline there.
+    pub reference_x_m: f64,
+    /// Multipoles per section (0: the default).
+    pub multipoles: u32,
+}
+
+/// Caller-owned scratch of [`solve_motions`]: the section solver and its potentials (about
+/// 120 kB; keep one per thread, in static or heap memory).
+pub struct Workspace {
+    solver: SectionSolver,
+    potentials: Potentials,
+}
+
+impl Workspace {
+    /// An empty workspace.
+    pub const EMPTY: Workspace = Workspace {
+        solver: SectionSolver::EMPTY,
+        potentials: Potentials::EMPTY,
+    };
+}
+
+/// Frequency-dependent hydrodynamic matrices and exciting force about R, per unit wave
+/// amplitude (N/m, N·m/m).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Hydrodynamics {
+    /// Added mass, kg, kg·m, kg·m².
+    pub added_mass: [[f64; 6]; 6],
+    /// Radiation damping.
+    pub damping: [[f64; 6]; 6],
+    /// Froude–Krylov plus diffraction exciting force and moment.
+    pub exciting: Vec6,
+}
+
+/// Motions and contact forces at one frequency and heading, per unit wave amplitude.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Response {
+    /// Complex motion amplitudes at R (m/m, rad/m), modes 1–6.
+    pub motion: Vec6,
+    /// Dynamic force and moment of each contact on the ship, about the centre of its base,
+    /// ship axes (N/m, N·m/m): `−Kd x_patch`.
+    pub contact_force: [Vec6; MAX_CONTACTS],
+    /// Number of contacts filled.
+    pub n_contacts: usize,
+    /// Reciprocal condition number of the 6×6 system (1-norm).
+    pub rcond: f64,
+}
+
+impl Response {
+    /// The motion of the point at hull coordinates (x, y, z above baseline) of `cond`.
+    pub fn motion_at(&self, cond: &Condition, x_m: f64, y_m: f64, z_m: f64) -> Vec6 {
+        point_motion(&self.motion, relative_to_r(cond, x_m, y_m, z_m))
+    }
+}
+
+/// Height of the waterline at R above the baseline.
+fn reference_z(cond: &Condition) -> f64 {
+    cond.hull
+        .waterline_at(cond.reference_x_m, cond.draft_aft_m, cond.draft_fwd_m)
+}
+
+/// A hull-coordinate point relative to R (ship axes).
+fn relative_to_r(cond: &Condition, x_m: f64, y_m: f64, z_m: f64) -> Vec3 {
+    Vec3 {
+        x: x_m - cond.reference_x_m,
+        y: y_m,
+        z: z_m - reference_z(cond),
+    }
+}
+
+/// Check every input of a condition, naming the field.
+pub fn validate(cond: &Condition) -> Result<()> {
+    cond.env.validate()?;
+    cond.hull.validate()?;
+    finite(Field::Draft, cond.draft_aft_m)?;
+    finite(Field::Draft, cond.draft_fwd_m)?;
+    finite(Field::ReferencePoint, cond.reference_x_m)?;
+    let b = &cond.body;
+    positive(Field::Mass, b.mass_kg)?;
+    finite(Field::CentreOfGravity, b.cog_x_m)?;
+    finite(Field::CentreOfGravity, b.cog_z_m)?;
+    positive(Field::CentreOfGravity, b.gyradius_roll_m)?;
+    positive(Field::CentreOfGravity, b.gyradius_pitch_m)?;
+    positive(Field::CentreOfGravity, b.gyradius_yaw_m)?;
+    if cond.contacts.len() > MAX_CONTACTS {
+        return Err(Error::invalid(Field::Count, cond.contacts.len() as f64));
+    }
+    for c in cond.contacts {
+        c.soil.validate()?;
+        c.patch.validate()?;
+        let r = finite(Field::GroundReaction, c.static_reaction_n)?;
+        if r < 0.0 {
+            return Err(Error::invalid(Field::GroundReaction, r));
+        }
+    }
+    Ok(())
+}
+
+/// Rigid-body mass matrix about R (hydro.md §4, "Mass matrix").
+pub fn mass_matrix(cond: &Condition) -> [[f64; 6]; 6] {
+    let b = &cond.body;
+    let m = b.mass_kg;
+    let g = relative_to_r(cond, b.cog_x_m, 0.0, b.cog_z_m);
+    let mut mm = [[0.0; 6]; 6];
+    mm[0][0] = m;
+    mm[1][1] = m;
+    mm[2][2] = m;
+    // Parallel-axis terms: Ixx(R) = m(kxx² + z_G²), Iyy(R) = m(kyy² + x_G² + z_G²),
+    // Izz(R) = m(kzz² + x_G²), Ixz(R) = m x_G z_G (principal axes at G).
+    mm[3][3] = m * (b.gyradius_roll_m * b.gyradius_roll_m + g.z * g.z);
+    mm[4][4] = m * (b.gyradius_pitch_m * b.gyradius_pitch_m + g.x * g.x + g.z * g.z);
+    mm[5][5] = m * (b.gyradius_yaw_m * b.gyradius_yaw_m + g.x * g.x);
+    let pairs = [
+        (0, 4, m * g.z),        // M15 = m z_G
+        (1, 3, -m * g.z),       // M24 = −m z_G
+        (1, 5, m * g.x),        // M26 = m x_G
+        (2, 4, -m * g.x),       // M35 = −m x_G
+        (3, 5, -m * g.x * g.z), // M46 = −Ixz(R)
+    ];
+    for (i, j, v) in pairs {
+        mm[i][j] = v;
+        mm[j][i] = v;
+    }
+    mm
+}
+
+/// Per-station section of the condition, x relative to R, and its waterline height relative
+/// to R (non-zero with trim).
+fn station(cond: &Condition, i: usize) -> (f64, f64, crate::hull::SectionCut) {
+    let h = cond.hull;
+    let zw = h.waterline_at(h.x[i], cond.draft_aft_m, cond.draft_fwd_m);
+    let cut = h.section(i, zw);
+    (h.x[i] - cond.reference_x_m, zw - reference_z(cond), cut)
+}
+
+/// Trapezoidal weights of the stations: `∫ f dx ≈ Σ w_i f_i`.
+fn trapezoid_weight(hull: &Hull, i: usize) -> f64 {
+    let x = hull.stations();
+    let left = if i > 0 { x[i] - x[i - 1] } else { 0.0 };
+    let right = if i + 1 < x.len() {
+        x[i + 1] - x[i]
+    } else {
+        0.0
+    };
+    0.5 * (left + right)
+}
+
+/// Hydrostatic and gravity restoring about R (hydro.md §4), including the static ground
+/// reactions (the R_g z_g lost-buoyancy terms).
+pub fn restoring(cond: &Condition) -> Result<[[f64; 6]; 6]> {
+    validate(cond)?;
+    let env = &cond.env;
+    let rho_g = env.water_density_kg_m3 * env.gravity_m_s2;
+    let (mut s0, mut s1, mut s2, mut s3) = (0.0, 0.0, 0.0, 0.0);
+    let (mut vol_x, mut vol_z) = (0.0, 0.0);
+    for i in 0..cond.hull.stations().len() {
+        let (x, _, cut) = station(cond, i);
+        let w = trapezoid_weight(cond.hull, i);
+        let b = cut.beam;
+        s0 += w * b;
+        s1 += w * x * b;
+        s2 += w * x * x * b;
+        s3 += w * b * b * b / 12.0;
+        vol_x += w * x * cut.area;
+        // Centroid height relative to R: (z_centroid above baseline) − z_R.
+        let z_c = cut.z_centroid - reference_z(cond);
+        vol_z += w * z_c * cut.area;
+    }
+    let weight = cond.body.mass_kg * env.gravity_m_s2;
+    let g = relative_to_r(cond, cond.body.cog_x_m, 0.0, cond.body.cog_z_m);
+    let (mut rz, mut rx) = (0.0, 0.0);
+    for c in cond.contacts {
+        let p = relative_to_r(cond, c.patch.position.x, 0.0, c.patch.position.z);
+        rz += c.static_reaction_n * p.z;
+        rx += c.static_reaction_n * p.x;
+    }
+    let mut k = [[0.0; 6]; 6];
+    k[2][2] = rho_g * s0; // C33 = ρg∫b dx
+    k[2][4] = -rho_g * s1; // C35 = −ρg∫x b dx
+    k[4][2] = k[2][4];
+    // C44, C55 = ρg[∫(b³/12 or x²b) dx + ∇z_B] − W z_G + Σ R_g z_g
+    k[3][3] = rho_g * (s3 + vol_z) - weight * g.z + rz;
+    k[4][4] = rho_g * (s2 + vol_z) - weight * g.z + rz;
+    // C46 = −ρg∇x_B + W x_G − Σ R_g x_g (zero in static equilibrium about R)
+    k[3][5] = -rho_g * vol_x + weight * g.x - rx;
+    all_finite(k.iter().flatten().copied(), Field::Draft, cond.draft_aft_m)?;
+    Ok(k)
+}
+
+/// The stations of a condition for the surge integrals (x relative to R).
+struct SurgeStations<'c, 'a> {
+    cond: &'c Condition<'a>,
+}
+
+impl Stations for SurgeStations<'_, '_> {
+    fn len(&self) -> usize {
+        self.cond.hull.stations().len()
+    }
+    fn station(&self, i: usize) -> Station {
+        let (x, _, cut) = station(self.cond, i);
+        Station {
+            x_m: x,
+            shape: cut.shape(),
+        }
+    }
+}
+
+/// Strip integrals of added mass and damping and the exciting force about R at `omega_rad_s`
+/// and heading `heading_rad` (hydro.md §4, §5; surge §3 fallback and §5.3).
+pub fn hydrodynamics(
+    cond: &Condition,
+    omega_rad_s: f64,
+    heading_rad: f64,
+    ws: &mut Workspace,
+) -> Result<Hydrodynamics> {
+    validate(cond)?;
+    positive(Field::Frequency, omega_rad_s)?;
+    finite(Field::Heading, heading_rad)?;
+    let env = &cond.env;
+    let k = env.deep_water_wave_number(omega_rad_s);
+    let kc = k * libm::cos(heading_rad);
+    let xi_max = omega_rad_s * omega_rad_s * max_beam(cond) / (2.0 * env.gravity_m_s2);
+    let mut a = [[0.0; 6]; 6];
+    let mut b = [[0.0; 6]; 6];
+    let mut f = VEC6_ZERO;
+    let mut volume = 0.0;
+    let rho_g = env.water_density_kg_m3 * env.gravity_m_s2;
+    for i in 0..cond.hull.stations().len() {
+        let (x, zw, cut) = station(cond, i);
+        let w = trapezoid_weight(cond.hull, i);
+        volume += w * cut.area;
+        if cut.area <= 0.0 || cut.beam <= 0.0 {
+            continue;
+        }
+        ws.solver
+            .prepare_shape(&cut.shape(), cond.multipoles, xi_max)
+            .map_err(|e| at_station(e, i))?;
+        let c = ws
+            .solver
+            .coefficients(env, omega_rad_s, Some(&mut ws.potentials))
+            .map_err(|e| at_station(e, i))?;
+        // Roll about the point level with R: that point is −zw above this section's waterline.
+        let c = transfer_roll(&c, -zw)?;
+        // hydro.md §4 strip integrals (the same with b for damping).
+        for (m, s) in [
+            (&mut a, [c.a22, c.a24, c.a44, c.a33]),
+            (&mut b, [c.b22, c.b24, c.b44, c.b33]),
+        ] {
+            let [s22, s24, s44, s33] = s;
+            m[1][1] += w * s22;
+            m[1][3] += w * s24;
+            m[1][5] += w * x * s22;
+            m[3][3] += w * s44;
+            m[3][5] += w * x * s24;
+            m[5][5] += w * x * x * s22;
+            m[2][2] += w * s33;
+            m[2][4] += -w * x * s33;
+            m[4][4] += w * x * x * s33;
+        }
+        // hydro.md §5: sectional FK + diffraction, times e^{−ikx cos µ}; roll moment moved to
+        // the level of R (M_P = M_O + z_P f2 with z_P = −zw).
+        let (fk, fd) = if ws.potentials.len > 0 {
+            exciting_force(
+                ws.solver.lewis(),
+                &ws.potentials,
+                env,
+                omega_rad_s,
+                heading_rad,
+            )
+        } else {
+            // Asymptotic (very short waves): no potentials; the exciting force vanishes.
+            Default::default()
+        };
+        let s = fk + fd;
+        let phase = C64::from_polar(w, -kc * x);
+        let f4 = s.f4 - s.f2 * zw;
+        // Sectional surge FK force (hydro.md §5.3), acting at the section's centroid height:
+        // its moment z_c f1 completes the pitch moment (without it the ω → 0 pitch RAO is
+        // off by ∇z_B/I_L, the end-face pressures that C55's ∇z_B term stands for).
+        let f1 = C64::new(0.0, kc * rho_g)
+            * section_pressure_integral(ws.solver.lewis(), k, k * libm::sin(heading_rad));
+        let z_c = cut.z_centroid - reference_z(cond);
+        f[1] += s.f2 * phase;
+        f[2] += s.f3 * phase;
+        f[3] += f4 * phase;
+        f[4] += (f1 * z_c - s.f3 * x) * phase; // F5 = ∫ (z_c f1 − x f3) dx
+        f[5] += s.f2 * phase * x; // F6 = ∫ x f2 dx
+    }
+    for m in [&mut a, &mut b] {
+        for i in 0..6 {
+            for j in 0..i {
+                m[i][j] = m[j][i];
+            }
+        }
+    }
+    // Surge: Söding added mass, Haskind damping and Froude–Krylov excitation.
+    let stations = SurgeStations { cond };
+    a[0][0] = soding_added_mass(env.water_density_kg_m3, volume, cond.hull.lpp())?;
+    b[0][0] = haskind_surge_damping(env, &stations, omega_rad_s)?;
+    // Froude–Krylov surge force plus the Morison-type diffraction term A11·u̇* of hydro.md
+    // §5.3, with u̇* the hull-averaged particle acceleration F1^FK/(ρ∇) (so a long wave
+    // carries the free body with the water: x1 → the orbital displacement).
+    let f1_fk = surge_exciting_force(env, &stations, omega_rad_s, heading_rad)?;
+    let displaced = env.water_density_kg_m3 * volume;
+    f[0] = if displaced > 0.0 {
+        f1_fk * (1.0 + a[0][0] / displaced)
+    } else {
+        f1_fk
+    };
+    let out = Hydrodynamics {
+        added_mass: a,
+        damping: b,
+        exciting: f,
+    };
+    all_finite(
+        out.added_mass
+            .iter()
+            .chain(out.damping.iter())
+            .flatten()
+            .copied()
+            .chain(out.exciting.iter().flat_map(|z| [z.re, z.im])),
+        Field::Frequency,
+        omega_rad_s,
+    )?;
+    Ok(out)
+}
+
+fn at_station(e: Error, i: usize) -> Error {
+    match e {
+        Error::Invalid { field, value, .. } => Error::Invalid {
+            field,
+            index: i as u32,
+            value,
+        },
+        other => other,
+    }
+}
+
+fn max_beam(cond: &Condition) -> f64 {
+    (0..cond.hull.stations().len())
+        .map(|i| station(cond, i).2.beam)
+        .fold(0.0, f64::max)
+}
+
+/// Soil impedance of each contact about R at `omega_rad_s`, and each about its own base.
+fn soil_impedances(cond: &Condition, omega_rad_s: f64) -> Result<(Mat6, [Mat6; MAX_CONTACTS])> {
+    let mut total = MAT6_ZERO;
+    let mut each = [MAT6_ZERO; MAX_CONTACTS];
+    for (c, e) in cond.contacts.iter().zip(each.iter_mut()) {
+        let mut patch = c.patch;
+        patch.position = relative_to_r(cond, patch.position.x, patch.position.y, patch.position.z);
+        let imp = impedance(&c.soil, &patch, omega_rad_s)?;
+        *e = imp.at_base;
+        let about_r = impedance_about(&imp.at_base, patch.position);
+        for (t, k) in total.iter_mut().flatten().zip(about_r.iter().flatten()) {
+            *t += *k;
+        }
+    }
+    Ok((total, each))
+}
+
+/// Motion RAOs at R and the contact forces at `omega_rad_s` and `heading_rad` (hydro.md §4:
+/// `[−ω²(M + A) + iωB + C + Kd] x = F`, solved by the 6×6 complex LU).
+pub fn solve_motions(
+    cond: &Condition,
+    omega_rad_s: f64,
+    heading_rad: f64,
+    ws: &mut Workspace,
+) -> Result<Response> {
+    let h = hydrodynamics(cond, omega_rad_s, heading_rad, ws)?;
+    let c = restoring(cond)?;
+    let m = mass_matrix(cond);
+    let (kd, each) = soil_impedances(cond, omega_rad_s)?;
+    let w2 = omega_rad_s * omega_rad_s;
+    let mut z = MAT6_ZERO;
+    for i in 0..6 {
+        for j in 0..6 {
+            z[i][j] = C64::new(
+                -w2 * (m[i][j] + h.added_mass[i][j]) + c[i][j],
+                omega_rad_s * h.damping[i][j],
+            ) + kd[i][j];
+        }
+    }
+    let lu = Lu6::factor(&z)?;
+    let x = lu.solve(&h.exciting);
+    check_solution(&x)?;
+    let mut out = Response {
+        motion: x,
+        contact_force: [VEC6_ZERO; MAX_CONTACTS],
+        n_contacts: cond.contacts.len(),
+        rcond: lu.rcond(),
+    };
+    for ((cf, k), c) in out
+        .contact_force
+        .iter_mut()
+        .zip(each.iter())
+        .zip(cond.contacts)
+    {
+        let p = c.patch.position;
+        let xp = point_motion(&x, relative_to_r(cond, p.x, p.y, p.z));
+        let kx = mat6_mul_vec(k, &xp);
+        for (o, v) in cf.iter_mut().zip(kx.iter()) {
+            *o = -*v;
+        }
+    }
+    Ok(out)
+}

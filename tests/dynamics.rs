@@ -1,0 +1,285 @@
+//! The ship in regular waves (hydro.md §4–5): identities and limits of the strip-theory
+//! assembly and the motion solve, on the paper's box barge (177.15 × 59.06 × 13.153 ft,
+//! draft 8.98 ft).
+
+use ssmlp_core::conventions::Vec3;
+use ssmlp_core::dynamics::{
+    hydrodynamics, solve_motions, Condition, Contact, RigidBody, Workspace,
+};
+use ssmlp_core::environment::Environment;
+use ssmlp_core::hull::Hull;
+use ssmlp_core::linalg::{Vec6, C64};
+use ssmlp_core::soil::{ContactPatch, Soil, SoilKind};
+use ssmlp_core::units::ft_to_m;
+use ssmlp_core::{Error, Field};
+
+struct Barge {
+    hull: Hull,
+    draft: f64,
+    length: f64,
+    breadth: f64,
+    env: Environment,
+}
+
+fn barge() -> Barge {
+    let (l, b) = (ft_to_m(177.15), ft_to_m(59.06));
+    Barge {
+        hull: Hull::box_barge(l, b, ft_to_m(13.153), 41).unwrap(),
+        draft: ft_to_m(8.98),
+        length: l,
+        breadth: b,
+        env: Environment::default(),
+    }
+}
+
+/// Displaced mass at the barge's draft (a box: exact, and the trapezoidal rule is too).
+fn displaced_mass(b: &Barge) -> f64 {
+    b.env.water_density_kg_m3 * b.length * b.breadth * b.draft
+}
+
+fn floating<'a>(b: &'a Barge, reference_x: f64) -> Condition<'a> {
+    Condition {
+        env: b.env,
+        hull: &b.hull,
+        draft_aft_m: b.draft,
+        draft_fwd_m: b.draft,
+        body: RigidBody {
+            mass_kg: displaced_mass(b),
+            cog_x_m: b.hull.x_ap + 0.5 * b.length,
+            cog_z_m: b.draft,
+            gyradius_roll_m: 0.35 * b.breadth,
+            gyradius_pitch_m: 0.25 * b.length,
+            gyradius_yaw_m: 0.25 * b.length,
+        },
+        contacts: &[],
+        reference_x_m: reference_x,
+        multipoles: 0,
+    }
+}
+
+fn workspace() -> Box<Workspace> {
+    Box::new(Workspace::EMPTY)
+}
+
+fn abs6(x: &Vec6) -> [f64; 6] {
+    x.map(|z| z.norm())
+}
+
+#[test]
+fn long_waves_free_floating_follow_the_surface() {
+    // ω → 0 (hydro.md §4 limits): heave RAO → 1 and the rotation → the wave slope k.
+    // At ω = 0.1 rad/s the wave is 6.2 km long against a 54 m barge: the residual is the
+    // O(kL, kB) dynamic correction, well under 1 %.
+    let b = barge();
+    let mid = b.hull.x_ap + 0.5 * b.length;
+    let cond = floating(&b, mid);
+    let mut ws = workspace();
+    let w = 0.1;
+    let k = w * w / b.env.gravity_m_s2;
+    let beam = solve_motions(&cond, w, 90f64.to_radians(), &mut ws).unwrap();
+    let a = abs6(&beam.motion);
+    assert!((a[2] - 1.0).abs() < 1e-2, "beam-sea heave {}", a[2]);
+    assert!((a[3] / k - 1.0).abs() < 1e-2, "roll/k {}", a[3] / k);
+    // Phases (hydro.md §0 axes): the wave from starboard ζ = e^{−iky} has slope −ik, which
+    // lifts the port side: roll = −ik; the sway is the orbital displacement −i.
+    let m = beam.motion;
+    let near = |z: C64, re: f64, im: f64, tol: f64| (z - C64::new(re, im)).norm() <= tol;
+    assert!(near(m[2], 1.0, 0.0, 1e-2), "heave {}", m[2]);
+    assert!(near(m[3] / k, 0.0, -1.0, 1e-2), "roll/k {}", m[3] / k);
+    assert!(near(m[1], 0.0, -1.0, 1e-2), "sway {}", m[1]);
+    let head = solve_motions(&cond, w, 180f64.to_radians(), &mut ws).unwrap();
+    let a = abs6(&head.motion);
+    assert!((a[2] - 1.0).abs() < 1e-2, "head-sea heave {}", a[2]);
+    assert!((a[4] / k - 1.0).abs() < 1e-2, "pitch/k {}", a[4] / k);
+    // Head seas ζ = e^{+ikx}: slope +ik raises the bow, a negative pitch: pitch = −ik; the
+    // surge is the orbital displacement +i (FK plus the A11·u̇* diffraction term).
+    let m = head.motion;
+    assert!(near(m[4] / k, 0.0, -1.0, 1e-2), "pitch/k {}", m[4] / k);
+    assert!(near(m[0], 0.0, 1.0, 1e-2), "surge {}", m[0]);
+    // Symmetry: no lateral motion in head seas, no pitch in beam seas of a symmetric barge.
+    assert!(a[1] < 1e-9 && a[3] < 1e-9 && a[5] < 1e-9);
+}
+
+fn grounded_contacts(b: &Barge, soil: Soil, reaction: f64) -> [Contact; 1] {
+    [Contact {
+        soil,
+        patch: ContactPatch {
+            length_m: ft_to_m(10.0),
+            breadth_m: b.breadth,
+            embedment_m: ft_to_m(1.0),
+            position: Vec3 {
+                x: b.hull.x_ap + 0.8 * b.length,
+                y: 0.0,
+                z: 0.0,
+            },
+        },
+        static_reaction_n: reaction,
+    }]
+}
+
+/// A grounded condition in static equilibrium: weight = buoyancy + reaction, and moments
+/// balance (G placed so), at the floating draft.
+fn grounded<'a>(b: &'a Barge, contacts: &'a [Contact], reference_x: f64) -> Condition<'a> {
+    let mut c = floating(b, reference_x);
+    let reaction: f64 = contacts.iter().map(|c| c.static_reaction_n).sum();
+    let buoyancy = displaced_mass(b) * b.env.gravity_m_s2;
+    let x_b = b.hull.x_ap + 0.5 * b.length;
+    let moment: f64 = buoyancy * x_b
+        + contacts
+            .iter()
+            .map(|c| c.static_reaction_n * c.patch.position.x)
+            .sum::<f64>();
+    let weight = buoyancy + reaction;
+    c.body.mass_kg = weight / b.env.gravity_m_s2;
+    c.body.cog_x_m = moment / weight;
+    c.contacts = contacts;
+    c
+}
+
+#[test]
+fn motions_of_a_fixed_point_do_not_depend_on_the_reference_point() {
+    // Moving R along the ship changes every matrix (lever arms) but not the physics. The
+    // incident wave's phase is referred to R, so compare amplitudes and the phase-corrected
+    // motion. Tolerance 1e-7 relative: round-off of the 6×6 solve (rcond ~1e-6).
+    let b = barge();
+    let contacts = grounded_contacts(&b, Soil::preset(SoilKind::Clay), 2.0e6);
+    let mut ws = workspace();
+    for (w, mu_deg) in [(0.6, 0.0), (0.9, 30.0), (1.2, 90.0), (0.45, 150.0)] {
+        let mu = f64::to_radians(mu_deg);
+        let x1 = b.hull.x_ap + 0.5 * b.length;
+        let x2 = b.hull.x_ap + 0.8 * b.length;
+        let c1 = grounded(&b, &contacts, x1);
+        let c2 = grounded(&b, &contacts, x2);
+        let r1 = solve_motions(&c1, w, mu, &mut ws).unwrap();
+        let r2 = solve_motions(&c2, w, mu, &mut ws).unwrap();
+        // A hull point off the centre line, in the bottom, near the stern.
+        let (px, py, pz) = (b.hull.x_ap + 0.1 * b.length, 5.0, 0.0);
+        let m1 = r1.motion_at(&c1, px, py, pz);
+        let m2 = r2.motion_at(&c2, px, py, pz);
+        // ζ at R2 is ζ at R1 times e^{−ik(x2 − x1)cos µ}: motions per ζ(R2) are those per
+        // ζ(R1) times the inverse.
+        let k = w * w / b.env.gravity_m_s2;
+        let shift = C64::from_polar(1.0, k * (x2 - x1) * mu.cos());
+        let scale = m1.iter().map(|z| z.norm()).fold(0.0, f64::max);
+        for j in 0..6 {
+            let d = (m1[j] * shift - m2[j]).norm();
+            assert!(
+                d <= 1e-7 * scale,
+                "ω {w} µ {mu_deg} mode {j}: {} vs {}",
+                m1[j],
+                m2[j]
+            );
+        }
+        // The contact force is a physical quantity too.
+        let f1 = r1.contact_force[0];
+        let f2 = r2.contact_force[0];
+        let fs = f1.iter().map(|z| z.norm()).fold(0.0, f64::max);
+        for j in 0..6 {
+            assert!((f1[j] * shift - f2[j]).norm() <= 1e-7 * fs);
+        }
+    }
+}
+
+#[test]
+fn very_stiff_soil_pins_the_contact() {
+    // Rigid-soil limit: scaling the soil's shear modulus by 1e6 drives the motion of the
+    // contact base to ~1e-6 of the free-floating heave (the spring takes the wave load).
+    let b = barge();
+    let mut rock = Soil::preset(SoilKind::HardRock);
+    rock.shear_modulus_pa *= 1e6;
+    let contacts = grounded_contacts(&b, rock, 2.0e6);
+    let cond = grounded(&b, &contacts, b.hull.x_ap + 0.8 * b.length);
+    let mut ws = workspace();
+    let free = solve_motions(&floating(&b, cond.reference_x_m), 0.8, 0.0, &mut ws).unwrap();
+    let r = solve_motions(&cond, 0.8, 0.0, &mut ws).unwrap();
+    let p = contacts[0].patch.position;
+    let at = r.motion_at(&cond, p.x, p.y, p.z);
+    let free_heave = free.motion[2].norm();
+    assert!(free_heave > 0.1);
+    for j in 0..3 {
+        assert!(at[j].norm() < 1e-4 * free_heave, "mode {j}: {}", at[j]);
+    }
+}
+
+#[test]
+fn vanishing_soil_is_free_floating() {
+    // No-soil limit: a contact with no static load on a soil 1e-12 as stiff and as dense
+    // (same wave speed, impedance ∝ G) is the floating barge (same code path, spring → 0).
+    // 1e-6 relative: surge has no restoring, so it feels the residual spring most (at 1e-9
+    // of clay the surge differs by 3e-6, which this test would catch).
+    let b = barge();
+    let mut mud = Soil::preset(SoilKind::Clay);
+    mud.shear_modulus_pa *= 1e-12;
+    mud.density_kg_m3 *= 1e-12;
+    let contacts = grounded_contacts(&b, mud, 0.0);
+    let x = b.hull.x_ap + 0.5 * b.length;
+    let mut ws = workspace();
+    for (w, mu_deg) in [(0.5, 180.0), (1.0, 60.0)] {
+        let mu = f64::to_radians(mu_deg);
+        let free = solve_motions(&floating(&b, x), w, mu, &mut ws).unwrap();
+        let soft = solve_motions(&grounded(&b, &contacts, x), w, mu, &mut ws).unwrap();
+        let scale = free.motion.iter().map(|z| z.norm()).fold(0.0, f64::max);
+        for j in 0..6 {
+            assert!((free.motion[j] - soft.motion[j]).norm() <= 1e-6 * scale);
+        }
+    }
+}
+
+#[test]
+fn radiation_damping_is_positive_semidefinite() {
+    // Radiated power ½ω² vᵀBv ≥ 0 for every velocity vector v (energy balance). Checked on
+    // 200 deterministic pseudo-random v; tolerance 1e-9 of the trace scale for round-off.
+    let b = barge();
+    let cond = floating(&b, b.hull.x_ap + 0.3 * b.length);
+    let mut ws = workspace();
+    let mut seed = 0x2545_f491_4f6c_dd1du64;
+    let mut next = || {
+        seed ^= seed << 13;
+        seed ^= seed >> 7;
+        seed ^= seed << 17;
+        (seed >> 11) as f64 / (1u64 << 53) as f64 - 0.5
+    };
+    for w in [0.3, 0.8, 1.5, 2.5] {
+        let h = hydrodynamics(&cond, w, 0.0, &mut ws).unwrap();
+        let d = &h.damping;
+        let scale: f64 = (0..6).map(|i| d[i][i].abs()).sum();
+        for _ in 0..200 {
+            let v: [f64; 6] = core::array::from_fn(|_| next());
+            let q: f64 = (0..6)
+                .flat_map(|i| (0..6).map(move |j| (i, j)))
+                .map(|(i, j)| v[i] * d[i][j] * v[j])
+                .sum();
+            assert!(q >= -1e-9 * scale, "ω {w}: vᵀBv = {q}");
+        }
+        // Reciprocity: the strip integrals are symmetric by construction; check A too.
+        for i in 0..6 {
+            for j in 0..6 {
+                assert_eq!(h.added_mass[i][j], h.added_mass[j][i]);
+            }
+        }
+    }
+}
+
+#[test]
+fn bad_input_names_the_field() {
+    let b = barge();
+    let mut cond = floating(&b, 0.0);
+    let mut ws = workspace();
+    cond.body.mass_kg = -1.0;
+    match solve_motions(&cond, 1.0, 0.0, &mut ws) {
+        Err(Error::Invalid { field, value, .. }) => {
+            assert_eq!(field, Field::Mass);
+            assert_eq!(value, -1.0);
+        }
+        other => panic!("{other:?}"),
+    }
+    let cond = floating(&b, 0.0);
+    match solve_motions(&cond, 1.0, f64::NAN, &mut ws) {
+        Err(Error::Invalid { field, .. }) => assert_eq!(field, Field::Heading),
+        other => panic!("{other:?}"),
+    }
+    match solve_motions(&cond, 0.0, 0.0, &mut ws) {
+        Err(Error::Invalid { field, .. }) => assert_eq!(field, Field::Frequency),
+        other => panic!("{other:?}"),
+    }
+}
