@@ -283,3 +283,44 @@ fn bad_input_names_the_field() {
         other => panic!("{other:?}"),
     }
 }
+
+#[test]
+fn grounded_heave_falls_with_embedment_and_soil_stiffness() {
+    // The paper's trends (Figures 9–11): the heave RAO at R above the contact falls as the
+    // embedment grows and as the soil stiffens (clay → sand → soft rock → hard rock).
+    // Stern seas, the barge grounded forward (contact at 0.8 L, 2 MN static reaction), at
+    // two frequencies in the wave range. Strict monotonicity, no tuned tolerance.
+    let b = barge();
+    let mut ws = workspace();
+    let heave = |kind: SoilKind, e_ft: f64, w: f64, ws: &mut Workspace| {
+        let mut contacts = grounded_contacts(&b, Soil::preset(kind), 2.0e6);
+        contacts[0].patch.embedment_m = ft_to_m(e_ft);
+        let cond = grounded(&b, &contacts, contacts[0].patch.position.x);
+        solve_motions(&cond, w, 0.0, ws).unwrap().motion[2].norm()
+    };
+    for w in [0.5, 1.0] {
+        let by_embedment: Vec<f64> = [0.0, 1.0, 3.0, 6.0]
+            .iter()
+            .map(|&e| heave(SoilKind::Clay, e, w, &mut ws))
+            .collect();
+        assert!(
+            by_embedment.windows(2).all(|p| p[1] < p[0]),
+            "ω {w}: {by_embedment:?}"
+        );
+        let by_soil: Vec<f64> = [
+            SoilKind::Clay,
+            SoilKind::Sand,
+            SoilKind::SoftRock,
+            SoilKind::HardRock,
+        ]
+        .iter()
+        .map(|&k| heave(k, 1.0, w, &mut ws))
+        .collect();
+        assert!(
+            by_soil.windows(2).all(|p| p[1] < p[0]),
+            "ω {w}: {by_soil:?}"
+        );
+        // And far below the free-floating heave: the contact carries the wave load.
+        assert!(by_soil[0] < 0.1);
+    }
+}
