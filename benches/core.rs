@@ -70,18 +70,21 @@ fn main() {
     motions();
 }
 
-/// One free-floating barge frequency-heading through the whole motion solve
-/// (`dynamics::solve_motions`: 41 stations prepared and solved, surge, restoring, 6×6 LU).
-/// This first increment prepares every section at every call (no reuse across headings or
-/// frequencies yet), so the figure is the upper bound of the assembled pipeline.
+/// The motion solve on the barge (41 stations): one frequency-heading with no reuse, then one
+/// grounded condition on the issue's grid (196 frequencies 0.10–4.00 rad/s × 7 headings
+/// 0–180°) with the sections prepared once, then the paper's 364-condition study (4 soils ×
+/// 13 embedments 0–6 ft × the 7 headings) reusing the hydrodynamics across soils.
 fn motions() {
-    use ssmlp_core::dynamics::{solve_motions, Condition, RigidBody, Workspace};
+    use ssmlp_core::dynamics::{
+        hydrodynamics_sweep, solve_motions, solve_with, Condition, Contact, Hydrodynamics,
+        RigidBody, Workspace,
+    };
     use ssmlp_core::environment::Environment;
     use ssmlp_core::hull::Hull;
     let (l, b, t) = (177.15 * 0.3048, 59.06 * 0.3048, 8.98 * 0.3048);
     let hull = Hull::box_barge(l, b, 13.153 * 0.3048, 41).unwrap();
     let env = Environment::default();
-    let cond = Condition {
+    let floating = Condition {
         env,
         hull: &hull,
         draft_aft_m: t,
@@ -102,14 +105,81 @@ fn motions() {
     let mut omega = 0.1;
     let per_call = time_ns(20, || {
         omega = if omega > 4.0 { 0.1 } else { omega + 0.05 };
-        black_box(solve_motions(&cond, black_box(omega), 0.5, &mut ws).unwrap());
+        black_box(solve_motions(&floating, black_box(omega), 0.5, &mut ws).unwrap());
     });
     println!();
     println!(
-        "motions, free-floating barge, 41 stations: {:.2} ms per frequency-heading \
-         (40 x 196 x 7 grid at this rate: {:.1} s)",
-        per_call / 1e6,
-        per_call * 196.0 * 7.0 / 1e9
+        "motions, barge 41 stations, one frequency-heading, no reuse: {:.2} ms",
+        per_call / 1e6
+    );
+
+    // A grounded condition: contact 10 ft long at 0.8 L, 2 MN static reaction, R above it.
+    let x_c = hull.x_ap + 0.8 * l;
+    let reaction = 2.0e6;
+    let buoyancy = env.water_density_kg_m3 * l * b * t * env.gravity_m_s2;
+    let weight = buoyancy + reaction;
+    let contact = |kind: SoilKind, e: f64| Contact {
+        soil: Soil::preset(kind),
+        patch: ContactPatch {
+            length_m: 3.048,
+            breadth_m: b,
+            embedment_m: e,
+            position: Vec3::new(x_c, 0.0, 0.0),
+        },
+        static_reaction_n: reaction,
+    };
+    let omegas: Vec<f64> = (0..196).map(|i| 0.10 + 0.02 * i as f64).collect();
+    let headings: Vec<f64> = (0..7).map(|i| f64::to_radians(30.0 * i as f64)).collect();
+    let mut grounded = floating;
+    grounded.body.mass_kg = weight / env.gravity_m_s2;
+    grounded.body.cog_x_m = (buoyancy * (hull.x_ap + 0.5 * l) + reaction * x_c) / weight;
+    grounded.reference_x_m = x_c;
+    let clay = [contact(SoilKind::Clay, 0.3048)];
+    grounded.contacts = &clay;
+    let mut hydro = vec![Hydrodynamics::ZERO; omegas.len() * headings.len()];
+    let t0 = Instant::now();
+    hydrodynamics_sweep(&grounded, &omegas, &headings, &mut ws, &mut hydro).unwrap();
+    let t_hydro = t0.elapsed().as_secs_f64();
+    let t1 = Instant::now();
+    let mut checksum = 0.0;
+    for (iw, &w) in omegas.iter().enumerate() {
+        for ih in 0..headings.len() {
+            let r = solve_with(&grounded, w, &hydro[iw * headings.len() + ih]).unwrap();
+            checksum += r.motion[2].norm();
+        }
+    }
+    let t_solve = t1.elapsed().as_secs_f64();
+    println!(
+        "one grounded condition, 196 x 7: hydrodynamics {t_hydro:.3} s + soil, restoring and \
+         6x6 solves {t_solve:.3} s = {:.3} s (checksum {checksum:.4e})",
+        t_hydro + t_solve
+    );
+    let t2 = Instant::now();
+    let mut n = 0;
+    for kind in [
+        SoilKind::Clay,
+        SoilKind::Sand,
+        SoilKind::SoftRock,
+        SoilKind::HardRock,
+    ] {
+        for ie in 0..13 {
+            let c = [contact(kind, 0.3048 * 0.5 * ie as f64)];
+            let mut cond = grounded;
+            cond.contacts = &c;
+            for (iw, &w) in omegas.iter().enumerate() {
+                for ih in 0..headings.len() {
+                    let r = solve_with(&cond, w, &hydro[iw * headings.len() + ih]).unwrap();
+                    checksum += r.motion[2].norm();
+                }
+            }
+            n += headings.len();
+        }
+    }
+    let t_study = t2.elapsed().as_secs_f64();
+    println!(
+        "paper's study, {n} conditions x 196 frequencies: hydrodynamics {t_hydro:.3} s once + \
+         {t_study:.3} s = {:.3} s (checksum {checksum:.4e})",
+        t_hydro + t_study
     );
 }
 

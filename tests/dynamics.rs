@@ -324,3 +324,68 @@ fn grounded_heave_falls_with_embedment_and_soil_stiffness() {
         assert!(by_soil[0] < 0.1);
     }
 }
+
+#[test]
+fn sweep_equals_one_call_per_frequency_and_heading() {
+    // Reuse (issue 5 item 8) must not change the numbers: with a fixed multipole count the
+    // sweep prepares each section exactly as a single call does, so the results agree to
+    // round-off of the summation order (1e-12 relative).
+    let b = barge();
+    let mut cond = floating(&b, b.hull.x_ap + 0.4 * b.length);
+    cond.multipoles = 30;
+    let omegas = [0.3, 0.75, 1.4, 2.6];
+    let headings = [0.0, 0.7, 1.9, 3.1];
+    let mut ws = workspace();
+    let mut out = vec![ssmlp_core::dynamics::Hydrodynamics::ZERO; 16];
+    ssmlp_core::dynamics::hydrodynamics_sweep(&cond, &omegas, &headings, &mut ws, &mut out)
+        .unwrap();
+    for (iw, &w) in omegas.iter().enumerate() {
+        for (ih, &mu) in headings.iter().enumerate() {
+            let one = hydrodynamics(&cond, w, mu, &mut ws).unwrap();
+            let s = &out[iw * headings.len() + ih];
+            for i in 0..6 {
+                for j in 0..6 {
+                    let (a, b) = (one.added_mass[i][j], s.added_mass[i][j]);
+                    assert!((a - b).abs() <= 1e-12 * one.added_mass[i][i].abs().max(a.abs()));
+                    let (a, b) = (one.damping[i][j], s.damping[i][j]);
+                    assert!((a - b).abs() <= 1e-12 * one.damping[i][i].abs().max(a.abs()));
+                }
+                let (a, b) = (one.exciting[i], s.exciting[i]);
+                assert!((a - b).norm() <= 1e-12 * a.norm().max(1.0));
+            }
+        }
+    }
+    // A wrong-sized output is refused, naming the count.
+    let mut short = vec![ssmlp_core::dynamics::Hydrodynamics::ZERO; 15];
+    let e =
+        ssmlp_core::dynamics::hydrodynamics_sweep(&cond, &omegas, &headings, &mut ws, &mut short);
+    assert!(matches!(
+        e,
+        Err(Error::Invalid {
+            field: Field::Count,
+            ..
+        })
+    ));
+}
+
+#[test]
+fn hydrodynamics_are_reused_across_soils() {
+    // The same hydrodynamics serve every soil and embedment: solve_with on them equals the
+    // full solve for each (identical arithmetic).
+    let b = barge();
+    let mut ws = workspace();
+    let base = grounded_contacts(&b, Soil::preset(SoilKind::Clay), 2.0e6);
+    let x = base[0].patch.position.x;
+    let (w, mu) = (0.9, 0.5);
+    let h = hydrodynamics(&grounded(&b, &base, x), w, mu, &mut ws).unwrap();
+    for kind in [SoilKind::Clay, SoilKind::Sand, SoilKind::HardRock] {
+        for e_ft in [0.0, 3.0] {
+            let mut c = grounded_contacts(&b, Soil::preset(kind), 2.0e6);
+            c[0].patch.embedment_m = ft_to_m(e_ft);
+            let cond = grounded(&b, &c, x);
+            let full = solve_motions(&cond, w, mu, &mut ws).unwrap();
+            let reused = ssmlp_core::dynamics::solve_with(&cond, w, &h).unwrap();
+            assert_eq!(full.motion, reused.motion);
+        }
+    }
+}

@@ -9,8 +9,12 @@
 //! Equation of motion (hydro.md §4): `[−ω²(M + A) + iω B + C + Kd] x = F`, with Kd the soil
 //! impedance of every contact patch moved to R by `Tᵀ K T` (kinematics.rs).
 //!
-//! Not yet here (issue 5): sectional load RAOs, spectra and statistics, viscous roll damping,
-//! the C ABI of this stage, and the reuse of coefficients across soils and headings.
+//! Reuse (issue 5 item 8): [`hydrodynamics_sweep`] prepares each section once for a whole
+//! frequency × heading grid, and [`solve_with`] reuses one frequency's hydrodynamics across
+//! soils, embedments and static reactions.
+//!
+//! Not yet here (issue 5): sectional load RAOs, spectra and statistics, viscous roll damping
+//! and the C ABI of this stage.
 
 use crate::conventions::Vec3;
 use crate::environment::Environment;
@@ -23,8 +27,8 @@ use crate::section::multipole::{Potentials, SectionSolver};
 use crate::section::transfer_roll;
 use crate::soil::{impedance, ContactPatch, Soil};
 use crate::surge::{
-    haskind_surge_damping, section_pressure_integral, soding_added_mass, surge_exciting_force,
-    Station, Stations,
+    haskind_surge_damping_with, section_pressure_integral_with, soding_added_mass,
+    surge_exciting_force_with, PressureRule, Station, Stations,
 };
 
 /// Most contact patches of one grounding (two pinnacles).
@@ -282,25 +286,61 @@ impl Stations for SurgeStations<'_, '_> {
 }
 
 /// Strip integrals of added mass and damping and the exciting force about R at `omega_rad_s`
-/// and heading `heading_rad` (hydro.md §4, §5; surge §3 fallback and §5.3).
+/// and heading `heading_rad` (hydro.md §4, §5; surge §3 fallback and §5.3). The same code
+/// path as [`hydrodynamics_sweep`] with one frequency and one heading.
 pub fn hydrodynamics(
     cond: &Condition,
     omega_rad_s: f64,
     heading_rad: f64,
     ws: &mut Workspace,
 ) -> Result<Hydrodynamics> {
+    let mut out = [Hydrodynamics::ZERO];
+    hydrodynamics_sweep(cond, &[omega_rad_s], &[heading_rad], ws, &mut out)?;
+    let [h] = out;
+    Ok(h)
+}
+
+impl Hydrodynamics {
+    /// All zero.
+    pub const ZERO: Hydrodynamics = Hydrodynamics {
+        added_mass: [[0.0; 6]; 6],
+        damping: [[0.0; 6]; 6],
+        exciting: VEC6_ZERO,
+    };
+}
+
+/// [`hydrodynamics`] for every frequency of `omegas` and heading of `headings` at once, into
+/// `out[i_omega * headings.len() + i_heading]` (`out` must hold exactly that many). Each
+/// section is prepared once (for the largest frequency's ξ when the multipole count is the
+/// default) and then solved per frequency; its potentials serve every heading. This is the
+/// reuse of issue 5 item 8: the per-section preparation dominates a single call.
+pub fn hydrodynamics_sweep(
+    cond: &Condition,
+    omegas: &[f64],
+    headings: &[f64],
+    ws: &mut Workspace,
+    out: &mut [Hydrodynamics],
+) -> Result<()> {
     validate(cond)?;
-    positive(Field::Frequency, omega_rad_s)?;
-    finite(Field::Heading, heading_rad)?;
+    for (i, &w) in omegas.iter().enumerate() {
+        positive(Field::Frequency, w).map_err(|e| at_station(e, i))?;
+    }
+    for (i, &mu) in headings.iter().enumerate() {
+        finite(Field::Heading, mu).map_err(|e| at_station(e, i))?;
+    }
+    let nh = headings.len();
+    if omegas.len().checked_mul(nh) != Some(out.len()) {
+        return Err(Error::invalid(Field::Count, out.len() as f64));
+    }
     let env = &cond.env;
-    let k = env.deep_water_wave_number(omega_rad_s);
-    let kc = k * libm::cos(heading_rad);
-    let xi_max = omega_rad_s * omega_rad_s * max_beam(cond) / (2.0 * env.gravity_m_s2);
-    let mut a = [[0.0; 6]; 6];
-    let mut b = [[0.0; 6]; 6];
-    let mut f = VEC6_ZERO;
+    let omega_max = omegas.iter().copied().fold(0.0, f64::max);
+    let xi_max = omega_max * omega_max * max_beam(cond) / (2.0 * env.gravity_m_s2);
+    for h in out.iter_mut() {
+        *h = Hydrodynamics::ZERO;
+    }
     let mut volume = 0.0;
     let rho_g = env.water_density_kg_m3 * env.gravity_m_s2;
+    let rule = PressureRule::new();
     for i in 0..cond.hull.stations().len() {
         let (x, zw, cut) = station(cond, i);
         let w = trapezoid_weight(cond.hull, i);
@@ -311,94 +351,108 @@ pub fn hydrodynamics(
         ws.solver
             .prepare_shape(&cut.shape(), cond.multipoles, xi_max)
             .map_err(|e| at_station(e, i))?;
-        let c = ws
-            .solver
-            .coefficients(env, omega_rad_s, Some(&mut ws.potentials))
-            .map_err(|e| at_station(e, i))?;
-        // Roll about the point level with R: that point is −zw above this section's waterline.
-        let c = transfer_roll(&c, -zw)?;
-        // hydro.md §4 strip integrals (the same with b for damping).
-        for (m, s) in [
-            (&mut a, [c.a22, c.a24, c.a44, c.a33]),
-            (&mut b, [c.b22, c.b24, c.b44, c.b33]),
-        ] {
-            let [s22, s24, s44, s33] = s;
-            m[1][1] += w * s22;
-            m[1][3] += w * s24;
-            m[1][5] += w * x * s22;
-            m[3][3] += w * s44;
-            m[3][5] += w * x * s24;
-            m[5][5] += w * x * x * s22;
-            m[2][2] += w * s33;
-            m[2][4] += -w * x * s33;
-            m[4][4] += w * x * x * s33;
-        }
-        // hydro.md §5: sectional FK + diffraction, times e^{−ikx cos µ}; roll moment moved to
-        // the level of R (M_P = M_O + z_P f2 with z_P = −zw).
-        let (fk, fd) = if ws.potentials.len > 0 {
-            exciting_force(
-                ws.solver.lewis(),
-                &ws.potentials,
-                env,
-                omega_rad_s,
-                heading_rad,
-            )
-        } else {
-            // Asymptotic (very short waves): no potentials; the exciting force vanishes.
-            Default::default()
-        };
-        let s = fk + fd;
-        let phase = C64::from_polar(w, -kc * x);
-        let f4 = s.f4 - s.f2 * zw;
-        // Sectional surge FK force (hydro.md §5.3), acting at the section's centroid height:
-        // its moment z_c f1 completes the pitch moment (without it the ω → 0 pitch RAO is
-        // off by ∇z_B/I_L, the end-face pressures that C55's ∇z_B term stands for).
-        let f1 = C64::new(0.0, kc * rho_g)
-            * section_pressure_integral(ws.solver.lewis(), k, k * libm::sin(heading_rad));
         let z_c = cut.z_centroid - reference_z(cond);
-        f[1] += s.f2 * phase;
-        f[2] += s.f3 * phase;
-        f[3] += f4 * phase;
-        f[4] += (f1 * z_c - s.f3 * x) * phase; // F5 = ∫ (z_c f1 − x f3) dx
-        f[5] += s.f2 * phase * x; // F6 = ∫ x f2 dx
-    }
-    for m in [&mut a, &mut b] {
-        for i in 0..6 {
-            for j in 0..i {
-                m[i][j] = m[j][i];
+        for (&omega, outs) in omegas.iter().zip(out.chunks_exact_mut(nh.max(1))) {
+            let c = ws
+                .solver
+                .coefficients(env, omega, Some(&mut ws.potentials))
+                .map_err(|e| at_station(e, i))?;
+            // Roll about the point level with R: that point is −zw above this section's
+            // waterline.
+            let c = transfer_roll(&c, -zw)?;
+            let k = env.deep_water_wave_number(omega);
+            for (&mu, h) in headings.iter().zip(outs.iter_mut()) {
+                add_strip(h, w, x, &c);
+                let kc = k * libm::cos(mu);
+                // hydro.md §5: sectional FK + diffraction, times e^{−ikx cos µ}; roll moment
+                // moved to the level of R (M_P = M_O + z_P f2 with z_P = −zw).
+                let (fk, fd) = if ws.potentials.len > 0 {
+                    exciting_force(ws.solver.lewis(), &ws.potentials, env, omega, mu)
+                } else {
+                    // Asymptotic (very short waves): no potentials; the force is negligible.
+                    Default::default()
+                };
+                let s = fk + fd;
+                let phase = C64::from_polar(w, -kc * x);
+                let f4 = s.f4 - s.f2 * zw;
+                // Sectional surge FK force (hydro.md §5.3), acting at the section's centroid
+                // height: its moment z_c f1 completes the pitch moment (without it the ω → 0
+                // pitch RAO is off by ∇z_B/I_L, the end-face pressures that C55's ∇z_B
+                // term stands for).
+                let f1 = C64::new(0.0, kc * rho_g)
+                    * section_pressure_integral_with(
+                        &rule,
+                        ws.solver.lewis(),
+                        k,
+                        k * libm::sin(mu),
+                    );
+                let f = &mut h.exciting;
+                f[1] += s.f2 * phase;
+                f[2] += s.f3 * phase;
+                f[3] += f4 * phase;
+                f[4] += (f1 * z_c - s.f3 * x) * phase; // F5 = ∫ (z_c f1 − x f3) dx
+                f[5] += s.f2 * phase * x; // F6 = ∫ x f2 dx
             }
         }
     }
-    // Surge: Söding added mass, Haskind damping and Froude–Krylov excitation.
     let stations = SurgeStations { cond };
-    a[0][0] = soding_added_mass(env.water_density_kg_m3, volume, cond.hull.lpp())?;
-    b[0][0] = haskind_surge_damping(env, &stations, omega_rad_s)?;
-    // Froude–Krylov surge force plus the Morison-type diffraction term A11·u̇* of hydro.md
-    // §5.3, with u̇* the hull-averaged particle acceleration F1^FK/(ρ∇) (so a long wave
-    // carries the free body with the water: x1 → the orbital displacement).
-    let f1_fk = surge_exciting_force(env, &stations, omega_rad_s, heading_rad)?;
+    let a11 = soding_added_mass(env.water_density_kg_m3, volume, cond.hull.lpp())?;
     let displaced = env.water_density_kg_m3 * volume;
-    f[0] = if displaced > 0.0 {
-        f1_fk * (1.0 + a[0][0] / displaced)
-    } else {
-        f1_fk
-    };
-    let out = Hydrodynamics {
-        added_mass: a,
-        damping: b,
-        exciting: f,
-    };
-    all_finite(
-        out.added_mass
-            .iter()
-            .chain(out.damping.iter())
-            .flatten()
-            .copied()
-            .chain(out.exciting.iter().flat_map(|z| [z.re, z.im])),
-        Field::Frequency,
-        omega_rad_s,
-    )?;
-    Ok(out)
+    for (&omega, outs) in omegas.iter().zip(out.chunks_exact_mut(nh.max(1))) {
+        // Surge: Söding added mass, Haskind damping (once per frequency) and the
+        // Froude–Krylov force plus the Morison-type diffraction term A11·u̇* of hydro.md
+        // §5.3, with u̇* the hull-averaged particle acceleration F1^FK/(ρ∇) (so a long wave
+        // carries the free body with the water: x1 → the orbital displacement).
+        let b11 = haskind_surge_damping_with(&rule, env, &stations, omega)?;
+        for (&mu, h) in headings.iter().zip(outs.iter_mut()) {
+            for m in [&mut h.added_mass, &mut h.damping] {
+                for i in 0..6 {
+                    for j in 0..i {
+                        m[i][j] = m[j][i];
+                    }
+                }
+            }
+            h.added_mass[0][0] = a11;
+            h.damping[0][0] = b11;
+            let f1_fk = surge_exciting_force_with(&rule, env, &stations, omega, mu)?;
+            h.exciting[0] = if displaced > 0.0 {
+                f1_fk * (1.0 + a11 / displaced)
+            } else {
+                f1_fk
+            };
+            all_finite(
+                h.added_mass
+                    .iter()
+                    .chain(h.damping.iter())
+                    .flatten()
+                    .copied()
+                    .chain(h.exciting.iter().flat_map(|z| [z.re, z.im])),
+                Field::Frequency,
+                omega,
+            )?;
+        }
+    }
+    Ok(())
+}
+
+/// hydro.md §4 strip integrals of one station (weight `w`, at `x` from R), upper triangle;
+/// the same with b for damping.
+fn add_strip(h: &mut Hydrodynamics, w: f64, x: f64, c: &crate::section::SectionCoefficients) {
+    for (m, s) in [
+        (&mut h.added_mass, [c.a22, c.a24, c.a44, c.a33]),
+        (&mut h.damping, [c.b22, c.b24, c.b44, c.b33]),
+    ] {
+        let [s22, s24, s44, s33] = s;
+        m[1][1] += w * s22;
+        m[1][3] += w * s24;
+        m[1][5] += w * x * s22;
+        m[3][3] += w * s44;
+        m[3][5] += w * x * s24;
+        m[5][5] += w * x * x * s22;
+        m[2][2] += w * s33;
+        m[2][4] += -w * x * s33;
+        m[4][4] += w * x * x * s33;
+    }
 }
 
 fn at_station(e: Error, i: usize) -> Error {
@@ -444,6 +498,16 @@ pub fn solve_motions(
     ws: &mut Workspace,
 ) -> Result<Response> {
     let h = hydrodynamics(cond, omega_rad_s, heading_rad, ws)?;
+    solve_with(cond, omega_rad_s, &h)
+}
+
+/// The motion solve at `omega_rad_s` with hydrodynamics already computed for it (by
+/// [`hydrodynamics`] or [`hydrodynamics_sweep`]): the soils, embedments and static reactions
+/// of `cond` may differ from those the hydrodynamics were computed with, as long as the hull,
+/// drafts, reference point and frequency are the same (issue 5 item 8: reuse across soils).
+pub fn solve_with(cond: &Condition, omega_rad_s: f64, h: &Hydrodynamics) -> Result<Response> {
+    validate(cond)?;
+    positive(Field::Frequency, omega_rad_s)?;
     let c = restoring(cond)?;
     let m = mass_matrix(cond);
     let (kd, each) = soil_impedances(cond, omega_rad_s)?;

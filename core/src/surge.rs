@@ -29,22 +29,58 @@ pub fn soding_added_mass(water_density_kg_m3: f64, volume_m3: f64, length_m: f64
 /// Nodes of the contour quadrature of the section pressure integral.
 const NODES: usize = 32;
 
+/// The contour quadrature of [`section_pressure_integral`]: Gauss–Legendre nodes and weights
+/// mapped to θ ∈ [0, π/2]. Computing the nodes costs more than one integral, so callers that
+/// integrate many sections build it once.
+#[derive(Debug, Clone, Copy)]
+pub struct PressureRule {
+    theta: [f64; NODES],
+    weight: [f64; NODES],
+    n: usize,
+}
+
+impl PressureRule {
+    /// The rule (Newton iteration for the Legendre roots).
+    pub fn new() -> PressureRule {
+        let mut t = [0.0; NODES];
+        let mut w = [0.0; NODES];
+        let n = gauss::nodes_into(NODES, &mut t, &mut w);
+        PressureRule {
+            theta: t.map(|ti| FRAC_PI_4 * (ti + 1.0)),
+            weight: w.map(|wi| FRAC_PI_4 * wi),
+            n,
+        }
+    }
+}
+
+impl Default for PressureRule {
+    fn default() -> Self {
+        PressureRule::new()
+    }
+}
+
 /// `∫∫_A e^{kz} cos(q y) dA` over a Lewis section (z up from the waterline), by Green's
 /// theorem on the contour: with `F = (1 − e^{kz})/k · cos(q y)` (∂F/∂z = −e^{kz}cos qy, F = 0 on
 /// the waterline), the area integral is `2 ∫_0^{π/2} F(x₂, −y₂) x₂'(θ) dθ`. Exact for any
 /// admissible Lewis form, tumblehome included; `k → 0` is handled by expm1.
 pub fn section_pressure_integral(lewis: &LewisForm, k: f64, q: f64) -> f64 {
-    let mut t = [0.0; NODES];
-    let mut w = [0.0; NODES];
-    let n = gauss::nodes_into(NODES, &mut t, &mut w);
+    section_pressure_integral_with(&PressureRule::new(), lewis, k, q)
+}
+
+/// [`section_pressure_integral`] with a prepared rule.
+pub fn section_pressure_integral_with(
+    rule: &PressureRule,
+    lewis: &LewisForm,
+    k: f64,
+    q: f64,
+) -> f64 {
     let mut s = 0.0;
-    for (ti, wi) in t.iter().zip(w.iter()).take(n) {
-        let theta = FRAC_PI_4 * (ti + 1.0);
+    for (&theta, &w) in rule.theta.iter().zip(rule.weight.iter()).take(rule.n) {
         let (x, y) = lewis.point(theta);
         let (dx, _) = lewis.tangent(theta);
         // (1 − e^{−k y₂})/k, → y₂ as k → 0.
         let depth = if k > 0.0 { -libm::expm1(-k * y) / k } else { y };
-        s += FRAC_PI_4 * wi * depth * libm::cos(q * x) * dx;
+        s += w * depth * libm::cos(q * x) * dx;
     }
     2.0 * s
 }
@@ -135,6 +171,17 @@ pub fn surge_exciting_force<S: Stations + ?Sized>(
     omega_rad_s: f64,
     mu_rad: f64,
 ) -> Result<C64> {
+    surge_exciting_force_with(&PressureRule::new(), env, stations, omega_rad_s, mu_rad)
+}
+
+/// [`surge_exciting_force`] with a prepared contour rule.
+pub fn surge_exciting_force_with<S: Stations + ?Sized>(
+    rule: &PressureRule,
+    env: &Environment,
+    stations: &S,
+    omega_rad_s: f64,
+    mu_rad: f64,
+) -> Result<C64> {
     env.validate()?;
     positive(Field::Frequency, omega_rad_s)?;
     check_stations(stations)?;
@@ -142,7 +189,9 @@ pub fn surge_exciting_force<S: Stations + ?Sized>(
     let (kc, ks) = (k * libm::cos(mu_rad), k * libm::sin(mu_rad));
     let integrand = |s: &Station, i: usize| -> Result<C64> {
         Ok(match lewis_of(s, i)? {
-            Some(l) => C64::from_polar(section_pressure_integral(&l, k, ks), -kc * s.x_m),
+            Some(l) => {
+                C64::from_polar(section_pressure_integral_with(rule, &l, k, ks), -kc * s.x_m)
+            }
             None => C64::new(0.0, 0.0),
         })
     };
@@ -171,10 +220,27 @@ pub fn haskind_surge_damping<S: Stations + ?Sized>(
     stations: &S,
     omega_rad_s: f64,
 ) -> Result<f64> {
+    haskind_surge_damping_with(&PressureRule::new(), env, stations, omega_rad_s)
+}
+
+/// [`haskind_surge_damping`] with a prepared contour rule.
+pub fn haskind_surge_damping_with<S: Stations + ?Sized>(
+    rule: &PressureRule,
+    env: &Environment,
+    stations: &S,
+    omega_rad_s: f64,
+) -> Result<f64> {
+    // Lewis sections are port–starboard symmetric, so |X1(µ)| = |X1(2π − µ)|: sum the
+    // headings 0..=π and count the interior ones twice (halves the work, same rule).
     let mut sum = 0.0;
-    for i in 0..HEADINGS {
+    for i in 0..=HEADINGS / 2 {
         let mu = 2.0 * PI * i as f64 / HEADINGS as f64;
-        sum += surge_exciting_force(env, stations, omega_rad_s, mu)?.norm_sqr();
+        let twice = if i == 0 || i == HEADINGS / 2 {
+            1.0
+        } else {
+            2.0
+        };
+        sum += twice * surge_exciting_force_with(rule, env, stations, omega_rad_s, mu)?.norm_sqr();
     }
     let integral = sum * 2.0 * PI / HEADINGS as f64;
     let (rho, g) = (env.water_density_kg_m3, env.gravity_m_s2);
