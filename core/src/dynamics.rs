@@ -27,8 +27,8 @@ use crate::section::multipole::{Potentials, SectionSolver};
 use crate::section::transfer_roll;
 use crate::soil::{impedance, ContactPatch, Soil};
 use crate::surge::{
-    haskind_surge_damping_with, section_pressure_integral_with, soding_added_mass,
-    surge_exciting_force_with, PressureRule, Station, Stations,
+    section_pressure_integral_with, soding_added_mass, FittedStations, PressureRule, Station,
+    Stations,
 };
 
 /// Most contact patches of one grounding (two pinnacles).
@@ -395,7 +395,7 @@ pub fn hydrodynamics_sweep(
             }
         }
     }
-    let stations = SurgeStations { cond };
+    let stations = FittedStations::fit(&SurgeStations { cond })?;
     let a11 = soding_added_mass(env.water_density_kg_m3, volume, cond.hull.lpp())?;
     let displaced = env.water_density_kg_m3 * volume;
     for (&omega, outs) in omegas.iter().zip(out.chunks_exact_mut(nh.max(1))) {
@@ -403,7 +403,7 @@ pub fn hydrodynamics_sweep(
         // Froude–Krylov force plus the Morison-type diffraction term A11·u̇* of hydro.md
         // §5.3, with u̇* the hull-averaged particle acceleration F1^FK/(ρ∇) (so a long wave
         // carries the free body with the water: x1 → the orbital displacement).
-        let b11 = haskind_surge_damping_with(&rule, env, &stations, omega)?;
+        let b11 = stations.haskind_damping(&rule, env, omega)?;
         for (&mu, h) in headings.iter().zip(outs.iter_mut()) {
             for m in [&mut h.added_mass, &mut h.damping] {
                 for i in 0..6 {
@@ -414,7 +414,7 @@ pub fn hydrodynamics_sweep(
             }
             h.added_mass[0][0] = a11;
             h.damping[0][0] = b11;
-            let f1_fk = surge_exciting_force_with(&rule, env, &stations, omega, mu)?;
+            let f1_fk = stations.exciting_force(&rule, env, omega, mu)?;
             h.exciting[0] = if displaced > 0.0 {
                 f1_fk * (1.0 + a11 / displaced)
             } else {

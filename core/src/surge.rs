@@ -13,6 +13,7 @@
 
 use crate::environment::Environment;
 use crate::error::{positive, Error, Field, Result};
+use crate::hull::MAX_STATIONS;
 use crate::linalg::C64;
 use crate::section::lewis::{LewisForm, SectionShape};
 use crate::special::gauss;
@@ -185,28 +186,167 @@ pub fn surge_exciting_force_with<S: Stations + ?Sized>(
     env.validate()?;
     positive(Field::Frequency, omega_rad_s)?;
     check_stations(stations)?;
+    let station = |i: usize| -> Result<(f64, Option<LewisForm>)> {
+        let s = stations.station(i);
+        Ok((s.x_m, lewis_of(&s, i)?))
+    };
+    force_over(rule, env, stations.len(), station, omega_rad_s, mu_rad)
+}
+
+/// The trapezoidal FK surge integral over `n` stations given as (x, fitted form or None).
+fn force_over(
+    rule: &PressureRule,
+    env: &Environment,
+    n: usize,
+    station: impl Fn(usize) -> Result<(f64, Option<LewisForm>)>,
+    omega_rad_s: f64,
+    mu_rad: f64,
+) -> Result<C64> {
     let k = env.deep_water_wave_number(omega_rad_s);
     let (kc, ks) = (k * libm::cos(mu_rad), k * libm::sin(mu_rad));
-    let integrand = |s: &Station, i: usize| -> Result<C64> {
-        Ok(match lewis_of(s, i)? {
-            Some(l) => {
-                C64::from_polar(section_pressure_integral_with(rule, &l, k, ks), -kc * s.x_m)
-            }
-            None => C64::new(0.0, 0.0),
-        })
-    };
     let mut total = C64::new(0.0, 0.0);
     let mut prev: Option<(f64, C64)> = None;
-    for i in 0..stations.len() {
-        let s = &stations.station(i);
-        let f = integrand(s, i)?;
+    for i in 0..n {
+        let (x, lewis) = station(i)?;
+        let f = match lewis {
+            Some(l) => C64::from_polar(section_pressure_integral_with(rule, &l, k, ks), -kc * x),
+            None => C64::new(0.0, 0.0),
+        };
         if let Some((x0, f0)) = prev {
-            total += (f0 + f) * (0.5 * (s.x_m - x0));
+            total += (f0 + f) * (0.5 * (x - x0));
         }
-        prev = Some((s.x_m, f));
+        prev = Some((x, f));
     }
     let rho_g = env.water_density_kg_m3 * env.gravity_m_s2;
     Ok(C64::new(0.0, kc * rho_g) * total)
+}
+
+/// Stations with their Lewis forms fitted once, for the many surge integrals of a frequency
+/// × heading sweep (the Haskind damping alone takes 37 headings per frequency).
+#[derive(Debug, Clone, Copy)]
+pub struct FittedStations {
+    n: usize,
+    x: [f64; MAX_STATIONS],
+    lewis: [Option<LewisForm>; MAX_STATIONS],
+}
+
+impl FittedStations {
+    /// Fit every station (at most `hull::MAX_STATIONS`), strictly increasing in x.
+    pub fn fit<S: Stations + ?Sized>(stations: &S) -> Result<FittedStations> {
+        check_stations(stations)?;
+        if stations.len() > MAX_STATIONS {
+            return Err(Error::invalid(Field::Count, stations.len() as f64));
+        }
+        let mut out = FittedStations {
+            n: stations.len(),
+            x: [0.0; MAX_STATIONS],
+            lewis: [None; MAX_STATIONS],
+        };
+        let n = out.n;
+        for ((i, x), l) in out
+            .x
+            .iter_mut()
+            .enumerate()
+            .zip(out.lewis.iter_mut())
+            .take(n)
+        {
+            let s = stations.station(i);
+            *x = s.x_m;
+            *l = lewis_of(&s, i)?;
+        }
+        Ok(out)
+    }
+
+    fn at(&self, i: usize) -> Result<(f64, Option<LewisForm>)> {
+        match (self.x.get(i), self.lewis.get(i)) {
+            (Some(&x), Some(&l)) => Ok((x, l)),
+            _ => Err(Error::invalid(Field::Count, i as f64)),
+        }
+    }
+
+    /// [`surge_exciting_force`] on the fitted stations.
+    pub fn exciting_force(
+        &self,
+        rule: &PressureRule,
+        env: &Environment,
+        omega_rad_s: f64,
+        mu_rad: f64,
+    ) -> Result<C64> {
+        env.validate()?;
+        positive(Field::Frequency, omega_rad_s)?;
+        force_over(rule, env, self.n, |i| self.at(i), omega_rad_s, mu_rad)
+    }
+
+    /// [`haskind_surge_damping`] on the fitted stations, stations outermost: each section's
+    /// contour nodes are evaluated once per frequency and serve all 37 headings (only
+    /// cos(q y) depends on the heading). Same rule, same result to round-off.
+    pub fn haskind_damping(
+        &self,
+        rule: &PressureRule,
+        env: &Environment,
+        omega_rad_s: f64,
+    ) -> Result<f64> {
+        env.validate()?;
+        positive(Field::Frequency, omega_rad_s)?;
+        const H: usize = HEADINGS / 2 + 1;
+        let k = env.deep_water_wave_number(omega_rad_s);
+        let mu: [f64; H] = core::array::from_fn(|h| 2.0 * PI * h as f64 / HEADINGS as f64);
+        let kc = mu.map(|m| k * libm::cos(m));
+        let ks = mu.map(|m| k * libm::sin(m));
+        let zero = C64::new(0.0, 0.0);
+        let mut total = [zero; H];
+        let mut prev: Option<(f64, [C64; H])> = None;
+        for i in 0..self.n {
+            let (x, lewis) = self.at(i)?;
+            let mut f = [zero; H];
+            if let Some(l) = lewis {
+                // Node abscissae and weights w·(1 − e^{−k y₂})/k·x₂' of this section.
+                let mut nx = [0.0; NODES];
+                let mut nw = [0.0; NODES];
+                for ((&theta, &w), (px, pw)) in rule
+                    .theta
+                    .iter()
+                    .zip(rule.weight.iter())
+                    .zip(nx.iter_mut().zip(nw.iter_mut()))
+                    .take(rule.n)
+                {
+                    let (x2, y2) = l.point(theta);
+                    let (dx, _) = l.tangent(theta);
+                    let depth = if k > 0.0 {
+                        -libm::expm1(-k * y2) / k
+                    } else {
+                        y2
+                    };
+                    *px = x2;
+                    *pw = w * depth * dx;
+                }
+                for ((fh, &q), &c) in f.iter_mut().zip(ks.iter()).zip(kc.iter()) {
+                    let p: f64 = nx
+                        .iter()
+                        .zip(nw.iter())
+                        .take(rule.n)
+                        .map(|(&px, &pw)| pw * libm::cos(q * px))
+                        .sum();
+                    *fh = C64::from_polar(2.0 * p, -c * x);
+                }
+            }
+            if let Some((x0, f0)) = prev {
+                for ((t, a), b) in total.iter_mut().zip(f0.iter()).zip(f.iter()) {
+                    *t += (*a + *b) * (0.5 * (x - x0));
+                }
+            }
+            prev = Some((x, f));
+        }
+        let rho_g = env.water_density_kg_m3 * env.gravity_m_s2;
+        let mut sum = 0.0;
+        for (h, (t, c)) in total.iter().zip(kc.iter()).enumerate() {
+            let twice = if h == 0 || h == H - 1 { 1.0 } else { 2.0 };
+            sum += twice * (C64::new(0.0, c * rho_g) * t).norm_sqr();
+        }
+        let integral = sum * 2.0 * PI / HEADINGS as f64;
+        let (rho, g) = (env.water_density_kg_m3, env.gravity_m_s2);
+        Ok(omega_rad_s * omega_rad_s * omega_rad_s / (4.0 * PI * rho * g * g * g) * integral)
+    }
 }
 
 /// Headings of the Haskind integral (trapezoidal rule on a periodic integrand: spectrally
@@ -230,6 +370,17 @@ pub fn haskind_surge_damping_with<S: Stations + ?Sized>(
     stations: &S,
     omega_rad_s: f64,
 ) -> Result<f64> {
+    haskind_sum(env, omega_rad_s, |mu| {
+        surge_exciting_force_with(rule, env, stations, omega_rad_s, mu)
+    })
+}
+
+/// `ω³/(4πρg³) ∫_0^{2π} |X1(µ)|² dµ` by the trapezoidal rule on [`HEADINGS`] headings.
+fn haskind_sum(
+    env: &Environment,
+    omega_rad_s: f64,
+    force: impl Fn(f64) -> Result<C64>,
+) -> Result<f64> {
     // Lewis sections are port–starboard symmetric, so |X1(µ)| = |X1(2π − µ)|: sum the
     // headings 0..=π and count the interior ones twice (halves the work, same rule).
     let mut sum = 0.0;
@@ -240,7 +391,7 @@ pub fn haskind_surge_damping_with<S: Stations + ?Sized>(
         } else {
             2.0
         };
-        sum += twice * surge_exciting_force_with(rule, env, stations, omega_rad_s, mu)?.norm_sqr();
+        sum += twice * force(mu)?.norm_sqr();
     }
     let integral = sum * 2.0 * PI / HEADINGS as f64;
     let (rho, g) = (env.water_density_kg_m3, env.gravity_m_s2);
@@ -275,6 +426,33 @@ mod tests {
             }
         }
         s * (0.5 * r) * (0.5 * PI)
+    }
+
+    #[test]
+    fn fitted_stations_give_the_same_surge_integrals() {
+        // The station-outer Haskind loop and the fitted excitation are rearrangements of the
+        // same sums: equal to round-off (1e-12 relative).
+        let env = Environment::default();
+        let st: [Station; 9] = core::array::from_fn(|i| Station {
+            x_m: 6.0 * i as f64,
+            shape: SectionShape {
+                beam_m: 10.0 + i as f64,
+                draft_m: 3.0 + 0.2 * i as f64,
+                area_m2: (10.0 + i as f64) * (3.0 + 0.2 * i as f64) * 0.85,
+            },
+        });
+        let fitted = FittedStations::fit(&st[..]).unwrap();
+        let rule = PressureRule::new();
+        for w in [0.2, 0.9, 2.3] {
+            let a = haskind_surge_damping(&env, &st[..], w).unwrap();
+            let b = fitted.haskind_damping(&rule, &env, w).unwrap();
+            assert!((a - b).abs() <= 1e-12 * a.abs(), "{a} {b}");
+            for mu in [0.0, 0.8, 2.9] {
+                let a = surge_exciting_force(&env, &st[..], w, mu).unwrap();
+                let b = fitted.exciting_force(&rule, &env, w, mu).unwrap();
+                assert!((a - b).norm() <= 1e-12 * a.norm().max(1e-300));
+            }
+        }
     }
 
     #[test]
