@@ -99,6 +99,7 @@ fn motions() {
         },
         contacts: &[],
         reference_x_m: hull.x_ap + 0.5 * l,
+        reference_height_m: 0.0,
         multipoles: 0,
     };
     let mut ws = Box::new(Workspace::EMPTY);

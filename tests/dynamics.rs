@@ -53,6 +53,7 @@ fn floating<'a>(b: &'a Barge, reference_x: f64) -> Condition<'a> {
         },
         contacts: &[],
         reference_x_m: reference_x,
+        reference_height_m: 0.0,
         multipoles: 0,
     }
 }
@@ -168,6 +169,21 @@ fn motions_of_a_fixed_point_do_not_depend_on_the_reference_point() {
                 "ω {w} µ {mu_deg} mode {j}: {} vs {}",
                 m1[j],
                 m2[j]
+            );
+        }
+        // R raised 2.5 m above the waterline (towards G of a deep-loaded ship): same physics,
+        // and the same incident-wave phase (same x).
+        let mut c3 = grounded(&b, &contacts, x1);
+        c3.reference_height_m = 2.5;
+        let r3 = solve_motions(&c3, w, mu, &mut ws).unwrap();
+        let m3 = r3.motion_at(&c3, px, py, pz);
+        for j in 0..6 {
+            let d = (m1[j] - m3[j]).norm();
+            assert!(
+                d <= 1e-7 * scale,
+                "height: ω {w} µ {mu_deg} mode {j}: {} vs {}",
+                m1[j],
+                m3[j]
             );
         }
         // The contact force is a physical quantity too.

@@ -81,6 +81,9 @@ pub struct Condition<'a> {
     pub contacts: &'a [Contact],
     /// x of the reference point R in the hull's datum, m; R lies on the waterline there.
     pub reference_x_m: f64,
+    /// Height of R above the waterline there, m (0: on the waterline, the paper's choice;
+    /// `KG − draft` puts R at the centre of gravity of an upright ship).
+    pub reference_height_m: f64,
     /// Multipoles per section (0: the default).
     pub multipoles: u32,
 }
@@ -137,6 +140,7 @@ impl Response {
 fn reference_z(cond: &Condition) -> f64 {
     cond.hull
         .waterline_at(cond.reference_x_m, cond.draft_aft_m, cond.draft_fwd_m)
+        + cond.reference_height_m
 }
 
 /// A hull-coordinate point relative to R (ship axes).
@@ -155,6 +159,7 @@ pub fn validate(cond: &Condition) -> Result<()> {
     finite(Field::Draft, cond.draft_aft_m)?;
     finite(Field::Draft, cond.draft_fwd_m)?;
     finite(Field::ReferencePoint, cond.reference_x_m)?;
+    finite(Field::ReferencePoint, cond.reference_height_m)?;
     let b = &cond.body;
     positive(Field::Mass, b.mass_kg)?;
     finite(Field::CentreOfGravity, b.cog_x_m)?;
@@ -338,13 +343,14 @@ pub fn hydrodynamics_sweep(
     for h in out.iter_mut() {
         *h = Hydrodynamics::ZERO;
     }
-    let mut volume = 0.0;
+    let (mut volume, mut volume_z) = (0.0, 0.0);
     let rho_g = env.water_density_kg_m3 * env.gravity_m_s2;
     let rule = PressureRule::new();
     for i in 0..cond.hull.stations().len() {
         let (x, zw, cut) = station(cond, i);
         let w = trapezoid_weight(cond.hull, i);
         volume += w * cut.area;
+        volume_z += w * cut.area * (cut.z_centroid - reference_z(cond));
         if cut.area <= 0.0 || cut.beam <= 0.0 {
             continue;
         }
@@ -398,6 +404,7 @@ pub fn hydrodynamics_sweep(
     let stations = FittedStations::fit(&SurgeStations { cond })?;
     let a11 = soding_added_mass(env.water_density_kg_m3, volume, cond.hull.lpp())?;
     let displaced = env.water_density_kg_m3 * volume;
+    let z_b = if volume > 0.0 { volume_z / volume } else { 0.0 };
     for (&omega, outs) in omegas.iter().zip(out.chunks_exact_mut(nh.max(1))) {
         // Surge: Söding added mass, Haskind damping (once per frequency) and the
         // Froude–Krylov force plus the Morison-type diffraction term A11·u̇* of hydro.md
@@ -412,14 +419,23 @@ pub fn hydrodynamics_sweep(
                     }
                 }
             }
-            h.added_mass[0][0] = a11;
-            h.damping[0][0] = b11;
+            // Surge about R (hydro.md §4, A15 ≈ A11·z̄): the surge force acts at the height
+            // z̄ of the centre of buoyancy, so A15 = A11 z̄ and A55 gains A11 z̄² (same
+            // for B). Needed for results independent of the height of R.
+            for (m, v) in [(&mut h.added_mass, a11), (&mut h.damping, b11)] {
+                m[0][0] = v;
+                m[0][4] = v * z_b;
+                m[4][0] = v * z_b;
+                m[4][4] += v * z_b * z_b;
+            }
             let f1_fk = stations.exciting_force(&rule, env, omega, mu)?;
             h.exciting[0] = if displaced > 0.0 {
                 f1_fk * (1.0 + a11 / displaced)
             } else {
                 f1_fk
             };
+            // The diffraction part acts where A11 does, at z̄ (its pitch moment about R).
+            h.exciting[4] += (h.exciting[0] - f1_fk) * z_b;
             all_finite(
                 h.added_mass
                     .iter()
