@@ -328,10 +328,10 @@ pub fn hydrodynamics_sweep(
 ) -> Result<()> {
     validate(cond)?;
     for (i, &w) in omegas.iter().enumerate() {
-        positive(Field::Frequency, w).map_err(|e| at_station(e, i))?;
+        positive(Field::Frequency, w).map_err(|e| e.at_index(i))?;
     }
     for (i, &mu) in headings.iter().enumerate() {
-        finite(Field::Heading, mu).map_err(|e| at_station(e, i))?;
+        finite(Field::Heading, mu).map_err(|e| e.at_index(i))?;
     }
     let nh = headings.len();
     if omegas.len().checked_mul(nh) != Some(out.len()) {
@@ -356,13 +356,13 @@ pub fn hydrodynamics_sweep(
         }
         ws.solver
             .prepare_shape(&cut.shape(), cond.multipoles, xi_max)
-            .map_err(|e| at_station(e, i))?;
+            .map_err(|e| e.at_index(i))?;
         let z_c = cut.z_centroid - reference_z(cond);
         for (&omega, outs) in omegas.iter().zip(out.chunks_exact_mut(nh.max(1))) {
             let c = ws
                 .solver
                 .coefficients(env, omega, Some(&mut ws.potentials))
-                .map_err(|e| at_station(e, i))?;
+                .map_err(|e| e.at_index(i))?;
             // Roll about the point level with R: that point is −zw above this section's
             // waterline.
             let c = transfer_roll(&c, -zw)?;
@@ -471,17 +471,6 @@ fn add_strip(h: &mut Hydrodynamics, w: f64, x: f64, c: &crate::section::SectionC
     }
 }
 
-fn at_station(e: Error, i: usize) -> Error {
-    match e {
-        Error::Invalid { field, value, .. } => Error::Invalid {
-            field,
-            index: i as u32,
-            value,
-        },
-        other => other,
-    }
-}
-
 fn max_beam(cond: &Condition) -> f64 {
     (0..cond.hull.stations().len())
         .map(|i| station(cond, i).2.beam)
@@ -522,9 +511,8 @@ pub fn solve_motions(
 /// of `cond` may differ from those the hydrodynamics were computed with, as long as the hull,
 /// drafts, reference point and frequency are the same (issue 5 item 8: reuse across soils).
 pub fn solve_with(cond: &Condition, omega_rad_s: f64, h: &Hydrodynamics) -> Result<Response> {
-    validate(cond)?;
+    let c = restoring(cond)?; // validates `cond`
     positive(Field::Frequency, omega_rad_s)?;
-    let c = restoring(cond)?;
     let m = mass_matrix(cond);
     let (kd, each) = soil_impedances(cond, omega_rad_s)?;
     let w2 = omega_rad_s * omega_rad_s;

@@ -192,6 +192,19 @@ impl Error {
             value,
         }
     }
+
+    /// The same error, an [`Error::Invalid`] now pointing at item `i` of an array input
+    /// (a station, a frequency…); other errors unchanged.
+    pub fn at_index(self, i: usize) -> Self {
+        match self {
+            Error::Invalid { field, value, .. } => Error::Invalid {
+                field,
+                index: i as u32,
+                value,
+            },
+            other => other,
+        }
+    }
 }
 
 /// Result type of the core.

@@ -126,24 +126,13 @@ impl Stations for [Station] {
 
 /// Fitted Lewis form of a wet station, or None for a dry one.
 fn lewis_of(s: &Station, i: usize) -> Result<Option<LewisForm>> {
-    s.shape.validate().map_err(|e| with_index(e, i))?;
+    s.shape.validate().map_err(|e| e.at_index(i))?;
     if s.shape.is_dry() {
         Ok(None)
     } else {
         LewisForm::fit(&s.shape)
             .map(Some)
-            .map_err(|e| with_index(e, i))
-    }
-}
-
-fn with_index(e: Error, i: usize) -> Error {
-    match e {
-        Error::Invalid { field, value, .. } => Error::Invalid {
-            field,
-            index: i as u32,
-            value,
-        },
-        other => other,
+            .map_err(|e| e.at_index(i))
     }
 }
 
@@ -176,7 +165,7 @@ pub fn surge_exciting_force<S: Stations + ?Sized>(
 }
 
 /// [`surge_exciting_force`] with a prepared contour rule.
-pub fn surge_exciting_force_with<S: Stations + ?Sized>(
+fn surge_exciting_force_with<S: Stations + ?Sized>(
     rule: &PressureRule,
     env: &Environment,
     stations: &S,
@@ -290,7 +279,7 @@ impl FittedStations {
         positive(Field::Frequency, omega_rad_s)?;
         const H: usize = HEADINGS / 2 + 1;
         let k = env.deep_water_wave_number(omega_rad_s);
-        let mu: [f64; H] = core::array::from_fn(|h| 2.0 * PI * h as f64 / HEADINGS as f64);
+        let mu: [f64; H] = core::array::from_fn(haskind_heading);
         let kc = mu.map(|m| k * libm::cos(m));
         let ks = mu.map(|m| k * libm::sin(m));
         let zero = C64::new(0.0, 0.0);
@@ -338,14 +327,10 @@ impl FittedStations {
             prev = Some((x, f));
         }
         let rho_g = env.water_density_kg_m3 * env.gravity_m_s2;
-        let mut sum = 0.0;
-        for (h, (t, c)) in total.iter().zip(kc.iter()).enumerate() {
-            let twice = if h == 0 || h == H - 1 { 1.0 } else { 2.0 };
-            sum += twice * (C64::new(0.0, c * rho_g) * t).norm_sqr();
-        }
-        let integral = sum * 2.0 * PI / HEADINGS as f64;
-        let (rho, g) = (env.water_density_kg_m3, env.gravity_m_s2);
-        Ok(omega_rad_s * omega_rad_s * omega_rad_s / (4.0 * PI * rho * g * g * g) * integral)
+        haskind_sum(env, omega_rad_s, |h, _| match (total.get(h), kc.get(h)) {
+            (Some(t), Some(c)) => Ok(C64::new(0.0, c * rho_g) * t),
+            _ => Err(Error::invalid(Field::Count, h as f64)),
+        })
     }
 }
 
@@ -360,38 +345,34 @@ pub fn haskind_surge_damping<S: Stations + ?Sized>(
     stations: &S,
     omega_rad_s: f64,
 ) -> Result<f64> {
-    haskind_surge_damping_with(&PressureRule::new(), env, stations, omega_rad_s)
-}
-
-/// [`haskind_surge_damping`] with a prepared contour rule.
-pub fn haskind_surge_damping_with<S: Stations + ?Sized>(
-    rule: &PressureRule,
-    env: &Environment,
-    stations: &S,
-    omega_rad_s: f64,
-) -> Result<f64> {
-    haskind_sum(env, omega_rad_s, |mu| {
-        surge_exciting_force_with(rule, env, stations, omega_rad_s, mu)
+    let rule = PressureRule::new();
+    haskind_sum(env, omega_rad_s, |_, mu| {
+        surge_exciting_force_with(&rule, env, stations, omega_rad_s, mu)
     })
 }
 
-/// `ω³/(4πρg³) ∫_0^{2π} |X1(µ)|² dµ` by the trapezoidal rule on [`HEADINGS`] headings.
+/// Heading `i` of the Haskind rule, rad.
+fn haskind_heading(i: usize) -> f64 {
+    2.0 * PI * i as f64 / HEADINGS as f64
+}
+
+/// `ω³/(4πρg³) ∫_0^{2π} |X1(µ)|² dµ` by the trapezoidal rule on [`HEADINGS`] headings, with
+/// `force(i, µ_i)` the surge force at heading `i`.
 fn haskind_sum(
     env: &Environment,
     omega_rad_s: f64,
-    force: impl Fn(f64) -> Result<C64>,
+    force: impl Fn(usize, f64) -> Result<C64>,
 ) -> Result<f64> {
     // Lewis sections are port–starboard symmetric, so |X1(µ)| = |X1(2π − µ)|: sum the
     // headings 0..=π and count the interior ones twice (halves the work, same rule).
     let mut sum = 0.0;
     for i in 0..=HEADINGS / 2 {
-        let mu = 2.0 * PI * i as f64 / HEADINGS as f64;
         let twice = if i == 0 || i == HEADINGS / 2 {
             1.0
         } else {
             2.0
         };
-        sum += twice * force(mu)?.norm_sqr();
+        sum += twice * force(i, haskind_heading(i))?.norm_sqr();
     }
     let integral = sum * 2.0 * PI / HEADINGS as f64;
     let (rho, g) = (env.water_density_kg_m3, env.gravity_m_s2);
