@@ -101,6 +101,7 @@ fn motions() {
         reference_x_m: hull.x_ap + 0.5 * l,
         reference_height_m: 0.0,
         multipoles: 0,
+        roll_damping_fraction: 0.0,
     };
     let mut ws = Box::new(Workspace::EMPTY);
     let mut omega = 0.1;

@@ -391,6 +391,42 @@ enum SsmlpStatus
      */
     SSMLP_STATUS_INVALID_GROUND_REACTION = -46,
     /*
+     A significant wave height, m: finite and > 0.
+     */
+    SSMLP_STATUS_INVALID_WAVE_HEIGHT = -47,
+    /*
+     A spectral period (Tp, Tz, T1), s: finite and > 0.
+     */
+    SSMLP_STATUS_INVALID_WAVE_PERIOD = -48,
+    /*
+     The JONSWAP peak enhancement γ: finite, 1 ≤ γ ≤ 20.
+     */
+    SSMLP_STATUS_INVALID_PEAK_ENHANCEMENT = -49,
+    /*
+     A wind speed at 19.5 m, m/s: finite and > 0.
+     */
+    SSMLP_STATUS_INVALID_WIND_SPEED = -50,
+    /*
+     A tabulated spectrum: frequencies strictly increasing and ≥ 0, densities finite and ≥ 0.
+     */
+    SSMLP_STATUS_INVALID_SPECTRUM_TABLE = -51,
+    /*
+     A storm duration, s: finite and > 0.
+     */
+    SSMLP_STATUS_INVALID_DURATION = -52,
+    /*
+     A viscous roll damping (fraction of critical, 0 ≤ ζ < 1, or the Ikeda inputs): finite.
+     */
+    SSMLP_STATUS_INVALID_ROLL_DAMPING = -53,
+    /*
+     A response amplitude operator value: finite and ≥ 0.
+     */
+    SSMLP_STATUS_INVALID_RESPONSE_AMPLITUDE = -54,
+    /*
+     The height of the load axis above the baseline, m: finite.
+     */
+    SSMLP_STATUS_INVALID_LOAD_AXIS = -55,
+    /*
      The centre of ground reaction lies outside the contact (the observations are not
      consistent with the scenario: the paper's rule).
      */

@@ -55,6 +55,7 @@ fn floating<'a>(b: &'a Barge, reference_x: f64) -> Condition<'a> {
         reference_x_m: reference_x,
         reference_height_m: 0.0,
         multipoles: 0,
+        roll_damping_fraction: 0.0,
     }
 }
 
@@ -404,4 +405,46 @@ fn hydrodynamics_are_reused_across_soils() {
             assert_eq!(full.motion, reused.motion);
         }
     }
+}
+
+#[test]
+fn viscous_roll_damping_lowers_the_roll_peak_and_nothing_else() {
+    // Issue 5 item 6: a fraction of critical on roll. The undamped barge's roll peak (only
+    // wave radiation damps it) must come down, heave (uncoupled from roll on a symmetric
+    // hull) must not move at all, and ζ = 0 is the default path exactly.
+    let b = barge();
+    let mid = b.hull.x_ap + 0.5 * b.length;
+    let mut cond = floating(&b, mid);
+    let mut ws = workspace();
+    let beam = 90f64.to_radians();
+    let omegas: Vec<f64> = (0..40).map(|i| 0.3 + 0.03 * i as f64).collect();
+    let peak = |cond: &Condition, ws: &mut Workspace| {
+        omegas
+            .iter()
+            .map(|&w| {
+                let r = solve_motions(cond, w, beam, ws).unwrap();
+                (r.motion[3].norm(), r.motion[2])
+            })
+            .fold(
+                (0.0, C64::new(0.0, 0.0)),
+                |a, b| if b.0 > a.0 { b } else { a },
+            )
+    };
+    let (undamped, _) = peak(&cond, &mut ws);
+    cond.roll_damping_fraction = 0.1;
+    let (damped, _) = peak(&cond, &mut ws);
+    assert!(damped < 0.9 * undamped, "{damped} vs {undamped}");
+    let w = 0.9;
+    let a = solve_motions(&cond, w, beam, &mut ws).unwrap();
+    cond.roll_damping_fraction = 0.0;
+    let c = solve_motions(&cond, w, beam, &mut ws).unwrap();
+    assert!((a.motion[2] - c.motion[2]).norm() < 1e-12 * c.motion[2].norm());
+    cond.roll_damping_fraction = 1.5;
+    assert!(matches!(
+        solve_motions(&cond, w, beam, &mut ws),
+        Err(Error::Invalid {
+            field: Field::RollDamping,
+            ..
+        })
+    ));
 }

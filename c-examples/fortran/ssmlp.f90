@@ -93,6 +93,15 @@ module ssmlp
   integer(c_int32_t), parameter :: SSMLP_STATUS_INVALID_HEADING = -44
   integer(c_int32_t), parameter :: SSMLP_STATUS_INVALID_REFERENCE_POINT = -45
   integer(c_int32_t), parameter :: SSMLP_STATUS_INVALID_GROUND_REACTION = -46
+  integer(c_int32_t), parameter :: SSMLP_STATUS_INVALID_WAVE_HEIGHT = -47
+  integer(c_int32_t), parameter :: SSMLP_STATUS_INVALID_WAVE_PERIOD = -48
+  integer(c_int32_t), parameter :: SSMLP_STATUS_INVALID_PEAK_ENHANCEMENT = -49
+  integer(c_int32_t), parameter :: SSMLP_STATUS_INVALID_WIND_SPEED = -50
+  integer(c_int32_t), parameter :: SSMLP_STATUS_INVALID_SPECTRUM_TABLE = -51
+  integer(c_int32_t), parameter :: SSMLP_STATUS_INVALID_DURATION = -52
+  integer(c_int32_t), parameter :: SSMLP_STATUS_INVALID_ROLL_DAMPING = -53
+  integer(c_int32_t), parameter :: SSMLP_STATUS_INVALID_RESPONSE_AMPLITUDE = -54
+  integer(c_int32_t), parameter :: SSMLP_STATUS_INVALID_LOAD_AXIS = -55
   integer(c_int32_t), parameter :: SSMLP_STATUS_REACTION_OUTSIDE_CONTACT = 4
   integer(c_int32_t), parameter :: SSMLP_STATUS_NOT_AGROUND = 5
   integer(c_int32_t), parameter :: SSMLP_STATUS_SINGULAR = 1

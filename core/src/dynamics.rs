@@ -51,6 +51,22 @@ pub struct RigidBody {
     pub gyradius_yaw_m: f64,
 }
 
+impl RigidBody {
+    /// The rigid body of a loading: its total mass, LCG, KG and radii of gyration.
+    pub fn from_loading(hull: &Hull, loading: &crate::loading::Loading) -> Result<RigidBody> {
+        loading.validate(hull)?;
+        let [roll, pitch, yaw] = loading.gyradius;
+        Ok(RigidBody {
+            mass_kg: loading.total_mass(hull),
+            cog_x_m: loading.lcg(hull),
+            cog_z_m: loading.kg,
+            gyradius_roll_m: roll,
+            gyradius_pitch_m: pitch,
+            gyradius_yaw_m: yaw,
+        })
+    }
+}
+
 /// One contact with the ground: the soil, its patch (position in hull coordinates: x in the
 /// hull's datum, y to port, z above the baseline, at the centre of the contact base) and the
 /// static ground reaction it carries.
@@ -62,6 +78,44 @@ pub struct Contact {
     pub patch: ContactPatch,
     /// Static ground reaction carried by this patch, N (upward on the ship, ≥ 0).
     pub static_reaction_n: f64,
+}
+
+impl Contact {
+    /// The contacts of a grounded equilibrium on `soil` (statics.md §2): one patch over the
+    /// contact (pinnacle, shelf, penetrable shelf) carrying the whole reaction; for two
+    /// pinnacles, one patch at each carrying its lever-rule share, each taken as square
+    /// (length = the contact breadth: the paper gives a pinnacle no length). Returns the
+    /// contacts and how many are filled.
+    pub fn from_equilibrium(
+        eq: &crate::statics::grounding::Equilibrium,
+        soil: Soil,
+    ) -> ([Contact; MAX_CONTACTS], usize) {
+        let patch = |length_m: f64, x: f64| ContactPatch {
+            length_m,
+            breadth_m: eq.patch_breadth,
+            embedment_m: eq.patch_embedment,
+            position: Vec3 {
+                x,
+                y: 0.0,
+                z: eq.patch_z,
+            },
+        };
+        let [(x1, r1), (x2, r2)] = eq.distribution.points;
+        if x2 > x1 && r1 > 0.0 && r2 > 0.0 {
+            let one = |x: f64, r: f64| Contact {
+                soil,
+                patch: patch(eq.patch_breadth, x),
+                static_reaction_n: r,
+            };
+            return ([one(x1, r1), one(x2, r2)], 2);
+        }
+        let c = Contact {
+            soil,
+            patch: patch(eq.patch_length, eq.patch_x),
+            static_reaction_n: eq.reaction,
+        };
+        ([c, c], 1)
+    }
 }
 
 /// One loading condition of the ship in waves.
@@ -86,13 +140,17 @@ pub struct Condition<'a> {
     pub reference_height_m: f64,
     /// Multipoles per section (0: the default).
     pub multipoles: u32,
+    /// Linearised viscous roll damping as a fraction ζ of critical (issue 5 item 6; 0: off,
+    /// the default, 0 ≤ ζ < 1): `B44_v = 2ζ √((M44 + A44(ω)) C44)` about R, with C44 the
+    /// hydrostatic plus the soil's real roll stiffness at ω.
+    pub roll_damping_fraction: f64,
 }
 
 /// Caller-owned scratch of [`solve_motions`]: the section solver and its potentials (about
 /// 120 kB; keep one per thread, in static or heap memory).
 pub struct Workspace {
-    solver: SectionSolver,
-    potentials: Potentials,
+    pub(crate) solver: SectionSolver,
+    pub(crate) potentials: Potentials,
 }
 
 impl Workspace {
@@ -137,14 +195,14 @@ impl Response {
 }
 
 /// Height of the waterline at R above the baseline.
-fn reference_z(cond: &Condition) -> f64 {
+pub(crate) fn reference_z(cond: &Condition) -> f64 {
     cond.hull
         .waterline_at(cond.reference_x_m, cond.draft_aft_m, cond.draft_fwd_m)
         + cond.reference_height_m
 }
 
 /// A hull-coordinate point relative to R (ship axes).
-fn relative_to_r(cond: &Condition, x_m: f64, y_m: f64, z_m: f64) -> Vec3 {
+pub(crate) fn relative_to_r(cond: &Condition, x_m: f64, y_m: f64, z_m: f64) -> Vec3 {
     Vec3 {
         x: x_m - cond.reference_x_m,
         y: y_m,
@@ -167,6 +225,10 @@ pub fn validate(cond: &Condition) -> Result<()> {
     positive(Field::CentreOfGravity, b.gyradius_roll_m)?;
     positive(Field::CentreOfGravity, b.gyradius_pitch_m)?;
     positive(Field::CentreOfGravity, b.gyradius_yaw_m)?;
+    let z = cond.roll_damping_fraction;
+    if !(z.is_finite() && (0.0..1.0).contains(&z)) {
+        return Err(Error::invalid(Field::RollDamping, z));
+    }
     if cond.contacts.len() > MAX_CONTACTS {
         return Err(Error::invalid(Field::Count, cond.contacts.len() as f64));
     }
@@ -211,7 +273,7 @@ pub fn mass_matrix(cond: &Condition) -> [[f64; 6]; 6] {
 
 /// Per-station section of the condition, x relative to R, and its waterline height relative
 /// to R (non-zero with trim).
-fn station(cond: &Condition, i: usize) -> (f64, f64, crate::hull::SectionCut) {
+pub(crate) fn station(cond: &Condition, i: usize) -> (f64, f64, crate::hull::SectionCut) {
     let h = cond.hull;
     let zw = h.waterline_at(h.x[i], cond.draft_aft_m, cond.draft_fwd_m);
     let cut = h.section(i, zw);
@@ -219,7 +281,7 @@ fn station(cond: &Condition, i: usize) -> (f64, f64, crate::hull::SectionCut) {
 }
 
 /// Trapezoidal weights of the stations: `∫ f dx ≈ Σ w_i f_i`.
-fn trapezoid_weight(hull: &Hull, i: usize) -> f64 {
+pub(crate) fn trapezoid_weight(hull: &Hull, i: usize) -> f64 {
     let x = hull.stations();
     let left = if i > 0 { x[i] - x[i - 1] } else { 0.0 };
     let right = if i + 1 < x.len() {
@@ -344,7 +406,6 @@ pub fn hydrodynamics_sweep(
         *h = Hydrodynamics::ZERO;
     }
     let (mut volume, mut volume_z) = (0.0, 0.0);
-    let rho_g = env.water_density_kg_m3 * env.gravity_m_s2;
     let rule = PressureRule::new();
     for i in 0..cond.hull.stations().len() {
         let (x, zw, cut) = station(cond, i);
@@ -359,45 +420,16 @@ pub fn hydrodynamics_sweep(
             .map_err(|e| e.at_index(i))?;
         let z_c = cut.z_centroid - reference_z(cond);
         for (&omega, outs) in omegas.iter().zip(out.chunks_exact_mut(nh.max(1))) {
-            let c = ws
-                .solver
-                .coefficients(env, omega, Some(&mut ws.potentials))
-                .map_err(|e| e.at_index(i))?;
-            // Roll about the point level with R: that point is −zw above this section's
-            // waterline.
-            let c = transfer_roll(&c, -zw)?;
-            let k = env.deep_water_wave_number(omega);
+            let c = station_coefficients(ws, env, omega, zw).map_err(|e| e.at_index(i))?;
             for (&mu, h) in headings.iter().zip(outs.iter_mut()) {
                 add_strip(h, w, x, &c);
-                let kc = k * libm::cos(mu);
-                // hydro.md §5: sectional FK + diffraction, times e^{−ikx cos µ}; roll moment
-                // moved to the level of R (M_P = M_O + z_P f2 with z_P = −zw).
-                let (fk, fd) = if ws.potentials.len > 0 {
-                    exciting_force(ws.solver.lewis(), &ws.potentials, env, omega, mu)
-                } else {
-                    // Asymptotic (very short waves): no potentials; the force is negligible.
-                    Default::default()
-                };
-                let s = fk + fd;
-                let phase = C64::from_polar(w, -kc * x);
-                let f4 = s.f4 - s.f2 * zw;
-                // Sectional surge FK force (hydro.md §5.3), acting at the section's centroid
-                // height: its moment z_c f1 completes the pitch moment (without it the ω → 0
-                // pitch RAO is off by ∇z_B/I_L, the end-face pressures that C55's ∇z_B
-                // term stands for).
-                let f1 = C64::new(0.0, kc * rho_g)
-                    * section_pressure_integral_with(
-                        &rule,
-                        ws.solver.lewis(),
-                        k,
-                        k * libm::sin(mu),
-                    );
+                let s = station_excitation(ws, env, &rule, omega, mu, x, zw);
                 let f = &mut h.exciting;
-                f[1] += s.f2 * phase;
-                f[2] += s.f3 * phase;
-                f[3] += f4 * phase;
-                f[4] += (f1 * z_c - s.f3 * x) * phase; // F5 = ∫ (z_c f1 − x f3) dx
-                f[5] += s.f2 * phase * x; // F6 = ∫ x f2 dx
+                f[1] += s.sway * w;
+                f[2] += s.heave * w;
+                f[3] += s.roll * w;
+                f[4] += (s.surge * z_c - s.heave * x) * w; // F5 = ∫ (z_c f1 − x f3) dx
+                f[5] += s.sway * (w * x); // F6 = ∫ x f2 dx
             }
         }
     }
@@ -451,6 +483,69 @@ pub fn hydrodynamics_sweep(
     Ok(())
 }
 
+/// The strip coefficients of the section prepared in `ws` at `omega_rad_s`, with roll about
+/// the point level with R (that point is `−zw` above this section's waterline); fills the
+/// workspace's potentials for [`station_excitation`].
+pub(crate) fn station_coefficients(
+    ws: &mut Workspace,
+    env: &Environment,
+    omega_rad_s: f64,
+    zw: f64,
+) -> Result<crate::section::SectionCoefficients> {
+    let c = ws
+        .solver
+        .coefficients(env, omega_rad_s, Some(&mut ws.potentials))?;
+    transfer_roll(&c, -zw)
+}
+
+/// Wave force per unit length and unit wave amplitude on one station, with its phase
+/// `e^{−ikx cos µ}` (x from R): surge Froude–Krylov acting at the section's centroid height,
+/// sway and heave FK + diffraction, roll moment about the point level with R.
+#[derive(Debug, Clone, Copy, Default)]
+pub(crate) struct StationForce {
+    pub surge: C64,
+    pub sway: C64,
+    pub heave: C64,
+    pub roll: C64,
+}
+
+/// [`StationForce`] of the section whose coefficients [`station_coefficients`] just computed
+/// (hydro.md §5.1–5.3).
+pub(crate) fn station_excitation(
+    ws: &Workspace,
+    env: &Environment,
+    rule: &PressureRule,
+    omega_rad_s: f64,
+    mu_rad: f64,
+    x: f64,
+    zw: f64,
+) -> StationForce {
+    let rho_g = env.water_density_kg_m3 * env.gravity_m_s2;
+    let k = env.deep_water_wave_number(omega_rad_s);
+    let kc = k * libm::cos(mu_rad);
+    // hydro.md §5: sectional FK + diffraction, times e^{−ikx cos µ}; roll moment moved to
+    // the level of R (M_P = M_O + z_P f2 with z_P = −zw).
+    let (fk, fd) = if ws.potentials.len > 0 {
+        exciting_force(ws.solver.lewis(), &ws.potentials, env, omega_rad_s, mu_rad)
+    } else {
+        // Asymptotic (very short waves): no potentials; the force is negligible.
+        Default::default()
+    };
+    let s = fk + fd;
+    let phase = C64::from_polar(1.0, -kc * x);
+    // Sectional surge FK force (hydro.md §5.3), acting at the section's centroid height: its
+    // moment z_c f1 completes the pitch moment (without it the ω → 0 pitch RAO is off by
+    // ∇z_B/I_L, the end-face pressures that C55's ∇z_B term stands for).
+    let surge = C64::new(0.0, kc * rho_g)
+        * section_pressure_integral_with(rule, ws.solver.lewis(), k, k * libm::sin(mu_rad));
+    StationForce {
+        surge: surge * phase,
+        sway: s.f2 * phase,
+        heave: s.f3 * phase,
+        roll: (s.f4 - s.f2 * zw) * phase,
+    }
+}
+
 /// hydro.md §4 strip integrals of one station (weight `w`, at `x` from R), upper triangle;
 /// the same with b for damping.
 fn add_strip(h: &mut Hydrodynamics, w: f64, x: f64, c: &crate::section::SectionCoefficients) {
@@ -471,7 +566,7 @@ fn add_strip(h: &mut Hydrodynamics, w: f64, x: f64, c: &crate::section::SectionC
     }
 }
 
-fn max_beam(cond: &Condition) -> f64 {
+pub(crate) fn max_beam(cond: &Condition) -> f64 {
     (0..cond.hull.stations().len())
         .map(|i| station(cond, i).2.beam)
         .fold(0.0, f64::max)
@@ -524,6 +619,19 @@ pub fn solve_with(cond: &Condition, omega_rad_s: f64, h: &Hydrodynamics) -> Resu
                 omega_rad_s * h.damping[i][j],
             ) + kd[i][j];
         }
+    }
+    // Viscous roll damping (issue 5 item 6): a fraction of critical on the roll diagonal.
+    let zeta = cond.roll_damping_fraction;
+    if zeta > 0.0 {
+        let stiffness = c[3][3] + kd[3][3].re;
+        let inertia = m[3][3] + h.added_mass[3][3];
+        if !(stiffness > 0.0 && inertia > 0.0) {
+            return Err(Error::invalid(Field::RollDamping, stiffness));
+        }
+        z[3][3] += C64::new(
+            0.0,
+            omega_rad_s * 2.0 * zeta * libm::sqrt(inertia * stiffness),
+        );
     }
     let lu = Lu6::factor(&z)?;
     let x = lu.solve(&h.exciting);

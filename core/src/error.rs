@@ -78,6 +78,24 @@ pub enum Field {
     ReferencePoint,
     /// A static ground reaction, N: finite and ≥ 0.
     GroundReaction,
+    /// A significant wave height, m: finite and > 0.
+    WaveHeight,
+    /// A spectral period (Tp, Tz, T1), s: finite and > 0.
+    WavePeriod,
+    /// The JONSWAP peak enhancement γ: finite, 1 ≤ γ ≤ 20.
+    PeakEnhancement,
+    /// A wind speed at 19.5 m, m/s: finite and > 0.
+    WindSpeed,
+    /// A tabulated spectrum: frequencies strictly increasing and ≥ 0, densities finite and ≥ 0.
+    SpectrumTable,
+    /// A storm duration, s: finite and > 0.
+    Duration,
+    /// A viscous roll damping (fraction of critical, 0 ≤ ζ < 1, or the Ikeda inputs): finite.
+    RollDamping,
+    /// A response amplitude operator value: finite and ≥ 0.
+    ResponseAmplitude,
+    /// The height of the load axis above the baseline, m: finite.
+    LoadAxis,
 }
 
 impl Field {
@@ -121,6 +139,15 @@ impl Field {
             Field::Heading => "heading_rad",
             Field::ReferencePoint => "reference_x_m",
             Field::GroundReaction => "static_reaction_n",
+            Field::WaveHeight => "sea.hs_m",
+            Field::WavePeriod => "sea.period_s",
+            Field::PeakEnhancement => "sea.gamma",
+            Field::WindSpeed => "sea.wind_speed_m_s",
+            Field::SpectrumTable => "sea.table",
+            Field::Duration => "duration_s",
+            Field::RollDamping => "roll_damping",
+            Field::ResponseAmplitude => "rao",
+            Field::LoadAxis => "axis_z_m",
         }
     }
 }

@@ -18,6 +18,8 @@
 //! - [`hull`], [`loading`], [`statics`], [`rules`]: hydrostatics, grounding, still-water
 //!   loads, salvage sums and the rule moments.
 //! - [`dynamics`]: the strip-theory assembly and the motion solve in waves.
+//! - [`spectra`]: wave spectra, response moments and short-term statistics, design crossings.
+//! - [`wave_loads`]: sectional shear, bending and torsion in waves, with their closure.
 //!
 //! ```
 //! use ssmlp_core::soil::{impedance, ContactPatch, Soil, SoilKind};
@@ -53,9 +55,11 @@ pub mod rules;
 pub mod section;
 pub mod soil;
 pub mod special;
+pub mod spectra;
 pub mod statics;
 pub mod surge;
 pub mod units;
+pub mod wave_loads;
 
 #[cfg(test)]
 mod testutil;

@@ -152,4 +152,26 @@ impl Loading {
             .sum::<f64>()
             / m
     }
+
+    /// Radius of gyration about the longitudinal centre of gravity of the mass distribution
+    /// itself, m: `sqrt(Σ m_j [h³/12 + h (x_j − x_G)²] / M)` over the intervals (exact for
+    /// mass constant per interval). A pitch or yaw radius consistent with this loading, so
+    /// that the rigid-body inertia and the sectional-load inertia agree (hydro.md §8 closure).
+    pub fn longitudinal_gyradius(&self, hull: &Hull) -> f64 {
+        let m = self.total_mass(hull);
+        if m <= 0.0 {
+            return 0.0;
+        }
+        let xg = self.lcg(hull);
+        let i: f64 = hull
+            .intervals()
+            .zip(self.mass_per_length.iter())
+            .map(|((_, x0, x1), w)| {
+                let h = x1 - x0;
+                let d = 0.5 * (x0 + x1) - xg;
+                w * (h * h * h / 12.0 + h * d * d)
+            })
+            .sum();
+        libm::sqrt(i / m)
+    }
 }

@@ -7,7 +7,7 @@ use core::ffi::c_char;
 use ssmlp_core::{Error, Field};
 
 /// All statuses, for lookups and tests.
-const ALL: [SsmlpStatus; 48] = [
+const ALL: [SsmlpStatus; 57] = [
     SsmlpStatus::Ok,
     SsmlpStatus::NullArgument,
     SsmlpStatus::InvalidArgument,
@@ -51,6 +51,15 @@ const ALL: [SsmlpStatus; 48] = [
     SsmlpStatus::InvalidHeading,
     SsmlpStatus::InvalidReferencePoint,
     SsmlpStatus::InvalidGroundReaction,
+    SsmlpStatus::InvalidWaveHeight,
+    SsmlpStatus::InvalidWavePeriod,
+    SsmlpStatus::InvalidPeakEnhancement,
+    SsmlpStatus::InvalidWindSpeed,
+    SsmlpStatus::InvalidSpectrumTable,
+    SsmlpStatus::InvalidDuration,
+    SsmlpStatus::InvalidRollDamping,
+    SsmlpStatus::InvalidResponseAmplitude,
+    SsmlpStatus::InvalidLoadAxis,
     SsmlpStatus::Singular,
     SsmlpStatus::NoConvergence,
     SsmlpStatus::OutOfValidityRange,
@@ -148,6 +157,24 @@ pub enum SsmlpStatus {
     InvalidReferencePoint = -45,
     /// A static ground reaction is negative or not finite.
     InvalidGroundReaction = -46,
+    /// A significant wave height, m: finite and > 0.
+    InvalidWaveHeight = -47,
+    /// A spectral period (Tp, Tz, T1), s: finite and > 0.
+    InvalidWavePeriod = -48,
+    /// The JONSWAP peak enhancement γ: finite, 1 ≤ γ ≤ 20.
+    InvalidPeakEnhancement = -49,
+    /// A wind speed at 19.5 m, m/s: finite and > 0.
+    InvalidWindSpeed = -50,
+    /// A tabulated spectrum: frequencies strictly increasing and ≥ 0, densities finite and ≥ 0.
+    InvalidSpectrumTable = -51,
+    /// A storm duration, s: finite and > 0.
+    InvalidDuration = -52,
+    /// A viscous roll damping (fraction of critical, 0 ≤ ζ < 1, or the Ikeda inputs): finite.
+    InvalidRollDamping = -53,
+    /// A response amplitude operator value: finite and ≥ 0.
+    InvalidResponseAmplitude = -54,
+    /// The height of the load axis above the baseline, m: finite.
+    InvalidLoadAxis = -55,
     /// The centre of ground reaction lies outside the contact (the observations are not
     /// consistent with the scenario: the paper's rule).
     ReactionOutsideContact = 4,
@@ -202,6 +229,15 @@ impl SsmlpStatus {
             Field::Heading => SsmlpStatus::InvalidHeading,
             Field::ReferencePoint => SsmlpStatus::InvalidReferencePoint,
             Field::GroundReaction => SsmlpStatus::InvalidGroundReaction,
+            Field::WaveHeight => SsmlpStatus::InvalidWaveHeight,
+            Field::WavePeriod => SsmlpStatus::InvalidWavePeriod,
+            Field::PeakEnhancement => SsmlpStatus::InvalidPeakEnhancement,
+            Field::WindSpeed => SsmlpStatus::InvalidWindSpeed,
+            Field::SpectrumTable => SsmlpStatus::InvalidSpectrumTable,
+            Field::Duration => SsmlpStatus::InvalidDuration,
+            Field::RollDamping => SsmlpStatus::InvalidRollDamping,
+            Field::ResponseAmplitude => SsmlpStatus::InvalidResponseAmplitude,
+            Field::LoadAxis => SsmlpStatus::InvalidLoadAxis,
         }
     }
 
@@ -273,6 +309,15 @@ impl SsmlpStatus {
             SsmlpStatus::InvalidHeading => c"heading_rad must be finite",
             SsmlpStatus::InvalidReferencePoint => c"reference_x_m must be finite",
             SsmlpStatus::InvalidGroundReaction => c"static_reaction_n must be finite and >= 0",
+            SsmlpStatus::InvalidWaveHeight => c"hs_m must be finite and > 0",
+            SsmlpStatus::InvalidWavePeriod => c"spectral period must be finite and > 0",
+            SsmlpStatus::InvalidPeakEnhancement => c"JONSWAP gamma must be finite, 1 <= gamma <= 20",
+            SsmlpStatus::InvalidWindSpeed => c"wind_speed_m_s must be finite and > 0",
+            SsmlpStatus::InvalidSpectrumTable => c"tabulated spectrum: omega strictly increasing, density finite and >= 0",
+            SsmlpStatus::InvalidDuration => c"duration_s must be finite and > 0",
+            SsmlpStatus::InvalidRollDamping => c"roll damping: fraction of critical 0 <= zeta < 1, Ikeda inputs finite and >= 0",
+            SsmlpStatus::InvalidResponseAmplitude => c"RAO values must be finite and >= 0",
+            SsmlpStatus::InvalidLoadAxis => c"axis_z_m must be finite",
             SsmlpStatus::ReactionOutsideContact => {
                 c"centre of ground reaction outside the contact: observations inconsistent with the scenario"
             }
@@ -336,6 +381,15 @@ impl SsmlpStatus {
             SsmlpStatus::InvalidHeading => c"SSMLP_STATUS_INVALID_HEADING",
             SsmlpStatus::InvalidReferencePoint => c"SSMLP_STATUS_INVALID_REFERENCE_POINT",
             SsmlpStatus::InvalidGroundReaction => c"SSMLP_STATUS_INVALID_GROUND_REACTION",
+            SsmlpStatus::InvalidWaveHeight => c"SSMLP_STATUS_INVALID_WAVE_HEIGHT",
+            SsmlpStatus::InvalidWavePeriod => c"SSMLP_STATUS_INVALID_WAVE_PERIOD",
+            SsmlpStatus::InvalidPeakEnhancement => c"SSMLP_STATUS_INVALID_PEAK_ENHANCEMENT",
+            SsmlpStatus::InvalidWindSpeed => c"SSMLP_STATUS_INVALID_WIND_SPEED",
+            SsmlpStatus::InvalidSpectrumTable => c"SSMLP_STATUS_INVALID_SPECTRUM_TABLE",
+            SsmlpStatus::InvalidDuration => c"SSMLP_STATUS_INVALID_DURATION",
+            SsmlpStatus::InvalidRollDamping => c"SSMLP_STATUS_INVALID_ROLL_DAMPING",
+            SsmlpStatus::InvalidResponseAmplitude => c"SSMLP_STATUS_INVALID_RESPONSE_AMPLITUDE",
+            SsmlpStatus::InvalidLoadAxis => c"SSMLP_STATUS_INVALID_LOAD_AXIS",
             SsmlpStatus::Singular => c"SSMLP_STATUS_SINGULAR",
             SsmlpStatus::NoConvergence => c"SSMLP_STATUS_NO_CONVERGENCE",
             SsmlpStatus::OutOfValidityRange => c"SSMLP_STATUS_OUT_OF_VALIDITY_RANGE",

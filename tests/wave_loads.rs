@@ -1,0 +1,221 @@
+//! Sectional loads in waves (hydro.md §8) on the paper's box barge: closure at the forward
+//! end, independence of the reference point, the long-wave limit, and the diagnostic when
+//! the rigid body and the loading disagree.
+
+use ssmlp_core::dynamics::{
+    hydrodynamics_sweep, solve_with, Condition, Contact, Hydrodynamics, Response, RigidBody,
+    Workspace,
+};
+use ssmlp_core::environment::Environment;
+use ssmlp_core::hull::Hull;
+use ssmlp_core::loading::Loading;
+use ssmlp_core::soil::{Soil, SoilKind};
+use ssmlp_core::statics::grounding::{equilibrium, Equilibrium, Grounding, Observation, Scenario};
+use ssmlp_core::units::ft_to_m;
+use ssmlp_core::wave_loads::{sectional_loads_sweep, SectionalLoads};
+
+struct Barge {
+    hull: Hull,
+    loading: Loading,
+    env: Environment,
+}
+
+/// The paper's barge with a uniform loading whose pitch and yaw radii are the distribution's
+/// own (so the rigid body and the loads agree), unless `gyradius_pitch` is given.
+fn barge(gyradius_pitch: Option<f64>) -> Barge {
+    let env = Environment::default();
+    let (l, b) = (ft_to_m(177.15), ft_to_m(59.06));
+    let hull = Hull::box_barge(l, b, ft_to_m(13.153), 41).unwrap();
+    let t = ft_to_m(8.98);
+    let mut loading =
+        Loading::displacement_at(&hull, &env, t, t, true, ft_to_m(6.58), [0.35 * b, 1.0, 1.0])
+            .unwrap();
+    let k = loading.longitudinal_gyradius(&hull);
+    loading.gyradius = [0.35 * b, gyradius_pitch.unwrap_or(k), k];
+    Barge { hull, loading, env }
+}
+
+fn floating(b: &Barge, reference_x: f64, reference_height: f64) -> Condition<'_> {
+    let t = ft_to_m(8.98);
+    Condition {
+        env: b.env,
+        hull: &b.hull,
+        draft_aft_m: t,
+        draft_fwd_m: t,
+        body: RigidBody::from_loading(&b.hull, &b.loading).unwrap(),
+        contacts: &[],
+        reference_x_m: reference_x,
+        reference_height_m: reference_height,
+        multipoles: 0,
+        roll_damping_fraction: 0.0,
+    }
+}
+
+/// Table 2 row 3 of the paper: bow on a 10 ft shelf, drafts 5.70 ft fwd / 10.60 ft aft.
+fn row3(b: &Barge) -> Equilibrium {
+    let g = Grounding {
+        scenario: Scenario::Shelf {
+            x_start: ft_to_m(88.575 - 10.0),
+            x_end: ft_to_m(88.575),
+        },
+        observation: Observation::Drafts {
+            aft: ft_to_m(10.60),
+            fwd: ft_to_m(5.70),
+        },
+        contact_breadth: 0.0,
+    };
+    equilibrium(&b.hull, &b.loading, &b.env, &g).unwrap()
+}
+
+fn grounded<'a>(b: &'a Barge, eq: &Equilibrium, contacts: &'a [Contact], rx: f64) -> Condition<'a> {
+    Condition {
+        env: b.env,
+        hull: &b.hull,
+        draft_aft_m: eq.hydro.draft_aft,
+        draft_fwd_m: eq.hydro.draft_fwd,
+        body: RigidBody::from_loading(&b.hull, &b.loading).unwrap(),
+        contacts,
+        reference_x_m: rx,
+        reference_height_m: 0.0,
+        multipoles: 0,
+        roll_damping_fraction: 0.0,
+    }
+}
+
+/// Hydrodynamics, responses and loads on a grid, loads about the axis at `axis_z` above the
+/// baseline.
+fn run(
+    cond: &Condition,
+    loading: &Loading,
+    omegas: &[f64],
+    headings_deg: &[f64],
+    axis_z: f64,
+) -> (Vec<Response>, Vec<SectionalLoads>) {
+    let mut ws = Box::new(Workspace::EMPTY);
+    let mu: Vec<f64> = headings_deg.iter().map(|d| d.to_radians()).collect();
+    let n = omegas.len() * mu.len();
+    let mut h = vec![Hydrodynamics::ZERO; n];
+    hydrodynamics_sweep(cond, omegas, &mu, &mut ws, &mut h).unwrap();
+    let resp: Vec<Response> = h
+        .iter()
+        .enumerate()
+        .map(|(i, h)| solve_with(cond, omegas[i / mu.len()], h).unwrap())
+        .collect();
+    let mut loads = vec![SectionalLoads::ZERO; n];
+    sectional_loads_sweep(
+        cond, loading, omegas, &mu, &h, &resp, axis_z, &mut ws, &mut loads,
+    )
+    .unwrap();
+    (resp, loads)
+}
+
+const OMEGAS: [f64; 3] = [0.35, 0.7, 1.2];
+const HEADINGS: [f64; 4] = [180.0, 135.0, 90.0, 30.0];
+
+#[test]
+fn free_floating_loads_close_at_the_bow() {
+    // hydro.md §8 closure: with the rigid body of the loading itself, the loads at the
+    // forward end are the residual of the equations of motion, round-off only (1e-10 of
+    // ρ g A_wp and ρ g A_wp L; the 6×6 solve's rcond is ~1e-6, its residual ~1e-15).
+    let b = barge(None);
+    let cond = floating(&b, 0.0, 0.0);
+    let (_, loads) = run(&cond, &b.loading, &OMEGAS, &HEADINGS, ft_to_m(8.98));
+    for (i, l) in loads.iter().enumerate() {
+        assert!(l.worst_closure() < 1e-10, "case {i}: {:?}", l.closure);
+        // The aft end carries nothing (the cut at the first station has no load aft of it).
+        assert!(l.vertical_shear[0].norm() == 0.0 && l.vertical_moment[0].norm() == 0.0);
+        // Something to close: the loads are not trivially zero (except in beam seas, where a
+        // uniform prism moves as a whole and carries no internal load at all).
+        if HEADINGS[i % HEADINGS.len()] == 90.0 {
+            continue;
+        }
+        let peak = l
+            .vertical_moment
+            .iter()
+            .chain(l.horizontal_moment.iter())
+            .map(|z| z.norm())
+            .fold(0.0, f64::max);
+        assert!(peak > 1e3, "case {i}: peak {peak}");
+    }
+}
+
+#[test]
+fn grounded_loads_close_at_the_bow() {
+    // The same with the bow on the shelf in clay: soil impedance, static reaction and its
+    // lever changes, all inside the closure. Static balance first (the closure needs
+    // ρg∇ + R = W exactly, as the equilibrium gives it).
+    let b = barge(None);
+    let eq = row3(&b);
+    let (contacts, n) = Contact::from_equilibrium(&eq, Soil::preset(SoilKind::Clay));
+    assert_eq!(n, 1);
+    let buoyancy = eq.hydro.displacement * b.env.gravity_m_s2;
+    assert!((buoyancy + eq.reaction - eq.weight).abs() < 1e-9 * eq.weight);
+    let cond = grounded(&b, &eq, &contacts[..n], eq.reaction_x);
+    let (resp, loads) = run(&cond, &b.loading, &OMEGAS, &HEADINGS, ft_to_m(8.0));
+    for (i, l) in loads.iter().enumerate() {
+        assert!(l.worst_closure() < 1e-10, "case {i}: {:?}", l.closure);
+        assert!(resp[i].contact_force[0][2].norm() > 1e3);
+    }
+}
+
+#[test]
+fn a_body_that_disagrees_with_the_loading_shows_in_the_closure() {
+    // The paper's 0.25 L pitch radius against the uniform loading's 0.289 L: the pitch
+    // inertia differs by 25 %, and the closure residual reports it instead of hiding it.
+    let l = ft_to_m(177.15);
+    let b = barge(Some(0.25 * l));
+    let cond = floating(&b, 0.0, 0.0);
+    let (_, loads) = run(&cond, &b.loading, &[0.7], &[180.0], ft_to_m(8.98));
+    assert!(loads[0].closure[1] > 1e-4, "{:?}", loads[0].closure);
+}
+
+#[test]
+fn loads_do_not_depend_on_the_reference_point() {
+    // Moving R along the ship and up to G changes every matrix but not the loads about a
+    // fixed axis. The wave phase is referred to R: compare amplitudes. 1e-7 of the largest
+    // value: round-off of the 6×6 solve (rcond ~1e-6).
+    let b = barge(None);
+    let eq = row3(&b);
+    let (contacts, n) = Contact::from_equilibrium(&eq, Soil::preset(SoilKind::Sand));
+    let axis = ft_to_m(6.0);
+    let base = grounded(&b, &eq, &contacts[..n], eq.reaction_x);
+    let mut moved = grounded(&b, &eq, &contacts[..n], -20.0);
+    moved.reference_height_m = 1.5;
+    let (_, l0) = run(&base, &b.loading, &[0.5, 1.1], &[180.0, 60.0], axis);
+    let (_, l1) = run(&moved, &b.loading, &[0.5, 1.1], &[180.0, 60.0], axis);
+    for (a, c) in l0.iter().zip(l1.iter()) {
+        for (x, y) in [
+            (&a.vertical_shear, &c.vertical_shear),
+            (&a.vertical_moment, &c.vertical_moment),
+            (&a.horizontal_shear, &c.horizontal_shear),
+            (&a.horizontal_moment, &c.horizontal_moment),
+            (&a.torsion, &c.torsion),
+        ] {
+            let peak = x.iter().map(|z| z.norm()).fold(0.0, f64::max);
+            for (p, q) in x.iter().zip(y.iter()) {
+                assert!((p.norm() - q.norm()).abs() <= 1e-7 * peak, "{p} vs {q}");
+            }
+        }
+    }
+}
+
+#[test]
+fn long_waves_carry_the_ship_without_bending_it() {
+    // ω → 0: the free ship follows the wave surface, buoyancy and weight stay in balance
+    // section by section, and the bending moment vanishes like (kL)². At ω = 0.1 rad/s
+    // (λ = 6.2 km, kL = 0.05) it must be under 1 % of its value at ω = 0.7 rad/s.
+    let b = barge(None);
+    let cond = floating(&b, 0.0, 0.0);
+    let (_, l) = run(&cond, &b.loading, &[0.1, 0.7], &[180.0], ft_to_m(8.98));
+    let mid = 20;
+    let (low, high) = (
+        l[0].vertical_moment[mid].norm(),
+        l[1].vertical_moment[mid].norm(),
+    );
+    assert!(low < 1e-2 * high, "{low} vs {high}");
+    // Head seas on a symmetric barge: no horizontal loads at all.
+    assert!(l[1]
+        .horizontal_moment
+        .iter()
+        .all(|z| z.norm() < 1e-6 * high));
+}
