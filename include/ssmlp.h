@@ -211,6 +211,72 @@
 #define SSMLP_ABI_VERSION_MINOR 1
 
 /*
+ Most contacts of a condition (two pinnacles).
+ */
+#define SSMLP_MAX_CONTACTS 2
+
+/*
+ Size of the wave workspace in 64-bit words (`sizeof(SsmlpWaveWorkspace)` is 8 more
+ bytes: the initialisation tag).
+ */
+#define SSMLP_WAVE_WORKSPACE_WORDS 51638
+
+/*
+ Stations of [`SsmlpSectionalLoads`] (= `SSMLP_MAX_STATIONS`).
+ */
+#define SSMLP_MAX_STATIONS_LOADS 64
+
+/*
+ Spectrum kind: Bretschneider with Hs and the peak period Tp (`period_s`).
+ */
+#define SSMLP_SPECTRUM_BRETSCHNEIDER 0
+
+/*
+ Spectrum kind: Bretschneider with Hs and the zero-crossing period Tz.
+ */
+#define SSMLP_SPECTRUM_BRETSCHNEIDER_TZ 1
+
+/*
+ Spectrum kind: ITTC with Hs and the mean period T1.
+ */
+#define SSMLP_SPECTRUM_ITTC 2
+
+/*
+ Spectrum kind: ITTC one-parameter (Hs only; period tied to Hs).
+ */
+#define SSMLP_SPECTRUM_ONE_PARAMETER 3
+
+/*
+ Spectrum kind: Pierson–Moskowitz from the wind speed at 19.5 m.
+ */
+#define SSMLP_SPECTRUM_PIERSON_MOSKOWITZ 4
+
+/*
+ Spectrum kind: JONSWAP with Hs, Tp and γ.
+ */
+#define SSMLP_SPECTRUM_JONSWAP 5
+
+/*
+ Spectrum kind: the caller's table (passed alongside).
+ */
+#define SSMLP_SPECTRUM_TABULATED 6
+
+/*
+ Statistic: significant amplitude 2√m0.
+ */
+#define SSMLP_STATISTIC_SIGNIFICANT 0
+
+/*
+ Statistic: most probable maximum in the duration.
+ */
+#define SSMLP_STATISTIC_MOST_PROBABLE_MAX 1
+
+/*
+ Statistic: expected maximum in the duration.
+ */
+#define SSMLP_STATISTIC_EXPECTED_MAX 2
+
+/*
  Every status an ssmlp function returns (`typedef int32_t SsmlpStatus` in C).
  */
 enum SsmlpStatus
@@ -1051,6 +1117,295 @@ typedef struct {
     double total_kn;
 } SsmlpFreeingForce;
 
+/*
+ Caller-owned scratch of the wave stage (about 400 kB). Initialise once with
+ [`ssmlp_wave_workspace_init`]; one per thread; never shared between concurrent calls.
+ */
+typedef struct {
+    /*
+     Set by [`ssmlp_wave_workspace_init`].
+     */
+    uint64_t tag;
+    /*
+     Opaque.
+     */
+    uint64_t opaque[SSMLP_WAVE_WORKSPACE_WORDS];
+} SsmlpWaveWorkspace;
+
+/*
+ The ship's rigid body: mass, centre of gravity (x in the hull's datum, KG above the
+ baseline) and radii of gyration about G.
+ */
+typedef struct {
+    /*
+     Mass, kg.
+     */
+    double mass_kg;
+    /*
+     LCG, m.
+     */
+    double cog_x_m;
+    /*
+     KG, m.
+     */
+    double cog_z_m;
+    /*
+     Roll radius of gyration, m.
+     */
+    double gyradius_roll_m;
+    /*
+     Pitch radius of gyration, m.
+     */
+    double gyradius_pitch_m;
+    /*
+     Yaw radius of gyration, m.
+     */
+    double gyradius_yaw_m;
+} SsmlpRigidBody;
+
+/*
+ One contact with the ground: soil, patch (centre of its base in hull coordinates: x in
+ the hull's datum, y to port, z above the baseline) and the static reaction it carries.
+ */
+typedef struct {
+    /*
+     The soil.
+     */
+    SsmlpSoil soil;
+    /*
+     Contact length along the ship, m.
+     */
+    double length_m;
+    /*
+     Contact breadth, m.
+     */
+    double breadth_m;
+    /*
+     Embedment, m.
+     */
+    double embedment_m;
+    /*
+     Base centre x (hull datum), m.
+     */
+    double x_m;
+    /*
+     Base centre y (to port), m.
+     */
+    double y_m;
+    /*
+     Base centre height above the baseline, m.
+     */
+    double z_m;
+    /*
+     Static ground reaction on this contact, N (≥ 0).
+     */
+    double static_reaction_n;
+} SsmlpContact;
+
+/*
+ One loading condition in waves (with the hull passed alongside).
+ */
+typedef struct {
+    /*
+     The water.
+     */
+    SsmlpEnvironment env;
+    /*
+     Draft at the aft perpendicular, m.
+     */
+    double draft_aft_m;
+    /*
+     Draft at the forward perpendicular, m.
+     */
+    double draft_fwd_m;
+    /*
+     Mass and inertia.
+     */
+    SsmlpRigidBody body;
+    /*
+     Contacts used (0: free floating).
+     */
+    uint32_t n_contacts;
+    /*
+     Multipoles per section (0: the default).
+     */
+    uint32_t n_multipoles;
+    /*
+     The contacts.
+     */
+    SsmlpContact contacts[SSMLP_MAX_CONTACTS];
+    /*
+     x of the reference point R (hull datum), m; R is on the waterline there...
+     */
+    double reference_x_m;
+    /*
+     ... raised by this much, m (0: the paper's choice).
+     */
+    double reference_height_m;
+    /*
+     Viscous roll damping, fraction of critical (0: off).
+     */
+    double roll_damping_fraction;
+} SsmlpCondition;
+
+/*
+ Added mass, damping (about R, SI, row-major `[j][k]`) and the wave exciting force and
+ moment per unit wave amplitude at one frequency and heading.
+ */
+typedef struct {
+    /*
+     Added mass.
+     */
+    double added_mass[6][6];
+    /*
+     Radiation damping.
+     */
+    double damping[6][6];
+    /*
+     Exciting force and moment, N/m and N·m/m.
+     */
+    SsmlpComplex exciting[6];
+} SsmlpHydrodynamics;
+
+/*
+ Motions at R and contact forces at one frequency and heading, per unit wave amplitude.
+ */
+typedef struct {
+    /*
+     Complex motion amplitudes at R (m/m, rad/m): surge, sway, heave, roll, pitch, yaw.
+     */
+    SsmlpComplex motion[6];
+    /*
+     Dynamic force and moment of each contact on the ship about its base centre, N/m and
+     N·m/m.
+     */
+    SsmlpComplex contact_force[SSMLP_MAX_CONTACTS][6];
+    /*
+     Contacts filled.
+     */
+    uint32_t n_contacts;
+    /*
+     Reciprocal condition number of the 6×6 system.
+     */
+    double rcond;
+} SsmlpResponse;
+
+/*
+ Sectional loads at every station, per unit wave amplitude (hydro.md §8): vertical shear
+ (up on the aft part), vertical moment (hogging positive, as the still-water loads),
+ horizontal shear (to port), horizontal moment and torsion about the cut.
+ */
+typedef struct {
+    /*
+     Stations filled.
+     */
+    uint32_t n_stations;
+    /*
+     Vertical shear, N/m.
+     */
+    SsmlpComplex vertical_shear[SSMLP_MAX_STATIONS_LOADS];
+    /*
+     Vertical bending moment, N·m/m.
+     */
+    SsmlpComplex vertical_moment[SSMLP_MAX_STATIONS_LOADS];
+    /*
+     Horizontal shear, N/m.
+     */
+    SsmlpComplex horizontal_shear[SSMLP_MAX_STATIONS_LOADS];
+    /*
+     Horizontal bending moment, N·m/m.
+     */
+    SsmlpComplex horizontal_moment[SSMLP_MAX_STATIONS_LOADS];
+    /*
+     Torsion, N·m/m.
+     */
+    SsmlpComplex torsion[SSMLP_MAX_STATIONS_LOADS];
+    /*
+     Closure residuals at the bow (relative; see the Rust docs of `wave_loads`).
+     */
+    double closure[5];
+} SsmlpSectionalLoads;
+
+/*
+ A wave spectrum: kind and the parameters that kind uses (the rest ignored).
+ */
+typedef struct {
+    /*
+     `SSMLP_SPECTRUM_*`.
+     */
+    int32_t kind;
+    /*
+     Padding, 0.
+     */
+    int32_t reserved;
+    /*
+     Significant wave height, m.
+     */
+    double hs_m;
+    /*
+     Tp, Tz or T1 as the kind says, s.
+     */
+    double period_s;
+    /*
+     JONSWAP γ.
+     */
+    double gamma;
+    /*
+     Wind speed at 19.5 m, m/s (Pierson–Moskowitz).
+     */
+    double wind_speed_m_s;
+} SsmlpSpectrum;
+
+/*
+ Short-term statistics of a response (hydro.md §9).
+ */
+typedef struct {
+    /*
+     m0.
+     */
+    double m0;
+    /*
+     m2.
+     */
+    double m2;
+    /*
+     m4.
+     */
+    double m4;
+    /*
+     √m0.
+     */
+    double rms;
+    /*
+     2√m0.
+     */
+    double significant_amplitude;
+    /*
+     4√m0 (H1/3).
+     */
+    double significant_double_amplitude;
+    /*
+     2π√(m0/m2), s.
+     */
+    double zero_crossing_period_s;
+    /*
+     Cycles in the duration.
+     */
+    double cycles;
+    /*
+     √(2 m0 ln N).
+     */
+    double most_probable_maximum;
+    /*
+     √(2 m0 ln N)(1 + 0.2886/ln N).
+     */
+    double expected_maximum;
+    /*
+     Ochi's ε.
+     */
+    double bandwidth;
+} SsmlpStatistics;
+
 #ifdef __cplusplus
 extern "C" {
 #endif // __cplusplus
@@ -1180,6 +1535,18 @@ SsmlpStatus ssmlp_lu6_solve_many(const SsmlpMat6 *a, const SsmlpComplex *b, size
  `out` must be NULL or writable.
  */
 SsmlpStatus ssmlp_hull_box(double length_m, double breadth_m, double depth_m, uint32_t n_stations, SsmlpHull *out);
+
+/*
+ A parametric ship form (the core's `Hull::fill_ship_form`): waterline `B/2 (1 − |ξ|^n)`
+ with `C_w = n/(n+1)`, sectional area coefficient falling from `midship_coefficient` to
+ the ends so the block coefficient is `block_coefficient`, wall-sided above `draft_m`;
+ `n_stations` equally spaced from −L/2 to +L/2. For cases without offsets (the paper's
+ Series 60 tanker).
+
+ # Safety
+ `out` must be NULL or writable.
+ */
+SsmlpStatus ssmlp_hull_ship_form(double length_m, double breadth_m, double depth_m, double draft_m, double block_coefficient, double waterplane_coefficient, double midship_coefficient, uint32_t n_stations, SsmlpHull *out);
 
 /*
  A hull from plain arrays: `n_stations` positions `x_m`; station i has `n_points[i]`
@@ -1350,6 +1717,122 @@ const char *ssmlp_status_name(int32_t status);
  `SSMLP_ABI_VERSION_MAJOR` from the header you compiled against.
  */
 uint32_t ssmlp_abi_version(void);
+
+/*
+ Initialise a caller-owned wave workspace. `abi_major` = `SSMLP_ABI_VERSION_MAJOR` and
+ `size` = `sizeof(SsmlpWaveWorkspace)` as compiled; a mismatch is
+ `SSMLP_STATUS_VERSION_MISMATCH`.
+
+ # Safety
+ `ws` NULL or valid for writes of `size` bytes, 8-byte aligned.
+ */
+SsmlpStatus ssmlp_wave_workspace_init(uint32_t abi_major, size_t size, SsmlpWaveWorkspace *ws);
+
+/*
+ A free-floating condition of the loading at drafts `draft_aft_m`, `draft_fwd_m` (e.g. the
+ free-floating equilibrium): its rigid body, no contacts, R on the waterline at the LCG.
+
+ # Safety
+ Inputs NULL or readable; `out`, `diag` NULL or writable.
+ */
+SsmlpStatus ssmlp_condition_floating(const SsmlpHull *hull, const SsmlpLoading *loading, const SsmlpEnvironment *env, double draft_aft_m, double draft_fwd_m, SsmlpCondition *out, SsmlpDiagnostics *diag);
+
+/*
+ The grounded condition of an equilibrium (from `ssmlp_ground_equilibrium`) on `soil`:
+ the loading's rigid body, the equilibrium's waterline, one contact over the contact
+ patch carrying the reaction (two pinnacles: one square patch at each with its lever-rule
+ share), R on the waterline above the centre of ground reaction (the paper's choice).
+
+ # Safety
+ Inputs NULL or readable; `out`, `diag` NULL or writable.
+ */
+SsmlpStatus ssmlp_condition_grounded(const SsmlpHull *hull, const SsmlpLoading *loading, const SsmlpEnvironment *env, const SsmlpEquilibrium *equilibrium, const SsmlpSoil *soil, SsmlpCondition *out, SsmlpDiagnostics *diag);
+
+/*
+ Hydrodynamics of the condition for every frequency and heading:
+ `out[i_omega * n_headings + i_heading]`, `capacity` entries; `*out_len` = the number
+ needed (also on `SSMLP_STATUS_BUFFER_TOO_SMALL`). Headings in radians (180° head seas).
+ Each section is prepared once for the whole grid: pass every frequency in one call. The
+ bulk output is filled in place; on failure it holds zeros.
+
+ # Safety
+ `hull`, `cond` NULL or readable; `omegas_rad_s`, `headings_rad` NULL or valid for their
+ counts; `ws` NULL or an initialised workspace not used concurrently; `out` NULL or valid
+ for `capacity` writes and overlapping no input; `out_len`, `diag` NULL or writable.
+ */
+SsmlpStatus ssmlp_wave_hydrodynamics(const SsmlpHull *hull, const SsmlpCondition *cond, const double *omegas_rad_s, size_t n_omegas, const double *headings_rad, size_t n_headings, SsmlpWaveWorkspace *ws, SsmlpHydrodynamics *out, size_t capacity, size_t *out_len, SsmlpDiagnostics *diag);
+
+/*
+ Responses (motions at R, contact forces) for every entry of `hydro` (from
+ [`ssmlp_wave_hydrodynamics`] on the same hull, drafts and R): `out[i]` at frequency
+ `omegas_rad_s[i / n_headings]`. The condition's soils, embedments and reactions may differ
+ from those the hydrodynamics were computed with (reuse across soils). Filled in place; on
+ failure the output holds zeros.
+
+ # Safety
+ `hull`, `cond` NULL or readable; `omegas_rad_s` NULL or valid for `n_omegas` reads;
+ `hydro` NULL or valid for `n_omegas·n_headings` reads; `out` NULL or valid for `capacity`
+ writes and overlapping no input; `out_len`, `diag` NULL or writable.
+ */
+SsmlpStatus ssmlp_wave_responses(const SsmlpHull *hull, const SsmlpCondition *cond, const double *omegas_rad_s, size_t n_omegas, size_t n_headings, const SsmlpHydrodynamics *hydro, SsmlpResponse *out, size_t capacity, size_t *out_len, SsmlpDiagnostics *diag);
+
+/*
+ The motion of the point (x in the hull's datum, y to port, z above the baseline) for the
+ response `resp` of `cond` (e.g. the centre of gravity): 6 complex amplitudes to `out`.
+
+ # Safety
+ Inputs NULL or readable; `out` NULL or valid for 6 writes.
+ */
+SsmlpStatus ssmlp_wave_motion_at(const SsmlpHull *hull, const SsmlpCondition *cond, const SsmlpResponse *resp, double x_m, double y_m, double z_m, SsmlpComplex *out);
+
+/*
+ Sectional loads for every entry of a sweep (hydrodynamics and responses of the same grid),
+ moments about the axis `axis_z_m` above the baseline: `out[i_omega * n_headings +
+ i_heading]`. Each section is prepared once for the grid. Filled in place; on failure the
+ output holds zeros.
+
+ # Safety
+ `hull`, `loading`, `cond` NULL or readable; arrays NULL or valid for their counts
+ (`hydro`, `responses`: `n_omegas·n_headings`); `ws` an initialised workspace not used
+ concurrently; `out` NULL or valid for `capacity` writes and overlapping no input;
+ `out_len`, `diag` NULL or writable.
+ */
+SsmlpStatus ssmlp_wave_loads(const SsmlpHull *hull, const SsmlpLoading *loading, const SsmlpCondition *cond, const double *omegas_rad_s, size_t n_omegas, const double *headings_rad, size_t n_headings, const SsmlpHydrodynamics *hydro, const SsmlpResponse *responses, double axis_z_m, SsmlpWaveWorkspace *ws, SsmlpSectionalLoads *out, size_t capacity, size_t *out_len, SsmlpDiagnostics *diag);
+
+/*
+ Spectral density of `spectrum` at `omega_rad_s` (m²·s/rad). `table_omega`,
+ `table_density` (`table_len` each) are used by `SSMLP_SPECTRUM_TABULATED` only ((NULL, 0)
+ otherwise).
+
+ # Safety
+ `spectrum` NULL or readable; tables NULL or valid for `table_len` reads; `out` NULL or
+ writable.
+ */
+SsmlpStatus ssmlp_spectrum_density(const SsmlpSpectrum *spectrum_in, const double *table_omega, const double *table_density, size_t table_len, double omega_rad_s, double gravity_m_s2, double *out);
+
+/*
+ Short-term statistics of a response with amplitude operator `rao_amplitude[i]` at
+ `omegas_rad_s[i]` (`n` each, ω strictly increasing) in the sea `spectrum` over a storm of
+ `duration_s` (hydro.md §9: trapezoidal moments of |RAO|² S on the RAO's grid).
+
+ # Safety
+ Arrays NULL or valid for their counts; `spectrum` NULL or readable; `out`, `diag` NULL or
+ writable.
+ */
+SsmlpStatus ssmlp_response_statistics(const double *omegas_rad_s, const double *rao_amplitude, size_t n, const SsmlpSpectrum *spectrum_in, const double *table_omega, const double *table_density, size_t table_len, double gravity_m_s2, double duration_s, SsmlpStatistics *out, SsmlpDiagnostics *diag);
+
+/*
+ The significant wave height (m) at which the total `still_water ± statistic` of a
+ response first reaches `design` (its sign says sagging or hogging), for the sea family of
+ `spectrum` scaled in Hs (the one-parameter spectrum moves its period with Hs; the others
+ keep theirs), searched up to `hs_max_m`. `*found` = 1 and `*hs_m` set when reached
+ (0 when the still-water value alone exceeds it); `*found` = 0 when not reached.
+
+ # Safety
+ Arrays NULL or valid for `n` reads; `spectrum` NULL or readable; `hs_m`, `found`, `diag`
+ NULL or writable.
+ */
+SsmlpStatus ssmlp_hs_at_design(const double *omegas_rad_s, const double *rao_amplitude, size_t n, const SsmlpSpectrum *spectrum_in, double gravity_m_s2, double duration_s, int32_t statistic_kind, double still_water, double design, double hs_max_m, double *hs_m, uint32_t *found, SsmlpDiagnostics *diag);
 
 #ifdef __cplusplus
 }  // extern "C"

@@ -99,4 +99,78 @@ fn fortran_program_runs_the_barge() {
     assert_eq!(get("bad_status"), "-41");
     assert_eq!(get("name"), "SSMLP_STATUS_INVALID_CONTACT_POSITION");
     assert_eq!(get("arg_index"), "4");
+    // The wave stage through the Fortran interfaces equals the core on the same case.
+    let waves: Vec<_> = lines.iter().filter(|m| m.contains_key("wave")).collect();
+    assert_eq!(waves.len(), 3);
+    let want = core_barge_waves(&[0.5, 1.0, 1.5]);
+    for (m, (heave, bm)) in waves.iter().zip(want) {
+        let (h, b) = (num(m, "heave"), num(m, "bm_mid_nm"));
+        assert!((h / heave - 1.0).abs() < 1e-7, "{h} vs {heave}");
+        assert!((b / bm - 1.0).abs() < 1e-7, "{b} vs {bm}");
+    }
+}
+
+/// Heave at R and |vertical moment| at midships of the Fortran program's grounded barge
+/// (Table 2 row 3, clay, stern seas), computed by the core directly.
+fn core_barge_waves(omegas: &[f64]) -> Vec<(f64, f64)> {
+    use ssmlp_core::dynamics::{hydrodynamics_sweep, solve_with, Condition, Contact};
+    use ssmlp_core::dynamics::{Hydrodynamics, RigidBody, Workspace};
+    use ssmlp_core::statics::{equilibrium, Grounding, Observation, Scenario};
+    use ssmlp_core::units::ft_to_m;
+    let env = ssmlp_core::environment::Environment::default();
+    let (l, b) = (ft_to_m(177.15), ft_to_m(59.06));
+    let hull = ssmlp_core::hull::Hull::box_barge(l, b, ft_to_m(13.153), 41).unwrap();
+    let t = ft_to_m(8.98);
+    let loading = ssmlp_core::loading::Loading::displacement_at(
+        &hull,
+        &env,
+        t,
+        t,
+        true,
+        ft_to_m(6.58),
+        [0.35 * b, 0.25 * l, 0.25 * l],
+    )
+    .unwrap();
+    let g = Grounding {
+        scenario: Scenario::Shelf {
+            x_start: ft_to_m(78.575),
+            x_end: ft_to_m(88.575),
+        },
+        observation: Observation::Drafts {
+            aft: ft_to_m(10.60),
+            fwd: ft_to_m(5.70),
+        },
+        contact_breadth: ft_to_m(59.055),
+    };
+    let eq = equilibrium(&hull, &loading, &env, &g).unwrap();
+    let (contacts, n) = Contact::from_equilibrium(
+        &eq,
+        ssmlp_core::soil::Soil::preset(ssmlp_core::soil::SoilKind::Clay),
+    );
+    let cond = Condition {
+        env,
+        hull: &hull,
+        draft_aft_m: eq.hydro.draft_aft,
+        draft_fwd_m: eq.hydro.draft_fwd,
+        body: RigidBody::from_loading(&hull, &loading).unwrap(),
+        contacts: &contacts[..n],
+        reference_x_m: eq.reaction_x,
+        reference_height_m: 0.0,
+        multipoles: 0,
+        roll_damping_fraction: 0.0,
+    };
+    let mut ws = Box::new(Workspace::EMPTY);
+    let mut h = vec![Hydrodynamics::ZERO; omegas.len()];
+    hydrodynamics_sweep(&cond, omegas, &[0.0], &mut ws, &mut h).unwrap();
+    omegas
+        .iter()
+        .zip(&h)
+        .map(|(&w, h)| {
+            let r = solve_with(&cond, w, h).unwrap();
+            let loads =
+                ssmlp_core::wave_loads::sectional_loads(&cond, &loading, w, 0.0, h, &r, t, &mut ws)
+                    .unwrap();
+            (r.motion[2].norm(), loads.vertical_moment[20].norm())
+        })
+        .collect()
 }

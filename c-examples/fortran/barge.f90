@@ -17,6 +17,13 @@ program barge
   type(ssmlp_section_coefficients_t) :: c
   type(ssmlp_rule_bending_t) :: rule
   type(ssmlp_diagnostics_t), target :: diag
+  type(ssmlp_condition_t) :: cond
+  type(ssmlp_wave_workspace_t), save :: ws
+  type(ssmlp_hydrodynamics_t) :: hydro(3)
+  type(ssmlp_response_t) :: resp(3)
+  type(ssmlp_sectional_loads_t), save :: wl(3)
+  real(c_double) :: omegas(3), headings(1)
+  integer :: i
   real(c_double) :: gyr(3), shear(SSMLP_MAX_STATIONS), moment(SSMLP_MAX_STATIONS)
   real(c_double), parameter :: ft = SSMLP_FOOT_M
   integer(c_size_t) :: n
@@ -55,6 +62,29 @@ program barge
 
   st = ssmlp_rule_bending(177.15d0 * ft, 59.06d0 * ft, 1d0, rule)
   write (*, '(a, es16.9, a, i0)') 'fortran wave_sag_lt_ft=', rule%wave_sag_lt_ft, ' rule_flags=', rule%flags
+
+  ! The wave stage: grounded in clay, stern seas (heading 0), three frequencies; heave at R
+  ! and the vertical bending moment at midships per unit wave amplitude.
+  st = ssmlp_condition_grounded(hull, loading, env, eq, clay, cond, c_loc(diag))
+  call check(st, "condition")
+  st = ssmlp_wave_workspace_init(SSMLP_ABI_VERSION_MAJOR, int(c_sizeof(ws), c_size_t), ws)
+  call check(st, "workspace")
+  omegas = [0.5d0, 1.0d0, 1.5d0]
+  headings = [0d0]
+  st = ssmlp_wave_hydrodynamics(hull, cond, omegas, 3_c_size_t, headings, 1_c_size_t, ws, hydro, &
+      3_c_size_t, n, c_loc(diag))
+  call check(st, "hydrodynamics")
+  st = ssmlp_wave_responses(hull, cond, omegas, 3_c_size_t, 1_c_size_t, hydro, resp, 3_c_size_t, n, &
+      c_loc(diag))
+  call check(st, "responses")
+  st = ssmlp_wave_loads(hull, loading, cond, omegas, 3_c_size_t, headings, 1_c_size_t, hydro, resp, &
+      8.98d0 * ft, ws, wl, 3_c_size_t, n, c_loc(diag))
+  call check(st, "wave loads")
+  do i = 1, 3
+    write (*, '(a, f4.2, a, es16.9, a, es16.9, a, es9.2)') 'fortran wave omega=', omegas(i), &
+        ' heave=', abs(resp(i)%motion(3)), ' bm_mid_nm=', abs(wl(i)%vertical_moment(21)), &
+        ' closure=', maxval(wl(i)%closure)
+  end do
 
   ! A bad input: the status and its name come back as Fortran strings.
   g%x1_m = 500d0

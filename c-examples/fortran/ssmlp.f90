@@ -33,6 +33,19 @@ module ssmlp
   integer(c_int32_t), parameter :: SSMLP_GROUNDING_SHELF = 2
   integer(c_int32_t), parameter :: SSMLP_GROUNDING_PENETRABLE = 3
   integer(c_int32_t), parameter :: SSMLP_OBSERVED_DRAFTS = 0
+  integer(c_int32_t), parameter :: SSMLP_MAX_CONTACTS = 2
+  integer(c_int32_t), parameter :: SSMLP_WAVE_WORKSPACE_WORDS = 51638
+  integer(c_int32_t), parameter :: SSMLP_MAX_STATIONS_LOADS = 64
+  integer(c_int32_t), parameter :: SSMLP_SPECTRUM_BRETSCHNEIDER = 0
+  integer(c_int32_t), parameter :: SSMLP_SPECTRUM_BRETSCHNEIDER_TZ = 1
+  integer(c_int32_t), parameter :: SSMLP_SPECTRUM_ITTC = 2
+  integer(c_int32_t), parameter :: SSMLP_SPECTRUM_ONE_PARAMETER = 3
+  integer(c_int32_t), parameter :: SSMLP_SPECTRUM_PIERSON_MOSKOWITZ = 4
+  integer(c_int32_t), parameter :: SSMLP_SPECTRUM_JONSWAP = 5
+  integer(c_int32_t), parameter :: SSMLP_SPECTRUM_TABULATED = 6
+  integer(c_int32_t), parameter :: SSMLP_STATISTIC_SIGNIFICANT = 0
+  integer(c_int32_t), parameter :: SSMLP_STATISTIC_MOST_PROBABLE_MAX = 1
+  integer(c_int32_t), parameter :: SSMLP_STATISTIC_EXPECTED_MAX = 2
   integer(c_int32_t), parameter :: SSMLP_OBSERVED_DEPTHS = 1
   integer(c_int32_t), parameter :: SSMLP_RULE_FLAG_LENGTH_OUT_OF_RANGE = 1
   integer(c_int32_t), parameter :: SSMLP_BOTTOM_MUD_CLAY = 0
@@ -196,6 +209,63 @@ module ssmlp
   type, bind(c) :: ssmlp_freeing_force_t
     real(c_double) :: mu, friction_n, slope_n, adhesion_n, total_n, total_lt, total_short_tons
     real(c_double) :: total_kn
+  end type
+
+  type, bind(c) :: ssmlp_rigid_body_t
+    real(c_double) :: mass_kg, cog_x_m, cog_z_m, gyradius_roll_m, gyradius_pitch_m, gyradius_yaw_m
+  end type
+
+  type, bind(c) :: ssmlp_contact_t
+    type(ssmlp_soil_t) :: soil
+    real(c_double) :: length_m, breadth_m, embedment_m, x_m, y_m, z_m, static_reaction_n
+  end type
+
+  type, bind(c) :: ssmlp_condition_t
+    type(ssmlp_environment_t) :: env
+    real(c_double) :: draft_aft_m, draft_fwd_m
+    type(ssmlp_rigid_body_t) :: body
+    integer(c_int32_t) :: n_contacts, n_multipoles
+    type(ssmlp_contact_t) :: contacts(SSMLP_MAX_CONTACTS)
+    real(c_double) :: reference_x_m, reference_height_m, roll_damping_fraction
+  end type
+
+  type, bind(c) :: ssmlp_hydrodynamics_t
+    real(c_double) :: added_mass(6, 6), damping(6, 6)   ! (k, j) = C [j-1][k-1]
+    complex(c_double_complex) :: exciting(6)
+  end type
+
+  type, bind(c) :: ssmlp_response_t
+    complex(c_double_complex) :: motion(6)
+    complex(c_double_complex) :: contact_force(6, SSMLP_MAX_CONTACTS)
+    integer(c_int32_t) :: n_contacts
+    real(c_double) :: rcond
+  end type
+
+  type, bind(c) :: ssmlp_sectional_loads_t
+    integer(c_int32_t) :: n_stations
+    complex(c_double_complex) :: vertical_shear(SSMLP_MAX_STATIONS_LOADS)
+    complex(c_double_complex) :: vertical_moment(SSMLP_MAX_STATIONS_LOADS)
+    complex(c_double_complex) :: horizontal_shear(SSMLP_MAX_STATIONS_LOADS)
+    complex(c_double_complex) :: horizontal_moment(SSMLP_MAX_STATIONS_LOADS)
+    complex(c_double_complex) :: torsion(SSMLP_MAX_STATIONS_LOADS)
+    real(c_double) :: closure(5)
+  end type
+
+  type, bind(c) :: ssmlp_spectrum_t
+    integer(c_int32_t) :: kind, reserved
+    real(c_double) :: hs_m, period_s, gamma, wind_speed_m_s
+  end type
+
+  type, bind(c) :: ssmlp_statistics_t
+    real(c_double) :: m0, m2, m4, rms, significant_amplitude, significant_double_amplitude
+    real(c_double) :: zero_crossing_period_s, cycles, most_probable_maximum, expected_maximum
+    real(c_double) :: bandwidth
+  end type
+
+  !> Caller-owned scratch of the wave stage (about 400 kB): give it the save attribute.
+  type, bind(c) :: ssmlp_wave_workspace_t
+    integer(c_int64_t) :: tag
+    integer(c_int64_t) :: opaque(SSMLP_WAVE_WORKSPACE_WORDS)
   end type
 
   interface
@@ -465,6 +535,134 @@ module ssmlp
       integer(c_int32_t), value :: bottom
       real(c_double), value :: mu, slope_rad, su_pa, area_m2
       type(ssmlp_freeing_force_t), intent(out) :: out
+    end function
+    integer(c_int32_t) function ssmlp_hull_ship_form(length_m, breadth_m, depth_m, draft_m, cb, cw, cm, &
+        n_stations, out) bind(c, name="ssmlp_hull_ship_form")
+      import :: c_int32_t, c_double, ssmlp_hull_t
+      real(c_double), value :: length_m, breadth_m, depth_m, draft_m, cb, cw, cm
+      integer(c_int32_t), value :: n_stations
+      type(ssmlp_hull_t), intent(out) :: out
+    end function
+    integer(c_int32_t) function ssmlp_wave_workspace_init(abi_major, size, ws) &
+        bind(c, name="ssmlp_wave_workspace_init")
+      import :: c_int32_t, c_size_t, ssmlp_wave_workspace_t
+      integer(c_int32_t), value :: abi_major
+      integer(c_size_t), value :: size
+      type(ssmlp_wave_workspace_t), intent(inout) :: ws
+    end function
+    integer(c_int32_t) function ssmlp_condition_floating(hull, loading, env, draft_aft_m, draft_fwd_m, &
+        out, diag) bind(c, name="ssmlp_condition_floating")
+      import :: c_int32_t, c_double, c_ptr, ssmlp_hull_t, ssmlp_loading_t, ssmlp_environment_t, &
+          ssmlp_condition_t
+      type(ssmlp_hull_t), intent(in) :: hull
+      type(ssmlp_loading_t), intent(in) :: loading
+      type(ssmlp_environment_t), intent(in) :: env
+      real(c_double), value :: draft_aft_m, draft_fwd_m
+      type(ssmlp_condition_t), intent(out) :: out
+      type(c_ptr), value :: diag
+    end function
+    integer(c_int32_t) function ssmlp_condition_grounded(hull, loading, env, equilibrium, soil, out, &
+        diag) bind(c, name="ssmlp_condition_grounded")
+      import :: c_int32_t, c_ptr, ssmlp_hull_t, ssmlp_loading_t, ssmlp_environment_t, &
+          ssmlp_equilibrium_t, ssmlp_soil_t, ssmlp_condition_t
+      type(ssmlp_hull_t), intent(in) :: hull
+      type(ssmlp_loading_t), intent(in) :: loading
+      type(ssmlp_environment_t), intent(in) :: env
+      type(ssmlp_equilibrium_t), intent(in) :: equilibrium
+      type(ssmlp_soil_t), intent(in) :: soil
+      type(ssmlp_condition_t), intent(out) :: out
+      type(c_ptr), value :: diag
+    end function
+    integer(c_int32_t) function ssmlp_wave_hydrodynamics(hull, cond, omegas, n_omegas, headings, &
+        n_headings, ws, out, capacity, out_len, diag) bind(c, name="ssmlp_wave_hydrodynamics")
+      import :: c_int32_t, c_double, c_size_t, c_ptr, ssmlp_hull_t, ssmlp_condition_t, &
+          ssmlp_wave_workspace_t, ssmlp_hydrodynamics_t
+      type(ssmlp_hull_t), intent(in) :: hull
+      type(ssmlp_condition_t), intent(in) :: cond
+      real(c_double), intent(in) :: omegas(*), headings(*)
+      integer(c_size_t), value :: n_omegas, n_headings
+      type(ssmlp_wave_workspace_t), intent(inout) :: ws
+      type(ssmlp_hydrodynamics_t), intent(out) :: out(*)
+      integer(c_size_t), value :: capacity
+      integer(c_size_t), intent(out) :: out_len
+      type(c_ptr), value :: diag
+    end function
+    integer(c_int32_t) function ssmlp_wave_responses(hull, cond, omegas, n_omegas, n_headings, hydro, &
+        out, capacity, out_len, diag) bind(c, name="ssmlp_wave_responses")
+      import :: c_int32_t, c_double, c_size_t, c_ptr, ssmlp_hull_t, ssmlp_condition_t, &
+          ssmlp_hydrodynamics_t, ssmlp_response_t
+      type(ssmlp_hull_t), intent(in) :: hull
+      type(ssmlp_condition_t), intent(in) :: cond
+      real(c_double), intent(in) :: omegas(*)
+      integer(c_size_t), value :: n_omegas, n_headings
+      type(ssmlp_hydrodynamics_t), intent(in) :: hydro(*)
+      type(ssmlp_response_t), intent(out) :: out(*)
+      integer(c_size_t), value :: capacity
+      integer(c_size_t), intent(out) :: out_len
+      type(c_ptr), value :: diag
+    end function
+    integer(c_int32_t) function ssmlp_wave_motion_at(hull, cond, resp, x_m, y_m, z_m, out) &
+        bind(c, name="ssmlp_wave_motion_at")
+      import :: c_int32_t, c_double, c_double_complex, ssmlp_hull_t, ssmlp_condition_t, ssmlp_response_t
+      type(ssmlp_hull_t), intent(in) :: hull
+      type(ssmlp_condition_t), intent(in) :: cond
+      type(ssmlp_response_t), intent(in) :: resp
+      real(c_double), value :: x_m, y_m, z_m
+      complex(c_double_complex), intent(out) :: out(6)
+    end function
+    integer(c_int32_t) function ssmlp_wave_loads(hull, loading, cond, omegas, n_omegas, headings, &
+        n_headings, hydro, responses, axis_z_m, ws, out, capacity, out_len, diag) &
+        bind(c, name="ssmlp_wave_loads")
+      import :: c_int32_t, c_double, c_size_t, c_ptr, ssmlp_hull_t, ssmlp_loading_t, ssmlp_condition_t, &
+          ssmlp_hydrodynamics_t, ssmlp_response_t, ssmlp_wave_workspace_t, ssmlp_sectional_loads_t
+      type(ssmlp_hull_t), intent(in) :: hull
+      type(ssmlp_loading_t), intent(in) :: loading
+      type(ssmlp_condition_t), intent(in) :: cond
+      real(c_double), intent(in) :: omegas(*), headings(*)
+      integer(c_size_t), value :: n_omegas, n_headings
+      type(ssmlp_hydrodynamics_t), intent(in) :: hydro(*)
+      type(ssmlp_response_t), intent(in) :: responses(*)
+      real(c_double), value :: axis_z_m
+      type(ssmlp_wave_workspace_t), intent(inout) :: ws
+      type(ssmlp_sectional_loads_t), intent(out) :: out(*)
+      integer(c_size_t), value :: capacity
+      integer(c_size_t), intent(out) :: out_len
+      type(c_ptr), value :: diag
+    end function
+    integer(c_int32_t) function ssmlp_spectrum_density(spectrum, table_omega, table_density, &
+        table_len, omega, gravity, out) bind(c, name="ssmlp_spectrum_density")
+      import :: c_int32_t, c_double, c_size_t, c_ptr, ssmlp_spectrum_t
+      type(ssmlp_spectrum_t), intent(in) :: spectrum
+      type(c_ptr), value :: table_omega, table_density
+      integer(c_size_t), value :: table_len
+      real(c_double), value :: omega, gravity
+      real(c_double), intent(out) :: out
+    end function
+    integer(c_int32_t) function ssmlp_response_statistics(omegas, rao, n, spectrum, table_omega, &
+        table_density, table_len, gravity, duration_s, out, diag) &
+        bind(c, name="ssmlp_response_statistics")
+      import :: c_int32_t, c_double, c_size_t, c_ptr, ssmlp_spectrum_t, ssmlp_statistics_t
+      real(c_double), intent(in) :: omegas(*), rao(*)
+      integer(c_size_t), value :: n
+      type(ssmlp_spectrum_t), intent(in) :: spectrum
+      type(c_ptr), value :: table_omega, table_density
+      integer(c_size_t), value :: table_len
+      real(c_double), value :: gravity, duration_s
+      type(ssmlp_statistics_t), intent(out) :: out
+      type(c_ptr), value :: diag
+    end function
+    integer(c_int32_t) function ssmlp_hs_at_design(omegas, rao, n, spectrum, gravity, duration_s, &
+        statistic, still_water, design, hs_max_m, hs_m, found, diag) bind(c, name="ssmlp_hs_at_design")
+      import :: c_int32_t, c_double, c_size_t, c_ptr, ssmlp_spectrum_t
+      real(c_double), intent(in) :: omegas(*), rao(*)
+      integer(c_size_t), value :: n
+      type(ssmlp_spectrum_t), intent(in) :: spectrum
+      real(c_double), value :: gravity, duration_s
+      integer(c_int32_t), value :: statistic
+      real(c_double), value :: still_water, design, hs_max_m
+      real(c_double), intent(out) :: hs_m
+      integer(c_int32_t), intent(out) :: found
+      type(c_ptr), value :: diag
     end function
     integer(c_size_t) function c_strlen(s) bind(c, name="strlen")
       import :: c_size_t, c_ptr

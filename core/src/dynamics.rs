@@ -162,7 +162,8 @@ impl Workspace {
 }
 
 /// Frequency-dependent hydrodynamic matrices and exciting force about R, per unit wave
-/// amplitude (N/m, N·m/m).
+/// amplitude (N/m, N·m/m). `repr(C)`: the C ABI passes arrays of it in place.
+#[repr(C)]
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct Hydrodynamics {
     /// Added mass, kg, kg·m, kg·m².
@@ -174,6 +175,8 @@ pub struct Hydrodynamics {
 }
 
 /// Motions and contact forces at one frequency and heading, per unit wave amplitude.
+/// `repr(C)`: the C ABI passes arrays of it in place.
+#[repr(C)]
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct Response {
     /// Complex motion amplitudes at R (m/m, rad/m), modes 1–6.
@@ -182,7 +185,7 @@ pub struct Response {
     /// ship axes (N/m, N·m/m): `−Kd x_patch`.
     pub contact_force: [Vec6; MAX_CONTACTS],
     /// Number of contacts filled.
-    pub n_contacts: usize,
+    pub n_contacts: u32,
     /// Reciprocal condition number of the 6×6 system (1-norm).
     pub rcond: f64,
 }
@@ -275,19 +278,23 @@ pub fn mass_matrix(cond: &Condition) -> [[f64; 6]; 6] {
 /// to R (non-zero with trim).
 pub(crate) fn station(cond: &Condition, i: usize) -> (f64, f64, crate::hull::SectionCut) {
     let h = cond.hull;
-    let zw = h.waterline_at(h.x[i], cond.draft_aft_m, cond.draft_fwd_m);
+    let x = h.x.get(i).copied().unwrap_or(h.x_ap);
+    let zw = h.waterline_at(x, cond.draft_aft_m, cond.draft_fwd_m);
     let cut = h.section(i, zw);
-    (h.x[i] - cond.reference_x_m, zw - reference_z(cond), cut)
+    (x - cond.reference_x_m, zw - reference_z(cond), cut)
 }
 
 /// Trapezoidal weights of the stations: `∫ f dx ≈ Σ w_i f_i`.
 pub(crate) fn trapezoid_weight(hull: &Hull, i: usize) -> f64 {
     let x = hull.stations();
-    let left = if i > 0 { x[i] - x[i - 1] } else { 0.0 };
-    let right = if i + 1 < x.len() {
-        x[i + 1] - x[i]
-    } else {
-        0.0
+    let at = |j: usize| x.get(j).copied();
+    let left = match (i.checked_sub(1).and_then(at), at(i)) {
+        (Some(a), Some(b)) => b - a,
+        _ => 0.0,
+    };
+    let right = match (at(i), at(i + 1)) {
+        (Some(a), Some(b)) => b - a,
+        _ => 0.0,
     };
     0.5 * (left + right)
 }
@@ -639,7 +646,7 @@ pub fn solve_with(cond: &Condition, omega_rad_s: f64, h: &Hydrodynamics) -> Resu
     let mut out = Response {
         motion: x,
         contact_force: [VEC6_ZERO; MAX_CONTACTS],
-        n_contacts: cond.contacts.len(),
+        n_contacts: cond.contacts.len() as u32,
         rcond: lu.rcond(),
     };
     for ((cf, k), c) in out

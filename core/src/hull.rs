@@ -183,6 +183,82 @@ impl Hull {
         h.validate()
     }
 
+    /// A parametric single-screw ship form for cases without offsets (overview.md §5: "a
+    /// documented Series-60-like hull with the same principal particulars"): `n_stations`
+    /// equally spaced stations from x = −L/2 (AP) to +L/2 (FP), datum midships, wall-sided
+    /// from the design draft `draft` up to the depth.
+    ///
+    /// - Waterline half-breadth `y_w(ξ) = B/2 (1 − |ξ|^n)`, ξ = 2x/L, so the waterplane
+    ///   coefficient is `C_w = n/(n+1)`.
+    /// - Sectional area coefficient `σ(ξ) = σ_m − Δ |ξ|^n` with `σ_m` the midship coefficient
+    ///   and Δ chosen for the block coefficient:
+    ///   `C_b = σ_m C_w − Δ (1/(n+1) − 1/(2n+1))`.
+    /// - Section shape below the draft `y(z) = y_w (1 − (1 − z/T)^m)`, m = σ/(1 − σ), whose
+    ///   area is σ B T: a sharp bilge amidships, V-shaped ends.
+    ///
+    /// Errors when the coefficients are outside (0, 1), the section coefficient at the ends
+    /// would fall below 0.3, or the sizes are not positive.
+    #[allow(clippy::too_many_arguments)]
+    pub fn fill_ship_form(
+        &mut self,
+        length: f64,
+        breadth: f64,
+        depth: f64,
+        draft: f64,
+        block_coefficient: f64,
+        waterplane_coefficient: f64,
+        midship_coefficient: f64,
+        n_stations: usize,
+    ) -> Result<()> {
+        Hull::box_barge_check(length, breadth, depth, n_stations)?;
+        crate::error::positive(Field::SectionDraft, draft)?;
+        if draft >= depth {
+            return Err(Error::invalid(Field::SectionDraft, draft));
+        }
+        let in_unit = |v: f64| v.is_finite() && v > 0.0 && v < 1.0;
+        for v in [
+            block_coefficient,
+            waterplane_coefficient,
+            midship_coefficient,
+        ] {
+            if !in_unit(v) {
+                return Err(Error::invalid(Field::SectionArea, v));
+            }
+        }
+        let n = waterplane_coefficient / (1.0 - waterplane_coefficient);
+        let delta = (midship_coefficient * waterplane_coefficient - block_coefficient)
+            / (1.0 / (n + 1.0) - 1.0 / (2.0 * n + 1.0));
+        let sigma_end = midship_coefficient - delta;
+        if !(delta >= 0.0 && sigma_end >= 0.3) {
+            return Err(Error::invalid(Field::SectionArea, block_coefficient));
+        }
+        const BELOW: usize = MAX_OFFSETS - 2;
+        let h = self;
+        *h = Hull::EMPTY;
+        h.n_stations = n_stations as u32;
+        for i in 0..n_stations.min(MAX_STATIONS) {
+            let xi = -1.0 + 2.0 * i as f64 / (n_stations - 1) as f64;
+            let t = libm::pow(libm::fabs(xi), n);
+            let yw = 0.5 * breadth * (1.0 - t).max(0.0);
+            let sigma = midship_coefficient - delta * t;
+            let m = sigma / (1.0 - sigma);
+            h.x[i] = 0.5 * length * xi;
+            // Heights clustered at the keel (u = (j/(BELOW−1))³) where the bilge turns.
+            for j in 0..BELOW {
+                let u = libm::pow(j as f64 / (BELOW - 1) as f64, 3.0);
+                h.z[i][j] = u * draft;
+                h.y[i][j] = yw * (1.0 - libm::pow(1.0 - u, m));
+            }
+            h.z[i][BELOW] = depth;
+            h.y[i][BELOW] = yw;
+            h.n_points[i] = BELOW as u32 + 1;
+        }
+        h.x_ap = -0.5 * length;
+        h.x_fp = 0.5 * length;
+        h.depth = depth;
+        h.validate()
+    }
+
     /// A hull from plain arrays: `x[i]` station positions; station i has `n_points[i]` offset
     /// points stored consecutively in `z` and `y` (station 0's first, then station 1's, …).
     pub fn from_arrays(

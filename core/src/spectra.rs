@@ -194,7 +194,7 @@ impl Spectrum<'_> {
                     / gravity_m_s2
             }
             Spectrum::Tabulated { omega, density } => {
-                4.0 * libm::sqrt(trapezoid(omega, |i| density[i]))
+                4.0 * libm::sqrt(trapezoid(omega, |i| density.get(i).copied().unwrap_or(0.0)))
             }
         }
     }
@@ -224,8 +224,10 @@ fn interpolate(xs: &[f64], ys: &[f64], x: f64) -> f64 {
 
 fn trapezoid(xs: &[f64], f: impl Fn(usize) -> f64) -> f64 {
     let mut sum = 0.0;
-    for i in 1..xs.len() {
-        sum += 0.5 * (xs[i] - xs[i - 1]) * (f(i - 1) + f(i));
+    for (i, w) in xs.windows(2).enumerate() {
+        if let [a, b] = *w {
+            sum += 0.5 * (b - a) * (f(i) + f(i + 1));
+        }
     }
     sum
 }
@@ -264,9 +266,11 @@ pub fn response_moments(
         }
         prev = w;
     }
-    let s =
-        |i: usize| rao_amplitude[i] * rao_amplitude[i] * spectrum.density(omegas[i], gravity_m_s2);
-    let w2 = |i: usize| omegas[i] * omegas[i];
+    let s = |i: usize| match (rao_amplitude.get(i), omegas.get(i)) {
+        (Some(r), Some(&w)) => r * r * spectrum.density(w, gravity_m_s2),
+        _ => 0.0,
+    };
+    let w2 = |i: usize| omegas.get(i).map_or(0.0, |w| w * w);
     Ok(Moments {
         m0: trapezoid(omegas, s),
         m2: trapezoid(omegas, |i| w2(i) * s(i)),
@@ -278,7 +282,11 @@ pub fn response_moments(
 /// grid captures (a diagnostic: a grid that misses the peak under-reports every response).
 pub fn captured_energy(omegas: &[f64], spectrum: &Spectrum, gravity_m_s2: f64) -> Result<f64> {
     spectrum.validate()?;
-    let m0 = trapezoid(omegas, |i| spectrum.density(omegas[i], gravity_m_s2));
+    let m0 = trapezoid(omegas, |i| {
+        omegas
+            .get(i)
+            .map_or(0.0, |&w| spectrum.density(w, gravity_m_s2))
+    });
     let hs = spectrum.significant_height(gravity_m_s2);
     Ok(m0 / (hs * hs / 16.0))
 }

@@ -46,11 +46,13 @@ use crate::loading::Loading;
 use crate::surge::{soding_added_mass, PressureRule};
 
 /// Sectional loads at every station for one frequency and heading, per unit wave amplitude
-/// (N/m and N·m/m), complex amplitudes (e^{iωt}).
+/// (N/m and N·m/m), complex amplitudes (e^{iωt}). `repr(C)`: the C ABI passes arrays of
+/// it in place.
+#[repr(C)]
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct SectionalLoads {
     /// Stations filled.
-    pub n: usize,
+    pub n: u32,
     /// Vertical shear force (upward on the aft part).
     pub vertical_shear: [C64; MAX_STATIONS],
     /// Vertical bending moment (hogging positive).
@@ -245,7 +247,7 @@ pub fn sectional_loads_sweep(
 
     for o in out.iter_mut() {
         *o = SectionalLoads::ZERO;
-        o.n = n;
+        o.n = n as u32;
     }
     // The resultants live in a fixed array per chunk of cases to stay allocation-free.
     const CHUNK: usize = 64;
@@ -261,7 +263,7 @@ pub fn sectional_loads_sweep(
         let mut res = [Resultant::ZERO; CHUNK];
         for i in 0..n {
             let (x, zw, cut) = station(cond, i);
-            let x_hull = xs[i];
+            let x_hull = xs.get(i).copied().unwrap_or(0.0);
             let (w_left, w_right) = half_weights(xs, i);
             let has_section = cut.area > 0.0 && cut.beam > 0.0;
             if has_section {
@@ -272,11 +274,16 @@ pub fn sectional_loads_sweep(
             let z_c = cut.z_centroid - z_r;
             let mut last_omega = None;
             let mut coeffs = crate::section::SectionCoefficients::default();
-            for case in start..end {
+            for (case, r) in (start..end).zip(res.iter_mut()) {
                 let (io, ih) = (case / nh.max(1), case % nh.max(1));
-                let (omega, mu) = (omegas[io], headings[ih]);
-                let (h, resp) = (&hydro[case], &responses[case]);
-                let r = &mut res[case - start];
+                let (Some(&omega), Some(&mu), Some(h), Some(resp)) = (
+                    omegas.get(io),
+                    headings.get(ih),
+                    hydro.get(case),
+                    responses.get(case),
+                ) else {
+                    continue;
+                };
                 let theta = rotation(&resp.motion);
                 let mut per_length = [VEC_ZERO; 3];
                 if has_section {
@@ -330,12 +337,22 @@ pub fn sectional_loads_sweep(
                 let mut at = *r;
                 add_contacts(&mut at, cond, resp, x_hull, &theta);
                 let l = at.at_cut(c, &theta);
-                let o = &mut out[case];
-                o.vertical_shear[i] = l[0];
-                o.vertical_moment[i] = l[1];
-                o.horizontal_shear[i] = l[2];
-                o.horizontal_moment[i] = l[3];
-                o.torsion[i] = l[4];
+                if let Some(o) = out.get_mut(case) {
+                    for (a, v) in [
+                        &mut o.vertical_shear,
+                        &mut o.vertical_moment,
+                        &mut o.horizontal_shear,
+                        &mut o.horizontal_moment,
+                        &mut o.torsion,
+                    ]
+                    .into_iter()
+                    .zip(l)
+                    {
+                        if let Some(a) = a.get_mut(i) {
+                            *a = v;
+                        }
+                    }
+                }
                 for (p, f) in points.iter().zip(per_length.iter()) {
                     r.add(*p, &scale(f, w_right), 0.0, &theta);
                 }
@@ -347,7 +364,7 @@ pub fn sectional_loads_sweep(
     let force_scale = rho_g * waterplane;
     let moment_scale = force_scale * hull.lpp();
     for o in out.iter_mut() {
-        let last = n.saturating_sub(1);
+        let last = n.saturating_sub(1).min(MAX_STATIONS - 1);
         let ends = [
             (o.vertical_shear[last], force_scale),
             (o.vertical_moment[last], moment_scale),
@@ -384,17 +401,15 @@ fn scale(f: &Vec6, w: f64) -> Vec6 {
 
 /// The halves of station i's trapezoidal weight in the intervals aft and forward of it.
 fn half_weights(xs: &[f64], i: usize) -> (f64, f64) {
-    let left = if i > 0 {
-        0.5 * (xs[i] - xs[i - 1])
-    } else {
-        0.0
+    let at = |j: usize| xs.get(j).copied();
+    let half = |a: Option<f64>, b: Option<f64>| match (a, b) {
+        (Some(a), Some(b)) => 0.5 * (b - a),
+        _ => 0.0,
     };
-    let right = if i + 1 < xs.len() {
-        0.5 * (xs[i + 1] - xs[i])
-    } else {
-        0.0
-    };
-    (left, right)
+    (
+        half(i.checked_sub(1).and_then(at), at(i)),
+        half(at(i), at(i + 1)),
+    )
 }
 
 /// What [`station_loads`] needs of one station.

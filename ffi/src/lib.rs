@@ -21,6 +21,7 @@ pub mod status;
 pub mod types;
 pub mod units;
 pub mod version;
+pub mod waves;
 
 pub use section::*;
 pub use soil::*;
@@ -30,6 +31,7 @@ pub use status::*;
 pub use types::*;
 pub use units::*;
 pub use version::*;
+pub use waves::*;
 
 #[cfg(all(feature = "panic-handler", not(panic = "abort")))]
 compile_error!(

@@ -275,7 +275,7 @@ const _: () = {
 };
 
 /// The core view of a C hull, without copying.
-fn core_hull(h: &SsmlpHull) -> &Hull {
+pub(crate) fn core_hull(h: &SsmlpHull) -> &Hull {
     // SAFETY: identical #[repr(C)] layouts (asserted above) of plain u32/f64 fields, every
     // bit pattern valid; the lifetime is the borrow of `h`.
     unsafe { &*(h as *const SsmlpHull).cast::<Hull>() }
@@ -423,7 +423,7 @@ impl From<&Equilibrium> for SsmlpEquilibrium {
     }
 }
 
-fn equilibrium_from(e: &SsmlpEquilibrium, hull: &Hull) -> Equilibrium {
+pub(crate) fn equilibrium_from(e: &SsmlpEquilibrium, hull: &Hull) -> Equilibrium {
     let mut hydro: Hydrostatics = (&e.hydro).into();
     hydro.lpp = hull.lpp();
     Equilibrium {
@@ -522,6 +522,55 @@ pub unsafe extern "C" fn ssmlp_hull_box(
         Ok(()) => SsmlpStatus::Ok,
         // SAFETY: no diagnostics.
         Err(e) => unsafe { fail(e, |_| 1, core::ptr::null_mut()) },
+    }
+}
+
+/// A parametric ship form (the core's `Hull::fill_ship_form`): waterline `B/2 (1 − |ξ|^n)`
+/// with `C_w = n/(n+1)`, sectional area coefficient falling from `midship_coefficient` to
+/// the ends so the block coefficient is `block_coefficient`, wall-sided above `draft_m`;
+/// `n_stations` equally spaced from −L/2 to +L/2. For cases without offsets (the paper's
+/// Series 60 tanker).
+///
+/// # Safety
+/// `out` must be NULL or writable.
+#[no_mangle]
+#[allow(clippy::too_many_arguments)]
+pub unsafe extern "C" fn ssmlp_hull_ship_form(
+    length_m: f64,
+    breadth_m: f64,
+    depth_m: f64,
+    draft_m: f64,
+    block_coefficient: f64,
+    waterplane_coefficient: f64,
+    midship_coefficient: f64,
+    n_stations: u32,
+    out: *mut SsmlpHull,
+) -> SsmlpStatus {
+    if out.is_null() {
+        return SsmlpStatus::NullArgument;
+    }
+    // SAFETY: `out` valid for one SsmlpHull; zero bytes are a valid Hull (u32/f64 fields),
+    // and the layouts are identical (asserted above). Filled in place: no 33 kB temporary.
+    let h = unsafe {
+        core::ptr::write_bytes(out, 0, 1);
+        &mut *out.cast::<Hull>()
+    };
+    match h.fill_ship_form(
+        length_m,
+        breadth_m,
+        depth_m,
+        draft_m,
+        block_coefficient,
+        waterplane_coefficient,
+        midship_coefficient,
+        n_stations as usize,
+    ) {
+        Ok(()) => SsmlpStatus::Ok,
+        Err(e) => {
+            *h = Hull::EMPTY;
+            // SAFETY: no diagnostics.
+            unsafe { fail(e, |_| 1, core::ptr::null_mut()) }
+        }
     }
 }
 

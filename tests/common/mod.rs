@@ -86,6 +86,7 @@ pub fn build_c(name: &str, suffix: &str, extra: &[&str]) -> PathBuf {
         .arg(root().join("include"))
         .arg(&src)
         .arg(staticlib())
+        .arg("-lm")
         .arg("-o")
         .arg(&exe)
         .output()

@@ -751,7 +751,7 @@ impl SectionSolver {
             {
                 let p = &mut self.problems[k];
                 let rw = &rows[k];
-                let cols = p.cols;
+                let cols = p.cols.min(MAX_COLS);
                 let w = nd.w;
                 // Column-packed lower triangle (the layout SpdMatrix factors in place).
                 let mut e = 0;
@@ -759,9 +759,15 @@ impl SectionSolver {
                     let (aj, bj) = (rw.a_psi[j] * w, rw.b_psi[j] * w);
                     for i in j..cols {
                         let (ai, bi) = (rw.a_psi[i], rw.b_psi[i]);
-                        p.g[0][e] += ai * aj;
-                        p.g[1][e] += ai * bj + bi * aj;
-                        p.g[2][e] += bi * bj;
+                        // e < cols(cols+1)/2 ≤ PACKED; `get_mut` states it without a panic path.
+                        let [g0, g1, g2] = &mut p.g;
+                        if let (Some(g0), Some(g1), Some(g2)) =
+                            (g0.get_mut(e), g1.get_mut(e), g2.get_mut(e))
+                        {
+                            *g0 += ai * aj;
+                            *g1 += ai * bj + bi * aj;
+                            *g2 += bi * bj;
+                        }
                         e += 1;
                     }
                 }
@@ -852,7 +858,7 @@ impl SectionSolver {
             .enumerate()
         {
             let p = &self.problems[q];
-            let cols = p.cols;
+            let cols = p.cols.min(MAX_COLS);
             let l = &mut *gram;
             l.n = cols;
             let np = cols * (cols + 1) / 2;
@@ -903,7 +909,7 @@ impl SectionSolver {
 
     fn fill_potentials(&self, k: f64, h: &Solved, a: &Solved, pot: &mut Potentials) {
         // φ = c0 Φ0 + Σ_j (β_j cos + γ_j sin) at the parities of each problem.
-        let n = self.n;
+        let n = self.n.min(MAX_MULTIPOLES);
         let nt = n + 3;
         let (a1, a3, ms) = (self.lewis.a1, self.lewis.a3, self.lewis.m);
         let zero = C64::new(0.0, 0.0);
@@ -1002,6 +1008,7 @@ impl WaveSums {
     fn projections(&self, lewis: &LewisForm, n: usize, k: f64, proj: &mut [Projections; 2]) {
         let c = |t: &[[f64; TRIG]; 2], j: usize| C64::new(t[0][j], t[1][j]);
         let km = k * lewis.m;
+        let n = n.min(MAX_MULTIPOLES);
         for m in 1..=n {
             let (c1, c2, c3) = multipole_factors(Symmetry::Symmetric, m, lewis.a1, lewis.a3);
             proj[0].v[m - 1] = -c(&self.h_se, m)

@@ -1,0 +1,220 @@
+//! The wave pipeline on a grid (issue 5): hydrodynamics once per condition and grid, motions
+//! and contact forces reused across soils, sectional loads, and the bending-moment
+//! statistics against a design value (hydro.md §8–10).
+
+use ssmlp_core::dynamics::Workspace;
+use ssmlp_core::dynamics::{hydrodynamics_sweep, solve_with, Condition, Hydrodynamics, Response};
+use ssmlp_core::loading::Loading;
+use ssmlp_core::spectra::{hs_at_design, response_statistics, Spectrum, Statistic};
+use ssmlp_core::wave_loads::{sectional_loads_sweep, SectionalLoads};
+use ssmlp_core::Result;
+
+/// A frequency × heading grid.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Grid {
+    /// Frequencies, rad/s, increasing.
+    pub omegas: Vec<f64>,
+    /// Headings, rad (direction the waves travel from the bow; 0 following, 180° head).
+    pub headings: Vec<f64>,
+}
+
+impl Grid {
+    /// `n` frequencies from `lo` in steps of `step`, headings in degrees.
+    pub fn new(lo: f64, step: f64, n: usize, headings_deg: &[f64]) -> Grid {
+        Grid {
+            omegas: (0..n).map(|i| lo + step * i as f64).collect(),
+            headings: headings_deg.iter().map(|d| d.to_radians()).collect(),
+        }
+    }
+
+    /// Index of (frequency, heading) in the flat results.
+    pub fn index(&self, i_omega: usize, i_heading: usize) -> usize {
+        i_omega * self.headings.len() + i_heading
+    }
+
+    /// Number of grid points.
+    pub fn len(&self) -> usize {
+        self.omegas.len() * self.headings.len()
+    }
+
+    /// True when the grid is empty.
+    pub fn is_empty(&self) -> bool {
+        self.len() == 0
+    }
+}
+
+/// Hydrodynamics of a condition on a grid (the expensive part, reused across soils).
+pub fn hydrodynamics(cond: &Condition, grid: &Grid) -> Result<Vec<Hydrodynamics>> {
+    let mut ws = Box::new(Workspace::EMPTY);
+    let mut h = vec![Hydrodynamics::ZERO; grid.len()];
+    hydrodynamics_sweep(cond, &grid.omegas, &grid.headings, &mut ws, &mut h)?;
+    Ok(h)
+}
+
+/// Motions and contact forces for `cond` with hydrodynamics `hydro` of the same grid.
+pub fn responses(cond: &Condition, grid: &Grid, hydro: &[Hydrodynamics]) -> Result<Vec<Response>> {
+    let nh = grid.headings.len().max(1);
+    hydro
+        .iter()
+        .enumerate()
+        .map(|(i, h)| solve_with(cond, grid.omegas[i / nh], h))
+        .collect()
+}
+
+/// Sectional loads on the grid, moments about the axis `axis_z_m` above the baseline.
+pub fn loads(
+    cond: &Condition,
+    loading: &Loading,
+    grid: &Grid,
+    hydro: &[Hydrodynamics],
+    resp: &[Response],
+    axis_z_m: f64,
+) -> Result<Vec<SectionalLoads>> {
+    let mut ws = Box::new(Workspace::EMPTY);
+    let mut out = vec![SectionalLoads::ZERO; grid.len()];
+    sectional_loads_sweep(
+        cond,
+        loading,
+        &grid.omegas,
+        &grid.headings,
+        hydro,
+        resp,
+        axis_z_m,
+        &mut ws,
+        &mut out,
+    )?;
+    Ok(out)
+}
+
+/// The vertical bending-moment RAO |M̂| (N·m per m of wave amplitude) at `station` for one
+/// heading, over the grid's frequencies.
+pub fn moment_rao(
+    grid: &Grid,
+    loads: &[SectionalLoads],
+    i_heading: usize,
+    station: usize,
+) -> Vec<f64> {
+    (0..grid.omegas.len())
+        .map(|io| loads[grid.index(io, i_heading)].vertical_moment[station].norm())
+        .collect()
+}
+
+/// Bending moment in one sea state along the ship: at every station the wave statistic and
+/// the total on each side (still water ± wave).
+#[derive(Debug, Clone, PartialEq)]
+pub struct MomentInSea {
+    /// Wave amplitude of the statistic at each station, N·m.
+    pub wave: Vec<f64>,
+    /// Still water + wave (hogging extreme), N·m.
+    pub hog: Vec<f64>,
+    /// Still water − wave (sagging extreme), N·m.
+    pub sag: Vec<f64>,
+    /// Station of the largest |total| and that total (signed), N·m.
+    pub max_station: usize,
+    /// The largest |total|, signed.
+    pub max_total: f64,
+}
+
+/// [`MomentInSea`] for heading `i_heading`, sea `spectrum`, statistic `which` over
+/// `duration_s`, still-water moments `still` (N·m per station).
+#[allow(clippy::too_many_arguments)]
+pub fn moment_in_sea(
+    grid: &Grid,
+    loads: &[SectionalLoads],
+    i_heading: usize,
+    still: &[f64],
+    spectrum: &Spectrum,
+    gravity: f64,
+    duration_s: f64,
+    which: Statistic,
+) -> Result<MomentInSea> {
+    let n = still.len();
+    let mut out = MomentInSea {
+        wave: vec![0.0; n],
+        hog: vec![0.0; n],
+        sag: vec![0.0; n],
+        max_station: 0,
+        max_total: 0.0,
+    };
+    for k in 0..n {
+        let rao = moment_rao(grid, loads, i_heading, k);
+        let s = response_statistics(&grid.omegas, &rao, spectrum, gravity, duration_s)?;
+        let a = s.amplitude(which);
+        out.wave[k] = a;
+        out.hog[k] = still[k] + a;
+        out.sag[k] = still[k] - a;
+        for t in [out.hog[k], out.sag[k]] {
+            if t.abs() > out.max_total.abs() {
+                out.max_total = t;
+                out.max_station = k;
+            }
+        }
+    }
+    Ok(out)
+}
+
+/// The smallest significant wave height at which the total at any station reaches
+/// `design` (N·m, signed: sagging negative), for the sea family of `spectrum` scaled in Hs,
+/// searched up to `hs_max_m`: the station and Hs, or `None`.
+#[allow(clippy::too_many_arguments)]
+pub fn design_crossing(
+    grid: &Grid,
+    loads: &[SectionalLoads],
+    i_heading: usize,
+    still: &[f64],
+    spectrum: &Spectrum,
+    gravity: f64,
+    duration_s: f64,
+    which: Statistic,
+    design: f64,
+    hs_max_m: f64,
+) -> Result<Option<(usize, f64)>> {
+    let mut best: Option<(usize, f64)> = None;
+    for (k, &sw) in still.iter().enumerate() {
+        let rao = moment_rao(grid, loads, i_heading, k);
+        if let Some(hs) = hs_at_design(
+            &grid.omegas,
+            &rao,
+            spectrum,
+            gravity,
+            duration_s,
+            which,
+            sw,
+            design,
+            hs_max_m,
+        )? {
+            if best.is_none_or(|(_, b)| hs < b) {
+                best = Some((k, hs));
+            }
+        }
+    }
+    Ok(best)
+}
+
+/// The frequency of the largest value of `rao` over the grid.
+pub fn peak_frequency(grid: &Grid, rao: &[f64]) -> f64 {
+    grid.omegas[argmax(rao)]
+}
+
+/// Heave amplitude at the centre of gravity over the grid's frequencies for one heading.
+pub fn heave_at_cog(
+    cond: &Condition,
+    grid: &Grid,
+    resp: &[Response],
+    i_heading: usize,
+) -> Vec<f64> {
+    let b = cond.body;
+    (0..grid.omegas.len())
+        .map(|io| {
+            resp[grid.index(io, i_heading)].motion_at(cond, b.cog_x_m, 0.0, b.cog_z_m)[2].norm()
+        })
+        .collect()
+}
+
+/// Index of the largest value.
+pub fn argmax(v: &[f64]) -> usize {
+    v.iter()
+        .enumerate()
+        .fold((0, f64::MIN), |a, (i, &x)| if x > a.1 { (i, x) } else { a })
+        .0
+}

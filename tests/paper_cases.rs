@@ -1,0 +1,246 @@
+//! The paper's two cases end to end (issue 5): the trends the paper reports, asserted, and
+//! where the bending moment crosses the rule design value, recorded (printed; run with
+//! `--nocapture`, or `cargo run --release --example paper_cases` for the full tables).
+//!
+//! Trends (paper pp. 8–10): heave falls with embedment; the resonance moves up from clay to
+//! sand to rock and rock leaves very little heave; the maximum bending moment lies close to
+//! the centre of ground reaction; the grounded moment in irregular seas grows faster than Hs
+//! (one-parameter seas, spec statics.md §5.3).
+
+use ssmlp::paper::{self, Ship};
+use ssmlp::pipeline::{self, Grid};
+use ssmlp_core::rules::rule_bending;
+use ssmlp_core::soil::{Soil, SoilKind};
+use ssmlp_core::spectra::{Spectrum, Statistic, THREE_HOURS_S};
+use ssmlp_core::statics::{still_water_loads, Equilibrium};
+use ssmlp_core::units::{ft_to_m, m_to_ft, nm_to_long_ton_ft};
+
+/// Heave RAO at the centre of gravity on `grid` (one heading) for each (soil, embedment):
+/// its peak, the peak's frequency and its mean over the grid (the heave in a white sea: the
+/// whole curve, not one point of it). Hydrodynamics computed once and reused.
+fn heave_peaks(
+    ship: &Ship,
+    eq: Equilibrium,
+    grid: &Grid,
+    soils: &[(SoilKind, f64)],
+) -> Vec<(f64, f64, f64)> {
+    let g0 = ship.grounded(eq, Soil::preset(SoilKind::Clay), 0.0);
+    let hydro = pipeline::hydrodynamics(&ship.condition(&g0).unwrap(), grid).unwrap();
+    soils
+        .iter()
+        .map(|&(kind, e)| {
+            let g = ship.grounded(eq, Soil::preset(kind), e);
+            let c = ship.condition(&g).unwrap();
+            let r = pipeline::responses(&c, grid, &hydro).unwrap();
+            let heave = pipeline::heave_at_cog(&c, grid, &r, 0);
+            // The resonance: the largest heave above the quasi-static range (ω ≥ 0.5 rad/s),
+            // where the ship follows the long wave about its contact.
+            let skip = grid.omegas.iter().take_while(|&&w| w < 0.5).count();
+            let k = skip + pipeline::argmax(&heave[skip..]);
+            let mean = heave.iter().sum::<f64>() / heave.len() as f64;
+            (heave[k], grid.omegas[k], mean)
+        })
+        .collect()
+}
+
+#[test]
+fn barge_heave_falls_with_embedment_and_its_resonance_rises_with_soil_stiffness() {
+    // Figures 6 and 7 (beam seas), Table 2 row 3 (247 LT). Grid to 6 rad/s so soft rock's
+    // resonance (≈ 4.5 rad/s) is inside it; hard rock's lies beyond.
+    let barge = paper::barge().unwrap();
+    let eq = paper::barge_equilibrium(&barge, 3).unwrap();
+    let grid = Grid::new(0.1, 0.05, 119, &[90.0]);
+    let clay: Vec<_> = [0.0, 1.0, 2.0, 4.0, 6.0]
+        .iter()
+        .map(|&e| (SoilKind::Clay, ft_to_m(e)))
+        .collect();
+    let by_embedment = heave_peaks(&barge, eq, &grid, &clay);
+    eprintln!("barge beam-seas heave (peak, at, mean) by embedment 0–6 ft: {by_embedment:?}");
+    for w in by_embedment.windows(2) {
+        // The curve comes down and its resonance moves up as the embedded patch stiffens.
+        assert!(
+            w[1].2 < w[0].2,
+            "heave must fall with embedment: {by_embedment:?}"
+        );
+        assert!(
+            w[1].1 >= w[0].1,
+            "resonance must not fall: {by_embedment:?}"
+        );
+    }
+    let kinds = [
+        SoilKind::Clay,
+        SoilKind::Sand,
+        SoilKind::SoftRock,
+        SoilKind::HardRock,
+    ];
+    let soils: Vec<_> = kinds.iter().map(|&k| (k, ft_to_m(1.0))).collect();
+    let p = heave_peaks(&barge, eq, &grid, &soils);
+    eprintln!("barge beam-seas heave peaks (clay, sand, soft rock, hard rock): {p:?}");
+    assert!(
+        p[0].1 < p[1].1 && p[1].1 < p[2].1,
+        "resonance must rise: {p:?}"
+    );
+    // Hard rock's resonance lies beyond 6 rad/s: no peak above soft rock's inside the grid.
+    assert!(p[3].1 < 1.0 || p[3].1 > p[2].1, "{p:?}");
+    // "Very little heave motion for soft and hard rock".
+    assert!(p[2].0 < 0.2 * p[0].0 && p[3].0 < 0.2 * p[0].0, "{p:?}");
+}
+
+#[test]
+fn barge_bending_in_stern_seas_grows_near_the_ground_reaction() {
+    // Figures 9–11: clay, 1 ft embedment, stern seas (0°: waves travelling forward), the
+    // one-parameter Bretschneider sea the figure's growth points to (statics.md §5.3) and the
+    // most probable maximum in 3 h.
+    let barge = paper::barge().unwrap();
+    let eq = paper::barge_equilibrium(&barge, 3).unwrap();
+    let g = barge.grounded(eq, Soil::preset(SoilKind::Clay), ft_to_m(1.0));
+    let cond = barge.condition(&g).unwrap();
+    let grid = Grid::new(0.1, 0.05, 79, &[0.0]);
+    let hydro = pipeline::hydrodynamics(&cond, &grid).unwrap();
+    let resp = pipeline::responses(&cond, &grid, &hydro).unwrap();
+    let (l, _, _, t) = paper::barge_dimensions();
+    let loads = pipeline::loads(&cond, &barge.loading, &grid, &hydro, &resp, t).unwrap();
+    // The loads close (hydro.md §8): the loading is the rigid body.
+    for x in &loads {
+        assert!(x.worst_closure() < 1e-9, "{:?}", x.closure);
+    }
+    let sw = still_water_loads(&barge.hull, &barge.loading, &barge.env, &eq).unwrap();
+    let still = &sw.moment[..sw.n];
+    let gr = barge.env.gravity_m_s2;
+    let mut previous = (0.0, 0.0);
+    for hs_ft in 1..=7 {
+        let s = Spectrum::OneParameter {
+            hs_m: ft_to_m(hs_ft as f64),
+        };
+        let m = pipeline::moment_in_sea(
+            &grid,
+            &loads,
+            0,
+            still,
+            &s,
+            gr,
+            THREE_HOURS_S,
+            Statistic::MostProbableMaximum,
+        )
+        .unwrap();
+        let kw = pipeline::argmax(&m.wave);
+        let wave = m.wave[kw];
+        eprintln!(
+            "barge Hs {hs_ft} ft: total {:.0} LT·ft, largest wave MPM {:.0} LT·ft at {:.1} ft",
+            nm_to_long_ton_ft(m.max_total),
+            nm_to_long_ton_ft(wave),
+            m_to_ft(barge.hull.x[kw])
+        );
+        // Sagging (bow aground), growing with Hs, the wave part faster than Hs.
+        assert!(m.max_total < previous.0, "Hs {hs_ft}");
+        if hs_ft > 1 {
+            assert!(
+                wave / previous.1 > hs_ft as f64 / (hs_ft - 1) as f64,
+                "Hs {hs_ft}"
+            );
+        }
+        // The largest wave moment lies near the centre of ground reaction (within 0.15 L,
+        // forward of the midships still-water maximum).
+        if hs_ft >= 4 {
+            assert!(
+                (barge.hull.x[kw] - eq.reaction_x).abs() < 0.15 * l,
+                "Hs {hs_ft}"
+            );
+        }
+        previous = (m.max_total, wave);
+    }
+    let rule = rule_bending(l, ft_to_m(59.06), 1.0).unwrap();
+    let crossing = pipeline::design_crossing(
+        &grid,
+        &loads,
+        0,
+        still,
+        &Spectrum::OneParameter { hs_m: 1.0 },
+        gr,
+        THREE_HOURS_S,
+        Statistic::MostProbableMaximum,
+        rule.wave_sag,
+        20.0,
+    )
+    .unwrap();
+    // Recorded, not asserted (issue 5): the paper finds the design value crossed at 4–5 ft.
+    let (k, hs) = crossing.expect("crossed below 20 m");
+    eprintln!(
+        "RECORD barge design {:.0} LT·ft crossed at Hs = {:.2} ft (x = {:.1} ft); paper: 4–5 ft",
+        nm_to_long_ton_ft(rule.wave_sag),
+        m_to_ft(hs),
+        m_to_ft(barge.hull.x[k])
+    );
+}
+
+#[test]
+fn tanker_heave_falls_with_embedment_and_bending_crosses_the_design_value() {
+    // Figure 12 and Table 3: clay, 0–3 m embedment, 180° and 90°.
+    let tanker = paper::tanker().unwrap();
+    let eq = paper::tanker_equilibrium(&tanker, 1.0).unwrap();
+    // The reaction of a 1 m rise: the paper's 11449 kN within 3 % (our waterplane is 3.5 %
+    // larger, paper.rs; the pinned trim keeps the reaction linear in the rise).
+    assert!(
+        (eq.reaction / 11449e3 - 1.0).abs() < 0.03,
+        "{}",
+        eq.reaction
+    );
+    let grid = Grid::new(0.1, 0.05, 60, &[90.0]);
+    let clay: Vec<_> = [0.0, 1.0, 2.0, 3.0]
+        .iter()
+        .map(|&e| (SoilKind::Clay, e))
+        .collect();
+    let p = heave_peaks(&tanker, eq, &grid, &clay);
+    eprintln!("tanker beam-seas heave (peak, at, mean) by embedment 0–3 m: {p:?}");
+    for w in p.windows(2) {
+        assert!(w[1].2 < w[0].2, "{p:?}");
+    }
+    let g = tanker.grounded(eq, Soil::preset(SoilKind::Clay), 1.0);
+    let cond = tanker.condition(&g).unwrap();
+    let grid = Grid::new(0.1, 0.05, 60, &[180.0, 90.0]);
+    let hydro = pipeline::hydrodynamics(&cond, &grid).unwrap();
+    let resp = pipeline::responses(&cond, &grid, &hydro).unwrap();
+    let loads = pipeline::loads(&cond, &tanker.loading, &grid, &hydro, &resp, 10.36).unwrap();
+    for x in &loads {
+        assert!(x.worst_closure() < 1e-9, "{:?}", x.closure);
+    }
+    let sw = still_water_loads(&tanker.hull, &tanker.loading, &tanker.env, &eq).unwrap();
+    let still = &sw.moment[..sw.n];
+    let (l, b, _, _) = paper::TANKER_DIMENSIONS;
+    let rule = rule_bending(l, b, 0.83).unwrap();
+    let design = rule.wave_sag + rule.still_water_sag;
+    let gr = tanker.env.gravity_m_s2;
+    let s = Spectrum::OneParameter { hs_m: 4.0 };
+    let m = pipeline::moment_in_sea(
+        &grid,
+        &loads,
+        0,
+        still,
+        &s,
+        gr,
+        THREE_HOURS_S,
+        Statistic::MostProbableMaximum,
+    )
+    .unwrap();
+    let kw = pipeline::argmax(&m.wave);
+    assert!((tanker.hull.x[kw] - eq.reaction_x).abs() < 0.15 * l);
+    let crossing = pipeline::design_crossing(
+        &grid,
+        &loads,
+        0,
+        still,
+        &s,
+        gr,
+        THREE_HOURS_S,
+        Statistic::MostProbableMaximum,
+        design,
+        30.0,
+    )
+    .unwrap();
+    let (k, hs) = crossing.expect("crossed below 30 m");
+    eprintln!(
+        "RECORD tanker design {:.0} MN·m crossed at Hs = {hs:.2} m (x = {:.1} m); paper: 3–4 m",
+        design / 1e6,
+        tanker.hull.x[k]
+    );
+}
