@@ -3,7 +3,15 @@
  * displacement at 8.98 ft level, spread uniformly) grounded at the bow on a 10 ft shelf. For
  * each of the paper's Table 2 draft pairs: the ground reaction (lost buoyancy) and its centre,
  * then the still-water bending moment at midships and its maximum.
+ *
+ * Then the barge in waves (paper Figures 5 and 11): Table 2 row 3 on the shelf penetrated
+ * 1 ft into clay, stern seas (waves from astern, travelling forward: heading 0 here, the
+ * paper's 180 deg R). The heave RAO table (at the centre of gravity and at R), and the
+ * vertical bending moment in irregular seas versus Hs: the one-parameter Bretschneider sea,
+ * the most probable maximum in 3 h, still water + wave on the sagging side, the largest
+ * along the ship; and the Hs at which it reaches the rule design value.
  */
+#include <math.h>
 #include <stdio.h>
 #include "ssmlp.h"
 
@@ -13,6 +21,102 @@
 
 static SsmlpHull hull;       /* about 33 kB: static, not on the stack */
 static SsmlpLoading loading;
+
+#define N_OMEGA 79
+static SsmlpWaveWorkspace ws; /* about 400 kB, initialised once */
+static SsmlpHydrodynamics hydro[N_OMEGA];
+static SsmlpResponse resp[N_OMEGA];
+static SsmlpSectionalLoads loads[N_OMEGA];
+
+/* The barge in waves; returns 0 on success. */
+static int waves(const SsmlpEnvironment *env, SsmlpGrounding g) {
+    static const double paper[7] = {-2514, -4514, -8384, -16722, -28520, -41141, -54031};
+    SsmlpEquilibrium eq;
+    SsmlpCondition cond;
+    SsmlpSoil clay;
+    SsmlpDiagnostics diag;
+    SsmlpRuleBending rule;
+    double omegas[N_OMEGA], heading = 0.0, still[SSMLP_MAX_STATIONS], shear[SSMLP_MAX_STATIONS];
+    double rao[N_OMEGA];
+    size_t n = 0, i, k, ns = 0;
+    int hs_ft;
+    int32_t st;
+
+    for (i = 0; i < N_OMEGA; i++) omegas[i] = 0.1 + 0.05 * (double)i;
+    g.scenario = SSMLP_GROUNDING_PENETRABLE;
+    g.embedment_m = 1.0 * FT;
+    g.draft_fwd_m = 5.70 * FT;
+    g.draft_aft_m = 10.60 * FT;
+    st = ssmlp_ground_equilibrium(&hull, &loading, env, &g, &eq, &diag);
+    if (st != SSMLP_STATUS_OK) { fprintf(stderr, "equilibrium: %s\n", ssmlp_status_str(st)); return 1; }
+    ssmlp_soil_preset(SSMLP_SOIL_CLAY, &clay);
+    st = ssmlp_condition_grounded(&hull, &loading, env, &eq, &clay, &cond, &diag);
+    if (st != SSMLP_STATUS_OK) { fprintf(stderr, "condition: %s\n", ssmlp_status_str(st)); return 1; }
+    st = ssmlp_wave_workspace_init(SSMLP_ABI_VERSION_MAJOR, sizeof ws, &ws);
+    if (st != SSMLP_STATUS_OK) { fprintf(stderr, "workspace: %s\n", ssmlp_status_str(st)); return 1; }
+    st = ssmlp_wave_hydrodynamics(&hull, &cond, omegas, N_OMEGA, &heading, 1, &ws, hydro, N_OMEGA, &n,
+                                  &diag);
+    if (st != SSMLP_STATUS_OK) { fprintf(stderr, "hydrodynamics: %s\n", ssmlp_status_str(st)); return 1; }
+    st = ssmlp_wave_responses(&hull, &cond, omegas, N_OMEGA, 1, hydro, resp, N_OMEGA, &n, &diag);
+    if (st != SSMLP_STATUS_OK) { fprintf(stderr, "responses: %s\n", ssmlp_status_str(st)); return 1; }
+    for (i = 0; i < N_OMEGA; i++) {
+        SsmlpComplex gm[6];
+        ssmlp_wave_motion_at(&hull, &cond, &resp[i], cond.body.cog_x_m, 0.0, cond.body.cog_z_m, gm);
+        printf("heave omega=%.2f rao_cog=%.6e rao_r=%.6e contact_force_kn_per_m=%.6e\n", omegas[i],
+               hypot(gm[2].re, gm[2].im), hypot(resp[i].motion[2].re, resp[i].motion[2].im),
+               hypot(resp[i].contact_force[0][2].re, resp[i].contact_force[0][2].im) / 1e3);
+    }
+    /* Moments about the axis on the free-floating waterline (8.98 ft above the keel). */
+    st = ssmlp_wave_loads(&hull, &loading, &cond, omegas, N_OMEGA, &heading, 1, hydro, resp, 8.98 * FT,
+                          &ws, loads, N_OMEGA, &n, &diag);
+    if (st != SSMLP_STATUS_OK) { fprintf(stderr, "wave loads: %s\n", ssmlp_status_str(st)); return 1; }
+    st = ssmlp_still_water_loads(&hull, &loading, env, &eq, shear, still, SSMLP_MAX_STATIONS, &ns, NULL);
+    if (st != SSMLP_STATUS_OK) { fprintf(stderr, "still water: %s\n", ssmlp_status_str(st)); return 1; }
+    {
+        double worst = 0.0;
+        for (i = 0; i < N_OMEGA; i++)
+            for (k = 0; k < 5; k++)
+                if (loads[i].closure[k] > worst) worst = loads[i].closure[k];
+        printf("loads closure_worst=%.1e\n", worst);
+    }
+    ssmlp_rule_bending(177.15 * FT, 59.06 * FT, 1.0, &rule);
+    for (hs_ft = 1; hs_ft <= 7; hs_ft++) {
+        SsmlpSpectrum sea = {SSMLP_SPECTRUM_ONE_PARAMETER, 0, 0.0, 0.0, 0.0, 0.0};
+        double best = 0.0, at = 0.0;
+        sea.hs_m = hs_ft * FT;
+        for (k = 0; k < ns; k++) {
+            SsmlpStatistics s;
+            double total;
+            for (i = 0; i < N_OMEGA; i++)
+                rao[i] = hypot(loads[i].vertical_moment[k].re, loads[i].vertical_moment[k].im);
+            st = ssmlp_response_statistics(omegas, rao, N_OMEGA, &sea, NULL, NULL, 0, env->gravity_m_s2,
+                                           3.0 * 3600.0, &s, &diag);
+            if (st != SSMLP_STATUS_OK) { fprintf(stderr, "statistics: %s\n", ssmlp_status_str(st)); return 1; }
+            total = still[k] - s.most_probable_maximum; /* sagging side */
+            if (fabs(total) > fabs(best)) { best = total; at = hull.x_m[k]; }
+        }
+        printf("bm_hs hs_ft=%d max_bm_lt_ft=%.1f at_ft=%.2f paper_lt_ft=%.0f\n", hs_ft, best / LTFT, at / FT,
+               paper[hs_ft - 1]);
+    }
+    {
+        SsmlpSpectrum sea = {SSMLP_SPECTRUM_ONE_PARAMETER, 0, 1.0, 0.0, 0.0, 0.0};
+        double best = 1e9, at = 0.0;
+        for (k = 0; k < ns; k++) {
+            double hs = 0.0;
+            uint32_t found = 0;
+            for (i = 0; i < N_OMEGA; i++)
+                rao[i] = hypot(loads[i].vertical_moment[k].re, loads[i].vertical_moment[k].im);
+            st = ssmlp_hs_at_design(omegas, rao, N_OMEGA, &sea, env->gravity_m_s2, 3.0 * 3600.0,
+                                    SSMLP_STATISTIC_MOST_PROBABLE_MAX, still[k], rule.wave_sag_nm, 20.0, &hs,
+                                    &found, &diag);
+            if (st != SSMLP_STATUS_OK) { fprintf(stderr, "crossing: %s\n", ssmlp_status_str(st)); return 1; }
+            if (found && hs < best) { best = hs; at = hull.x_m[k]; }
+        }
+        printf("design design_lt_ft=%.0f crossing_hs_ft=%.2f at_ft=%.2f paper_hs_ft=4-5\n",
+               rule.wave_sag_nm / LTFT, best / FT, at / FT);
+    }
+    return 0;
+}
 
 int main(void) {
     SsmlpEnvironment env;
@@ -31,7 +135,9 @@ int main(void) {
     st = ssmlp_hull_box(177.15 * FT, 59.06 * FT, 13.153 * FT, 41, &hull);
     if (st != SSMLP_STATUS_OK) { fprintf(stderr, "hull: %s\n", ssmlp_status_str(st)); return 1; }
     gyr[0] = 0.35 * 59.06 * FT;
-    gyr[1] = 0.25 * 177.15 * FT;
+    /* Pitch and yaw radii of the uniform mass itself (L / sqrt 12), so that the rigid body and
+     * the sectional loads in waves agree (their closure). */
+    gyr[1] = 177.15 * FT / sqrt(12.0);
     gyr[2] = gyr[1];
     st = ssmlp_loading_displacement(&hull, &env, 8.98 * FT, 8.98 * FT, 1, 6.58 * FT, gyr, &loading);
     if (st != SSMLP_STATUS_OK) { fprintf(stderr, "loading: %s\n", ssmlp_status_str(st)); return 1; }
@@ -72,5 +178,5 @@ int main(void) {
         printf("rule status=%d wave_sag_lt_ft=%.1f wave_hog_lt_ft=%.1f length_out_of_range=%d\n", (int)st,
                rb.wave_sag_lt_ft, rb.wave_hog_lt_ft, (rb.flags & SSMLP_RULE_FLAG_LENGTH_OUT_OF_RANGE) != 0);
     }
-    return 0;
+    return waves(&env, g);
 }

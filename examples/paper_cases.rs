@@ -126,7 +126,7 @@ fn main() -> Result<(), ssmlp_core::Error> {
     }
 
     let tanker = paper::tanker()?;
-    let grid_t = Grid::new(0.1, 0.02, 146, &[180.0, 90.0]);
+    let grid_t = Grid::new(0.1, 0.02, 146, &[0.0, 90.0]);
     for rise in [1.0, 2.0] {
         let eq = paper::tanker_equilibrium(&tanker, rise)?;
         println!(
@@ -150,7 +150,7 @@ fn main() -> Result<(), ssmlp_core::Error> {
     let rule = rule_bending(l, b, 0.83)?;
     let design = rule.wave_sag + rule.still_water_sag;
     println!(
-        "tanker 180°, clay, 1 m: BM (MN·m), one-parameter, 3 h MPM; design {:.0}",
+        "tanker following seas (paper 180°R = 0° here), clay, 1 m: BM (MN·m), one-parameter, 3 h MPM; design {:.0}",
         design / 1e6
     );
     for hs in 1..=5 {

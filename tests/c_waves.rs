@@ -84,3 +84,163 @@ fn barge_free_floating_example_matches_the_core_and_the_limits() {
     // Short waves (λ = 3.9 m at 4 rad/s against an 18 m beam): heave well under 5 %.
     assert!(at(4.0, 90.0, "heave") < 0.05 && at(4.0, 180.0, "heave") < 0.05);
 }
+
+/// `c-examples/barge_aground.c`, its wave part: the grounded barge (Table 2 row 3, clay,
+/// 1 ft) in stern seas. Its heave RAO and bending moment versus Hs equal the host
+/// pipeline's on the same case (the same code behind the C ABI: 1e-6 at the printed
+/// digits), the loads close, and R (above the contact) moves far less than G.
+#[test]
+fn barge_aground_example_waves_match_the_pipeline() {
+    use ssmlp::paper;
+    use ssmlp::pipeline::{self, Grid};
+    use ssmlp_core::soil::{Soil, SoilKind};
+    use ssmlp_core::spectra::{Spectrum, Statistic, THREE_HOURS_S};
+    use ssmlp_core::statics::still_water_loads;
+    use ssmlp_core::units::{m_to_ft, nm_to_long_ton_ft};
+
+    let out = run_c_example_checked("barge_aground.c");
+    let lines: Vec<_> = out.lines().map(fields).collect();
+    let barge = paper::barge().unwrap();
+    let eq = paper::barge_equilibrium(&barge, 3).unwrap();
+    let g = barge.grounded(eq, Soil::preset(SoilKind::Clay), ft_to_m(1.0));
+    let cond = barge.condition(&g).unwrap();
+    let grid = Grid::new(0.1, 0.05, 79, &[0.0]);
+    let hydro = pipeline::hydrodynamics(&cond, &grid).unwrap();
+    let resp = pipeline::responses(&cond, &grid, &hydro).unwrap();
+    let heave = pipeline::heave_at_cog(&cond, &grid, &resp, 0);
+    let heave_lines: Vec<_> = lines.iter().filter(|m| m.contains_key("heave")).collect();
+    assert_eq!(heave_lines.len(), 79);
+    for (i, m) in heave_lines.iter().enumerate() {
+        let got = num(m, "rao_cog");
+        assert!(
+            (got - heave[i]).abs() <= 1e-6 * heave[i],
+            "{i}: {got} vs {}",
+            heave[i]
+        );
+        assert!(num(m, "rao_r") < num(m, "rao_cog"), "{m:?}");
+    }
+    let closure = lines
+        .iter()
+        .find(|m| m.contains_key("closure_worst"))
+        .unwrap();
+    assert!(num(closure, "closure_worst") < 1e-9);
+    let loads = pipeline::loads(
+        &cond,
+        &barge.loading,
+        &grid,
+        &hydro,
+        &resp,
+        paper::barge_dimensions().3,
+    )
+    .unwrap();
+    let sw = still_water_loads(&barge.hull, &barge.loading, &barge.env, &eq).unwrap();
+    let still = &sw.moment[..sw.n];
+    for m in lines.iter().filter(|m| m.contains_key("bm_hs")) {
+        let hs_ft = num(m, "hs_ft");
+        let s = Spectrum::OneParameter {
+            hs_m: ft_to_m(hs_ft),
+        };
+        let want = pipeline::moment_in_sea(
+            &grid,
+            &loads,
+            0,
+            still,
+            &s,
+            barge.env.gravity_m_s2,
+            THREE_HOURS_S,
+            Statistic::MostProbableMaximum,
+        )
+        .unwrap();
+        let got = num(m, "max_bm_lt_ft");
+        let w = nm_to_long_ton_ft(want.max_total);
+        assert!(
+            (got - w).abs() <= 1e-6 * w.abs() + 0.06,
+            "Hs {hs_ft}: {got} vs {w}"
+        );
+        assert!((num(m, "at_ft") - m_to_ft(barge.hull.x[want.max_station])).abs() < 0.01);
+    }
+    let d = lines.iter().find(|m| m.contains_key("design")).unwrap();
+    let (_, hs) = pipeline::design_crossing(
+        &grid,
+        &loads,
+        0,
+        still,
+        &Spectrum::OneParameter { hs_m: 1.0 },
+        barge.env.gravity_m_s2,
+        THREE_HOURS_S,
+        Statistic::MostProbableMaximum,
+        ssmlp_core::rules::rule_bending(ft_to_m(177.15), ft_to_m(59.06), 1.0)
+            .unwrap()
+            .wave_sag,
+        20.0,
+    )
+    .unwrap()
+    .unwrap();
+    assert!((num(d, "crossing_hs_ft") - m_to_ft(hs)).abs() < 0.006);
+}
+
+/// `c-examples/tanker_aground.c`: the tanker of Figure 12 through the C ABI equals the host
+/// pipeline on the same case (paper.rs: the same parametric hull and loading), the 1 m
+/// reaction is the paper's within 3 %, 2 m gives twice 1 m (pinned trim is linear), and the
+/// beam-seas heave falls with embedment.
+#[test]
+fn tanker_aground_example_matches_the_pipeline() {
+    use ssmlp::paper;
+    use ssmlp::pipeline::{self, Grid};
+    use ssmlp_core::soil::{Soil, SoilKind};
+    use ssmlp_core::spectra::{Spectrum, Statistic, THREE_HOURS_S};
+    use ssmlp_core::statics::still_water_loads;
+
+    let out = run_c_example_checked("tanker_aground.c");
+    let lines: Vec<_> = out.lines().map(fields).collect();
+    let tanker = paper::tanker().unwrap();
+    let r = |rise: &str| {
+        let m = lines
+            .iter()
+            .find(|m| m.contains_key("reaction") && m["rise_m"] == rise)
+            .unwrap();
+        num(m, "reaction_kn")
+    };
+    let eq = paper::tanker_equilibrium(&tanker, 1.0).unwrap();
+    assert!((r("1") - eq.reaction / 1e3).abs() < 0.06);
+    assert!((r("1") / 11449.0 - 1.0).abs() < 0.03);
+    assert!((r("2") / (2.0 * r("1")) - 1.0).abs() < 1e-3);
+    let heave: Vec<_> = lines.iter().filter(|m| m.contains_key("heave")).collect();
+    assert_eq!(heave.len(), 4);
+    // Printed from 3 m down to 0 m: the mean rises as the embedment falls.
+    for w in heave.windows(2) {
+        assert!(num(w[1], "mean") > num(w[0], "mean"), "{w:?}");
+    }
+    let g = tanker.grounded(eq, Soil::preset(SoilKind::Clay), 1.0);
+    let cond = tanker.condition(&g).unwrap();
+    let grid = Grid::new(0.1, 0.05, 60, &[0.0, 90.0]);
+    let hydro = pipeline::hydrodynamics(&cond, &grid).unwrap();
+    let resp = pipeline::responses(&cond, &grid, &hydro).unwrap();
+    let loads = pipeline::loads(&cond, &tanker.loading, &grid, &hydro, &resp, 10.36).unwrap();
+    let sw = still_water_loads(&tanker.hull, &tanker.loading, &tanker.env, &eq).unwrap();
+    let still = &sw.moment[..sw.n];
+    for m in lines.iter().filter(|m| m.contains_key("bm_hs")) {
+        let hs = num(m, "hs_m");
+        let want = pipeline::moment_in_sea(
+            &grid,
+            &loads,
+            0,
+            still,
+            &Spectrum::OneParameter { hs_m: hs },
+            tanker.env.gravity_m_s2,
+            THREE_HOURS_S,
+            Statistic::MostProbableMaximum,
+        )
+        .unwrap();
+        let got = num(m, "max_bm_mnm");
+        assert!(
+            (got - want.max_total / 1e6).abs() < 6e-3,
+            "Hs {hs}: {got} vs {}",
+            want.max_total / 1e6
+        );
+    }
+    let d = lines.iter().find(|m| m.contains_key("design")).unwrap();
+    assert!((num(d, "design_mnm") / -2733.25 - 1.0).abs() < 2e-3);
+    let crossing = num(d, "crossing_hs_m");
+    assert!(crossing > 0.0 && crossing < 30.0);
+}

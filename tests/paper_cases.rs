@@ -175,7 +175,8 @@ fn barge_bending_in_stern_seas_grows_near_the_ground_reaction() {
 
 #[test]
 fn tanker_heave_falls_with_embedment_and_bending_crosses_the_design_value() {
-    // Figure 12 and Table 3: clay, 0–3 m embedment, 180° and 90°.
+    // Figure 12 and Table 3: clay, 0–3 m embedment, the paper's 180°R (waves from astern:
+    // 0° here, the direction they travel) and 090°R.
     let tanker = paper::tanker().unwrap();
     let eq = paper::tanker_equilibrium(&tanker, 1.0).unwrap();
     // The reaction of a 1 m rise: the paper's 11449 kN within 3 % (our waterplane is 3.5 %
@@ -197,7 +198,7 @@ fn tanker_heave_falls_with_embedment_and_bending_crosses_the_design_value() {
     }
     let g = tanker.grounded(eq, Soil::preset(SoilKind::Clay), 1.0);
     let cond = tanker.condition(&g).unwrap();
-    let grid = Grid::new(0.1, 0.05, 60, &[180.0, 90.0]);
+    let grid = Grid::new(0.1, 0.05, 60, &[0.0, 90.0]);
     let hydro = pipeline::hydrodynamics(&cond, &grid).unwrap();
     let resp = pipeline::responses(&cond, &grid, &hydro).unwrap();
     let loads = pipeline::loads(&cond, &tanker.loading, &grid, &hydro, &resp, 10.36).unwrap();
