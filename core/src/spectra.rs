@@ -162,6 +162,23 @@ impl Spectrum<'_> {
         }
     }
 
+    /// [`Spectrum::density`], refusing a result that is not finite (a height or wind speed so
+    /// large that the density overflows) with the field that caused it.
+    pub fn checked_density(&self, omega_rad_s: f64, gravity_m_s2: f64) -> Result<f64> {
+        self.validate()?;
+        let d = self.density(omega_rad_s, gravity_m_s2);
+        if d.is_finite() {
+            return Ok(d);
+        }
+        Err(match *self {
+            Spectrum::PiersonMoskowitz { wind_speed_m_s } => {
+                Error::invalid(Field::WindSpeed, wind_speed_m_s)
+            }
+            Spectrum::Tabulated { .. } => Error::invalid(Field::SpectrumTable, d),
+            _ => Error::invalid(Field::WaveHeight, self.significant_height(gravity_m_s2)),
+        })
+    }
+
     /// The same family at significant height `hs_m`: the periods and γ kept (the one-
     /// parameter spectrum and Pierson–Moskowitz change period with Hs, as they must). A
     /// borrowed table cannot be rescaled here: scale its densities by (Hs/Hs_table)².

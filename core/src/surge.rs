@@ -24,7 +24,10 @@ pub fn soding_added_mass(water_density_kg_m3: f64, volume_m3: f64, length_m: f64
     positive(Field::WaterDensity, water_density_kg_m3)?;
     positive(Field::Volume, volume_m3)?;
     positive(Field::Length, length_m)?;
-    Ok(2.7 * water_density_kg_m3 * libm::pow(volume_m3, 5.0 / 3.0) / (length_m * length_m))
+    let a11 = 2.7 * water_density_kg_m3 * libm::pow(volume_m3, 5.0 / 3.0) / (length_m * length_m);
+    // Sizes whose product overflows (or underflows to a zero divisor) are refused, not
+    // passed on as inf.
+    crate::error::finite(Field::Volume, a11).map_err(|_| Error::invalid(Field::Volume, volume_m3))
 }
 
 /// Nodes of the contour quadrature of the section pressure integral.
@@ -207,7 +210,10 @@ fn force_over(
         prev = Some((x, f));
     }
     let rho_g = env.water_density_kg_m3 * env.gravity_m_s2;
-    Ok(C64::new(0.0, kc * rho_g) * total)
+    let f = C64::new(0.0, kc * rho_g) * total;
+    // Sections or stations so large that the integral overflows are refused, not passed on.
+    crate::error::all_finite([f.re, f.im], Field::SectionBeam, f.norm())?;
+    Ok(f)
 }
 
 /// Stations with their Lewis forms fitted once, for the many surge integrals of a frequency
@@ -376,7 +382,8 @@ fn haskind_sum(
     }
     let integral = sum * 2.0 * PI / HEADINGS as f64;
     let (rho, g) = (env.water_density_kg_m3, env.gravity_m_s2);
-    Ok(omega_rad_s * omega_rad_s * omega_rad_s / (4.0 * PI * rho * g * g * g) * integral)
+    let b11 = omega_rad_s * omega_rad_s * omega_rad_s / (4.0 * PI * rho * g * g * g) * integral;
+    crate::error::finite(Field::SectionBeam, b11)
 }
 
 #[cfg(test)]

@@ -1274,6 +1274,10 @@ pub unsafe extern "C" fn ssmlp_hull_section(
         return SsmlpStatus::InvalidDraftValue;
     }
     let c = hull.section(station as usize, waterline_m);
+    if !(c.beam.is_finite() && c.draft.is_finite() && c.area.is_finite()) {
+        // A waterline so far from the hull that the area overflows.
+        return SsmlpStatus::InvalidDraftValue;
+    }
     // SAFETY: non-NULL, writable.
     unsafe {
         out.write(crate::section::SsmlpSectionShape {

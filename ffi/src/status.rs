@@ -489,6 +489,32 @@ pub(crate) unsafe fn null_arg(arg: u32, diag: *mut SsmlpDiagnostics) -> SsmlpSta
     SsmlpStatus::NullArgument
 }
 
+/// A status that names an argument (buffer too small: its capacity; workspace not
+/// initialised) with a value, into the optional diagnostics.
+///
+/// # Safety
+/// `diag` must be NULL or valid for one write.
+pub(crate) unsafe fn refuse(
+    status: SsmlpStatus,
+    arg: u32,
+    value: f64,
+    diag: *mut SsmlpDiagnostics,
+) -> SsmlpStatus {
+    // SAFETY: forwarded contract.
+    unsafe {
+        ptr::write_opt(
+            diag,
+            SsmlpDiagnostics {
+                status: status as i32,
+                arg_index: arg,
+                index: 0,
+                value,
+            },
+        )
+    };
+    status
+}
+
 /// Success: clear the optional diagnostics.
 ///
 /// # Safety

@@ -11,7 +11,7 @@ use crate::ptr;
 use crate::section::SsmlpEnvironment;
 use crate::soil::SsmlpSoil;
 use crate::statics::{core_hull, equilibrium_from, SsmlpEquilibrium, SsmlpHull, SsmlpLoading};
-use crate::status::{fail, null_arg, succeed, SsmlpStatus};
+use crate::status::{fail, null_arg, refuse, succeed, SsmlpStatus};
 use crate::types::{SsmlpComplex, SsmlpDiagnostics};
 use crate::version::SSMLP_ABI_VERSION_MAJOR;
 use ssmlp_core::conventions::Vec3;
@@ -455,22 +455,23 @@ pub unsafe extern "C" fn ssmlp_wave_workspace_init(
     SsmlpStatus::Ok
 }
 
-/// The initialised workspace behind `ws`, or `None`.
+/// The initialised workspace behind `ws`: `NULL_ARGUMENT` for NULL, `INVALID_ARGUMENT` when
+/// [`ssmlp_wave_workspace_init`] has not tagged it.
 ///
 /// # Safety
 /// `ws` NULL or valid for reads and writes of one `SsmlpWaveWorkspace`, not aliased.
-unsafe fn workspace<'a>(ws: *mut SsmlpWaveWorkspace) -> Option<&'a mut Workspace> {
+unsafe fn workspace<'a>(ws: *mut SsmlpWaveWorkspace) -> Result<&'a mut Workspace, SsmlpStatus> {
     if ws.is_null() {
-        return None;
+        return Err(SsmlpStatus::NullArgument);
     }
     // SAFETY: readable per the contract.
     let tag = unsafe { core::ptr::addr_of!((*ws).tag).read() };
     if tag != WORKSPACE_TAG {
-        return None;
+        return Err(SsmlpStatus::InvalidArgument);
     }
     // SAFETY: tagged, so `ssmlp_wave_workspace_init` wrote a valid `Workspace` there; size
     // and alignment asserted; exclusive per the contract.
-    Some(unsafe { &mut *core::ptr::addr_of_mut!((*ws).opaque).cast::<Workspace>() })
+    Ok(unsafe { &mut *core::ptr::addr_of_mut!((*ws).opaque).cast::<Workspace>() })
 }
 
 /// A free-floating condition of the loading at drafts `draft_aft_m`, `draft_fwd_m` (e.g. the
@@ -713,9 +714,10 @@ pub unsafe extern "C" fn ssmlp_wave_hydrodynamics(
         return unsafe { null_arg(arg, diag) };
     };
     // SAFETY: forwarded contract.
-    let Some(ws) = (unsafe { workspace(ws) }) else {
+    let ws = match unsafe { workspace(ws) } {
+        Ok(w) => w,
         // SAFETY: `diag` NULL or writable.
-        return unsafe { null_arg(7, diag) };
+        Err(st) => return unsafe { refuse(st, 7, f64::NAN, diag) },
     };
     if out.is_null() || out_len.is_null() {
         // SAFETY: `diag` NULL or writable.
@@ -728,7 +730,8 @@ pub unsafe extern "C" fn ssmlp_wave_hydrodynamics(
     // SAFETY: `out_len` non-NULL.
     unsafe { out_len.write(needed) };
     if capacity < needed {
-        return SsmlpStatus::BufferTooSmall;
+        // SAFETY: `diag` NULL or writable.
+        return unsafe { refuse(SsmlpStatus::BufferTooSmall, 9, needed as f64, diag) };
     }
     // SAFETY: `out` is valid for `needed` ≤ `capacity` writes, does not overlap the inputs,
     // and `SsmlpHydrodynamics` has the layout of `Hydrodynamics` (asserted above; plain f64).
@@ -808,7 +811,8 @@ pub unsafe extern "C" fn ssmlp_wave_responses(
     // SAFETY: `out_len` non-NULL.
     unsafe { out_len.write(needed) };
     if capacity < needed {
-        return SsmlpStatus::BufferTooSmall;
+        // SAFETY: `diag` NULL or writable.
+        return unsafe { refuse(SsmlpStatus::BufferTooSmall, 8, needed as f64, diag) };
     }
     // SAFETY: valid for `needed` writes, no overlap, layouts asserted.
     let out = unsafe { core::slice::from_raw_parts_mut(out.cast::<Response>(), needed) };
@@ -946,9 +950,10 @@ pub unsafe extern "C" fn ssmlp_wave_loads(
         return unsafe { null_arg(arg, diag) };
     };
     // SAFETY: forwarded contract.
-    let Some(ws) = (unsafe { workspace(ws) }) else {
+    let ws = match unsafe { workspace(ws) } {
+        Ok(w) => w,
         // SAFETY: `diag` NULL or writable.
-        return unsafe { null_arg(11, diag) };
+        Err(st) => return unsafe { refuse(st, 11, f64::NAN, diag) },
     };
     if out.is_null() || out_len.is_null() {
         // SAFETY: `diag` NULL or writable.
@@ -957,7 +962,8 @@ pub unsafe extern "C" fn ssmlp_wave_loads(
     // SAFETY: `out_len` non-NULL.
     unsafe { out_len.write(needed) };
     if capacity < needed {
-        return SsmlpStatus::BufferTooSmall;
+        // SAFETY: `diag` NULL or writable.
+        return unsafe { refuse(SsmlpStatus::BufferTooSmall, 13, needed as f64, diag) };
     }
     // SAFETY: valid for `needed` writes, no overlap, layouts asserted.
     let out = unsafe { core::slice::from_raw_parts_mut(out.cast::<SectionalLoads>(), needed) };
@@ -1067,7 +1073,7 @@ pub unsafe extern "C" fn ssmlp_spectrum_density(
     let r = spectrum(s, tw, td).and_then(|sp| {
         ssmlp_core::error::finite(Field::Frequency, omega_rad_s)?;
         ssmlp_core::error::positive(Field::Gravity, gravity_m_s2)?;
-        Ok(sp.density(omega_rad_s, gravity_m_s2))
+        sp.checked_density(omega_rad_s, gravity_m_s2)
     });
     finish(r, out, core::ptr::null_mut(), |_| 1)
 }

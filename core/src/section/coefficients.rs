@@ -324,5 +324,11 @@ pub fn transfer_roll(c: &SectionCoefficients, z_point: f64) -> Result<SectionCoe
     out.b24 = c.b24 + z * c.b22;
     out.a44 = c.a44 + 2.0 * z * c.a24 + z * z * c.a22;
     out.b44 = c.b44 + 2.0 * z * c.b24 + z * z * c.b22;
+    // A point so far away that the moments overflow is refused, not passed on as inf.
+    crate::error::all_finite(
+        [out.a24, out.b24, out.a44, out.b44],
+        Field::TransferPoint,
+        z,
+    )?;
     Ok(out)
 }

@@ -1,0 +1,450 @@
+//! A bounded, seeded fuzz of the wave-stage C entry points (issue 7 item 6, CI part): random
+//! and nasty doubles in conditions, contacts, frequencies, headings, spectra and tables;
+//! short buffers; NULLs; an uninitialised workspace. The rules: no crash or hang; a success
+//! never carries a NaN or infinity; a failure leaves struct outputs untouched and bulk
+//! outputs zeroed.
+
+// Every unsafe block below passes pointers to live locals or boxes of the right size.
+#![allow(clippy::undocumented_unsafe_blocks)]
+
+use ssmlp_ffi::*;
+use std::ptr::{null, null_mut};
+
+struct Rng(u64);
+impl Rng {
+    fn next(&mut self) -> u64 {
+        self.0 = self.0.wrapping_add(0x9E37_79B9_7F4A_7C15);
+        let mut z = self.0;
+        z = (z ^ (z >> 30)).wrapping_mul(0xBF58_476D_1CE4_E5B9);
+        z = (z ^ (z >> 27)).wrapping_mul(0x94D0_49BB_1331_11EB);
+        z ^ (z >> 31)
+    }
+    fn uniform(&mut self) -> f64 {
+        (self.next() >> 11) as f64 / (1u64 << 53) as f64
+    }
+    /// Mostly plausible values in [lo, hi], one in `odds` something nasty.
+    fn value(&mut self, lo: f64, hi: f64, odds: u64) -> f64 {
+        const NASTY: [f64; 12] = [
+            0.0,
+            -0.0,
+            -1.0,
+            5e-324,
+            1e300,
+            f64::MAX,
+            f64::MIN_POSITIVE,
+            f64::NAN,
+            f64::INFINITY,
+            f64::NEG_INFINITY,
+            1e-12,
+            -1e12,
+        ];
+        if self.next() % odds == 0 {
+            NASTY[(self.next() % NASTY.len() as u64) as usize]
+        } else {
+            lo + (hi - lo) * self.uniform()
+        }
+    }
+}
+
+fn c_finite(z: &SsmlpComplex) -> bool {
+    z.re.is_finite() && z.im.is_finite()
+}
+
+fn zeroed<T>() -> Box<T> {
+    // SAFETY (test): the FFI structs are plain f64/u32/i32/u64 data; zero is valid.
+    unsafe { Box::new(std::mem::zeroed()) }
+}
+
+#[test]
+fn wave_stage_survives_adversarial_input() {
+    let mut rng = Rng(0x005e_ed0f_5ea5);
+    let mut env: SsmlpEnvironment = *zeroed();
+    unsafe { ssmlp_environment_default(&mut env) };
+    let mut hull: Box<SsmlpHull> = zeroed();
+    let mut loading: Box<SsmlpLoading> = zeroed();
+    let mut ws: Box<SsmlpWaveWorkspace> = zeroed();
+    // Not initialised: refused, never read.
+    let mut cond: SsmlpCondition = *zeroed();
+    let mut h = vec![*zeroed::<SsmlpHydrodynamics>(); 4];
+    let mut len = 0usize;
+    let om = [1.0];
+    let mu = [0.0];
+    assert_eq!(
+        unsafe {
+            ssmlp_wave_hydrodynamics(
+                &*hull,
+                &cond,
+                om.as_ptr(),
+                1,
+                mu.as_ptr(),
+                1,
+                &mut *ws,
+                h.as_mut_ptr(),
+                4,
+                &mut len,
+                null_mut(),
+            )
+        },
+        SsmlpStatus::InvalidArgument
+    );
+    assert_eq!(
+        unsafe {
+            ssmlp_wave_workspace_init(
+                SSMLP_ABI_VERSION_MAJOR + 1,
+                std::mem::size_of::<SsmlpWaveWorkspace>(),
+                &mut *ws,
+            )
+        },
+        SsmlpStatus::VersionMismatch
+    );
+    assert_eq!(
+        unsafe { ssmlp_wave_workspace_init(SSMLP_ABI_VERSION_MAJOR, 8, &mut *ws) },
+        SsmlpStatus::VersionMismatch
+    );
+    assert_eq!(
+        unsafe {
+            ssmlp_wave_workspace_init(
+                SSMLP_ABI_VERSION_MAJOR,
+                std::mem::size_of::<SsmlpWaveWorkspace>(),
+                &mut *ws,
+            )
+        },
+        SsmlpStatus::Ok
+    );
+    let mut successes = 0;
+    for round in 0..60 {
+        // A small box hull (fast in debug builds), sometimes a ship form.
+        let (l, b, d) = (
+            rng.value(5.0, 200.0, 40),
+            rng.value(2.0, 40.0, 40),
+            rng.value(2.0, 25.0, 40),
+        );
+        let n_st = 3 + (rng.next() % 9) as u32;
+        let st = if round % 3 == 0 {
+            unsafe {
+                ssmlp_hull_ship_form(
+                    l,
+                    b,
+                    d,
+                    rng.value(0.2, 0.9, 20) * d,
+                    rng.value(0.5, 0.9, 20),
+                    rng.value(0.6, 0.95, 20),
+                    rng.value(0.9, 0.999, 20),
+                    n_st,
+                    &mut *hull,
+                )
+            }
+        } else {
+            unsafe { ssmlp_hull_box(l, b, d, n_st, &mut *hull) }
+        };
+        if st != SsmlpStatus::Ok {
+            continue;
+        }
+        let t = rng.value(0.1, 0.9, 30) * d;
+        let gyr = [
+            rng.value(0.1, 0.5, 30) * b,
+            rng.value(0.1, 0.4, 30) * l,
+            rng.value(0.1, 0.4, 30) * l,
+        ];
+        let st = unsafe {
+            ssmlp_loading_displacement(
+                &*hull,
+                &env,
+                t,
+                t,
+                1,
+                rng.value(0.1, 1.0, 30) * d,
+                gyr.as_ptr(),
+                &mut *loading,
+            )
+        };
+        if st != SsmlpStatus::Ok {
+            continue;
+        }
+        let mut d0 = SsmlpDiagnostics::default();
+        let st =
+            unsafe { ssmlp_condition_floating(&*hull, &*loading, &env, t, t, &mut cond, &mut d0) };
+        if st != SsmlpStatus::Ok {
+            continue;
+        }
+        // Perturb the condition: contacts, reference point, damping, multipoles.
+        let n_c = (rng.next() % 4) as u32; // 3 is too many
+        cond.n_contacts = n_c;
+        for c in cond.contacts.iter_mut() {
+            let kind = (rng.next() % 5) as i32 - 1; // -1 and 4 invalid
+            if unsafe { ssmlp_soil_preset(kind, &mut c.soil) } != SsmlpStatus::Ok {
+                c.soil.shear_modulus_pa = rng.value(1e5, 1e9, 4);
+                c.soil.poisson_ratio = rng.value(0.0, 0.49, 4);
+                c.soil.density_kg_m3 = rng.value(1000.0, 3000.0, 4);
+            }
+            c.length_m = rng.value(0.5, 0.3 * l, 10);
+            c.breadth_m = rng.value(0.5, b, 10);
+            c.embedment_m = rng.value(0.0, 3.0, 10);
+            c.x_m = rng.value(-0.5 * l, 0.5 * l, 10);
+            c.y_m = if rng.next() % 4 == 0 {
+                rng.value(-b, b, 10)
+            } else {
+                0.0
+            };
+            c.z_m = rng.value(0.0, 1.0, 10);
+            c.static_reaction_n = rng.value(0.0, 0.2, 10) * cond.body.mass_kg * 9.81;
+        }
+        cond.reference_x_m = rng.value(-0.5 * l, 0.5 * l, 20);
+        cond.reference_height_m = rng.value(-d, d, 20);
+        cond.roll_damping_fraction = if rng.next() % 3 == 0 {
+            rng.value(0.0, 0.3, 5)
+        } else {
+            0.0
+        };
+        cond.n_multipoles = if rng.next() % 5 == 0 {
+            (rng.next() % 80) as u32
+        } else {
+            0
+        };
+        cond.draft_aft_m = rng.value(0.5, 1.2, 20) * t;
+        let nw = 1 + (rng.next() % 3) as usize;
+        let nh = 1 + (rng.next() % 3) as usize;
+        let omegas: Vec<f64> = (0..nw).map(|_| rng.value(0.05, 5.0, 15)).collect();
+        let heads: Vec<f64> = (0..nh).map(|_| rng.value(-7.0, 7.0, 15)).collect();
+        let need = nw * nh;
+        let cap = if rng.next() % 6 == 0 { need - 1 } else { need };
+        let mut hydro = vec![*zeroed::<SsmlpHydrodynamics>(); need];
+        let mut diag = SsmlpDiagnostics::default();
+        let st = unsafe {
+            ssmlp_wave_hydrodynamics(
+                &*hull,
+                &cond,
+                omegas.as_ptr(),
+                nw,
+                heads.as_ptr(),
+                nh,
+                &mut *ws,
+                hydro.as_mut_ptr(),
+                cap,
+                &mut len,
+                &mut diag,
+            )
+        };
+        assert_eq!(len, need);
+        if st != SsmlpStatus::Ok {
+            assert!(
+                hydro
+                    .iter()
+                    .all(|x| x.exciting.iter().all(|z| z.re == 0.0 && z.im == 0.0)),
+                "{st:?}"
+            );
+            assert_eq!(diag.status, st as i32);
+            continue;
+        }
+        for x in &hydro {
+            assert!(x.added_mass.iter().flatten().all(|v| v.is_finite()));
+            assert!(x.damping.iter().flatten().all(|v| v.is_finite()));
+            assert!(x.exciting.iter().all(c_finite));
+        }
+        let mut resp = vec![*zeroed::<SsmlpResponse>(); need];
+        let st = unsafe {
+            ssmlp_wave_responses(
+                &*hull,
+                &cond,
+                omegas.as_ptr(),
+                nw,
+                nh,
+                hydro.as_ptr(),
+                resp.as_mut_ptr(),
+                need,
+                &mut len,
+                &mut diag,
+            )
+        };
+        if st != SsmlpStatus::Ok {
+            assert!(resp.iter().all(|r| r.rcond == 0.0), "{st:?}");
+            continue;
+        }
+        for r in &resp {
+            assert!(r.motion.iter().all(c_finite) && r.rcond.is_finite());
+            assert!(r.contact_force.iter().flatten().all(c_finite));
+        }
+        let mut g = [SsmlpComplex::default(); 6];
+        let st = unsafe {
+            ssmlp_wave_motion_at(
+                &*hull,
+                &cond,
+                &resp[0],
+                rng.value(-l, l, 5),
+                0.0,
+                rng.value(0.0, d, 5),
+                g.as_mut_ptr(),
+            )
+        };
+        if st == SsmlpStatus::Ok {
+            assert!(g.iter().all(c_finite));
+        }
+        let mut loads = vec![*zeroed::<SsmlpSectionalLoads>(); need];
+        let st = unsafe {
+            ssmlp_wave_loads(
+                &*hull,
+                &*loading,
+                &cond,
+                omegas.as_ptr(),
+                nw,
+                heads.as_ptr(),
+                nh,
+                hydro.as_ptr(),
+                resp.as_ptr(),
+                rng.value(0.0, d, 10),
+                &mut *ws,
+                loads.as_mut_ptr(),
+                need,
+                &mut len,
+                &mut diag,
+            )
+        };
+        if st == SsmlpStatus::Ok {
+            successes += 1;
+            for x in &loads {
+                assert!(x
+                    .vertical_moment
+                    .iter()
+                    .chain(x.torsion.iter())
+                    .all(c_finite));
+                assert!(x.closure.iter().all(|v| v.is_finite()));
+            }
+        } else {
+            assert!(loads.iter().all(|x| x.n_stations == 0), "{st:?}");
+        }
+    }
+    assert!(successes > 5, "too few successful rounds: {successes}");
+    // NULLs are refused, not dereferenced.
+    assert_eq!(
+        unsafe {
+            ssmlp_wave_loads(
+                null(),
+                null(),
+                null(),
+                null(),
+                0,
+                null(),
+                0,
+                null(),
+                null(),
+                0.0,
+                null_mut(),
+                null_mut(),
+                0,
+                null_mut(),
+                null_mut(),
+            )
+        },
+        SsmlpStatus::NullArgument
+    );
+    assert_eq!(
+        unsafe { ssmlp_wave_workspace_init(0, 0, null_mut()) },
+        SsmlpStatus::NullArgument
+    );
+}
+
+#[test]
+fn spectra_and_statistics_survive_adversarial_input() {
+    let mut rng = Rng(0xabcdef);
+    for _ in 0..3000 {
+        let spectrum = SsmlpSpectrum {
+            kind: (rng.next() % 9) as i32 - 1,
+            reserved: 0,
+            hs_m: rng.value(0.1, 15.0, 6),
+            period_s: rng.value(2.0, 20.0, 6),
+            gamma: rng.value(1.0, 7.0, 6),
+            wind_speed_m_s: rng.value(1.0, 40.0, 6),
+        };
+        let n = (rng.next() % 12) as usize;
+        let omegas: Vec<f64> = (0..n)
+            .map(|i| 0.1 + 0.3 * i as f64 + if rng.next() % 30 == 0 { f64::NAN } else { 0.0 })
+            .collect();
+        let rao: Vec<f64> = (0..n).map(|_| rng.value(0.0, 5.0, 10)).collect();
+        let tn = (rng.next() % 6) as usize;
+        let tw: Vec<f64> = (0..tn)
+            .map(|i| rng.value(0.0, 1.0, 10) + i as f64)
+            .collect();
+        let td: Vec<f64> = (0..tn).map(|_| rng.value(0.0, 3.0, 10)).collect();
+        let mut s = SsmlpStatistics {
+            rms: -7.0,
+            ..Default::default()
+        };
+        let mut d = SsmlpDiagnostics::default();
+        let st = unsafe {
+            ssmlp_response_statistics(
+                omegas.as_ptr(),
+                rao.as_ptr(),
+                n,
+                &spectrum,
+                tw.as_ptr(),
+                td.as_ptr(),
+                tn,
+                rng.value(9.0, 10.0, 20),
+                rng.value(100.0, 1e5, 10),
+                &mut s,
+                &mut d,
+            )
+        };
+        if st == SsmlpStatus::Ok {
+            assert!(
+                [
+                    s.m0,
+                    s.m2,
+                    s.m4,
+                    s.rms,
+                    s.most_probable_maximum,
+                    s.zero_crossing_period_s,
+                    s.bandwidth
+                ]
+                .iter()
+                .all(|v| v.is_finite()),
+                "{s:?}"
+            );
+        } else {
+            assert_eq!(s.rms, -7.0);
+        }
+        let mut density = -1.0;
+        let st = unsafe {
+            ssmlp_spectrum_density(
+                &spectrum,
+                tw.as_ptr(),
+                td.as_ptr(),
+                tn,
+                rng.value(0.0, 5.0, 5),
+                9.81,
+                &mut density,
+            )
+        };
+        if st == SsmlpStatus::Ok {
+            assert!(density.is_finite() && density >= 0.0, "{density}");
+        } else {
+            assert_eq!(density, -1.0);
+        }
+        let (mut hs, mut found) = (-1.0, 7u32);
+        let st = unsafe {
+            ssmlp_hs_at_design(
+                omegas.as_ptr(),
+                rao.as_ptr(),
+                n,
+                &spectrum,
+                9.81,
+                rng.value(100.0, 1e5, 10),
+                (rng.next() % 4) as i32,
+                rng.value(-5.0, 5.0, 10),
+                rng.value(-20.0, 20.0, 10),
+                rng.value(0.1, 30.0, 10),
+                &mut hs,
+                &mut found,
+                &mut d,
+            )
+        };
+        if st == SsmlpStatus::Ok {
+            assert!(found <= 1);
+            if found == 1 {
+                assert!(hs.is_finite() && hs >= 0.0);
+            }
+        } else {
+            assert_eq!((hs, found), (-1.0, 7));
+        }
+    }
+}
