@@ -68,6 +68,69 @@ fn main() {
     println!("soil impedance (6x6 + transfer)   {imp:>9.1} ns");
     sections();
     motions();
+    pipeline_stages();
+}
+
+/// The whole wave stage of one grounded condition, per stage: the paper's barge (Table 2 row
+/// 3, 41 stations), clay, 1 ft, 196 frequencies × 7 headings; hydrodynamics recorded once,
+/// motions, sectional loads from the record, and the bending-moment statistics of 7 sea
+/// states at every station and heading.
+fn pipeline_stages() {
+    use ssmlp::paper;
+    use ssmlp::pipeline::{self, Grid};
+    use ssmlp_core::spectra::{Spectrum, Statistic, THREE_HOURS_S};
+    let barge = paper::barge().unwrap();
+    let eq = paper::barge_equilibrium(&barge, 3).unwrap();
+    let g = barge.grounded(eq, Soil::preset(SoilKind::Clay), 0.3048);
+    let cond = barge.condition(&g).unwrap();
+    let grid = Grid::new(
+        0.10,
+        0.02,
+        196,
+        &[0.0, 30.0, 60.0, 90.0, 120.0, 150.0, 180.0],
+    );
+    let t0 = Instant::now();
+    let hydro = pipeline::hydrodynamics(&cond, &grid).unwrap();
+    let t_h = t0.elapsed().as_secs_f64();
+    let t1 = Instant::now();
+    let resp = pipeline::responses(&cond, &grid, &hydro).unwrap();
+    let t_r = t1.elapsed().as_secs_f64();
+    let t2 = Instant::now();
+    let loads = pipeline::loads(&cond, &barge.loading, &grid, &hydro, &resp, 2.737).unwrap();
+    let t_l = t2.elapsed().as_secs_f64();
+    let still = vec![0.0; loads[0].n as usize];
+    let t3 = Instant::now();
+    let mut checksum = 0.0;
+    for ih in 0..grid.headings.len() {
+        for hs in 1..=7 {
+            let s = Spectrum::OneParameter {
+                hs_m: 0.3048 * hs as f64,
+            };
+            let m = pipeline::moment_in_sea(
+                &grid,
+                &loads,
+                ih,
+                &still,
+                &s,
+                9.80665,
+                THREE_HOURS_S,
+                Statistic::MostProbableMaximum,
+            )
+            .unwrap();
+            checksum += m.max_total.abs();
+        }
+    }
+    let t_s = t3.elapsed().as_secs_f64();
+    println!();
+    println!("one grounded condition end to end (paper barge, 41 stations, 196 x 7):");
+    println!("  hydrodynamics (recorded sweep)     {t_h:.3} s");
+    println!("  motions and contact forces         {t_r:.3} s");
+    println!("  sectional loads (from the record)  {t_l:.3} s");
+    println!("  BM statistics, 7 seas x 7 headings {t_s:.3} s");
+    println!(
+        "  total                              {:.3} s (checksum {checksum:.4e})",
+        t_h + t_r + t_l + t_s
+    );
 }
 
 /// The motion solve on the barge (41 stations): one frequency-heading with no reuse, then one

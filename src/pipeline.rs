@@ -2,11 +2,12 @@
 //! and contact forces reused across soils, sectional loads, and the bending-moment
 //! statistics against a design value (hydro.md §8–10).
 
-use ssmlp_core::dynamics::Workspace;
-use ssmlp_core::dynamics::{hydrodynamics_sweep, solve_with, Condition, Hydrodynamics, Response};
+use ssmlp_core::dynamics::{hydrodynamics_sweep_recorded, solve_with, Condition, Hydrodynamics};
+use ssmlp_core::dynamics::{Response, StripRecord, SweepRecord, Workspace};
+use ssmlp_core::linalg::C64;
 use ssmlp_core::loading::Loading;
 use ssmlp_core::spectra::{hs_at_design, response_statistics, Spectrum, Statistic};
-use ssmlp_core::wave_loads::{sectional_loads_sweep, SectionalLoads};
+use ssmlp_core::wave_loads::{sectional_loads_recorded, SectionalLoads};
 use ssmlp_core::Result;
 
 /// A frequency × heading grid.
@@ -43,11 +44,48 @@ impl Grid {
     }
 }
 
+/// Hydrodynamics of a condition on a grid, with the per-station record the sectional loads
+/// reuse. Dereferences to the per-case hydrodynamics (`[i_omega * n_headings + i_heading]`).
+#[derive(Debug, Clone)]
+pub struct Hydro {
+    /// Per frequency and heading.
+    pub cases: Vec<Hydrodynamics>,
+    strips: Vec<StripRecord>,
+    forces: Vec<[C64; 4]>,
+}
+
+impl core::ops::Deref for Hydro {
+    type Target = [Hydrodynamics];
+    fn deref(&self) -> &[Hydrodynamics] {
+        &self.cases
+    }
+}
+
 /// Hydrodynamics of a condition on a grid (the expensive part, reused across soils).
-pub fn hydrodynamics(cond: &Condition, grid: &Grid) -> Result<Vec<Hydrodynamics>> {
+pub fn hydrodynamics(cond: &Condition, grid: &Grid) -> Result<Hydro> {
     let mut ws = Box::new(Workspace::EMPTY);
-    let mut h = vec![Hydrodynamics::ZERO; grid.len()];
-    hydrodynamics_sweep(cond, &grid.omegas, &grid.headings, &mut ws, &mut h)?;
+    let (ls, lf) = SweepRecord::lengths(
+        cond.hull.stations().len(),
+        grid.omegas.len(),
+        grid.headings.len(),
+    );
+    let mut h = Hydro {
+        cases: vec![Hydrodynamics::ZERO; grid.len()],
+        strips: vec![StripRecord::default(); ls],
+        forces: vec![[C64::new(0.0, 0.0); 4]; lf],
+    };
+    let mut record = SweepRecord {
+        strips: &mut h.strips,
+        forces: &mut h.forces,
+    };
+    hydrodynamics_sweep_recorded(
+        cond,
+        &grid.omegas,
+        &grid.headings,
+        &mut ws,
+        &mut h.cases,
+        &mut record,
+    )?;
     Ok(h)
 }
 
@@ -61,26 +99,27 @@ pub fn responses(cond: &Condition, grid: &Grid, hydro: &[Hydrodynamics]) -> Resu
         .collect()
 }
 
-/// Sectional loads on the grid, moments about the axis `axis_z_m` above the baseline.
+/// Sectional loads on the grid, moments about the axis `axis_z_m` above the baseline, from
+/// the recorded sweep (no section solved twice).
 pub fn loads(
     cond: &Condition,
     loading: &Loading,
     grid: &Grid,
-    hydro: &[Hydrodynamics],
+    hydro: &Hydro,
     resp: &[Response],
     axis_z_m: f64,
 ) -> Result<Vec<SectionalLoads>> {
-    let mut ws = Box::new(Workspace::EMPTY);
     let mut out = vec![SectionalLoads::ZERO; grid.len()];
-    sectional_loads_sweep(
+    sectional_loads_recorded(
         cond,
         loading,
         &grid.omegas,
         &grid.headings,
-        hydro,
+        &hydro.cases,
         resp,
+        &hydro.strips,
+        &hydro.forces,
         axis_z_m,
-        &mut ws,
         &mut out,
     )?;
     Ok(out)

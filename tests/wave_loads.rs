@@ -3,16 +3,17 @@
 //! the rigid body and the loading disagree.
 
 use ssmlp_core::dynamics::{
-    hydrodynamics_sweep, solve_with, Condition, Contact, Hydrodynamics, Response, RigidBody,
-    Workspace,
+    hydrodynamics_sweep, hydrodynamics_sweep_recorded, solve_with, Condition, Contact,
+    Hydrodynamics, Response, RigidBody, StripRecord, SweepRecord, Workspace,
 };
 use ssmlp_core::environment::Environment;
 use ssmlp_core::hull::Hull;
+use ssmlp_core::linalg::C64;
 use ssmlp_core::loading::Loading;
 use ssmlp_core::soil::{Soil, SoilKind};
 use ssmlp_core::statics::grounding::{equilibrium, Equilibrium, Grounding, Observation, Scenario};
 use ssmlp_core::units::ft_to_m;
-use ssmlp_core::wave_loads::{sectional_loads_sweep, SectionalLoads};
+use ssmlp_core::wave_loads::{sectional_loads_recorded, sectional_loads_sweep, SectionalLoads};
 
 struct Barge {
     hull: Hull,
@@ -218,4 +219,62 @@ fn long_waves_carry_the_ship_without_bending_it() {
         .horizontal_moment
         .iter()
         .all(|z| z.norm() < 1e-6 * high));
+}
+
+#[test]
+fn recorded_sweep_gives_the_same_loads_without_solving_again() {
+    // The host pipeline (and any caller with memory for it) records the strips of the
+    // hydrodynamics sweep; the loads from the record must equal the loads that prepare and
+    // solve every section again (same arithmetic, 1e-12 of the largest value).
+    let b = barge(None);
+    let eq = row3(&b);
+    let (contacts, n) = Contact::from_equilibrium(&eq, Soil::preset(SoilKind::Clay));
+    let cond = grounded(&b, &eq, &contacts[..n], eq.reaction_x);
+    let (omegas, mu) = (
+        [0.4, 0.9, 1.6],
+        [0.0f64, 60f64.to_radians(), 180f64.to_radians()],
+    );
+    let mut ws = Box::new(Workspace::EMPTY);
+    let cases = omegas.len() * mu.len();
+    let mut h = vec![Hydrodynamics::ZERO; cases];
+    let (ls, lf) = SweepRecord::lengths(b.hull.stations().len(), omegas.len(), mu.len());
+    let mut strips = vec![StripRecord::default(); ls];
+    let mut forces = vec![[C64::new(0.0, 0.0); 4]; lf];
+    let mut record = SweepRecord {
+        strips: &mut strips,
+        forces: &mut forces,
+    };
+    hydrodynamics_sweep_recorded(&cond, &omegas, &mu, &mut ws, &mut h, &mut record).unwrap();
+    let mut plain = vec![Hydrodynamics::ZERO; cases];
+    hydrodynamics_sweep(&cond, &omegas, &mu, &mut ws, &mut plain).unwrap();
+    assert_eq!(h, plain, "recording must not change the hydrodynamics");
+    let resp: Vec<Response> = h
+        .iter()
+        .enumerate()
+        .map(|(i, h)| solve_with(&cond, omegas[i / mu.len()], h).unwrap())
+        .collect();
+    let axis = ft_to_m(7.0);
+    let mut again = vec![SectionalLoads::ZERO; cases];
+    sectional_loads_sweep(
+        &cond, &b.loading, &omegas, &mu, &h, &resp, axis, &mut ws, &mut again,
+    )
+    .unwrap();
+    let mut fast = vec![SectionalLoads::ZERO; cases];
+    sectional_loads_recorded(
+        &cond, &b.loading, &omegas, &mu, &h, &resp, &strips, &forces, axis, &mut fast,
+    )
+    .unwrap();
+    for (a, c) in again.iter().zip(fast.iter()) {
+        for (x, y) in [
+            (&a.vertical_shear, &c.vertical_shear),
+            (&a.vertical_moment, &c.vertical_moment),
+            (&a.horizontal_moment, &c.horizontal_moment),
+            (&a.torsion, &c.torsion),
+        ] {
+            let peak = x.iter().map(|z| z.norm()).fold(0.0, f64::max);
+            for (p, q) in x.iter().zip(y.iter()) {
+                assert!((p - q).norm() <= 1e-12 * peak, "{p} vs {q}");
+            }
+        }
+    }
 }

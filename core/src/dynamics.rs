@@ -27,8 +27,7 @@ use crate::section::multipole::{Potentials, SectionSolver};
 use crate::section::transfer_roll;
 use crate::soil::{impedance, ContactPatch, Soil};
 use crate::surge::{
-    section_pressure_integral_with, soding_added_mass, FittedStations, PressureRule, Station,
-    Stations,
+    soding_added_mass, FittedStations, PressureNodes, PressureRule, Station, Stations,
 };
 
 /// Most contact patches of one grounding (two pinnacles).
@@ -383,6 +382,49 @@ impl Hydrodynamics {
     };
 }
 
+/// The strip coefficients of one station at one frequency (roll about the level of R), as
+/// a sweep records them for the sectional loads.
+#[repr(C)]
+#[derive(Debug, Clone, Copy, PartialEq, Default)]
+pub struct StripRecord {
+    /// a22, kg/m.
+    pub a22: f64,
+    /// b22.
+    pub b22: f64,
+    /// a24.
+    pub a24: f64,
+    /// b24.
+    pub b24: f64,
+    /// a44.
+    pub a44: f64,
+    /// b44.
+    pub b44: f64,
+    /// a33.
+    pub a33: f64,
+    /// b33.
+    pub b33: f64,
+}
+
+/// Caller-owned record of a sweep, per station, so that [`crate::wave_loads`] can compute
+/// the sectional loads without preparing and solving every section a second time:
+/// `strips[i_station * n_omegas + i_omega]` and
+/// `forces[(i_station * n_omegas + i_omega) * n_headings + i_heading]` (surge, sway, heave,
+/// roll per unit length, phased to R).
+pub struct SweepRecord<'a> {
+    /// Strip coefficients, `n_stations · n_omegas`.
+    pub strips: &'a mut [StripRecord],
+    /// Wave forces, `n_stations · n_omegas · n_headings`.
+    pub forces: &'a mut [[C64; 4]],
+}
+
+impl SweepRecord<'_> {
+    /// The lengths `(strips, forces)` a record of this grid needs.
+    pub fn lengths(n_stations: usize, n_omegas: usize, n_headings: usize) -> (usize, usize) {
+        let s = n_stations.saturating_mul(n_omegas);
+        (s, s.saturating_mul(n_headings))
+    }
+}
+
 /// [`hydrodynamics`] for every frequency of `omegas` and heading of `headings` at once, into
 /// `out[i_omega * headings.len() + i_heading]` (`out` must hold exactly that many). Each
 /// section is prepared once (for the largest frequency's ξ when the multipole count is the
@@ -394,6 +436,38 @@ pub fn hydrodynamics_sweep(
     headings: &[f64],
     ws: &mut Workspace,
     out: &mut [Hydrodynamics],
+) -> Result<()> {
+    sweep(cond, omegas, headings, ws, out, None)
+}
+
+/// [`hydrodynamics_sweep`] that also fills `record` (lengths from [`SweepRecord::lengths`])
+/// for [`crate::wave_loads::sectional_loads_recorded`]: the loads then cost a small
+/// fraction of the sweep instead of a second one.
+pub fn hydrodynamics_sweep_recorded(
+    cond: &Condition,
+    omegas: &[f64],
+    headings: &[f64],
+    ws: &mut Workspace,
+    out: &mut [Hydrodynamics],
+    record: &mut SweepRecord,
+) -> Result<()> {
+    let (ls, lf) = SweepRecord::lengths(cond.hull.stations().len(), omegas.len(), headings.len());
+    if record.strips.len() != ls {
+        return Err(Error::invalid(Field::Count, record.strips.len() as f64));
+    }
+    if record.forces.len() != lf {
+        return Err(Error::invalid(Field::Count, record.forces.len() as f64));
+    }
+    sweep(cond, omegas, headings, ws, out, Some(record))
+}
+
+fn sweep(
+    cond: &Condition,
+    omegas: &[f64],
+    headings: &[f64],
+    ws: &mut Workspace,
+    out: &mut [Hydrodynamics],
+    mut record: Option<&mut SweepRecord>,
 ) -> Result<()> {
     validate(cond)?;
     for (i, &w) in omegas.iter().enumerate() {
@@ -425,13 +499,41 @@ pub fn hydrodynamics_sweep(
         ws.solver
             .prepare_shape(&cut.shape(), cond.multipoles, xi_max)
             .map_err(|e| e.at_index(i))?;
+        let nodes = PressureNodes::new(&rule, ws.solver.lewis());
         let z_c = cut.z_centroid - reference_z(cond);
-        for (&omega, outs) in omegas.iter().zip(out.chunks_exact_mut(nh.max(1))) {
+        let n_omegas = omegas.len();
+        for (io, (&omega, outs)) in omegas
+            .iter()
+            .zip(out.chunks_exact_mut(nh.max(1)))
+            .enumerate()
+        {
             let c = station_coefficients(ws, env, omega, zw).map_err(|e| e.at_index(i))?;
-            for (&mu, h) in headings.iter().zip(outs.iter_mut()) {
+            let slot = i * n_omegas + io;
+            if let Some(r) = record.as_deref_mut() {
+                if let Some(st) = r.strips.get_mut(slot) {
+                    *st = StripRecord {
+                        a22: c.a22,
+                        b22: c.b22,
+                        a24: c.a24,
+                        b24: c.b24,
+                        a44: c.a44,
+                        b44: c.b44,
+                        a33: c.a33,
+                        b33: c.b33,
+                    };
+                }
+            }
+            let mut cache = ExcitationCache::new(&nodes, env.deep_water_wave_number(omega));
+            for (ih, (&mu, h)) in headings.iter().zip(outs.iter_mut()).enumerate() {
                 add_strip(h, w, x, &c);
-                let s = station_excitation(ws, env, &rule, omega, mu, x, zw);
+                let s = cache.force(ws, env, &nodes, omega, mu, x, zw);
+                if let Some(r) = record.as_deref_mut() {
+                    if let Some(f) = r.forces.get_mut(slot * nh + ih) {
+                        *f = [s.surge, s.sway, s.heave, s.roll];
+                    }
+                }
                 let f = &mut h.exciting;
+                f[0] += s.surge * w; // F1^FK = ∫ f1 dx (hydro.md §5.3)
                 f[1] += s.sway * w;
                 f[2] += s.heave * w;
                 f[3] += s.roll * w;
@@ -450,7 +552,7 @@ pub fn hydrodynamics_sweep(
         // §5.3, with u̇* the hull-averaged particle acceleration F1^FK/(ρ∇) (so a long wave
         // carries the free body with the water: x1 → the orbital displacement).
         let b11 = stations.haskind_damping(&rule, env, omega)?;
-        for (&mu, h) in headings.iter().zip(outs.iter_mut()) {
+        for h in outs.iter_mut() {
             for m in [&mut h.added_mass, &mut h.damping] {
                 for i in 0..6 {
                     for j in 0..i {
@@ -467,7 +569,9 @@ pub fn hydrodynamics_sweep(
                 m[4][0] = v * z_b;
                 m[4][4] += v * z_b * z_b;
             }
-            let f1_fk = stations.exciting_force(&rule, env, omega, mu)?;
+            // The Froude–Krylov part was summed station by station above (the trapezoidal
+            // rule of `FittedStations::exciting_force`, on the same Lewis forms).
+            let f1_fk = h.exciting[0];
             h.exciting[0] = if displaced > 0.0 {
                 f1_fk * (1.0 + a11 / displaced)
             } else {
@@ -492,7 +596,7 @@ pub fn hydrodynamics_sweep(
 
 /// The strip coefficients of the section prepared in `ws` at `omega_rad_s`, with roll about
 /// the point level with R (that point is `−zw` above this section's waterline); fills the
-/// workspace's potentials for [`station_excitation`].
+/// workspace's potentials for [`ExcitationCache::force`].
 pub(crate) fn station_coefficients(
     ws: &mut Workspace,
     env: &Environment,
@@ -516,41 +620,102 @@ pub(crate) struct StationForce {
     pub roll: C64,
 }
 
-/// [`StationForce`] of the section whose coefficients [`station_coefficients`] just computed
-/// (hydro.md §5.1–5.3).
-pub(crate) fn station_excitation(
+/// The heading-independent part of one station's wave force at one frequency: the
+/// sectional forces and the surge pressure integral depend on the heading only through
+/// sin µ (the transverse wavenumber), so headings µ and π − µ share them. Kept per station
+/// and frequency for up to [`ExcitationCache::SLOTS`] distinct sin µ.
+pub(crate) struct ExcitationCache {
+    n: usize,
+    key: [u64; ExcitationCache::SLOTS],
+    force: [(crate::section::excitation::SectionalForce, f64); ExcitationCache::SLOTS],
+    /// The surge pressure weights of this station at this frequency.
+    pressure: [f64; crate::surge::PRESSURE_NODES],
+}
+
+impl ExcitationCache {
+    /// Distinct sin µ remembered (7 headings 0–180° have 4).
+    pub const SLOTS: usize = 8;
+
+    /// Empty, for the station whose pressure nodes are `nodes` at wavenumber `k`: make a
+    /// new one at each station and frequency.
+    pub fn new(nodes: &PressureNodes, k: f64) -> ExcitationCache {
+        ExcitationCache {
+            n: 0,
+            key: [0; Self::SLOTS],
+            force: [(Default::default(), 0.0); Self::SLOTS],
+            pressure: nodes.weights(k),
+        }
+    }
+
+    /// [`StationForce`] at heading `mu_rad` of the section whose coefficients
+    /// [`station_coefficients`] just computed (hydro.md §5.1–5.3), at `x` from R with its
+    /// waterline `zw` above R.
+    #[allow(clippy::too_many_arguments)]
+    pub fn force(
+        &mut self,
+        ws: &Workspace,
+        env: &Environment,
+        nodes: &PressureNodes,
+        omega_rad_s: f64,
+        mu_rad: f64,
+        x: f64,
+        zw: f64,
+    ) -> StationForce {
+        let sin_mu = libm::sin(mu_rad);
+        let key = sin_mu.to_bits();
+        let hit = self
+            .key
+            .iter()
+            .zip(self.force.iter())
+            .take(self.n)
+            .find(|(k, _)| **k == key)
+            .map(|(_, f)| *f);
+        let (sectional, pressure) = match hit {
+            Some(f) => f,
+            None => {
+                let f = sectional_parts(ws, env, omega_rad_s, mu_rad);
+                let k = env.deep_water_wave_number(omega_rad_s);
+                let f = (f, nodes.integral(&self.pressure, k * sin_mu));
+                if let (Some(k), Some(v)) = (self.key.get_mut(self.n), self.force.get_mut(self.n)) {
+                    *k = key;
+                    *v = f;
+                    self.n += 1;
+                }
+                f
+            }
+        };
+        let rho_g = env.water_density_kg_m3 * env.gravity_m_s2;
+        let k = env.deep_water_wave_number(omega_rad_s);
+        let kc = k * libm::cos(mu_rad);
+        let phase = C64::from_polar(1.0, -kc * x);
+        let s = sectional;
+        // Sectional surge FK force (hydro.md §5.3), acting at the section's centroid height:
+        // its moment z_c f1 completes the pitch moment (without it the ω → 0 pitch RAO is off
+        // by ∇z_B/I_L, the end-face pressures that C55's ∇z_B term stands for). Roll moment
+        // moved to the level of R (M_P = M_O + z_P f2 with z_P = −zw).
+        StationForce {
+            surge: C64::new(0.0, kc * rho_g * pressure) * phase,
+            sway: s.f2 * phase,
+            heave: s.f3 * phase,
+            roll: (s.f4 - s.f2 * zw) * phase,
+        }
+    }
+}
+
+/// hydro.md §5: sectional FK + diffraction (zero when the section is beyond the solver's
+/// range and has no potentials: very short waves, negligible force).
+fn sectional_parts(
     ws: &Workspace,
     env: &Environment,
-    rule: &PressureRule,
     omega_rad_s: f64,
     mu_rad: f64,
-    x: f64,
-    zw: f64,
-) -> StationForce {
-    let rho_g = env.water_density_kg_m3 * env.gravity_m_s2;
-    let k = env.deep_water_wave_number(omega_rad_s);
-    let kc = k * libm::cos(mu_rad);
-    // hydro.md §5: sectional FK + diffraction, times e^{−ikx cos µ}; roll moment moved to
-    // the level of R (M_P = M_O + z_P f2 with z_P = −zw).
+) -> crate::section::excitation::SectionalForce {
     let (fk, fd) = if ws.potentials.len > 0 {
-        exciting_force(ws.solver.lewis(), &ws.potentials, env, omega_rad_s, mu_rad)
+        exciting_force(&ws.potentials, env, omega_rad_s, mu_rad)
     } else {
-        // Asymptotic (very short waves): no potentials; the force is negligible.
         Default::default()
     };
-    let s = fk + fd;
-    let phase = C64::from_polar(1.0, -kc * x);
-    // Sectional surge FK force (hydro.md §5.3), acting at the section's centroid height: its
-    // moment z_c f1 completes the pitch moment (without it the ω → 0 pitch RAO is off by
-    // ∇z_B/I_L, the end-face pressures that C55's ∇z_B term stands for).
-    let surge = C64::new(0.0, kc * rho_g)
-        * section_pressure_integral_with(rule, ws.solver.lewis(), k, k * libm::sin(mu_rad));
-    StationForce {
-        surge: surge * phase,
-        sway: s.f2 * phase,
-        heave: s.f3 * phase,
-        roll: (s.f4 - s.f2 * zw) * phase,
-    }
+    fk + fd
 }
 
 /// hydro.md §4 strip integrals of one station (weight `w`, at `x` from R), upper triangle;

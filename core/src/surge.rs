@@ -32,6 +32,8 @@ pub fn soding_added_mass(water_density_kg_m3: f64, volume_m3: f64, length_m: f64
 
 /// Nodes of the contour quadrature of the section pressure integral.
 const NODES: usize = 32;
+/// Nodes of the pressure rule, for the callers that keep pressure weights.
+pub const PRESSURE_NODES: usize = NODES;
 
 /// The contour quadrature of [`section_pressure_integral`]: Gauss–Legendre nodes and weights
 /// mapped to θ ∈ [0, π/2]. Computing the nodes costs more than one integral, so callers that
@@ -87,6 +89,69 @@ pub fn section_pressure_integral_with(
         s += w * depth * libm::cos(q * x) * dx;
     }
     2.0 * s
+}
+
+/// The nodes of the [`PressureRule`] on one Lewis section, evaluated once per section (the
+/// map costs four trigonometric calls per node): abscissa x₂, depth y₂ and weight w·x₂'.
+#[derive(Debug, Clone, Copy)]
+pub struct PressureNodes {
+    n: usize,
+    x: [f64; NODES],
+    y: [f64; NODES],
+    wdx: [f64; NODES],
+}
+
+impl PressureNodes {
+    /// The rule's nodes on `lewis`.
+    pub fn new(rule: &PressureRule, lewis: &LewisForm) -> PressureNodes {
+        let mut p = PressureNodes {
+            n: rule.n.min(NODES),
+            x: [0.0; NODES],
+            y: [0.0; NODES],
+            wdx: [0.0; NODES],
+        };
+        for (((&theta, &w), (x, y)), wdx) in rule
+            .theta
+            .iter()
+            .zip(rule.weight.iter())
+            .zip(p.x.iter_mut().zip(p.y.iter_mut()))
+            .zip(p.wdx.iter_mut())
+            .take(rule.n)
+        {
+            let (x2, y2) = lewis.point(theta);
+            (*x, *y) = (x2, y2);
+            *wdx = w * lewis.tangent(theta).0;
+        }
+        p
+    }
+
+    /// The node weights w·(1 − e^{−k y₂})/k·x₂' at wavenumber `k` (→ w·y₂·x₂' as k → 0):
+    /// everything of the integral but the heading.
+    pub fn weights(&self, k: f64) -> [f64; NODES] {
+        let mut out = [0.0; NODES];
+        for ((o, &y), &wdx) in out
+            .iter_mut()
+            .zip(self.y.iter())
+            .zip(self.wdx.iter())
+            .take(self.n)
+        {
+            let depth = if k > 0.0 { -libm::expm1(-k * y) / k } else { y };
+            *o = wdx * depth;
+        }
+        out
+    }
+
+    /// [`section_pressure_integral_with`] from `weights` (of [`PressureNodes::weights`]) at
+    /// transverse wavenumber `q`: `2 Σ weight · cos(q x₂)` (no trigonometry when q = 0).
+    pub fn integral(&self, weights: &[f64; NODES], q: f64) -> f64 {
+        let terms = self.x.iter().zip(weights.iter()).take(self.n);
+        let s: f64 = if q == 0.0 {
+            terms.map(|(_, w)| w).sum()
+        } else {
+            terms.map(|(&x, &w)| w * libm::cos(q * x)).sum()
+        };
+        2.0 * s
+    }
 }
 
 /// One station of the hull for the surge integrals: position and the (grounded) section.
@@ -315,14 +380,22 @@ impl FittedStations {
                     *px = x2;
                     *pw = w * depth * dx;
                 }
-                for ((fh, &q), &c) in f.iter_mut().zip(ks.iter()).zip(kc.iter()) {
-                    let p: f64 = nx
+                // The pressure integral depends on the heading through sin µ only, and
+                // sin µ = sin(π − µ): compute it for 0 ≤ µ ≤ π/2 and mirror.
+                let mut p = [0.0; H];
+                for h in 0..=H / 2 {
+                    let q = ks[h];
+                    let v: f64 = nx
                         .iter()
                         .zip(nw.iter())
                         .take(rule.n)
                         .map(|(&px, &pw)| pw * libm::cos(q * px))
                         .sum();
-                    *fh = C64::from_polar(2.0 * p, -c * x);
+                    p[h] = v;
+                    p[H - 1 - h] = v;
+                }
+                for ((fh, &ph), &c) in f.iter_mut().zip(p.iter()).zip(kc.iter()) {
+                    *fh = C64::from_polar(2.0 * ph, -c * x);
                 }
             }
             if let Some((x0, f0)) = prev {

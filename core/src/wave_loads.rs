@@ -35,15 +35,16 @@
 
 use crate::conventions::Vec3;
 use crate::dynamics::{
-    max_beam, reference_z, relative_to_r, station, station_coefficients, station_excitation,
-    trapezoid_weight, validate, Condition, Hydrodynamics, Response, Workspace,
+    max_beam, reference_z, relative_to_r, station, station_coefficients, trapezoid_weight,
+    validate, Condition, ExcitationCache, Hydrodynamics, Response, StationForce, StripRecord,
+    SweepRecord, Workspace,
 };
 use crate::error::{all_finite, finite, Error, Field, Result};
 use crate::hull::MAX_STATIONS;
 use crate::kinematics::point_motion;
 use crate::linalg::{Vec6, C64};
 use crate::loading::Loading;
-use crate::surge::{soding_added_mass, PressureRule};
+use crate::surge::{soding_added_mass, PressureNodes, PressureRule};
 
 /// Sectional loads at every station for one frequency and heading, per unit wave amplitude
 /// (N/m and N·m/m), complex amplitudes (e^{iωt}). `repr(C)`: the C ABI passes arrays of
@@ -188,7 +189,8 @@ pub fn sectional_loads(
 /// same grid (`hydro`, `responses` in the same order, e.g. from
 /// [`crate::dynamics::hydrodynamics_sweep`] and [`crate::dynamics::solve_with`]). Each
 /// section is prepared once. `axis_z_m`: height above the baseline of the axis the moments
-/// are taken about (e.g. the waterline, or the neutral axis).
+/// are taken about (e.g. the waterline, or the neutral axis). When the sweep was recorded,
+/// [`sectional_loads_recorded`] gives the same loads without solving the sections again.
 #[allow(clippy::too_many_arguments)]
 pub fn sectional_loads_sweep(
     cond: &Condition,
@@ -201,196 +203,364 @@ pub fn sectional_loads_sweep(
     ws: &mut Workspace,
     out: &mut [SectionalLoads],
 ) -> Result<()> {
-    validate(cond)?;
-    loading.validate(cond.hull)?;
-    finite(Field::ReferencePoint, axis_z_m)?;
-    let nh = headings.len();
-    let n_cases = omegas.len().checked_mul(nh);
-    for len in [out.len(), hydro.len(), responses.len()] {
-        if n_cases != Some(len) {
-            return Err(Error::invalid(Field::Count, len as f64));
-        }
-    }
-    for (i, &w) in omegas.iter().enumerate() {
-        crate::error::positive(Field::Frequency, w).map_err(|e| e.at_index(i))?;
-    }
-    for (i, &mu) in headings.iter().enumerate() {
-        finite(Field::Heading, mu).map_err(|e| e.at_index(i))?;
-    }
-    let env = &cond.env;
-    let hull = cond.hull;
-    let xs = hull.stations();
-    let n = xs.len();
-    let rho = env.water_density_kg_m3;
-    let g = env.gravity_m_s2;
-    let rho_g = rho * g;
-    let z_r = reference_z(cond);
-    let axis = axis_z_m - z_r;
-
-    // Whole-hull quantities: volume, its centroid height z̄, waterplane area (the closure
-    // scale), Söding's A11 (the surge added mass the assembly used).
-    let (mut volume, mut volume_z, mut waterplane) = (0.0, 0.0, 0.0);
-    for i in 0..n {
-        let (_, _, cut) = station(cond, i);
-        let w = trapezoid_weight(hull, i);
-        volume += w * cut.area;
-        volume_z += w * cut.area * (cut.z_centroid - z_r);
-        waterplane += w * cut.beam;
-    }
-    let z_bar = if volume > 0.0 { volume_z / volume } else { 0.0 };
-    let a11 = soding_added_mass(rho, volume, hull.lpp())?;
-    let a11_over_mass = if volume > 0.0 {
-        a11 / (rho * volume)
-    } else {
-        0.0
-    };
-
-    for o in out.iter_mut() {
-        *o = SectionalLoads::ZERO;
-        o.n = n as u32;
-    }
-    // The resultants live in a fixed array per chunk of cases to stay allocation-free.
-    const CHUNK: usize = 64;
+    let ctx = Setup::new(
+        cond, loading, omegas, headings, hydro, responses, axis_z_m, out,
+    )?;
+    let (env, nh, n) = (&cond.env, headings.len(), ctx.n);
     let xi_max = {
         let omega_max = omegas.iter().copied().fold(0.0, f64::max);
-        omega_max * omega_max * max_beam(cond) / (2.0 * g)
+        omega_max * omega_max * max_beam(cond) / (2.0 * env.gravity_m_s2)
     };
     let rule = PressureRule::new();
+    // The resultants live in a fixed array per chunk of cases to stay allocation-free;
+    // stations are outermost so that each section is prepared once per chunk.
+    const CHUNK: usize = 64;
     let n_total = out.len();
     let mut start = 0;
     while start < n_total {
         let end = usize::min(start + CHUNK, n_total);
         let mut res = [Resultant::ZERO; CHUNK];
         for i in 0..n {
-            let (x, zw, cut) = station(cond, i);
-            let x_hull = xs.get(i).copied().unwrap_or(0.0);
-            let (w_left, w_right) = half_weights(xs, i);
-            let has_section = cut.area > 0.0 && cut.beam > 0.0;
-            if has_section {
+            let st = ctx.station(cond, i);
+            if st.has_section {
                 ws.solver
-                    .prepare_shape(&cut.shape(), cond.multipoles, xi_max)
+                    .prepare_shape(&st.cut.shape(), cond.multipoles, xi_max)
                     .map_err(|e| e.at_index(i))?;
             }
-            let z_c = cut.z_centroid - z_r;
+            let nodes = PressureNodes::new(&rule, ws.solver.lewis());
             let mut last_omega = None;
+            let mut cache = ExcitationCache::new(&nodes, 0.0);
             let mut coeffs = crate::section::SectionCoefficients::default();
             for (case, r) in (start..end).zip(res.iter_mut()) {
                 let (io, ih) = (case / nh.max(1), case % nh.max(1));
-                let (Some(&omega), Some(&mu), Some(h), Some(resp)) = (
-                    omegas.get(io),
-                    headings.get(ih),
-                    hydro.get(case),
-                    responses.get(case),
-                ) else {
+                let (Some(&omega), Some(&mu)) = (omegas.get(io), headings.get(ih)) else {
                     continue;
                 };
-                let theta = rotation(&resp.motion);
-                let mut per_length = [VEC_ZERO; 3];
-                if has_section {
+                let force = if st.has_section {
                     if last_omega != Some(io) {
-                        coeffs =
-                            station_coefficients(ws, env, omega, zw).map_err(|e| e.at_index(i))?;
+                        coeffs = station_coefficients(ws, env, omega, st.zw)
+                            .map_err(|e| e.at_index(i))?;
                         last_omega = Some(io);
+                        cache = ExcitationCache::new(&nodes, env.deep_water_wave_number(omega));
                     }
-                    let s = station_excitation(ws, env, &rule, omega, mu, x, zw);
-                    per_length = station_loads(
-                        &StationInput {
-                            coeffs: &coeffs,
-                            force: s,
-                            omega,
-                            rho_g,
-                            beam: cut.beam,
-                            area_share: if volume > 0.0 { cut.area / volume } else { 0.0 },
-                            z_bar,
-                            a11,
-                            a11_over_mass,
-                        },
-                        h,
-                        &resp.motion,
-                        x,
-                    );
-                }
-                let points = [
-                    Vec3 { x, y: 0.0, z: 0.0 },
-                    Vec3 { x, y: 0.0, z: z_c },
-                    Vec3 {
-                        x,
-                        y: 0.0,
-                        z: z_bar,
-                    },
-                ];
-                let fs = rho_g * cut.area;
-                // Left half of this station (interval i − 1), then the mass of interval
-                // i − 1, then the cut at this station, then the right half.
-                for (p, f) in points.iter().zip(per_length.iter()) {
-                    r.add(*p, &scale(f, w_left), 0.0, &theta);
-                }
-                r.add(points[1], &VEC_ZERO, fs * w_left, &theta);
-                if i > 0 {
-                    add_interval_mass(r, cond, loading, i - 1, omega, &resp.motion, &theta);
-                }
-                let c = Vec3 {
-                    x: x_hull - cond.reference_x_m,
-                    y: 0.0,
-                    z: axis,
+                    Some(cache.force(ws, env, &nodes, omega, mu, st.x, st.zw))
+                } else {
+                    None
                 };
-                let mut at = *r;
-                add_contacts(&mut at, cond, resp, x_hull, &theta);
-                let l = at.at_cut(c, &theta);
-                if let Some(o) = out.get_mut(case) {
-                    for (a, v) in [
-                        &mut o.vertical_shear,
-                        &mut o.vertical_moment,
-                        &mut o.horizontal_shear,
-                        &mut o.horizontal_moment,
-                        &mut o.torsion,
-                    ]
-                    .into_iter()
-                    .zip(l)
-                    {
-                        if let Some(a) = a.get_mut(i) {
-                            *a = v;
-                        }
-                    }
-                }
-                for (p, f) in points.iter().zip(per_length.iter()) {
-                    r.add(*p, &scale(f, w_right), 0.0, &theta);
-                }
-                r.add(points[1], &VEC_ZERO, fs * w_right, &theta);
+                let strip = force.map(|f| (coeffs, f));
+                ctx.step(cond, loading, &st, case, omega, strip, r, out);
             }
         }
         start = end;
     }
-    let force_scale = rho_g * waterplane;
-    let moment_scale = force_scale * hull.lpp();
-    for o in out.iter_mut() {
-        let last = n.saturating_sub(1).min(MAX_STATIONS - 1);
-        let ends = [
-            (o.vertical_shear[last], force_scale),
-            (o.vertical_moment[last], moment_scale),
-            (o.horizontal_shear[last], force_scale),
-            (o.horizontal_moment[last], moment_scale),
-            (o.torsion[last], moment_scale),
-        ];
-        for (c, (v, s)) in o.closure.iter_mut().zip(ends) {
-            *c = if s > 0.0 { v.norm() / s } else { v.norm() };
+    ctx.finish(out, omegas)
+}
+
+/// [`sectional_loads_sweep`] from a recorded sweep (the `strips` and `forces` of the
+/// [`SweepRecord`] that [`crate::dynamics::hydrodynamics_sweep_recorded`] filled on the same
+/// condition and grid): no
+/// section is prepared or solved again, so the loads cost a small fraction of the sweep.
+/// Same loads to round-off.
+#[allow(clippy::too_many_arguments)]
+pub fn sectional_loads_recorded(
+    cond: &Condition,
+    loading: &Loading,
+    omegas: &[f64],
+    headings: &[f64],
+    hydro: &[Hydrodynamics],
+    responses: &[Response],
+    strips: &[StripRecord],
+    forces: &[[C64; 4]],
+    axis_z_m: f64,
+    out: &mut [SectionalLoads],
+) -> Result<()> {
+    let ctx = Setup::new(
+        cond, loading, omegas, headings, hydro, responses, axis_z_m, out,
+    )?;
+    let (nh, nw, n) = (headings.len(), omegas.len(), ctx.n);
+    let (ls, lf) = SweepRecord::lengths(n, nw, nh);
+    if strips.len() != ls {
+        return Err(Error::invalid(Field::Count, strips.len() as f64));
+    }
+    if forces.len() != lf {
+        return Err(Error::invalid(Field::Count, forces.len() as f64));
+    }
+    for case in 0..out.len() {
+        let (io, ih) = (case / nh.max(1), case % nh.max(1));
+        let Some(&omega) = omegas.get(io) else {
+            continue;
+        };
+        let mut r = Resultant::ZERO;
+        for i in 0..n {
+            let st = ctx.station(cond, i);
+            let slot = i * nw + io;
+            let strip = match (st.has_section, strips.get(slot), forces.get(slot * nh + ih)) {
+                (true, Some(c), Some(f)) => Some((
+                    crate::section::SectionCoefficients {
+                        a22: c.a22,
+                        b22: c.b22,
+                        a24: c.a24,
+                        b24: c.b24,
+                        a44: c.a44,
+                        b44: c.b44,
+                        a33: c.a33,
+                        b33: c.b33,
+                        ..Default::default()
+                    },
+                    StationForce {
+                        surge: f[0],
+                        sway: f[1],
+                        heave: f[2],
+                        roll: f[3],
+                    },
+                )),
+                _ => None,
+            };
+            ctx.step(cond, loading, &st, case, omega, strip, &mut r, out);
         }
-        all_finite(
-            [
-                &o.vertical_shear,
-                &o.vertical_moment,
-                &o.horizontal_shear,
-                &o.horizontal_moment,
-                &o.torsion,
+    }
+    ctx.finish(out, omegas)
+}
+
+/// One station of the condition as the loads see it.
+struct StationView {
+    i: usize,
+    x: f64,
+    zw: f64,
+    x_hull: f64,
+    cut: crate::hull::SectionCut,
+    has_section: bool,
+    w_left: f64,
+    w_right: f64,
+}
+
+/// What every case of a loads computation shares: checked inputs and whole-hull
+/// quantities (volume, its centroid height z̄, waterplane area for the closure scale,
+/// Söding's A11 as the assembly used it).
+struct Setup<'a> {
+    n: usize,
+    rho_g: f64,
+    z_r: f64,
+    axis: f64,
+    volume: f64,
+    z_bar: f64,
+    waterplane: f64,
+    lpp: f64,
+    a11: f64,
+    a11_over_mass: f64,
+    hydro: &'a [Hydrodynamics],
+    responses: &'a [Response],
+}
+
+impl<'a> Setup<'a> {
+    #[allow(clippy::too_many_arguments)]
+    fn new(
+        cond: &Condition,
+        loading: &Loading,
+        omegas: &[f64],
+        headings: &[f64],
+        hydro: &'a [Hydrodynamics],
+        responses: &'a [Response],
+        axis_z_m: f64,
+        out: &mut [SectionalLoads],
+    ) -> Result<Setup<'a>> {
+        validate(cond)?;
+        loading.validate(cond.hull)?;
+        finite(Field::LoadAxis, axis_z_m)?;
+        let n_cases = omegas.len().checked_mul(headings.len());
+        for len in [out.len(), hydro.len(), responses.len()] {
+            if n_cases != Some(len) {
+                return Err(Error::invalid(Field::Count, len as f64));
+            }
+        }
+        for (i, &w) in omegas.iter().enumerate() {
+            crate::error::positive(Field::Frequency, w).map_err(|e| e.at_index(i))?;
+        }
+        for (i, &mu) in headings.iter().enumerate() {
+            finite(Field::Heading, mu).map_err(|e| e.at_index(i))?;
+        }
+        let env = &cond.env;
+        let hull = cond.hull;
+        let n = hull.stations().len();
+        let rho = env.water_density_kg_m3;
+        let rho_g = rho * env.gravity_m_s2;
+        let z_r = reference_z(cond);
+        let (mut volume, mut volume_z, mut waterplane) = (0.0, 0.0, 0.0);
+        for i in 0..n {
+            let (_, _, cut) = station(cond, i);
+            let w = trapezoid_weight(hull, i);
+            volume += w * cut.area;
+            volume_z += w * cut.area * (cut.z_centroid - z_r);
+            waterplane += w * cut.beam;
+        }
+        let z_bar = if volume > 0.0 { volume_z / volume } else { 0.0 };
+        let a11 = soding_added_mass(rho, volume, hull.lpp())?;
+        let a11_over_mass = if volume > 0.0 {
+            a11 / (rho * volume)
+        } else {
+            0.0
+        };
+        for o in out.iter_mut() {
+            *o = SectionalLoads::ZERO;
+            o.n = n as u32;
+        }
+        Ok(Setup {
+            n,
+            rho_g,
+            z_r,
+            axis: axis_z_m - z_r,
+            volume,
+            z_bar,
+            waterplane,
+            lpp: hull.lpp(),
+            a11,
+            a11_over_mass,
+            hydro,
+            responses,
+        })
+    }
+
+    fn station(&self, cond: &Condition, i: usize) -> StationView {
+        let xs = cond.hull.stations();
+        let (x, zw, cut) = station(cond, i);
+        let (w_left, w_right) = half_weights(xs, i);
+        StationView {
+            i,
+            x,
+            zw,
+            x_hull: xs.get(i).copied().unwrap_or(0.0),
+            cut,
+            has_section: cut.area > 0.0 && cut.beam > 0.0,
+            w_left,
+            w_right,
+        }
+    }
+
+    /// Station `st` of case `case`: its left half (interval i − 1), the mass of interval
+    /// i − 1, the cut at the station into `out[case]`, then its right half. `strip`: the
+    /// station's coefficients and wave force at this case (None: no section).
+    #[allow(clippy::too_many_arguments)]
+    fn step(
+        &self,
+        cond: &Condition,
+        loading: &Loading,
+        st: &StationView,
+        case: usize,
+        omega: f64,
+        strip: Option<(crate::section::SectionCoefficients, StationForce)>,
+        r: &mut Resultant,
+        out: &mut [SectionalLoads],
+    ) {
+        let (Some(h), Some(resp)) = (self.hydro.get(case), self.responses.get(case)) else {
+            return;
+        };
+        let theta = rotation(&resp.motion);
+        let z_c = st.cut.z_centroid - self.z_r;
+        let per_length = match strip {
+            Some((coeffs, force)) => station_loads(
+                &StationInput {
+                    coeffs: &coeffs,
+                    force,
+                    omega,
+                    rho_g: self.rho_g,
+                    beam: st.cut.beam,
+                    area_share: if self.volume > 0.0 {
+                        st.cut.area / self.volume
+                    } else {
+                        0.0
+                    },
+                    z_bar: self.z_bar,
+                    a11: self.a11,
+                    a11_over_mass: self.a11_over_mass,
+                },
+                h,
+                &resp.motion,
+                st.x,
+            ),
+            None => [VEC_ZERO; 3],
+        };
+        let x = st.x;
+        let points = [
+            Vec3 { x, y: 0.0, z: 0.0 },
+            Vec3 { x, y: 0.0, z: z_c },
+            Vec3 {
+                x,
+                y: 0.0,
+                z: self.z_bar,
+            },
+        ];
+        let fs = self.rho_g * st.cut.area;
+        for (p, f) in points.iter().zip(per_length.iter()) {
+            r.add(*p, &scale(f, st.w_left), 0.0, &theta);
+        }
+        r.add(points[1], &VEC_ZERO, fs * st.w_left, &theta);
+        if st.i > 0 {
+            add_interval_mass(r, cond, loading, st.i - 1, omega, &resp.motion, &theta);
+        }
+        let c = Vec3 {
+            x: st.x_hull - cond.reference_x_m,
+            y: 0.0,
+            z: self.axis,
+        };
+        let mut at = *r;
+        add_contacts(&mut at, cond, resp, st.x_hull, &theta);
+        let l = at.at_cut(c, &theta);
+        if let Some(o) = out.get_mut(case) {
+            for (a, v) in [
+                &mut o.vertical_shear,
+                &mut o.vertical_moment,
+                &mut o.horizontal_shear,
+                &mut o.horizontal_moment,
+                &mut o.torsion,
             ]
             .into_iter()
-            .flat_map(|a| a.iter().take(n))
-            .flat_map(|z| [z.re, z.im]),
-            Field::Frequency,
-            omegas.first().copied().unwrap_or(0.0),
-        )?;
+            .zip(l)
+            {
+                if let Some(a) = a.get_mut(st.i) {
+                    *a = v;
+                }
+            }
+        }
+        for (p, f) in points.iter().zip(per_length.iter()) {
+            r.add(*p, &scale(f, st.w_right), 0.0, &theta);
+        }
+        r.add(points[1], &VEC_ZERO, fs * st.w_right, &theta);
     }
-    Ok(())
+
+    /// Closure residuals and the finiteness check of every case.
+    fn finish(&self, out: &mut [SectionalLoads], omegas: &[f64]) -> Result<()> {
+        let force_scale = self.rho_g * self.waterplane;
+        let moment_scale = force_scale * self.lpp;
+        let n = self.n;
+        for o in out.iter_mut() {
+            let last = n.saturating_sub(1).min(MAX_STATIONS - 1);
+            let ends = [
+                (o.vertical_shear[last], force_scale),
+                (o.vertical_moment[last], moment_scale),
+                (o.horizontal_shear[last], force_scale),
+                (o.horizontal_moment[last], moment_scale),
+                (o.torsion[last], moment_scale),
+            ];
+            for (c, (v, s)) in o.closure.iter_mut().zip(ends) {
+                *c = if s > 0.0 { v.norm() / s } else { v.norm() };
+            }
+            all_finite(
+                [
+                    &o.vertical_shear,
+                    &o.vertical_moment,
+                    &o.horizontal_shear,
+                    &o.horizontal_moment,
+                    &o.torsion,
+                ]
+                .into_iter()
+                .flat_map(|a| a.iter().take(n))
+                .flat_map(|z| [z.re, z.im]),
+                Field::Frequency,
+                omegas.first().copied().unwrap_or(0.0),
+            )?;
+        }
+        Ok(())
+    }
 }
 
 const VEC_ZERO: Vec6 = [C64::new(0.0, 0.0); 6];

@@ -32,7 +32,7 @@ const _: () = assert!(SSMLP_MAX_CONTACTS == MAX_CONTACTS);
 
 /// Size of the wave workspace in 64-bit words (`sizeof(SsmlpWaveWorkspace)` is 8 more
 /// bytes: the initialisation tag).
-pub const SSMLP_WAVE_WORKSPACE_WORDS: usize = 51638;
+pub const SSMLP_WAVE_WORKSPACE_WORDS: usize = 52592;
 const _: () = assert!(SSMLP_WAVE_WORKSPACE_WORDS * 8 == core::mem::size_of::<Workspace>());
 const _: () = assert!(core::mem::align_of::<Workspace>() <= 8);
 
@@ -879,6 +879,10 @@ pub unsafe extern "C" fn ssmlp_wave_motion_at(
     match condition(hull, c, &mut buf) {
         Ok(cond) => {
             let m = Response::from(r).motion_at(&cond, x_m, y_m, z_m);
+            if !m.iter().all(|z| z.re.is_finite() && z.im.is_finite()) {
+                // A point so far away that its lever arm overflows the motion.
+                return SsmlpStatus::InvalidArgument;
+            }
             for (i, v) in m.iter().enumerate() {
                 // SAFETY: valid for 6 writes.
                 unsafe { out.add(i).write((*v).into()) };

@@ -11,8 +11,7 @@
 //! n_z dl = −x₂' dθ, n_4 dl = −(x₂x₂' + y₂y₂') dθ; the left half mirrors y, n_y and n_4, and
 //! the potentials by symmetry (heave even; sway and roll odd).
 
-use super::lewis::LewisForm;
-use super::multipole::Potentials;
+use super::multipole::{Potentials, MAX_NODES};
 use crate::environment::Environment;
 use crate::linalg::C64;
 
@@ -39,12 +38,12 @@ impl core::ops::Add for SectionalForce {
     }
 }
 
-/// Froude–Krylov and diffraction forces on `lewis` at `omega_rad_s` and heading `mu_rad`,
-/// using the radiation potentials `pot` of the same section and frequency (from
-/// [`super::SectionSolver::coefficients`]); the FK part uses the same nodes.
+/// Froude–Krylov and diffraction forces at `omega_rad_s` and heading `mu_rad` on the section
+/// whose radiation potentials at that frequency are `pot` (from
+/// [`super::SectionSolver::coefficients`], which also records the contour nodes the FK
+/// part integrates over).
 /// Returns (Froude–Krylov, diffraction).
 pub fn exciting_force(
-    lewis: &LewisForm,
     pot: &Potentials,
     env: &Environment,
     omega_rad_s: f64,
@@ -57,14 +56,21 @@ pub fn exciting_force(
     let mut fk = SectionalForce::default();
     let mut df = SectionalForce::default();
     let i = C64::new(0.0, 1.0);
-    for q in 0..pot.len.min(pot.theta.len()) {
-        let (theta, w) = (pot.theta[q], pot.weight[q]);
-        let (x, y) = lewis.point(theta);
-        let (dx, dy) = lewis.tangent(theta);
-        let decay = libm::exp(-k * y);
-        // e^{−iky sin µ} on the right (y = x₂) and left (y = −x₂) halves.
-        let right = C64::from_polar(decay, -k * x * s);
-        let left = C64::from_polar(decay, k * x * s);
+    // The node geometry and the decay e^{−k y₂} come with the potentials (computed once per
+    // section and frequency): only the transverse phase depends on the heading.
+    let n = pot.len.min(MAX_NODES);
+    for q in 0..n {
+        let w = pot.weight[q];
+        let (x, y, dx, dy) = (pot.x[q], pot.y[q], pot.dx[q], pot.dy[q]);
+        let decay = pot.decay[q];
+        // e^{−iky sin µ} on the right (y = x₂) and left (y = −x₂) halves: complex
+        // conjugates; no trigonometry at all in beam-free (head and following) seas.
+        let right = if s == 0.0 {
+            C64::new(decay, 0.0)
+        } else {
+            C64::from_polar(decay, -k * x * s)
+        };
+        let left = right.conj();
         let n4 = x * dx + y * dy;
         // Froude–Krylov: f3 = ∫ (p_R + p_L) x₂', f2 = ∫ (p_R − p_L) y₂', f4 = ∫ (p_R − p_L) N4.
         fk.f3 += (right + left) * (rho_g * dx * w);
@@ -97,7 +103,7 @@ mod tests {
         solver.prepare_shape(shape, 60, 2.0).unwrap();
         let mut pot = Potentials::EMPTY;
         let c = solver.coefficients(&env, omega, Some(&mut pot)).unwrap();
-        let (fk, df) = exciting_force(solver.lewis(), &pot, &env, omega, FRAC_PI_2);
+        let (fk, df) = exciting_force(&pot, &env, omega, FRAC_PI_2);
         (fk + df, c)
     }
 
@@ -190,7 +196,7 @@ mod tests {
         let omega = 0.02;
         solver.coefficients(&env, omega, Some(&mut pot)).unwrap();
         for mu in [0.0, 0.7, FRAC_PI_2, PI] {
-            let (fk, df) = exciting_force(&lewis, &pot, &env, omega, mu);
+            let (fk, df) = exciting_force(&pot, &env, omega, mu);
             let f = fk + df;
             let want = env.water_density_kg_m3 * env.gravity_m_s2 * 18.0;
             assert!(

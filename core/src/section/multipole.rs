@@ -93,19 +93,51 @@ struct NodeSet {
 }
 
 impl NodeSet {
-    fn new(lewis: &LewisForm, nq: usize) -> NodeSet {
-        let mut t = [0.0; MAX_NODES];
-        let mut w = [0.0; MAX_NODES];
-        let nq = gauss::nodes_into(nq, &mut t, &mut w);
+    /// The nodes of `lewis` at the Gauss–Legendre rule `rule` (on [−1, 1]).
+    fn new(lewis: &LewisForm, rule: &GaussRule) -> NodeSet {
         let mut nodes = [Node::default(); MAX_NODES];
-        for ((n, ti), wi) in nodes.iter_mut().zip(t.iter()).zip(w.iter()).take(nq) {
+        for ((n, ti), wi) in nodes
+            .iter_mut()
+            .zip(rule.t.iter())
+            .zip(rule.w.iter())
+            .take(rule.n)
+        {
             *n = node(lewis, FRAC_PI_4 * (ti + 1.0), FRAC_PI_4 * wi);
         }
-        NodeSet { nq, nodes }
+        NodeSet { nq: rule.n, nodes }
     }
 
     fn iter(&self) -> impl Iterator<Item = &Node> {
         self.nodes.iter().take(self.nq)
+    }
+}
+
+/// A Gauss–Legendre rule on [−1, 1], kept by the solver: every section of a hull uses the
+/// same node count, and the Newton iteration for the roots costs more than the section.
+struct GaussRule {
+    /// Node count asked for (0: none yet).
+    asked: usize,
+    /// Nodes filled.
+    n: usize,
+    t: [f64; MAX_NODES],
+    w: [f64; MAX_NODES],
+}
+
+impl GaussRule {
+    const EMPTY: GaussRule = GaussRule {
+        asked: 0,
+        n: 0,
+        t: [0.0; MAX_NODES],
+        w: [0.0; MAX_NODES],
+    };
+
+    /// The rule of `nq` nodes, recomputed only when `nq` changes.
+    fn ensure(&mut self, nq: usize) -> &GaussRule {
+        if self.asked != nq || self.n == 0 {
+            self.n = gauss::nodes_into(nq, &mut self.t, &mut self.w);
+            self.asked = nq;
+        }
+        self
     }
 }
 
@@ -487,6 +519,16 @@ pub struct Potentials {
     pub sway: [C64; MAX_NODES],
     /// Roll potential (2-D roll sense, about O).
     pub roll: [C64; MAX_NODES],
+    /// Contour point x₂ of each node (the Lewis map at θ), m.
+    pub x: [f64; MAX_NODES],
+    /// Contour point y₂ (depth below the waterline, ≥ 0), m.
+    pub y: [f64; MAX_NODES],
+    /// dx₂/dθ.
+    pub dx: [f64; MAX_NODES],
+    /// dy₂/dθ.
+    pub dy: [f64; MAX_NODES],
+    /// e^{−k y₂} at the frequency the potentials are for (the incident wave's decay).
+    pub decay: [f64; MAX_NODES],
 }
 
 impl Potentials {
@@ -498,6 +540,11 @@ impl Potentials {
         heave: [C64::new(0.0, 0.0); MAX_NODES],
         sway: [C64::new(0.0, 0.0); MAX_NODES],
         roll: [C64::new(0.0, 0.0); MAX_NODES],
+        x: [0.0; MAX_NODES],
+        y: [0.0; MAX_NODES],
+        dx: [0.0; MAX_NODES],
+        dy: [0.0; MAX_NODES],
+        decay: [0.0; MAX_NODES],
     };
 }
 
@@ -650,6 +697,7 @@ pub struct SectionSolver {
     table: [[[f64; MAX_NODES]; TRIG]; 4],
     problems: [Problem; 2],
     scratch: Scratch,
+    gauss: GaussRule,
 }
 
 /// Per-frequency scratch of [`SectionSolver::solve`], kept to avoid clearing it per call.
@@ -698,6 +746,7 @@ impl SectionSolver {
                 a: [0.0; PACKED],
             },
         },
+        gauss: GaussRule::EMPTY,
     };
 
     /// The number of nodes used with `n` multipoles: 2n + 16, at least 64, at most
@@ -724,7 +773,7 @@ impl SectionSolver {
         let n = n.clamp(1, MAX_MULTIPOLES);
         self.lewis = *lewis;
         self.n = n;
-        self.nodes = NodeSet::new(lewis, nq);
+        self.nodes = NodeSet::new(lewis, self.gauss.ensure(nq));
         let mut rows = [ROWS_ZERO; 2];
         for (p, sym) in self
             .problems
@@ -944,6 +993,13 @@ impl SectionSolver {
             let wave = wave_terms(k, ln_k, nd);
             pot.theta[q] = nd.theta;
             pot.weight[q] = nd.w;
+            // The node geometry, prepared once per section (node(): n3 = x₂', n2 = −y₂'),
+            // so the exciting forces of every heading reuse it.
+            pot.x[q] = nd.z.re;
+            pot.y[q] = nd.z.im;
+            pot.dx[q] = nd.n3;
+            pot.dy[q] = -nd.n2;
+            pot.decay[q] = libm::exp(-k * nd.z.im);
             pot.heave[q] = h.c0[0] * wave.phi_h;
             pot.sway[q] = a.c0[0] * wave.phi_s;
             pot.roll[q] = a.c0[1] * wave.phi_s;
