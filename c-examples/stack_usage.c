@@ -2,7 +2,8 @@
  * Peak stack use of each C entry point, measured by painting: each call runs in a thread
  * whose stack is a buffer filled with a pattern, and afterwards the deepest overwritten byte
  * tells how much was used (the "thread_baseline" entry is what the C library itself puts on a
- * thread's stack: its descriptor and TLS). Then the whole pipeline runs on only 64 KiB.
+ * thread's stack: its descriptor and TLS). Then the whole pipeline, the wave stage included
+ * (its 420 kB workspace is the caller's, static here), runs on only 64 KiB.
  */
 #define _POSIX_C_SOURCE 200112L
 #include <pthread.h>
@@ -102,10 +103,78 @@ static void *surge(void *arg) {
     return NULL;
 }
 
+/* The wave stage: its workspace and bulk outputs are the caller's (static here). */
+static SsmlpWaveWorkspace ws;
+static SsmlpCondition cond;
+static SsmlpHydrodynamics hydro[4];
+static SsmlpResponse resp[4];
+static SsmlpSectionalLoads wl[4];
+static const double omegas[2] = {0.6, 1.2}, headings[2] = {0.0, 1.5707963267948966};
+
+static void *wave_setup(void *arg) {
+    SsmlpGrounding g;
+    SsmlpEquilibrium eq;
+    SsmlpSoil clay;
+    (void)arg;
+    memset(&g, 0, sizeof g);
+    g.scenario = SSMLP_GROUNDING_SHELF;
+    g.observation = SSMLP_OBSERVED_DRAFTS;
+    g.x1_m = 24.0; g.x2_m = 27.0;
+    g.draft_aft_m = 3.23; g.draft_fwd_m = 1.74;
+    ssmlp_ground_equilibrium(&hull, &loading, &env, &g, &eq, NULL);
+    ssmlp_soil_preset(SSMLP_SOIL_CLAY, &clay);
+    ssmlp_wave_workspace_init(SSMLP_ABI_VERSION_MAJOR, sizeof ws, &ws);
+    ssmlp_condition_grounded(&hull, &loading, &env, &eq, &clay, &cond, NULL);
+    return NULL;
+}
+
+static void *wave_hydrodynamics(void *arg) {
+    size_t n;
+    (void)arg;
+    ssmlp_wave_hydrodynamics(&hull, &cond, omegas, 2, headings, 2, &ws, hydro, 4, &n, NULL);
+    sink = hydro[0].added_mass[2][2];
+    return NULL;
+}
+
+static void *wave_responses(void *arg) {
+    size_t n;
+    SsmlpComplex g[6];
+    (void)arg;
+    ssmlp_wave_responses(&hull, &cond, omegas, 2, 2, hydro, resp, 4, &n, NULL);
+    ssmlp_wave_motion_at(&hull, &cond, &resp[0], 0.0, 0.0, 2.0, g);
+    sink = g[2].re;
+    return NULL;
+}
+
+static void *wave_loads(void *arg) {
+    size_t n;
+    (void)arg;
+    ssmlp_wave_loads(&hull, &loading, &cond, omegas, 2, headings, 2, hydro, resp, 2.7, &ws, wl, 4, &n,
+                     NULL);
+    sink = wl[0].vertical_moment[20].re;
+    return NULL;
+}
+
+static void *statistics(void *arg) {
+    double om[40], rao[40], hs = 0.0;
+    uint32_t found = 0;
+    SsmlpSpectrum sea = {SSMLP_SPECTRUM_JONSWAP, 0, 2.0, 8.0, 3.3, 0.0};
+    SsmlpStatistics st;
+    int i;
+    (void)arg;
+    for (i = 0; i < 40; i++) { om[i] = 0.1 + 0.1 * i; rao[i] = 1.0 / (1.0 + (om[i] - 1.0) * (om[i] - 1.0)); }
+    ssmlp_response_statistics(om, rao, 40, &sea, NULL, NULL, 0, 9.81, 10800.0, &st, NULL);
+    ssmlp_hs_at_design(om, rao, 40, &sea, 9.81, 10800.0, SSMLP_STATISTIC_MOST_PROBABLE_MAX, -0.5, -3.0,
+                       20.0, &hs, &found, NULL);
+    sink = st.rms + hs;
+    return NULL;
+}
+
 static void *nothing(void *arg) { return arg; }
 
 static void *everything(void *arg) {
     setup(arg); soil(arg); lu(arg); section(arg); statics(arg); tide(arg); surge(arg);
+    wave_setup(arg); wave_hydrodynamics(arg); wave_responses(arg); wave_loads(arg); statistics(arg);
     return NULL;
 }
 
@@ -132,10 +201,16 @@ int main(void) {
         {"thread_baseline", nothing}, {"soil_impedance", soil}, {"lu6_solve", lu},
         {"section_coefficients_n60", section}, {"hull_and_loading_setup", setup},
         {"equilibrium_and_still_water_loads", statics}, {"tide_reaction", tide},
-        {"surge_damping", surge}, {"everything", everything}};
+        {"surge_damping", surge}, {"wave_condition_and_workspace", wave_setup},
+        {"wave_hydrodynamics", wave_hydrodynamics}, {"wave_responses_and_motion_at", wave_responses},
+        {"wave_loads", wave_loads}, {"spectra_statistics_and_design_hs", statistics},
+        {"everything", everything}};
     size_t i;
     ssmlp_environment_default(&env);
     setup(NULL); /* fill the static hull and loading the statics entries use */
+    wave_setup(NULL);
+    wave_hydrodynamics(NULL);
+    wave_responses(NULL);
     for (i = 0; i < sizeof entries / sizeof entries[0]; i++)
         printf("entry=%s stack_bytes=%ld\n", entries[i].name, measure(entries[i].f, BIG));
     /* The whole pipeline on a 64 KiB stack (PTHREAD_STACK_MIN permitting). */

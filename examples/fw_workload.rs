@@ -14,7 +14,8 @@ impl core::fmt::Write for Stdout {
 }
 
 fn main() {
-    if let Err(e) = workload::run(&mut Stdout) {
+    let mut ws = Box::new(ssmlp_core::dynamics::Workspace::EMPTY);
+    if let Err(e) = workload::run(&mut Stdout, &mut ws) {
         eprintln!("workload failed: {e:?}");
         std::process::exit(1);
     }

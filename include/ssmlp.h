@@ -219,7 +219,7 @@
  Size of the wave workspace in 64-bit words (`sizeof(SsmlpWaveWorkspace)` is 8 more
  bytes: the initialisation tag).
  */
-#define SSMLP_WAVE_WORKSPACE_WORDS 52592
+#define SSMLP_WAVE_WORKSPACE_WORDS 54860
 
 /*
  Stations of [`SsmlpSectionalLoads`] (= `SSMLP_MAX_STATIONS`).

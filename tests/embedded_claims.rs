@@ -35,6 +35,21 @@ fn stack_use_is_measured_and_the_pipeline_fits_64_kib() {
         );
     }
     assert!(entry("section_coefficients_n60") - base < 56.0 * 1024.0);
+    // The wave stage keeps its 420 kB workspace and bulk outputs in the caller's memory;
+    // what is left on the stack is per-section scratch (measured 29 / 21 / 37 kB).
+    for name in [
+        "wave_hydrodynamics",
+        "wave_responses_and_motion_at",
+        "wave_loads",
+        "spectra_statistics_and_design_hs",
+        "wave_condition_and_workspace",
+    ] {
+        assert!(
+            entry(name) - base < 48.0 * 1024.0,
+            "{name}: {} bytes",
+            entry(name) - base
+        );
+    }
     let small = lines
         .iter()
         .find(|m| m.contains_key("small_stack"))

@@ -467,7 +467,7 @@ fn sweep(
     headings: &[f64],
     ws: &mut Workspace,
     out: &mut [Hydrodynamics],
-    mut record: Option<&mut SweepRecord>,
+    record: Option<&mut SweepRecord>,
 ) -> Result<()> {
     validate(cond)?;
     for (i, &w) in omegas.iter().enumerate() {
@@ -486,8 +486,29 @@ fn sweep(
     for h in out.iter_mut() {
         *h = Hydrodynamics::ZERO;
     }
-    let (mut volume, mut volume_z) = (0.0, 0.0);
     let rule = PressureRule::new();
+    let (volume, volume_z) = add_sections(cond, omegas, headings, xi_max, &rule, ws, out, record)?;
+    add_surge(cond, omegas, nh, volume, volume_z, &rule, out)
+}
+
+/// The station loop of [`hydrodynamics_sweep`]: strip integrals and sectional excitation;
+/// returns the displaced volume and its moment about R's height. Not inlined, so that its
+/// frame and the surge part's are not on the stack together.
+#[inline(never)]
+#[allow(clippy::too_many_arguments)]
+fn add_sections(
+    cond: &Condition,
+    omegas: &[f64],
+    headings: &[f64],
+    xi_max: f64,
+    rule: &PressureRule,
+    ws: &mut Workspace,
+    out: &mut [Hydrodynamics],
+    mut record: Option<&mut SweepRecord>,
+) -> Result<(f64, f64)> {
+    let env = &cond.env;
+    let nh = headings.len();
+    let (mut volume, mut volume_z) = (0.0, 0.0);
     for i in 0..cond.hull.stations().len() {
         let (x, zw, cut) = station(cond, i);
         let w = trapezoid_weight(cond.hull, i);
@@ -499,7 +520,7 @@ fn sweep(
         ws.solver
             .prepare_shape(&cut.shape(), cond.multipoles, xi_max)
             .map_err(|e| e.at_index(i))?;
-        let nodes = PressureNodes::new(&rule, ws.solver.lewis());
+        let nodes = PressureNodes::new(rule, ws.solver.lewis());
         let z_c = cut.z_centroid - reference_z(cond);
         let n_omegas = omegas.len();
         for (io, (&omega, outs)) in omegas
@@ -542,6 +563,22 @@ fn sweep(
             }
         }
     }
+    Ok((volume, volume_z))
+}
+
+/// Surge (hydro.md §3 fallback, §5.3) and the symmetric halves of the matrices, after the
+/// station loop of [`hydrodynamics_sweep`].
+#[inline(never)]
+fn add_surge(
+    cond: &Condition,
+    omegas: &[f64],
+    nh: usize,
+    volume: f64,
+    volume_z: f64,
+    rule: &PressureRule,
+    out: &mut [Hydrodynamics],
+) -> Result<()> {
+    let env = &cond.env;
     let stations = FittedStations::fit(&SurgeStations { cond })?;
     let a11 = soding_added_mass(env.water_density_kg_m3, volume, cond.hull.lpp())?;
     let displaced = env.water_density_kg_m3 * volume;
@@ -551,7 +588,7 @@ fn sweep(
         // Froude–Krylov force plus the Morison-type diffraction term A11·u̇* of hydro.md
         // §5.3, with u̇* the hull-averaged particle acceleration F1^FK/(ρ∇) (so a long wave
         // carries the free body with the water: x1 → the orbital displacement).
-        let b11 = stations.haskind_damping(&rule, env, omega)?;
+        let b11 = stations.haskind_damping(rule, env, omega)?;
         for h in outs.iter_mut() {
             for m in [&mut h.added_mass, &mut h.damping] {
                 for i in 0..6 {

@@ -32,7 +32,7 @@ const _: () = assert!(SSMLP_MAX_CONTACTS == MAX_CONTACTS);
 
 /// Size of the wave workspace in 64-bit words (`sizeof(SsmlpWaveWorkspace)` is 8 more
 /// bytes: the initialisation tag).
-pub const SSMLP_WAVE_WORKSPACE_WORDS: usize = 52592;
+pub const SSMLP_WAVE_WORKSPACE_WORDS: usize = 54860;
 const _: () = assert!(SSMLP_WAVE_WORKSPACE_WORDS * 8 == core::mem::size_of::<Workspace>());
 const _: () = assert!(core::mem::align_of::<Workspace>() <= 8);
 

@@ -23,6 +23,9 @@ extern "C" {
 
 const PAINT: u8 = 0xA5;
 
+/// The wave stage's scratch: all zero, so it lives in .bss, not in the image.
+static mut WS: ssmlp_core::dynamics::Workspace = ssmlp_core::dynamics::Workspace::EMPTY;
+
 #[entry]
 fn main() -> ! {
     let Ok(stdout) = hio::hstdout() else {
@@ -39,7 +42,9 @@ fn main() -> ! {
         // SAFETY: within RAM between the heap start and the live stack, unused.
         unsafe { core::ptr::write_volatile(a as *mut u8, PAINT) };
     }
-    let ok = workload::run(&mut out).is_ok();
+    // SAFETY: the only reference to WS, taken once in this single-threaded firmware.
+    let ws = unsafe { &mut *core::ptr::addr_of_mut!(WS) };
+    let ok = workload::run(&mut out, ws).is_ok();
     let mut first = bottom;
     // SAFETY: reading back the painted region.
     while first < top && unsafe { core::ptr::read_volatile(first as *const u8) } == PAINT {

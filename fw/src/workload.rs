@@ -1,11 +1,14 @@
 //! The analysis the firmware runs, shared word for word with the host run it is compared
 //! with (`examples/fw_workload.rs`): the paper barge's clay soil impedance, its midsection's
-//! added mass and damping, and its grounded equilibrium and still-water moments. Every number
-//! is printed with `{:e}` (the shortest representation that reads back to the same f64), so
-//! equal text means equal bits.
+//! added mass and damping, its grounded equilibrium and still-water moments, and the grounded
+//! barge in waves at a few RAO frequencies (motions, ground reaction, midships bending
+//! moment). Every number is printed with `{:e}` (the shortest representation that reads
+//! back to the same f64), so equal text means equal bits.
 
 use core::fmt::Write;
 use ssmlp_core::conventions::Vec3;
+use ssmlp_core::dynamics::{hydrodynamics_sweep, solve_with, Condition, Contact, Hydrodynamics};
+use ssmlp_core::dynamics::{RigidBody, Workspace};
 use ssmlp_core::environment::Environment;
 use ssmlp_core::hull::Hull;
 use ssmlp_core::loading::Loading;
@@ -14,8 +17,9 @@ use ssmlp_core::soil::{impedance, ContactPatch, Soil, SoilKind};
 use ssmlp_core::statics::{equilibrium, still_water_loads, Grounding, Observation, Scenario};
 use ssmlp_core::units::ft_to_m;
 
-/// Run everything, writing one line per result; Err on any failure.
-pub fn run(out: &mut impl Write) -> Result<(), ssmlp_core::Error> {
+/// Run everything, writing one line per result; Err on any failure. `ws`: the wave stage's
+/// scratch (about 420 kB: static on the target, boxed on the host).
+pub fn run(out: &mut impl Write, ws: &mut Workspace) -> Result<(), ssmlp_core::Error> {
     let env = Environment::default();
     let patch = ContactPatch {
         length_m: ft_to_m(10.0),
@@ -71,5 +75,57 @@ pub fn run(out: &mut impl Write) -> Result<(), ssmlp_core::Error> {
         sl.max_moment(),
         sl.closure_moment
     );
+    // The grounded barge in waves: clay, 1 ft embedment, R above the centre of reaction;
+    // following (0) and beam (π/2) seas at three frequencies.
+    let mut eq1 = eq;
+    eq1.patch_embedment = ft_to_m(1.0);
+    let (contacts, n) = Contact::from_equilibrium(&eq1, Soil::preset(SoilKind::Clay));
+    let cond = Condition {
+        env,
+        hull: &hull,
+        draft_aft_m: eq.hydro.draft_aft,
+        draft_fwd_m: eq.hydro.draft_fwd,
+        body: RigidBody::from_loading(&hull, &loading)?,
+        contacts: contacts.get(..n).unwrap_or(&[]),
+        reference_x_m: eq.reaction_x,
+        reference_height_m: 0.0,
+        multipoles: 0,
+        roll_damping_fraction: 0.0,
+    };
+    let omegas = [0.5, 1.0, 1.5];
+    let headings = [0.0, core::f64::consts::FRAC_PI_2];
+    let mut hydro = [Hydrodynamics::ZERO; 6];
+    hydrodynamics_sweep(&cond, &omegas, &headings, ws, &mut hydro)?;
+    for (i, h) in hydro.iter().enumerate() {
+        let omega = omegas[i / 2];
+        let r = solve_with(&cond, omega, h)?;
+        let m = r.motion;
+        let _ = writeln!(
+            out,
+            "rao {omega:e} {:e} heave {:e} {:e} pitch {:e} roll {:e} ground {:e}",
+            headings[i % 2],
+            m[2].re,
+            m[2].im,
+            m[4].norm(),
+            m[3].norm(),
+            r.contact_force[0][2].norm()
+        );
+        let l = ssmlp_core::wave_loads::sectional_loads(
+            &cond,
+            &loading,
+            omega,
+            headings[i % 2],
+            h,
+            &r,
+            t,
+            ws,
+        )?;
+        let _ = writeln!(
+            out,
+            "wave loads {omega:e} midships {:e} closure {:e}",
+            l.vertical_moment[20].norm(),
+            l.worst_closure()
+        );
+    }
     Ok(())
 }

@@ -93,10 +93,11 @@ struct NodeSet {
 }
 
 impl NodeSet {
-    /// The nodes of `lewis` at the Gauss–Legendre rule `rule` (on [−1, 1]).
-    fn new(lewis: &LewisForm, rule: &GaussRule) -> NodeSet {
-        let mut nodes = [Node::default(); MAX_NODES];
-        for ((n, ti), wi) in nodes
+    /// Refill with the nodes of `lewis` at the Gauss–Legendre rule `rule` (on [−1, 1]), in
+    /// place: a new 12 kB node set on the stack would be most of a small thread's stack.
+    fn fill(&mut self, lewis: &LewisForm, rule: &GaussRule) {
+        for ((n, ti), wi) in self
+            .nodes
             .iter_mut()
             .zip(rule.t.iter())
             .zip(rule.w.iter())
@@ -104,7 +105,7 @@ impl NodeSet {
         {
             *n = node(lewis, FRAC_PI_4 * (ti + 1.0), FRAC_PI_4 * wi);
         }
-        NodeSet { nq: rule.n, nodes }
+        self.nq = rule.n;
     }
 
     fn iter(&self) -> impl Iterator<Item = &Node> {
@@ -700,29 +701,35 @@ pub struct SectionSolver {
     gauss: GaussRule,
 }
 
+/// The Lewis form of an empty solver. Its own constant: reading `SectionSolver::EMPTY.lewis`
+/// would put the whole 400 kB solver constant into the image's read-only data.
+const EMPTY_LEWIS: LewisForm = LewisForm {
+    a1: 0.0,
+    a3: 0.0,
+    m: 0.0,
+    beam: 0.0,
+    draft: 0.0,
+    sigma_requested: 0.0,
+    sigma_used: 0.0,
+    sigma_range: (0.0, 0.0),
+    area_error: 0.0,
+    flags: 0,
+};
+
 /// Per-frequency scratch of [`SectionSolver::solve`], kept to avoid clearing it per call.
 struct Scratch {
     /// Weighted wave stream functions by node: heave re, im; sway re, im.
     wpsi: [[f64; MAX_NODES]; 4],
     /// The Gram matrix G(K), factored in place.
     gram: SpdMatrix,
+    /// The infinite-frequency system of `prepare` (kept here, not on the stack).
+    fixed: Fixed,
 }
 
 impl SectionSolver {
     /// An empty solver (for static placement); call [`SectionSolver::prepare`].
     pub const EMPTY: SectionSolver = SectionSolver {
-        lewis: LewisForm {
-            a1: 0.0,
-            a3: 0.0,
-            m: 0.0,
-            beam: 0.0,
-            draft: 0.0,
-            sigma_requested: 0.0,
-            sigma_used: 0.0,
-            sigma_range: (0.0, 0.0),
-            area_error: 0.0,
-            flags: 0,
-        },
+        lewis: EMPTY_LEWIS,
         n: 0,
         nodes: NodeSet {
             nq: 0,
@@ -745,6 +752,7 @@ impl SectionSolver {
                 n: 0,
                 a: [0.0; PACKED],
             },
+            fixed: FIXED_ZERO,
         },
         gauss: GaussRule::EMPTY,
     };
@@ -773,7 +781,8 @@ impl SectionSolver {
         let n = n.clamp(1, MAX_MULTIPOLES);
         self.lewis = *lewis;
         self.n = n;
-        self.nodes = NodeSet::new(lewis, self.gauss.ensure(nq));
+        self.gauss.ensure(nq);
+        self.nodes.fill(lewis, &self.gauss);
         let mut rows = [ROWS_ZERO; 2];
         for (p, sym) in self
             .problems
@@ -836,7 +845,8 @@ impl SectionSolver {
             .into_iter()
             .enumerate()
         {
-            self.problems[k].inf = infinite_frequency(sym, lewis, n, &self.nodes);
+            self.problems[k].inf =
+                infinite_frequency(sym, lewis, n, &self.nodes, &mut self.scratch.fixed);
         }
     }
 
@@ -844,7 +854,7 @@ impl SectionSolver {
     pub fn prepare_dry(&mut self, shape: &super::lewis::SectionShape) {
         self.n = 0;
         self.nodes.nq = 0;
-        self.lewis = SectionSolver::EMPTY.lewis;
+        self.lewis = EMPTY_LEWIS;
         self.lewis.beam = shape.beam_m;
         self.lewis.draft = shape.draft_m;
     }
@@ -873,7 +883,7 @@ impl SectionSolver {
         let ln_k = libm::log(k);
         // Reused scratch (no per-call zeroing of the large buffers: only the used part is
         // written before it is read).
-        let Scratch { wpsi, gram } = &mut self.scratch;
+        let Scratch { wpsi, gram, .. } = &mut self.scratch;
         // Pass 1: the wave terms (one E1 per node), weighted stream functions by node.
         let mut proj = [PROJ_ZERO, PROJ_ZERO];
         for (q, nd) in self.nodes.iter().enumerate() {
@@ -1153,18 +1163,40 @@ fn assemble_fixed(
     nodes: impl Iterator<Item = Node>,
     mode: Rows2,
 ) -> Fixed {
+    let mut fx = FIXED_ZERO;
+    assemble_fixed_into(&mut fx, sym, lewis, n, nodes, mode);
+    fx
+}
+
+const FIXED_ZERO: Fixed = Fixed {
+    cols: 0,
+    g: SpdMatrix {
+        n: 0,
+        a: [0.0; PACKED],
+    },
+    r: [[0.0; MAX_COLS]; 2],
+    f: [[0.0; MAX_COLS]; 2],
+    proj: PROJ_ZERO,
+};
+
+/// [`assemble_fixed`] into `fx` (reset first), so that a caller with scratch memory keeps the
+/// 19 kB system off the stack.
+fn assemble_fixed_into(
+    fx: &mut Fixed,
+    sym: Symmetry,
+    lewis: &LewisForm,
+    n: usize,
+    nodes: impl Iterator<Item = Node>,
+    mode: Rows2,
+) {
     let n = n.min(MAX_MULTIPOLES);
     let cols = columns(sym, n).min(MAX_COLS);
-    let mut fx = Fixed {
-        cols,
-        g: SpdMatrix {
-            n: cols,
-            a: [0.0; PACKED],
-        },
-        r: [[0.0; MAX_COLS]; 2],
-        f: [[0.0; MAX_COLS]; 2],
-        proj: PROJ_ZERO,
-    };
+    fx.cols = cols;
+    fx.g.n = cols;
+    fx.g.a.fill(0.0);
+    fx.r = [[0.0; MAX_COLS]; 2];
+    fx.f = [[0.0; MAX_COLS]; 2];
+    fx.proj = PROJ_ZERO;
     let mut rows = [ROWS_ZERO; 2];
     let q = match sym {
         Symmetry::Symmetric => 0,
@@ -1219,7 +1251,6 @@ fn assemble_fixed(
             }
         }
     }
-    fx
 }
 
 /// Solve an assembled system. Without the wave column (K → ∞) the multipole solve alone.
@@ -1254,14 +1285,12 @@ fn infinite_frequency(
     lewis: &LewisForm,
     n: usize,
     nodes: &NodeSet,
+    scratch: &mut Fixed,
 ) -> [[f64; 2]; 2] {
     let nodes = nodes.iter().copied();
     let mut out = [[0.0; 2]; 2];
-    if let Ok(s) = solve_fixed(
-        sym,
-        &mut assemble_fixed(sym, lewis, n, nodes, Rows2::Infinite),
-        false,
-    ) {
+    assemble_fixed_into(scratch, sym, lewis, n, nodes, Rows2::Infinite);
+    if let Ok(s) = solve_fixed(sym, scratch, false) {
         for j in 0..2 {
             for k in 0..2 {
                 out[j][k] = s.i[j][k].re;
