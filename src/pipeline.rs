@@ -230,11 +230,6 @@ pub fn design_crossing(
     Ok(best)
 }
 
-/// The frequency of the largest value of `rao` over the grid.
-pub fn peak_frequency(grid: &Grid, rao: &[f64]) -> f64 {
-    grid.omegas[argmax(rao)]
-}
-
 /// Heave amplitude at the centre of gravity over the grid's frequencies for one heading.
 pub fn heave_at_cog(
     cond: &Condition,
