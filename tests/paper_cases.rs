@@ -245,3 +245,44 @@ fn tanker_heave_falls_with_embedment_and_bending_crosses_the_design_value() {
         tanker.hull.x[k]
     );
 }
+
+#[test]
+fn barge_study_matrix_heave_falls_with_embedment_at_every_heading() {
+    // The paper's barge matrix (Figure 4): 4 soils × embedments 0–6 ft × headings 0, 30, 60,
+    // 90°, hydrodynamics computed once (Table 2 row 3) and reused across soils and
+    // embedments. In clay (the paper's Figures 5 and 6) the mean heave RAO at G (the whole
+    // curve) must fall as the patch goes deeper, at every heading; rock leaves it tiny
+    // everywhere. (In sand the resonance, near 2.5 rad/s, moves through the wave band as the
+    // patch stiffens, so its curve need not fall monotonically: not asserted.)
+    let barge = paper::barge().unwrap();
+    let eq = paper::barge_equilibrium(&barge, 3).unwrap();
+    let grid = Grid::new(0.1, 0.1, 40, &[0.0, 30.0, 60.0, 90.0]);
+    let g0 = barge.grounded(eq, Soil::preset(SoilKind::Clay), 0.0);
+    let hydro = pipeline::hydrodynamics(&barge.condition(&g0).unwrap(), &grid).unwrap();
+    for kind in [
+        SoilKind::Clay,
+        SoilKind::Sand,
+        SoilKind::SoftRock,
+        SoilKind::HardRock,
+    ] {
+        let mut previous = [f64::INFINITY; 4];
+        for e_ft in 0..=6 {
+            let g = barge.grounded(eq, Soil::preset(kind), ft_to_m(e_ft as f64));
+            let c = barge.condition(&g).unwrap();
+            let r = pipeline::responses(&c, &grid, &hydro).unwrap();
+            for (ih, p) in previous.iter_mut().enumerate() {
+                let heave = pipeline::heave_at_cog(&c, &grid, &r, ih);
+                let mean = heave.iter().sum::<f64>() / heave.len() as f64;
+                assert!(mean.is_finite());
+                match kind {
+                    SoilKind::Clay => {
+                        assert!(mean < *p, "{kind:?} {e_ft} ft heading {ih}: {mean} vs {p}")
+                    }
+                    SoilKind::Sand => {}
+                    _ => assert!(mean < 0.02, "{kind:?} {e_ft} ft heading {ih}: {mean}"),
+                }
+                *p = mean;
+            }
+        }
+    }
+}

@@ -278,3 +278,26 @@ fn recorded_sweep_gives_the_same_loads_without_solving_again() {
         }
     }
 }
+
+#[test]
+fn an_off_centre_contact_still_closes() {
+    // A patch 3 m to port of the centre plane: its static reaction's lever under yaw is the
+    // restoring term C56 = −R y; the loads' lever changes include it, so closure at the bow
+    // holds only if the assembly has it too (an independent check of that term).
+    let b = barge(None);
+    let eq = row3(&b);
+    let (mut contacts, n) = Contact::from_equilibrium(&eq, Soil::preset(SoilKind::Sand));
+    contacts[0].patch.position.y = 3.0;
+    contacts[0].patch.breadth_m = 8.0;
+    let cond = grounded(&b, &eq, &contacts[..n], eq.reaction_x);
+    let (_, loads) = run(
+        &cond,
+        &b.loading,
+        &[0.5, 1.1],
+        &[45.0, 90.0, 150.0],
+        ft_to_m(8.0),
+    );
+    for (i, l) in loads.iter().enumerate() {
+        assert!(l.worst_closure() < 1e-10, "case {i}: {:?}", l.closure);
+    }
+}

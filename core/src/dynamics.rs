@@ -321,11 +321,17 @@ pub fn restoring(cond: &Condition) -> Result<[[f64; 6]; 6]> {
     }
     let weight = cond.body.mass_kg * env.gravity_m_s2;
     let g = relative_to_r(cond, cond.body.cog_x_m, 0.0, cond.body.cog_z_m);
-    let (mut rz, mut rx) = (0.0, 0.0);
+    let (mut rz, mut rx, mut ry) = (0.0, 0.0, 0.0);
     for c in cond.contacts {
-        let p = relative_to_r(cond, c.patch.position.x, 0.0, c.patch.position.z);
+        let p = relative_to_r(
+            cond,
+            c.patch.position.x,
+            c.patch.position.y,
+            c.patch.position.z,
+        );
         rz += c.static_reaction_n * p.z;
         rx += c.static_reaction_n * p.x;
+        ry += c.static_reaction_n * p.y;
     }
     let mut k = [[0.0; 6]; 6];
     k[2][2] = rho_g * s0; // C33 = ρg∫b dx
@@ -336,6 +342,9 @@ pub fn restoring(cond: &Condition) -> Result<[[f64; 6]; 6]> {
     k[4][4] = rho_g * (s2 + vol_z) - weight * g.z + rz;
     // C46 = −ρg∇x_B + W x_G − Σ R_g x_g (zero in static equilibrium about R)
     k[3][5] = -rho_g * vol_x + weight * g.x - rx;
+    // C56 = −Σ R_g y_g: an off-centre static reaction's lever changes when the ship yaws
+    // (ΔM_y = θ3 y R; buoyancy and weight act on the centre plane).
+    k[4][5] = -ry;
     all_finite(k.iter().flatten().copied(), Field::Draft, cond.draft_aft_m)?;
     Ok(k)
 }
