@@ -35,12 +35,12 @@ export CARGO_TARGET_ARMV7_UNKNOWN_LINUX_GNUEABIHF_RUNNER="timeout 600 qemu-arm -
 cargo_deb() { /usr/bin/cargo "$@" --target-dir target/debian; }
 /usr/bin/rustc --version
 
-examples=(bits soil_impedance section_coefficients barge_aground abi_layout)
+examples=(bits soil_impedance section_coefficients barge_aground barge_free_floating tanker_aground abi_layout)
 mkdir -p target/arm
 # Reference outputs on x86_64 (the same release-lto library the tests use).
 cargo rustc -p ssmlp-ffi --locked --profile release-lto --features panic-handler --crate-type staticlib -q
 for e in "${examples[@]}"; do
-  cc -O2 -Iinclude "c-examples/$e.c" target/release-lto/libssmlp_ffi.a -o "target/arm/$e-x86_64"
+  cc -O2 -Iinclude "c-examples/$e.c" target/release-lto/libssmlp_ffi.a -lm -o "target/arm/$e-x86_64"
   "target/arm/$e-x86_64" > "target/arm/$e-x86_64.txt"
 done
 
@@ -60,7 +60,7 @@ for pair in "aarch64-unknown-linux-gnu aarch64-linux-gnu qemu-aarch64" \
       --crate-type staticlib --target "$triple" -q
   lib=target/debian/$triple/release-lto/libssmlp_ffi.a
   for e in "${examples[@]}"; do
-    "$prefix-gcc" -O2 -Iinclude "c-examples/$e.c" "$lib" -o "target/arm/$e-$triple"
+    "$prefix-gcc" -O2 -Iinclude "c-examples/$e.c" "$lib" -lm -o "target/arm/$e-$triple"
     "$qemu" -L "/usr/$prefix" "target/arm/$e-$triple" > "target/arm/$e-$triple.txt"
     # abi_layout prints sizes and offsets, which differ on 32-bit ARM by design; all the
     # numerical examples must print exactly what x86_64 prints (bits.c prints every result

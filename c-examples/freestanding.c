@@ -2,7 +2,9 @@
  * Freestanding proof (abi.md section 2 item 5): no libc at all. Built with
  *   -ffreestanding -fno-builtin -nostdlib -static -Wl,--gc-sections
  * it supplies its own mem* routines, abort and _start (raw Linux syscalls), links the ssmlp
- * static library, runs the soil impedance and a 6x6 complex solve, checks them and exits 0.
+ * static library, runs the soil impedance, a 6x6 complex solve and the full analysis of a
+ * grounded barge (hull, loading, equilibrium, still-water loads, then the wave stage: the
+ * condition, hydrodynamics, motions and sectional loads), checks them and exits 0.
  */
 #include <stddef.h>
 #include <stdint.h>
@@ -96,6 +98,68 @@ static void __attribute__((noreturn)) quit(int code) {
 }
 void __attribute__((noreturn)) abort(void) { quit(134); }
 
+static SsmlpHull hull;
+static SsmlpLoading loading;
+static SsmlpWaveWorkspace ws;
+
+/* The paper's barge aground (Table 2 row 3, clay, 1 ft) in stern seas at 1 rad/s. */
+static int analysis(void) {
+    const double ft = SSMLP_FOOT_M;
+    SsmlpEnvironment env;
+    SsmlpGrounding g;
+    SsmlpEquilibrium eq;
+    SsmlpSoil clay;
+    SsmlpCondition cond;
+    SsmlpHydrodynamics h;
+    SsmlpResponse r;
+    SsmlpSectionalLoads l;
+    double gyr[3], shear[SSMLP_MAX_STATIONS], moment[SSMLP_MAX_STATIONS], omega = 1.0, mu = 0.0;
+    size_t n;
+    long heave_micro, bm_kn_m;
+    ssmlp_environment_default(&env);
+    if (ssmlp_hull_box(177.15 * ft, 59.06 * ft, 13.153 * ft, 41, &hull) != SSMLP_STATUS_OK) return 10;
+    gyr[0] = 0.35 * 59.06 * ft;
+    gyr[1] = gyr[2] = 0.2887 * 177.15 * ft;
+    if (ssmlp_loading_displacement(&hull, &env, 8.98 * ft, 8.98 * ft, 1, 6.58 * ft, gyr, &loading) !=
+        SSMLP_STATUS_OK)
+        return 11;
+    memset(&g, 0, sizeof g);
+    g.scenario = SSMLP_GROUNDING_PENETRABLE;
+    g.observation = SSMLP_OBSERVED_DRAFTS;
+    g.x1_m = 78.575 * ft;
+    g.x2_m = 88.575 * ft;
+    g.contact_breadth_m = 59.055 * ft;
+    g.embedment_m = 1.0 * ft;
+    g.draft_aft_m = 10.60 * ft;
+    g.draft_fwd_m = 5.70 * ft;
+    if (ssmlp_ground_equilibrium(&hull, &loading, &env, &g, &eq, NULL) != SSMLP_STATUS_OK) return 12;
+    if (ssmlp_still_water_loads(&hull, &loading, &env, &eq, shear, moment, SSMLP_MAX_STATIONS, &n, NULL) !=
+        SSMLP_STATUS_OK)
+        return 13;
+    if (ssmlp_soil_preset(SSMLP_SOIL_CLAY, &clay) != SSMLP_STATUS_OK) return 14;
+    if (ssmlp_condition_grounded(&hull, &loading, &env, &eq, &clay, &cond, NULL) != SSMLP_STATUS_OK) return 15;
+    if (ssmlp_wave_workspace_init(SSMLP_ABI_VERSION_MAJOR, sizeof ws, &ws) != SSMLP_STATUS_OK) return 16;
+    if (ssmlp_wave_hydrodynamics(&hull, &cond, &omega, 1, &mu, 1, &ws, &h, 1, &n, NULL) != SSMLP_STATUS_OK)
+        return 17;
+    if (ssmlp_wave_responses(&hull, &cond, &omega, 1, 1, &h, &r, 1, &n, NULL) != SSMLP_STATUS_OK) return 18;
+    if (ssmlp_wave_loads(&hull, &loading, &cond, &omega, 1, &mu, 1, &h, &r, 8.98 * ft, &ws, &l, 1, &n, NULL) !=
+        SSMLP_STATUS_OK)
+        return 19;
+    heave_micro = (long)((r.motion[2].re * r.motion[2].re + r.motion[2].im * r.motion[2].im) * 1e12);
+    bm_kn_m = (long)((l.vertical_moment[20].re * l.vertical_moment[20].re +
+                      l.vertical_moment[20].im * l.vertical_moment[20].im) * 1e-6);
+    put("freestanding waves heave_sq_e12=");
+    put_int(heave_micro);
+    put(" bm_mid_sq_kn2m2=");
+    put_int(bm_kn_m);
+    put(" still_water_mid_kn_m=");
+    put_int((long)(moment[20] / 1e3));
+    put("\n");
+    /* |heave| at R above the contact is small but not zero; the moment is tens of MN*m/m. */
+    if (heave_micro <= 0 || bm_kn_m <= 0 || moment[20] >= 0.0) return 20;
+    return 0;
+}
+
 static int run(void) {
     SsmlpSoil clay;
     SsmlpContactPatch patch;
@@ -134,7 +198,7 @@ static int run(void) {
         if (rr * rr + ri * ri > 1e-24) return 5;
     }
     put("freestanding lu6=ok\n");
-    return 0;
+    return analysis();
 }
 
 /* The kernel enters _start with the stack 16-byte aligned but no return address pushed;

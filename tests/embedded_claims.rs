@@ -66,6 +66,7 @@ fn eight_threads_give_the_serial_results() {
     let m = fields(out.lines().next().unwrap());
     assert_eq!(m["threads"], "8");
     assert_eq!(m["mismatches"], "0");
+    assert_eq!(m["wave_failures"], "0");
 }
 
 #[test]

@@ -44,4 +44,10 @@ fn freestanding_program_links_and_runs_without_libc() {
     let stdout = run(&mut Command::new(&exe));
     assert!(stdout.contains("freestanding k33_kip_ft=2273"), "{stdout}");
     assert!(stdout.contains("freestanding lu6=ok"), "{stdout}");
+    // The full analysis, waves included, without libc: the program checks its own numbers
+    // (exit code above) and prints them.
+    assert!(
+        stdout.contains("freestanding waves heave_sq_e12="),
+        "{stdout}"
+    );
 }

@@ -173,3 +173,185 @@ fn the_pipeline_allocates_nothing() {
         after - before
     );
 }
+
+/// Caller-owned memory of the wave stage, allocated before counting starts.
+struct WaveBuffers {
+    ws: Box<SsmlpWaveWorkspace>,
+    hydro: Vec<SsmlpHydrodynamics>,
+    resp: Vec<SsmlpResponse>,
+    loads: Vec<SsmlpSectionalLoads>,
+}
+
+/// The wave stage through the C ABI once: condition from an equilibrium, hydrodynamics,
+/// responses, a point's motion, sectional loads, spectra and statistics.
+fn wave_workload(hull: &SsmlpHull, loading: &SsmlpLoading, b: &mut WaveBuffers) -> f64 {
+    let mut sum = 0.0;
+    unsafe {
+        let mut env = std::mem::zeroed::<SsmlpEnvironment>();
+        ssmlp_environment_default(&mut env);
+        let mut g = SsmlpGrounding::default();
+        g.scenario = SSMLP_GROUNDING_SHELF;
+        g.observation = SSMLP_OBSERVED_DRAFTS;
+        g.x1_m = 24.0;
+        g.x2_m = 27.0;
+        g.draft_aft_m = 3.23;
+        g.draft_fwd_m = 1.74;
+        let mut eq = SsmlpEquilibrium::default();
+        let null = std::ptr::null_mut();
+        assert_eq!(
+            ssmlp_ground_equilibrium(hull, loading, &env, &g, &mut eq, null),
+            SsmlpStatus::Ok
+        );
+        let mut soil = std::mem::zeroed::<SsmlpSoil>();
+        ssmlp_soil_preset(SSMLP_SOIL_SAND, &mut soil);
+        let mut cond = std::mem::zeroed::<SsmlpCondition>();
+        assert_eq!(
+            ssmlp_condition_grounded(hull, loading, &env, &eq, &soil, &mut cond, null),
+            SsmlpStatus::Ok
+        );
+        let (om, mu) = ([0.5, 1.1], [0.0, 1.2]);
+        let mut n = 0;
+        assert_eq!(
+            ssmlp_wave_hydrodynamics(
+                hull,
+                &cond,
+                om.as_ptr(),
+                2,
+                mu.as_ptr(),
+                2,
+                &mut *b.ws,
+                b.hydro.as_mut_ptr(),
+                4,
+                &mut n,
+                null
+            ),
+            SsmlpStatus::Ok
+        );
+        assert_eq!(
+            ssmlp_wave_responses(
+                hull,
+                &cond,
+                om.as_ptr(),
+                2,
+                2,
+                b.hydro.as_ptr(),
+                b.resp.as_mut_ptr(),
+                4,
+                &mut n,
+                null
+            ),
+            SsmlpStatus::Ok
+        );
+        let mut at = [SsmlpComplex::default(); 6];
+        assert_eq!(
+            ssmlp_wave_motion_at(hull, &cond, &b.resp[0], 0.0, 0.0, 2.0, at.as_mut_ptr()),
+            SsmlpStatus::Ok
+        );
+        sum += at[2].re;
+        assert_eq!(
+            ssmlp_wave_loads(
+                hull,
+                loading,
+                &cond,
+                om.as_ptr(),
+                2,
+                mu.as_ptr(),
+                2,
+                b.hydro.as_ptr(),
+                b.resp.as_ptr(),
+                2.7,
+                &mut *b.ws,
+                b.loads.as_mut_ptr(),
+                4,
+                &mut n,
+                null
+            ),
+            SsmlpStatus::Ok
+        );
+        sum += b.loads[1].vertical_moment[20].re;
+        let rao = [0.3, 1.0];
+        let sea = SsmlpSpectrum {
+            kind: SSMLP_SPECTRUM_JONSWAP,
+            reserved: 0,
+            hs_m: 2.0,
+            period_s: 8.0,
+            gamma: 3.3,
+            wind_speed_m_s: 0.0,
+        };
+        let mut st = SsmlpStatistics::default();
+        let p = std::ptr::null();
+        assert_eq!(
+            ssmlp_response_statistics(
+                om.as_ptr(),
+                rao.as_ptr(),
+                2,
+                &sea,
+                p,
+                p,
+                0,
+                9.81,
+                10800.0,
+                &mut st,
+                null
+            ),
+            SsmlpStatus::Ok
+        );
+        sum += st.rms;
+        let (mut hs, mut found) = (0.0, 0);
+        assert_eq!(
+            ssmlp_hs_at_design(
+                om.as_ptr(),
+                rao.as_ptr(),
+                2,
+                &sea,
+                9.81,
+                10800.0,
+                SSMLP_STATISTIC_SIGNIFICANT,
+                0.0,
+                -1.0,
+                30.0,
+                &mut hs,
+                &mut found,
+                null
+            ),
+            SsmlpStatus::Ok
+        );
+        sum += hs;
+        let mut d = 0.0;
+        assert_eq!(
+            ssmlp_spectrum_density(&sea, p, p, 0, 0.8, 9.81, &mut d),
+            SsmlpStatus::Ok
+        );
+        sum += d;
+    }
+    sum
+}
+
+#[test]
+fn the_wave_stage_allocates_nothing() {
+    let mut hull: Box<SsmlpHull> = Box::new(unsafe { std::mem::zeroed() });
+    let mut loading: Box<SsmlpLoading> = Box::new(unsafe { std::mem::zeroed() });
+    let _ = workload(&mut hull, &mut loading); // fills the hull and loading
+    let mut b = WaveBuffers {
+        ws: Box::new(unsafe { std::mem::zeroed() }),
+        hydro: vec![unsafe { std::mem::zeroed() }; 4],
+        resp: vec![unsafe { std::mem::zeroed() }; 4],
+        loads: vec![unsafe { std::mem::zeroed() }; 4],
+    };
+    let size = std::mem::size_of::<SsmlpWaveWorkspace>();
+    assert_eq!(
+        unsafe { ssmlp_wave_workspace_init(SSMLP_ABI_VERSION_MAJOR, size, &mut *b.ws) },
+        SsmlpStatus::Ok
+    );
+    let _warm = wave_workload(&hull, &loading, &mut b);
+    let before = ALLOCATIONS.load(Ordering::SeqCst);
+    let sum = wave_workload(&hull, &loading, &mut b);
+    let after = ALLOCATIONS.load(Ordering::SeqCst);
+    assert!(sum.is_finite());
+    assert_eq!(
+        after - before,
+        0,
+        "the wave stage allocated {} times",
+        after - before
+    );
+}

@@ -358,6 +358,19 @@ pub fn statistics(m: Moments, duration_s: f64) -> Result<Statistics> {
     if m.m0 > 0.0 && m.m4 > 0.0 {
         s.bandwidth = libm::sqrt((1.0 - m.m2 * m.m2 / (m.m0 * m.m4)).max(0.0));
     }
+    // Moments at the ends of the double range (a period or bandwidth that overflows) are
+    // refused, not passed on.
+    crate::error::all_finite(
+        [
+            s.zero_crossing_period_s,
+            s.cycles,
+            s.most_probable_maximum,
+            s.expected_maximum,
+            s.bandwidth,
+        ],
+        Field::ResponseAmplitude,
+        m.m0,
+    )?;
     Ok(s)
 }
 

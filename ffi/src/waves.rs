@@ -31,8 +31,11 @@ pub const SSMLP_MAX_CONTACTS: usize = 2;
 const _: () = assert!(SSMLP_MAX_CONTACTS == MAX_CONTACTS);
 
 /// Size of the wave workspace in 64-bit words (`sizeof(SsmlpWaveWorkspace)` is 8 more
-/// bytes: the initialisation tag).
+/// bytes: the initialisation tag). Exactly the workspace of a 64-bit target; 32-bit targets
+/// (smaller `usize` fields) use a little less of it, so the C struct is the same everywhere.
 pub const SSMLP_WAVE_WORKSPACE_WORDS: usize = 54860;
+const _: () = assert!(SSMLP_WAVE_WORKSPACE_WORDS * 8 >= core::mem::size_of::<Workspace>());
+#[cfg(target_pointer_width = "64")]
 const _: () = assert!(SSMLP_WAVE_WORKSPACE_WORDS * 8 == core::mem::size_of::<Workspace>());
 const _: () = assert!(core::mem::align_of::<Workspace>() <= 8);
 
@@ -443,7 +446,7 @@ pub unsafe extern "C" fn ssmlp_wave_workspace_init(
     if abi_major != SSMLP_ABI_VERSION_MAJOR || size != core::mem::size_of::<SsmlpWaveWorkspace>() {
         return SsmlpStatus::VersionMismatch;
     }
-    // SAFETY: `ws` is valid for writes of the whole struct; `opaque` is 8-aligned and exactly
+    // SAFETY: `ws` is valid for writes of the whole struct; `opaque` is 8-aligned and at least
     // the size of a `Workspace` (asserted above), whose alignment is ≤ 8. A `Workspace` is
     // plain numbers (f64, usize, u32 in arrays and structs), so all-zero bytes are a valid
     // value, and they are `Workspace::EMPTY` (the test `workspace_init_is_empty` checks it).
