@@ -189,13 +189,15 @@ fn wave_workload(hull: &SsmlpHull, loading: &SsmlpLoading, b: &mut WaveBuffers) 
     unsafe {
         let mut env = std::mem::zeroed::<SsmlpEnvironment>();
         ssmlp_environment_default(&mut env);
-        let mut g = SsmlpGrounding::default();
-        g.scenario = SSMLP_GROUNDING_SHELF;
-        g.observation = SSMLP_OBSERVED_DRAFTS;
-        g.x1_m = 24.0;
-        g.x2_m = 27.0;
-        g.draft_aft_m = 3.23;
-        g.draft_fwd_m = 1.74;
+        let g = SsmlpGrounding {
+            scenario: SSMLP_GROUNDING_SHELF,
+            observation: SSMLP_OBSERVED_DRAFTS,
+            x1_m: 24.0,
+            x2_m: 27.0,
+            draft_aft_m: 3.23,
+            draft_fwd_m: 1.74,
+            ..Default::default()
+        };
         let mut eq = SsmlpEquilibrium::default();
         let null = std::ptr::null_mut();
         assert_eq!(
