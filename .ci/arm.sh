@@ -40,7 +40,9 @@ mkdir -p target/arm
 # Reference outputs on x86_64 (the same release-lto library the tests use).
 cargo rustc -p ssmlp-ffi --locked --profile release-lto --features panic-handler --crate-type staticlib -q
 for e in "${examples[@]}"; do
-  cc -O2 -Iinclude "c-examples/$e.c" target/release-lto/libssmlp_ffi.a -lm -o "target/arm/$e-x86_64"
+  # -ffp-contract=off: the examples' own arithmetic (a heading in radians, say) must not be
+  # fused into FMAs on one side only, or the inputs the library sees differ by an ulp.
+  cc -O2 -ffp-contract=off -Iinclude "c-examples/$e.c" target/release-lto/libssmlp_ffi.a -lm -o "target/arm/$e-x86_64"
   "target/arm/$e-x86_64" > "target/arm/$e-x86_64.txt"
 done
 
@@ -60,7 +62,10 @@ for pair in "aarch64-unknown-linux-gnu aarch64-linux-gnu qemu-aarch64" \
       --crate-type staticlib --target "$triple" -q
   lib=target/debian/$triple/release-lto/libssmlp_ffi.a
   for e in "${examples[@]}"; do
-    "$prefix-gcc" -O2 -Iinclude "c-examples/$e.c" "$lib" -lm -o "target/arm/$e-$triple"
+    # libm before the library: on armv7 Rust's compiler_builtins also defines sqrt (with
+    # unwind tables that want rust_eh_personality), and the first archive that defines a
+    # symbol wins.
+    "$prefix-gcc" -O2 -ffp-contract=off -Iinclude "c-examples/$e.c" -lm "$lib" -lm -o "target/arm/$e-$triple"
     "$qemu" -L "/usr/$prefix" "target/arm/$e-$triple" > "target/arm/$e-$triple.txt"
     # abi_layout prints sizes and offsets, which differ on 32-bit ARM by design; all the
     # numerical examples must print exactly what x86_64 prints (bits.c prints every result
