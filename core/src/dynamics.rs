@@ -10,11 +10,11 @@
 //! impedance of every contact patch moved to R by `Tᵀ K T` (kinematics.rs).
 //!
 //! Reuse (issue 5 item 8): [`hydrodynamics_sweep`] prepares each section once for a whole
-//! frequency × heading grid, and [`solve_with`] reuses one frequency's hydrodynamics across
-//! soils, embedments and static reactions.
-//!
-//! Not yet here (issue 5): sectional load RAOs, spectra and statistics, viscous roll damping
-//! and the C ABI of this stage.
+//! frequency × heading grid (and [`hydrodynamics_sweep_recorded`] keeps the per-station strips
+//! for the sectional loads), and [`solve_with`] reuses one frequency's hydrodynamics across
+//! soils, embedments and static reactions. Viscous roll damping is a fraction of critical
+//! ([`Condition::roll_damping_fraction`]). The sectional loads are in [`crate::wave_loads`],
+//! the irregular-sea statistics in [`crate::spectra`].
 
 use crate::conventions::Vec3;
 use crate::environment::Environment;
