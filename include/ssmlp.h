@@ -217,7 +217,8 @@
 
 /*
  Size of the wave workspace in 64-bit words (`sizeof(SsmlpWaveWorkspace)` is 8 more
- bytes: the initialisation tag).
+ bytes: the initialisation tag). Exactly the workspace of a 64-bit target; 32-bit targets
+ (smaller `usize` fields) use a little less of it, so the C struct is the same everywhere.
  */
 #define SSMLP_WAVE_WORKSPACE_WORDS 54860
 
