@@ -8,14 +8,25 @@
 
 use ssmlp_ffi::*;
 use std::alloc::{GlobalAlloc, Layout, System};
-use std::sync::atomic::{AtomicUsize, Ordering};
+use std::cell::Cell;
 
 struct Counting;
-static ALLOCATIONS: AtomicUsize = AtomicUsize::new(0);
+
+thread_local! {
+    /// Allocations made by this thread: the tests run in parallel threads, and one test's
+    /// set-up must not count against another's measurement.
+    static ALLOCATIONS: Cell<usize> = const { Cell::new(0) };
+}
+
+/// This thread's allocation count.
+fn allocations() -> usize {
+    ALLOCATIONS.with(Cell::get)
+}
 
 unsafe impl GlobalAlloc for Counting {
     unsafe fn alloc(&self, layout: Layout) -> *mut u8 {
-        ALLOCATIONS.fetch_add(1, Ordering::SeqCst);
+        // `try_with`: no panic during thread teardown; the const initialiser allocates nothing.
+        let _ = ALLOCATIONS.try_with(|c| c.set(c.get() + 1));
         unsafe { System.alloc(layout) }
     }
     unsafe fn dealloc(&self, ptr: *mut u8, layout: Layout) {
@@ -163,9 +174,9 @@ fn the_pipeline_allocates_nothing() {
     let mut hull: Box<SsmlpHull> = Box::new(unsafe { std::mem::zeroed() });
     let mut loading: Box<SsmlpLoading> = Box::new(unsafe { std::mem::zeroed() });
     let _warm = workload(&mut hull, &mut loading);
-    let before = ALLOCATIONS.load(Ordering::SeqCst);
+    let before = allocations();
     let sum = workload(&mut hull, &mut loading);
-    let after = ALLOCATIONS.load(Ordering::SeqCst);
+    let after = allocations();
     assert!(sum.is_finite());
     assert_eq!(
         after - before,
@@ -347,9 +358,9 @@ fn the_wave_stage_allocates_nothing() {
         SsmlpStatus::Ok
     );
     let _warm = wave_workload(&hull, &loading, &mut b);
-    let before = ALLOCATIONS.load(Ordering::SeqCst);
+    let before = allocations();
     let sum = wave_workload(&hull, &loading, &mut b);
-    let after = ALLOCATIONS.load(Ordering::SeqCst);
+    let after = allocations();
     assert!(sum.is_finite());
     assert_eq!(
         after - before,
