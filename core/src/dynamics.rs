@@ -298,27 +298,79 @@ pub(crate) fn trapezoid_weight(hull: &Hull, i: usize) -> f64 {
     0.5 * (left + right)
 }
 
+/// Integrals over the stations of a condition (trapezoidal, x and z relative to R): the
+/// waterplane and its moments, the displaced volume and its moments. One source for the
+/// restoring matrix, the surge terms of the sweep and the sectional loads.
+#[derive(Debug, Clone, Copy, Default)]
+pub(crate) struct HullIntegrals {
+    /// ∫ b dx (waterplane area).
+    pub waterplane: f64,
+    /// ∫ x b dx.
+    pub waterplane_x: f64,
+    /// ∫ x² b dx.
+    pub waterplane_xx: f64,
+    /// ∫ b³/12 dx.
+    pub transverse: f64,
+    /// ∫ A dx (displaced volume).
+    pub volume: f64,
+    /// ∫ x A dx.
+    pub volume_x: f64,
+    /// ∫ z_c A dx, z_c the section centroid's height relative to R.
+    pub volume_z: f64,
+}
+
+impl HullIntegrals {
+    /// Height of the centre of buoyancy relative to R (0 with no volume).
+    pub fn z_bar(&self) -> f64 {
+        if self.volume > 0.0 {
+            self.volume_z / self.volume
+        } else {
+            0.0
+        }
+    }
+}
+
+/// [`HullIntegrals`] of `cond`.
+pub(crate) fn hull_integrals(cond: &Condition) -> HullIntegrals {
+    let mut h = HullIntegrals::default();
+    let z_r = reference_z(cond);
+    for i in 0..cond.hull.stations().len() {
+        let (x, _, cut) = station(cond, i);
+        let w = trapezoid_weight(cond.hull, i);
+        let b = cut.beam;
+        h.waterplane += w * b;
+        h.waterplane_x += w * x * b;
+        h.waterplane_xx += w * x * x * b;
+        h.transverse += w * b * b * b / 12.0;
+        h.volume += w * cut.area;
+        h.volume_x += w * x * cut.area;
+        h.volume_z += w * (cut.z_centroid - z_r) * cut.area;
+    }
+    h
+}
+
+/// The largest ξ = ω²B/2g of a frequency grid on this hull: the range each section's solver
+/// is prepared for.
+pub(crate) fn xi_max(cond: &Condition, omegas: &[f64]) -> f64 {
+    let omega_max = omegas.iter().copied().fold(0.0, f64::max);
+    omega_max * omega_max * max_beam(cond) / (2.0 * cond.env.gravity_m_s2)
+}
+
 /// Hydrostatic and gravity restoring about R (hydro.md §4), including the static ground
 /// reactions (the R_g z_g lost-buoyancy terms).
 pub fn restoring(cond: &Condition) -> Result<[[f64; 6]; 6]> {
     validate(cond)?;
     let env = &cond.env;
     let rho_g = env.water_density_kg_m3 * env.gravity_m_s2;
-    let (mut s0, mut s1, mut s2, mut s3) = (0.0, 0.0, 0.0, 0.0);
-    let (mut vol_x, mut vol_z) = (0.0, 0.0);
-    for i in 0..cond.hull.stations().len() {
-        let (x, _, cut) = station(cond, i);
-        let w = trapezoid_weight(cond.hull, i);
-        let b = cut.beam;
-        s0 += w * b;
-        s1 += w * x * b;
-        s2 += w * x * x * b;
-        s3 += w * b * b * b / 12.0;
-        vol_x += w * x * cut.area;
-        // Centroid height relative to R: (z_centroid above baseline) − z_R.
-        let z_c = cut.z_centroid - reference_z(cond);
-        vol_z += w * z_c * cut.area;
-    }
+    let HullIntegrals {
+        waterplane: s0,
+        waterplane_x: s1,
+        waterplane_xx: s2,
+        transverse: s3,
+        volume_x: vol_x,
+        volume_z: vol_z,
+        ..
+    } = hull_integrals(cond);
     let weight = cond.body.mass_kg * env.gravity_m_s2;
     let g = relative_to_r(cond, cond.body.cog_x_m, 0.0, cond.body.cog_z_m);
     let (mut rz, mut rx, mut ry) = (0.0, 0.0, 0.0);
@@ -414,6 +466,38 @@ pub struct StripRecord {
     pub b33: f64,
 }
 
+impl From<&crate::section::SectionCoefficients> for StripRecord {
+    fn from(c: &crate::section::SectionCoefficients) -> StripRecord {
+        StripRecord {
+            a22: c.a22,
+            b22: c.b22,
+            a24: c.a24,
+            b24: c.b24,
+            a44: c.a44,
+            b44: c.b44,
+            a33: c.a33,
+            b33: c.b33,
+        }
+    }
+}
+
+impl StripRecord {
+    /// The recorded coefficients as section coefficients (diagnostics zero).
+    pub fn coefficients(&self) -> crate::section::SectionCoefficients {
+        crate::section::SectionCoefficients {
+            a22: self.a22,
+            b22: self.b22,
+            a24: self.a24,
+            b24: self.b24,
+            a44: self.a44,
+            b44: self.b44,
+            a33: self.a33,
+            b33: self.b33,
+            ..Default::default()
+        }
+    }
+}
+
 /// Caller-owned record of a sweep, per station, so that [`crate::wave_loads`] can compute
 /// the sectional loads without preparing and solving every section a second time:
 /// `strips[i_station * n_omegas + i_omega]` and
@@ -489,20 +573,17 @@ fn sweep(
     if omegas.len().checked_mul(nh) != Some(out.len()) {
         return Err(Error::invalid(Field::Count, out.len() as f64));
     }
-    let env = &cond.env;
-    let omega_max = omegas.iter().copied().fold(0.0, f64::max);
-    let xi_max = omega_max * omega_max * max_beam(cond) / (2.0 * env.gravity_m_s2);
+    let xi_max = xi_max(cond, omegas);
     for h in out.iter_mut() {
         *h = Hydrodynamics::ZERO;
     }
     let rule = PressureRule::new();
-    let (volume, volume_z) = add_sections(cond, omegas, headings, xi_max, &rule, ws, out, record)?;
-    add_surge(cond, omegas, nh, volume, volume_z, &rule, out)
+    add_sections(cond, omegas, headings, xi_max, &rule, ws, out, record)?;
+    add_surge(cond, omegas, nh, &hull_integrals(cond), &rule, out)
 }
 
-/// The station loop of [`hydrodynamics_sweep`]: strip integrals and sectional excitation;
-/// returns the displaced volume and its moment about R's height. Not inlined, so that its
-/// frame and the surge part's are not on the stack together.
+/// The station loop of [`hydrodynamics_sweep`]: strip integrals and sectional excitation.
+/// Not inlined, so that its frame and the surge part's are not on the stack together.
 #[inline(never)]
 #[allow(clippy::too_many_arguments)]
 fn add_sections(
@@ -514,15 +595,12 @@ fn add_sections(
     ws: &mut Workspace,
     out: &mut [Hydrodynamics],
     mut record: Option<&mut SweepRecord>,
-) -> Result<(f64, f64)> {
+) -> Result<()> {
     let env = &cond.env;
     let nh = headings.len();
-    let (mut volume, mut volume_z) = (0.0, 0.0);
     for i in 0..cond.hull.stations().len() {
         let (x, zw, cut) = station(cond, i);
         let w = trapezoid_weight(cond.hull, i);
-        volume += w * cut.area;
-        volume_z += w * cut.area * (cut.z_centroid - reference_z(cond));
         if cut.area <= 0.0 || cut.beam <= 0.0 {
             continue;
         }
@@ -541,16 +619,7 @@ fn add_sections(
             let slot = i * n_omegas + io;
             if let Some(r) = record.as_deref_mut() {
                 if let Some(st) = r.strips.get_mut(slot) {
-                    *st = StripRecord {
-                        a22: c.a22,
-                        b22: c.b22,
-                        a24: c.a24,
-                        b24: c.b24,
-                        a44: c.a44,
-                        b44: c.b44,
-                        a33: c.a33,
-                        b33: c.b33,
-                    };
+                    *st = StripRecord::from(&c);
                 }
             }
             let mut cache = ExcitationCache::new(&nodes, env.deep_water_wave_number(omega));
@@ -572,7 +641,7 @@ fn add_sections(
             }
         }
     }
-    Ok((volume, volume_z))
+    Ok(())
 }
 
 /// Surge (hydro.md §3 fallback, §5.3) and the symmetric halves of the matrices, after the
@@ -582,16 +651,15 @@ fn add_surge(
     cond: &Condition,
     omegas: &[f64],
     nh: usize,
-    volume: f64,
-    volume_z: f64,
+    hi: &HullIntegrals,
     rule: &PressureRule,
     out: &mut [Hydrodynamics],
 ) -> Result<()> {
     let env = &cond.env;
     let stations = FittedStations::fit(&SurgeStations { cond })?;
-    let a11 = soding_added_mass(env.water_density_kg_m3, volume, cond.hull.lpp())?;
-    let displaced = env.water_density_kg_m3 * volume;
-    let z_b = if volume > 0.0 { volume_z / volume } else { 0.0 };
+    let a11 = soding_added_mass(env.water_density_kg_m3, hi.volume, cond.hull.lpp())?;
+    let displaced = env.water_density_kg_m3 * hi.volume;
+    let z_b = hi.z_bar();
     for (&omega, outs) in omegas.iter().zip(out.chunks_exact_mut(nh.max(1))) {
         // Surge: Söding added mass, Haskind damping (once per frequency) and the
         // Froude–Krylov force plus the Morison-type diffraction term A11·u̇* of hydro.md

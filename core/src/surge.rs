@@ -80,15 +80,8 @@ pub fn section_pressure_integral_with(
     k: f64,
     q: f64,
 ) -> f64 {
-    let mut s = 0.0;
-    for (&theta, &w) in rule.theta.iter().zip(rule.weight.iter()).take(rule.n) {
-        let (x, y) = lewis.point(theta);
-        let (dx, _) = lewis.tangent(theta);
-        // (1 − e^{−k y₂})/k, → y₂ as k → 0.
-        let depth = if k > 0.0 { -libm::expm1(-k * y) / k } else { y };
-        s += w * depth * libm::cos(q * x) * dx;
-    }
-    2.0 * s
+    let nodes = PressureNodes::new(rule, lewis);
+    nodes.integral(&nodes.weights(k), q)
 }
 
 /// The nodes of the [`PressureRule`] on one Lewis section, evaluated once per section (the
@@ -141,8 +134,9 @@ impl PressureNodes {
         out
     }
 
-    /// [`section_pressure_integral_with`] from `weights` (of [`PressureNodes::weights`]) at
-    /// transverse wavenumber `q`: `2 Σ weight · cos(q x₂)` (no trigonometry when q = 0).
+    /// The section pressure integral (hydro.md §5.3) from `weights` (of
+    /// [`PressureNodes::weights`]) at transverse wavenumber `q`: `2 Σ weight · cos(q x₂)`
+    /// (no trigonometry when q = 0).
     pub fn integral(&self, weights: &[f64; NODES], q: f64) -> f64 {
         let terms = self.x.iter().zip(weights.iter()).take(self.n);
         let s: f64 = if q == 0.0 {
@@ -360,42 +354,19 @@ impl FittedStations {
             let (x, lewis) = self.at(i)?;
             let mut f = [zero; H];
             if let Some(l) = lewis {
-                // Node abscissae and weights w·(1 − e^{−k y₂})/k·x₂' of this section.
-                let mut nx = [0.0; NODES];
-                let mut nw = [0.0; NODES];
-                for ((&theta, &w), (px, pw)) in rule
-                    .theta
-                    .iter()
-                    .zip(rule.weight.iter())
-                    .zip(nx.iter_mut().zip(nw.iter_mut()))
-                    .take(rule.n)
-                {
-                    let (x2, y2) = l.point(theta);
-                    let (dx, _) = l.tangent(theta);
-                    let depth = if k > 0.0 {
-                        -libm::expm1(-k * y2) / k
-                    } else {
-                        y2
-                    };
-                    *px = x2;
-                    *pw = w * depth * dx;
-                }
+                // The section's nodes and weights w·(1 − e^{−k y₂})/k·x₂', once per frequency.
+                let nodes = PressureNodes::new(rule, &l);
+                let weights = nodes.weights(k);
                 // The pressure integral depends on the heading through sin µ only, and
                 // sin µ = sin(π − µ): compute it for 0 ≤ µ ≤ π/2 and mirror.
                 let mut p = [0.0; H];
                 for h in 0..=H / 2 {
-                    let q = ks[h];
-                    let v: f64 = nx
-                        .iter()
-                        .zip(nw.iter())
-                        .take(rule.n)
-                        .map(|(&px, &pw)| pw * libm::cos(q * px))
-                        .sum();
+                    let v = nodes.integral(&weights, ks[h]);
                     p[h] = v;
                     p[H - 1 - h] = v;
                 }
                 for ((fh, &ph), &c) in f.iter_mut().zip(p.iter()).zip(kc.iter()) {
-                    *fh = C64::from_polar(2.0 * ph, -c * x);
+                    *fh = C64::from_polar(ph, -c * x);
                 }
             }
             if let Some((x0, f0)) = prev {

@@ -35,9 +35,9 @@
 
 use crate::conventions::Vec3;
 use crate::dynamics::{
-    max_beam, reference_z, relative_to_r, station, station_coefficients, trapezoid_weight,
-    validate, Condition, ExcitationCache, Hydrodynamics, Response, StationForce, StripRecord,
-    SweepRecord, Workspace,
+    hull_integrals, reference_z, relative_to_r, station, station_coefficients, validate, xi_max,
+    Condition, ExcitationCache, Hydrodynamics, Response, StationForce, StripRecord, SweepRecord,
+    Workspace,
 };
 use crate::error::{all_finite, finite, Error, Field, Result};
 use crate::hull::MAX_STATIONS;
@@ -207,10 +207,7 @@ pub fn sectional_loads_sweep(
         cond, loading, omegas, headings, hydro, responses, axis_z_m, out,
     )?;
     let (env, nh, n) = (&cond.env, headings.len(), ctx.n);
-    let xi_max = {
-        let omega_max = omegas.iter().copied().fold(0.0, f64::max);
-        omega_max * omega_max * max_beam(cond) / (2.0 * env.gravity_m_s2)
-    };
+    let xi_max = xi_max(cond, omegas);
     let rule = PressureRule::new();
     // The resultants live in a fixed array per chunk of cases to stay allocation-free;
     // stations are outermost so that each section is prepared once per chunk.
@@ -296,17 +293,7 @@ pub fn sectional_loads_recorded(
             let slot = i * nw + io;
             let strip = match (st.has_section, strips.get(slot), forces.get(slot * nh + ih)) {
                 (true, Some(c), Some(f)) => Some((
-                    crate::section::SectionCoefficients {
-                        a22: c.a22,
-                        b22: c.b22,
-                        a24: c.a24,
-                        b24: c.b24,
-                        a44: c.a44,
-                        b44: c.b44,
-                        a33: c.a33,
-                        b33: c.b33,
-                        ..Default::default()
-                    },
+                    c.coefficients(),
                     StationForce {
                         surge: f[0],
                         sway: f[1],
@@ -385,15 +372,8 @@ impl<'a> Setup<'a> {
         let rho = env.water_density_kg_m3;
         let rho_g = rho * env.gravity_m_s2;
         let z_r = reference_z(cond);
-        let (mut volume, mut volume_z, mut waterplane) = (0.0, 0.0, 0.0);
-        for i in 0..n {
-            let (_, _, cut) = station(cond, i);
-            let w = trapezoid_weight(hull, i);
-            volume += w * cut.area;
-            volume_z += w * cut.area * (cut.z_centroid - z_r);
-            waterplane += w * cut.beam;
-        }
-        let z_bar = if volume > 0.0 { volume_z / volume } else { 0.0 };
+        let hi = hull_integrals(cond);
+        let (volume, waterplane, z_bar) = (hi.volume, hi.waterplane, hi.z_bar());
         let a11 = soding_added_mass(rho, volume, hull.lpp())?;
         let a11_over_mass = if volume > 0.0 {
             a11 / (rho * volume)
