@@ -671,6 +671,44 @@ fn first_null(ptrs: &[(bool, u32)], fallback: u32) -> u32 {
         .map_or(fallback, |(_, a)| *a)
 }
 
+/// The caller's bulk output buffer as a slice of the core's own type `T` (layouts asserted
+/// above): NULL `out` or `out_len` refused (argument `arg_out`, and `out_len` at
+/// `arg_out + 2`), `*out_len = needed`, and a `capacity` (argument `arg_out + 1`) below
+/// `needed` refused as `SSMLP_STATUS_BUFFER_TOO_SMALL`.
+///
+/// # Safety
+/// `out` NULL or valid for `capacity` writes of `T` and overlapping no input; `out_len`,
+/// `diag` NULL or writable.
+unsafe fn bulk_output<'a, T>(
+    out: *mut T,
+    capacity: usize,
+    out_len: *mut usize,
+    needed: usize,
+    arg_out: u32,
+    diag: *mut SsmlpDiagnostics,
+) -> Result<&'a mut [T], SsmlpStatus> {
+    if out.is_null() || out_len.is_null() {
+        let arg = if out.is_null() { arg_out } else { arg_out + 2 };
+        // SAFETY: `diag` NULL or writable.
+        return Err(unsafe { null_arg(arg, diag) });
+    }
+    // SAFETY: `out_len` non-NULL and writable.
+    unsafe { out_len.write(needed) };
+    if capacity < needed {
+        // SAFETY: `diag` NULL or writable.
+        return Err(unsafe {
+            refuse(
+                SsmlpStatus::BufferTooSmall,
+                arg_out + 1,
+                needed as f64,
+                diag,
+            )
+        });
+    }
+    // SAFETY: valid for `needed` ≤ `capacity` writes, no overlap (the contract).
+    Ok(unsafe { core::slice::from_raw_parts_mut(out, needed) })
+}
+
 /// Hydrodynamics of the condition for every frequency and heading:
 /// `out[i_omega * n_headings + i_heading]`, `capacity` entries; `*out_len` = the number
 /// needed (also on `SSMLP_STATUS_BUFFER_TOO_SMALL`). Headings in radians (180° head seas).
@@ -722,23 +760,24 @@ pub unsafe extern "C" fn ssmlp_wave_hydrodynamics(
         // SAFETY: `diag` NULL or writable.
         Err(st) => return unsafe { refuse(st, 7, f64::NAN, diag) },
     };
-    if out.is_null() || out_len.is_null() {
-        // SAFETY: `diag` NULL or writable.
-        return unsafe { null_arg(if out.is_null() { 8 } else { 10 }, diag) };
-    }
     let Some(needed) = n_omegas.checked_mul(n_headings) else {
         // SAFETY: `diag` NULL or writable.
         return unsafe { fail(Error::invalid(Field::Count, n_omegas as f64), |_| 4, diag) };
     };
-    // SAFETY: `out_len` non-NULL.
-    unsafe { out_len.write(needed) };
-    if capacity < needed {
-        // SAFETY: `diag` NULL or writable.
-        return unsafe { refuse(SsmlpStatus::BufferTooSmall, 9, needed as f64, diag) };
-    }
-    // SAFETY: `out` is valid for `needed` ≤ `capacity` writes, does not overlap the inputs,
-    // and `SsmlpHydrodynamics` has the layout of `Hydrodynamics` (asserted above; plain f64).
-    let out = unsafe { core::slice::from_raw_parts_mut(out.cast::<Hydrodynamics>(), needed) };
+    // SAFETY: forwarded contract; `SsmlpHydrodynamics` has the layout of `Hydrodynamics`.
+    let out = match unsafe {
+        bulk_output(
+            out.cast::<Hydrodynamics>(),
+            capacity,
+            out_len,
+            needed,
+            8,
+            diag,
+        )
+    } {
+        Ok(o) => o,
+        Err(st) => return st,
+    };
     let hull = core_hull(h);
     let mut buf = [PLACEHOLDER; MAX_CONTACTS];
     let arg = |f: Field| match f {
@@ -807,18 +846,12 @@ pub unsafe extern "C" fn ssmlp_wave_responses(
         // SAFETY: `diag` NULL or writable.
         return unsafe { null_arg(arg, diag) };
     };
-    if out.is_null() || out_len.is_null() {
-        // SAFETY: `diag` NULL or writable.
-        return unsafe { null_arg(if out.is_null() { 7 } else { 9 }, diag) };
-    }
-    // SAFETY: `out_len` non-NULL.
-    unsafe { out_len.write(needed) };
-    if capacity < needed {
-        // SAFETY: `diag` NULL or writable.
-        return unsafe { refuse(SsmlpStatus::BufferTooSmall, 8, needed as f64, diag) };
-    }
-    // SAFETY: valid for `needed` writes, no overlap, layouts asserted.
-    let out = unsafe { core::slice::from_raw_parts_mut(out.cast::<Response>(), needed) };
+    // SAFETY: forwarded contract; `SsmlpResponse` has the layout of `Response`.
+    let out =
+        match unsafe { bulk_output(out.cast::<Response>(), capacity, out_len, needed, 7, diag) } {
+            Ok(o) => o,
+            Err(st) => return st,
+        };
     let hull = core_hull(h);
     let mut buf = [PLACEHOLDER; MAX_CONTACTS];
     let arg = |f: Field| match f {
@@ -962,18 +995,20 @@ pub unsafe extern "C" fn ssmlp_wave_loads(
         // SAFETY: `diag` NULL or writable.
         Err(st) => return unsafe { refuse(st, 11, f64::NAN, diag) },
     };
-    if out.is_null() || out_len.is_null() {
-        // SAFETY: `diag` NULL or writable.
-        return unsafe { null_arg(if out.is_null() { 12 } else { 14 }, diag) };
-    }
-    // SAFETY: `out_len` non-NULL.
-    unsafe { out_len.write(needed) };
-    if capacity < needed {
-        // SAFETY: `diag` NULL or writable.
-        return unsafe { refuse(SsmlpStatus::BufferTooSmall, 13, needed as f64, diag) };
-    }
-    // SAFETY: valid for `needed` writes, no overlap, layouts asserted.
-    let out = unsafe { core::slice::from_raw_parts_mut(out.cast::<SectionalLoads>(), needed) };
+    // SAFETY: forwarded contract; `SsmlpSectionalLoads` has the layout of `SectionalLoads`.
+    let out = match unsafe {
+        bulk_output(
+            out.cast::<SectionalLoads>(),
+            capacity,
+            out_len,
+            needed,
+            12,
+            diag,
+        )
+    } {
+        Ok(o) => o,
+        Err(st) => return st,
+    };
     let hull = core_hull(h);
     let loading: Loading = l.into();
     let mut buf = [PLACEHOLDER; MAX_CONTACTS];
