@@ -209,11 +209,9 @@ fn heave_peaks(
         let c = ship.condition(&g).unwrap();
         let r = pipeline::responses(&c, grid, &hydro).unwrap();
         let heave = pipeline::heave_at_cog(&c, grid, &r, ih);
-        // The resonance: the largest heave above the quasi-static range (ω ≥ 0.5 rad/s).
-        let skip = grid.omegas.iter().take_while(|&&w| w < 0.5).count();
-        let k = skip + pipeline::argmax(&heave[skip..]);
+        let k = pipeline::resonance(grid, &heave);
         let top = grid.omegas.last().copied().unwrap_or(0.0);
-        if k == skip {
+        if k == pipeline::resonance_start(grid) {
             println!(
                 "  {name:<10} no resonance up to {top:.1} rad/s (heave at G below {:.3})",
                 heave[k]

@@ -245,6 +245,25 @@ pub fn heave_at_cog(
         .collect()
 }
 
+/// Lowest frequency of a resonance search, rad/s: below it a grounded ship follows the long
+/// wave about its contact (quasi-static), which is not a resonance.
+pub const RESONANCE_FROM_RAD_S: f64 = 0.5;
+
+/// First grid index a resonance search looks at (ω ≥ [`RESONANCE_FROM_RAD_S`]).
+pub fn resonance_start(grid: &Grid) -> usize {
+    grid.omegas
+        .iter()
+        .take_while(|&&w| w < RESONANCE_FROM_RAD_S)
+        .count()
+}
+
+/// Index of the resonance of `rao` on the grid: its largest value from
+/// [`resonance_start`] on (that start itself when the curve only falls there: no resonance).
+pub fn resonance(grid: &Grid, rao: &[f64]) -> usize {
+    let skip = resonance_start(grid);
+    skip + argmax(rao.get(skip..).unwrap_or(&[]))
+}
+
 /// Index of the largest value.
 pub fn argmax(v: &[f64]) -> usize {
     v.iter()

@@ -35,8 +35,7 @@ fn heave_peaks(
             let heave = pipeline::heave_at_cog(&c, grid, &r, 0);
             // The resonance: the largest heave above the quasi-static range (ω ≥ 0.5 rad/s),
             // where the ship follows the long wave about its contact.
-            let skip = grid.omegas.iter().take_while(|&&w| w < 0.5).count();
-            let k = skip + pipeline::argmax(&heave[skip..]);
+            let k = pipeline::resonance(grid, &heave);
             let mean = heave.iter().sum::<f64>() / heave.len() as f64;
             (heave[k], grid.omegas[k], mean)
         })
