@@ -1,0 +1,634 @@
+//! One case from statics to statistics (issue 6 item 1): everything the report, the tables,
+//! the plots and the exports show, computed once, in SI, by the same core calls the C ABI
+//! makes. Nothing here writes a file: a case that fails anywhere produces no output at all.
+
+use crate::case::{Case, Reference};
+use crate::paper::Grounded;
+use crate::pipeline::{self, Grid, Hydro};
+use ssmlp_core::dynamics::{Condition, Contact, Response};
+use ssmlp_core::rules::{paik_pedersen, rule_bending, RuleBending};
+use ssmlp_core::soil::{self, foundation};
+use ssmlp_core::spectra::{response_statistics, Statistic, Statistics};
+use ssmlp_core::statics::distribution::Distribution;
+use ssmlp_core::statics::grounding::{free_floating, Equilibrium};
+use ssmlp_core::statics::salvage::{
+    freeing_force, lightering_change, neutral_loading_point, refloat_rise, tide_equilibrium,
+    FreeingForce,
+};
+use ssmlp_core::statics::{equilibrium, still_water_loads, Scenario, SectionLoads};
+use ssmlp_core::wave_loads::SectionalLoads;
+use ssmlp_core::Error;
+
+/// A failure of the analysis: the stage and the core's error.
+#[derive(Debug, Clone, PartialEq)]
+pub struct AnalysisError {
+    /// Which stage (`"equilibrium"`, `"hydrodynamics"`…).
+    pub stage: &'static str,
+    /// The core's error.
+    pub error: Error,
+}
+
+impl std::fmt::Display for AnalysisError {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        write!(
+            f,
+            "{}: {}",
+            self.stage,
+            crate::case::describe_core_error(&self.error)
+        )
+    }
+}
+
+impl std::error::Error for AnalysisError {}
+
+/// Tag a core result with its stage.
+pub trait Stage<T> {
+    /// The result with the stage named.
+    fn at(self, stage: &'static str) -> Result<T, AnalysisError>;
+}
+
+impl<T> Stage<T> for ssmlp_core::Result<T> {
+    fn at(self, stage: &'static str) -> Result<T, AnalysisError> {
+        self.map_err(|error| AnalysisError { stage, error })
+    }
+}
+
+/// One row of the tide table.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct TideRow {
+    /// Water level relative to the observed state, m.
+    pub level_m: f64,
+    /// The equilibrium there (None: afloat).
+    pub eq: Option<Equilibrium>,
+    /// Largest still-water moment there, N·m (signed).
+    pub max_moment: f64,
+}
+
+/// A lightering what-if's result.
+#[derive(Debug, Clone, PartialEq)]
+pub struct LightenRow {
+    /// Name.
+    pub name: String,
+    /// Mass removed, kg.
+    pub mass_kg: f64,
+    /// Where, m.
+    pub x_m: f64,
+    /// Change of the reaction, N (negative: it falls).
+    pub change_n: f64,
+}
+
+/// Statistics of one sea state at one heading.
+#[derive(Debug, Clone, PartialEq)]
+pub struct SeaResult {
+    /// Index into the case's seas.
+    pub sea: usize,
+    /// Heading index.
+    pub heading: usize,
+    /// The bending moment along the ship.
+    pub moment: pipeline::MomentInSea,
+    /// Significant wave moment at every station, N·m.
+    pub moment_significant: Vec<f64>,
+    /// Heave, roll, pitch at G: statistics.
+    pub motions: [Statistics; 3],
+    /// Vertical dynamic ground force of each contact: statistics.
+    pub ground: Vec<Statistics>,
+}
+
+/// Largest value of a motion RAO over the frequencies.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Peak {
+    /// The amplitude.
+    pub value: f64,
+    /// Its frequency, rad/s.
+    pub omega: f64,
+}
+
+/// Everything one case gives.
+pub struct Results {
+    /// The equilibrium (grounded, or free floating with R = 0).
+    pub eq: Equilibrium,
+    /// True when aground.
+    pub grounded: bool,
+    /// Still-water shear and moment.
+    pub still: SectionLoads,
+    /// Rule moments.
+    pub rule: RuleBending,
+    /// The design values the totals are compared with: sagging (negative), hogging.
+    pub design: (f64, f64),
+    /// Paik–Pedersen: stiffness, reaction, largest moment (grounded only).
+    pub paik_pedersen: Option<(f64, f64, f64)>,
+    /// Freeing force (grounded only).
+    pub freeing: Option<FreeingForce>,
+    /// Rise of the water that refloats her, m.
+    pub refloat_m: Option<f64>,
+    /// Neutral loading point (one pinnacle), m.
+    pub neutral_point_m: Option<f64>,
+    /// Tide table.
+    pub tide: Vec<TideRow>,
+    /// Lightering what-ifs.
+    pub lighten: Vec<LightenRow>,
+    /// The contacts (soil patches).
+    pub contacts: Vec<Contact>,
+    /// Soil impedance validity flags per contact (at the highest frequency).
+    pub soil_flags: Vec<u32>,
+    /// Static soil stiffness at each contact's base (6×6 diagonal), N/m, N·m/rad.
+    pub soil_static: Vec<[f64; 6]>,
+    /// Reference point: x, height of R above the baseline.
+    pub reference: (f64, f64),
+    /// Moment axis height above the baseline, m.
+    pub axis_m: f64,
+    /// The grid.
+    pub grid: Grid,
+    /// Hydrodynamics.
+    pub hydro: Hydro,
+    /// Motions and contact forces.
+    pub resp: Vec<Response>,
+    /// Sectional-load RAOs.
+    pub loads: Vec<SectionalLoads>,
+    /// Motion RAOs at G per grid point (complex, modes 1–6).
+    pub at_cog: Vec<ssmlp_core::linalg::Vec6>,
+    /// RAO peaks at G per heading and mode.
+    pub peaks: Vec<[Peak; 6]>,
+    /// Per sea and heading.
+    pub seas: Vec<SeaResult>,
+    /// BM vs Hs: per heading, per Hs of the table: (max total, station).
+    pub bm_vs_hs: Vec<Vec<(f64, usize)>>,
+    /// Design crossing per heading: (station, Hs m) or None.
+    pub crossing: Vec<Option<(usize, f64)>>,
+    /// Worst closure residual of the sectional loads.
+    pub worst_closure: f64,
+    /// Smallest reciprocal condition number of the motion solves.
+    pub min_rcond: f64,
+    /// Warnings in words.
+    pub warnings: Vec<String>,
+}
+
+/// The equilibrium of a free-floating ship in the grounded format (R = 0 at G).
+pub fn floating_equilibrium(case: &Case) -> Result<Equilibrium, AnalysisError> {
+    let s = &case.ship;
+    let w = s.loading.total_mass(&s.hull) * s.env.gravity_m_s2;
+    let xg = s.loading.lcg(&s.hull);
+    let (ta, tf, iterations) = free_floating(&s.hull, &s.env, w, xg).at("free floating")?;
+    let hydro = s.hull.hydrostatics(&s.env, ta, tf).at("hydrostatics")?;
+    Ok(Equilibrium {
+        hydro,
+        weight: w,
+        lcg: xg,
+        reaction: 0.0,
+        reaction_x: xg,
+        distribution: Distribution::point(xg, 0.0),
+        patch_length: 0.0,
+        patch_breadth: 0.0,
+        patch_embedment: 0.0,
+        patch_x: xg,
+        patch_z: 0.0,
+        iterations,
+        residual: 0.0,
+    })
+}
+
+/// The wave condition of `case` at equilibrium `eq` with soil `soil` and embedment `e`.
+pub fn grounded_parts(case: &Case, eq: Equilibrium, soil: soil::Soil, e: f64) -> Grounded {
+    if case.grounding.is_none() {
+        let c = Contact {
+            soil,
+            patch: soil::ContactPatch {
+                length_m: 1.0,
+                breadth_m: 1.0,
+                embedment_m: 0.0,
+                position: ssmlp_core::conventions::Vec3::new(0.0, 0.0, 0.0),
+            },
+            static_reaction_n: 0.0,
+        };
+        return Grounded {
+            eq,
+            contacts: [c, c],
+            n: 0,
+        };
+    }
+    case.ship.grounded(eq, soil, e)
+}
+
+/// The condition for `g`, with the case's reference point and roll damping.
+pub fn condition<'a>(case: &'a Case, g: &'a Grounded) -> Result<Condition<'a>, AnalysisError> {
+    let mut c = case.ship.condition(g).at("condition")?;
+    c.roll_damping_fraction = case.roll_damping_fraction;
+    if case.reference == Reference::CentreOfGravity {
+        c.reference_x_m = c.body.cog_x_m;
+        let wl = case
+            .ship
+            .hull
+            .waterline_at(c.body.cog_x_m, c.draft_aft_m, c.draft_fwd_m);
+        c.reference_height_m = c.body.cog_z_m - wl;
+    }
+    Ok(c)
+}
+
+/// The design values (sagging negative, hogging positive) of the case's rule.
+pub fn design_values(case: &Case, rule: &RuleBending) -> (f64, f64) {
+    if case.design_includes_still_water {
+        (rule.total_sag(), rule.total_hog())
+    } else {
+        (rule.wave_sag, rule.wave_hog)
+    }
+}
+
+/// Statics only: equilibrium, still water, rule, salvage figures, tide table (`ssmlp tide`).
+pub struct Statics {
+    /// Equilibrium.
+    pub eq: Equilibrium,
+    /// Still-water loads.
+    pub still: SectionLoads,
+    /// Rule moments.
+    pub rule: RuleBending,
+    /// Paik–Pedersen (k, R, largest moment).
+    pub paik_pedersen: Option<(f64, f64, f64)>,
+    /// Freeing force.
+    pub freeing: Option<FreeingForce>,
+    /// Refloat rise, m.
+    pub refloat_m: Option<f64>,
+    /// Neutral loading point, m.
+    pub neutral_point_m: Option<f64>,
+    /// Tide table.
+    pub tide: Vec<TideRow>,
+    /// Lightering.
+    pub lighten: Vec<LightenRow>,
+}
+
+/// The statics of a case.
+pub fn statics(case: &Case) -> Result<Statics, AnalysisError> {
+    let s = &case.ship;
+    let eq = match &case.grounding {
+        Some(g) => equilibrium(&s.hull, &s.loading, &s.env, g).at("equilibrium")?,
+        None => floating_equilibrium(case)?,
+    };
+    let still = still_water_loads(&s.hull, &s.loading, &s.env, &eq).at("still water")?;
+    let rule = rule_bending(s.hull.lpp(), 2.0 * max_half_breadth(case), case.rule_cb).at("rule")?;
+    let mut out = Statics {
+        eq,
+        still,
+        rule,
+        paik_pedersen: None,
+        freeing: None,
+        refloat_m: None,
+        neutral_point_m: None,
+        tide: Vec::new(),
+        lighten: Vec::new(),
+    };
+    let Some(g) = &case.grounding else {
+        return Ok(out);
+    };
+    // Paik–Pedersen (statics.md §3): the point reaction at x_R for the keel's displacement
+    // there from the free-floating state.
+    let (fa, ff, _) = free_floating(&s.hull, &s.env, eq.weight, eq.lcg).at("free floating")?;
+    let z = s.hull.waterline_at(eq.reaction_x, fa, ff)
+        - s.hull
+            .waterline_at(eq.reaction_x, eq.hydro.draft_aft, eq.hydro.draft_fwd);
+    if let Ok((k, r, m)) = paik_pedersen(&s.hull, &s.env, fa, ff, eq.reaction_x, z) {
+        out.paik_pedersen = Some((k, r, m.max_moment()));
+    }
+    let sv = &case.salvage;
+    let area = eq.patch_length * eq.patch_breadth;
+    out.freeing = Some(
+        freeing_force(
+            eq.reaction,
+            sv.bottom,
+            sv.friction,
+            sv.slope_rad,
+            sv.adhesion_pa,
+            area,
+        )
+        .at("freeing force")?,
+    );
+    out.refloat_m = refloat_rise(&s.hull, &s.loading, &s.env, g).ok();
+    if let Scenario::Pinnacle { x, .. } = g.scenario {
+        out.neutral_point_m = Some(neutral_loading_point(&eq, x));
+    }
+    for &h in &sv.tides_m {
+        let row = match tide_equilibrium(&s.hull, &s.loading, &s.env, g, h) {
+            Ok(e) if e.reaction > 0.0 => {
+                let sl = still_water_loads(&s.hull, &s.loading, &s.env, &e).at("tide")?;
+                TideRow {
+                    level_m: h,
+                    eq: Some(e),
+                    max_moment: sl.max_moment(),
+                }
+            }
+            Ok(_) | Err(Error::NotAground { .. }) => TideRow {
+                level_m: h,
+                eq: None,
+                max_moment: 0.0,
+            },
+            Err(Error::ReactionOutsideContact { .. }) => TideRow {
+                level_m: h,
+                eq: None,
+                max_moment: f64::NAN,
+            },
+            Err(e) => {
+                return Err(AnalysisError {
+                    stage: "tide",
+                    error: e,
+                })
+            }
+        };
+        out.tide.push(row);
+    }
+    for l in &sv.lighten {
+        let change =
+            lightering_change(&s.hull, &s.loading, &s.env, g, l.mass_kg, l.x_m).at("lightering")?;
+        out.lighten.push(LightenRow {
+            name: l.name.clone(),
+            mass_kg: l.mass_kg,
+            x_m: l.x_m,
+            change_n: change,
+        });
+    }
+    Ok(out)
+}
+
+/// Largest half-breadth of the hull, m.
+pub fn max_half_breadth(case: &Case) -> f64 {
+    let h = &case.ship.hull;
+    (0..h.stations().len())
+        .map(|i| h.half_breadth(i, h.depth))
+        .fold(0.0, f64::max)
+}
+
+/// Run the whole case.
+pub fn run(case: &Case) -> Result<Results, AnalysisError> {
+    let st = statics(case)?;
+    let s = &case.ship;
+    let g = grounded_parts(case, st.eq, case.soil.1, case.embedment_m);
+    let cond = condition(case, &g)?;
+    let grid = case.grid.clone();
+    let hydro = pipeline::hydrodynamics(&cond, &grid).at("hydrodynamics")?;
+    let resp = pipeline::responses(&cond, &grid, &hydro).at("motions")?;
+    let r_z = s
+        .hull
+        .waterline_at(cond.reference_x_m, cond.draft_aft_m, cond.draft_fwd_m)
+        + cond.reference_height_m;
+    let axis_m = case.moment_axis_m.unwrap_or(s.hull.waterline_at(
+        cond.reference_x_m,
+        cond.draft_aft_m,
+        cond.draft_fwd_m,
+    ));
+    let loads = pipeline::loads(&cond, &s.loading, &grid, &hydro, &resp, axis_m).at("loads")?;
+    let b = cond.body;
+    let at_cog: Vec<_> = resp
+        .iter()
+        .map(|r| r.motion_at(&cond, b.cog_x_m, 0.0, b.cog_z_m))
+        .collect();
+    let nh = grid.headings.len();
+    let peaks = (0..nh)
+        .map(|ih| {
+            core::array::from_fn(|m| {
+                (0..grid.omegas.len()).fold(
+                    Peak {
+                        value: 0.0,
+                        omega: 0.0,
+                    },
+                    |p, io| {
+                        let v = at_cog[grid.index(io, ih)][m].norm();
+                        if v > p.value {
+                            Peak {
+                                value: v,
+                                omega: grid.omegas[io],
+                            }
+                        } else {
+                            p
+                        }
+                    },
+                )
+            })
+        })
+        .collect();
+    let n = st.still.n;
+    let still: Vec<f64> = st.still.moment[..n].to_vec();
+    let design = design_values(case, &st.rule);
+    let gacc = s.env.gravity_m_s2;
+    let mut seas = Vec::new();
+    for (is, sea) in case.seas.iter().enumerate() {
+        let spec = sea.spectrum();
+        for ih in 0..nh {
+            let moment = pipeline::moment_in_sea(
+                &grid,
+                &loads,
+                ih,
+                &still,
+                &spec,
+                gacc,
+                case.duration_s,
+                case.statistic,
+            )
+            .at("statistics")?;
+            let moment_significant = pipeline::moment_in_sea(
+                &grid,
+                &loads,
+                ih,
+                &still,
+                &spec,
+                gacc,
+                case.duration_s,
+                Statistic::Significant,
+            )
+            .at("statistics")?
+            .wave;
+            let stat = |rao: Vec<f64>| {
+                response_statistics(&grid.omegas, &rao, &spec, gacc, case.duration_s)
+                    .at("statistics")
+            };
+            let mode = |m: usize| -> Vec<f64> {
+                (0..grid.omegas.len())
+                    .map(|io| at_cog[grid.index(io, ih)][m].norm())
+                    .collect()
+            };
+            let motions = [stat(mode(2))?, stat(mode(3))?, stat(mode(4))?];
+            let mut ground = Vec::new();
+            for c in 0..g.n {
+                let rao = (0..grid.omegas.len())
+                    .map(|io| resp[grid.index(io, ih)].contact_force[c][2].norm())
+                    .collect();
+                ground.push(stat(rao)?);
+            }
+            seas.push(SeaResult {
+                sea: is,
+                heading: ih,
+                moment,
+                moment_significant,
+                motions,
+                ground,
+            });
+        }
+    }
+    let contacts = g.contacts[..g.n].to_vec();
+    let mut bm_vs_hs = Vec::new();
+    let mut crossing = Vec::new();
+    if let Some(sea) = case.seas.first() {
+        let base = sea.spectrum();
+        for ih in 0..nh {
+            let mut row = Vec::new();
+            for &hs in &case.hs_table_m {
+                let spec = base.with_hs(hs).at("BM vs Hs")?;
+                let m = pipeline::moment_in_sea(
+                    &grid,
+                    &loads,
+                    ih,
+                    &still,
+                    &spec,
+                    gacc,
+                    case.duration_s,
+                    case.statistic,
+                )
+                .at("BM vs Hs")?;
+                row.push((m.max_total, m.max_station));
+            }
+            bm_vs_hs.push(row);
+            let mut best: Option<(usize, f64)> = None;
+            for d in [design.0, design.1] {
+                let c = pipeline::design_crossing(
+                    &grid,
+                    &loads,
+                    ih,
+                    &still,
+                    &base,
+                    gacc,
+                    case.duration_s,
+                    case.statistic,
+                    d,
+                    case.hs_max_m,
+                )
+                .at("design crossing")?;
+                if let Some((k, hs)) = c {
+                    if best.is_none_or(|(_, b)| hs < b) {
+                        best = Some((k, hs));
+                    }
+                }
+            }
+            crossing.push(best);
+        }
+    }
+    let top = grid.omegas.last().copied().unwrap_or(0.0);
+    let mut soil_flags = Vec::new();
+    let mut soil_static = Vec::new();
+    for c in &contacts {
+        let hi = soil::impedance_at_base(&c.soil, &c.patch, top).at("soil")?;
+        let lo = soil::impedance_at_base(&c.soil, &c.patch, 0.0).at("soil")?;
+        soil_flags.push(hi.1.flags | lo.1.flags);
+        soil_static.push(core::array::from_fn(|i| lo.0[i][i].re));
+    }
+    let worst_closure = loads
+        .iter()
+        .map(SectionalLoads::worst_closure)
+        .fold(0.0, f64::max);
+    let min_rcond = resp.iter().map(|r| r.rcond).fold(f64::INFINITY, f64::min);
+    let mut warnings = Vec::new();
+    if st.rule.flags & ssmlp_core::rules::FLAG_LENGTH_OUT_OF_RANGE != 0 {
+        warnings.push(format!(
+            "rule: L = {:.1} m is outside the 90–500 m of the IACS/ABS C1 formula; C1 = {:.3} is extrapolated",
+            s.hull.lpp(),
+            st.rule.c1
+        ));
+    }
+    for (i, f) in soil_flags.iter().enumerate() {
+        let names = [
+            (
+                foundation::FLAG_EMBEDMENT_EXTRAPOLATED,
+                "embedment ratio beyond the fitted range (extrapolated)",
+            ),
+            (
+                foundation::FLAG_ASPECT_EXTRAPOLATED,
+                "patch aspect ratio beyond the fitted range (extrapolated)",
+            ),
+            (
+                foundation::FLAG_FREQUENCY_EXTRAPOLATED,
+                "dimensionless frequency a0 beyond the fitted range (extrapolated)",
+            ),
+            (
+                foundation::FLAG_PSI_CAPPED,
+                "ψ = Vp/Vs capped at 2.5 (ν near 0.5)",
+            ),
+        ];
+        for (bit, text) in names {
+            if f & bit != 0 {
+                warnings.push(format!("soil, contact {}: {text}", i + 1));
+            }
+        }
+    }
+    if worst_closure > 1e-6 {
+        warnings.push(format!(
+            "sectional loads: the shear or moment does not close at the bow (residual {worst_closure:.2e}): the rigid body disagrees with the loading"
+        ));
+    }
+    if min_rcond < 1e-10 {
+        warnings.push(format!(
+            "motions: the 6×6 system is nearly singular somewhere on the grid (rcond {min_rcond:.1e})"
+        ));
+    }
+    if g.n == 0 && case.grounding.is_none() && case.roll_damping_fraction == 0.0 {
+        warnings.push(
+            "free floating without viscous roll damping: the roll peak is potential-flow only (set waves.roll_damping_fraction)"
+                .into(),
+        );
+    }
+    let lifts: Vec<String> = seas
+        .iter()
+        .filter(|sr| {
+            sr.ground
+                .iter()
+                .zip(&contacts)
+                .any(|(st, c)| st.most_probable_maximum > c.static_reaction_n)
+        })
+        .map(|sr| {
+            format!(
+                "\"{}\" at {:.0}°",
+                case.seas[sr.sea].name,
+                grid.headings[sr.heading].to_degrees()
+            )
+        })
+        .collect();
+    if !lifts.is_empty() {
+        warnings.push(format!(
+            "ground contact: the most probable maximum dynamic ground force exceeds the static reaction (the hull would lift off, outside the linear model) in {}",
+            lifts.join(", ")
+        ));
+    }
+    if st.eq.residual > 1e-9 {
+        warnings.push(format!(
+            "equilibrium: moment residual {:.1e} of W·L after {} iterations",
+            st.eq.residual, st.eq.iterations
+        ));
+    }
+    if case.grounding.is_some() && st.refloat_m.is_none() {
+        warnings.push("refloat level: not found".into());
+    }
+    Ok(Results {
+        eq: st.eq,
+        grounded: case.grounding.is_some(),
+        still: st.still,
+        rule: st.rule,
+        design,
+        paik_pedersen: st.paik_pedersen,
+        freeing: st.freeing,
+        refloat_m: st.refloat_m,
+        neutral_point_m: st.neutral_point_m,
+        tide: st.tide,
+        lighten: st.lighten,
+        contacts,
+        soil_flags,
+        soil_static,
+        reference: (cond.reference_x_m, r_z),
+        axis_m,
+        grid,
+        hydro,
+        resp,
+        loads,
+        at_cog,
+        peaks,
+        seas,
+        bm_vs_hs,
+        crossing,
+        worst_closure,
+        min_rcond,
+        warnings,
+    })
+}

@@ -1,0 +1,1699 @@
+//! Case files (issue 6 item 2): a TOML description of one stranded ship — hull, loading,
+//! water, grounding and its observations, soil and embedment, frequencies, headings, sea
+//! states, salvage what-ifs, sweep axes, exports — in the units its `[units]` block names.
+//!
+//! Reading is two steps. [`RawCase`] is what serde reads, every value carrying its place in
+//! the file (`toml::Spanned`). [`Case::from_str`] then checks every field and converts to SI;
+//! each error names the file, the line and the field, and says what is allowed
+//! ([`CaseError`]). The field-by-field reference is `cases/README.md`.
+
+use std::ops::Range;
+use std::path::{Path, PathBuf};
+
+use serde::Deserialize;
+use toml::Spanned;
+
+use crate::paper::Ship;
+use crate::pipeline::Grid;
+use crate::unit_system::UnitSystem;
+use ssmlp_core::environment::Environment;
+use ssmlp_core::hull::{Hull, MAX_OFFSETS, MAX_STATIONS};
+use ssmlp_core::loading::Loading;
+use ssmlp_core::soil::{Soil, SoilKind};
+use ssmlp_core::spectra::{Spectrum, Statistic, THREE_HOURS_S};
+use ssmlp_core::statics::salvage::Bottom;
+use ssmlp_core::statics::{Grounding, Observation, Scenario};
+
+type S<T> = Spanned<T>;
+type Num = Option<S<f64>>;
+
+/// A problem with a case file: where it is and what is allowed.
+#[derive(Debug, Clone, PartialEq)]
+pub struct CaseError {
+    /// The file.
+    pub file: String,
+    /// Line, 1-based (0: the file as a whole).
+    pub line: usize,
+    /// The field, as a dotted path (`hull.length`).
+    pub field: String,
+    /// What is wrong and what is allowed.
+    pub message: String,
+}
+
+impl std::fmt::Display for CaseError {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        if self.line > 0 {
+            write!(
+                f,
+                "{}:{}: {}: {}",
+                self.file, self.line, self.field, self.message
+            )
+        } else {
+            write!(f, "{}: {}: {}", self.file, self.field, self.message)
+        }
+    }
+}
+
+impl std::error::Error for CaseError {}
+
+// ---------------------------------------------------------------------------------------
+// What serde reads.
+
+/// The file as read, before any check.
+#[derive(Debug, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct RawCase {
+    title: Option<S<String>>,
+    units: S<RawUnits>,
+    environment: Option<S<RawEnvironment>>,
+    hull: S<RawHull>,
+    loading: S<RawLoading>,
+    grounding: Option<S<RawGrounding>>,
+    soil: Option<S<RawSoil>>,
+    waves: Option<S<RawWaves>>,
+    #[serde(default)]
+    sea: Vec<S<RawSea>>,
+    design: Option<S<RawDesign>>,
+    salvage: Option<S<RawSalvage>>,
+    sweep: Option<S<RawSweep>>,
+    export: Option<S<RawExport>>,
+}
+
+#[derive(Debug, Deserialize)]
+#[serde(deny_unknown_fields)]
+struct RawUnits {
+    system: S<String>,
+}
+
+#[derive(Debug, Deserialize)]
+#[serde(deny_unknown_fields)]
+struct RawEnvironment {
+    water_density: Num,
+    gravity: Num,
+    water_depth: Num,
+}
+
+#[derive(Debug, Deserialize)]
+#[serde(deny_unknown_fields)]
+struct RawHull {
+    #[serde(rename = "type")]
+    kind: S<String>,
+    length: Num,
+    breadth: Num,
+    depth: Num,
+    stations: Option<S<i64>>,
+    draft: Num,
+    block_coefficient: Num,
+    waterplane_coefficient: Num,
+    midship_coefficient: Num,
+    x_ap: Num,
+    x_fp: Num,
+    offsets_csv: Option<S<String>>,
+    station: Option<Vec<S<RawStation>>>,
+}
+
+#[derive(Debug, Deserialize)]
+#[serde(deny_unknown_fields)]
+struct RawStation {
+    x: S<f64>,
+    z: S<Vec<f64>>,
+    y: S<Vec<f64>>,
+}
+
+#[derive(Debug, Deserialize)]
+#[serde(deny_unknown_fields)]
+struct RawLoading {
+    weight: S<String>,
+    distribution: Option<S<String>>,
+    draft_aft: Num,
+    draft_fwd: Num,
+    mass: Num,
+    kg: S<f64>,
+    roll_gyradius: S<f64>,
+    pitch_gyradius: Num,
+    yaw_gyradius: Num,
+    item: Option<Vec<S<RawItem>>>,
+}
+
+#[derive(Debug, Deserialize)]
+#[serde(deny_unknown_fields)]
+struct RawItem {
+    name: Option<S<String>>,
+    mass: S<f64>,
+    x_start: S<f64>,
+    x_end: S<f64>,
+}
+
+#[derive(Debug, Deserialize)]
+#[serde(deny_unknown_fields)]
+struct RawGrounding {
+    scenario: S<String>,
+    x: Num,
+    length: Num,
+    x1: Num,
+    x2: Num,
+    x_start: Num,
+    x_end: Num,
+    embedment: Num,
+    contact_breadth: Num,
+    observed: S<RawObserved>,
+}
+
+#[derive(Debug, Deserialize)]
+#[serde(deny_unknown_fields)]
+struct RawObserved {
+    draft_aft: Num,
+    draft_fwd: Num,
+    depth_first: Num,
+    depth_second: Num,
+    rise: Num,
+}
+
+#[derive(Debug, Deserialize)]
+#[serde(deny_unknown_fields)]
+struct RawSoil {
+    preset: Option<S<String>>,
+    shear_modulus: Num,
+    poisson_ratio: Num,
+    density: Num,
+    hysteretic_damping: Num,
+    embedment: Num,
+}
+
+#[derive(Debug, Deserialize)]
+#[serde(deny_unknown_fields)]
+struct RawWaves {
+    omega_from: S<f64>,
+    omega_step: S<f64>,
+    omega_count: S<i64>,
+    headings: S<Vec<f64>>,
+    reference: Option<S<String>>,
+    roll_damping_fraction: Num,
+    moment_axis: Num,
+    duration_hours: Num,
+    statistic: Option<S<String>>,
+}
+
+#[derive(Debug, Deserialize)]
+#[serde(deny_unknown_fields)]
+struct RawSea {
+    name: Option<S<String>>,
+    spectrum: S<String>,
+    hs: Num,
+    tp: Num,
+    tz: Num,
+    t1: Num,
+    gamma: Num,
+    wind_speed: Num,
+    table: Option<S<Vec<[f64; 2]>>>,
+}
+
+#[derive(Debug, Deserialize)]
+#[serde(deny_unknown_fields)]
+struct RawDesign {
+    compare: Option<S<String>>,
+    block_coefficient: Num,
+    hs_max: Num,
+    hs_table: Option<S<Vec<f64>>>,
+}
+
+#[derive(Debug, Deserialize)]
+#[serde(deny_unknown_fields)]
+struct RawSalvage {
+    bottom: Option<S<String>>,
+    friction: Num,
+    slope_deg: Num,
+    adhesion: Num,
+    tide_from: Num,
+    tide_to: Num,
+    tide_step: Num,
+    lighten: Option<Vec<S<RawLighten>>>,
+}
+
+#[derive(Debug, Deserialize)]
+#[serde(deny_unknown_fields)]
+struct RawLighten {
+    name: Option<S<String>>,
+    mass: S<f64>,
+    x: S<f64>,
+}
+
+#[derive(Debug, Deserialize)]
+#[serde(deny_unknown_fields)]
+struct RawSweep {
+    soils: Option<S<Vec<String>>>,
+    embedments: Option<S<Vec<f64>>>,
+    headings: Option<S<Vec<f64>>>,
+    seas: Option<S<Vec<String>>>,
+    tides: Option<S<Vec<f64>>>,
+}
+
+#[derive(Debug, Deserialize)]
+#[serde(deny_unknown_fields)]
+struct RawExport {
+    wamit: Option<S<bool>>,
+    ulen: Num,
+}
+
+// ---------------------------------------------------------------------------------------
+// What the program runs on (SI).
+
+/// Where the motions' reference point R goes.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Reference {
+    /// On the grounded waterline above the centre of ground reaction (the paper's choice;
+    /// free floating: above the centre of gravity).
+    Reaction,
+    /// At the centre of gravity.
+    CentreOfGravity,
+}
+
+/// A sea state of the case.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Sea {
+    /// Its name in reports.
+    pub name: String,
+    /// The family and its parameters.
+    pub kind: SeaKind,
+}
+
+/// The spectrum families a case can name (owned, unlike the core's borrowed table).
+#[derive(Debug, Clone, PartialEq)]
+pub enum SeaKind {
+    /// A parametric spectrum of the core.
+    Parametric(Spectrum<'static>),
+    /// A tabulated one: ω rad/s, density m²·s/rad.
+    Table(Vec<f64>, Vec<f64>),
+}
+
+impl Sea {
+    /// The core's spectrum.
+    pub fn spectrum(&self) -> Spectrum<'_> {
+        match &self.kind {
+            SeaKind::Parametric(s) => *s,
+            SeaKind::Table(w, d) => Spectrum::Tabulated {
+                omega: w,
+                density: d,
+            },
+        }
+    }
+
+    /// Its significant wave height, m (by its parameters, or 4√m0 of the table).
+    pub fn hs_m(&self, gravity: f64) -> f64 {
+        self.spectrum().significant_height(gravity)
+    }
+}
+
+/// A lightering what-if: remove `mass_kg` at `x_m`.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Lighten {
+    /// Its name.
+    pub name: String,
+    /// Mass removed, kg.
+    pub mass_kg: f64,
+    /// Where, m (hull datum).
+    pub x_m: f64,
+}
+
+/// Salvage inputs: bottom for the freeing force, tide table, lightering.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Salvage {
+    /// The bottom type.
+    pub bottom: Bottom,
+    /// Friction coefficient (NaN: the bottom's typical value).
+    pub friction: f64,
+    /// Slope to pull up, rad.
+    pub slope_rad: f64,
+    /// Clay adhesion s_u, Pa.
+    pub adhesion_pa: f64,
+    /// Tide levels relative to the observed state, m.
+    pub tides_m: Vec<f64>,
+    /// Lightering what-ifs.
+    pub lighten: Vec<Lighten>,
+}
+
+/// The sweep axes (each defaults to the case's single value).
+#[derive(Debug, Clone, PartialEq)]
+pub struct SweepAxes {
+    /// Soils with their names.
+    pub soils: Vec<(String, Soil)>,
+    /// Embedments, m.
+    pub embedments_m: Vec<f64>,
+    /// Headings, rad.
+    pub headings_rad: Vec<f64>,
+    /// Indices into [`Case::seas`].
+    pub seas: Vec<usize>,
+    /// Tide levels, m.
+    pub tides_m: Vec<f64>,
+}
+
+/// A checked case, in SI.
+#[derive(Debug, Clone)]
+pub struct Case {
+    /// The file it came from.
+    pub file: PathBuf,
+    /// Title.
+    pub title: String,
+    /// The units of its inputs and of every output.
+    pub units: UnitSystem,
+    /// Hull, loading, water.
+    pub ship: Ship,
+    /// Hull description for the report.
+    pub hull_description: String,
+    /// Loading items for the report: name, mass kg, x_start, x_end.
+    pub items: Vec<(String, f64, f64, f64)>,
+    /// The grounding (None: free floating).
+    pub grounding: Option<Grounding>,
+    /// The observation as written, for the report.
+    pub observation_text: String,
+    /// The soil and its name.
+    pub soil: (String, Soil),
+    /// Depth of the soil patch (embedment E), m.
+    pub embedment_m: f64,
+    /// Frequencies and headings.
+    pub grid: Grid,
+    /// Reference point.
+    pub reference: Reference,
+    /// Viscous roll damping, fraction of critical.
+    pub roll_damping_fraction: f64,
+    /// Height of the bending-moment axis above the baseline, m (None: the waterline at R).
+    pub moment_axis_m: Option<f64>,
+    /// Storm duration, s.
+    pub duration_s: f64,
+    /// The statistic the totals and the design check use.
+    pub statistic: Statistic,
+    /// Sea states.
+    pub seas: Vec<Sea>,
+    /// Block coefficient for the rule moments.
+    pub rule_cb: f64,
+    /// The design value the totals are compared with: the rule's wave plus design
+    /// still-water moment (true), or its wave moment alone (false, the paper's barge).
+    pub design_includes_still_water: bool,
+    /// Upper end of the design-crossing search, m.
+    pub hs_max_m: f64,
+    /// Hs values of the BM-versus-Hs table, m.
+    pub hs_table_m: Vec<f64>,
+    /// Salvage inputs.
+    pub salvage: Salvage,
+    /// Sweep axes.
+    pub sweep: SweepAxes,
+    /// Write the WAMIT files.
+    pub wamit: bool,
+    /// WAMIT's ULEN, m.
+    pub ulen_m: f64,
+}
+
+/// The built-in case: the paper's box barge (`cases/barge.toml`, compiled in).
+pub const BUILT_IN_BARGE: &str = include_str!("../cases/barge.toml");
+
+// ---------------------------------------------------------------------------------------
+// Checking.
+
+/// The checks a number can be put to.
+#[derive(Clone, Copy)]
+enum Rule {
+    Finite,
+    Positive,
+    NonNegative,
+    /// lo ≤ v < hi.
+    Within(f64, f64),
+}
+
+impl Rule {
+    fn holds(self, v: f64) -> bool {
+        v.is_finite()
+            && match self {
+                Rule::Finite => true,
+                Rule::Positive => v > 0.0,
+                Rule::NonNegative => v >= 0.0,
+                Rule::Within(lo, hi) => v >= lo && v < hi,
+            }
+    }
+
+    fn says(self) -> String {
+        match self {
+            Rule::Finite => "a finite number".into(),
+            Rule::Positive => "a number > 0".into(),
+            Rule::NonNegative => "a number ≥ 0".into(),
+            Rule::Within(lo, hi) => format!("a number from {lo} up to (not including) {hi}"),
+        }
+    }
+}
+
+struct Ctx<'a> {
+    file: &'a str,
+    src: &'a str,
+    dir: PathBuf,
+    units: UnitSystem,
+}
+
+impl Ctx<'_> {
+    fn line(&self, span: &Range<usize>) -> usize {
+        let end = span.start.min(self.src.len());
+        self.src.get(..end).map_or(0, |s| s.matches('\n').count()) + 1
+    }
+
+    fn err(&self, span: &Range<usize>, field: &str, message: impl Into<String>) -> CaseError {
+        CaseError {
+            file: self.file.into(),
+            line: self.line(span),
+            field: field.into(),
+            message: message.into(),
+        }
+    }
+
+    /// A required number (`parent` spans the table it belongs to), checked and scaled.
+    fn need(
+        &self,
+        parent: &Range<usize>,
+        v: &Num,
+        field: &str,
+        rule: Rule,
+        scale: f64,
+    ) -> Result<f64, CaseError> {
+        match v {
+            Some(s) => self.check(s, field, rule, scale),
+            None => Err(self.err(parent, field, format!("missing: give {} here", rule.says()))),
+        }
+    }
+
+    /// An optional number, checked and scaled.
+    fn opt(&self, v: &Num, field: &str, rule: Rule, scale: f64) -> Result<Option<f64>, CaseError> {
+        v.as_ref()
+            .map(|s| self.check(s, field, rule, scale))
+            .transpose()
+    }
+
+    fn check(&self, s: &S<f64>, field: &str, rule: Rule, scale: f64) -> Result<f64, CaseError> {
+        let v = *s.get_ref();
+        if !rule.holds(v) {
+            return Err(self.err(
+                &s.span(),
+                field,
+                format!("{v} is not allowed: give {}", rule.says()),
+            ));
+        }
+        Ok(v * scale)
+    }
+
+    /// A name from a list.
+    fn choice<'s>(
+        &self,
+        s: &'s S<String>,
+        field: &str,
+        allowed: &[&str],
+    ) -> Result<&'s str, CaseError> {
+        let v = s.get_ref().as_str();
+        if allowed.contains(&v) {
+            Ok(v)
+        } else {
+            Err(self.err(
+                &s.span(),
+                field,
+                format!("\"{v}\" is not one of: {}", quoted(allowed)),
+            ))
+        }
+    }
+
+    /// A core error raised while building from the table at `span`.
+    fn core(&self, span: &Range<usize>, field: &str, e: ssmlp_core::Error) -> CaseError {
+        self.err(span, field, describe_core_error(&e))
+    }
+}
+
+fn quoted(v: &[&str]) -> String {
+    v.iter()
+        .map(|s| format!("\"{s}\""))
+        .collect::<Vec<_>>()
+        .join(", ")
+}
+
+/// A core error in words (values in SI, as the core holds them).
+pub fn describe_core_error(e: &ssmlp_core::Error) -> String {
+    use ssmlp_core::Error as E;
+    match *e {
+        E::Invalid {
+            field,
+            index,
+            value,
+        } => format!(
+            "the model refused {} = {value} (SI) at index {index}",
+            field.name()
+        ),
+        E::Singular { column, .. } => {
+            format!("the equations of motion are singular (column {column}): is the ship restrained?")
+        }
+        E::NoConvergence { index } => format!("a solution did not converge (at {index})"),
+        E::ReactionOutsideContact { x, start, end } => format!(
+            "the centre of ground reaction falls at x = {x:.3} m, outside the contact {start:.3}…{end:.3} m: the observations do not fit this scenario"
+        ),
+        E::NotAground { reaction } => format!(
+            "not aground: these observations give a ground reaction of {:.1} kN (≤ 0)",
+            reaction / 1e3
+        ),
+        E::OutOfRange { field, value } => {
+            format!("{} = {value} (SI) makes the result overflow", field.name())
+        }
+        E::Unsupported { field, value } => {
+            format!("{} = {value} (SI) is not supported", field.name())
+        }
+    }
+}
+
+/// The soils a case may name.
+pub const SOIL_NAMES: [&str; 4] = ["clay", "sand", "soft-rock", "hard-rock"];
+
+/// The preset of a soil name.
+pub fn soil_preset(name: &str) -> Option<Soil> {
+    let kind = match name {
+        "clay" => SoilKind::Clay,
+        "sand" => SoilKind::Sand,
+        "soft-rock" => SoilKind::SoftRock,
+        "hard-rock" => SoilKind::HardRock,
+        _ => return None,
+    };
+    Some(Soil::preset(kind))
+}
+
+impl Case {
+    /// Read and check the case file at `path`.
+    pub fn load(path: &Path) -> Result<Case, CaseError> {
+        let file = path.display().to_string();
+        let src = std::fs::read_to_string(path).map_err(|e| CaseError {
+            file: file.clone(),
+            line: 0,
+            field: "(file)".into(),
+            message: format!("cannot read it: {e}"),
+        })?;
+        let dir = path.parent().map(Path::to_path_buf).unwrap_or_default();
+        Case::from_str(&src, &file, &dir)
+    }
+
+    /// The built-in paper barge.
+    pub fn built_in() -> Result<Case, CaseError> {
+        Case::from_str(
+            BUILT_IN_BARGE,
+            "cases/barge.toml (built in)",
+            Path::new("cases"),
+        )
+    }
+
+    /// Check the text `src` of a case file called `file`; relative paths inside it (an
+    /// offsets CSV) are taken from `dir`.
+    pub fn from_str(src: &str, file: &str, dir: &Path) -> Result<Case, CaseError> {
+        let raw: RawCase = toml::from_str(src).map_err(|e| {
+            let line = e.span().map_or(0, |s| {
+                src.get(..s.start).map_or(0, |p| p.matches('\n').count()) + 1
+            });
+            CaseError {
+                file: file.into(),
+                line,
+                field: "(syntax)".into(),
+                message: e.message().trim().replace('\n', " "),
+            }
+        })?;
+        let units_name = raw.units.get_ref().system.clone();
+        let probe = Ctx {
+            file,
+            src,
+            dir: dir.to_path_buf(),
+            units: UnitSystem::Si,
+        };
+        let units = UnitSystem::from_name(units_name.get_ref()).ok_or_else(|| {
+            probe.err(
+                &units_name.span(),
+                "units.system",
+                format!("\"{}\" is not {}", units_name.get_ref(), UnitSystem::NAMES),
+            )
+        })?;
+        let cx = Ctx { units, ..probe };
+        build(&cx, &raw)
+    }
+}
+
+fn build(cx: &Ctx, raw: &RawCase) -> Result<Case, CaseError> {
+    let u = cx.units;
+    let (lm, km, pa, rho_u) = (u.length_m(), u.mass_kg(), u.stress_pa(), u.density_kg_m3());
+    let env = environment(cx, raw)?;
+    let (hull, hull_description) = hull(cx, &raw.hull)?;
+    let (loading, items) = loading(cx, &raw.loading, &hull, &env)?;
+    let ship = Ship { hull, loading, env };
+
+    let (grounding, observation_text) = match &raw.grounding {
+        None => (None, "none: free floating".to_string()),
+        Some(g) => {
+            let (gr, text) = grounding(cx, g, &ship)?;
+            (Some(gr), text)
+        }
+    };
+
+    // Soil and embedment.
+    let (soil, embedment_m) = match &raw.soil {
+        None => (("clay".to_string(), Soil::preset(SoilKind::Clay)), 0.0),
+        Some(s) => soil(cx, s, pa, rho_u, lm)?,
+    };
+
+    // Waves.
+    let (grid, reference, zeta, axis, duration_s, statistic) = waves(cx, raw)?;
+    let seas = seas(cx, &raw.sea, lm)?;
+
+    // Design.
+    let hydro = ship
+        .hull
+        .hydrostatics(
+            &ship.env,
+            draft_guess(&ship, &grounding).0,
+            draft_guess(&ship, &grounding).1,
+        )
+        .map_err(|e| cx.core(&raw.hull.span(), "hull", e))?;
+    let cb_default = {
+        let b = ship.hull.half_breadth(
+            ship.hull.stations().len() / 2,
+            hydro.draft_aft.max(hydro.draft_fwd),
+        ) * 2.0;
+        let t = 0.5 * (hydro.draft_aft + hydro.draft_fwd);
+        (hydro.volume / (ship.hull.lpp() * b * t)).clamp(0.0, 1.0)
+    };
+    let (rule_cb, hs_max_m, hs_table_m, with_sw) = match &raw.design {
+        None => (
+            cb_default,
+            20.0,
+            (1..=8).map(|h| h as f64 * lm).collect(),
+            true,
+        ),
+        Some(d) => {
+            let dd = d.get_ref();
+            let cb = cx
+                .opt(
+                    &dd.block_coefficient,
+                    "design.block_coefficient",
+                    Rule::Within(0.0, 1.0001),
+                    1.0,
+                )?
+                .unwrap_or(cb_default);
+            let hmax = cx
+                .opt(&dd.hs_max, "design.hs_max", Rule::Positive, lm)?
+                .unwrap_or(20.0);
+            let table = match &dd.hs_table {
+                None => (1..=8).map(|h| h as f64 * lm).collect(),
+                Some(t) => {
+                    if t.get_ref().is_empty()
+                        || t.get_ref().iter().any(|v| !(v.is_finite() && *v > 0.0))
+                    {
+                        return Err(cx.err(
+                            &t.span(),
+                            "design.hs_table",
+                            "give a list of wave heights > 0",
+                        ));
+                    }
+                    t.get_ref().iter().map(|v| v * lm).collect()
+                }
+            };
+            let with_sw = match &dd.compare {
+                None => true,
+                Some(c) => cx.choice(c, "design.compare", &["total", "wave"])? == "total",
+            };
+            (cb, hmax, table, with_sw)
+        }
+    };
+
+    let salvage = salvage(cx, raw, lm, km, pa)?;
+    let sweep = sweep_axes(cx, raw, &soil, embedment_m, &grid, &seas, lm)?;
+    let (wamit, ulen_m) = match &raw.export {
+        None => (true, 1.0),
+        Some(e) => (
+            e.get_ref().wamit.as_ref().is_none_or(|w| *w.get_ref()),
+            cx.opt(&e.get_ref().ulen, "export.ulen", Rule::Positive, lm)?
+                .unwrap_or(1.0),
+        ),
+    };
+    Ok(Case {
+        file: PathBuf::from(cx.file),
+        title: raw
+            .title
+            .as_ref()
+            .map_or_else(|| cx.file.to_string(), |t| t.get_ref().clone()),
+        units: u,
+        ship,
+        hull_description,
+        items,
+        grounding,
+        observation_text,
+        soil,
+        embedment_m,
+        grid,
+        reference,
+        roll_damping_fraction: zeta,
+        moment_axis_m: axis,
+        duration_s,
+        statistic,
+        seas,
+        rule_cb,
+        design_includes_still_water: with_sw,
+        hs_max_m,
+        hs_table_m,
+        salvage,
+        sweep,
+        wamit,
+        ulen_m,
+    })
+}
+
+/// Drafts for the block coefficient: the observed drafts if given, else the loading's
+/// free-floating ones, else the hull's mid-depth.
+fn draft_guess(ship: &Ship, g: &Option<Grounding>) -> (f64, f64) {
+    if let Some(Grounding {
+        observation: Observation::Drafts { aft, fwd },
+        ..
+    }) = g
+    {
+        return (*aft, *fwd);
+    }
+    let w = ship.loading.total_mass(&ship.hull) * ship.env.gravity_m_s2;
+    ssmlp_core::statics::grounding::free_floating(
+        &ship.hull,
+        &ship.env,
+        w,
+        ship.loading.lcg(&ship.hull),
+    )
+    .map(|(a, f, _)| (a, f))
+    .unwrap_or((0.5 * ship.hull.depth, 0.5 * ship.hull.depth))
+}
+
+fn environment(cx: &Ctx, raw: &RawCase) -> Result<Environment, CaseError> {
+    let mut env = Environment::default();
+    if let Some(e) = &raw.environment {
+        let u = cx.units;
+        let r = e.get_ref();
+        if let Some(v) = cx.opt(
+            &r.water_density,
+            "environment.water_density",
+            Rule::Positive,
+            u.density_kg_m3(),
+        )? {
+            env.water_density_kg_m3 = v;
+        }
+        if let Some(v) = cx.opt(
+            &r.gravity,
+            "environment.gravity",
+            Rule::Positive,
+            u.acceleration_m_s2(),
+        )? {
+            env.gravity_m_s2 = v;
+        }
+        if let Some(s) = &r.water_depth {
+            let v = *s.get_ref();
+            if v != 0.0 {
+                return Err(cx.err(
+                    &s.span(),
+                    "environment.water_depth",
+                    format!("{v} is not supported: the hydrodynamics are for deep water only; give 0 (deep) or leave it out"),
+                ));
+            }
+        }
+        env.validate()
+            .map_err(|er| cx.core(&e.span(), "environment", er))?;
+    }
+    Ok(env)
+}
+
+const HULL_TYPES: [&str; 3] = ["box", "ship-form", "stations"];
+
+fn hull(cx: &Ctx, h: &S<RawHull>) -> Result<(Box<Hull>, String), CaseError> {
+    let lm = cx.units.length_m();
+    let r = h.get_ref();
+    let sp = h.span();
+    let kind = cx.choice(&r.kind, "hull.type", &HULL_TYPES)?;
+    let count = |field: &str| -> Result<usize, CaseError> {
+        match &r.stations {
+            None => Err(cx.err(
+                &sp,
+                field,
+                format!("missing: give a whole number of stations, 2…{MAX_STATIONS}"),
+            )),
+            Some(s) => {
+                let n = *s.get_ref();
+                if (2..=MAX_STATIONS as i64).contains(&n) {
+                    Ok(n as usize)
+                } else {
+                    Err(cx.err(
+                        &s.span(),
+                        field,
+                        format!("{n} is not allowed: give 2…{MAX_STATIONS}"),
+                    ))
+                }
+            }
+        }
+    };
+    let lu = cx.units.length();
+    match kind {
+        "box" => {
+            let l = cx.need(&sp, &r.length, "hull.length", Rule::Positive, lm)?;
+            let b = cx.need(&sp, &r.breadth, "hull.breadth", Rule::Positive, lm)?;
+            let d = cx.need(&sp, &r.depth, "hull.depth", Rule::Positive, lm)?;
+            let n = count("hull.stations")?;
+            let hull = Hull::box_barge(l, b, d, n).map_err(|e| cx.core(&sp, "hull", e))?;
+            let text = format!(
+                "box barge L {:.3} {lu} × B {:.3} {lu} × D {:.3} {lu}, {n} stations, x from AP {:.3} to FP {:.3} {lu} (0 midships)",
+                cx.units.len(l), cx.units.len(b), cx.units.len(d), cx.units.len(hull.x_ap), cx.units.len(hull.x_fp)
+            );
+            Ok((Box::new(hull), text))
+        }
+        "ship-form" => {
+            let l = cx.need(&sp, &r.length, "hull.length", Rule::Positive, lm)?;
+            let b = cx.need(&sp, &r.breadth, "hull.breadth", Rule::Positive, lm)?;
+            let d = cx.need(&sp, &r.depth, "hull.depth", Rule::Positive, lm)?;
+            let t = cx.need(&sp, &r.draft, "hull.draft", Rule::Positive, lm)?;
+            let cb = cx.need(
+                &sp,
+                &r.block_coefficient,
+                "hull.block_coefficient",
+                Rule::Within(0.3, 1.0),
+                1.0,
+            )?;
+            let cw = cx.need(
+                &sp,
+                &r.waterplane_coefficient,
+                "hull.waterplane_coefficient",
+                Rule::Within(0.3, 1.0),
+                1.0,
+            )?;
+            let cm = cx.need(
+                &sp,
+                &r.midship_coefficient,
+                "hull.midship_coefficient",
+                Rule::Within(0.3, 1.0),
+                1.0,
+            )?;
+            let n = count("hull.stations")?;
+            let mut hull = Box::new(Hull::EMPTY);
+            hull.fill_ship_form(l, b, d, t, cb, cw, cm, n).map_err(|e| {
+                cx.err(&sp, "hull", format!(
+                    "{}: this wall-sided form needs C_m·C_w ≥ C_b and end sections of at least 0.3 (see cases/README.md)",
+                    describe_core_error(&e)
+                ))
+            })?;
+            let text = format!(
+                "parametric ship form L {:.3} {lu} × B {:.3} {lu} × D {:.3} {lu}, design draft {:.3} {lu}, C_b {cb}, C_w {cw}, C_m {cm}, {n} stations (0 midships)",
+                cx.units.len(l), cx.units.len(b), cx.units.len(d), cx.units.len(t)
+            );
+            Ok((hull, text))
+        }
+        _ => stations_hull(cx, h),
+    }
+}
+
+fn stations_hull(cx: &Ctx, h: &S<RawHull>) -> Result<(Box<Hull>, String), CaseError> {
+    let lm = cx.units.length_m();
+    let r = h.get_ref();
+    let sp = h.span();
+    let x_ap = cx.need(&sp, &r.x_ap, "hull.x_ap", Rule::Finite, lm)?;
+    let x_fp = cx.need(&sp, &r.x_fp, "hull.x_fp", Rule::Finite, lm)?;
+    let depth = cx.need(&sp, &r.depth, "hull.depth", Rule::Positive, lm)?;
+    let mut xs = Vec::new();
+    let mut np = Vec::new();
+    let mut zs = Vec::new();
+    let mut ys = Vec::new();
+    let source;
+    match (&r.offsets_csv, &r.station) {
+        (Some(_), Some(_)) | (None, None) => {
+            return Err(cx.err(
+                &sp,
+                "hull",
+                "a \"stations\" hull needs either offsets_csv or [[hull.station]] tables, not both",
+            ));
+        }
+        (Some(path), None) => {
+            let p = cx.dir.join(path.get_ref());
+            source = format!("offsets from {}", path.get_ref());
+            let mut rdr = csv::ReaderBuilder::new()
+                .comment(Some(b'#'))
+                .trim(csv::Trim::All)
+                .from_path(&p)
+                .map_err(|e| {
+                    cx.err(
+                        &path.span(),
+                        "hull.offsets_csv",
+                        format!("cannot read {}: {e}", p.display()),
+                    )
+                })?;
+            let mut last_x = f64::NAN;
+            for (row, rec) in rdr.records().enumerate() {
+                let rec = rec.map_err(|e| {
+                    cx.err(
+                        &path.span(),
+                        "hull.offsets_csv",
+                        format!("{}: {e}", p.display()),
+                    )
+                })?;
+                let line = rec.position().map_or(row + 2, |q| q.line() as usize);
+                let get = |i: usize, name: &str| -> Result<f64, CaseError> {
+                    rec.get(i)
+                        .and_then(|s| s.parse::<f64>().ok())
+                        .filter(|v| v.is_finite())
+                        .ok_or_else(|| CaseError {
+                            file: p.display().to_string(),
+                            line,
+                            field: format!("hull.offsets_csv column {name}"),
+                            message: format!(
+                                "\"{}\" is not a number (columns: x, z, y in {})",
+                                rec.get(i).unwrap_or(""),
+                                cx.units.length()
+                            ),
+                        })
+                };
+                let (x, z, y) = (get(0, "x")? * lm, get(1, "z")? * lm, get(2, "y")? * lm);
+                if x != last_x {
+                    xs.push(x);
+                    np.push(0usize);
+                    last_x = x;
+                }
+                if let Some(n) = np.last_mut() {
+                    *n += 1;
+                }
+                zs.push(z);
+                ys.push(y);
+            }
+        }
+        (None, Some(stations)) => {
+            source = "offsets inline".into();
+            for (i, st) in stations.iter().enumerate() {
+                let s = st.get_ref();
+                let field = format!("hull.station[{i}]");
+                let x = cx.check(&s.x, &format!("{field}.x"), Rule::Finite, lm)?;
+                if s.z.get_ref().len() != s.y.get_ref().len() {
+                    return Err(cx.err(
+                        &st.span(),
+                        &field,
+                        format!(
+                            "z has {} values and y has {}: give one half-breadth per height",
+                            s.z.get_ref().len(),
+                            s.y.get_ref().len()
+                        ),
+                    ));
+                }
+                xs.push(x);
+                np.push(s.z.get_ref().len());
+                zs.extend(s.z.get_ref().iter().map(|v| v * lm));
+                ys.extend(s.y.get_ref().iter().map(|v| v * lm));
+            }
+        }
+    }
+    if let Some((i, n)) = np
+        .iter()
+        .enumerate()
+        .find(|(_, n)| !(2..=MAX_OFFSETS).contains(*n))
+    {
+        return Err(cx.err(
+            &sp,
+            "hull",
+            format!("station {i} has {n} offset points: give 2…{MAX_OFFSETS}"),
+        ));
+    }
+    let hull = Hull::from_arrays(&xs, &np, &zs, &ys, x_ap, x_fp, depth).map_err(|e| {
+        let what = match e {
+            ssmlp_core::Error::Invalid { index, .. } => format!(
+                "station {index}: {} (stations in increasing x, heights increasing from the keel, half-breadths ≥ 0, 2…{MAX_STATIONS} stations)",
+                describe_core_error(&e)
+            ),
+            _ => describe_core_error(&e),
+        };
+        cx.err(&sp, "hull", what)
+    })?;
+    let lu = cx.units.length();
+    let text = format!(
+        "{} stations, {source}, AP {:.3} {lu}, FP {:.3} {lu}, depth {:.3} {lu}",
+        xs.len(),
+        cx.units.len(x_ap),
+        cx.units.len(x_fp),
+        cx.units.len(depth)
+    );
+    Ok((Box::new(hull), text))
+}
+
+type Items = Vec<(String, f64, f64, f64)>;
+
+fn loading(
+    cx: &Ctx,
+    l: &S<RawLoading>,
+    hull: &Hull,
+    env: &Environment,
+) -> Result<(Loading, Items), CaseError> {
+    let (lm, km) = (cx.units.length_m(), cx.units.mass_kg());
+    let r = l.get_ref();
+    let sp = l.span();
+    let kg = cx.check(&r.kg, "loading.kg", Rule::Positive, lm)?;
+    let roll = cx.check(
+        &r.roll_gyradius,
+        "loading.roll_gyradius",
+        Rule::Positive,
+        lm,
+    )?;
+    let mut loading = match cx.choice(
+        &r.weight,
+        "loading.weight",
+        &["displacement", "mass", "items"],
+    )? {
+        "displacement" => {
+            let ta = cx.need(&sp, &r.draft_aft, "loading.draft_aft", Rule::Positive, lm)?;
+            let tf = cx.need(&sp, &r.draft_fwd, "loading.draft_fwd", Rule::Positive, lm)?;
+            let uniform = match &r.distribution {
+                None => true,
+                Some(d) => {
+                    cx.choice(d, "loading.distribution", &["uniform", "buoyancy"])? == "uniform"
+                }
+            };
+            Loading::displacement_at(hull, env, ta, tf, uniform, kg, [roll, 1.0, 1.0])
+                .map_err(|e| cx.core(&sp, "loading", e))?
+        }
+        "mass" => {
+            let m = cx.need(&sp, &r.mass, "loading.mass", Rule::Positive, km)?;
+            Loading::uniform(hull, m, kg, [roll, 1.0, 1.0])
+                .map_err(|e| cx.core(&sp, "loading", e))?
+        }
+        _ => Loading::empty(kg, [roll, 1.0, 1.0]),
+    };
+    let mut items = Vec::new();
+    for (i, it) in r.item.iter().flatten().enumerate() {
+        let s = it.get_ref();
+        let field = format!("loading.item[{i}]");
+        let m = cx.check(&s.mass, &format!("{field}.mass"), Rule::Finite, km)?;
+        let a = cx.check(&s.x_start, &format!("{field}.x_start"), Rule::Finite, lm)?;
+        let b = cx.check(&s.x_end, &format!("{field}.x_end"), Rule::Finite, lm)?;
+        loading.add_item(hull, m, a, b).map_err(|_| {
+            cx.err(&it.span(), &field, format!(
+                "x_start {} … x_end {} {} must run forward and lie within the stations {:.3} … {:.3}",
+                s.x_start.get_ref(), s.x_end.get_ref(), cx.units.length(),
+                cx.units.len(hull.stations().first().copied().unwrap_or(0.0)),
+                cx.units.len(hull.stations().last().copied().unwrap_or(0.0))
+            ))
+        })?;
+        let name = s
+            .name
+            .as_ref()
+            .map_or_else(|| format!("item {i}"), |n| n.get_ref().clone());
+        items.push((name, m, a, b));
+    }
+    if let Some((i, w)) = loading
+        .mass_per_length
+        .iter()
+        .enumerate()
+        .find(|(_, w)| **w < 0.0)
+    {
+        return Err(cx.err(
+            &sp,
+            "loading",
+            format!(
+                "the items leave interval {i} with negative mass ({w:.1} kg/m): remove less there"
+            ),
+        ));
+    }
+    let total = loading.total_mass(hull);
+    if total.is_nan() || total <= 0.0 {
+        return Err(cx.err(
+            &sp,
+            "loading",
+            "the ship has no mass: give weight = \"displacement\" or \"mass\", or items",
+        ));
+    }
+    let k = loading.longitudinal_gyradius(hull);
+    let pitch = cx
+        .opt(
+            &r.pitch_gyradius,
+            "loading.pitch_gyradius",
+            Rule::Positive,
+            lm,
+        )?
+        .unwrap_or(k);
+    let yaw = cx
+        .opt(&r.yaw_gyradius, "loading.yaw_gyradius", Rule::Positive, lm)?
+        .unwrap_or(pitch);
+    loading.gyradius = [roll, pitch, yaw];
+    loading
+        .validate(hull)
+        .map_err(|e| cx.core(&sp, "loading", e))?;
+    Ok((loading, items))
+}
+
+const SCENARIOS: [&str; 4] = ["pinnacle", "two-pinnacles", "shelf", "penetrable-shelf"];
+
+fn grounding(cx: &Ctx, g: &S<RawGrounding>, ship: &Ship) -> Result<(Grounding, String), CaseError> {
+    let lm = cx.units.length_m();
+    let r = g.get_ref();
+    let sp = g.span();
+    let scenario = match cx.choice(&r.scenario, "grounding.scenario", &SCENARIOS)? {
+        "pinnacle" => Scenario::Pinnacle {
+            x: cx.need(&sp, &r.x, "grounding.x", Rule::Finite, lm)?,
+            length: cx.need(&sp, &r.length, "grounding.length", Rule::Positive, lm)?,
+        },
+        "two-pinnacles" => Scenario::TwoPinnacles {
+            x1: cx.need(&sp, &r.x1, "grounding.x1", Rule::Finite, lm)?,
+            x2: cx.need(&sp, &r.x2, "grounding.x2", Rule::Finite, lm)?,
+        },
+        "shelf" => Scenario::Shelf {
+            x_start: cx.need(&sp, &r.x_start, "grounding.x_start", Rule::Finite, lm)?,
+            x_end: cx.need(&sp, &r.x_end, "grounding.x_end", Rule::Finite, lm)?,
+        },
+        _ => Scenario::PenetrableShelf {
+            x_start: cx.need(&sp, &r.x_start, "grounding.x_start", Rule::Finite, lm)?,
+            x_end: cx.need(&sp, &r.x_end, "grounding.x_end", Rule::Finite, lm)?,
+            embedment: cx.need(
+                &sp,
+                &r.embedment,
+                "grounding.embedment",
+                Rule::NonNegative,
+                lm,
+            )?,
+        },
+    };
+    let (a, b) = scenario.contact();
+    let xs = ship.hull.stations();
+    let (lo, hi) = (
+        xs.first().copied().unwrap_or(0.0),
+        xs.last().copied().unwrap_or(0.0),
+    );
+    if !(b >= a && a >= lo && b <= hi) {
+        return Err(cx.err(&sp, "grounding", format!(
+            "the contact {:.3} … {:.3} {} must run forward and lie within the stations {:.3} … {:.3}",
+            cx.units.len(a), cx.units.len(b), cx.units.length(), cx.units.len(lo), cx.units.len(hi)
+        )));
+    }
+    let breadth = cx
+        .opt(
+            &r.contact_breadth,
+            "grounding.contact_breadth",
+            Rule::NonNegative,
+            lm,
+        )?
+        .unwrap_or(0.0);
+    let o = r.observed.get_ref();
+    let osp = r.observed.span();
+    let lu = cx.units.length();
+    let given = [
+        o.draft_aft.is_some() || o.draft_fwd.is_some(),
+        o.depth_first.is_some() || o.depth_second.is_some(),
+        o.rise.is_some(),
+    ];
+    if given.iter().filter(|g| **g).count() != 1 {
+        return Err(cx.err(&osp, "grounding.observed", "give exactly one of: draft_aft and draft_fwd (observed drafts); depth_first (and depth_second) (water depths at the contact); rise (keel raised above its free-floating height at the contact)"));
+    }
+    let (observation, text) = if given[0] {
+        let aft = cx.need(
+            &osp,
+            &o.draft_aft,
+            "grounding.observed.draft_aft",
+            Rule::Positive,
+            lm,
+        )?;
+        let fwd = cx.need(
+            &osp,
+            &o.draft_fwd,
+            "grounding.observed.draft_fwd",
+            Rule::Positive,
+            lm,
+        )?;
+        (
+            Observation::Drafts { aft, fwd },
+            format!(
+                "drafts aft {:.3} {lu}, fwd {:.3} {lu}",
+                cx.units.len(aft),
+                cx.units.len(fwd)
+            ),
+        )
+    } else if given[1] {
+        let first = cx.need(
+            &osp,
+            &o.depth_first,
+            "grounding.observed.depth_first",
+            Rule::Positive,
+            lm,
+        )?;
+        let second = match scenario {
+            Scenario::Pinnacle { .. } => cx
+                .opt(
+                    &o.depth_second,
+                    "grounding.observed.depth_second",
+                    Rule::Positive,
+                    lm,
+                )?
+                .unwrap_or(0.0),
+            _ => cx.need(
+                &osp,
+                &o.depth_second,
+                "grounding.observed.depth_second",
+                Rule::Positive,
+                lm,
+            )?,
+        };
+        (
+            Observation::Depths { first, second },
+            format!(
+                "water depths {:.3} {lu} and {:.3} {lu} at the contact points",
+                cx.units.len(first),
+                cx.units.len(second)
+            ),
+        )
+    } else {
+        let rise = cx.need(&osp, &o.rise, "grounding.observed.rise", Rule::Finite, lm)?;
+        let w = ship.loading.total_mass(&ship.hull) * ship.env.gravity_m_s2;
+        let (ta, tf, _) = ssmlp_core::statics::grounding::free_floating(
+            &ship.hull,
+            &ship.env,
+            w,
+            ship.loading.lcg(&ship.hull),
+        )
+        .map_err(|e| cx.core(&osp, "grounding.observed.rise", e))?;
+        let points = match scenario {
+            Scenario::Pinnacle { x, .. } => [x, x],
+            _ => [a, b],
+        };
+        let d = |x: f64| ship.hull.waterline_at(x, ta, tf) - rise;
+        (
+            Observation::Depths {
+                first: d(points[0]),
+                second: if matches!(scenario, Scenario::Pinnacle { .. }) {
+                    0.0
+                } else {
+                    d(points[1])
+                },
+            },
+            format!(
+                "keel raised {:.3} {lu} above its free-floating height at the contact",
+                cx.units.len(rise)
+            ),
+        )
+    };
+    let g = Grounding {
+        scenario,
+        observation,
+        contact_breadth: breadth,
+    };
+    // The statics must stand before anything runs on them.
+    ssmlp_core::statics::equilibrium(&ship.hull, &ship.loading, &ship.env, &g)
+        .map_err(|e| cx.core(&osp, "grounding.observed", e))?;
+    Ok((g, text))
+}
+
+fn soil(
+    cx: &Ctx,
+    s: &S<RawSoil>,
+    pa: f64,
+    rho: f64,
+    lm: f64,
+) -> Result<((String, Soil), f64), CaseError> {
+    let r = s.get_ref();
+    let sp = s.span();
+    let e = cx
+        .opt(&r.embedment, "soil.embedment", Rule::NonNegative, lm)?
+        .unwrap_or(0.0);
+    let custom = r.shear_modulus.is_some() || r.poisson_ratio.is_some() || r.density.is_some();
+    let named = match (&r.preset, custom) {
+        (Some(p), false) => {
+            let name = cx.choice(p, "soil.preset", &SOIL_NAMES)?;
+            let mut soil = soil_preset(name).unwrap_or(Soil::preset(SoilKind::Clay));
+            if let Some(v) = cx.opt(
+                &r.hysteretic_damping,
+                "soil.hysteretic_damping",
+                Rule::Within(0.0, 1.0),
+                1.0,
+            )? {
+                soil.hysteretic_damping = v;
+            }
+            (name.to_string(), soil)
+        }
+        (None, true) => {
+            let soil = Soil {
+                shear_modulus_pa: cx.need(
+                    &sp,
+                    &r.shear_modulus,
+                    "soil.shear_modulus",
+                    Rule::Positive,
+                    pa,
+                )?,
+                poisson_ratio: cx.need(
+                    &sp,
+                    &r.poisson_ratio,
+                    "soil.poisson_ratio",
+                    Rule::Within(-0.999, 0.5),
+                    1.0,
+                )?,
+                density_kg_m3: cx.need(&sp, &r.density, "soil.density", Rule::Positive, rho)?,
+                hysteretic_damping: cx
+                    .opt(
+                        &r.hysteretic_damping,
+                        "soil.hysteretic_damping",
+                        Rule::Within(0.0, 1.0),
+                        1.0,
+                    )?
+                    .unwrap_or(0.0),
+            };
+            soil.validate().map_err(|er| cx.core(&sp, "soil", er))?;
+            ("custom".into(), soil)
+        }
+        _ => {
+            return Err(cx.err(
+                &sp,
+                "soil",
+                format!(
+                    "give either preset ({}) or shear_modulus, poisson_ratio and density",
+                    quoted(&SOIL_NAMES)
+                ),
+            ))
+        }
+    };
+    Ok((named, e))
+}
+
+type WavesOut = (Grid, Reference, f64, Option<f64>, f64, Statistic);
+
+fn waves(cx: &Ctx, raw: &RawCase) -> Result<WavesOut, CaseError> {
+    let lm = cx.units.length_m();
+    let Some(w) = &raw.waves else {
+        return Ok((
+            Grid::new(0.1, 0.02, 196, &[0.0, 30.0, 60.0, 90.0]),
+            Reference::Reaction,
+            0.0,
+            None,
+            THREE_HOURS_S,
+            Statistic::MostProbableMaximum,
+        ));
+    };
+    let r = w.get_ref();
+    let from = cx.check(&r.omega_from, "waves.omega_from", Rule::Positive, 1.0)?;
+    let step = cx.check(&r.omega_step, "waves.omega_step", Rule::Positive, 1.0)?;
+    let n = *r.omega_count.get_ref();
+    if !(2..=2000).contains(&n) {
+        return Err(cx.err(
+            &r.omega_count.span(),
+            "waves.omega_count",
+            format!("{n} is not allowed: give 2…2000 frequencies"),
+        ));
+    }
+    let top = from + step * (n - 1) as f64;
+    if top > 25.0 {
+        return Err(cx.err(
+            &r.omega_count.span(),
+            "waves.omega_count",
+            format!("the grid reaches {top:.2} rad/s: keep it below 25 rad/s"),
+        ));
+    }
+    let hd = r.headings.get_ref();
+    if hd.is_empty()
+        || hd.len() > 36
+        || hd
+            .iter()
+            .any(|h| !(h.is_finite() && (-360.0..=360.0).contains(h)))
+    {
+        return Err(cx.err(&r.headings.span(), "waves.headings", "give 1…36 headings in degrees, −360…360 (0 following, 90 travelling to port, 180 head)"));
+    }
+    let reference = match &r.reference {
+        None => Reference::Reaction,
+        Some(s) => match cx.choice(s, "waves.reference", &["reaction", "cog"])? {
+            "cog" => Reference::CentreOfGravity,
+            _ => Reference::Reaction,
+        },
+    };
+    let zeta = cx
+        .opt(
+            &r.roll_damping_fraction,
+            "waves.roll_damping_fraction",
+            Rule::Within(0.0, 1.0),
+            1.0,
+        )?
+        .unwrap_or(0.0);
+    let axis = cx.opt(&r.moment_axis, "waves.moment_axis", Rule::NonNegative, lm)?;
+    let hours = cx
+        .opt(
+            &r.duration_hours,
+            "waves.duration_hours",
+            Rule::Positive,
+            1.0,
+        )?
+        .unwrap_or(3.0);
+    let statistic = match &r.statistic {
+        None => Statistic::MostProbableMaximum,
+        Some(s) => match cx.choice(
+            s,
+            "waves.statistic",
+            &["most-probable-maximum", "expected-maximum", "significant"],
+        )? {
+            "expected-maximum" => Statistic::ExpectedMaximum,
+            "significant" => Statistic::Significant,
+            _ => Statistic::MostProbableMaximum,
+        },
+    };
+    Ok((
+        Grid::new(from, step, n as usize, hd),
+        reference,
+        zeta,
+        axis,
+        hours * 3600.0,
+        statistic,
+    ))
+}
+
+const SPECTRA: [&str; 7] = [
+    "one-parameter",
+    "bretschneider",
+    "bretschneider-tz",
+    "ittc",
+    "pierson-moskowitz",
+    "jonswap",
+    "table",
+];
+
+fn seas(cx: &Ctx, seas: &[S<RawSea>], lm: f64) -> Result<Vec<Sea>, CaseError> {
+    let mut out = Vec::new();
+    for (i, s) in seas.iter().enumerate() {
+        let r = s.get_ref();
+        let sp = s.span();
+        let f = |name: &str| format!("sea[{i}].{name}");
+        let hs = || cx.need(&sp, &r.hs, &f("hs"), Rule::Positive, lm);
+        let t = |v: &Num, name: &str| cx.need(&sp, v, &f(name), Rule::Positive, 1.0);
+        let kind = match cx.choice(&r.spectrum, &f("spectrum"), &SPECTRA)? {
+            "one-parameter" => SeaKind::Parametric(Spectrum::OneParameter { hs_m: hs()? }),
+            "bretschneider" => SeaKind::Parametric(Spectrum::Bretschneider {
+                hs_m: hs()?,
+                tp_s: t(&r.tp, "tp")?,
+            }),
+            "bretschneider-tz" => SeaKind::Parametric(Spectrum::BretschneiderTz {
+                hs_m: hs()?,
+                tz_s: t(&r.tz, "tz")?,
+            }),
+            "ittc" => SeaKind::Parametric(Spectrum::Ittc {
+                hs_m: hs()?,
+                t1_s: t(&r.t1, "t1")?,
+            }),
+            "pierson-moskowitz" => SeaKind::Parametric(Spectrum::PiersonMoskowitz {
+                wind_speed_m_s: cx.need(
+                    &sp,
+                    &r.wind_speed,
+                    &f("wind_speed"),
+                    Rule::Positive,
+                    1.0,
+                )?,
+            }),
+            "jonswap" => SeaKind::Parametric(Spectrum::Jonswap {
+                hs_m: hs()?,
+                tp_s: t(&r.tp, "tp")?,
+                gamma: cx
+                    .opt(&r.gamma, &f("gamma"), Rule::Within(1.0, 20.0001), 1.0)?
+                    .unwrap_or(3.3),
+            }),
+            _ => {
+                let Some(tab) = &r.table else {
+                    return Err(cx.err(
+                        &sp,
+                        &f("table"),
+                        "missing: give [[ω rad/s, S(ω) length²·s/rad], …] with ω increasing",
+                    ));
+                };
+                let (w, d): (Vec<f64>, Vec<f64>) =
+                    tab.get_ref().iter().map(|p| (p[0], p[1] * lm * lm)).unzip();
+                SeaKind::Table(w, d)
+            }
+        };
+        let sea = Sea {
+            name: r
+                .name
+                .as_ref()
+                .map_or_else(|| format!("sea {i}"), |n| n.get_ref().clone()),
+            kind,
+        };
+        sea.spectrum()
+            .validate()
+            .map_err(|e| cx.core(&sp, &format!("sea[{i}]"), e))?;
+        out.push(sea);
+    }
+    Ok(out)
+}
+
+const BOTTOMS: [&str; 5] = ["mud-clay", "sand", "gravel", "coral", "rock"];
+
+fn salvage(cx: &Ctx, raw: &RawCase, lm: f64, km: f64, pa: f64) -> Result<Salvage, CaseError> {
+    let mut s = Salvage {
+        bottom: Bottom::Sand,
+        friction: f64::NAN,
+        slope_rad: 0.0,
+        adhesion_pa: 0.0,
+        tides_m: Vec::new(),
+        lighten: Vec::new(),
+    };
+    let Some(v) = &raw.salvage else {
+        s.tides_m = (-4..=4).map(|i| 0.25 * i as f64 * lm).collect();
+        return Ok(s);
+    };
+    let r = v.get_ref();
+    if let Some(b) = &r.bottom {
+        s.bottom = match cx.choice(b, "salvage.bottom", &BOTTOMS)? {
+            "mud-clay" => Bottom::MudClay,
+            "gravel" => Bottom::Gravel,
+            "coral" => Bottom::Coral,
+            "rock" => Bottom::Rock,
+            _ => Bottom::Sand,
+        };
+    }
+    if let Some(mu) = cx.opt(&r.friction, "salvage.friction", Rule::Positive, 1.0)? {
+        s.friction = mu;
+    }
+    s.slope_rad = cx
+        .opt(
+            &r.slope_deg,
+            "salvage.slope_deg",
+            Rule::Within(-45.0, 45.0),
+            1.0,
+        )?
+        .unwrap_or(0.0)
+        .to_radians();
+    s.adhesion_pa = cx
+        .opt(&r.adhesion, "salvage.adhesion", Rule::NonNegative, pa)?
+        .unwrap_or(0.0);
+    let lo = cx
+        .opt(&r.tide_from, "salvage.tide_from", Rule::Finite, lm)?
+        .unwrap_or(-lm);
+    let hi = cx
+        .opt(&r.tide_to, "salvage.tide_to", Rule::Finite, lm)?
+        .unwrap_or(lm);
+    let step = cx
+        .opt(&r.tide_step, "salvage.tide_step", Rule::Positive, lm)?
+        .unwrap_or(0.25 * lm);
+    if hi < lo || (hi - lo) / step > 1000.0 {
+        return Err(cx.err(
+            &v.span(),
+            "salvage.tide_to",
+            "give tide_from ≤ tide_to with at most 1000 steps",
+        ));
+    }
+    let n = ((hi - lo) / step + 1e-9).floor() as usize;
+    s.tides_m = (0..=n).map(|i| lo + step * i as f64).collect();
+    for (i, l) in r.lighten.iter().flatten().enumerate() {
+        let q = l.get_ref();
+        s.lighten.push(Lighten {
+            name: q
+                .name
+                .as_ref()
+                .map_or_else(|| format!("lighten {i}"), |n| n.get_ref().clone()),
+            mass_kg: cx.check(
+                &q.mass,
+                &format!("salvage.lighten[{i}].mass"),
+                Rule::Finite,
+                km,
+            )?,
+            x_m: cx.check(&q.x, &format!("salvage.lighten[{i}].x"), Rule::Finite, lm)?,
+        });
+    }
+    Ok(s)
+}
+
+#[allow(clippy::too_many_arguments)]
+fn sweep_axes(
+    cx: &Ctx,
+    raw: &RawCase,
+    soil: &(String, Soil),
+    embedment_m: f64,
+    grid: &Grid,
+    seas: &[Sea],
+    lm: f64,
+) -> Result<SweepAxes, CaseError> {
+    let mut a = SweepAxes {
+        soils: vec![soil.clone()],
+        embedments_m: vec![embedment_m],
+        headings_rad: grid.headings.clone(),
+        seas: (0..seas.len()).collect(),
+        tides_m: vec![0.0],
+    };
+    let Some(s) = &raw.sweep else { return Ok(a) };
+    let r = s.get_ref();
+    if let Some(v) = &r.soils {
+        a.soils.clear();
+        for name in v.get_ref() {
+            let Some(soil) = soil_preset(name) else {
+                return Err(cx.err(
+                    &v.span(),
+                    "sweep.soils",
+                    format!("\"{name}\" is not one of: {}", quoted(&SOIL_NAMES)),
+                ));
+            };
+            a.soils.push((name.clone(), soil));
+        }
+    }
+    let list = |v: &Option<S<Vec<f64>>>,
+                field: &str,
+                rule: Rule,
+                scale: f64|
+     -> Result<Option<Vec<f64>>, CaseError> {
+        let Some(v) = v else { return Ok(None) };
+        if v.get_ref().is_empty() || v.get_ref().len() > 200 {
+            return Err(cx.err(
+                &v.span(),
+                field,
+                format!("give 1…200 values, each {}", rule.says()),
+            ));
+        }
+        if let Some(bad) = v.get_ref().iter().find(|x| !rule.holds(**x)) {
+            return Err(cx.err(
+                &v.span(),
+                field,
+                format!("{bad} is not allowed: give {}", rule.says()),
+            ));
+        }
+        Ok(Some(v.get_ref().iter().map(|x| x * scale).collect()))
+    };
+    if let Some(e) = list(&r.embedments, "sweep.embedments", Rule::NonNegative, lm)? {
+        a.embedments_m = e;
+    }
+    if let Some(h) = list(
+        &r.headings,
+        "sweep.headings",
+        Rule::Within(-360.0, 360.0001),
+        1.0,
+    )? {
+        a.headings_rad = h.iter().map(|d| d.to_radians()).collect();
+    }
+    if let Some(t) = list(&r.tides, "sweep.tides", Rule::Finite, lm)? {
+        a.tides_m = t;
+    }
+    if let Some(v) = &r.seas {
+        a.seas.clear();
+        for name in v.get_ref() {
+            let Some(i) = seas.iter().position(|s| &s.name == name) else {
+                return Err(cx.err(
+                    &v.span(),
+                    "sweep.seas",
+                    format!(
+                        "\"{name}\" is not the name of a [[sea]]; the seas are: {}",
+                        seas.iter()
+                            .map(|s| format!("\"{}\"", s.name))
+                            .collect::<Vec<_>>()
+                            .join(", ")
+                    ),
+                ));
+            };
+            a.seas.push(i);
+        }
+    }
+    if a.soils.is_empty() {
+        return Err(cx.err(&s.span(), "sweep.soils", "give at least one soil"));
+    }
+    Ok(a)
+}

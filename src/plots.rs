@@ -1,0 +1,404 @@
+//! SVG plots of a run (issue 6 item 1), drawn with plotters, in the case's units: motion
+//! RAOs, the bending-moment distribution (still water, significant, maximum, design), the
+//! bending moment against Hs with the design line, and R against the tide.
+
+use plotters::prelude::*;
+
+use crate::analysis::{Results, TideRow};
+use crate::case::Case;
+use crate::report::statistic_name;
+
+/// One SVG: its name and its text.
+pub type Plot = (String, String);
+
+/// A plotting failure, in words.
+pub type PlotError = String;
+
+/// Size of every plot, px.
+pub const SIZE: (u32, u32) = (960, 640);
+
+/// Line colours, one per heading or soil (colour-blind-safe Okabe–Ito order).
+pub const COLOURS: [RGBColor; 7] = [
+    RGBColor(0, 114, 178),
+    RGBColor(213, 94, 0),
+    RGBColor(0, 158, 115),
+    RGBColor(204, 121, 167),
+    RGBColor(86, 180, 233),
+    RGBColor(230, 159, 0),
+    RGBColor(0, 0, 0),
+];
+
+/// The design line's colour (also looked for by the PNG test).
+pub const DESIGN: RGBColor = RGBColor(220, 0, 0);
+
+fn err<E: std::fmt::Debug>(e: E) -> PlotError {
+    format!("plot: {e:?}")
+}
+
+/// A padded range around values.
+pub fn span(values: impl IntoIterator<Item = f64>) -> (f64, f64) {
+    let (mut lo, mut hi) = (f64::INFINITY, f64::NEG_INFINITY);
+    for v in values.into_iter().filter(|v| v.is_finite()) {
+        lo = lo.min(v);
+        hi = hi.max(v);
+    }
+    if !lo.is_finite() {
+        return (0.0, 1.0);
+    }
+    let pad = 0.05 * (hi - lo).max(1e-9 * hi.abs().max(1.0));
+    (lo - pad, hi + pad)
+}
+
+/// Every plot of a run.
+pub fn plots(case: &Case, r: &Results) -> Result<Vec<Plot>, PlotError> {
+    let mut v = vec![raos(case, r)?, bm_distribution(case, r)?];
+    if !r.bm_vs_hs.is_empty() {
+        v.push(bm_vs_hs(case, r)?);
+    }
+    if !r.tide.is_empty() {
+        v.push(("r_vs_tide.svg".into(), r_vs_tide(case, &r.tide)?));
+    }
+    Ok(v)
+}
+
+/// Heave, roll and pitch RAOs at G against frequency, one line per heading.
+pub fn raos(case: &Case, r: &Results) -> Result<Plot, PlotError> {
+    let u = case.units;
+    let l = u.length();
+    let mut svg = String::new();
+    {
+        let root = SVGBackend::with_string(&mut svg, SIZE).into_drawing_area();
+        root.fill(&WHITE).map_err(err)?;
+        let root = root
+            .titled(
+                &format!("Motion RAOs at G — {}", case.title),
+                ("sans-serif", 18),
+            )
+            .map_err(err)?;
+        let panels = root.split_evenly((3, 1));
+        let w0 = r.grid.omegas.first().copied().unwrap_or(0.0);
+        let w1 = r.grid.omegas.last().copied().unwrap_or(1.0);
+        for (p, (mode, name)) in panels.iter().zip([(2, "heave"), (3, "roll"), (4, "pitch")]) {
+            let unit = if mode < 3 {
+                format!("{l}/{l}")
+            } else {
+                format!("deg/{l}")
+            };
+            let val = |io: usize, ih: usize| {
+                let a = r.at_cog[r.grid.index(io, ih)][mode].norm();
+                if mode < 3 {
+                    a
+                } else {
+                    u.per_length(a).to_degrees()
+                }
+            };
+            let nh = r.grid.headings.len();
+            let (_, hi) = span(
+                (0..r.grid.omegas.len())
+                    .flat_map(|io| (0..nh).map(move |ih| (io, ih)))
+                    .map(|(io, ih)| val(io, ih)),
+            );
+            let mut chart = ChartBuilder::on(p)
+                .margin(8)
+                .x_label_area_size(30)
+                .y_label_area_size(60)
+                .build_cartesian_2d(w0..w1, 0.0..hi.max(1e-9))
+                .map_err(err)?;
+            chart
+                .configure_mesh()
+                .x_desc("ω rad/s")
+                .y_desc(format!("{name} {unit}"))
+                .draw()
+                .map_err(err)?;
+            for ih in 0..nh {
+                let c = COLOURS[ih % COLOURS.len()];
+                chart
+                    .draw_series(LineSeries::new(
+                        (0..r.grid.omegas.len()).map(|io| (r.grid.omegas[io], val(io, ih))),
+                        c.stroke_width(2),
+                    ))
+                    .map_err(err)?
+                    .label(format!("{:.0}°", r.grid.headings[ih].to_degrees()))
+                    .legend(move |(x, y)| {
+                        PathElement::new(vec![(x, y), (x + 18, y)], c.stroke_width(2))
+                    });
+            }
+            chart
+                .configure_series_labels()
+                .position(SeriesLabelPosition::UpperRight)
+                .background_style(WHITE.mix(0.85))
+                .border_style(BLACK)
+                .draw()
+                .map_err(err)?;
+        }
+        root.present().map_err(err)?;
+    }
+    Ok(("raos.svg".into(), svg))
+}
+
+/// The sea-and-heading result with the largest |total| of the first sea.
+pub fn worst_case(r: &Results) -> Option<&crate::analysis::SeaResult> {
+    r.seas.iter().filter(|s| s.sea == 0).max_by(|a, b| {
+        a.moment
+            .max_total
+            .abs()
+            .total_cmp(&b.moment.max_total.abs())
+    })
+}
+
+/// The bending moment along the ship: still water, still water ± significant and ±
+/// maximum of the worst heading of the first sea, and the design values.
+pub fn bm_distribution(case: &Case, r: &Results) -> Result<Plot, PlotError> {
+    let u = case.units;
+    let (l, mo) = (u.length(), u.moment());
+    let n = r.still.n;
+    let x: Vec<f64> = case.ship.hull.x[..n].iter().map(|v| u.len(*v)).collect();
+    let still: Vec<f64> = r.still.moment[..n]
+        .iter()
+        .map(|v| u.moment_of(*v))
+        .collect();
+    let worst = worst_case(r);
+    let mut curves: Vec<(String, Vec<f64>, RGBColor)> =
+        vec![("still water".into(), still.clone(), BLACK)];
+    let mut title = format!("Bending moment (hogging +) — {}", case.title);
+    if let Some(w) = worst {
+        let hd = r.grid.headings[w.heading].to_degrees();
+        title = format!(
+            "Bending moment (hogging +), \"{}\" at {hd:.0}°",
+            case.seas[w.sea].name
+        );
+        let sig: Vec<f64> = w
+            .moment_significant
+            .iter()
+            .map(|v| u.moment_of(*v))
+            .collect();
+        let max: Vec<f64> = w.moment.wave.iter().map(|v| u.moment_of(*v)).collect();
+        curves.push((
+            "still ± significant".into(),
+            still.iter().zip(&sig).map(|(s, a)| s + a).collect(),
+            COLOURS[0],
+        ));
+        curves.push((
+            String::new(),
+            still.iter().zip(&sig).map(|(s, a)| s - a).collect(),
+            COLOURS[0],
+        ));
+        curves.push((
+            format!("still ± {}", statistic_name(case.statistic)),
+            still.iter().zip(&max).map(|(s, a)| s + a).collect(),
+            COLOURS[1],
+        ));
+        curves.push((
+            String::new(),
+            still.iter().zip(&max).map(|(s, a)| s - a).collect(),
+            COLOURS[1],
+        ));
+    }
+    let (dsag, dhog) = (u.moment_of(r.design.0), u.moment_of(r.design.1));
+    let (lo, hi) = span(
+        curves
+            .iter()
+            .flat_map(|c| c.1.iter().copied())
+            .chain([dsag, dhog]),
+    );
+    let (x0, x1) = (
+        x.first().copied().unwrap_or(0.0),
+        x.last().copied().unwrap_or(1.0),
+    );
+    let mut svg = String::new();
+    {
+        let root = SVGBackend::with_string(&mut svg, SIZE).into_drawing_area();
+        root.fill(&WHITE).map_err(err)?;
+        let mut chart = ChartBuilder::on(&root)
+            .caption(title, ("sans-serif", 18))
+            .margin(12)
+            .x_label_area_size(40)
+            .y_label_area_size(90)
+            .build_cartesian_2d(x0..x1, lo..hi)
+            .map_err(err)?;
+        chart
+            .configure_mesh()
+            .x_desc(format!("x {l} (aft − / forward +)"))
+            .y_desc(format!("bending moment {mo}"))
+            .draw()
+            .map_err(err)?;
+        for (name, v, c) in &curves {
+            let c = *c;
+            let s = chart
+                .draw_series(LineSeries::new(
+                    x.iter().copied().zip(v.iter().copied()),
+                    c.stroke_width(2),
+                ))
+                .map_err(err)?;
+            if !name.is_empty() {
+                s.label(name.clone()).legend(move |(x, y)| {
+                    PathElement::new(vec![(x, y), (x + 18, y)], c.stroke_width(2))
+                });
+            }
+        }
+        for (d, name) in [(dsag, "design sagging"), (dhog, "design hogging")] {
+            chart
+                .draw_series(DashedLineSeries::new(
+                    [(x0, d), (x1, d)],
+                    8,
+                    5,
+                    DESIGN.stroke_width(2),
+                ))
+                .map_err(err)?
+                .label(format!("{name} {d:.0} {mo}"))
+                .legend(|(x, y)| {
+                    PathElement::new(vec![(x, y), (x + 18, y)], DESIGN.stroke_width(2))
+                });
+        }
+        chart
+            .configure_series_labels()
+            .position(SeriesLabelPosition::LowerLeft)
+            .background_style(WHITE.mix(0.85))
+            .border_style(BLACK)
+            .draw()
+            .map_err(err)?;
+        root.present().map_err(err)?;
+    }
+    Ok(("bm_distribution.svg".into(), svg))
+}
+
+/// Largest total bending moment against Hs, one line per heading, with the design line.
+pub fn bm_vs_hs(case: &Case, r: &Results) -> Result<Plot, PlotError> {
+    let u = case.units;
+    let (l, mo) = (u.length(), u.moment());
+    let hs: Vec<f64> = case.hs_table_m.iter().map(|v| u.len(*v)).collect();
+    let (dsag, dhog) = (u.moment_of(r.design.0), u.moment_of(r.design.1));
+    let all = r.bm_vs_hs.iter().flatten().map(|(t, _)| u.moment_of(*t));
+    let sagging = r
+        .bm_vs_hs
+        .iter()
+        .flatten()
+        .filter(|(t, _)| *t < 0.0)
+        .count()
+        * 2
+        >= r.bm_vs_hs.iter().flatten().count();
+    let design = if sagging { dsag } else { dhog };
+    let (lo, hi) = span(all.chain([design, 0.0]));
+    let (h0, h1) = (0.0, hs.last().copied().unwrap_or(1.0) * 1.02);
+    let mut svg = String::new();
+    {
+        let root = SVGBackend::with_string(&mut svg, SIZE).into_drawing_area();
+        root.fill(&WHITE).map_err(err)?;
+        let mut chart = ChartBuilder::on(&root)
+            .caption(
+                format!(
+                    "Largest total bending moment against Hs ({}, {})",
+                    case.seas.first().map_or("", |s| s.name.as_str()),
+                    statistic_name(case.statistic)
+                ),
+                ("sans-serif", 18),
+            )
+            .margin(12)
+            .x_label_area_size(40)
+            .y_label_area_size(90)
+            .build_cartesian_2d(h0..h1, lo..hi)
+            .map_err(err)?;
+        chart
+            .configure_mesh()
+            .x_desc(format!("significant wave height Hs {l}"))
+            .y_desc(format!("still water + wave {mo}"))
+            .draw()
+            .map_err(err)?;
+        for (ih, row) in r.bm_vs_hs.iter().enumerate() {
+            let c = COLOURS[ih % COLOURS.len()];
+            chart
+                .draw_series(LineSeries::new(
+                    hs.iter()
+                        .copied()
+                        .zip(row.iter().map(|(t, _)| u.moment_of(*t))),
+                    c.stroke_width(2),
+                ))
+                .map_err(err)?
+                .label(format!("{:.0}°", r.grid.headings[ih].to_degrees()))
+                .legend(move |(x, y)| {
+                    PathElement::new(vec![(x, y), (x + 18, y)], c.stroke_width(2))
+                });
+            chart
+                .draw_series(
+                    hs.iter()
+                        .copied()
+                        .zip(row.iter().map(|(t, _)| u.moment_of(*t)))
+                        .map(|p| Circle::new(p, 3, c.filled())),
+                )
+                .map_err(err)?;
+        }
+        chart
+            .draw_series(DashedLineSeries::new(
+                [(h0, design), (h1, design)],
+                8,
+                5,
+                DESIGN.stroke_width(2),
+            ))
+            .map_err(err)?
+            .label(format!("design {design:.0} {mo}"))
+            .legend(|(x, y)| PathElement::new(vec![(x, y), (x + 18, y)], DESIGN.stroke_width(2)));
+        chart
+            .configure_series_labels()
+            .position(if sagging {
+                SeriesLabelPosition::UpperRight
+            } else {
+                SeriesLabelPosition::LowerRight
+            })
+            .background_style(WHITE.mix(0.85))
+            .border_style(BLACK)
+            .draw()
+            .map_err(err)?;
+        root.present().map_err(err)?;
+    }
+    Ok(("bm_vs_hs.svg".into(), svg))
+}
+
+/// The ground reaction against the tide level (afloat levels at R = 0).
+pub fn r_vs_tide(case: &Case, rows: &[TideRow]) -> Result<String, PlotError> {
+    let u = case.units;
+    let (l, f) = (u.length(), u.force());
+    let pts: Vec<(f64, f64)> = rows
+        .iter()
+        .filter(|t| !t.max_moment.is_nan())
+        .map(|t| {
+            (
+                u.len(t.level_m),
+                u.force_of(t.eq.map_or(0.0, |q| q.reaction)),
+            )
+        })
+        .collect();
+    let (x0, x1) = span(pts.iter().map(|p| p.0));
+    let (_, hi) = span(pts.iter().map(|p| p.1));
+    let mut svg = String::new();
+    {
+        let root = SVGBackend::with_string(&mut svg, SIZE).into_drawing_area();
+        root.fill(&WHITE).map_err(err)?;
+        let mut chart = ChartBuilder::on(&root)
+            .caption(
+                format!("Ground reaction against the tide — {}", case.title),
+                ("sans-serif", 18),
+            )
+            .margin(12)
+            .x_label_area_size(40)
+            .y_label_area_size(90)
+            .build_cartesian_2d(x0..x1, 0.0..hi.max(1e-9))
+            .map_err(err)?;
+        chart
+            .configure_mesh()
+            .x_desc(format!("water level above the observed state {l}"))
+            .y_desc(format!("ground reaction R {f}"))
+            .draw()
+            .map_err(err)?;
+        chart
+            .draw_series(LineSeries::new(
+                pts.iter().copied(),
+                COLOURS[0].stroke_width(2),
+            ))
+            .map_err(err)?;
+        chart
+            .draw_series(pts.iter().map(|p| Circle::new(*p, 3, COLOURS[0].filled())))
+            .map_err(err)?;
+        root.present().map_err(err)?;
+    }
+    Ok(svg)
+}

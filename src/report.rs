@@ -1,0 +1,737 @@
+//! The plain-text report of one case (issue 6 item 1): inputs echoed with their units,
+//! equilibrium, ground reaction and its distribution, still-water shear and bending, rule
+//! values, salvage figures, the RAO summary, significant and maximum values per sea state,
+//! bending moment against Hs with the design crossing, and every validity flag and warning.
+//! All values in the case's units.
+
+use std::fmt::Write;
+
+use crate::analysis::Results;
+use crate::case::{Case, Reference, SeaKind};
+use ssmlp_core::spectra::{Spectrum, Statistic};
+use ssmlp_core::statics::{Observation, Scenario};
+
+const MODES: [&str; 6] = ["surge", "sway", "heave", "roll", "pitch", "yaw"];
+
+/// The statistic's name in reports.
+pub fn statistic_name(s: Statistic) -> &'static str {
+    match s {
+        Statistic::Significant => "significant amplitude",
+        Statistic::MostProbableMaximum => "most probable maximum",
+        Statistic::ExpectedMaximum => "expected maximum",
+    }
+}
+
+/// A sea's parameters in words.
+pub fn sea_text(case: &Case, i: usize) -> String {
+    let u = case.units;
+    let sea = &case.seas[i];
+    let l = u.length();
+    let g = case.ship.env.gravity_m_s2;
+    match &sea.kind {
+        SeaKind::Table(w, _) => format!(
+            "tabulated, {} points {:.2}–{:.2} rad/s, Hs {:.3} {l}",
+            w.len(),
+            w.first().copied().unwrap_or(0.0),
+            w.last().copied().unwrap_or(0.0),
+            u.len(sea.hs_m(g))
+        ),
+        SeaKind::Parametric(s) => match *s {
+            Spectrum::OneParameter { hs_m } => {
+                format!("ITTC one-parameter, Hs {:.3} {l}", u.len(hs_m))
+            }
+            Spectrum::Bretschneider { hs_m, tp_s } => {
+                format!("Bretschneider, Hs {:.3} {l}, Tp {tp_s:.2} s", u.len(hs_m))
+            }
+            Spectrum::BretschneiderTz { hs_m, tz_s } => {
+                format!("Bretschneider, Hs {:.3} {l}, Tz {tz_s:.2} s", u.len(hs_m))
+            }
+            Spectrum::Ittc { hs_m, t1_s } => {
+                format!(
+                    "ITTC two-parameter, Hs {:.3} {l}, T1 {t1_s:.2} s",
+                    u.len(hs_m)
+                )
+            }
+            Spectrum::PiersonMoskowitz { wind_speed_m_s } => format!(
+                "Pierson–Moskowitz, U19.5 {wind_speed_m_s:.2} m/s (Hs {:.3} {l})",
+                u.len(sea.hs_m(g))
+            ),
+            Spectrum::Jonswap { hs_m, tp_s, gamma } => format!(
+                "JONSWAP, Hs {:.3} {l}, Tp {tp_s:.2} s, γ {gamma:.2}",
+                u.len(hs_m)
+            ),
+            Spectrum::Tabulated { .. } => "tabulated".into(),
+        },
+    }
+}
+
+/// The report as text.
+pub fn report(case: &Case, r: &Results) -> String {
+    let mut o = String::new();
+    // Writing to a String cannot fail.
+    let _ = write_report(&mut o, case, r);
+    o
+}
+
+fn write_report(o: &mut String, case: &Case, r: &Results) -> std::fmt::Result {
+    let u = case.units;
+    let (l, m, f, mo) = (u.length(), u.mass(), u.force(), u.moment());
+    let s = &case.ship;
+    let h = &s.hull;
+    let g = s.env.gravity_m_s2;
+    let rule_line = "-".repeat(78);
+    writeln!(o, "ssmlp {} report", env!("CARGO_PKG_VERSION"))?;
+    writeln!(o, "case:  {}", case.title)?;
+    writeln!(o, "file:  {}", case.file.display())?;
+    writeln!(
+        o,
+        "units: {} (lengths {l}, masses {m}, forces {f}, moments {mo}); SI inside",
+        u.name()
+    )?;
+    writeln!(o, "axes:  x forward from the hull datum, y to port, z up from the baseline; headings 0° following, 90° travelling to port, 180° head")?;
+
+    writeln!(o, "\n1. INPUTS\n{rule_line}")?;
+    writeln!(o, "hull            {}", case.hull_description)?;
+    writeln!(
+        o,
+        "water           density {:.6} {} ({:.1} kg/m³), gravity {:.4} {}, deep",
+        s.env.water_density_kg_m3 / u.density_kg_m3(),
+        u.density(),
+        s.env.water_density_kg_m3,
+        g / u.acceleration_m_s2(),
+        u.acceleration()
+    )?;
+    let mass = s.loading.total_mass(h);
+    writeln!(
+        o,
+        "loading         weight {:.2} {m} ({:.2} {f}), LCG {:.3} {l}, KG {:.3} {l}",
+        u.mass_of(mass),
+        u.force_of(mass * g),
+        u.len(s.loading.lcg(h)),
+        u.len(s.loading.kg)
+    )?;
+    writeln!(
+        o,
+        "                radii of gyration: roll {:.3}, pitch {:.3}, yaw {:.3} {l}",
+        u.len(s.loading.gyradius[0]),
+        u.len(s.loading.gyradius[1]),
+        u.len(s.loading.gyradius[2])
+    )?;
+    for (name, mass, a, b) in &case.items {
+        writeln!(
+            o,
+            "                item \"{name}\": {:.2} {m} from {:.3} to {:.3} {l}",
+            u.mass_of(*mass),
+            u.len(*a),
+            u.len(*b)
+        )?;
+    }
+    match &case.grounding {
+        None => writeln!(o, "grounding       none: free floating")?,
+        Some(gr) => {
+            let sc = match gr.scenario {
+                Scenario::Pinnacle { x, length } => format!(
+                    "one pinnacle at x {:.3} {l}, contact length {:.3} {l}",
+                    u.len(x),
+                    u.len(length)
+                ),
+                Scenario::TwoPinnacles { x1, x2 } => format!(
+                    "two pinnacles at x {:.3} and {:.3} {l}",
+                    u.len(x1),
+                    u.len(x2)
+                ),
+                Scenario::Shelf { x_start, x_end } => format!(
+                    "shelf from x {:.3} to {:.3} {l}",
+                    u.len(x_start),
+                    u.len(x_end)
+                ),
+                Scenario::PenetrableShelf {
+                    x_start,
+                    x_end,
+                    embedment,
+                } => format!(
+                    "penetrable shelf from x {:.3} to {:.3} {l}, hull embedded {:.3} {l}",
+                    u.len(x_start),
+                    u.len(x_end),
+                    u.len(embedment)
+                ),
+            };
+            writeln!(o, "grounding       {sc}")?;
+            let b = if gr.contact_breadth > 0.0 {
+                format!("{:.3} {l}", u.len(gr.contact_breadth))
+            } else {
+                "from the hull".into()
+            };
+            writeln!(o, "                contact breadth {b}")?;
+            writeln!(o, "                observed: {}", case.observation_text)?;
+            if let Observation::Depths { first, second } = gr.observation {
+                writeln!(
+                    o,
+                    "                (water depths used: {:.3} {l}, {:.3} {l})",
+                    u.len(first),
+                    u.len(second)
+                )?;
+            }
+        }
+    }
+    let soil = &case.soil.1;
+    writeln!(
+        o,
+        "soil            {}: G {:.4e} {}, ν {:.3}, ρ {:.5} {}, Vs {:.1} {l}/s, hysteretic damping {:.3}; embedment {:.3} {l}",
+        case.soil.0,
+        soil.shear_modulus_pa / u.stress_pa(),
+        u.stress(),
+        soil.poisson_ratio,
+        soil.density_kg_m3 / u.density_kg_m3(),
+        u.density(),
+        u.len(soil.shear_wave_velocity_m_s()),
+        soil.hysteretic_damping,
+        u.len(case.embedment_m)
+    )?;
+    let gr = &case.grid;
+    writeln!(
+        o,
+        "waves           {} frequencies {:.3}–{:.3} rad/s; headings {} deg",
+        gr.omegas.len(),
+        gr.omegas.first().copied().unwrap_or(0.0),
+        gr.omegas.last().copied().unwrap_or(0.0),
+        gr.headings
+            .iter()
+            .map(|h| format!("{:.0}", h.to_degrees()))
+            .collect::<Vec<_>>()
+            .join(", ")
+    )?;
+    writeln!(
+        o,
+        "                reference point R: {} (x {:.3} {l}, {:.3} {l} above the baseline); moment axis {:.3} {l} above the baseline",
+        match case.reference {
+            Reference::Reaction => "on the waterline above the centre of ground reaction",
+            Reference::CentreOfGravity => "at the centre of gravity",
+        },
+        u.len(r.reference.0),
+        u.len(r.reference.1),
+        u.len(r.axis_m)
+    )?;
+    writeln!(
+        o,
+        "                viscous roll damping {:.3} of critical; storm {:.2} h; statistic: {}",
+        case.roll_damping_fraction,
+        case.duration_s / 3600.0,
+        statistic_name(case.statistic)
+    )?;
+    for i in 0..case.seas.len() {
+        writeln!(
+            o,
+            "sea {i}           \"{}\": {}",
+            case.seas[i].name,
+            sea_text(case, i)
+        )?;
+    }
+
+    writeln!(o, "\n2. EQUILIBRIUM\n{rule_line}")?;
+    let e = &r.eq;
+    writeln!(
+        o,
+        "drafts          aft {:.3} {l}, fwd {:.3} {l} (trim {:.3} {l} by the {})",
+        u.len(e.hydro.draft_aft),
+        u.len(e.hydro.draft_fwd),
+        u.len((e.hydro.draft_aft - e.hydro.draft_fwd).abs()),
+        if e.hydro.draft_aft >= e.hydro.draft_fwd {
+            "stern"
+        } else {
+            "head"
+        }
+    )?;
+    writeln!(
+        o,
+        "displacement    {:.2} {m} at LCB {:.3} {l}; weight {:.2} {f} at LCG {:.3} {l}",
+        u.mass_of(e.hydro.displacement),
+        u.len(e.hydro.lcb),
+        u.force_of(e.weight),
+        u.len(e.lcg)
+    )?;
+    writeln!(
+        o,
+        "hydrostatics    waterplane {:.1} {l}², LCF {:.3} {l}, KM_T {:.3} {l}, KM_L {:.2} {l}, TPI {:.3} LT/in, MT1 {:.2} LT·ft/in",
+        e.hydro.waterplane_area / (u.length_m() * u.length_m()),
+        u.len(e.hydro.lcf),
+        u.len(e.hydro.km_t),
+        u.len(e.hydro.km_l),
+        e.hydro.tpi_lt_per_in,
+        e.hydro.mt1_lt_ft_per_in
+    )?;
+    if r.grounded {
+        writeln!(
+            o,
+            "solution        {} Newton iterations, moment residual {:.1e} of W·L",
+            e.iterations, e.residual
+        )?;
+    }
+
+    writeln!(o, "\n3. GROUND REACTION\n{rule_line}")?;
+    if !r.grounded {
+        writeln!(o, "none: the ship floats free")?;
+    } else {
+        writeln!(
+            o,
+            "ground reaction R = {:.2} {f} ({:.1} % of the weight), centre x_R = {:.3} {l}",
+            u.force_of(e.reaction),
+            100.0 * e.reaction / e.weight,
+            u.len(e.reaction_x)
+        )?;
+        let d = &e.distribution;
+        for (x, p) in d.points {
+            if p != 0.0 {
+                writeln!(
+                    o,
+                    "distribution    point load {:.2} {f} at x {:.3} {l}",
+                    u.force_of(p),
+                    u.len(x)
+                )?;
+            }
+        }
+        let (x0, x1, q0, q1) = d.line;
+        if x1 > x0 {
+            writeln!(
+                o,
+                "distribution    line load from x {:.3} {l} ({:.3} {f}/{l}) to x {:.3} {l} ({:.3} {f}/{l})",
+                u.len(x0),
+                u.force_of(q0 * u.length_m()),
+                u.len(x1),
+                u.force_of(q1 * u.length_m())
+            )?;
+        }
+        for (i, c) in r.contacts.iter().enumerate() {
+            let k = &r.soil_static[i];
+            writeln!(
+                o,
+                "contact {}       patch {:.3} × {:.3} {l} at x {:.3} {l}, base {:.3} {l} above the baseline, embedment {:.3} {l}; carries {:.2} {f}",
+                i + 1,
+                u.len(c.patch.length_m),
+                u.len(c.patch.breadth_m),
+                u.len(c.patch.position.x),
+                u.len(c.patch.position.z),
+                u.len(c.patch.embedment_m),
+                u.force_of(c.static_reaction_n)
+            )?;
+            writeln!(
+                o,
+                "                static soil stiffness at its base: Kx {:.4e}, Ky {:.4e}, Kz {:.4e} {f}/{l}; Krx {:.4e}, Kry {:.4e}, Krz {:.4e} {mo}/rad",
+                u.force_of(k[0] * u.length_m()),
+                u.force_of(k[1] * u.length_m()),
+                u.force_of(k[2] * u.length_m()),
+                u.moment_of(k[3]),
+                u.moment_of(k[4]),
+                u.moment_of(k[5])
+            )?;
+        }
+    }
+
+    writeln!(
+        o,
+        "\n4. STILL-WATER SHEAR AND BENDING (hogging positive)\n{rule_line}"
+    )?;
+    writeln!(
+        o,
+        "{:>10} {:>14} {:>16}",
+        format!("x {l}"),
+        format!("shear {f}"),
+        format!("moment {mo}")
+    )?;
+    let sw = &r.still;
+    for i in 0..sw.n {
+        writeln!(
+            o,
+            "{:>10.3} {:>14.2} {:>16.1}",
+            u.len(h.x[i]),
+            u.force_of(sw.shear[i]),
+            u.moment_of(sw.moment[i])
+        )?;
+    }
+    writeln!(
+        o,
+        "largest moment {:.1} {mo} at x {:.3} {l}; closure at the bow: shear {:.1e} of W, moment {:.1e} of W·L",
+        u.moment_of(sw.max_moment()),
+        u.len(h.x[sw.max_index]),
+        sw.closure_shear,
+        sw.closure_moment
+    )?;
+
+    writeln!(
+        o,
+        "\n5. RULE VALUES (IACS UR S11 / ABS, amidships)\n{rule_line}"
+    )?;
+    let ru = &r.rule;
+    writeln!(o, "C1 {:.3}, Cb {:.3}", ru.c1, ru.cb)?;
+    writeln!(
+        o,
+        "wave moment        hogging {:>12.1}  sagging {:>12.1} {mo}",
+        u.moment_of(ru.wave_hog),
+        u.moment_of(ru.wave_sag)
+    )?;
+    writeln!(
+        o,
+        "still-water design hogging {:>12.1}  sagging {:>12.1} {mo}",
+        u.moment_of(ru.still_water_hog),
+        u.moment_of(ru.still_water_sag)
+    )?;
+    writeln!(
+        o,
+        "design values used hogging {:>12.1}  sagging {:>12.1} {mo} ({}), compared with still water ± wave",
+        u.moment_of(r.design.1),
+        u.moment_of(r.design.0),
+        if case.design_includes_still_water {
+            "wave + still-water design"
+        } else {
+            "wave moment alone"
+        }
+    )?;
+    if let Some((k, rr, mm)) = r.paik_pedersen {
+        writeln!(
+            o,
+            "Paik–Pedersen static formula: stiffness {:.4e} {f}/{l}, reaction {:.2} {f}, largest moment {:.1} {mo}",
+            u.force_of(k * u.length_m()),
+            u.force_of(rr),
+            u.moment_of(mm)
+        )?;
+    }
+
+    writeln!(o, "\n6. SALVAGE\n{rule_line}")?;
+    if let Some(ff) = &r.freeing {
+        writeln!(
+            o,
+            "freeing force   {:.2} {f} = {:.1} short tons (μ {:.2} × R {:.2} {f}, slope {:.2} {f}, adhesion {:.2} {f}); μ is a typical value: verify it",
+            u.force_of(ff.total),
+            ff.total_short_tons,
+            ff.mu,
+            u.force_of(e.reaction),
+            u.force_of(ff.slope),
+            u.force_of(ff.adhesion)
+        )?;
+    }
+    match r.refloat_m {
+        Some(x) => writeln!(
+            o,
+            "refloat         the water must rise {:.3} {l} from the observed state",
+            u.len(x)
+        )?,
+        None if r.grounded => writeln!(o, "refloat         not found")?,
+        None => writeln!(o, "refloat         afloat")?,
+    }
+    if let Some(x) = r.neutral_point_m {
+        writeln!(
+            o,
+            "neutral point   removing weight at x {:.3} {l} leaves R unchanged",
+            u.len(x)
+        )?;
+    }
+    if !r.tide.is_empty() {
+        writeln!(
+            o,
+            "tide table      {:>10} {:>12} {:>10} {:>14}",
+            format!("level {l}"),
+            format!("R {f}"),
+            format!("x_R {l}"),
+            format!("max BM {mo}")
+        )?;
+        for t in &r.tide {
+            match &t.eq {
+                Some(q) => writeln!(
+                    o,
+                    "                {:>10.3} {:>12.2} {:>10.3} {:>14.1}",
+                    u.len(t.level_m),
+                    u.force_of(q.reaction),
+                    u.len(q.reaction_x),
+                    u.moment_of(t.max_moment)
+                )?,
+                None => writeln!(
+                    o,
+                    "                {:>10.3} {:>12}",
+                    u.len(t.level_m),
+                    if t.max_moment.is_nan() {
+                        "off contact"
+                    } else {
+                        "afloat"
+                    }
+                )?,
+            }
+        }
+    }
+    for lr in &r.lighten {
+        writeln!(
+            o,
+            "lighten         \"{}\": {:.2} {m} at x {:.3} {l}: R changes by {:+.2} {f} (to {:.2} {f})",
+            lr.name,
+            u.mass_of(lr.mass_kg),
+            u.len(lr.x_m),
+            u.force_of(lr.change_n),
+            u.force_of(e.reaction + lr.change_n)
+        )?;
+    }
+
+    writeln!(o, "\n7. MOTION RAOs AT THE CENTRE OF GRAVITY (peaks over the grid; per unit wave amplitude)\n{rule_line}")?;
+    writeln!(
+        o,
+        "{:>8}  {}",
+        "heading",
+        MODES
+            .iter()
+            .enumerate()
+            .map(|(k, n)| format!(
+                "{:>21}",
+                format!(
+                    "{n} {}",
+                    if k < 3 {
+                        format!("{l}/{l}")
+                    } else {
+                        format!("deg/{l}")
+                    }
+                )
+            ))
+            .collect::<String>()
+    )?;
+    for (ih, p) in r.peaks.iter().enumerate() {
+        let cells: String = p
+            .iter()
+            .enumerate()
+            .map(|(k, q)| {
+                let v = if k < 3 {
+                    q.value
+                } else {
+                    u.per_length(q.value).to_degrees()
+                };
+                format!("{:>21}", format!("{v:.4} @{:.2}", q.omega))
+            })
+            .collect();
+        writeln!(o, "{:>7.0}°  {cells}", r.grid.headings[ih].to_degrees())?;
+    }
+    writeln!(o, "(@ frequency of the peak, rad/s)")?;
+
+    writeln!(
+        o,
+        "\n8. SEA STATES: significant and maximum values ({}, {:.2} h)\n{rule_line}",
+        statistic_name(case.statistic),
+        case.duration_s / 3600.0
+    )?;
+    for sr in &r.seas {
+        let hd = r.grid.headings[sr.heading].to_degrees();
+        writeln!(o, "sea \"{}\", heading {hd:.0}°:", case.seas[sr.sea].name)?;
+        for (k, name) in ["heave", "roll", "pitch"].iter().enumerate() {
+            let st = &sr.motions[k];
+            let (a, b, unit) = if k == 0 {
+                (
+                    u.len(st.significant_amplitude),
+                    u.len(st.most_probable_maximum),
+                    l.to_string(),
+                )
+            } else {
+                (
+                    st.significant_amplitude.to_degrees(),
+                    st.most_probable_maximum.to_degrees(),
+                    "deg".to_string(),
+                )
+            };
+            writeln!(
+                o,
+                "  {name:<6} at G      significant amplitude {a:>10.4} {unit}, most probable maximum {b:>10.4} {unit}, Tz {:.2} s",
+                st.zero_crossing_period_s
+            )?;
+        }
+        for (c, st) in sr.ground.iter().enumerate() {
+            let r0 = r.contacts[c].static_reaction_n;
+            writeln!(
+                o,
+                "  ground force, contact {}: significant {:.2} {f}, most probable maximum {:.2} {f}; with the static {:.2} {f}: {:.2} … {:.2} {f}{}",
+                c + 1,
+                u.force_of(st.significant_amplitude),
+                u.force_of(st.most_probable_maximum),
+                u.force_of(r0),
+                u.force_of(r0 - st.most_probable_maximum),
+                u.force_of(r0 + st.most_probable_maximum),
+                if st.most_probable_maximum > r0 { " (lifts off: the linear model no longer holds)" } else { "" }
+            )?;
+        }
+        let mm = &sr.moment;
+        let k = mm.max_station;
+        writeln!(
+            o,
+            "  bending moment: largest total {:.1} {mo} at x {:.3} {l} (still water {:.1}, wave {} {:.1}, significant {:.1}); design {:.1}: {:.0} %",
+            u.moment_of(mm.max_total),
+            u.len(h.x[k]),
+            u.moment_of(sw.moment[k]),
+            statistic_name(case.statistic),
+            u.moment_of(mm.wave[k]),
+            u.moment_of(sr.moment_significant[k]),
+            u.moment_of(if mm.max_total < 0.0 { r.design.0 } else { r.design.1 }),
+            100.0 * mm.max_total / if mm.max_total < 0.0 { r.design.0 } else { r.design.1 }
+        )?;
+    }
+    if case.seas.is_empty() {
+        writeln!(o, "no [[sea]] given")?;
+    }
+
+    writeln!(
+        o,
+        "\n9. BENDING MOMENT AGAINST Hs ({} family, {})\n{rule_line}",
+        case.seas.first().map_or("no sea", |s| s.name.as_str()),
+        statistic_name(case.statistic)
+    )?;
+    if !r.bm_vs_hs.is_empty() {
+        let head: String = r
+            .grid
+            .headings
+            .iter()
+            .map(|hh| {
+                format!(
+                    "{:>26}",
+                    format!("{:.0}°: total {mo} at x {l}", hh.to_degrees())
+                )
+            })
+            .collect();
+        writeln!(o, "{:>8}{head}", format!("Hs {l}"))?;
+        for (j, hs) in case.hs_table_m.iter().enumerate() {
+            let cells: String = r
+                .bm_vs_hs
+                .iter()
+                .map(|row| {
+                    let (t, k) = row[j];
+                    format!(
+                        "{:>26}",
+                        format!("{:.1} at {:.2}", u.moment_of(t), u.len(h.x[k]))
+                    )
+                })
+                .collect();
+            writeln!(o, "{:>8.2}{cells}", u.len(*hs))?;
+        }
+        for (ih, c) in r.crossing.iter().enumerate() {
+            let hd = r.grid.headings[ih].to_degrees();
+            match c {
+                Some((k, hs)) => writeln!(
+                    o,
+                    "design reached at heading {hd:.0}°: Hs = {:.3} {l} (x {:.3} {l})",
+                    u.len(*hs),
+                    u.len(h.x[*k])
+                )?,
+                None => writeln!(
+                    o,
+                    "design reached at heading {hd:.0}°: not below Hs {:.2} {l}",
+                    u.len(case.hs_max_m)
+                )?,
+            }
+        }
+    }
+
+    writeln!(o, "\n10. VALIDITY FLAGS AND WARNINGS\n{rule_line}")?;
+    writeln!(
+        o,
+        "sectional loads: worst closure residual at the bow {:.2e} (relative)",
+        r.worst_closure
+    )?;
+    writeln!(
+        o,
+        "motions: smallest reciprocal condition number {:.2e}",
+        r.min_rcond
+    )?;
+    writeln!(
+        o,
+        "soil flags: {}",
+        if r.soil_flags.is_empty() {
+            "none (no contact)".to_string()
+        } else {
+            r.soil_flags
+                .iter()
+                .map(|f| format!("{f:#06b}"))
+                .collect::<Vec<_>>()
+                .join(", ")
+        }
+    )?;
+    writeln!(o, "rule flags: {:#04b}", r.rule.flags)?;
+    if r.warnings.is_empty() {
+        writeln!(o, "warnings: none")?;
+    }
+    for w in &r.warnings {
+        writeln!(o, "warning: {w}")?;
+    }
+    writeln!(o, "linear theory: strip theory (Lewis forms), linear soil springs and dashpots; results do not hold where the ground force would pull (lift-off) or the motions are large")?;
+    Ok(())
+}
+
+/// The text of `ssmlp tide`: reaction over the tide table, refloat level, lightering.
+pub fn tide_report(case: &Case, st: &crate::analysis::Statics) -> String {
+    let u = case.units;
+    let (l, m, f, mo) = (u.length(), u.mass(), u.force(), u.moment());
+    let mut o = String::new();
+    let e = &st.eq;
+    let _ = writeln!(
+        o,
+        "ssmlp {} tide table: {}",
+        env!("CARGO_PKG_VERSION"),
+        case.title
+    );
+    let _ = writeln!(
+        o,
+        "observed state: R {:.2} {f} at x {:.3} {l}, drafts aft {:.3} fwd {:.3} {l}, largest still-water moment {:.1} {mo}",
+        u.force_of(e.reaction),
+        u.len(e.reaction_x),
+        u.len(e.hydro.draft_aft),
+        u.len(e.hydro.draft_fwd),
+        u.moment_of(st.still.max_moment())
+    );
+    let _ = writeln!(
+        o,
+        "{:>10} {:>12} {:>10} {:>10} {:>10} {:>14}",
+        format!("tide {l}"),
+        format!("R {f}"),
+        format!("x_R {l}"),
+        format!("T_a {l}"),
+        format!("T_f {l}"),
+        format!("max BM {mo}")
+    );
+    for t in &st.tide {
+        let _ = match &t.eq {
+            Some(q) => writeln!(
+                o,
+                "{:>10.3} {:>12.2} {:>10.3} {:>10.3} {:>10.3} {:>14.1}",
+                u.len(t.level_m),
+                u.force_of(q.reaction),
+                u.len(q.reaction_x),
+                u.len(q.hydro.draft_aft),
+                u.len(q.hydro.draft_fwd),
+                u.moment_of(t.max_moment)
+            ),
+            None => writeln!(
+                o,
+                "{:>10.3} {:>12}",
+                u.len(t.level_m),
+                if t.max_moment.is_nan() {
+                    "off contact"
+                } else {
+                    "afloat"
+                }
+            ),
+        };
+    }
+    let _ = match st.refloat_m {
+        Some(x) => writeln!(
+            o,
+            "refloat: the water must rise {:.3} {l} from the observed state",
+            u.len(x)
+        ),
+        None => writeln!(o, "refloat: not found"),
+    };
+    if let Some(x) = st.neutral_point_m {
+        let _ = writeln!(o, "neutral loading point: x {:.3} {l}", u.len(x));
+    }
+    for lr in &st.lighten {
+        let _ = writeln!(
+            o,
+            "lighten \"{}\": {:.2} {m} at x {:.3} {l}: R changes by {:+.2} {f} (to {:.2} {f})",
+            lr.name,
+            u.mass_of(lr.mass_kg),
+            u.len(lr.x_m),
+            u.force_of(lr.change_n),
+            u.force_of(e.reaction + lr.change_n)
+        );
+    }
+    o
+}

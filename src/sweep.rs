@@ -1,0 +1,332 @@
+//! `ssmlp sweep` (issue 6 item 4): soils × embedments × headings × sea states × tides, in
+//! parallel (rayon), one CSV row per condition and a summary plot. The hydrodynamics are
+//! computed once per tide level (the drafts change with the tide) and reused for every soil,
+//! embedment, heading and sea (issue 5 item 8): the paper's 364-condition barge study is the
+//! example case.
+
+use plotters::prelude::*;
+use rayon::prelude::*;
+
+use crate::analysis::{self, AnalysisError, Stage};
+use crate::case::Case;
+use crate::pipeline::{self, Grid};
+use crate::plots::{span, COLOURS, DESIGN, SIZE};
+use ssmlp_core::rules::rule_bending;
+use ssmlp_core::spectra::response_statistics;
+use ssmlp_core::statics::salvage::tide_equilibrium;
+use ssmlp_core::statics::still_water_loads;
+use ssmlp_core::Error;
+
+/// One condition's result.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Row {
+    /// Tide level, m.
+    pub tide_m: f64,
+    /// Soil name.
+    pub soil: String,
+    /// Embedment, m.
+    pub embedment_m: f64,
+    /// Heading, rad.
+    pub heading_rad: f64,
+    /// Sea index.
+    pub sea: usize,
+    /// True when aground at this tide.
+    pub aground: bool,
+    /// Ground reaction, N.
+    pub reaction_n: f64,
+    /// Its centre, m.
+    pub reaction_x_m: f64,
+    /// Heave RAO peak at G (ω ≥ 0.5 rad/s), m/m, and its frequency.
+    pub heave_peak: (f64, f64),
+    /// Largest total bending moment (signed), N·m, and its station x, m.
+    pub bm_total: (f64, f64),
+    /// The wave statistic there, N·m.
+    pub bm_wave: f64,
+    /// Total over the design value on its side.
+    pub design_ratio: f64,
+    /// Statistic of the vertical dynamic ground force, first contact, N.
+    pub ground_force: f64,
+}
+
+/// Number of conditions of a case's sweep.
+pub fn count(case: &Case) -> usize {
+    let a = &case.sweep;
+    a.tides_m.len() * a.soils.len() * a.embedments_m.len() * a.headings_rad.len() * a.seas.len()
+}
+
+/// Run the sweep; `tick` is called once per (tide, soil, embedment) group done.
+pub fn run(case: &Case, tick: &(dyn Fn() + Sync)) -> Result<Vec<Row>, AnalysisError> {
+    let a = &case.sweep;
+    let grid = Grid {
+        omegas: case.grid.omegas.clone(),
+        headings: a.headings_rad.clone(),
+    };
+    let base = analysis::statics(case)?;
+    let rule = rule_bending(
+        case.ship.hull.lpp(),
+        2.0 * analysis::max_half_breadth(case),
+        case.rule_cb,
+    )
+    .at("rule")?;
+    let design = analysis::design_values(case, &rule);
+    let s = &case.ship;
+    // Per tide: the equilibrium (afloat levels float free) and the hydrodynamics.
+    let per_tide: Vec<_> = a
+        .tides_m
+        .par_iter()
+        .map(|&h| {
+            let eq = match &case.grounding {
+                None => base.eq,
+                Some(g) if h == 0.0 => {
+                    let _ = g;
+                    base.eq
+                }
+                Some(g) => match tide_equilibrium(&s.hull, &s.loading, &s.env, g, h) {
+                    Ok(e) if e.reaction > 0.0 => e,
+                    Ok(_) | Err(Error::NotAground { .. }) => analysis::floating_equilibrium(case)?,
+                    Err(e) => {
+                        return Err(AnalysisError {
+                            stage: "tide",
+                            error: e,
+                        })
+                    }
+                },
+            };
+            let aground = case.grounding.is_some() && eq.reaction > 0.0;
+            let soil0 = a.soils.first().map_or(case.soil.1, |x| x.1);
+            let g = if aground {
+                analysis::grounded_parts(case, eq, soil0, case.embedment_m)
+            } else {
+                let mut c = case.clone();
+                c.grounding = None;
+                analysis::grounded_parts(&c, eq, soil0, 0.0)
+            };
+            let cond = analysis::condition(case, &g)?;
+            let hydro = pipeline::hydrodynamics(&cond, &grid).at("hydrodynamics")?;
+            let still = still_water_loads(&s.hull, &s.loading, &s.env, &eq).at("still water")?;
+            Ok((h, eq, aground, hydro, still.moment[..still.n].to_vec()))
+        })
+        .collect::<Result<_, AnalysisError>>()?;
+    let mut groups = Vec::new();
+    for t in 0..per_tide.len() {
+        for si in 0..a.soils.len() {
+            for &e in &a.embedments_m {
+                groups.push((t, si, e));
+            }
+        }
+    }
+    let gacc = s.env.gravity_m_s2;
+    let rows: Vec<Vec<Row>> = groups
+        .par_iter()
+        .map(|&(t, si, e)| {
+            let (h, eq, aground, hydro, still) = &per_tide[t];
+            let (name, soil) = &a.soils[si];
+            let g = if *aground {
+                analysis::grounded_parts(case, *eq, *soil, e)
+            } else {
+                let mut c = case.clone();
+                c.grounding = None;
+                analysis::grounded_parts(&c, *eq, *soil, 0.0)
+            };
+            let cond = analysis::condition(case, &g)?;
+            let resp = pipeline::responses(&cond, &grid, hydro).at("motions")?;
+            let axis = case.moment_axis_m.unwrap_or(s.hull.waterline_at(
+                cond.reference_x_m,
+                cond.draft_aft_m,
+                cond.draft_fwd_m,
+            ));
+            let loads =
+                pipeline::loads(&cond, &s.loading, &grid, hydro, &resp, axis).at("loads")?;
+            let mut out = Vec::new();
+            for ih in 0..grid.headings.len() {
+                let heave = pipeline::heave_at_cog(&cond, &grid, &resp, ih);
+                let k = pipeline::resonance(&grid, &heave);
+                for &is in &a.seas {
+                    let spec = case.seas[is].spectrum();
+                    let m = pipeline::moment_in_sea(
+                        &grid,
+                        &loads,
+                        ih,
+                        still,
+                        &spec,
+                        gacc,
+                        case.duration_s,
+                        case.statistic,
+                    )
+                    .at("statistics")?;
+                    let gf = if g.n > 0 {
+                        let rao: Vec<f64> = (0..grid.omegas.len())
+                            .map(|io| resp[grid.index(io, ih)].contact_force[0][2].norm())
+                            .collect();
+                        response_statistics(&grid.omegas, &rao, &spec, gacc, case.duration_s)
+                            .at("statistics")?
+                            .amplitude(case.statistic)
+                    } else {
+                        0.0
+                    };
+                    let d = if m.max_total < 0.0 {
+                        design.0
+                    } else {
+                        design.1
+                    };
+                    out.push(Row {
+                        tide_m: *h,
+                        soil: name.clone(),
+                        embedment_m: if *aground { e } else { 0.0 },
+                        heading_rad: grid.headings[ih],
+                        sea: is,
+                        aground: *aground,
+                        reaction_n: if *aground { eq.reaction } else { 0.0 },
+                        reaction_x_m: eq.reaction_x,
+                        heave_peak: (heave.get(k).copied().unwrap_or(0.0), grid.omegas[k]),
+                        bm_total: (m.max_total, s.hull.x[m.max_station]),
+                        bm_wave: m.wave[m.max_station],
+                        design_ratio: m.max_total / d,
+                        ground_force: gf,
+                    });
+                }
+            }
+            tick();
+            Ok(out)
+        })
+        .collect::<Result<_, AnalysisError>>()?;
+    Ok(rows.into_iter().flatten().collect())
+}
+
+/// Number of (tide, soil, embedment) groups: the progress bar's length.
+pub fn groups(case: &Case) -> usize {
+    let a = &case.sweep;
+    a.tides_m.len() * a.soils.len() * a.embedments_m.len()
+}
+
+/// One CSV row per condition.
+pub fn csv(case: &Case, rows: &[Row]) -> Result<Vec<u8>, csv::Error> {
+    let u = case.units;
+    let (l, f, mo) = (u.length(), u.force(), u.moment());
+    let mut w = csv::Writer::from_writer(Vec::new());
+    w.write_record([
+        format!("tide {l}"),
+        "soil".into(),
+        format!("embedment {l}"),
+        "heading deg".into(),
+        "sea".into(),
+        "state".into(),
+        format!("R {f}"),
+        format!("x_R {l}"),
+        format!("heave peak at G {l}/{l}"),
+        "heave peak omega rad/s".into(),
+        format!("largest total BM {mo}"),
+        format!("at x {l}"),
+        format!("wave BM there {mo}"),
+        "total / design".into(),
+        format!("ground force {f}"),
+    ])?;
+    for r in rows {
+        w.write_record([
+            format!("{:.4}", u.len(r.tide_m)),
+            r.soil.clone(),
+            format!("{:.4}", u.len(r.embedment_m)),
+            format!("{:.1}", r.heading_rad.to_degrees()),
+            case.seas[r.sea].name.clone(),
+            if r.aground { "aground" } else { "afloat" }.into(),
+            format!("{:.6e}", u.force_of(r.reaction_n)),
+            format!("{:.4}", u.len(r.reaction_x_m)),
+            format!("{:.6e}", r.heave_peak.0),
+            format!("{:.3}", r.heave_peak.1),
+            format!("{:.6e}", u.moment_of(r.bm_total.0)),
+            format!("{:.4}", u.len(r.bm_total.1)),
+            format!("{:.6e}", u.moment_of(r.bm_wave)),
+            format!("{:.5}", r.design_ratio),
+            format!("{:.6e}", u.force_of(r.ground_force)),
+        ])?;
+    }
+    w.into_inner().map_err(|e| csv::Error::from(e.into_error()))
+}
+
+/// The summary plot: total bending moment over the design value against embedment, one
+/// panel per heading, one line per soil (first tide, first sea of the sweep).
+pub fn summary_plot(case: &Case, rows: &[Row]) -> Result<String, String> {
+    let u = case.units;
+    let a = &case.sweep;
+    let (Some(&t0), Some(&s0)) = (a.tides_m.first(), a.seas.first()) else {
+        return Err("sweep: nothing to plot".into());
+    };
+    let pick: Vec<&Row> = rows
+        .iter()
+        .filter(|r| r.tide_m == t0 && r.sea == s0)
+        .collect();
+    let nh = a.headings_rad.len();
+    let cols = nh.clamp(1, 4);
+    let nrows = nh.div_ceil(cols);
+    let (e0, e1) = span(a.embedments_m.iter().map(|e| u.len(*e)));
+    let (_, hi) = span(pick.iter().map(|r| r.design_ratio).chain([1.0]));
+    let err = |e: &dyn std::fmt::Debug| format!("plot: {e:?}");
+    let mut svg = String::new();
+    {
+        let root = SVGBackend::with_string(&mut svg, (SIZE.0 + 240, SIZE.1)).into_drawing_area();
+        root.fill(&WHITE).map_err(|e| err(&e))?;
+        let root = root
+            .titled(
+                &format!(
+                    "Largest total BM / design against embedment — \"{}\", tide {:.2} {}",
+                    case.seas[s0].name,
+                    u.len(t0),
+                    u.length()
+                ),
+                ("sans-serif", 18),
+            )
+            .map_err(|e| err(&e))?;
+        let panels = root.split_evenly((nrows, cols));
+        for (ih, p) in panels.iter().enumerate().take(nh) {
+            let hd = a.headings_rad[ih];
+            let mut chart = ChartBuilder::on(p)
+                .caption(format!("{:.0}°", hd.to_degrees()), ("sans-serif", 15))
+                .margin(6)
+                .x_label_area_size(30)
+                .y_label_area_size(45)
+                .build_cartesian_2d(e0..e1, 0.0..hi)
+                .map_err(|e| err(&e))?;
+            chart
+                .configure_mesh()
+                .x_desc(format!("embedment {}", u.length()))
+                .y_desc("total / design")
+                .draw()
+                .map_err(|e| err(&e))?;
+            for (si, (name, _)) in a.soils.iter().enumerate() {
+                let c = COLOURS[si % COLOURS.len()];
+                let pts: Vec<(f64, f64)> = pick
+                    .iter()
+                    .filter(|r| r.heading_rad == hd && &r.soil == name)
+                    .map(|r| (u.len(r.embedment_m), r.design_ratio))
+                    .collect();
+                let s = chart
+                    .draw_series(LineSeries::new(pts, c.stroke_width(2)))
+                    .map_err(|e| err(&e))?;
+                if ih == 0 {
+                    s.label(name.clone()).legend(move |(x, y)| {
+                        PathElement::new(vec![(x, y), (x + 18, y)], c.stroke_width(2))
+                    });
+                }
+            }
+            chart
+                .draw_series(DashedLineSeries::new(
+                    [(e0, 1.0), (e1, 1.0)],
+                    6,
+                    4,
+                    DESIGN.stroke_width(2),
+                ))
+                .map_err(|e| err(&e))?;
+            if ih == 0 {
+                chart
+                    .configure_series_labels()
+                    .position(SeriesLabelPosition::LowerRight)
+                    .background_style(WHITE.mix(0.85))
+                    .border_style(BLACK)
+                    .draw()
+                    .map_err(|e| err(&e))?;
+            }
+        }
+        root.present().map_err(|e| err(&e))?;
+    }
+    Ok(svg)
+}
