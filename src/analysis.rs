@@ -75,6 +75,8 @@ pub struct LightenRow {
     pub x_m: f64,
     /// Change of the reaction, N (negative: it falls).
     pub change_n: f64,
+    /// True when the removal floats her (the change is then −R).
+    pub refloats: bool,
 }
 
 /// Statistics of one sea state at one heading.
@@ -334,13 +336,24 @@ pub fn statics(case: &Case) -> Result<Statics, AnalysisError> {
         out.tide.push(row);
     }
     for l in &sv.lighten {
-        let change =
-            lightering_change(&s.hull, &s.loading, &s.env, g, l.mass_kg, l.x_m).at("lightering")?;
+        // Removing more than the reaction floats her: R falls to zero.
+        let (change, refloats) =
+            match lightering_change(&s.hull, &s.loading, &s.env, g, l.mass_kg, l.x_m) {
+                Ok(c) => (c, false),
+                Err(Error::NotAground { .. }) => (-eq.reaction, true),
+                Err(e) => {
+                    return Err(AnalysisError {
+                        stage: "lightering",
+                        error: e,
+                    })
+                }
+            };
         out.lighten.push(LightenRow {
             name: l.name.clone(),
             mass_kg: l.mass_kg,
             x_m: l.x_m,
             change_n: change,
+            refloats,
         });
     }
     Ok(out)

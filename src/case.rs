@@ -517,7 +517,7 @@ impl Ctx<'_> {
 
     /// A core error raised while building from the table at `span`.
     fn core(&self, span: &Range<usize>, field: &str, e: ssmlp_core::Error) -> CaseError {
-        self.err(span, field, describe_core_error(&e))
+        self.err(span, field, describe_in(&e, self.units))
     }
 }
 
@@ -530,6 +530,11 @@ fn quoted(v: &[&str]) -> String {
 
 /// A core error in words (values in SI, as the core holds them).
 pub fn describe_core_error(e: &ssmlp_core::Error) -> String {
+    describe_in(e, UnitSystem::Si)
+}
+
+/// A core error in words, positions and forces in `u`'s units.
+pub fn describe_in(e: &ssmlp_core::Error, u: UnitSystem) -> String {
     use ssmlp_core::Error as E;
     match *e {
         E::Invalid {
@@ -545,11 +550,16 @@ pub fn describe_core_error(e: &ssmlp_core::Error) -> String {
         }
         E::NoConvergence { index } => format!("a solution did not converge (at {index})"),
         E::ReactionOutsideContact { x, start, end } => format!(
-            "the centre of ground reaction falls at x = {x:.3} m, outside the contact {start:.3}…{end:.3} m: the observations do not fit this scenario"
+            "the centre of ground reaction falls at x = {:.3} {l}, outside the contact {:.3}…{:.3} {l}: the observations do not fit this scenario",
+            u.len(x),
+            u.len(start),
+            u.len(end),
+            l = u.length()
         ),
         E::NotAground { reaction } => format!(
-            "not aground: these observations give a ground reaction of {:.1} kN (≤ 0)",
-            reaction / 1e3
+            "not aground: these observations give a ground reaction of {:.2} {} (≤ 0)",
+            u.force_of(reaction),
+            u.force()
         ),
         E::OutOfRange { field, value } => {
             format!("{} = {value} (SI) makes the result overflow", field.name())
@@ -608,7 +618,9 @@ impl Case {
             CaseError {
                 file: file.into(),
                 line,
-                field: "(syntax)".into(),
+                field: e
+                    .span()
+                    .map_or_else(|| "(file)".into(), |s| field_at(src, s.start)),
                 message: e.message().trim().replace('\n', " "),
             }
         })?;
@@ -628,6 +640,35 @@ impl Case {
         })?;
         let cx = Ctx { units, ..probe };
         build(&cx, &raw)
+    }
+}
+
+/// The dotted field at byte `offset` of a TOML text: the table header above it and the key
+/// of its line (for errors the parser reports by position).
+fn field_at(src: &str, offset: usize) -> String {
+    let head = src.get(..offset.min(src.len())).unwrap_or("");
+    let line_start = head.rfind('\n').map_or(0, |i| i + 1);
+    let line = src[line_start..].lines().next().unwrap_or("").trim();
+    if line.starts_with('[') {
+        let name = line.split('#').next().unwrap_or("").trim();
+        return name.trim_matches(|c| c == '[' || c == ']').to_string();
+    }
+    let table = head[..line_start]
+        .lines()
+        .rev()
+        .map(str::trim)
+        .find(|l| l.starts_with('['))
+        .map(|l| l.trim_matches(|c| c == '[' || c == ']').to_string());
+    let key = line
+        .split('=')
+        .next()
+        .map(|k| k.trim().to_string())
+        .filter(|k| !k.is_empty() && !k.starts_with('#'));
+    match (table, key) {
+        (Some(t), Some(k)) => format!("{t}.{k}"),
+        (None, Some(k)) => k,
+        (Some(t), None) => t,
+        (None, None) => line.trim_matches(|c| c == '[' || c == ']').to_string(),
     }
 }
 

@@ -460,12 +460,13 @@ fn write_report(o: &mut String, case: &Case, r: &Results) -> std::fmt::Result {
     for lr in &r.lighten {
         writeln!(
             o,
-            "lighten         \"{}\": {:.2} {m} at x {:.3} {l}: R changes by {:+.2} {f} (to {:.2} {f})",
+            "lighten         \"{}\": {:.2} {m} at x {:.3} {l}: R changes by {:+.2} {f} (to {:.2} {f}){}",
             lr.name,
             u.mass_of(lr.mass_kg),
             u.len(lr.x_m),
             u.force_of(lr.change_n),
-            u.force_of(e.reaction + lr.change_n)
+            u.force_of(e.reaction + lr.change_n),
+            if lr.refloats { ": she floats free" } else { "" }
         )?;
     }
 
@@ -725,12 +726,13 @@ pub fn tide_report(case: &Case, st: &crate::analysis::Statics) -> String {
     for lr in &st.lighten {
         let _ = writeln!(
             o,
-            "lighten \"{}\": {:.2} {m} at x {:.3} {l}: R changes by {:+.2} {f} (to {:.2} {f})",
+            "lighten \"{}\": {:.2} {m} at x {:.3} {l}: R changes by {:+.2} {f} (to {:.2} {f}){}",
             lr.name,
             u.mass_of(lr.mass_kg),
             u.len(lr.x_m),
             u.force_of(lr.change_n),
-            u.force_of(e.reaction + lr.change_n)
+            u.force_of(e.reaction + lr.change_n),
+            if lr.refloats { ": she floats free" } else { "" }
         );
     }
     o

@@ -153,10 +153,10 @@ mod tests {
 
     #[test]
     fn us_units_are_the_paper_units() {
-        // 1 LT = 2240 lb = 1016.047 kg; 1 LT·ft = 9964.02 N × 0.3048 m (exact definitions).
+        // 1 LT = 2240 lb = 1016.047 kg; 1 LT·ft = 9964.016 N × 0.3048 m (exact definitions).
         let us = UnitSystem::Us;
         assert!((us.mass_kg() - 1_016.046_908_8).abs() < 1e-6);
-        assert!((us.moment_nm() - 3_037.032_916).abs() < 1e-5);
+        assert!((us.moment_nm() - 3_037.032_204_262).abs() < 1e-5);
         // Salt water 1025 kg/m³ is the Navy's 35 ft³ per long ton to 0.1 %.
         assert!((1.0 / (1025.0 / us.density_kg_m3()) - 35.0).abs() < 0.05);
         assert_eq!(UnitSystem::Si.moment_of(2.5e6), 2.5);

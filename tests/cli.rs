@@ -1,0 +1,699 @@
+//! The command-line program (issue 6 item 7): exit codes, the error messages of broken cases,
+//! the report's numbers against the library's for the same case (computed here by the
+//! independent `paper` and `pipeline` path, not by the CLI's own analysis), the WAMIT exports
+//! re-read and compared, offsets from CSV and inline against the box, units at the edges, the
+//! sweep and tide commands.
+
+use std::path::{Path, PathBuf};
+use std::process::{Command, Output};
+
+use ssmlp::case::Case;
+use ssmlp::paper;
+use ssmlp::pipeline::{self, Grid};
+use ssmlp::wamit;
+use ssmlp_core::soil::{Soil, SoilKind};
+use ssmlp_core::spectra::{Spectrum, Statistic, THREE_HOURS_S};
+use ssmlp_core::units::{ft_to_m, m_to_ft, n_to_long_tons, FOOT_M, LONG_TON_FORCE_N};
+
+fn root() -> &'static Path {
+    Path::new(env!("CARGO_MANIFEST_DIR"))
+}
+
+fn scratch(name: &str) -> PathBuf {
+    let d = std::env::temp_dir().join(format!("ssmlp-cli-{}-{name}", std::process::id()));
+    let _ = std::fs::remove_dir_all(&d);
+    std::fs::create_dir_all(&d).unwrap();
+    d
+}
+
+fn ssmlp(args: &[&str], cwd: &Path) -> Output {
+    Command::new(env!("CARGO_BIN_EXE_ssmlp"))
+        .args(args)
+        .current_dir(cwd)
+        .output()
+        .unwrap()
+}
+
+fn text(b: &[u8]) -> String {
+    String::from_utf8_lossy(b).into_owned()
+}
+
+fn barge_toml() -> String {
+    std::fs::read_to_string(root().join("cases/barge.toml")).unwrap()
+}
+
+/// The barge case on a coarser grid (0.1–4.0 rad/s in 0.1): what the broken-case and export
+/// tests need, at a fortieth of the work.
+fn coarse_barge() -> String {
+    barge_toml()
+        .replace("omega_step = 0.02", "omega_step = 0.1")
+        .replace("omega_count = 196", "omega_count = 40")
+}
+
+/// A number following `key` in `s`.
+fn number_after(s: &str, key: &str) -> f64 {
+    let i = s
+        .find(key)
+        .unwrap_or_else(|| panic!("\"{key}\" not in:\n{s}"));
+    let rest = &s[i + key.len()..];
+    let t: String = rest
+        .trim_start()
+        .chars()
+        .take_while(|c| c.is_ascii_digit() || matches!(c, '.' | '-' | '+' | 'e'))
+        .collect();
+    t.parse()
+        .unwrap_or_else(|_| panic!("no number after \"{key}\": {rest:.40}"))
+}
+
+#[test]
+fn built_in_run_reports_the_library_values() {
+    // `ssmlp` with no command is the README's main job (`cargo run --release`).
+    let dir = scratch("builtin");
+    let out = ssmlp(&[], &dir);
+    assert!(out.status.success(), "{}", text(&out.stderr));
+    let report = text(&out.stdout);
+    let files = dir.join("ssmlp-out/barge");
+    for f in [
+        "report.txt",
+        "motion_raos.csv",
+        "load_raos.csv",
+        "ground_raos.csv",
+        "still_water.csv",
+        "bm_vs_hs.csv",
+        "r_vs_tide.csv",
+        "raos.svg",
+        "bm_distribution.svg",
+        "bm_vs_hs.svg",
+        "r_vs_tide.svg",
+        "ssmlp.1",
+        "ssmlp.3",
+        "ssmlp.4",
+        "wamit_conventions.txt",
+    ] {
+        assert!(files.join(f).is_file(), "{f} missing");
+    }
+    assert_eq!(
+        std::fs::read_to_string(files.join("report.txt")).unwrap(),
+        report
+    );
+
+    // The library on the same case, by the paper module's own path (Table 2 row 3, clay,
+    // 1 ft, stern seas, one-parameter sea, 3 h most probable maximum).
+    let ship = paper::barge().unwrap();
+    let eq = paper::barge_equilibrium(&ship, 3).unwrap();
+    // Printed to 0.01 LT; the case's water density is given to 7 digits (1e-6 of W ≈ 0.003 LT).
+    let r_lt = number_after(&report, "ground reaction R =");
+    assert!(
+        (r_lt - n_to_long_tons(eq.reaction)).abs() < 0.01,
+        "{r_lt} vs {}",
+        n_to_long_tons(eq.reaction)
+    );
+    let x_r = number_after(&report, "centre x_R =");
+    assert!((x_r - m_to_ft(eq.reaction_x)).abs() < 2e-3);
+
+    let g = ship.grounded(eq, Soil::preset(SoilKind::Clay), ft_to_m(1.0));
+    let cond = ship.condition(&g).unwrap();
+    let grid = Grid::new(0.1, 0.02, 196, &[0.0]);
+    let hydro = pipeline::hydrodynamics(&cond, &grid).unwrap();
+    let resp = pipeline::responses(&cond, &grid, &hydro).unwrap();
+    let loads = pipeline::loads(&cond, &ship.loading, &grid, &hydro, &resp, ft_to_m(8.98)).unwrap();
+    let sw =
+        ssmlp_core::statics::still_water_loads(&ship.hull, &ship.loading, &ship.env, &eq).unwrap();
+    let still = sw.moment[..sw.n].to_vec();
+    let design = ssmlp_core::rules::rule_bending(ft_to_m(177.15), ft_to_m(59.06), 1.0)
+        .unwrap()
+        .wave_sag;
+    let (_, hs) = pipeline::design_crossing(
+        &grid,
+        &loads,
+        0,
+        &still,
+        &Spectrum::OneParameter { hs_m: 1.0 },
+        ship.env.gravity_m_s2,
+        THREE_HOURS_S,
+        Statistic::MostProbableMaximum,
+        design,
+        20.0,
+    )
+    .unwrap()
+    .unwrap();
+    // Printed to 0.001 ft; the bisection stops at 1e-6 relative.
+    let hs_ft = number_after(&report, "design reached at heading 0°: Hs =");
+    assert!(
+        (hs_ft - m_to_ft(hs)).abs() < 2e-3,
+        "{hs_ft} vs {}",
+        m_to_ft(hs)
+    );
+    // The paper: 4–5 ft; the report says where ours is (5.18 ft, see the README).
+    assert!((4.0..6.0).contains(&hs_ft));
+
+    // The 5 ft sea at 0°: the largest total bending moment and its station.
+    let m = pipeline::moment_in_sea(
+        &grid,
+        &loads,
+        0,
+        &still,
+        &Spectrum::OneParameter { hs_m: ft_to_m(5.0) },
+        ship.env.gravity_m_s2,
+        THREE_HOURS_S,
+        Statistic::MostProbableMaximum,
+    )
+    .unwrap();
+    let block = &report[report
+        .find("sea \"one-parameter Hs 5 ft\", heading 0°")
+        .unwrap()..];
+    let total = number_after(block, "largest total");
+    let lt_ft = m.max_total / (LONG_TON_FORCE_N * FOOT_M);
+    assert!((total - lt_ft).abs() < 0.1, "{total} vs {lt_ft}");
+    // The rule value is echoed in LT·ft.
+    assert!(report.contains("sagging     -22270.4 LT·ft"));
+    // Still-water loads close at the bow (an identity, printed).
+    assert!(report.contains("closure at the bow"));
+}
+
+#[test]
+fn broken_cases_name_file_line_and_field_and_write_nothing() {
+    let dir = scratch("broken");
+    let good = coarse_barge();
+    let cases: Vec<(&str, String, &str, usize, &str)> = vec![
+        // (name, text, field, line (0: any), part of the message)
+        (
+            "syntax",
+            good.replace("length = 177.15", "length = 177.15.0"),
+            "hull.length",
+            17,
+            "invalid float",
+        ),
+        (
+            "unknown",
+            good.replace("length = 177.15", "lenght = 177.15"),
+            "hull.lenght",
+            17,
+            "unknown field `lenght`, expected one of `type`, `length`",
+        ),
+        (
+            "missing",
+            good.replace("kg = 6.58 ", "# kg = 6.58 "),
+            "loading",
+            0,
+            "missing field `kg`",
+        ),
+        (
+            "negative",
+            good.replace("length = 177.15", "length = -177.15"),
+            "hull.length",
+            17,
+            "give a number > 0",
+        ),
+        (
+            "units",
+            good.replace("system = \"us\"", "system = \"imperial\""),
+            "units.system",
+            8,
+            "\"us\"",
+        ),
+        (
+            "soil",
+            good.replace("preset = \"clay\"", "preset = \"mud\""),
+            "soil.preset",
+            0,
+            "\"soft-rock\"",
+        ),
+        (
+            "spectrum",
+            good.replace(
+                "spectrum = \"bretschneider\"",
+                "spectrum = \"brettschneider\"",
+            ),
+            "sea[1].spectrum",
+            0,
+            "\"jonswap\"",
+        ),
+        (
+            "missing tp",
+            good.replace("tp = 6.0 ", "# tp = 6.0"),
+            "sea[1].tp",
+            0,
+            "missing",
+        ),
+        (
+            "observed twice",
+            good.replace("draft_fwd = 5.70 ", "draft_fwd = 5.70\nrise = 1.0"),
+            "grounding.observed",
+            0,
+            "exactly one of",
+        ),
+        (
+            "off contact",
+            good.replace("draft_fwd = 5.70", "draft_fwd = 4.00"),
+            "grounding.observed",
+            0,
+            "outside the contact",
+        ),
+        (
+            "not aground",
+            good.replace("draft_aft = 10.60", "draft_aft = 9.50")
+                .replace("draft_fwd = 5.70", "draft_fwd = 9.50"),
+            "grounding.observed",
+            0,
+            "not aground",
+        ),
+        (
+            "one frequency",
+            good.replace("omega_count = 40", "omega_count = 1"),
+            "waves.omega_count",
+            0,
+            "2…2000",
+        ),
+        (
+            "hull type",
+            good.replace("type = \"box\"", "type = \"boat\""),
+            "hull.type",
+            0,
+            "\"ship-form\"",
+        ),
+        (
+            "too many stations",
+            good.replace("stations = 41", "stations = 4100"),
+            "hull.stations",
+            0,
+            "2…",
+        ),
+        (
+            "item outside",
+            good.replace(
+                "# pitch_gyradius",
+                "[[loading.item]]\nmass = 10\nx_start = 80\nx_end = 95\n# pitch",
+            ),
+            "loading.item[0]",
+            0,
+            "within the stations",
+        ),
+        (
+            "finite depth",
+            good.replace("water_depth = 0 ", "water_depth = 30 "),
+            "environment.water_depth",
+            0,
+            "deep water",
+        ),
+        (
+            "sweep soil",
+            good.replace("soils = [\"clay\", \"sand\"", "soils = [\"clay\", \"peat\""),
+            "sweep.soils",
+            0,
+            "\"peat\"",
+        ),
+        (
+            "csv missing",
+            good.replace(
+                "type = \"box\"",
+                "type = \"stations\"\noffsets_csv = \"nowhere.csv\"\nx_ap = -88.575\nx_fp = 88.575",
+            ),
+            "hull.offsets_csv",
+            0,
+            "cannot read",
+        ),
+    ];
+    for (name, toml, field, line, says) in cases {
+        assert_ne!(toml, good, "{name}: the edit did not apply");
+        let p = dir.join("case.toml");
+        std::fs::write(&p, &toml).unwrap();
+        let out = ssmlp(&["check", "case.toml"], &dir);
+        assert_eq!(out.status.code(), Some(1), "{name}: {}", text(&out.stderr));
+        let err = text(&out.stderr);
+        let want = if line > 0 {
+            format!("case.toml:{line}: {field}: ")
+        } else {
+            format!(": {field}: ")
+        };
+        assert!(err.contains(&want), "{name}: \"{want}\" not in: {err}");
+        if line == 0 {
+            assert!(
+                err.starts_with("error: case.toml:"),
+                "{name}: no line: {err}"
+            );
+        }
+        assert!(err.contains(says), "{name}: \"{says}\" not in: {err}");
+        // `run` refuses the same case and writes nothing at all.
+        let out = ssmlp(&["run", "case.toml", "--out", "out"], &dir);
+        assert_eq!(out.status.code(), Some(1), "{name}");
+        assert!(
+            !dir.join("out").exists(),
+            "{name}: a partial report was written"
+        );
+    }
+    // A good case checks, and a missing file is an error naming it.
+    std::fs::write(dir.join("case.toml"), &good).unwrap();
+    let out = ssmlp(&["check", "case.toml"], &dir);
+    assert!(out.status.success(), "{}", text(&out.stderr));
+    assert!(text(&out.stdout).contains("ok"));
+    let out = ssmlp(&["check", "absent.toml"], &dir);
+    assert_eq!(out.status.code(), Some(1));
+    assert!(text(&out.stderr).contains("absent.toml"));
+    // Bad command lines are clap's exit code 2.
+    assert_eq!(ssmlp(&["frobnicate"], &dir).status.code(), Some(2));
+    assert_eq!(ssmlp(&["check"], &dir).status.code(), Some(2));
+}
+
+#[test]
+fn wamit_exports_read_back_to_the_library_values() {
+    let dir = scratch("wamit");
+    // ULEN 10 m so that every power of L in the nondimensionalisation is exercised.
+    let toml = coarse_barge().replace("ulen = 3.28084", &format!("ulen = {}", 10.0 / FOOT_M));
+    std::fs::write(dir.join("case.toml"), &toml).unwrap();
+    let out = ssmlp(&["run", "case.toml", "--out", "out", "-q"], &dir);
+    assert!(out.status.success(), "{}", text(&out.stderr));
+    let case = Case::load(&dir.join("case.toml")).unwrap();
+    let r = ssmlp::analysis::run(&case).unwrap();
+    let (rho, g, l) = (
+        case.ship.env.water_density_kg_m3,
+        case.ship.env.gravity_m_s2,
+        10.0,
+    );
+    assert!((case.ulen_m - l).abs() < 1e-9);
+    let read = |f: &str| std::fs::read_to_string(dir.join("out").join(f)).unwrap();
+    let close = |a: f64, b: f64, scale: f64| (a - b).abs() <= 2e-6 * scale.max(1e-300);
+
+    // .1: Ā = A/(ρ L^k), B̄ = B/(ρ L^k ω), k = 3, 4, 5.
+    let m = wamit::read_added_mass_damping(&read("ssmlp.1")).unwrap();
+    assert!(!m.is_empty());
+    let nh = r.grid.headings.len();
+    for rec in &m {
+        let io = r
+            .grid
+            .omegas
+            .iter()
+            .position(|w| (2.0 * std::f64::consts::PI / w - rec.period).abs() < 1e-5 * rec.period)
+            .unwrap();
+        let w = r.grid.omegas[io];
+        let h = &r.hydro[io * nh];
+        let (i, j) = (rec.i - 1, rec.j - 1);
+        let k = 3 + i32::from(i >= 3) + i32::from(j >= 3);
+        let s = rho * l.powi(k);
+        let amax = (0..6).map(|q| h.added_mass[q][q].abs()).fold(0.0, f64::max) / s;
+        assert!(
+            close(
+                rec.added_mass * s,
+                h.added_mass[i][j],
+                h.added_mass[i][j].abs()
+            ),
+            "{rec:?}"
+        );
+        assert!(
+            close(rec.damping * s * w, h.damping[i][j], h.damping[i][j].abs()),
+            "{rec:?}"
+        );
+        assert!(amax > 0.0);
+    }
+    // Heave added mass of the barge is of the order of its displacement: Ā33 L³ ρ vs ρ∇.
+    // At ω = 1 rad/s (the 2-D heave added mass grows without bound as ω → 0).
+    let two_pi = 2.0 * std::f64::consts::PI;
+    let a33 = m
+        .iter()
+        .find(|q| q.i == 3 && q.j == 3 && (q.period - two_pi).abs() < 1e-4)
+        .unwrap()
+        .added_mass;
+    let vol = r.eq.hydro.volume;
+    assert!(a33 * l.powi(3) > 0.2 * vol && a33 * l.powi(3) < 5.0 * vol);
+
+    // .3 and .4: values, modulus and phase agree with the library and with each other.
+    for (file, is_force) in [("ssmlp.3", true), ("ssmlp.4", false)] {
+        let recs = wamit::read_complex(&read(file)).unwrap();
+        assert_eq!(recs.len(), r.grid.len() * 6, "{file}");
+        for (n, rec) in recs.iter().enumerate() {
+            let (idx, mode) = (n / 6, rec.mode - 1);
+            let (io, ih) = (idx / nh, idx % nh);
+            assert!((rec.beta_deg - r.grid.headings[ih].to_degrees()).abs() < 1e-3);
+            assert!(
+                (rec.period - 2.0 * std::f64::consts::PI / r.grid.omegas[io]).abs()
+                    < 1e-5 * rec.period
+            );
+            let (z, scale) = if is_force {
+                (
+                    r.hydro[idx].exciting[mode],
+                    rho * g * l.powi(if mode < 3 { 2 } else { 3 }),
+                )
+            } else {
+                (
+                    r.resp[idx].motion[mode],
+                    if mode < 3 { 1.0 } else { 1.0 / l },
+                )
+            };
+            let back = rec.value * scale;
+            assert!(
+                (back - z).norm() <= 2e-6 * z.norm().max(1e-300) + 1e-300,
+                "{file} {rec:?} vs {z}"
+            );
+            assert!((rec.modulus - rec.value.norm()).abs() <= 1e-6 * rec.modulus.max(1e-30));
+            if rec.modulus > 1e-8 {
+                let dphi = (rec.phase_deg - rec.value.arg().to_degrees() + 540.0) % 360.0 - 180.0;
+                assert!(dphi.abs() < 1e-3, "{file} {rec:?}");
+            }
+        }
+    }
+    assert!(read("wamit_conventions.txt").contains("ULEN = 10"));
+}
+
+/// The box barge's offsets written out as stations, in a CSV and inline.
+#[test]
+fn offsets_from_csv_and_inline_equal_the_box() {
+    let dir = scratch("offsets");
+    let boxed = Case::from_str(&coarse_barge(), "box.toml", &dir).unwrap();
+    let h = &boxed.ship.hull;
+    let mut csv = String::from("# x ft, z ft, y ft (half-breadth)\nx,z,y\n");
+    let mut inline = String::new();
+    for i in 0..h.n_stations as usize {
+        let np = h.n_points[i] as usize;
+        let ft = |v: f64| format!("{:.17}", v / FOOT_M);
+        inline.push_str(&format!(
+            "[[hull.station]]\nx = {}\nz = [{}]\ny = [{}]\n",
+            ft(h.x[i]),
+            (0..np)
+                .map(|j| ft(h.z[i][j]))
+                .collect::<Vec<_>>()
+                .join(", "),
+            (0..np)
+                .map(|j| ft(h.y[i][j]))
+                .collect::<Vec<_>>()
+                .join(", ")
+        ));
+        for j in 0..np {
+            csv.push_str(&format!(
+                "{},{},{}\n",
+                ft(h.x[i]),
+                ft(h.z[i][j]),
+                ft(h.y[i][j])
+            ));
+        }
+    }
+    std::fs::write(dir.join("offsets.csv"), &csv).unwrap();
+    let base = coarse_barge();
+    let (a, b) = (
+        base.find("[hull]\n").unwrap() + 7,
+        base.find("\n[loading]").unwrap(),
+    );
+    let hull_block = &base[a..b];
+    assert!(hull_block.contains("type = \"box\""));
+    let stations = "type = \"stations\"\nx_ap = -88.575\nx_fp = 88.575\ndepth = 13.153\n";
+    let from_csv = base.replacen(
+        hull_block,
+        &format!("{stations}offsets_csv = \"offsets.csv\"\n"),
+        1,
+    );
+    // Inline stations are tables after [hull]; they go at the end of the [hull] block.
+    let with_inline = base
+        .replacen(hull_block, stations, 1)
+        .replace("\n[loading]", &format!("\n{inline}\n[loading]"));
+    for (name, toml) in [("csv", from_csv), ("inline", with_inline)] {
+        let c = Case::from_str(&toml, name, &dir).unwrap_or_else(|e| panic!("{name}: {e}"));
+        let g = &c.ship.hull;
+        assert_eq!(g.n_stations, h.n_stations, "{name}");
+        for i in 0..h.n_stations as usize {
+            assert!((g.x[i] - h.x[i]).abs() < 1e-12, "{name}");
+            for j in 0..h.n_points[i] as usize {
+                assert!(
+                    (g.z[i][j] - h.z[i][j]).abs() < 1e-12 && (g.y[i][j] - h.y[i][j]).abs() < 1e-12
+                );
+            }
+        }
+        let a = ssmlp::analysis::statics(&boxed).unwrap();
+        let b = ssmlp::analysis::statics(&c).unwrap();
+        assert!(
+            (a.eq.reaction - b.eq.reaction).abs() < 1e-6 * a.eq.reaction,
+            "{name}"
+        );
+    }
+    // A CSV row that is not a number names the CSV file, its line and the column.
+    std::fs::write(
+        dir.join("offsets.csv"),
+        csv.replace(",0.00000000000000000,", ",nought,"),
+    )
+    .unwrap();
+    let toml = base.replacen(
+        hull_block,
+        &format!("{stations}offsets_csv = \"offsets.csv\"\n"),
+        1,
+    );
+    let e = Case::from_str(&toml, "case.toml", &dir).unwrap_err();
+    assert!(
+        e.file.ends_with("offsets.csv") && e.line > 2 && e.field.contains("column z"),
+        "{e}"
+    );
+}
+
+/// The same barge in SI gives the same physics: units are conversions at the edge.
+#[test]
+fn si_units_give_the_us_results() {
+    let us = Case::from_str(&coarse_barge(), "us.toml", root()).unwrap();
+    let f = FOOT_M;
+    let lt = ssmlp_core::units::LONG_TON_MASS_KG / 1000.0;
+    let mut si = coarse_barge().replace("system = \"us\"", "system = \"si\"");
+    for key in [
+        "length",
+        "breadth",
+        "depth",
+        "draft_aft",
+        "draft_fwd",
+        "kg",
+        "roll_gyradius",
+        "x_start",
+        "x_end",
+        "contact_breadth",
+        "embedment",
+        "moment_axis",
+        "hs",
+        "hs_max",
+        "x",
+        "ulen",
+        "tide_from",
+        "tide_to",
+        "tide_step",
+    ] {
+        si = si
+            .lines()
+            .map(|line| {
+                let t = line.trim_start();
+                match t.strip_prefix(&format!("{key} = ")) {
+                    Some(rest) => {
+                        let v: String = rest.chars().take_while(|c| !c.is_whitespace()).collect();
+                        match v.parse::<f64>() {
+                            Ok(n) => line.replacen(&v, &format!("{}", n * f), 1),
+                            Err(_) => line.to_string(),
+                        }
+                    }
+                    None => line.to_string(),
+                }
+            })
+            .collect::<Vec<_>>()
+            .join("\n");
+    }
+    si = si
+        .replace("water_density = 0.02856633", "water_density = 1.025")
+        .replace("gravity = 32.1740486", "gravity = 9.80665")
+        .replace("mass = 50.0 ", &format!("mass = {} ", 50.0 * lt))
+        .replace("mass = 50.0\n", &format!("mass = {}\n", 50.0 * lt))
+        .replace(
+            "hs_table = [1, 2, 3, 4, 5, 6, 7]",
+            &format!(
+                "hs_table = [{}]",
+                (1..=7)
+                    .map(|i| format!("{}", i as f64 * f))
+                    .collect::<Vec<_>>()
+                    .join(", ")
+            ),
+        );
+    let si = Case::from_str(&si, "si.toml", root()).unwrap();
+    let a = ssmlp::analysis::statics(&us).unwrap();
+    let b = ssmlp::analysis::statics(&si).unwrap();
+    // The US density is given to 7 digits: 1e-6 relative of W.
+    let rel = |x: f64, y: f64| (x - y).abs() / y.abs().max(1e-30);
+    assert!(
+        rel(a.eq.reaction, b.eq.reaction) < 2e-5,
+        "{} {}",
+        a.eq.reaction,
+        b.eq.reaction
+    );
+    assert!(rel(a.still.max_moment(), b.still.max_moment()) < 2e-5);
+    assert!(rel(a.lighten[0].change_n, b.lighten[0].change_n) < 2e-5);
+    assert_eq!(us.grid, si.grid);
+    // The report prints the same reaction in each system's unit.
+    let ra = ssmlp::analysis::run(&us).unwrap();
+    let rb = ssmlp::analysis::run(&si).unwrap();
+    let ta = ssmlp::report::report(&us, &ra);
+    let tb = ssmlp::report::report(&si, &rb);
+    let r_lt = number_after(&ta, "ground reaction R =");
+    let r_kn = number_after(&tb, "ground reaction R =");
+    assert!(
+        (r_lt * LONG_TON_FORCE_N / 1e3 - r_kn).abs() < 0.2,
+        "{r_lt} LT vs {r_kn} kN"
+    );
+    assert!(tb.contains("MN·m") && ta.contains("LT·ft"));
+}
+
+#[test]
+fn tanker_sweep_and_tide() {
+    let dir = scratch("tanker");
+    let toml = std::fs::read_to_string(root().join("cases/tanker.toml"))
+        .unwrap()
+        .replace("omega_step = 0.02", "omega_step = 0.1")
+        .replace("omega_count = 146", "omega_count = 30")
+        // 1 m is exactly the refloat rise of this pinnacle: 1.5 m is clearly afloat.
+        .replace("tides = [0, 1.0]", "tides = [0, 1.5]");
+    std::fs::write(dir.join("tanker.toml"), &toml).unwrap();
+    let out = ssmlp(&["sweep", "tanker.toml", "--out", "out"], &dir);
+    assert!(out.status.success(), "{}", text(&out.stderr));
+    let case = Case::load(&dir.join("tanker.toml")).unwrap();
+    let n = ssmlp::sweep::count(&case);
+    assert_eq!(n, 2 * 4 * 2 * 2);
+    let csv = std::fs::read_to_string(dir.join("out/sweep.csv")).unwrap();
+    assert_eq!(csv.lines().count(), n + 1);
+    assert!(dir.join("out/sweep_summary.svg").is_file());
+    // The sweep row of the case's own condition (tide 0, clay, 1 m, 0°) equals `run`'s.
+    let r = ssmlp::analysis::run(&case).unwrap();
+    let run_total = r
+        .seas
+        .iter()
+        .find(|s| s.sea == 0 && s.heading == 0)
+        .unwrap()
+        .moment
+        .max_total
+        / 1e6;
+    let row = csv
+        .lines()
+        .find(|l| l.starts_with("0.0000,clay,1.0000,0.0,"))
+        .unwrap();
+    let cells: Vec<&str> = row.split(',').collect();
+    let sweep_total: f64 = cells[10].parse().unwrap();
+    assert!(
+        (sweep_total - run_total).abs() <= 1e-6 * run_total.abs(),
+        "{sweep_total} vs {run_total}"
+    );
+    // Afloat at +1 m: the rise of 1 m is exactly the refloat level of a pinnacle.
+    assert!(csv
+        .lines()
+        .any(|l| l.starts_with("1.5000,") && l.contains(",afloat,")));
+
+    let out = ssmlp(&["tide", "tanker.toml", "--out", "tide"], &dir);
+    assert!(out.status.success(), "{}", text(&out.stderr));
+    let t = text(&out.stdout);
+    // The paper's tanker: R 11 449 kN at 1 m (ours 11 138 kN, the parametric hull, within 3 %).
+    let r0 = number_after(&t, "observed state: R");
+    assert!((r0 - r.eq.reaction / 1e3).abs() < 0.01);
+    assert!((r0 / 11449.0 - 1.0).abs() < 0.03);
+    assert!((number_after(&t, "the water must rise") - 1.0).abs() < 1e-3);
+    assert!(t.contains("she floats free"));
+    let tcsv = std::fs::read_to_string(dir.join("tide/r_vs_tide.csv")).unwrap();
+    assert_eq!(tcsv.lines().count(), case.salvage.tides_m.len() + 1);
+    // A pinnacle holds the keel there: R falls linearly with the tide, by the same step.
+    let rs: Vec<f64> = tcsv
+        .lines()
+        .skip(1)
+        .filter(|l| l.contains("aground"))
+        .map(|l| l.split(',').nth(1).unwrap().parse().unwrap())
+        .collect();
+    let d: Vec<f64> = rs.windows(2).map(|w| w[0] - w[1]).collect();
+    assert!(
+        d.len() >= 4 && d.iter().all(|x| (x - d[0]).abs() < 0.02),
+        "{d:?}"
+    );
+}

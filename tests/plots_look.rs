@@ -1,0 +1,178 @@
+//! A look at the plots (issue 6 item 7): each SVG of the built-in barge run is rendered to PNG
+//! by `rsvg-convert` (Debian's librsvg2-bin, installed by `.ci/run`) and the pixels are
+//! checked for what the plot should show: the dashed red design line across the chart, every
+//! heading's curve, the curves crossing the design line where the report says the design
+//! value is reached, the heave resonance of beam seas where the RAO table puts it, and the
+//! reaction falling as the tide rises.
+
+use std::path::Path;
+use std::process::Command;
+
+use plotters::style::RGBColor;
+use ssmlp::case::Case;
+use ssmlp::plots::{COLOURS, DESIGN, SIZE};
+
+struct Image {
+    w: usize,
+    h: usize,
+    rgb: Vec<[u8; 3]>,
+}
+
+impl Image {
+    /// Pixels within 40 (sum of channel differences) of `c`: antialiased edges are left out,
+    /// the 2 px core of a line is kept.
+    fn matches(&self, c: RGBColor) -> Vec<(usize, usize)> {
+        let mut v = Vec::new();
+        for y in 0..self.h {
+            for x in 0..self.w {
+                let p = self.rgb[y * self.w + x];
+                let d = (p[0] as i32 - c.0 as i32).abs()
+                    + (p[1] as i32 - c.1 as i32).abs()
+                    + (p[2] as i32 - c.2 as i32).abs();
+                if d < 40 {
+                    v.push((x, y));
+                }
+            }
+        }
+        v
+    }
+
+    /// Rows where more than `fraction` of the width is colour `c`: horizontal lines.
+    fn rows_of(&self, c: RGBColor, fraction: f64) -> Vec<usize> {
+        let m = self.matches(c);
+        let mut count = vec![0usize; self.h];
+        for (_, y) in m {
+            count[y] += 1;
+        }
+        (0..self.h)
+            .filter(|&y| count[y] as f64 > fraction * self.w as f64)
+            .collect()
+    }
+}
+
+fn render(dir: &Path, name: &str, svg: &str) -> Image {
+    let s = dir.join(name);
+    let p = dir.join(name.replace(".svg", ".png"));
+    std::fs::write(&s, svg).unwrap();
+    let out = Command::new("rsvg-convert")
+        .arg("-o")
+        .arg(&p)
+        .arg(&s)
+        .output()
+        .expect("rsvg-convert (Debian package librsvg2-bin) is needed to look at the plots");
+    assert!(
+        out.status.success(),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    let dec = png::Decoder::new(std::io::BufReader::new(std::fs::File::open(&p).unwrap()));
+    let mut reader = dec.read_info().unwrap();
+    let mut buf = vec![0; reader.output_buffer_size().unwrap()];
+    let info = reader.next_frame(&mut buf).unwrap();
+    let ch = match info.color_type {
+        png::ColorType::Rgba => 4,
+        png::ColorType::Rgb => 3,
+        c => panic!("unexpected PNG colour type {c:?}"),
+    };
+    let (w, h) = (info.width as usize, info.height as usize);
+    let rgb = buf[..info.buffer_size()]
+        .chunks(ch)
+        .map(|p| {
+            // Over white where transparent.
+            let a = if ch == 4 { p[3] as u32 } else { 255 };
+            let mix = |v: u8| ((v as u32 * a + 255 * (255 - a)) / 255) as u8;
+            [mix(p[0]), mix(p[1]), mix(p[2])]
+        })
+        .collect();
+    Image { w, h, rgb }
+}
+
+#[test]
+fn the_plots_show_what_they_should() {
+    let dir = std::env::temp_dir().join(format!("ssmlp-look-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    let case = Case::built_in().unwrap();
+    let r = ssmlp::analysis::run(&case).unwrap();
+    let plots = ssmlp::plots::plots(&case, &r).unwrap();
+    let get = |n: &str| &plots.iter().find(|p| p.0 == n).unwrap().1;
+
+    // BM against Hs: one dashed red design line across most of the chart …
+    let img = render(&dir, "bm_vs_hs.svg", get("bm_vs_hs.svg"));
+    assert_eq!((img.w, img.h), (SIZE.0 as usize, SIZE.1 as usize));
+    let rows = img.rows_of(DESIGN, 0.4);
+    assert!(!rows.is_empty(), "no design line");
+    assert!(
+        rows.iter().max().unwrap() - rows.iter().min().unwrap() <= 3,
+        "{rows:?}"
+    );
+    let yd = rows[0];
+    // … and every heading's curve on both sides of it: the design value is reached below
+    // the table's largest Hs at every heading (report section 9).
+    assert!(r
+        .crossing
+        .iter()
+        .all(|c| c.is_some_and(|(_, hs)| hs < ssmlp_core::units::ft_to_m(7.0))));
+    for ih in 0..case.grid.headings.len() {
+        let px = img.matches(COLOURS[ih]);
+        assert!(px.len() > 200, "heading {ih}: curve missing");
+        // Sagging totals grow downwards: small Hs above the line, large Hs below.
+        assert!(
+            px.iter().any(|p| p.1 + 5 < yd),
+            "heading {ih}: nothing above the design line"
+        );
+        assert!(
+            px.iter().any(|p| p.1 > yd + 5),
+            "heading {ih}: nothing below the design line"
+        );
+    }
+
+    // BM distribution of the worst case (90°, 5 ft): two design lines, the maximum curve
+    // (colour 1) beyond both of them, the significant one (colour 0) within them near the ends.
+    let img = render(&dir, "bm_distribution.svg", get("bm_distribution.svg"));
+    let rows = img.rows_of(DESIGN, 0.4);
+    let (top, bottom) = (*rows.iter().min().unwrap(), *rows.iter().max().unwrap());
+    assert!(bottom > top + 100, "two design lines apart: {rows:?}");
+    let max = img.matches(COLOURS[1]);
+    assert!(max.iter().any(|p| p.1 + 5 < top) && max.iter().any(|p| p.1 > bottom + 5));
+    // Both ends of the ship: the moments vanish there, so the curves meet between the lines.
+    let sig = img.matches(COLOURS[0]);
+    assert!(sig.iter().any(|p| p.1 > top && p.1 < bottom));
+
+    // RAOs: all four headings; the beam-seas heave peak where the RAO table puts it.
+    let img = render(&dir, "raos.svg", get("raos.svg"));
+    for ih in 0..case.grid.headings.len() {
+        assert!(img.matches(COLOURS[ih]).len() > 300, "heading {ih} missing");
+    }
+    let beam = img.matches(COLOURS[3]);
+    let heave_panel: Vec<_> = beam.iter().filter(|p| p.1 < img.h / 3).collect();
+    let &&(x_top, _) = heave_panel.iter().min_by_key(|p| p.1).unwrap();
+    let peak = r.peaks[3][2].omega; // 1.64 rad/s in clay
+    let (w0, w1) = (case.grid.omegas[0], *case.grid.omegas.last().unwrap());
+    // The chart spans the plot area from about x = 70 px to the right margin: within 8 %.
+    let frac = x_top as f64 / img.w as f64;
+    let expect = (70.0 + (peak - w0) / (w1 - w0) * (img.w as f64 - 80.0)) / img.w as f64;
+    assert!(
+        (frac - expect).abs() < 0.08,
+        "heave peak drawn at {frac:.3}, expected {expect:.3}"
+    );
+
+    // R against the tide: it falls as the water rises.
+    let img = render(&dir, "r_vs_tide.svg", get("r_vs_tide.svg"));
+    let c = img.matches(COLOURS[0]);
+    let xs: Vec<usize> = c.iter().map(|p| p.0).collect();
+    let (x0, x1) = (*xs.iter().min().unwrap(), *xs.iter().max().unwrap());
+    let mean_y = |lo: usize, hi: usize| {
+        let v: Vec<f64> = c
+            .iter()
+            .filter(|p| p.0 >= lo && p.0 <= hi)
+            .map(|p| p.1 as f64)
+            .collect();
+        v.iter().sum::<f64>() / v.len() as f64
+    };
+    let band = (x1 - x0) / 10;
+    assert!(
+        mean_y(x0, x0 + band) + 50.0 < mean_y(x1 - band, x1),
+        "the reaction does not fall with the tide"
+    );
+    let _ = std::fs::remove_dir_all(&dir);
+}
