@@ -697,3 +697,177 @@ fn tanker_sweep_and_tide() {
         "{d:?}"
     );
 }
+
+/// The physics do not depend on where R is: `reference = "cog"` gives the same motions of G,
+/// the same ground forces and the same sectional loads as the default R above the reaction.
+#[test]
+fn reference_point_does_not_change_the_results() {
+    let a = Case::from_str(&coarse_barge(), "a.toml", root()).unwrap();
+    let b = Case::from_str(
+        &coarse_barge().replace("reference = \"reaction\"", "reference = \"cog\""),
+        "b.toml",
+        root(),
+    )
+    .unwrap();
+    let ra = ssmlp::analysis::run(&a).unwrap();
+    let rb = ssmlp::analysis::run(&b).unwrap();
+    assert!(
+        (ra.reference.0 - rb.reference.0).abs() > 10.0,
+        "R did not move"
+    );
+    // The wave's phase is referred to R: moving R from x_a to x_b multiplies every complex
+    // amplitude by e^{−ik(x_a − x_b)cos μ} and leaves every amplitude as it was.
+    let g = a.ship.env.gravity_m_s2;
+    let shift = |i: usize| {
+        let (io, ih) = (i / a.grid.headings.len(), i % a.grid.headings.len());
+        let k = a.grid.omegas[io].powi(2) / g;
+        num_complex::Complex64::from_polar(
+            1.0,
+            -k * (ra.reference.0 - rb.reference.0) * a.grid.headings[ih].cos(),
+        )
+    };
+    let scale = ra
+        .at_cog
+        .iter()
+        .flat_map(|v| v.iter())
+        .map(|z| z.norm())
+        .fold(0.0, f64::max);
+    for (i, (x, y)) in ra.at_cog.iter().zip(&rb.at_cog).enumerate() {
+        for k in 0..6 {
+            assert!(
+                (x[k] * shift(i) - y[k]).norm() < 1e-7 * scale,
+                "{i} {k}: {} vs {}",
+                x[k],
+                y[k]
+            );
+        }
+    }
+    let fz = |r: &ssmlp::analysis::Results| {
+        r.resp
+            .iter()
+            .map(|q| q.contact_force[0][2])
+            .collect::<Vec<_>>()
+    };
+    let fmax = fz(&ra).iter().map(|z| z.norm()).fold(0.0, f64::max);
+    for (i, (x, y)) in fz(&ra).iter().zip(fz(&rb)).enumerate() {
+        assert!((x * shift(i) - y).norm() < 1e-7 * fmax);
+    }
+    let mmax = ra
+        .loads
+        .iter()
+        .flat_map(|l| l.vertical_moment.iter())
+        .map(|z| z.norm())
+        .fold(0.0, f64::max);
+    for (i, (x, y)) in ra.loads.iter().zip(&rb.loads).enumerate() {
+        for k in 0..x.n as usize {
+            assert!((x.vertical_moment[k] * shift(i) - y.vertical_moment[k]).norm() < 1e-7 * mmax);
+        }
+    }
+    // The design crossing the report prints is the same.
+    assert_eq!(ra.crossing.len(), rb.crossing.len());
+    for (x, y) in ra.crossing.iter().zip(&rb.crossing) {
+        let (x, y) = (x.unwrap(), y.unwrap());
+        assert_eq!(x.0, y.0);
+        assert!((x.1 - y.1).abs() < 1e-5 * x.1);
+    }
+}
+
+/// No `[grounding]`: free floating, same code path; in long beam waves the barge heaves with
+/// the water (heave RAO → 1) and the report says there is no contact.
+#[test]
+fn free_floating_case() {
+    let dir = scratch("floating");
+    let base = coarse_barge();
+    let (a, b) = (
+        base.find("[grounding]").unwrap(),
+        base.find("[soil]").unwrap(),
+    );
+    let toml = format!("{}{}", &base[..a], &base[b..])
+        .replace("omega_from = 0.1 ", "omega_from = 0.05 ")
+        .replace("[salvage]", "[salvage-unused]")
+        .replace("[[salvage.lighten]]", "[[salvage-unused.lighten]]");
+    // Salvage makes no sense afloat: drop the table (kept out by renaming, then removed).
+    let toml = {
+        let i = toml.find("[salvage-unused]").unwrap();
+        let j = toml.find("[sweep]").unwrap();
+        format!("{}{}", &toml[..i], &toml[j..])
+    };
+    std::fs::write(dir.join("free.toml"), &toml).unwrap();
+    let out = ssmlp(&["run", "free.toml", "--out", "out", "-q"], &dir);
+    assert!(out.status.success(), "{}", text(&out.stderr));
+    let report = std::fs::read_to_string(dir.join("out/report.txt")).unwrap();
+    assert!(report.contains("grounding       none: free floating"));
+    assert!(report.contains("none: the ship floats free"));
+    let case = Case::load(&dir.join("free.toml")).unwrap();
+    let r = ssmlp::analysis::run(&case).unwrap();
+    assert!(r.contacts.is_empty() && r.eq.reaction == 0.0);
+    let ih = case
+        .grid
+        .headings
+        .iter()
+        .position(|h| (h.to_degrees() - 90.0).abs() < 1e-9)
+        .unwrap();
+    // At ω = 0.05 rad/s the wave is 25 km long on a 54 m barge: heave RAO 1 within 1 %.
+    let heave = r.at_cog[case.grid.index(0, ih)][2].norm();
+    assert!((heave - 1.0).abs() < 0.01, "{heave}");
+    // A free barge in still water carries its own weight: still-water moment ≈ 0.
+    assert!(r.still.max_moment().abs() < 1e-6 * r.eq.weight * case.ship.hull.lpp());
+    // `tide` needs a grounding: refused with exit code 1.
+    let out = ssmlp(&["tide", "free.toml", "--out", "t"], &dir);
+    assert_eq!(out.status.code(), Some(1));
+    assert!(text(&out.stderr).contains("no [grounding]"));
+}
+
+/// Two pinnacles, loading by items: the lever rule splits R between the two contacts, and
+/// the report gives each contact its share and its own dynamic force.
+#[test]
+fn two_pinnacles_with_items() {
+    let base = coarse_barge();
+    let (a, b) = (
+        base.find("[loading]").unwrap(),
+        base.find("[soil]").unwrap(),
+    );
+    let middle = r#"[loading]
+weight = "items"
+kg = 6.58
+roll_gyradius = 20.671
+[[loading.item]]
+name = "hull and cargo"
+mass = 2686.0
+x_start = -88.575
+x_end = 88.575
+[[loading.item]]
+name = "deck cargo forward"
+mass = 150.0
+x_start = 40.0
+x_end = 80.0
+
+[grounding]
+scenario = "two-pinnacles"
+x1 = -60.0
+x2 = 70.0
+contact_breadth = 20.0
+[grounding.observed]
+depth_first = 9.0
+depth_second = 9.0
+
+"#;
+    let toml = format!("{}{}{}", &base[..a], middle, &base[b..]);
+    let case = Case::from_str(&toml, "two.toml", root()).unwrap_or_else(|e| panic!("{e}"));
+    let r = ssmlp::analysis::run(&case).unwrap();
+    assert_eq!(r.contacts.len(), 2);
+    let shares: f64 = r.contacts.iter().map(|c| c.static_reaction_n).sum();
+    assert!((shares - r.eq.reaction).abs() < 1e-9 * r.eq.reaction);
+    // Lever rule: R1 (x2 − x1) = R (x2 − x_R).
+    let (x1, x2) = (ft_to_m(-60.0), ft_to_m(70.0));
+    let r1 = r.contacts[0].static_reaction_n;
+    assert!(
+        (r1 * (x2 - x1) - r.eq.reaction * (x2 - r.eq.reaction_x)).abs()
+            < 1e-6 * r.eq.reaction * (x2 - x1)
+    );
+    let report = ssmlp::report::report(&case, &r);
+    assert!(report.contains("two pinnacles at x -60.000 and 70.000 ft"));
+    assert!(report.contains("contact 2") && report.contains("ground force, contact 2"));
+    assert!(report.contains("item \"deck cargo forward\": 150.00 LT"));
+    assert!(ssmlp::tables::ground_raos(&case, &r).unwrap().1.len() > 1000);
+}
