@@ -36,7 +36,8 @@ rc=$?
 set -e
 cat target/fw.txt
 [ "$rc" -eq 0 ] || { echo "FAIL: firmware exit code $rc" >&2; exit 1; }
-cargo run --release --locked -q --example fw_workload > target/fw-host.txt
+# The core alone (-p ssmlp-core): no other crate of the workspace in the feature resolution.
+cargo run -p ssmlp-core --release --locked -q --example fw_workload > target/fw-host.txt
 if ! diff <(grep -v '^fw:' target/fw.txt) target/fw-host.txt; then
   echo "FAIL: firmware results differ from x86_64" >&2
   exit 1

@@ -570,6 +570,9 @@ pub fn describe_in(e: &ssmlp_core::Error, u: UnitSystem) -> String {
     }
 }
 
+/// Most conditions a sweep may have.
+pub const MAX_SWEEP: usize = 100_000;
+
 /// The soils a case may name.
 pub const SOIL_NAMES: [&str; 4] = ["clay", "sand", "soft-rock", "hard-rock"];
 
@@ -668,7 +671,7 @@ fn field_at(src: &str, offset: usize) -> String {
         (Some(t), Some(k)) => format!("{t}.{k}"),
         (None, Some(k)) => k,
         (Some(t), None) => t,
-        (None, None) => line.trim_matches(|c| c == '[' || c == ']').to_string(),
+        (None, None) => "(file)".to_string(),
     }
 }
 
@@ -1735,6 +1738,14 @@ fn sweep_axes(
     }
     if a.soils.is_empty() {
         return Err(cx.err(&s.span(), "sweep.soils", "give at least one soil"));
+    }
+    let n = a.soils.len()
+        * a.embedments_m.len()
+        * a.headings_rad.len()
+        * a.seas.len().max(1)
+        * a.tides_m.len();
+    if n > MAX_SWEEP {
+        return Err(cx.err(&s.span(), "sweep", format!("{n} conditions: give at most {MAX_SWEEP} (soils × embedments × headings × seas × tides)")));
     }
     Ok(a)
 }

@@ -598,48 +598,68 @@ fn add_sections(
 ) -> Result<()> {
     let env = &cond.env;
     let nh = headings.len();
-    for i in 0..cond.hull.stations().len() {
-        let (x, zw, cut) = station(cond, i);
-        let w = trapezoid_weight(cond.hull, i);
+    let n = cond.hull.stations().len();
+    let mut i = 0;
+    while i < n {
+        let (_, _, cut) = station(cond, i);
         if cut.area <= 0.0 || cut.beam <= 0.0 {
+            i += 1;
             continue;
+        }
+        // A run of consecutive stations with the same section (a box barge on an even keel,
+        // a parallel midbody): the same inputs give the same 2-D coefficients, potentials and
+        // sectional forces, so they are computed once per run and frequency. Each station
+        // still adds its own strip in station order, so the sums are the ones a station-by-
+        // station loop makes, bit for bit.
+        let mut end = i + 1;
+        while end < n && station(cond, end).2 == cut {
+            end += 1;
         }
         ws.solver
             .prepare_shape(&cut.shape(), cond.multipoles, xi_max)
             .map_err(|e| e.at_index(i))?;
         let nodes = PressureNodes::new(rule, ws.solver.lewis());
-        let z_c = cut.z_centroid - reference_z(cond);
         let n_omegas = omegas.len();
         for (io, (&omega, outs)) in omegas
             .iter()
             .zip(out.chunks_exact_mut(nh.max(1)))
             .enumerate()
         {
-            let c = station_coefficients(ws, env, omega, zw).map_err(|e| e.at_index(i))?;
-            let slot = i * n_omegas + io;
-            if let Some(r) = record.as_deref_mut() {
-                if let Some(st) = r.strips.get_mut(slot) {
-                    *st = StripRecord::from(&c);
-                }
-            }
+            let raw = ws
+                .solver
+                .coefficients(env, omega, Some(&mut ws.potentials))
+                .map_err(|e| e.at_index(i))?;
             let mut cache = ExcitationCache::new(&nodes, env.deep_water_wave_number(omega));
-            for (ih, (&mu, h)) in headings.iter().zip(outs.iter_mut()).enumerate() {
-                add_strip(h, w, x, &c);
-                let s = cache.force(ws, env, &nodes, omega, mu, x, zw);
+            for j in i..end {
+                let (x, zw, cut_j) = station(cond, j);
+                let w = trapezoid_weight(cond.hull, j);
+                let z_c = cut_j.z_centroid - reference_z(cond);
+                let c = transfer_roll(&raw, -zw).map_err(|e| e.at_index(j))?;
+                let slot = j * n_omegas + io;
                 if let Some(r) = record.as_deref_mut() {
-                    if let Some(f) = r.forces.get_mut(slot * nh + ih) {
-                        *f = [s.surge, s.sway, s.heave, s.roll];
+                    if let Some(st) = r.strips.get_mut(slot) {
+                        *st = StripRecord::from(&c);
                     }
                 }
-                let f = &mut h.exciting;
-                f[0] += s.surge * w; // F1^FK = ∫ f1 dx (hydro.md §5.3)
-                f[1] += s.sway * w;
-                f[2] += s.heave * w;
-                f[3] += s.roll * w;
-                f[4] += (s.surge * z_c - s.heave * x) * w; // F5 = ∫ (z_c f1 − x f3) dx
-                f[5] += s.sway * (w * x); // F6 = ∫ x f2 dx
+                for (ih, (&mu, h)) in headings.iter().zip(outs.iter_mut()).enumerate() {
+                    add_strip(h, w, x, &c);
+                    let s = cache.force(ws, env, &nodes, omega, mu, x, zw);
+                    if let Some(r) = record.as_deref_mut() {
+                        if let Some(f) = r.forces.get_mut(slot * nh + ih) {
+                            *f = [s.surge, s.sway, s.heave, s.roll];
+                        }
+                    }
+                    let f = &mut h.exciting;
+                    f[0] += s.surge * w; // F1^FK = ∫ f1 dx (hydro.md §5.3)
+                    f[1] += s.sway * w;
+                    f[2] += s.heave * w;
+                    f[3] += s.roll * w;
+                    f[4] += (s.surge * z_c - s.heave * x) * w; // F5 = ∫ (z_c f1 − x f3) dx
+                    f[5] += s.sway * (w * x); // F6 = ∫ x f2 dx
+                }
             }
         }
+        i = end;
     }
     Ok(())
 }
@@ -801,7 +821,7 @@ impl ExcitationCache {
         let rho_g = env.water_density_kg_m3 * env.gravity_m_s2;
         let k = env.deep_water_wave_number(omega_rad_s);
         let kc = k * libm::cos(mu_rad);
-        let phase = C64::from_polar(1.0, -kc * x);
+        let phase = crate::linalg::cmath::polar(1.0, -kc * x);
         let s = sectional;
         // Sectional surge FK force (hydro.md §5.3), acting at the section's centroid height:
         // its moment z_c f1 completes the pitch moment (without it the ω → 0 pitch RAO is off

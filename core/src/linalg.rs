@@ -9,6 +9,8 @@
 use crate::error::{Error, Field, Result};
 use num_complex::Complex;
 
+pub mod cmath;
+
 /// Complex double, layout-compatible with C99 `double _Complex` (`[f64; 2]`).
 pub type C64 = Complex<f64>;
 /// A complex 6-vector (one entry per DOF).
@@ -76,13 +78,13 @@ pub fn mat6_transpose(a: &Mat6) -> Mat6 {
 pub fn mat6_max_abs(a: &Mat6) -> f64 {
     a.iter()
         .flat_map(|r| r.iter())
-        .fold(0.0, |m, v| f64::max(m, v.norm()))
+        .fold(0.0, |m, v| f64::max(m, cmath::abs(*v)))
 }
 
 /// Induced 1-norm (maximum absolute column sum).
 pub fn mat6_norm1(a: &Mat6) -> f64 {
     (0..6)
-        .map(|j| a.iter().map(|row| row[j].norm()).sum::<f64>())
+        .map(|j| a.iter().map(|row| cmath::abs(row[j])).sum::<f64>())
         .fold(0.0, f64::max)
 }
 
@@ -146,7 +148,7 @@ impl Lu6 {
                 perm.swap(p, k);
             }
             // Robust reciprocal of the pivot (num-complex `finv`, no overflow in |z|²).
-            let inv = lu[k][k].finv();
+            let inv = cmath::inv(lu[k][k]);
             let pivot_row = lu[k];
             for row in lu.iter_mut().skip(k + 1) {
                 let l = row[k] * inv;

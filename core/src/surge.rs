@@ -260,7 +260,10 @@ fn force_over(
     for i in 0..n {
         let (x, lewis) = station(i)?;
         let f = match lewis {
-            Some(l) => C64::from_polar(section_pressure_integral_with(rule, &l, k, ks), -kc * x),
+            Some(l) => crate::linalg::cmath::polar(
+                section_pressure_integral_with(rule, &l, k, ks),
+                -kc * x,
+            ),
             None => C64::new(0.0, 0.0),
         };
         if let Some((x0, f0)) = prev {
@@ -271,7 +274,11 @@ fn force_over(
     let rho_g = env.water_density_kg_m3 * env.gravity_m_s2;
     let f = C64::new(0.0, kc * rho_g) * total;
     // Sections or stations so large that the integral overflows are refused, not passed on.
-    crate::error::all_finite([f.re, f.im], Field::SectionBeam, f.norm())?;
+    crate::error::all_finite(
+        [f.re, f.im],
+        Field::SectionBeam,
+        crate::linalg::cmath::abs(f),
+    )?;
     Ok(f)
 }
 
@@ -366,7 +373,7 @@ impl FittedStations {
                     p[H - 1 - h] = v;
                 }
                 for ((fh, &ph), &c) in f.iter_mut().zip(p.iter()).zip(kc.iter()) {
-                    *fh = C64::from_polar(ph, -c * x);
+                    *fh = crate::linalg::cmath::polar(ph, -c * x);
                 }
             }
             if let Some((x0, f0)) = prev {

@@ -522,7 +522,11 @@ impl<'a> Setup<'a> {
                 (o.torsion[last], moment_scale),
             ];
             for (c, (v, s)) in o.closure.iter_mut().zip(ends) {
-                *c = if s > 0.0 { v.norm() / s } else { v.norm() };
+                *c = if s > 0.0 {
+                    crate::linalg::cmath::abs(v) / s
+                } else {
+                    crate::linalg::cmath::abs(v)
+                };
             }
             all_finite(
                 [

@@ -20,11 +20,21 @@ fuzz_target!(|data: &[u8]| {
     let mut guard = WS.lock().unwrap_or_else(|e| e.into_inner());
     let ws = guard.get_or_insert_with(|| {
         let mut w: Box<SsmlpWaveWorkspace> = Box::new(unsafe { std::mem::zeroed() });
-        let st = unsafe { ssmlp_wave_workspace_init(SSMLP_ABI_VERSION_MAJOR, std::mem::size_of::<SsmlpWaveWorkspace>(), &mut *w) };
+        let st = unsafe {
+            ssmlp_wave_workspace_init(
+                SSMLP_ABI_VERSION_MAJOR,
+                std::mem::size_of::<SsmlpWaveWorkspace>(),
+                &mut *w,
+            )
+        };
         assert_eq!(st, SsmlpStatus::Ok);
         w
     });
-    let mut env = SsmlpEnvironment { water_density_kg_m3: 0.0, gravity_m_s2: 0.0, water_depth_m: 0.0 };
+    let mut env = SsmlpEnvironment {
+        water_density_kg_m3: 0.0,
+        gravity_m_s2: 0.0,
+        water_depth_m: 0.0,
+    };
     unsafe { ssmlp_environment_default(&mut env) };
     let mut hull: Box<SsmlpHull> = Box::new(unsafe { std::mem::zeroed() });
     let (l, b, d) = (i.value(2.0, 200.0), i.value(1.0, 40.0), i.value(1.0, 25.0));
@@ -32,7 +42,19 @@ fuzz_target!(|data: &[u8]| {
     let st = if i.u8() % 2 == 0 {
         unsafe { ssmlp_hull_box(l, b, d, n_st, &mut *hull) }
     } else {
-        unsafe { ssmlp_hull_ship_form(l, b, d, i.value(0.1, 1.0) * d, i.value(0.5, 0.95), i.value(0.6, 0.95), i.value(0.85, 0.999), n_st, &mut *hull) }
+        unsafe {
+            ssmlp_hull_ship_form(
+                l,
+                b,
+                d,
+                i.value(0.1, 1.0) * d,
+                i.value(0.5, 0.95),
+                i.value(0.6, 0.95),
+                i.value(0.85, 0.999),
+                n_st,
+                &mut *hull,
+            )
+        }
     };
     if st != SsmlpStatus::Ok {
         return;
@@ -40,18 +62,37 @@ fuzz_target!(|data: &[u8]| {
     let t = i.value(0.05, 1.0) * d;
     let gyr = [i.value(0.0, b), i.value(0.0, l), i.value(0.0, l)];
     let mut loading: Box<SsmlpLoading> = Box::new(unsafe { std::mem::zeroed() });
-    if unsafe { ssmlp_loading_displacement(&*hull, &env, t, t, 1, i.value(0.0, d), gyr.as_ptr(), &mut *loading) } != SsmlpStatus::Ok {
+    if unsafe {
+        ssmlp_loading_displacement(
+            &*hull,
+            &env,
+            t,
+            t,
+            1,
+            i.value(0.0, d),
+            gyr.as_ptr(),
+            &mut *loading,
+        )
+    } != SsmlpStatus::Ok
+    {
         return;
     }
     let mut cond: SsmlpCondition = unsafe { std::mem::zeroed() };
     let mut diag = SsmlpDiagnostics::default();
-    if unsafe { ssmlp_condition_floating(&*hull, &*loading, &env, t, t, &mut cond, &mut diag) } != SsmlpStatus::Ok {
+    if unsafe { ssmlp_condition_floating(&*hull, &*loading, &env, t, t, &mut cond, &mut diag) }
+        != SsmlpStatus::Ok
+    {
         return;
     }
     cond.n_contacts = i.count(3) as u32;
     for c in cond.contacts.iter_mut() {
         if unsafe { ssmlp_soil_preset(i.code(3), &mut c.soil) } != SsmlpStatus::Ok {
-            c.soil = SsmlpSoil { shear_modulus_pa: i.value(1e4, 1e10), poisson_ratio: i.value(-0.5, 0.49), density_kg_m3: i.value(100.0, 4000.0), hysteretic_damping: i.value(0.0, 0.5) };
+            c.soil = SsmlpSoil {
+                shear_modulus_pa: i.value(1e4, 1e10),
+                poisson_ratio: i.value(-0.5, 0.49),
+                density_kg_m3: i.value(100.0, 4000.0),
+                hysteretic_damping: i.value(0.0, 0.5),
+            };
         }
         c.length_m = i.value(0.0, l);
         c.breadth_m = i.value(0.0, b);
@@ -76,33 +117,118 @@ fuzz_target!(|data: &[u8]| {
     let cap = need - usize::from(i.u8() < 20);
     let mut hydro: Vec<SsmlpHydrodynamics> = vec![unsafe { std::mem::zeroed() }; need];
     let mut len = 0;
-    if unsafe { ssmlp_wave_hydrodynamics(&*hull, &cond, omegas.as_ptr(), nw, heads.as_ptr(), nh, &mut **ws, hydro.as_mut_ptr(), cap, &mut len, &mut diag) } != SsmlpStatus::Ok {
+    if unsafe {
+        ssmlp_wave_hydrodynamics(
+            &*hull,
+            &cond,
+            omegas.as_ptr(),
+            nw,
+            heads.as_ptr(),
+            nh,
+            &mut **ws,
+            hydro.as_mut_ptr(),
+            cap,
+            &mut len,
+            &mut diag,
+        )
+    } != SsmlpStatus::Ok
+    {
         return;
     }
     for h in &hydro {
-        assert!(h.added_mass.iter().chain(h.damping.iter()).flatten().all(|v| v.is_finite()));
+        assert!(h
+            .added_mass
+            .iter()
+            .chain(h.damping.iter())
+            .flatten()
+            .all(|v| v.is_finite()));
         assert!(h.exciting.iter().all(ok));
     }
     let mut resp: Vec<SsmlpResponse> = vec![unsafe { std::mem::zeroed() }; need];
-    if unsafe { ssmlp_wave_responses(&*hull, &cond, omegas.as_ptr(), nw, nh, hydro.as_ptr(), resp.as_mut_ptr(), need, &mut len, &mut diag) } != SsmlpStatus::Ok {
+    if unsafe {
+        ssmlp_wave_responses(
+            &*hull,
+            &cond,
+            omegas.as_ptr(),
+            nw,
+            nh,
+            hydro.as_ptr(),
+            resp.as_mut_ptr(),
+            need,
+            &mut len,
+            &mut diag,
+        )
+    } != SsmlpStatus::Ok
+    {
         return;
     }
     for r in &resp {
-        assert!(r.motion.iter().all(ok) && r.contact_force.iter().flatten().all(ok) && r.rcond.is_finite());
+        assert!(
+            r.motion.iter().all(ok)
+                && r.contact_force.iter().flatten().all(ok)
+                && r.rcond.is_finite()
+        );
     }
     let mut g = [SsmlpComplex::default(); 6];
-    if unsafe { ssmlp_wave_motion_at(&*hull, &cond, &resp[0], i.value(-l, l), i.value(-b, b), i.value(0.0, d), g.as_mut_ptr()) } == SsmlpStatus::Ok {
+    if unsafe {
+        ssmlp_wave_motion_at(
+            &*hull,
+            &cond,
+            &resp[0],
+            i.value(-l, l),
+            i.value(-b, b),
+            i.value(0.0, d),
+            g.as_mut_ptr(),
+        )
+    } == SsmlpStatus::Ok
+    {
         assert!(g.iter().all(ok));
     }
     let mut loads: Vec<SsmlpSectionalLoads> = vec![unsafe { std::mem::zeroed() }; need];
-    if unsafe { ssmlp_wave_loads(&*hull, &*loading, &cond, omegas.as_ptr(), nw, heads.as_ptr(), nh, hydro.as_ptr(), resp.as_ptr(), i.value(-d, 2.0 * d), &mut **ws, loads.as_mut_ptr(), need, &mut len, null_mut()) } == SsmlpStatus::Ok {
+    if unsafe {
+        ssmlp_wave_loads(
+            &*hull,
+            &*loading,
+            &cond,
+            omegas.as_ptr(),
+            nw,
+            heads.as_ptr(),
+            nh,
+            hydro.as_ptr(),
+            resp.as_ptr(),
+            i.value(-d, 2.0 * d),
+            &mut **ws,
+            loads.as_mut_ptr(),
+            need,
+            &mut len,
+            null_mut(),
+        )
+    } == SsmlpStatus::Ok
+    {
         for x in &loads {
-            assert!(x.vertical_shear.iter().chain(x.vertical_moment.iter()).chain(x.horizontal_shear.iter()).chain(x.horizontal_moment.iter()).chain(x.torsion.iter()).all(ok));
+            assert!(x
+                .vertical_shear
+                .iter()
+                .chain(x.vertical_moment.iter())
+                .chain(x.horizontal_shear.iter())
+                .chain(x.horizontal_moment.iter())
+                .chain(x.torsion.iter())
+                .all(ok));
             assert!(x.closure.iter().all(|v| v.is_finite()));
         }
     }
     let mut gc: SsmlpCondition = unsafe { std::mem::zeroed() };
-    let eq = SsmlpEquilibrium { reaction_n: i.value(0.0, 1e7), reaction_x_m: i.value(-l, l), patch_length_m: i.value(0.0, l), patch_breadth_m: i.value(0.0, b), patch_embedment_m: i.value(0.0, 4.0), patch_x_m: i.value(-l, l), ..Default::default() };
+    let eq = SsmlpEquilibrium {
+        reaction_n: i.value(0.0, 1e7),
+        reaction_x_m: i.value(-l, l),
+        patch_length_m: i.value(0.0, l),
+        patch_breadth_m: i.value(0.0, b),
+        patch_embedment_m: i.value(0.0, 4.0),
+        patch_x_m: i.value(-l, l),
+        ..Default::default()
+    };
     let soil = cond.contacts[0].soil;
-    let _ = unsafe { ssmlp_condition_grounded(&*hull, &*loading, &env, &eq, &soil, &mut gc, &mut diag) };
+    let _ = unsafe {
+        ssmlp_condition_grounded(&*hull, &*loading, &env, &eq, &soil, &mut gc, &mut diag)
+    };
 });

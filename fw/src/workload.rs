@@ -11,6 +11,7 @@ use ssmlp_core::dynamics::{hydrodynamics_sweep, solve_with, Condition, Contact, 
 use ssmlp_core::dynamics::{RigidBody, Workspace};
 use ssmlp_core::environment::Environment;
 use ssmlp_core::hull::Hull;
+use ssmlp_core::linalg::cmath::abs;
 use ssmlp_core::loading::Loading;
 use ssmlp_core::section::{section_coefficients, SectionShape};
 use ssmlp_core::soil::{impedance, ContactPatch, Soil, SoilKind};
@@ -106,9 +107,9 @@ pub fn run(out: &mut impl Write, ws: &mut Workspace) -> Result<(), ssmlp_core::E
             headings[i % 2],
             m[2].re,
             m[2].im,
-            m[4].norm(),
-            m[3].norm(),
-            r.contact_force[0][2].norm()
+            abs(m[4]),
+            abs(m[3]),
+            abs(r.contact_force[0][2])
         );
         let l = ssmlp_core::wave_loads::sectional_loads(
             &cond,
@@ -123,7 +124,7 @@ pub fn run(out: &mut impl Write, ws: &mut Workspace) -> Result<(), ssmlp_core::E
         let _ = writeln!(
             out,
             "wave loads {omega:e} midships {:e} closure {:e}",
-            l.vertical_moment[20].norm(),
+            abs(l.vertical_moment[20]),
             l.worst_closure()
         );
     }

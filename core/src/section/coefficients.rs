@@ -146,9 +146,9 @@ fn finish(
         residual_sway: res_s,
         residual_roll: res_r,
         reciprocity_residual: recip,
-        wave_ratio_heave: k * r.c0_heave.norm(),
-        wave_ratio_sway: k * r.c0_sway.norm(),
-        wave_ratio_roll: k * r.c0_roll.norm(),
+        wave_ratio_heave: k * crate::linalg::cmath::abs(r.c0_heave),
+        wave_ratio_sway: k * crate::linalg::cmath::abs(r.c0_sway),
+        wave_ratio_roll: k * crate::linalg::cmath::abs(r.c0_roll),
         xi: omega * omega * lewis.beam / (2.0 * env.gravity_m_s2),
         multipoles: n as u32,
     }

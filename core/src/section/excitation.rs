@@ -68,7 +68,7 @@ pub fn exciting_force(
         let right = if s == 0.0 {
             C64::new(decay, 0.0)
         } else {
-            C64::from_polar(decay, -k * x * s)
+            crate::linalg::cmath::polar(decay, -k * x * s)
         };
         let left = right.conj();
         let n4 = x * dx + y * dy;

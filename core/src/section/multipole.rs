@@ -22,7 +22,7 @@
 
 use super::lewis::LewisForm;
 use crate::error::{Error, Result};
-use crate::linalg::C64;
+use crate::linalg::{cmath, C64};
 use crate::special::{e1::exp_e1_given, gauss};
 use core::f64::consts::{FRAC_PI_2, FRAC_PI_4, PI};
 
@@ -74,7 +74,7 @@ fn node(lewis: &LewisForm, theta: f64, w: f64) -> Node {
         theta,
         zeta_inv: C64::new(libm::cos(alpha), -libm::sin(alpha)),
         z: C64::new(x, y),
-        ln_iz: C64::new(-y, x).ln(),
+        ln_iz: cmath::ln(C64::new(-y, x)),
         n2: -dy,
         n3: dx,
         n4: x * dx + y * dy,
@@ -279,12 +279,12 @@ struct Wave {
 fn wave_terms(k: f64, ln_k: f64, nd: &Node) -> Wave {
     let z = nd.z;
     let u = C64::new(-k * z.im, k * z.re);
-    let eu = u.exp();
+    let eu = cmath::exp(u);
     let ee = exp_e1_given(u, eu, || nd.ln_iz + ln_k);
     // W_s = −Ee − iπ e^u
     let ws = C64::new(-ee.re + PI * eu.im, -ee.im - PI * eu.re);
     // W_d = −iK Ee + 1/z + πK e^u
-    let zi = z.finv();
+    let zi = cmath::inv(z);
     let wd = C64::new(
         k * ee.im + zi.re + PI * k * eu.re,
         -k * ee.re + zi.im + PI * k * eu.im,

@@ -10,7 +10,7 @@
 //!
 //! The solver needs `e^u E1(u)`, which the continued fraction gives without the exponential.
 
-use crate::linalg::C64;
+use crate::linalg::{cmath, C64};
 
 /// Euler–Mascheroni constant γ.
 pub const EULER_GAMMA: f64 = 0.577_215_664_901_532_9;
@@ -47,7 +47,7 @@ pub fn uses_series(u: C64) -> bool {
 /// `t_{n+2} = t_n u²/((n+1)(n+2))`), so that consecutive complex multiplications do not wait
 /// on each other; the sum is `Σ t_n / n`.
 pub fn e1_series(u: C64) -> C64 {
-    e1_series_with_log(u, u.ln())
+    e1_series_with_log(u, cmath::ln(u))
 }
 
 /// [`e1_series`] with `ln u` supplied.
@@ -111,7 +111,7 @@ pub fn exp_e1_continued_fraction(u: C64) -> C64 {
 
 /// `e^u E1(u)`, principal branch; `u ≠ 0`.
 pub fn exp_e1(u: C64) -> C64 {
-    exp_e1_given(u, u.exp(), || u.ln())
+    exp_e1_given(u, cmath::exp(u), || cmath::ln(u))
 }
 
 /// `e^u E1(u)` when the caller already has `eu = e^u` and a cheap way to `ln u` (the
@@ -129,7 +129,7 @@ pub fn e1(u: C64) -> C64 {
     if uses_series(u) {
         e1_series(u)
     } else {
-        exp_e1_continued_fraction(u) * (-u).exp()
+        exp_e1_continued_fraction(u) * cmath::exp(-u)
     }
 }
 

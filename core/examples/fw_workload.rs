@@ -1,7 +1,7 @@
 //! The firmware's workload (`fw/src/workload.rs`) run on the host, for the bit-for-bit
 //! comparison in `.ci/firmware.sh`.
 
-#[path = "../fw/src/workload.rs"]
+#[path = "../../fw/src/workload.rs"]
 mod workload;
 
 struct Stdout;
