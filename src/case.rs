@@ -623,7 +623,9 @@ impl Case {
                 line,
                 field: e
                     .span()
-                    .map_or_else(|| "(file)".into(), |s| field_at(src, s.start)),
+                    .map(|s| field_at(src, s.start))
+                    .filter(|f| !f.is_empty())
+                    .unwrap_or_else(|| "(file)".into()),
                 message: e.message().trim().replace('\n', " "),
             }
         })?;
