@@ -521,6 +521,34 @@ impl Ctx<'_> {
     }
 }
 
+/// Where a field was given, if it was.
+fn at<T>(v: &Option<S<T>>) -> Option<Range<usize>> {
+    v.as_ref().map(|s| s.span())
+}
+
+/// Refuse fields that `kind` does not use (a `tp` on a one-parameter sea would otherwise be
+/// silently ignored): each given field must be in `used`.
+fn reject_unused(
+    cx: &Ctx,
+    table: &str,
+    kind: &str,
+    given: &[(&str, Option<Range<usize>>)],
+    used: &[&str],
+) -> Result<(), CaseError> {
+    for (name, span) in given {
+        if let Some(sp) = span {
+            if !used.contains(name) {
+                return Err(cx.err(
+                    sp,
+                    &format!("{table}.{name}"),
+                    format!("not used by {kind}: remove it (it uses {})", quoted(used)),
+                ));
+            }
+        }
+    }
+    Ok(())
+}
+
 fn quoted(v: &[&str]) -> String {
     v.iter()
         .map(|s| format!("\"{s}\""))
@@ -870,6 +898,38 @@ fn hull(cx: &Ctx, h: &S<RawHull>) -> Result<(Box<Hull>, String), CaseError> {
     let r = h.get_ref();
     let sp = h.span();
     let kind = cx.choice(&r.kind, "hull.type", &HULL_TYPES)?;
+    let given = [
+        ("length", at(&r.length)),
+        ("breadth", at(&r.breadth)),
+        ("depth", at(&r.depth)),
+        ("stations", at(&r.stations)),
+        ("draft", at(&r.draft)),
+        ("block_coefficient", at(&r.block_coefficient)),
+        ("waterplane_coefficient", at(&r.waterplane_coefficient)),
+        ("midship_coefficient", at(&r.midship_coefficient)),
+        ("x_ap", at(&r.x_ap)),
+        ("x_fp", at(&r.x_fp)),
+        ("offsets_csv", at(&r.offsets_csv)),
+        (
+            "station",
+            r.station.as_ref().and_then(|v| v.first()).map(|s| s.span()),
+        ),
+    ];
+    let used: &[&str] = match kind {
+        "box" => &["length", "breadth", "depth", "stations"],
+        "ship-form" => &[
+            "length",
+            "breadth",
+            "depth",
+            "stations",
+            "draft",
+            "block_coefficient",
+            "waterplane_coefficient",
+            "midship_coefficient",
+        ],
+        _ => &["x_ap", "x_fp", "depth", "offsets_csv", "station"],
+    };
+    reject_unused(cx, "hull", &format!("type = \"{kind}\""), &given, used)?;
     let count = |field: &str| -> Result<usize, CaseError> {
         match &r.stations {
             None => Err(cx.err(
@@ -1095,11 +1155,29 @@ fn loading(
         Rule::Positive,
         lm,
     )?;
-    let mut loading = match cx.choice(
+    let weight = cx.choice(
         &r.weight,
         "loading.weight",
         &["displacement", "mass", "items"],
-    )? {
+    )?;
+    let used: &[&str] = match weight {
+        "displacement" => &["distribution", "draft_aft", "draft_fwd"],
+        "mass" => &["mass"],
+        _ => &[],
+    };
+    reject_unused(
+        cx,
+        "loading",
+        &format!("weight = \"{weight}\""),
+        &[
+            ("distribution", at(&r.distribution)),
+            ("draft_aft", at(&r.draft_aft)),
+            ("draft_fwd", at(&r.draft_fwd)),
+            ("mass", at(&r.mass)),
+        ],
+        used,
+    )?;
+    let mut loading = match weight {
         "displacement" => {
             let ta = cx.need(&sp, &r.draft_aft, "loading.draft_aft", Rule::Positive, lm)?;
             let tf = cx.need(&sp, &r.draft_fwd, "loading.draft_fwd", Rule::Positive, lm)?;
@@ -1187,7 +1265,29 @@ fn grounding(cx: &Ctx, g: &S<RawGrounding>, ship: &Ship) -> Result<(Grounding, S
     let lm = cx.units.length_m();
     let r = g.get_ref();
     let sp = g.span();
-    let scenario = match cx.choice(&r.scenario, "grounding.scenario", &SCENARIOS)? {
+    let name = cx.choice(&r.scenario, "grounding.scenario", &SCENARIOS)?;
+    let used: &[&str] = match name {
+        "pinnacle" => &["x", "length"],
+        "two-pinnacles" => &["x1", "x2"],
+        "shelf" => &["x_start", "x_end"],
+        _ => &["x_start", "x_end", "embedment"],
+    };
+    reject_unused(
+        cx,
+        "grounding",
+        &format!("scenario = \"{name}\""),
+        &[
+            ("x", at(&r.x)),
+            ("length", at(&r.length)),
+            ("x1", at(&r.x1)),
+            ("x2", at(&r.x2)),
+            ("x_start", at(&r.x_start)),
+            ("x_end", at(&r.x_end)),
+            ("embedment", at(&r.embedment)),
+        ],
+        used,
+    )?;
+    let scenario = match name {
         "pinnacle" => Scenario::Pinnacle {
             x: cx.need(&sp, &r.x, "grounding.x", Rule::Finite, lm)?,
             length: cx.need(&sp, &r.length, "grounding.length", Rule::Positive, lm)?,
@@ -1516,7 +1616,32 @@ fn seas(cx: &Ctx, seas: &[S<RawSea>], lm: f64) -> Result<Vec<Sea>, CaseError> {
         let f = |name: &str| format!("sea[{i}].{name}");
         let hs = || cx.need(&sp, &r.hs, &f("hs"), Rule::Positive, lm);
         let t = |v: &Num, name: &str| cx.need(&sp, v, &f(name), Rule::Positive, 1.0);
-        let kind = match cx.choice(&r.spectrum, &f("spectrum"), &SPECTRA)? {
+        let family = cx.choice(&r.spectrum, &f("spectrum"), &SPECTRA)?;
+        let used: &[&str] = match family {
+            "one-parameter" => &["hs"],
+            "bretschneider" => &["hs", "tp"],
+            "bretschneider-tz" => &["hs", "tz"],
+            "ittc" => &["hs", "t1"],
+            "pierson-moskowitz" => &["wind_speed"],
+            "jonswap" => &["hs", "tp", "gamma"],
+            _ => &["table"],
+        };
+        reject_unused(
+            cx,
+            &format!("sea[{i}]"),
+            &format!("spectrum = \"{family}\""),
+            &[
+                ("hs", at(&r.hs)),
+                ("tp", at(&r.tp)),
+                ("tz", at(&r.tz)),
+                ("t1", at(&r.t1)),
+                ("gamma", at(&r.gamma)),
+                ("wind_speed", at(&r.wind_speed)),
+                ("table", at(&r.table)),
+            ],
+            used,
+        )?;
+        let kind = match family {
             "one-parameter" => SeaKind::Parametric(Spectrum::OneParameter { hs_m: hs()? }),
             "bretschneider" => SeaKind::Parametric(Spectrum::Bretschneider {
                 hs_m: hs()?,

@@ -308,10 +308,37 @@ fn broken_cases_name_file_line_and_field_and_write_nothing() {
             good.replace(
                 "type = \"box\"",
                 "type = \"stations\"\noffsets_csv = \"nowhere.csv\"\nx_ap = -88.575\nx_fp = 88.575",
-            ),
+            )
+            .replace("length = 177.15", "# length")
+            .replace("breadth = 59.06 ", "# breadth")
+            .replace("stations = 41", "# stations"),
             "hull.offsets_csv",
             0,
             "cannot read",
+        ),
+        (
+            "unused by the hull",
+            good.replace("type = \"box\"", "type = \"box\"\ndraft = 2.0"),
+            "hull.draft",
+            0,
+            "not used by type = \"box\"",
+        ),
+        (
+            "unused by the sea",
+            good.replace(
+                "spectrum = \"one-parameter\"",
+                "spectrum = \"one-parameter\"\ntp = 8.0",
+            ),
+            "sea[0].tp",
+            0,
+            "not used by spectrum = \"one-parameter\"",
+        ),
+        (
+            "unused by the scenario",
+            good.replace("scenario = \"shelf\" ", "scenario = \"shelf\"\nx1 = 3.0 "),
+            "grounding.x1",
+            0,
+            "not used by scenario = \"shelf\"",
         ),
     ];
     for (name, toml, field, line, says) in cases {
