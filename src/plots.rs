@@ -56,7 +56,10 @@ pub fn plots(case: &Case, r: &Results) -> Result<Vec<Plot>, PlotError> {
         v.push(bm_vs_hs(case, r)?);
     }
     if !r.tide.is_empty() {
-        v.push(("r_vs_tide.svg".into(), r_vs_tide(case, &r.tide)?));
+        v.push((
+            "r_vs_tide.svg".into(),
+            r_vs_tide(case, &r.tide, r.refloat_m)?,
+        ));
     }
     Ok(v)
 }
@@ -353,8 +356,13 @@ pub fn bm_vs_hs(case: &Case, r: &Results) -> Result<Plot, PlotError> {
     Ok(("bm_vs_hs.svg".into(), svg))
 }
 
-/// The ground reaction against the tide level (afloat levels at R = 0).
-pub fn r_vs_tide(case: &Case, rows: &[TideRow]) -> Result<String, PlotError> {
+/// The ground reaction against the tide level (afloat levels at R = 0), with the refloat
+/// level as a dashed vertical line where it lies within the table.
+pub fn r_vs_tide(
+    case: &Case,
+    rows: &[TideRow],
+    refloat_m: Option<f64>,
+) -> Result<String, PlotError> {
     let u = case.units;
     let (l, f) = (u.length(), u.force());
     let pts: Vec<(f64, f64)> = rows
@@ -398,6 +406,30 @@ pub fn r_vs_tide(case: &Case, rows: &[TideRow]) -> Result<String, PlotError> {
         chart
             .draw_series(pts.iter().map(|p| Circle::new(*p, 3, COLOURS[0].filled())))
             .map_err(err)?;
+        if let Some(h) = refloat_m
+            .map(|h| u.len(h))
+            .filter(|h| (x0..=x1).contains(h))
+        {
+            chart
+                .draw_series(DashedLineSeries::new(
+                    [(h, 0.0), (h, hi.max(1e-9))],
+                    8,
+                    5,
+                    COLOURS[2].stroke_width(2),
+                ))
+                .map_err(err)?
+                .label(format!("refloat: +{h:.2} {l}"))
+                .legend(|(x, y)| {
+                    PathElement::new(vec![(x, y), (x + 18, y)], COLOURS[2].stroke_width(2))
+                });
+            chart
+                .configure_series_labels()
+                .position(SeriesLabelPosition::UpperRight)
+                .background_style(WHITE.mix(0.85))
+                .border_style(BLACK)
+                .draw()
+                .map_err(err)?;
+        }
         root.present().map_err(err)?;
     }
     Ok(svg)

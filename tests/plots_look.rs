@@ -174,5 +174,12 @@ fn the_plots_show_what_they_should() {
         mean_y(x0, x0 + band) + 50.0 < mean_y(x1 - band, x1),
         "the reaction does not fall with the tide"
     );
+    // The refloat level (+3.28 ft) lies within the −1 … +3.5 ft table: its dashed line is
+    // drawn (and would not be for a level beyond the table).
+    let refloat = r.refloat_m.unwrap();
+    let top = case.salvage.tides_m.last().copied().unwrap();
+    let drawn = img.matches(COLOURS[2]).len() > 100;
+    assert!(refloat <= top, "refloat {refloat} m, table to {top} m");
+    assert!(drawn, "no refloat line");
     let _ = std::fs::remove_dir_all(&dir);
 }
