@@ -21,10 +21,12 @@ pub fn arg(z: C64) -> f64 {
     libm::atan2(z.im, z.re)
 }
 
-/// r e^{iθ}.
+/// r e^{iθ}, with one argument reduction for both sine and cosine (`libm::sincos` uses the
+/// kernels of `sin` and `cos`, so the bits are theirs).
 #[inline]
 pub fn polar(r: f64, theta: f64) -> C64 {
-    C64::new(r * libm::cos(theta), r * libm::sin(theta))
+    let (s, c) = libm::sincos(theta);
+    C64::new(r * c, r * s)
 }
 
 /// e^z (finite z; a non-finite z gives a non-finite result, which the callers refuse).
@@ -60,5 +62,18 @@ mod tests {
         assert!((p / 2.0 - z / abs(z)).norm() < 1e-15);
         // exp(iπ) = −1.
         assert!((exp(C64::new(0.0, core::f64::consts::PI)) + 1.0).norm() < 1e-15);
+        // sincos gives the bits of sin and cos, from tiny angles to large ones.
+        let mut t = 1e-12;
+        while t < 1e6 {
+            for a in [t, -t] {
+                let p = polar(1.0, a);
+                assert_eq!(
+                    (p.re.to_bits(), p.im.to_bits()),
+                    (libm::cos(a).to_bits(), libm::sin(a).to_bits()),
+                    "{a}"
+                );
+            }
+            t *= 1.37;
+        }
     }
 }
