@@ -181,11 +181,18 @@ fn sweep(case_path: Option<PathBuf>, out: Option<PathBuf>) -> Result<(), ExitCod
     );
     if let Some(w) = worst {
         let u = case.units;
+        let at = if w.aground {
+            format!(
+                "{} at embedment {:.2} {}",
+                w.soil,
+                u.len(w.embedment_m),
+                u.length()
+            )
+        } else {
+            "afloat".to_string()
+        };
         println!(
-            "worst: {} at embedment {:.2} {}, heading {:.0}°, tide {:.2} {}: total BM {:.1} {} = {:.0} % of design",
-            w.soil,
-            u.len(w.embedment_m),
-            u.length(),
+            "worst: {at}, heading {:.0}°, tide {:.2} {}: total BM {:.1} {} = {:.0} % of design",
             w.heading_rad.to_degrees(),
             u.len(w.tide_m),
             u.length(),
