@@ -107,28 +107,13 @@ pub struct Peak {
 
 /// Everything one case gives.
 pub struct Results {
-    /// The equilibrium (grounded, or free floating with R = 0).
-    pub eq: Equilibrium,
+    /// The statics: equilibrium (grounded, or free floating with R = 0), still water, rule
+    /// moments, salvage figures.
+    pub statics: Statics,
     /// True when aground.
     pub grounded: bool,
-    /// Still-water shear and moment.
-    pub still: SectionLoads,
-    /// Rule moments.
-    pub rule: RuleBending,
     /// The design values the totals are compared with: sagging (negative), hogging.
     pub design: (f64, f64),
-    /// Paik–Pedersen: stiffness, reaction, largest moment (grounded only).
-    pub paik_pedersen: Option<(f64, f64, f64)>,
-    /// Freeing force (grounded only).
-    pub freeing: Option<FreeingForce>,
-    /// Rise of the water that refloats her, m.
-    pub refloat_m: Option<f64>,
-    /// Neutral loading point (one pinnacle), m.
-    pub neutral_point_m: Option<f64>,
-    /// Tide table.
-    pub tide: Vec<TideRow>,
-    /// Lightering what-ifs.
-    pub lighten: Vec<LightenRow>,
     /// The contacts (soil patches).
     pub contacts: Vec<Contact>,
     /// Soil impedance validity flags per contact (at the highest frequency).
@@ -419,33 +404,27 @@ pub fn run(case: &Case) -> Result<Results, AnalysisError> {
     let still: Vec<f64> = st.still.moment[..n].to_vec();
     let design = design_values(case, &st.rule);
     let gacc = s.env.gravity_m_s2;
+    // The bending moment along the ship in one sea at one heading (hydro.md §9).
+    let in_sea = |ih: usize, spec: &ssmlp_core::spectra::Spectrum, which: Statistic| {
+        pipeline::moment_in_sea(
+            &grid,
+            &loads,
+            ih,
+            &still,
+            spec,
+            gacc,
+            case.duration_s,
+            which,
+        )
+    };
     let mut seas = Vec::new();
     for (is, sea) in case.seas.iter().enumerate() {
         let spec = sea.spectrum();
         for ih in 0..nh {
-            let moment = pipeline::moment_in_sea(
-                &grid,
-                &loads,
-                ih,
-                &still,
-                &spec,
-                gacc,
-                case.duration_s,
-                case.statistic,
-            )
-            .at("statistics")?;
-            let moment_significant = pipeline::moment_in_sea(
-                &grid,
-                &loads,
-                ih,
-                &still,
-                &spec,
-                gacc,
-                case.duration_s,
-                Statistic::Significant,
-            )
-            .at("statistics")?
-            .wave;
+            let moment = in_sea(ih, &spec, case.statistic).at("statistics")?;
+            let moment_significant = in_sea(ih, &spec, Statistic::Significant)
+                .at("statistics")?
+                .wave;
             let stat = |rao: Vec<f64>| {
                 response_statistics(&grid.omegas, &rao, &spec, gacc, case.duration_s)
                     .at("statistics")
@@ -482,17 +461,7 @@ pub fn run(case: &Case) -> Result<Results, AnalysisError> {
             let mut row = Vec::new();
             for &hs in &case.hs_table_m {
                 let spec = base.with_hs(hs).at("BM vs Hs")?;
-                let m = pipeline::moment_in_sea(
-                    &grid,
-                    &loads,
-                    ih,
-                    &still,
-                    &spec,
-                    gacc,
-                    case.duration_s,
-                    case.statistic,
-                )
-                .at("BM vs Hs")?;
+                let m = in_sea(ih, &spec, case.statistic).at("BM vs Hs")?;
                 row.push((m.max_total, m.max_station));
             }
             bm_vs_hs.push(row);
@@ -615,17 +584,8 @@ pub fn run(case: &Case) -> Result<Results, AnalysisError> {
         warnings.push("refloat level: not found".into());
     }
     Ok(Results {
-        eq: st.eq,
         grounded: case.grounding.is_some(),
-        still: st.still,
-        rule: st.rule,
         design,
-        paik_pedersen: st.paik_pedersen,
-        freeing: st.freeing,
-        refloat_m: st.refloat_m,
-        neutral_point_m: st.neutral_point_m,
-        tide: st.tide,
-        lighten: st.lighten,
         contacts,
         soil_flags,
         soil_static,
@@ -643,5 +603,6 @@ pub fn run(case: &Case) -> Result<Results, AnalysisError> {
         worst_closure,
         min_rcond,
         warnings,
+        statics: st,
     })
 }

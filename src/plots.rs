@@ -35,6 +35,29 @@ fn err<E: std::fmt::Debug>(e: E) -> PlotError {
     format!("plot: {e:?}")
 }
 
+/// A legend's sample of a 2 px line in colour `c`.
+pub fn swatch(c: RGBColor) -> impl Fn((i32, i32)) -> PathElement<(i32, i32)> {
+    move |(x, y)| PathElement::new(vec![(x, y), (x + 18, y)], c.stroke_width(2))
+}
+
+/// Draw the legend of `chart` at `pos`, on a pale box.
+pub fn legend<'a, DB, CT>(
+    chart: &mut ChartContext<'a, DB, CT>,
+    pos: SeriesLabelPosition,
+) -> Result<(), PlotError>
+where
+    DB: DrawingBackend + 'a,
+    CT: plotters::coord::CoordTranslate,
+{
+    chart
+        .configure_series_labels()
+        .position(pos)
+        .background_style(WHITE.mix(0.85))
+        .border_style(BLACK)
+        .draw()
+        .map_err(err)
+}
+
 /// A padded range around values.
 pub fn span(values: impl IntoIterator<Item = f64>) -> (f64, f64) {
     let (mut lo, mut hi) = (f64::INFINITY, f64::NEG_INFINITY);
@@ -55,10 +78,10 @@ pub fn plots(case: &Case, r: &Results) -> Result<Vec<Plot>, PlotError> {
     if !r.bm_vs_hs.is_empty() {
         v.push(bm_vs_hs(case, r)?);
     }
-    if !r.tide.is_empty() {
+    if !r.statics.tide.is_empty() {
         v.push((
             "r_vs_tide.svg".into(),
-            r_vs_tide(case, &r.tide, r.refloat_m)?,
+            r_vs_tide(case, &r.statics.tide, r.statics.refloat_m)?,
         ));
     }
     Ok(v)
@@ -122,17 +145,9 @@ pub fn raos(case: &Case, r: &Results) -> Result<Plot, PlotError> {
                     ))
                     .map_err(err)?
                     .label(format!("{:.0}°", r.grid.headings[ih].to_degrees()))
-                    .legend(move |(x, y)| {
-                        PathElement::new(vec![(x, y), (x + 18, y)], c.stroke_width(2))
-                    });
+                    .legend(swatch(c));
             }
-            chart
-                .configure_series_labels()
-                .position(SeriesLabelPosition::UpperRight)
-                .background_style(WHITE.mix(0.85))
-                .border_style(BLACK)
-                .draw()
-                .map_err(err)?;
+            legend(&mut chart, SeriesLabelPosition::UpperRight)?;
         }
         root.present().map_err(err)?;
     }
@@ -154,9 +169,9 @@ pub fn worst_case(r: &Results) -> Option<&crate::analysis::SeaResult> {
 pub fn bm_distribution(case: &Case, r: &Results) -> Result<Plot, PlotError> {
     let u = case.units;
     let (l, mo) = (u.length(), u.moment());
-    let n = r.still.n;
+    let n = r.statics.still.n;
     let x: Vec<f64> = case.ship.hull.x[..n].iter().map(|v| u.len(*v)).collect();
-    let still: Vec<f64> = r.still.moment[..n]
+    let still: Vec<f64> = r.statics.still.moment[..n]
         .iter()
         .map(|v| u.moment_of(*v))
         .collect();
@@ -234,9 +249,7 @@ pub fn bm_distribution(case: &Case, r: &Results) -> Result<Plot, PlotError> {
                 ))
                 .map_err(err)?;
             if !name.is_empty() {
-                s.label(name.clone()).legend(move |(x, y)| {
-                    PathElement::new(vec![(x, y), (x + 18, y)], c.stroke_width(2))
-                });
+                s.label(name.clone()).legend(swatch(c));
             }
         }
         for (d, name) in [(dsag, "design sagging"), (dhog, "design hogging")] {
@@ -249,17 +262,9 @@ pub fn bm_distribution(case: &Case, r: &Results) -> Result<Plot, PlotError> {
                 ))
                 .map_err(err)?
                 .label(format!("{name} {d:.0} {mo}"))
-                .legend(|(x, y)| {
-                    PathElement::new(vec![(x, y), (x + 18, y)], DESIGN.stroke_width(2))
-                });
+                .legend(swatch(DESIGN));
         }
-        chart
-            .configure_series_labels()
-            .position(SeriesLabelPosition::LowerLeft)
-            .background_style(WHITE.mix(0.85))
-            .border_style(BLACK)
-            .draw()
-            .map_err(err)?;
+        legend(&mut chart, SeriesLabelPosition::LowerLeft)?;
         root.present().map_err(err)?;
     }
     Ok(("bm_distribution.svg".into(), svg))
@@ -318,9 +323,7 @@ pub fn bm_vs_hs(case: &Case, r: &Results) -> Result<Plot, PlotError> {
                 ))
                 .map_err(err)?
                 .label(format!("{:.0}°", r.grid.headings[ih].to_degrees()))
-                .legend(move |(x, y)| {
-                    PathElement::new(vec![(x, y), (x + 18, y)], c.stroke_width(2))
-                });
+                .legend(swatch(c));
             chart
                 .draw_series(
                     hs.iter()
@@ -339,18 +342,15 @@ pub fn bm_vs_hs(case: &Case, r: &Results) -> Result<Plot, PlotError> {
             ))
             .map_err(err)?
             .label(format!("design {design:.0} {mo}"))
-            .legend(|(x, y)| PathElement::new(vec![(x, y), (x + 18, y)], DESIGN.stroke_width(2)));
-        chart
-            .configure_series_labels()
-            .position(if sagging {
+            .legend(swatch(DESIGN));
+        legend(
+            &mut chart,
+            if sagging {
                 SeriesLabelPosition::UpperRight
             } else {
                 SeriesLabelPosition::LowerRight
-            })
-            .background_style(WHITE.mix(0.85))
-            .border_style(BLACK)
-            .draw()
-            .map_err(err)?;
+            },
+        )?;
         root.present().map_err(err)?;
     }
     Ok(("bm_vs_hs.svg".into(), svg))
@@ -419,16 +419,8 @@ pub fn r_vs_tide(
                 ))
                 .map_err(err)?
                 .label(format!("refloat: +{h:.2} {l}"))
-                .legend(|(x, y)| {
-                    PathElement::new(vec![(x, y), (x + 18, y)], COLOURS[2].stroke_width(2))
-                });
-            chart
-                .configure_series_labels()
-                .position(SeriesLabelPosition::UpperRight)
-                .background_style(WHITE.mix(0.85))
-                .border_style(BLACK)
-                .draw()
-                .map_err(err)?;
+                .legend(swatch(COLOURS[2]));
+            legend(&mut chart, SeriesLabelPosition::UpperRight)?;
         }
         root.present().map_err(err)?;
     }

@@ -229,7 +229,7 @@ fn write_report(o: &mut String, case: &Case, r: &Results) -> std::fmt::Result {
     }
 
     writeln!(o, "\n2. EQUILIBRIUM\n{rule_line}")?;
-    let e = &r.eq;
+    let e = &r.statics.eq;
     writeln!(
         o,
         "drafts          aft {:.3} {l}, fwd {:.3} {l} (trim {:.3} {l} by the {})",
@@ -338,7 +338,7 @@ fn write_report(o: &mut String, case: &Case, r: &Results) -> std::fmt::Result {
         format!("shear {f}"),
         format!("moment {mo}")
     )?;
-    let sw = &r.still;
+    let sw = &r.statics.still;
     for i in 0..sw.n {
         writeln!(
             o,
@@ -361,7 +361,7 @@ fn write_report(o: &mut String, case: &Case, r: &Results) -> std::fmt::Result {
         o,
         "\n5. RULE VALUES (IACS UR S11 / ABS, amidships)\n{rule_line}"
     )?;
-    let ru = &r.rule;
+    let ru = &r.statics.rule;
     writeln!(o, "C1 {:.3}, Cb {:.3}", ru.c1, ru.cb)?;
     writeln!(
         o,
@@ -386,7 +386,7 @@ fn write_report(o: &mut String, case: &Case, r: &Results) -> std::fmt::Result {
             "wave moment alone"
         }
     )?;
-    if let Some((k, rr, mm)) = r.paik_pedersen {
+    if let Some((k, rr, mm)) = r.statics.paik_pedersen {
         writeln!(
             o,
             "Paik–Pedersen static formula: stiffness {:.4e} {f}/{l}, reaction {:.2} {f}, largest moment {:.1} {mo}",
@@ -397,7 +397,7 @@ fn write_report(o: &mut String, case: &Case, r: &Results) -> std::fmt::Result {
     }
 
     writeln!(o, "\n6. SALVAGE\n{rule_line}")?;
-    if let Some(ff) = &r.freeing {
+    if let Some(ff) = &r.statics.freeing {
         writeln!(
             o,
             "freeing force   {:.2} {f} = {:.1} short tons (μ {:.2} × R {:.2} {f}, slope {:.2} {f}, adhesion {:.2} {f}); μ is a typical value: verify it",
@@ -409,7 +409,7 @@ fn write_report(o: &mut String, case: &Case, r: &Results) -> std::fmt::Result {
             u.force_of(ff.adhesion)
         )?;
     }
-    match r.refloat_m {
+    match r.statics.refloat_m {
         Some(x) => writeln!(
             o,
             "refloat         the water must rise {:.3} {l} from the observed state",
@@ -418,14 +418,14 @@ fn write_report(o: &mut String, case: &Case, r: &Results) -> std::fmt::Result {
         None if r.grounded => writeln!(o, "refloat         not found")?,
         None => writeln!(o, "refloat         afloat")?,
     }
-    if let Some(x) = r.neutral_point_m {
+    if let Some(x) = r.statics.neutral_point_m {
         writeln!(
             o,
             "neutral point   removing weight at x {:.3} {l} leaves R unchanged",
             u.len(x)
         )?;
     }
-    if !r.tide.is_empty() {
+    if !r.statics.tide.is_empty() {
         writeln!(
             o,
             "tide table      {:>10} {:>12} {:>10} {:>14}",
@@ -434,7 +434,7 @@ fn write_report(o: &mut String, case: &Case, r: &Results) -> std::fmt::Result {
             format!("x_R {l}"),
             format!("max BM {mo}")
         )?;
-        for t in &r.tide {
+        for t in &r.statics.tide {
             match &t.eq {
                 Some(q) => writeln!(
                     o,
@@ -457,7 +457,7 @@ fn write_report(o: &mut String, case: &Case, r: &Results) -> std::fmt::Result {
             }
         }
     }
-    for lr in &r.lighten {
+    for lr in &r.statics.lighten {
         writeln!(
             o,
             "lighten         \"{}\": {:.2} {m} at x {:.3} {l}: R changes by {:+.2} {f} (to {:.2} {f}){}",
@@ -646,7 +646,7 @@ fn write_report(o: &mut String, case: &Case, r: &Results) -> std::fmt::Result {
                 .join(", ")
         }
     )?;
-    writeln!(o, "rule flags: {:#04b}", r.rule.flags)?;
+    writeln!(o, "rule flags: {:#04b}", r.statics.rule.flags)?;
     if r.warnings.is_empty() {
         writeln!(o, "warnings: none")?;
     }

@@ -10,7 +10,7 @@ use rayon::prelude::*;
 use crate::analysis::{self, AnalysisError, Stage};
 use crate::case::Case;
 use crate::pipeline::{self, Grid};
-use crate::plots::{span, COLOURS, DESIGN, SIZE};
+use crate::plots::{legend, span, swatch, COLOURS, DESIGN, SIZE};
 use ssmlp_core::rules::rule_bending;
 use ssmlp_core::spectra::response_statistics;
 use ssmlp_core::statics::salvage::tide_equilibrium;
@@ -303,9 +303,7 @@ pub fn summary_plot(case: &Case, rows: &[Row]) -> Result<String, String> {
                     .draw_series(LineSeries::new(pts, c.stroke_width(2)))
                     .map_err(|e| err(&e))?;
                 if ih == 0 {
-                    s.label(name.clone()).legend(move |(x, y)| {
-                        PathElement::new(vec![(x, y), (x + 18, y)], c.stroke_width(2))
-                    });
+                    s.label(name.clone()).legend(swatch(c));
                 }
             }
             chart
@@ -317,13 +315,7 @@ pub fn summary_plot(case: &Case, rows: &[Row]) -> Result<String, String> {
                 ))
                 .map_err(|e| err(&e))?;
             if ih == 0 {
-                chart
-                    .configure_series_labels()
-                    .position(SeriesLabelPosition::LowerRight)
-                    .background_style(WHITE.mix(0.85))
-                    .border_style(BLACK)
-                    .draw()
-                    .map_err(|e| err(&e))?;
+                legend(&mut chart, SeriesLabelPosition::LowerRight)?;
             }
         }
         root.present().map_err(|e| err(&e))?;

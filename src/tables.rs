@@ -193,13 +193,13 @@ pub fn still_water(case: &Case, r: &Results) -> Result<Table, csv::Error> {
         format!("moment {mo}"),
         format!("ground load {fu}/{l}"),
     ])?;
-    for i in 0..r.still.n {
+    for i in 0..r.statics.still.n {
         let x = case.ship.hull.x[i];
         w.write_record([
             format!("{:.4}", u.len(x)),
-            f(u.force_of(r.still.shear[i])),
-            f(u.moment_of(r.still.moment[i])),
-            f(u.force_of(r.eq.distribution.q_at(x) * u.length_m())),
+            f(u.force_of(r.statics.still.shear[i])),
+            f(u.moment_of(r.statics.still.moment[i])),
+            f(u.force_of(r.statics.eq.distribution.q_at(x) * u.length_m())),
         ])?;
     }
     finish("still_water.csv", w)
@@ -235,7 +235,7 @@ pub fn bm_vs_hs(case: &Case, r: &Results) -> Result<Table, csv::Error> {
 
 /// R, its centre and the largest still-water moment over the tide table.
 pub fn tide(case: &Case, r: &Results) -> Result<Table, csv::Error> {
-    tide_table(case, &r.tide)
+    tide_table(case, &r.statics.tide)
 }
 
 /// The tide table as CSV.

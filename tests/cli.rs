@@ -440,7 +440,7 @@ fn wamit_exports_read_back_to_the_library_values() {
         .find(|q| q.i == 3 && q.j == 3 && (q.period - two_pi).abs() < 1e-4)
         .unwrap()
         .added_mass;
-    let vol = r.eq.hydro.volume;
+    let vol = r.statics.eq.hydro.volume;
     assert!(a33 * l.powi(3) > 0.2 * vol && a33 * l.powi(3) < 5.0 * vol);
 
     // .3 and .4: values, modulus and phase agree with the library and with each other.
@@ -705,7 +705,7 @@ fn tanker_sweep_and_tide() {
     let t = text(&out.stdout);
     // The paper's tanker: R 11 449 kN at 1 m (ours 11 138 kN, the parametric hull, within 3 %).
     let r0 = number_after(&t, "observed state: R");
-    assert!((r0 - r.eq.reaction / 1e3).abs() < 0.01);
+    assert!((r0 - r.statics.eq.reaction / 1e3).abs() < 0.01);
     assert!((r0 / 11449.0 - 1.0).abs() < 0.03);
     assert!((number_after(&t, "the water must rise") - 1.0).abs() < 1e-3);
     assert!(t.contains("she floats free"));
@@ -827,7 +827,7 @@ fn free_floating_case() {
     assert!(report.contains("none: the ship floats free"));
     let case = Case::load(&dir.join("free.toml")).unwrap();
     let r = ssmlp::analysis::run(&case).unwrap();
-    assert!(r.contacts.is_empty() && r.eq.reaction == 0.0);
+    assert!(r.contacts.is_empty() && r.statics.eq.reaction == 0.0);
     let ih = case
         .grid
         .headings
@@ -838,7 +838,7 @@ fn free_floating_case() {
     let heave = r.at_cog[case.grid.index(0, ih)][2].norm();
     assert!((heave - 1.0).abs() < 0.01, "{heave}");
     // A free barge in still water carries its own weight: still-water moment ≈ 0.
-    assert!(r.still.max_moment().abs() < 1e-6 * r.eq.weight * case.ship.hull.lpp());
+    assert!(r.statics.still.max_moment().abs() < 1e-6 * r.statics.eq.weight * case.ship.hull.lpp());
     // `tide` needs a grounding: refused with exit code 1.
     let out = ssmlp(&["tide", "free.toml", "--out", "t"], &dir);
     assert_eq!(out.status.code(), Some(1));
@@ -884,13 +884,13 @@ depth_second = 9.0
     let r = ssmlp::analysis::run(&case).unwrap();
     assert_eq!(r.contacts.len(), 2);
     let shares: f64 = r.contacts.iter().map(|c| c.static_reaction_n).sum();
-    assert!((shares - r.eq.reaction).abs() < 1e-9 * r.eq.reaction);
+    assert!((shares - r.statics.eq.reaction).abs() < 1e-9 * r.statics.eq.reaction);
     // Lever rule: R1 (x2 − x1) = R (x2 − x_R).
     let (x1, x2) = (ft_to_m(-60.0), ft_to_m(70.0));
     let r1 = r.contacts[0].static_reaction_n;
     assert!(
-        (r1 * (x2 - x1) - r.eq.reaction * (x2 - r.eq.reaction_x)).abs()
-            < 1e-6 * r.eq.reaction * (x2 - x1)
+        (r1 * (x2 - x1) - r.statics.eq.reaction * (x2 - r.statics.eq.reaction_x)).abs()
+            < 1e-6 * r.statics.eq.reaction * (x2 - x1)
     );
     let report = ssmlp::report::report(&case, &r);
     assert!(report.contains("two pinnacles at x -60.000 and 70.000 ft"));

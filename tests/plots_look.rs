@@ -176,7 +176,7 @@ fn the_plots_show_what_they_should() {
     );
     // The refloat level (+3.28 ft) lies within the −1 … +3.5 ft table: its dashed line is
     // drawn (and would not be for a level beyond the table).
-    let refloat = r.refloat_m.unwrap();
+    let refloat = r.statics.refloat_m.unwrap();
     let top = case.salvage.tides_m.last().copied().unwrap();
     let drawn = img.matches(COLOURS[2]).len() > 100;
     assert!(refloat <= top, "refloat {refloat} m, table to {top} m");
