@@ -7,6 +7,7 @@ use crate::paper::Grounded;
 use crate::pipeline::{self, Grid, Hydro};
 use ssmlp_core::dynamics::{Condition, Contact, Response};
 use ssmlp_core::rules::{paik_pedersen, rule_bending, RuleBending};
+use ssmlp_core::section::{FLAG_ASYMPTOTE, FLAG_POOR_CONVERGENCE};
 use ssmlp_core::soil::{self, foundation};
 use ssmlp_core::spectra::{response_statistics, Statistic, Statistics};
 use ssmlp_core::statics::distribution::Distribution;
@@ -142,6 +143,8 @@ pub struct Results {
     pub bm_vs_hs: Vec<Vec<(f64, usize)>>,
     /// Design crossing per heading: (station, Hs m) or None.
     pub crossing: Vec<Option<(usize, f64)>>,
+    /// The 2-D validity flags of the section hydrodynamics.
+    pub section_flags: pipeline::SectionFlags,
     /// Worst closure residual of the sectional loads.
     pub worst_closure: f64,
     /// Smallest reciprocal condition number of the motion solves.
@@ -149,6 +152,17 @@ pub struct Results {
     /// Warnings in words.
     pub warnings: Vec<String>,
 }
+
+/// What each 2-D section flag (`ssmlp_core::section::FLAG_*`, bit by bit) means for the
+/// results, in the report's words.
+pub const SECTION_FLAG_TEXT: [&str; 6] = [
+    "had σ outside the Lewis range, clipped (the Lewis area differs from the section's)",
+    "have a concave Lewis bottom",
+    "have Lewis tumblehome",
+    "are above the solver's ξ range and use the infinite-frequency limit (no damping)",
+    "have no draft (out of the water)",
+    "converge poorly (energy residual above 1e-3: less accurate 2-D coefficients)",
+];
 
 /// The equilibrium of a free-floating ship in the grounded format (R = 0 at G).
 pub fn floating_equilibrium(case: &Case) -> Result<Equilibrium, AnalysisError> {
@@ -503,7 +517,30 @@ pub fn run(case: &Case) -> Result<Results, AnalysisError> {
         .map(SectionalLoads::worst_closure)
         .fold(0.0, f64::max);
     let min_rcond = resp.iter().map(|r| r.rcond).fold(f64::INFINITY, f64::min);
+    let section_flags = hydro.section_flags(&grid);
     let mut warnings = Vec::new();
+    let n_omegas = grid.omegas.len().max(1);
+    for (b, what) in SECTION_FLAG_TEXT.iter().enumerate() {
+        let n = section_flags.count[b];
+        if n == 0 {
+            continue;
+        }
+        // σ, concavity, tumblehome and draft belong to the shape: count stations; the
+        // asymptote and the convergence depend on the frequency.
+        let by_frequency = (1 << b) & (FLAG_ASYMPTOTE | FLAG_POOR_CONVERGENCE) != 0;
+        warnings.push(if by_frequency {
+            format!(
+                "section hydrodynamics: {n} of {} section-frequencies {what}, from ω = {:.2} rad/s",
+                section_flags.solved, section_flags.from_omega[b]
+            )
+        } else {
+            format!(
+                "section hydrodynamics: {} of {} stations {what}",
+                n.div_ceil(n_omegas),
+                section_flags.solved / n_omegas
+            )
+        });
+    }
     if st.rule.flags & ssmlp_core::rules::FLAG_LENGTH_OUT_OF_RANGE != 0 {
         warnings.push(format!(
             "rule: L = {:.1} m is outside the 90–500 m of the IACS/ABS C1 formula; C1 = {:.3} is extrapolated",
@@ -600,6 +637,7 @@ pub fn run(case: &Case) -> Result<Results, AnalysisError> {
         seas,
         bm_vs_hs,
         crossing,
+        section_flags,
         worst_closure,
         min_rcond,
         warnings,

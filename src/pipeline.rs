@@ -61,6 +61,44 @@ impl core::ops::Deref for Hydro {
     }
 }
 
+/// How many section-frequencies of a sweep carry each 2-D validity flag.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct SectionFlags {
+    /// Section-frequencies solved (wet stations × frequencies).
+    pub solved: usize,
+    /// Per flag bit b (`ssmlp_core::section::FLAG_*` = 1 << b): how many carry it.
+    pub count: [usize; 6],
+    /// Per flag bit: the lowest frequency at which it appears, rad/s (∞: never).
+    pub from_omega: [f64; 6],
+}
+
+impl Hydro {
+    /// The 2-D validity flags the sweep recorded (spec hydro.md §2–3: σ clipped, concave
+    /// bottom, tumblehome, infinite-frequency asymptote, no draft, poor convergence).
+    pub fn section_flags(&self, grid: &Grid) -> SectionFlags {
+        let n_omegas = grid.omegas.len().max(1);
+        let mut f = SectionFlags {
+            solved: 0,
+            count: [0; 6],
+            from_omega: [f64::INFINITY; 6],
+        };
+        for (slot, st) in self.strips.iter().enumerate() {
+            if st.a33 == 0.0 && st.flags == 0 {
+                continue; // a dry station: not solved
+            }
+            f.solved += 1;
+            let omega = grid.omegas.get(slot % n_omegas).copied().unwrap_or(0.0);
+            for b in 0..6 {
+                if st.flags & (1 << b) != 0 {
+                    f.count[b] += 1;
+                    f.from_omega[b] = f.from_omega[b].min(omega);
+                }
+            }
+        }
+        f
+    }
+}
+
 /// Hydrodynamics of a condition on a grid (the expensive part, reused across soils).
 pub fn hydrodynamics(cond: &Condition, grid: &Grid) -> Result<Hydro> {
     let mut ws = Box::new(Workspace::EMPTY);

@@ -647,6 +647,12 @@ fn write_report(o: &mut String, case: &Case, r: &Results) -> std::fmt::Result {
         }
     )?;
     writeln!(o, "rule flags: {:#04b}", r.statics.rule.flags)?;
+    let sf = &r.section_flags;
+    writeln!(
+        o,
+        "section flags ({} section-frequencies solved): σ clipped {}, concave bottom {}, tumblehome {}, asymptote {}, no draft {}, poor convergence {}",
+        sf.solved, sf.count[0], sf.count[1], sf.count[2], sf.count[3], sf.count[4], sf.count[5]
+    )?;
     if r.warnings.is_empty() {
         writeln!(o, "warnings: none")?;
     }

@@ -169,6 +169,35 @@ fn built_in_run_reports_the_library_values() {
     assert!(report.contains("sagging     -22270.4 LT·ft"));
     // Still-water loads close at the bow (an identity, printed).
     assert!(report.contains("closure at the bow"));
+
+    // Every 2-D validity flag is counted: the sweep's poor-convergence count equals the one
+    // of one-shot section solves of every station at every frequency (no reuse at all).
+    let (mut poor, mut solved) = (0, 0);
+    let h = &ship.hull;
+    for i in 0..h.stations().len() {
+        let zw = h.waterline_at(h.x[i], eq.hydro.draft_aft, eq.hydro.draft_fwd);
+        let shape = h.section(i, zw).shape();
+        for &w in &grid.omegas {
+            let c = ssmlp_core::section::section_coefficients(&ship.env, &shape, w, 0).unwrap();
+            solved += 1;
+            poor += usize::from(c.flags & ssmlp_core::section::FLAG_POOR_CONVERGENCE != 0);
+        }
+    }
+    let line = report
+        .lines()
+        .find(|l| l.starts_with("section flags"))
+        .unwrap();
+    assert_eq!(
+        number_after(line, "section flags (") as usize,
+        solved,
+        "{line}"
+    );
+    assert_eq!(
+        number_after(line, "poor convergence") as usize,
+        poor,
+        "{line}"
+    );
+    assert!(poor > 0 && report.contains("converge poorly"));
 }
 
 #[test]

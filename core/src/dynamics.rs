@@ -464,6 +464,9 @@ pub struct StripRecord {
     pub a33: f64,
     /// b33.
     pub b33: f64,
+    /// The section's validity flags at this frequency (`section::FLAG_*`: σ clipped,
+    /// concave bottom, tumblehome, asymptote, no draft, poor convergence).
+    pub flags: u32,
 }
 
 impl From<&crate::section::SectionCoefficients> for StripRecord {
@@ -477,6 +480,7 @@ impl From<&crate::section::SectionCoefficients> for StripRecord {
             b44: c.b44,
             a33: c.a33,
             b33: c.b33,
+            flags: c.flags,
         }
     }
 }
@@ -493,6 +497,7 @@ impl StripRecord {
             b44: self.b44,
             a33: self.a33,
             b33: self.b33,
+            flags: self.flags,
             ..Default::default()
         }
     }
