@@ -69,6 +69,7 @@ fn main() {
     sections();
     motions();
     pipeline_stages();
+    command_line();
 }
 
 /// The whole wave stage of one grounded condition, per stage: the paper's barge (Table 2 row
@@ -298,4 +299,31 @@ fn sections() {
     let total = t0.elapsed().as_secs_f64();
     println!("barge set 40 stations x 196 frequencies, default N = {}: {:.3} s ({:.1} us per section-frequency; {} flagged; checksum {:.3e})",
         solver.multipoles(), total, total / 7840.0 * 1e6, poor, checksum);
+}
+
+/// The command-line program's work on the built-in case (`ssmlp run` without the file
+/// writes): read and check the case, run it from statics to statistics, render the report,
+/// the CSV tables, the SVG plots and the WAMIT files in memory.
+fn command_line() {
+    use ssmlp::{analysis, case::Case, output};
+    use std::time::Instant;
+    let t0 = Instant::now();
+    let case = Case::built_in().unwrap();
+    let t_case = t0.elapsed().as_secs_f64();
+    let t1 = Instant::now();
+    let r = analysis::run(&case).unwrap();
+    let t_run = t1.elapsed().as_secs_f64();
+    let t2 = Instant::now();
+    let files = output::run_files(&case, &r).unwrap();
+    let t_files = t2.elapsed().as_secs_f64();
+    let bytes: usize = files.iter().map(|f| f.1.len()).sum();
+    println!();
+    println!("ssmlp run, built-in barge (196 frequencies x 4 headings, 2 seas), single thread:");
+    println!("  read and check the case          {t_case:.4} s");
+    println!("  analysis, statics to statistics  {t_run:.3} s");
+    println!(
+        "  report, tables, plots, WAMIT     {t_files:.3} s ({} files, {:.1} MB)",
+        files.len(),
+        bytes as f64 / 1e6
+    );
 }
