@@ -27,6 +27,13 @@ static SsmlpWaveWorkspace ws; /* about 400 kB, initialised once */
 static SsmlpHydrodynamics hydro[N_OMEGA];
 static SsmlpResponse resp[N_OMEGA];
 static SsmlpSectionalLoads loads[N_OMEGA];
+/* The record of a recorded sweep (41 stations x 79 frequencies x 1 heading): the loads then
+   need no second solve of every section. */
+#define N_RECORD (41 * N_OMEGA)
+static SsmlpStripRecord strips[N_RECORD];
+static SsmlpStationForce forces[N_RECORD];
+static SsmlpHydrodynamics hydro_rec[N_OMEGA];
+static SsmlpSectionalLoads loads_rec[N_OMEGA];
 
 /* The barge in waves; returns 0 on success. */
 static int waves(const SsmlpEnvironment *env, SsmlpGrounding g) {
@@ -70,6 +77,29 @@ static int waves(const SsmlpEnvironment *env, SsmlpGrounding g) {
     st = ssmlp_wave_loads(&hull, &loading, &cond, omegas, N_OMEGA, &heading, 1, hydro, resp, 8.98 * FT,
                           &ws, loads, N_OMEGA, &n, &diag);
     if (st != SSMLP_STATUS_OK) { fprintf(stderr, "wave loads: %s\n", ssmlp_status_str(st)); return 1; }
+    {
+        /* The same loads from a recorded sweep: equal to the re-solving path's (same arithmetic). */
+        size_t ls = 0, lf = 0;
+        double worst = 0.0, peak = 0.0;
+        st = ssmlp_wave_record_lengths(hull.n_stations, N_OMEGA, 1, &ls, &lf);
+        if (st != SSMLP_STATUS_OK || ls > N_RECORD || lf > N_RECORD) { fprintf(stderr, "record lengths\n"); return 1; }
+        st = ssmlp_wave_hydro_recorded(&hull, &cond, omegas, N_OMEGA, &heading, 1, &ws, hydro_rec, N_OMEGA, &n,
+                                       strips, N_RECORD, forces, N_RECORD, &diag);
+        if (st != SSMLP_STATUS_OK) { fprintf(stderr, "recorded hydrodynamics: %s\n", ssmlp_status_str(st)); return 1; }
+        st = ssmlp_wave_loads_recorded(&hull, &loading, &cond, omegas, N_OMEGA, &heading, 1, hydro_rec, resp, strips,
+                                       ls, forces, lf, 8.98 * FT, loads_rec, N_OMEGA, &n, &diag);
+        if (st != SSMLP_STATUS_OK) { fprintf(stderr, "recorded loads: %s\n", ssmlp_status_str(st)); return 1; }
+        for (i = 0; i < N_OMEGA; i++)
+            for (k = 0; k < loads[i].n_stations; k++) {
+                double a = hypot(loads[i].vertical_moment[k].re, loads[i].vertical_moment[k].im);
+                double d = hypot(loads[i].vertical_moment[k].re - loads_rec[i].vertical_moment[k].re,
+                                 loads[i].vertical_moment[k].im - loads_rec[i].vertical_moment[k].im);
+                if (a > peak) peak = a;
+                if (d > worst) worst = d;
+            }
+        printf("loads recorded strips=%zu forces=%zu max_moment_difference_relative=%.1e\n", ls, lf,
+               peak > 0.0 ? worst / peak : worst);
+    }
     st = ssmlp_still_water_loads(&hull, &loading, env, &eq, shear, still, SSMLP_MAX_STATIONS, &ns, NULL);
     if (st != SSMLP_STATUS_OK) { fprintf(stderr, "still water: %s\n", ssmlp_status_str(st)); return 1; }
     {

@@ -155,6 +155,22 @@ static void *wave_loads(void *arg) {
     return NULL;
 }
 
+/* The recorded path: the sweep with its record (up to 64 stations x 2 x 2), then the loads. */
+static SsmlpStripRecord strips[256];
+static SsmlpStationForce forces[256];
+
+static void *wave_recorded(void *arg) {
+    size_t n, ls = 0, lf = 0;
+    (void)arg;
+    ssmlp_wave_record_lengths(hull.n_stations, 2, 2, &ls, &lf);
+    ssmlp_wave_hydro_recorded(&hull, &cond, omegas, 2, headings, 2, &ws, hydro, 4, &n, strips, 256, forces,
+                              256, NULL);
+    ssmlp_wave_loads_recorded(&hull, &loading, &cond, omegas, 2, headings, 2, hydro, resp, strips, ls,
+                              forces, lf, 2.7, wl, 4, &n, NULL);
+    sink = wl[0].vertical_moment[20].re;
+    return NULL;
+}
+
 static void *statistics(void *arg) {
     double om[40], rao[40], hs = 0.0;
     uint32_t found = 0;
@@ -174,7 +190,8 @@ static void *nothing(void *arg) { return arg; }
 
 static void *everything(void *arg) {
     setup(arg); soil(arg); lu(arg); section(arg); statics(arg); tide(arg); surge(arg);
-    wave_setup(arg); wave_hydrodynamics(arg); wave_responses(arg); wave_loads(arg); statistics(arg);
+    wave_setup(arg); wave_hydrodynamics(arg); wave_responses(arg); wave_loads(arg); wave_recorded(arg);
+    statistics(arg);
     return NULL;
 }
 
@@ -203,7 +220,8 @@ int main(void) {
         {"equilibrium_and_still_water_loads", statics}, {"tide_reaction", tide},
         {"surge_damping", surge}, {"wave_condition_and_workspace", wave_setup},
         {"wave_hydrodynamics", wave_hydrodynamics}, {"wave_responses_and_motion_at", wave_responses},
-        {"wave_loads", wave_loads}, {"spectra_statistics_and_design_hs", statistics},
+        {"wave_loads", wave_loads}, {"wave_recorded_sweep_and_loads", wave_recorded},
+        {"spectra_statistics_and_design_hs", statistics},
         {"everything", everything}};
     size_t i;
     ssmlp_environment_default(&env);

@@ -1269,6 +1269,73 @@ typedef struct {
 } SsmlpHydrodynamics;
 
 /*
+ One station's strip coefficients at one frequency (roll about the level of R), as a
+ recorded sweep keeps them for the sectional loads ([`ssmlp_wave_hydro_recorded`]).
+ Layout of the core's `StripRecord`.
+ */
+typedef struct {
+    /*
+     Sway added mass a22, kg/m.
+     */
+    double a22;
+    /*
+     Sway damping b22, kg/(m·s).
+     */
+    double b22;
+    /*
+     Sway–roll added mass a24, kg.
+     */
+    double a24;
+    /*
+     Sway–roll damping b24, kg/s.
+     */
+    double b24;
+    /*
+     Roll added inertia a44, kg·m.
+     */
+    double a44;
+    /*
+     Roll damping b44, kg·m/s.
+     */
+    double b44;
+    /*
+     Heave added mass a33, kg/m.
+     */
+    double a33;
+    /*
+     Heave damping b33, kg/(m·s).
+     */
+    double b33;
+    /*
+     The section's validity flags at this frequency (`SSMLP_SECTION_FLAG_*`).
+     */
+    uint32_t flags;
+} SsmlpStripRecord;
+
+/*
+ One station's wave force per unit length and unit wave amplitude at one frequency and
+ heading, phased to R: surge, sway, heave (N/m/m) and roll about the level of R (N·m/m/m).
+ */
+typedef struct {
+    /*
+     Surge.
+     */
+    SsmlpComplex surge;
+    /*
+     Sway.
+     */
+    SsmlpComplex sway;
+    /*
+     Heave.
+     */
+    SsmlpComplex heave;
+    /*
+     Roll.
+     */
+    SsmlpComplex roll;
+} SsmlpStationForce;
+
+/*
  Motions at R and contact forces at one frequency and heading, per unit wave amplitude.
  */
 typedef struct {
@@ -1750,6 +1817,16 @@ SsmlpStatus ssmlp_condition_floating(const SsmlpHull *hull, const SsmlpLoading *
 SsmlpStatus ssmlp_condition_grounded(const SsmlpHull *hull, const SsmlpLoading *loading, const SsmlpEnvironment *env, const SsmlpEquilibrium *equilibrium, const SsmlpSoil *soil, SsmlpCondition *out, SsmlpDiagnostics *diag);
 
 /*
+ The lengths of the record buffers of [`ssmlp_wave_hydro_recorded`] for a hull of
+ `n_stations` stations on a grid of `n_omegas` × `n_headings`: `*strips_len` strip
+ records (`n_stations · n_omegas`) and `*forces_len` station forces (`· n_headings`).
+
+ # Safety
+ `strips_len`, `forces_len` NULL or writable.
+ */
+SsmlpStatus ssmlp_wave_record_lengths(size_t n_stations, size_t n_omegas, size_t n_headings, size_t *strips_len, size_t *forces_len);
+
+/*
  Hydrodynamics of the condition for every frequency and heading:
  `out[i_omega * n_headings + i_heading]`, `capacity` entries; `*out_len` = the number
  needed (also on `SSMLP_STATUS_BUFFER_TOO_SMALL`). Headings in radians (180° head seas).
@@ -1762,6 +1839,19 @@ SsmlpStatus ssmlp_condition_grounded(const SsmlpHull *hull, const SsmlpLoading *
  for `capacity` writes and overlapping no input; `out_len`, `diag` NULL or writable.
  */
 SsmlpStatus ssmlp_wave_hydrodynamics(const SsmlpHull *hull, const SsmlpCondition *cond, const double *omegas_rad_s, size_t n_omegas, const double *headings_rad, size_t n_headings, SsmlpWaveWorkspace *ws, SsmlpHydrodynamics *out, size_t capacity, size_t *out_len, SsmlpDiagnostics *diag);
+
+/*
+ [`ssmlp_wave_hydrodynamics`] that also keeps, per station, what the sectional loads need
+ (`strips`, `forces`, lengths from [`ssmlp_wave_record_lengths`]), so that
+ [`ssmlp_wave_loads_recorded`] computes the loads without solving any section again (the
+ loads then cost about 2 % of the sweep instead of a second sweep). Filled in place; on
+ failure every output holds zeros.
+
+ # Safety
+ As [`ssmlp_wave_hydrodynamics`]; `strips`, `forces` NULL or valid for their capacities of
+ writes and overlapping no input or output.
+ */
+SsmlpStatus ssmlp_wave_hydro_recorded(const SsmlpHull *hull, const SsmlpCondition *cond, const double *omegas_rad_s, size_t n_omegas, const double *headings_rad, size_t n_headings, SsmlpWaveWorkspace *ws, SsmlpHydrodynamics *out, size_t capacity, size_t *out_len, SsmlpStripRecord *strips, size_t strips_capacity, SsmlpStationForce *forces, size_t forces_capacity, SsmlpDiagnostics *diag);
 
 /*
  Responses (motions at R, contact forces) for every entry of `hydro` (from
@@ -1799,6 +1889,20 @@ SsmlpStatus ssmlp_wave_motion_at(const SsmlpHull *hull, const SsmlpCondition *co
  `out_len`, `diag` NULL or writable.
  */
 SsmlpStatus ssmlp_wave_loads(const SsmlpHull *hull, const SsmlpLoading *loading, const SsmlpCondition *cond, const double *omegas_rad_s, size_t n_omegas, const double *headings_rad, size_t n_headings, const SsmlpHydrodynamics *hydro, const SsmlpResponse *responses, double axis_z_m, SsmlpWaveWorkspace *ws, SsmlpSectionalLoads *out, size_t capacity, size_t *out_len, SsmlpDiagnostics *diag);
+
+/*
+ [`ssmlp_wave_loads`] from the record of [`ssmlp_wave_hydro_recorded`] on the same
+ hull, drafts, R and grid: no section is prepared or solved (no workspace needed).
+ `strips` and `forces` hold exactly the lengths of [`ssmlp_wave_record_lengths`]. Filled in
+ place; on failure the output holds zeros.
+
+ # Safety
+ `hull`, `loading`, `cond` NULL or readable; arrays NULL or valid for their counts
+ (`hydro`, `responses`: `n_omegas·n_headings`; `strips`: `n_strips`; `forces`:
+ `n_forces`); `out` NULL or valid for `capacity` writes and overlapping no input;
+ `out_len`, `diag` NULL or writable.
+ */
+SsmlpStatus ssmlp_wave_loads_recorded(const SsmlpHull *hull, const SsmlpLoading *loading, const SsmlpCondition *cond, const double *omegas_rad_s, size_t n_omegas, const double *headings_rad, size_t n_headings, const SsmlpHydrodynamics *hydro, const SsmlpResponse *responses, const SsmlpStripRecord *strips, size_t n_strips, const SsmlpStationForce *forces, size_t n_forces, double axis_z_m, SsmlpSectionalLoads *out, size_t capacity, size_t *out_len, SsmlpDiagnostics *diag);
 
 /*
  Spectral density of `spectrum` at `omega_rad_s` (m²·s/rad). `table_omega`,

@@ -312,9 +312,164 @@ fn wave_stage_survives_adversarial_input() {
         } else {
             assert!(loads.iter().all(|x| x.n_stations == 0), "{st:?}");
         }
+        // The recorded path on the same inputs, with record buffers sometimes too short:
+        // either refused with zeroed outputs, or the same loads as the re-solving path.
+        let (mut ls, mut lf) = (0, 0);
+        let n_st = hull.n_stations as usize;
+        assert_eq!(
+            unsafe { ssmlp_wave_record_lengths(n_st, nw, nh, &mut ls, &mut lf) },
+            SsmlpStatus::Ok
+        );
+        let short = rng.next() % 8 == 0;
+        let mut strips = vec![SsmlpStripRecord::default(); ls];
+        let mut forces = vec![SsmlpStationForce::default(); lf];
+        let mut hydro_rec = vec![*zeroed::<SsmlpHydrodynamics>(); need];
+        let st_rec = unsafe {
+            ssmlp_wave_hydro_recorded(
+                &*hull,
+                &cond,
+                omegas.as_ptr(),
+                nw,
+                heads.as_ptr(),
+                nh,
+                &mut *ws,
+                hydro_rec.as_mut_ptr(),
+                need,
+                &mut len,
+                strips.as_mut_ptr(),
+                if short { ls.saturating_sub(1) } else { ls },
+                forces.as_mut_ptr(),
+                lf,
+                &mut diag,
+            )
+        };
+        if st_rec != SsmlpStatus::Ok {
+            assert!(short || ls == 0, "{st_rec:?}");
+            assert!(hydro_rec.iter().all(|x| x.added_mass[2][2] == 0.0));
+            continue;
+        }
+        assert_eq!(hydro_rec, hydro, "recording changed the hydrodynamics");
+        let mut fast = vec![*zeroed::<SsmlpSectionalLoads>(); need];
+        let axis = rng.value(0.0, d, 10);
+        let mut again = vec![*zeroed::<SsmlpSectionalLoads>(); need];
+        let st_again = unsafe {
+            ssmlp_wave_loads(
+                &*hull,
+                &*loading,
+                &cond,
+                omegas.as_ptr(),
+                nw,
+                heads.as_ptr(),
+                nh,
+                hydro.as_ptr(),
+                resp.as_ptr(),
+                axis,
+                &mut *ws,
+                again.as_mut_ptr(),
+                need,
+                &mut len,
+                &mut diag,
+            )
+        };
+        let st_fast = unsafe {
+            ssmlp_wave_loads_recorded(
+                &*hull,
+                &*loading,
+                &cond,
+                omegas.as_ptr(),
+                nw,
+                heads.as_ptr(),
+                nh,
+                hydro.as_ptr(),
+                resp.as_ptr(),
+                strips.as_ptr(),
+                ls,
+                forces.as_ptr(),
+                lf,
+                axis,
+                fast.as_mut_ptr(),
+                need,
+                &mut len,
+                &mut diag,
+            )
+        };
+        assert_eq!(
+            st_fast, st_again,
+            "the two load paths disagree on the status"
+        );
+        if st_fast == SsmlpStatus::Ok {
+            for (a, b) in again.iter().zip(&fast) {
+                let peak = a
+                    .vertical_moment
+                    .iter()
+                    .map(|z| z.re.hypot(z.im))
+                    .fold(0.0, f64::max);
+                for (p, q) in a.vertical_moment.iter().zip(&b.vertical_moment) {
+                    assert!((p.re - q.re).hypot(p.im - q.im) <= 1e-12 * peak + 1e-300);
+                }
+            }
+        } else {
+            assert!(fast.iter().all(|x| x.n_stations == 0));
+        }
     }
     assert!(successes > 5, "too few successful rounds: {successes}");
     // NULLs are refused, not dereferenced.
+    assert_eq!(
+        unsafe {
+            ssmlp_wave_hydro_recorded(
+                null(),
+                null(),
+                null(),
+                0,
+                null(),
+                0,
+                null_mut(),
+                null_mut(),
+                0,
+                null_mut(),
+                null_mut(),
+                0,
+                null_mut(),
+                0,
+                null_mut(),
+            )
+        },
+        SsmlpStatus::NullArgument
+    );
+    assert_eq!(
+        unsafe {
+            ssmlp_wave_loads_recorded(
+                null(),
+                null(),
+                null(),
+                null(),
+                0,
+                null(),
+                0,
+                null(),
+                null(),
+                null(),
+                0,
+                null(),
+                0,
+                0.0,
+                null_mut(),
+                0,
+                null_mut(),
+                null_mut(),
+            )
+        },
+        SsmlpStatus::NullArgument
+    );
+    assert_eq!(
+        unsafe { ssmlp_wave_record_lengths(41, 2, 2, null_mut(), null_mut()) },
+        SsmlpStatus::NullArgument
+    );
+    let (mut a, mut b) = (0, 0);
+    assert_eq!(
+        unsafe { ssmlp_wave_record_lengths(usize::MAX, 2, 2, &mut a, &mut b) },
+        SsmlpStatus::InvalidArgument
+    );
     assert_eq!(
         unsafe {
             ssmlp_wave_loads(

@@ -124,6 +124,15 @@ fn barge_aground_example_waves_match_the_pipeline() {
         .find(|m| m.contains_key("closure_worst"))
         .unwrap();
     assert!(num(closure, "closure_worst") < 1e-9);
+    // The recorded path through the C ABI: lengths 41 × 79, and the loads from the record
+    // equal the ones that solve every section again (the same arithmetic: 1e-12 of the peak).
+    let rec = lines.iter().find(|m| m.contains_key("recorded")).unwrap();
+    assert_eq!(num(rec, "strips") as usize, 41 * 79);
+    assert_eq!(num(rec, "forces") as usize, 41 * 79);
+    assert!(
+        num(rec, "max_moment_difference_relative") < 1e-12,
+        "{rec:?}"
+    );
     let loads = pipeline::loads(
         &cond,
         &barge.loading,

@@ -41,6 +41,7 @@ fn stack_use_is_measured_and_the_pipeline_fits_64_kib() {
         "wave_hydrodynamics",
         "wave_responses_and_motion_at",
         "wave_loads",
+        "wave_recorded_sweep_and_loads",
         "spectra_statistics_and_design_hs",
         "wave_condition_and_workspace",
     ] {

@@ -108,6 +108,16 @@ fn fortran_program_runs_the_barge() {
         assert!((h / heave - 1.0).abs() < 1e-7, "{h} vs {heave}");
         assert!((b / bm - 1.0).abs() < 1e-7, "{b} vs {bm}");
     }
+    // The recorded path (ssmlp_wave_hydro_recorded + ssmlp_wave_loads_recorded) prints the
+    // same midships moments as the re-solving one, to the printed digits.
+    let recorded: Vec<_> = lines
+        .iter()
+        .filter(|m| m.contains_key("recorded"))
+        .collect();
+    assert_eq!(recorded.len(), 3);
+    for (r, w) in recorded.iter().zip(&waves) {
+        assert_eq!(r.get("bm_mid_nm"), w.get("bm_mid_nm"), "{r:?} vs {w:?}");
+    }
 }
 
 /// Heave at R and |vertical moment| at midships of the Fortran program's grounded barge

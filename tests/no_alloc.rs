@@ -192,6 +192,8 @@ struct WaveBuffers {
     hydro: Vec<SsmlpHydrodynamics>,
     resp: Vec<SsmlpResponse>,
     loads: Vec<SsmlpSectionalLoads>,
+    strips: Vec<SsmlpStripRecord>,
+    forces: Vec<SsmlpStationForce>,
 }
 
 /// The wave stage through the C ABI once: condition from an equilibrium, hydrodynamics,
@@ -283,6 +285,56 @@ fn wave_workload(hull: &SsmlpHull, loading: &SsmlpLoading, b: &mut WaveBuffers) 
             SsmlpStatus::Ok
         );
         sum += b.loads[1].vertical_moment[20].re;
+        // The recorded path: the sweep with its record, then the loads from it.
+        let (mut ls, mut lf) = (0, 0);
+        assert_eq!(
+            ssmlp_wave_record_lengths(hull.n_stations as usize, 2, 2, &mut ls, &mut lf),
+            SsmlpStatus::Ok
+        );
+        assert_eq!(
+            ssmlp_wave_hydro_recorded(
+                hull,
+                &cond,
+                om.as_ptr(),
+                2,
+                mu.as_ptr(),
+                2,
+                &mut *b.ws,
+                b.hydro.as_mut_ptr(),
+                4,
+                &mut n,
+                b.strips.as_mut_ptr(),
+                b.strips.len(),
+                b.forces.as_mut_ptr(),
+                b.forces.len(),
+                null
+            ),
+            SsmlpStatus::Ok
+        );
+        assert_eq!(
+            ssmlp_wave_loads_recorded(
+                hull,
+                loading,
+                &cond,
+                om.as_ptr(),
+                2,
+                mu.as_ptr(),
+                2,
+                b.hydro.as_ptr(),
+                b.resp.as_ptr(),
+                b.strips.as_ptr(),
+                ls,
+                b.forces.as_ptr(),
+                lf,
+                2.7,
+                b.loads.as_mut_ptr(),
+                4,
+                &mut n,
+                null
+            ),
+            SsmlpStatus::Ok
+        );
+        sum += b.loads[1].vertical_moment[20].re;
         let rao = [0.3, 1.0];
         let sea = SsmlpSpectrum {
             kind: SSMLP_SPECTRUM_JONSWAP,
@@ -351,6 +403,9 @@ fn the_wave_stage_allocates_nothing() {
         hydro: vec![unsafe { std::mem::zeroed() }; 4],
         resp: vec![unsafe { std::mem::zeroed() }; 4],
         loads: vec![unsafe { std::mem::zeroed() }; 4],
+        // Room for a record of up to 64 stations × 2 frequencies × 2 headings.
+        strips: vec![SsmlpStripRecord::default(); 256],
+        forces: vec![SsmlpStationForce::default(); 256],
     };
     let size = std::mem::size_of::<SsmlpWaveWorkspace>();
     assert_eq!(

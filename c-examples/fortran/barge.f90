@@ -21,7 +21,11 @@ program barge
   type(ssmlp_wave_workspace_t), save :: ws
   type(ssmlp_hydrodynamics_t) :: hydro(3)
   type(ssmlp_response_t) :: resp(3)
-  type(ssmlp_sectional_loads_t), save :: wl(3)
+  type(ssmlp_sectional_loads_t), save :: wl(3), wl_rec(3)
+  type(ssmlp_strip_record_t), save :: strips(41 * 3)
+  type(ssmlp_station_force_t), save :: forces(41 * 3)
+  type(ssmlp_hydrodynamics_t), save :: hydro_rec(3)
+  integer(c_size_t) :: n_strips, n_forces
   real(c_double) :: omegas(3), headings(1)
   integer :: i
   real(c_double) :: gyr(3), shear(SSMLP_MAX_STATIONS), moment(SSMLP_MAX_STATIONS)
@@ -80,6 +84,19 @@ program barge
   st = ssmlp_wave_loads(hull, loading, cond, omegas, 3_c_size_t, headings, 1_c_size_t, hydro, resp, &
       8.98d0 * ft, ws, wl, 3_c_size_t, n, c_loc(diag))
   call check(st, "wave loads")
+  ! The same loads from a recorded sweep (no section solved twice).
+  st = ssmlp_wave_record_lengths(41_c_size_t, 3_c_size_t, 1_c_size_t, n_strips, n_forces)
+  call check(st, "record lengths")
+  st = ssmlp_wave_hydro_recorded(hull, cond, omegas, 3_c_size_t, headings, 1_c_size_t, ws, hydro_rec, &
+      3_c_size_t, n, strips, n_strips, forces, n_forces, c_loc(diag))
+  call check(st, "recorded hydrodynamics")
+  st = ssmlp_wave_loads_recorded(hull, loading, cond, omegas, 3_c_size_t, headings, 1_c_size_t, hydro_rec, &
+      resp, strips, n_strips, forces, n_forces, 8.98d0 * ft, wl_rec, 3_c_size_t, n, c_loc(diag))
+  call check(st, "recorded loads")
+  do i = 1, 3
+    write (*, '(a, f4.2, a, es16.9)') 'fortran recorded omega=', omegas(i), &
+        ' bm_mid_nm=', abs(wl_rec(i)%vertical_moment(21))
+  end do
   do i = 1, 3
     write (*, '(a, f4.2, a, es16.9, a, es16.9, a, es9.2)') 'fortran wave omega=', omegas(i), &
         ' heave=', abs(resp(i)%motion(3)), ' bm_mid_nm=', abs(wl(i)%vertical_moment(21)), &

@@ -234,6 +234,17 @@ module ssmlp
     complex(c_double_complex) :: exciting(6)
   end type
 
+  ! One station's strip coefficients at one frequency (the record of ssmlp_wave_hydro_recorded).
+  type, bind(c) :: ssmlp_strip_record_t
+    real(c_double) :: a22, b22, a24, b24, a44, b44, a33, b33
+    integer(c_int32_t) :: flags
+  end type
+
+  ! One station's wave force per unit length at one frequency and heading.
+  type, bind(c) :: ssmlp_station_force_t
+    complex(c_double_complex) :: surge, sway, heave, roll
+  end type
+
   type, bind(c) :: ssmlp_response_t
     complex(c_double_complex) :: motion(6)
     complex(c_double_complex) :: contact_force(6, SSMLP_MAX_CONTACTS)
@@ -624,6 +635,54 @@ module ssmlp
       type(ssmlp_response_t), intent(in) :: responses(*)
       real(c_double), value :: axis_z_m
       type(ssmlp_wave_workspace_t), intent(inout) :: ws
+      type(ssmlp_sectional_loads_t), intent(out) :: out(*)
+      integer(c_size_t), value :: capacity
+      integer(c_size_t), intent(out) :: out_len
+      type(c_ptr), value :: diag
+    end function
+    integer(c_int32_t) function ssmlp_wave_record_lengths(n_stations, n_omegas, n_headings, &
+        strips_len, forces_len) bind(c, name="ssmlp_wave_record_lengths")
+      import :: c_int32_t, c_size_t
+      integer(c_size_t), value :: n_stations, n_omegas, n_headings
+      integer(c_size_t), intent(out) :: strips_len, forces_len
+    end function
+    integer(c_int32_t) function ssmlp_wave_hydro_recorded(hull, cond, omegas, n_omegas, headings, &
+        n_headings, ws, out, capacity, out_len, strips, strips_capacity, forces, forces_capacity, &
+        diag) bind(c, name="ssmlp_wave_hydro_recorded")
+      import :: c_int32_t, c_double, c_size_t, c_ptr, ssmlp_hull_t, ssmlp_condition_t, &
+          ssmlp_wave_workspace_t, ssmlp_hydrodynamics_t, ssmlp_strip_record_t, ssmlp_station_force_t
+      type(ssmlp_hull_t), intent(in) :: hull
+      type(ssmlp_condition_t), intent(in) :: cond
+      real(c_double), intent(in) :: omegas(*), headings(*)
+      integer(c_size_t), value :: n_omegas, n_headings
+      type(ssmlp_wave_workspace_t), intent(inout) :: ws
+      type(ssmlp_hydrodynamics_t), intent(out) :: out(*)
+      integer(c_size_t), value :: capacity
+      integer(c_size_t), intent(out) :: out_len
+      type(ssmlp_strip_record_t), intent(out) :: strips(*)
+      integer(c_size_t), value :: strips_capacity
+      type(ssmlp_station_force_t), intent(out) :: forces(*)
+      integer(c_size_t), value :: forces_capacity
+      type(c_ptr), value :: diag
+    end function
+    integer(c_int32_t) function ssmlp_wave_loads_recorded(hull, loading, cond, omegas, n_omegas, &
+        headings, n_headings, hydro, responses, strips, n_strips, forces, n_forces, axis_z_m, out, &
+        capacity, out_len, diag) bind(c, name="ssmlp_wave_loads_recorded")
+      import :: c_int32_t, c_double, c_size_t, c_ptr, ssmlp_hull_t, ssmlp_loading_t, ssmlp_condition_t, &
+          ssmlp_hydrodynamics_t, ssmlp_response_t, ssmlp_strip_record_t, ssmlp_station_force_t, &
+          ssmlp_sectional_loads_t
+      type(ssmlp_hull_t), intent(in) :: hull
+      type(ssmlp_loading_t), intent(in) :: loading
+      type(ssmlp_condition_t), intent(in) :: cond
+      real(c_double), intent(in) :: omegas(*), headings(*)
+      integer(c_size_t), value :: n_omegas, n_headings
+      type(ssmlp_hydrodynamics_t), intent(in) :: hydro(*)
+      type(ssmlp_response_t), intent(in) :: responses(*)
+      type(ssmlp_strip_record_t), intent(in) :: strips(*)
+      integer(c_size_t), value :: n_strips
+      type(ssmlp_station_force_t), intent(in) :: forces(*)
+      integer(c_size_t), value :: n_forces
+      real(c_double), value :: axis_z_m
       type(ssmlp_sectional_loads_t), intent(out) :: out(*)
       integer(c_size_t), value :: capacity
       integer(c_size_t), intent(out) :: out_len

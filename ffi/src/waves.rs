@@ -16,7 +16,8 @@ use crate::types::{SsmlpComplex, SsmlpDiagnostics};
 use crate::version::SSMLP_ABI_VERSION_MAJOR;
 use ssmlp_core::conventions::Vec3;
 use ssmlp_core::dynamics::{
-    self, Condition, Contact, Hydrodynamics, Response, RigidBody, Workspace, MAX_CONTACTS,
+    self, Condition, Contact, Hydrodynamics, Response, RigidBody, StripRecord, SweepRecord,
+    Workspace, MAX_CONTACTS,
 };
 use ssmlp_core::hull::{Hull, MAX_STATIONS};
 use ssmlp_core::linalg::{Vec6, C64};
@@ -168,6 +169,47 @@ pub struct SsmlpSectionalLoads {
     pub torsion: [SsmlpComplex; SSMLP_MAX_STATIONS_LOADS],
     /// Closure residuals at the bow (relative; see the Rust docs of `wave_loads`).
     pub closure: [f64; 5],
+}
+
+/// One station's strip coefficients at one frequency (roll about the level of R), as a
+/// recorded sweep keeps them for the sectional loads ([`ssmlp_wave_hydro_recorded`]).
+/// Layout of the core's `StripRecord`.
+#[repr(C)]
+#[derive(Debug, Clone, Copy, PartialEq, Default)]
+pub struct SsmlpStripRecord {
+    /// Sway added mass a22, kg/m.
+    pub a22: f64,
+    /// Sway damping b22, kg/(m·s).
+    pub b22: f64,
+    /// Sway–roll added mass a24, kg.
+    pub a24: f64,
+    /// Sway–roll damping b24, kg/s.
+    pub b24: f64,
+    /// Roll added inertia a44, kg·m.
+    pub a44: f64,
+    /// Roll damping b44, kg·m/s.
+    pub b44: f64,
+    /// Heave added mass a33, kg/m.
+    pub a33: f64,
+    /// Heave damping b33, kg/(m·s).
+    pub b33: f64,
+    /// The section's validity flags at this frequency (`SSMLP_SECTION_FLAG_*`).
+    pub flags: u32,
+}
+
+/// One station's wave force per unit length and unit wave amplitude at one frequency and
+/// heading, phased to R: surge, sway, heave (N/m/m) and roll about the level of R (N·m/m/m).
+#[repr(C)]
+#[derive(Debug, Clone, Copy, PartialEq, Default)]
+pub struct SsmlpStationForce {
+    /// Surge.
+    pub surge: SsmlpComplex,
+    /// Sway.
+    pub sway: SsmlpComplex,
+    /// Heave.
+    pub heave: SsmlpComplex,
+    /// Roll.
+    pub roll: SsmlpComplex,
 }
 
 /// Stations of [`SsmlpSectionalLoads`] (= `SSMLP_MAX_STATIONS`).
@@ -662,6 +704,13 @@ const _: () = {
     );
     assert!(offset_of!(SsmlpSectionalLoads, torsion) == offset_of!(SectionalLoads, torsion));
     assert!(offset_of!(SsmlpSectionalLoads, closure) == offset_of!(SectionalLoads, closure));
+    assert!(size_of::<SsmlpStripRecord>() == size_of::<StripRecord>());
+    assert!(align_of::<SsmlpStripRecord>() == align_of::<StripRecord>());
+    assert!(offset_of!(SsmlpStripRecord, a33) == offset_of!(StripRecord, a33));
+    assert!(offset_of!(SsmlpStripRecord, flags) == offset_of!(StripRecord, flags));
+    assert!(size_of::<SsmlpStationForce>() == size_of::<[C64; 4]>());
+    assert!(align_of::<SsmlpStationForce>() == align_of::<[C64; 4]>());
+    assert!(offset_of!(SsmlpStationForce, roll) == 3 * size_of::<C64>());
 };
 
 /// The first NULL among `ptrs` as a 1-based argument position (`fallback` if none).
@@ -709,6 +758,60 @@ unsafe fn bulk_output<'a, T>(
     Ok(unsafe { core::slice::from_raw_parts_mut(out, needed) })
 }
 
+/// A caller's record buffer (no length output): NULL refused (argument `arg`), a `capacity`
+/// (argument `arg + 1`) below `needed` refused as `SSMLP_STATUS_BUFFER_TOO_SMALL`.
+///
+/// # Safety
+/// `buf` NULL or valid for `capacity` writes of `T` and overlapping no input; `diag` NULL or
+/// writable.
+unsafe fn record_output<'a, T>(
+    buf: *mut T,
+    capacity: usize,
+    needed: usize,
+    arg: u32,
+    diag: *mut SsmlpDiagnostics,
+) -> Result<&'a mut [T], SsmlpStatus> {
+    if buf.is_null() {
+        // SAFETY: `diag` NULL or writable.
+        return Err(unsafe { null_arg(arg, diag) });
+    }
+    if capacity < needed {
+        // SAFETY: `diag` NULL or writable.
+        return Err(unsafe { refuse(SsmlpStatus::BufferTooSmall, arg + 1, needed as f64, diag) });
+    }
+    // SAFETY: valid for `needed` ≤ `capacity` writes, no overlap (the contract).
+    Ok(unsafe { core::slice::from_raw_parts_mut(buf, needed) })
+}
+
+/// The lengths of the record buffers of [`ssmlp_wave_hydro_recorded`] for a hull of
+/// `n_stations` stations on a grid of `n_omegas` × `n_headings`: `*strips_len` strip
+/// records (`n_stations · n_omegas`) and `*forces_len` station forces (`· n_headings`).
+///
+/// # Safety
+/// `strips_len`, `forces_len` NULL or writable.
+#[no_mangle]
+pub unsafe extern "C" fn ssmlp_wave_record_lengths(
+    n_stations: usize,
+    n_omegas: usize,
+    n_headings: usize,
+    strips_len: *mut usize,
+    forces_len: *mut usize,
+) -> SsmlpStatus {
+    if strips_len.is_null() || forces_len.is_null() {
+        return SsmlpStatus::NullArgument;
+    }
+    let (ls, lf) = SweepRecord::lengths(n_stations, n_omegas, n_headings);
+    if n_stations > MAX_STATIONS || lf == usize::MAX {
+        return SsmlpStatus::InvalidArgument;
+    }
+    // SAFETY: both non-NULL and writable (the contract).
+    unsafe {
+        strips_len.write(ls);
+        forces_len.write(lf);
+    }
+    SsmlpStatus::Ok
+}
+
 /// Hydrodynamics of the condition for every frequency and heading:
 /// `out[i_omega * n_headings + i_heading]`, `capacity` entries; `*out_len` = the number
 /// needed (also on `SSMLP_STATUS_BUFFER_TOO_SMALL`). Headings in radians (180° head seas).
@@ -731,6 +834,52 @@ pub unsafe extern "C" fn ssmlp_wave_hydrodynamics(
     out: *mut SsmlpHydrodynamics,
     capacity: usize,
     out_len: *mut usize,
+    diag: *mut SsmlpDiagnostics,
+) -> SsmlpStatus {
+    // SAFETY: forwarded contract.
+    unsafe {
+        hydrodynamics_into(
+            hull,
+            cond,
+            omegas_rad_s,
+            n_omegas,
+            headings_rad,
+            n_headings,
+            ws,
+            out,
+            capacity,
+            out_len,
+            None,
+            diag,
+        )
+    }
+}
+
+/// The record buffers of [`ssmlp_wave_hydro_recorded`] as passed.
+struct RecordArgs {
+    strips: *mut SsmlpStripRecord,
+    strips_capacity: usize,
+    forces: *mut SsmlpStationForce,
+    forces_capacity: usize,
+}
+
+/// [`ssmlp_wave_hydrodynamics`], and with `record` also the per-station record.
+///
+/// # Safety
+/// As [`ssmlp_wave_hydro_recorded`].
+#[allow(clippy::too_many_arguments)]
+unsafe fn hydrodynamics_into(
+    hull: *const SsmlpHull,
+    cond: *const SsmlpCondition,
+    omegas_rad_s: *const f64,
+    n_omegas: usize,
+    headings_rad: *const f64,
+    n_headings: usize,
+    ws: *mut SsmlpWaveWorkspace,
+    out: *mut SsmlpHydrodynamics,
+    capacity: usize,
+    out_len: *mut usize,
+    record: Option<RecordArgs>,
     diag: *mut SsmlpDiagnostics,
 ) -> SsmlpStatus {
     // SAFETY: forwarded contract.
@@ -779,14 +928,52 @@ pub unsafe extern "C" fn ssmlp_wave_hydrodynamics(
         Err(st) => return st,
     };
     let hull = core_hull(h);
+    // The record: strips[i_station · n_omegas + i_omega], forces[… · n_headings + i_heading].
+    let (ls, lf) = SweepRecord::lengths(hull.stations().len(), n_omegas, n_headings);
+    let rec = match record {
+        None => None,
+        Some(a) => {
+            // SAFETY: forwarded contract; the layouts are the core's (asserted above).
+            let parts = unsafe {
+                record_output(
+                    a.strips.cast::<StripRecord>(),
+                    a.strips_capacity,
+                    ls,
+                    11,
+                    diag,
+                )
+                .and_then(|st| {
+                    record_output(a.forces.cast::<[C64; 4]>(), a.forces_capacity, lf, 13, diag)
+                        .map(|f| (st, f))
+                })
+            };
+            match parts {
+                Ok(p) => Some(p),
+                Err(st) => {
+                    out.fill(Hydrodynamics::ZERO);
+                    return st;
+                }
+            }
+        }
+    };
     let mut buf = [PLACEHOLDER; MAX_CONTACTS];
     let arg = |f: Field| match f {
         Field::Frequency => 3,
         Field::Heading => 5,
         f => condition_arg(f),
     };
-    let r = condition(hull, c, &mut buf)
-        .and_then(|cond| dynamics::hydrodynamics_sweep(&cond, om, mu, ws, out));
+    let r = condition(hull, c, &mut buf).and_then(|cond| match rec {
+        None => dynamics::hydrodynamics_sweep(&cond, om, mu, ws, out),
+        Some((strips, forces)) => {
+            let mut record = SweepRecord { strips, forces };
+            let r = dynamics::hydrodynamics_sweep_recorded(&cond, om, mu, ws, out, &mut record);
+            if r.is_err() {
+                record.strips.fill(StripRecord::default());
+                record.forces.fill([C64::new(0.0, 0.0); 4]);
+            }
+            r
+        }
+    });
     match r {
         // SAFETY: `diag` NULL or writable.
         Ok(()) => unsafe { succeed(diag) },
@@ -795,6 +982,58 @@ pub unsafe extern "C" fn ssmlp_wave_hydrodynamics(
             // SAFETY: as above.
             unsafe { fail(e, arg, diag) }
         }
+    }
+}
+
+/// [`ssmlp_wave_hydrodynamics`] that also keeps, per station, what the sectional loads need
+/// (`strips`, `forces`, lengths from [`ssmlp_wave_record_lengths`]), so that
+/// [`ssmlp_wave_loads_recorded`] computes the loads without solving any section again (the
+/// loads then cost about 2 % of the sweep instead of a second sweep). Filled in place; on
+/// failure every output holds zeros.
+///
+/// # Safety
+/// As [`ssmlp_wave_hydrodynamics`]; `strips`, `forces` NULL or valid for their capacities of
+/// writes and overlapping no input or output.
+#[no_mangle]
+pub unsafe extern "C" fn ssmlp_wave_hydro_recorded(
+    hull: *const SsmlpHull,
+    cond: *const SsmlpCondition,
+    omegas_rad_s: *const f64,
+    n_omegas: usize,
+    headings_rad: *const f64,
+    n_headings: usize,
+    ws: *mut SsmlpWaveWorkspace,
+    out: *mut SsmlpHydrodynamics,
+    capacity: usize,
+    out_len: *mut usize,
+    strips: *mut SsmlpStripRecord,
+    strips_capacity: usize,
+    forces: *mut SsmlpStationForce,
+    forces_capacity: usize,
+    diag: *mut SsmlpDiagnostics,
+) -> SsmlpStatus {
+    let record = RecordArgs {
+        strips,
+        strips_capacity,
+        forces,
+        forces_capacity,
+    };
+    // SAFETY: forwarded contract.
+    unsafe {
+        hydrodynamics_into(
+            hull,
+            cond,
+            omegas_rad_s,
+            n_omegas,
+            headings_rad,
+            n_headings,
+            ws,
+            out,
+            capacity,
+            out_len,
+            Some(record),
+            diag,
+        )
     }
 }
 
@@ -1030,6 +1269,126 @@ pub unsafe extern "C" fn ssmlp_wave_loads(
             out.fill(SectionalLoads::ZERO);
             // SAFETY: as above.
             unsafe { fail(e, arg, diag) }
+        }
+    }
+}
+
+/// [`ssmlp_wave_loads`] from the record of [`ssmlp_wave_hydro_recorded`] on the same
+/// hull, drafts, R and grid: no section is prepared or solved (no workspace needed).
+/// `strips` and `forces` hold exactly the lengths of [`ssmlp_wave_record_lengths`]. Filled in
+/// place; on failure the output holds zeros.
+///
+/// # Safety
+/// `hull`, `loading`, `cond` NULL or readable; arrays NULL or valid for their counts
+/// (`hydro`, `responses`: `n_omegas·n_headings`; `strips`: `n_strips`; `forces`:
+/// `n_forces`); `out` NULL or valid for `capacity` writes and overlapping no input;
+/// `out_len`, `diag` NULL or writable.
+#[no_mangle]
+pub unsafe extern "C" fn ssmlp_wave_loads_recorded(
+    hull: *const SsmlpHull,
+    loading: *const SsmlpLoading,
+    cond: *const SsmlpCondition,
+    omegas_rad_s: *const f64,
+    n_omegas: usize,
+    headings_rad: *const f64,
+    n_headings: usize,
+    hydro: *const SsmlpHydrodynamics,
+    responses: *const SsmlpResponse,
+    strips: *const SsmlpStripRecord,
+    n_strips: usize,
+    forces: *const SsmlpStationForce,
+    n_forces: usize,
+    axis_z_m: f64,
+    out: *mut SsmlpSectionalLoads,
+    capacity: usize,
+    out_len: *mut usize,
+    diag: *mut SsmlpDiagnostics,
+) -> SsmlpStatus {
+    let Some(needed) = n_omegas.checked_mul(n_headings) else {
+        // SAFETY: `diag` NULL or writable.
+        return unsafe { fail(Error::invalid(Field::Count, n_omegas as f64), |_| 5, diag) };
+    };
+    // SAFETY: forwarded contract; layouts asserted above.
+    let parts = unsafe {
+        (
+            hull.as_ref(),
+            loading.as_ref(),
+            cond.as_ref(),
+            ptr::slice(omegas_rad_s, n_omegas),
+            ptr::slice(headings_rad, n_headings),
+            ptr::slice(hydro.cast::<Hydrodynamics>(), needed),
+            ptr::slice(responses.cast::<Response>(), needed),
+            ptr::slice(strips.cast::<StripRecord>(), n_strips),
+            ptr::slice(forces.cast::<[C64; 4]>(), n_forces),
+        )
+    };
+    let (Some(h), Some(l), Some(c), Some(om), Some(mu), Some(hy), Some(rs), Some(st), Some(fo)) =
+        parts
+    else {
+        let arg = first_null(
+            &[
+                (hull.is_null(), 1),
+                (loading.is_null(), 2),
+                (cond.is_null(), 3),
+                (omegas_rad_s.is_null(), 4),
+                (headings_rad.is_null(), 6),
+                (hydro.is_null(), 8),
+                (responses.is_null(), 9),
+                (strips.is_null(), 10),
+            ],
+            12,
+        );
+        // SAFETY: `diag` NULL or writable.
+        return unsafe { null_arg(arg, diag) };
+    };
+    // SAFETY: forwarded contract; `SsmlpSectionalLoads` has the layout of `SectionalLoads`.
+    let out = match unsafe {
+        bulk_output(
+            out.cast::<SectionalLoads>(),
+            capacity,
+            out_len,
+            needed,
+            15,
+            diag,
+        )
+    } {
+        Ok(o) => o,
+        Err(status) => return status,
+    };
+    let hull = core_hull(h);
+    let loading: Loading = l.into();
+    let mut buf = [PLACEHOLDER; MAX_CONTACTS];
+    // The record's lengths are checked first: a record of another grid is argument 11 or 13.
+    let (ls, lf) = SweepRecord::lengths(hull.stations().len(), n_omegas, n_headings);
+    let r = if n_strips != ls {
+        Err((Error::invalid(Field::Count, n_strips as f64), 11))
+    } else if n_forces != lf {
+        Err((Error::invalid(Field::Count, n_forces as f64), 13))
+    } else {
+        condition(hull, c, &mut buf)
+            .and_then(|cond| {
+                wave_loads::sectional_loads_recorded(
+                    &cond, &loading, om, mu, hy, rs, st, fo, axis_z_m, out,
+                )
+            })
+            .map_err(|e| (e, 0))
+    };
+    let arg = |f: Field| match f {
+        Field::Mass | Field::CentreOfGravity => 2,
+        Field::Frequency => 4,
+        Field::Heading => 6,
+        Field::Count => 8,
+        Field::ReferencePoint => 3,
+        Field::LoadAxis => 14,
+        f => condition_arg(f) + 1,
+    };
+    match r {
+        // SAFETY: `diag` NULL or writable.
+        Ok(()) => unsafe { succeed(diag) },
+        Err((e, at)) => {
+            out.fill(SectionalLoads::ZERO);
+            // SAFETY: as above.
+            unsafe { fail(e, |f| if at > 0 { at } else { arg(f) }, diag) }
         }
     }
 }

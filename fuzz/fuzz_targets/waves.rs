@@ -217,6 +217,68 @@ fuzz_target!(|data: &[u8]| {
             assert!(x.closure.iter().all(|v| v.is_finite()));
         }
     }
+    // The recorded path: the sweep with its record (sometimes too short), then the loads
+    // from the record (sometimes of the wrong length): a status or finite loads.
+    let (mut ls, mut lf) = (0, 0);
+    if unsafe { ssmlp_wave_record_lengths(hull.n_stations as usize, nw, nh, &mut ls, &mut lf) }
+        == SsmlpStatus::Ok
+    {
+        let mut strips = vec![SsmlpStripRecord::default(); ls];
+        let mut forces = vec![SsmlpStationForce::default(); lf];
+        let short = usize::from(i.u8() < 20);
+        let mut hydro_rec: Vec<SsmlpHydrodynamics> = vec![unsafe { std::mem::zeroed() }; need];
+        if unsafe {
+            ssmlp_wave_hydro_recorded(
+                &*hull,
+                &cond,
+                omegas.as_ptr(),
+                nw,
+                heads.as_ptr(),
+                nh,
+                &mut **ws,
+                hydro_rec.as_mut_ptr(),
+                need,
+                &mut len,
+                strips.as_mut_ptr(),
+                ls - short.min(ls),
+                forces.as_mut_ptr(),
+                lf,
+                null_mut(),
+            )
+        } == SsmlpStatus::Ok
+        {
+            let wrong = usize::from(i.u8() < 20);
+            let mut fast: Vec<SsmlpSectionalLoads> = vec![unsafe { std::mem::zeroed() }; need];
+            if unsafe {
+                ssmlp_wave_loads_recorded(
+                    &*hull,
+                    &*loading,
+                    &cond,
+                    omegas.as_ptr(),
+                    nw,
+                    heads.as_ptr(),
+                    nh,
+                    hydro_rec.as_ptr(),
+                    resp.as_ptr(),
+                    strips.as_ptr(),
+                    ls,
+                    forces.as_ptr(),
+                    lf - wrong.min(lf),
+                    i.value(-d, 2.0 * d),
+                    fast.as_mut_ptr(),
+                    need,
+                    &mut len,
+                    null_mut(),
+                )
+            } == SsmlpStatus::Ok
+            {
+                for x in &fast {
+                    assert!(x.vertical_moment.iter().chain(x.torsion.iter()).all(ok));
+                    assert!(x.closure.iter().all(|v| v.is_finite()));
+                }
+            }
+        }
+    }
     let mut gc: SsmlpCondition = unsafe { std::mem::zeroed() };
     let eq = SsmlpEquilibrium {
         reaction_n: i.value(0.0, 1e7),
