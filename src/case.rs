@@ -722,9 +722,18 @@ fn build(cx: &Ctx, raw: &RawCase) -> Result<Case, CaseError> {
     };
 
     // Soil and embedment.
-    let (soil, embedment_m) = match &raw.soil {
-        None => (("clay".to_string(), Soil::preset(SoilKind::Clay)), 0.0),
-        Some(s) => soil(cx, s, pa, rho_u, lm)?,
+    let (soil, embedment_m) = match (&raw.soil, &grounding) {
+        (None, Some(_)) => (("clay".to_string(), Soil::preset(SoilKind::Clay)), 0.0),
+        // Afloat there is no contact: the soil is a placeholder no result depends on.
+        (None, None) => (("none (afloat)".to_string(), Soil::preset(SoilKind::Clay)), 0.0),
+        (Some(s), Some(_)) => soil(cx, s, pa, rho_u, lm)?,
+        (Some(s), None) => {
+            return Err(cx.err(
+                &s.span(),
+                "soil",
+                "a free-floating case (no [grounding]) has no contact: remove [soil], or add the [grounding]",
+            ))
+        }
     };
 
     // Waves.
@@ -791,6 +800,13 @@ fn build(cx: &Ctx, raw: &RawCase) -> Result<Case, CaseError> {
         }
     };
 
+    if let (Some(sv), None) = (&raw.salvage, &grounding) {
+        return Err(cx.err(
+            &sv.span(),
+            "salvage",
+            "a free-floating case (no [grounding]) has no contact to free or tide to refloat on: remove [salvage]",
+        ));
+    }
     let salvage = salvage(cx, raw, lm, km, pa)?;
     let sweep = sweep_axes(cx, raw, &soil, embedment_m, &grid, &seas, lm)?;
     let (wamit, ulen_m) = match &raw.export {
@@ -1795,6 +1811,17 @@ fn sweep_axes(
     };
     let Some(s) = &raw.sweep else { return Ok(a) };
     let r = s.get_ref();
+    if raw.grounding.is_none() {
+        for (name, span) in [("soils", at(&r.soils)), ("embedments", at(&r.embedments))] {
+            if let Some(sp) = span {
+                return Err(cx.err(
+                    &sp,
+                    &format!("sweep.{name}"),
+                    "a free-floating case (no [grounding]) has no contact to sweep: remove it",
+                ));
+            }
+        }
+    }
     if let Some(v) = &r.soils {
         a.soils.clear();
         for name in v.get_ref() {

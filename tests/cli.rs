@@ -834,20 +834,41 @@ fn reference_point_does_not_change_the_results() {
 fn free_floating_case() {
     let dir = scratch("floating");
     let base = coarse_barge();
-    let (a, b) = (
-        base.find("[grounding]").unwrap(),
-        base.find("[soil]").unwrap(),
-    );
-    let toml = format!("{}{}", &base[..a], &base[b..])
-        .replace("omega_from = 0.1 ", "omega_from = 0.05 ")
-        .replace("[salvage]", "[salvage-unused]")
-        .replace("[[salvage.lighten]]", "[[salvage-unused.lighten]]");
-    // Salvage makes no sense afloat: drop the table (kept out by renaming, then removed).
-    let toml = {
-        let i = toml.find("[salvage-unused]").unwrap();
-        let j = toml.find("[sweep]").unwrap();
-        format!("{}{}", &toml[..i], &toml[j..])
+    // Drop [grounding], [soil] and [salvage]: afloat there is no contact and nothing to free.
+    let cut = |t: &str, from: &str, to: &str| {
+        let (a, b) = (t.find(from).unwrap(), t.find(to).unwrap());
+        format!("{}{}", &t[..a], &t[b..])
     };
+    let toml = cut(
+        &cut(&base, "[grounding]", "[waves]"),
+        "[salvage]",
+        "[sweep]",
+    )
+    .replace("omega_from = 0.1 ", "omega_from = 0.05 ");
+    // No contact, so nothing to sweep over soils and embedments either.
+    let toml: String = toml
+        .lines()
+        .filter(|l| !l.starts_with("soils =") && !l.starts_with("embedments ="))
+        .map(|l| format!("{l}\n"))
+        .collect();
+    // Each of those tables or axes in a free-floating case is refused, naming it.
+    for (edit, field) in [
+        (
+            toml.replace("[waves]", "[soil]\npreset = \"sand\"\n\n[waves]"),
+            "soil",
+        ),
+        (
+            toml.replace("[sweep]", "[salvage]\nbottom = \"rock\"\n\n[sweep]"),
+            "salvage",
+        ),
+        (
+            toml.replace("[sweep]", "[sweep]\nsoils = [\"clay\"]"),
+            "sweep.soils",
+        ),
+    ] {
+        let e = Case::from_str(&edit, "free.toml", &dir).unwrap_err();
+        assert!(e.field == field && e.message.contains("no contact"), "{e}");
+    }
     std::fs::write(dir.join("free.toml"), &toml).unwrap();
     let out = ssmlp(&["run", "free.toml", "--out", "out", "-q"], &dir);
     assert!(out.status.success(), "{}", text(&out.stderr));
@@ -868,6 +889,18 @@ fn free_floating_case() {
     assert!((heave - 1.0).abs() < 0.01, "{heave}");
     // A free barge in still water carries its own weight: still-water moment ≈ 0.
     assert!(r.statics.still.max_moment().abs() < 1e-6 * r.statics.eq.weight * case.ship.hull.lpp());
+    // Its sweep has one condition per heading and sea, none per soil or embedment.
+    let out = ssmlp(&["sweep", "free.toml", "--out", "sw"], &dir);
+    assert!(out.status.success(), "{}", text(&out.stderr));
+    let csv = std::fs::read_to_string(dir.join("sw/sweep.csv")).unwrap();
+    assert_eq!(
+        csv.lines().count(),
+        1 + case.sweep.headings_rad.len() * case.sweep.seas.len()
+    );
+    assert!(csv
+        .lines()
+        .skip(1)
+        .all(|l| l.contains(",none (afloat),") && l.contains(",afloat,")));
     // `tide` needs a grounding: refused with exit code 1.
     let out = ssmlp(&["tide", "free.toml", "--out", "t"], &dir);
     assert_eq!(out.status.code(), Some(1));
