@@ -206,6 +206,7 @@ fn broken_cases_name_file_line_and_field_and_write_nothing() {
     let good = coarse_barge();
     let cases: Vec<(&str, String, &str, usize, &str)> = vec![
         // (name, text, field, line (0: any), part of the message)
+        ("empty", String::new(), "(file)", 1, "missing field `units`"),
         (
             "syntax",
             good.replace("length = 177.15", "length = 177.15.0"),
