@@ -1197,79 +1197,25 @@ pub unsafe extern "C" fn ssmlp_wave_loads(
     out_len: *mut usize,
     diag: *mut SsmlpDiagnostics,
 ) -> SsmlpStatus {
-    let Some(needed) = n_omegas.checked_mul(n_headings) else {
-        // SAFETY: `diag` NULL or writable.
-        return unsafe { fail(Error::invalid(Field::Count, n_omegas as f64), |_| 5, diag) };
-    };
-    // SAFETY: forwarded contract; layouts asserted above.
-    let parts = unsafe {
-        (
-            hull.as_ref(),
-            loading.as_ref(),
-            cond.as_ref(),
-            ptr::slice(omegas_rad_s, n_omegas),
-            ptr::slice(headings_rad, n_headings),
-            ptr::slice(hydro.cast::<Hydrodynamics>(), needed),
-            ptr::slice(responses.cast::<Response>(), needed),
-        )
-    };
-    let (Some(h), Some(l), Some(c), Some(om), Some(mu), Some(hy), Some(rs)) = parts else {
-        let arg = first_null(
-            &[
-                (hull.is_null(), 1),
-                (loading.is_null(), 2),
-                (cond.is_null(), 3),
-                (omegas_rad_s.is_null(), 4),
-                (headings_rad.is_null(), 6),
-                (hydro.is_null(), 8),
-            ],
-            9,
-        );
-        // SAFETY: `diag` NULL or writable.
-        return unsafe { null_arg(arg, diag) };
-    };
     // SAFETY: forwarded contract.
-    let ws = match unsafe { workspace(ws) } {
-        Ok(w) => w,
-        // SAFETY: `diag` NULL or writable.
-        Err(st) => return unsafe { refuse(st, 11, f64::NAN, diag) },
-    };
-    // SAFETY: forwarded contract; `SsmlpSectionalLoads` has the layout of `SectionalLoads`.
-    let out = match unsafe {
-        bulk_output(
-            out.cast::<SectionalLoads>(),
+    unsafe {
+        loads_into(
+            hull,
+            loading,
+            cond,
+            omegas_rad_s,
+            n_omegas,
+            headings_rad,
+            n_headings,
+            hydro,
+            responses,
+            axis_z_m,
+            LoadSource::Solve(ws),
+            out,
             capacity,
             out_len,
-            needed,
-            12,
             diag,
         )
-    } {
-        Ok(o) => o,
-        Err(st) => return st,
-    };
-    let hull = core_hull(h);
-    let loading: Loading = l.into();
-    let mut buf = [PLACEHOLDER; MAX_CONTACTS];
-    let arg = |f: Field| match f {
-        Field::Mass | Field::CentreOfGravity => 2,
-        Field::Frequency => 4,
-        Field::Heading => 6,
-        Field::Count => 8,
-        Field::ReferencePoint => 3,
-        f => condition_arg(f) + 1,
-    };
-    let r = condition(hull, c, &mut buf).and_then(|cond| {
-        wave_loads::sectional_loads_sweep(&cond, &loading, om, mu, hy, rs, axis_z_m, ws, out)
-    });
-    match r {
-        // SAFETY: `diag` NULL or writable.
-        Ok(()) => unsafe { succeed(diag) },
-        Err(e) => {
-            out.fill(SectionalLoads::ZERO);
-            // SAFETY: as above.
-            unsafe { fail(e, arg, diag) }
-        }
     }
 }
 
@@ -1304,6 +1250,78 @@ pub unsafe extern "C" fn ssmlp_wave_loads_recorded(
     out_len: *mut usize,
     diag: *mut SsmlpDiagnostics,
 ) -> SsmlpStatus {
+    let source = LoadSource::Record {
+        strips,
+        n_strips,
+        forces,
+        n_forces,
+    };
+    // SAFETY: forwarded contract.
+    unsafe {
+        loads_into(
+            hull,
+            loading,
+            cond,
+            omegas_rad_s,
+            n_omegas,
+            headings_rad,
+            n_headings,
+            hydro,
+            responses,
+            axis_z_m,
+            source,
+            out,
+            capacity,
+            out_len,
+            diag,
+        )
+    }
+}
+
+/// Where the sectional loads' strips come from: solved again in the workspace, or a record.
+enum LoadSource {
+    /// Prepare and solve every section again (argument 11 the workspace).
+    Solve(*mut SsmlpWaveWorkspace),
+    /// A recorded sweep's strips and forces (arguments 10–13).
+    Record {
+        strips: *const SsmlpStripRecord,
+        n_strips: usize,
+        forces: *const SsmlpStationForce,
+        n_forces: usize,
+    },
+}
+
+/// The checked form of a [`LoadSource`].
+enum Engine<'a> {
+    Solve(&'a mut Workspace),
+    Record(&'a [StripRecord], &'a [[C64; 4]]),
+}
+
+/// The engine of [`ssmlp_wave_loads`] and [`ssmlp_wave_loads_recorded`], which share their
+/// first nine arguments and `axis_z_m`; the argument positions reported for the outputs and
+/// for `source` are each entry point's own.
+///
+/// # Safety
+/// As [`ssmlp_wave_loads`] for the shared arguments; `source` as its entry point says.
+#[allow(clippy::too_many_arguments)]
+unsafe fn loads_into(
+    hull: *const SsmlpHull,
+    loading: *const SsmlpLoading,
+    cond: *const SsmlpCondition,
+    omegas_rad_s: *const f64,
+    n_omegas: usize,
+    headings_rad: *const f64,
+    n_headings: usize,
+    hydro: *const SsmlpHydrodynamics,
+    responses: *const SsmlpResponse,
+    axis_z_m: f64,
+    source: LoadSource,
+    out: *mut SsmlpSectionalLoads,
+    capacity: usize,
+    out_len: *mut usize,
+    diag: *mut SsmlpDiagnostics,
+) -> SsmlpStatus {
+    let recorded = matches!(source, LoadSource::Record { .. });
     let Some(needed) = n_omegas.checked_mul(n_headings) else {
         // SAFETY: `diag` NULL or writable.
         return unsafe { fail(Error::invalid(Field::Count, n_omegas as f64), |_| 5, diag) };
@@ -1318,13 +1336,28 @@ pub unsafe extern "C" fn ssmlp_wave_loads_recorded(
             ptr::slice(headings_rad, n_headings),
             ptr::slice(hydro.cast::<Hydrodynamics>(), needed),
             ptr::slice(responses.cast::<Response>(), needed),
-            ptr::slice(strips.cast::<StripRecord>(), n_strips),
-            ptr::slice(forces.cast::<[C64; 4]>(), n_forces),
         )
     };
-    let (Some(h), Some(l), Some(c), Some(om), Some(mu), Some(hy), Some(rs), Some(st), Some(fo)) =
-        parts
-    else {
+    // The record's slices (always present for the solving path).
+    let (record, strips_null) = match source {
+        LoadSource::Solve(_) => (Some(None), false),
+        LoadSource::Record {
+            strips,
+            n_strips,
+            forces,
+            n_forces,
+        } => {
+            // SAFETY: forwarded contract; layouts asserted above.
+            let r = unsafe {
+                ptr::slice(strips.cast::<StripRecord>(), n_strips)
+                    .zip(ptr::slice(forces.cast::<[C64; 4]>(), n_forces))
+            };
+            (r.map(Some), strips.is_null())
+        }
+    };
+    let (Some(h), Some(l), Some(c), Some(om), Some(mu), Some(hy), Some(rs), Some(record)) = (
+        parts.0, parts.1, parts.2, parts.3, parts.4, parts.5, parts.6, record,
+    ) else {
         let arg = first_null(
             &[
                 (hull.is_null(), 1),
@@ -1334,12 +1367,23 @@ pub unsafe extern "C" fn ssmlp_wave_loads_recorded(
                 (headings_rad.is_null(), 6),
                 (hydro.is_null(), 8),
                 (responses.is_null(), 9),
-                (strips.is_null(), 10),
+                (strips_null, 10),
             ],
-            12,
+            if recorded { 12 } else { 9 },
         );
         // SAFETY: `diag` NULL or writable.
         return unsafe { null_arg(arg, diag) };
+    };
+    let engine = match (source, record) {
+        // SAFETY: forwarded contract.
+        (LoadSource::Solve(ws), _) => match unsafe { workspace(ws) } {
+            Ok(w) => Engine::Solve(w),
+            // SAFETY: `diag` NULL or writable.
+            Err(st) => return unsafe { refuse(st, 11, f64::NAN, diag) },
+        },
+        (LoadSource::Record { .. }, Some((st, fo))) => Engine::Record(st, fo),
+        // SAFETY: `diag` NULL or writable (a record's slices are always present, see above).
+        (LoadSource::Record { .. }, None) => return unsafe { null_arg(12, diag) },
     };
     // SAFETY: forwarded contract; `SsmlpSectionalLoads` has the layout of `SectionalLoads`.
     let out = match unsafe {
@@ -1348,7 +1392,7 @@ pub unsafe extern "C" fn ssmlp_wave_loads_recorded(
             capacity,
             out_len,
             needed,
-            15,
+            if recorded { 15 } else { 12 },
             diag,
         )
     } {
@@ -1358,20 +1402,32 @@ pub unsafe extern "C" fn ssmlp_wave_loads_recorded(
     let hull = core_hull(h);
     let loading: Loading = l.into();
     let mut buf = [PLACEHOLDER; MAX_CONTACTS];
-    // The record's lengths are checked first: a record of another grid is argument 11 or 13.
-    let (ls, lf) = SweepRecord::lengths(hull.stations().len(), n_omegas, n_headings);
-    let r = if n_strips != ls {
-        Err((Error::invalid(Field::Count, n_strips as f64), 11))
-    } else if n_forces != lf {
-        Err((Error::invalid(Field::Count, n_forces as f64), 13))
-    } else {
-        condition(hull, c, &mut buf)
+    let r = match engine {
+        Engine::Solve(ws) => condition(hull, c, &mut buf)
             .and_then(|cond| {
-                wave_loads::sectional_loads_recorded(
-                    &cond, &loading, om, mu, hy, rs, st, fo, axis_z_m, out,
+                wave_loads::sectional_loads_sweep(
+                    &cond, &loading, om, mu, hy, rs, axis_z_m, ws, out,
                 )
             })
-            .map_err(|e| (e, 0))
+            .map_err(|e| (e, 0)),
+        Engine::Record(st, fo) => {
+            // The record's lengths are checked first: a record of another grid is argument 11
+            // or 13.
+            let (ls, lf) = SweepRecord::lengths(hull.stations().len(), n_omegas, n_headings);
+            if st.len() != ls {
+                Err((Error::invalid(Field::Count, st.len() as f64), 11))
+            } else if fo.len() != lf {
+                Err((Error::invalid(Field::Count, fo.len() as f64), 13))
+            } else {
+                condition(hull, c, &mut buf)
+                    .and_then(|cond| {
+                        wave_loads::sectional_loads_recorded(
+                            &cond, &loading, om, mu, hy, rs, st, fo, axis_z_m, out,
+                        )
+                    })
+                    .map_err(|e| (e, 0))
+            }
+        }
     };
     let arg = |f: Field| match f {
         Field::Mass | Field::CentreOfGravity => 2,
@@ -1379,7 +1435,7 @@ pub unsafe extern "C" fn ssmlp_wave_loads_recorded(
         Field::Heading => 6,
         Field::Count => 8,
         Field::ReferencePoint => 3,
-        Field::LoadAxis => 14,
+        Field::LoadAxis if recorded => 14,
         f => condition_arg(f) + 1,
     };
     match r {
