@@ -188,9 +188,16 @@ pub fn floating_equilibrium(case: &Case) -> Result<Equilibrium, AnalysisError> {
     })
 }
 
-/// The wave condition of `case` at equilibrium `eq` with soil `soil` and embedment `e`.
+/// True when `case` is aground at `eq`: it has a grounding and a positive reaction there (a
+/// tide level that floats her is afloat, whatever the case file says).
+pub fn is_aground(case: &Case, eq: &Equilibrium) -> bool {
+    case.grounding.is_some() && eq.reaction > 0.0
+}
+
+/// The wave condition of `case` at equilibrium `eq` with soil `soil` and embedment `e`
+/// (no contact when afloat there).
 pub fn grounded_parts(case: &Case, eq: Equilibrium, soil: soil::Soil, e: f64) -> Grounded {
-    if case.grounding.is_none() {
+    if !is_aground(case, &eq) {
         let c = Contact {
             soil,
             patch: soil::ContactPatch {

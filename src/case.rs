@@ -741,13 +741,10 @@ fn build(cx: &Ctx, raw: &RawCase) -> Result<Case, CaseError> {
     let seas = seas(cx, &raw.sea, lm)?;
 
     // Design.
+    let (guess_aft, guess_fwd) = draft_guess(&ship, &grounding);
     let hydro = ship
         .hull
-        .hydrostatics(
-            &ship.env,
-            draft_guess(&ship, &grounding).0,
-            draft_guess(&ship, &grounding).1,
-        )
+        .hydrostatics(&ship.env, guess_aft, guess_fwd)
         .map_err(|e| cx.core(&raw.hull.span(), "hull", e))?;
     let cb_default = {
         let b = ship.hull.half_breadth(

@@ -65,6 +65,23 @@ pub fn sea_text(case: &Case, i: usize) -> String {
     }
 }
 
+/// One lightering what-if in words: what, where, and the reaction after it (`reaction` N
+/// before).
+fn lighten_text(case: &Case, reaction: f64, lr: &crate::analysis::LightenRow) -> String {
+    let u = case.units;
+    let (l, f) = (u.length(), u.force());
+    format!(
+        "\"{}\": {:.2} {} at x {:.3} {l}: R changes by {:+.2} {f} (to {:.2} {f}){}",
+        lr.name,
+        u.mass_of(lr.mass_kg),
+        u.mass(),
+        u.len(lr.x_m),
+        u.force_of(lr.change_n),
+        u.force_of(reaction + lr.change_n),
+        if lr.refloats { ": she floats free" } else { "" }
+    )
+}
+
 /// The report as text.
 pub fn report(case: &Case, r: &Results) -> String {
     let mut o = String::new();
@@ -458,16 +475,7 @@ fn write_report(o: &mut String, case: &Case, r: &Results) -> std::fmt::Result {
         }
     }
     for lr in &r.statics.lighten {
-        writeln!(
-            o,
-            "lighten         \"{}\": {:.2} {m} at x {:.3} {l}: R changes by {:+.2} {f} (to {:.2} {f}){}",
-            lr.name,
-            u.mass_of(lr.mass_kg),
-            u.len(lr.x_m),
-            u.force_of(lr.change_n),
-            u.force_of(e.reaction + lr.change_n),
-            if lr.refloats { ": she floats free" } else { "" }
-        )?;
+        writeln!(o, "lighten         {}", lighten_text(case, e.reaction, lr))?;
     }
 
     writeln!(o, "\n7. MOTION RAOs AT THE CENTRE OF GRAVITY (peaks over the grid; per unit wave amplitude)\n{rule_line}")?;
@@ -666,7 +674,7 @@ fn write_report(o: &mut String, case: &Case, r: &Results) -> std::fmt::Result {
 /// The text of `ssmlp tide`: reaction over the tide table, refloat level, lightering.
 pub fn tide_report(case: &Case, st: &crate::analysis::Statics) -> String {
     let u = case.units;
-    let (l, m, f, mo) = (u.length(), u.mass(), u.force(), u.moment());
+    let (l, f, mo) = (u.length(), u.force(), u.moment());
     let mut o = String::new();
     let e = &st.eq;
     let _ = writeln!(
@@ -730,16 +738,7 @@ pub fn tide_report(case: &Case, st: &crate::analysis::Statics) -> String {
         let _ = writeln!(o, "neutral loading point: x {:.3} {l}", u.len(x));
     }
     for lr in &st.lighten {
-        let _ = writeln!(
-            o,
-            "lighten \"{}\": {:.2} {m} at x {:.3} {l}: R changes by {:+.2} {f} (to {:.2} {f}){}",
-            lr.name,
-            u.mass_of(lr.mass_kg),
-            u.len(lr.x_m),
-            u.force_of(lr.change_n),
-            u.force_of(e.reaction + lr.change_n),
-            if lr.refloats { ": she floats free" } else { "" }
-        );
+        let _ = writeln!(o, "lighten {}", lighten_text(case, e.reaction, lr));
     }
     o
 }

@@ -11,7 +11,6 @@ use crate::analysis::{self, AnalysisError, Stage};
 use crate::case::Case;
 use crate::pipeline::{self, Grid};
 use crate::plots::{legend, span, swatch, COLOURS, DESIGN, SIZE};
-use ssmlp_core::rules::rule_bending;
 use ssmlp_core::spectra::response_statistics;
 use ssmlp_core::statics::salvage::tide_equilibrium;
 use ssmlp_core::statics::still_water_loads;
@@ -62,13 +61,7 @@ pub fn run(case: &Case, tick: &(dyn Fn() + Sync)) -> Result<Vec<Row>, AnalysisEr
         headings: a.headings_rad.clone(),
     };
     let base = analysis::statics(case)?;
-    let rule = rule_bending(
-        case.ship.hull.lpp(),
-        2.0 * analysis::max_half_breadth(case),
-        case.rule_cb,
-    )
-    .at("rule")?;
-    let design = analysis::design_values(case, &rule);
+    let design = analysis::design_values(case, &base.rule);
     let s = &case.ship;
     // Per tide: the equilibrium (afloat levels float free) and the hydrodynamics.
     let per_tide: Vec<_> = a
@@ -77,10 +70,7 @@ pub fn run(case: &Case, tick: &(dyn Fn() + Sync)) -> Result<Vec<Row>, AnalysisEr
         .map(|&h| {
             let eq = match &case.grounding {
                 None => base.eq,
-                Some(g) if h == 0.0 => {
-                    let _ = g;
-                    base.eq
-                }
+                Some(_) if h == 0.0 => base.eq,
                 Some(g) => match tide_equilibrium(&s.hull, &s.loading, &s.env, g, h) {
                     Ok(e) if e.reaction > 0.0 => e,
                     Ok(_) | Err(Error::NotAground { .. }) => analysis::floating_equilibrium(case)?,
@@ -92,15 +82,9 @@ pub fn run(case: &Case, tick: &(dyn Fn() + Sync)) -> Result<Vec<Row>, AnalysisEr
                     }
                 },
             };
-            let aground = case.grounding.is_some() && eq.reaction > 0.0;
+            let aground = analysis::is_aground(case, &eq);
             let soil0 = a.soils.first().map_or(case.soil.1, |x| x.1);
-            let g = if aground {
-                analysis::grounded_parts(case, eq, soil0, case.embedment_m)
-            } else {
-                let mut c = case.clone();
-                c.grounding = None;
-                analysis::grounded_parts(&c, eq, soil0, 0.0)
-            };
+            let g = analysis::grounded_parts(case, eq, soil0, case.embedment_m);
             let cond = analysis::condition(case, &g)?;
             let hydro = pipeline::hydrodynamics(&cond, &grid).at("hydrodynamics")?;
             let still = still_water_loads(&s.hull, &s.loading, &s.env, &eq).at("still water")?;
@@ -121,13 +105,7 @@ pub fn run(case: &Case, tick: &(dyn Fn() + Sync)) -> Result<Vec<Row>, AnalysisEr
         .map(|&(t, si, e)| {
             let (h, eq, aground, hydro, still) = &per_tide[t];
             let (name, soil) = &a.soils[si];
-            let g = if *aground {
-                analysis::grounded_parts(case, *eq, *soil, e)
-            } else {
-                let mut c = case.clone();
-                c.grounding = None;
-                analysis::grounded_parts(&c, *eq, *soil, 0.0)
-            };
+            let g = analysis::grounded_parts(case, *eq, *soil, e);
             let cond = analysis::condition(case, &g)?;
             let resp = pipeline::responses(&cond, &grid, hydro).at("motions")?;
             let axis = case.moment_axis_m.unwrap_or(s.hull.waterline_at(
