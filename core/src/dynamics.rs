@@ -22,7 +22,7 @@ use crate::error::{all_finite, finite, positive, Error, Field, Result};
 use crate::hull::Hull;
 use crate::kinematics::{impedance_about, point_motion};
 use crate::linalg::{check_solution, mat6_mul_vec, Lu6, Mat6, Vec6, C64, MAT6_ZERO, VEC6_ZERO};
-use crate::section::excitation::exciting_force;
+use crate::section::excitation::exciting_force_at_sine;
 use crate::section::multipole::{Potentials, SectionSolver};
 use crate::section::transfer_roll;
 use crate::soil::{impedance, ContactPatch, Soil};
@@ -800,7 +800,7 @@ impl ExcitationCache {
         x: f64,
         zw: f64,
     ) -> StationForce {
-        let sin_mu = libm::sin(mu_rad);
+        let sin_mu = transverse_sine(mu_rad);
         let key = sin_mu.to_bits();
         let hit = self
             .key
@@ -812,7 +812,7 @@ impl ExcitationCache {
         let (sectional, pressure) = match hit {
             Some(f) => f,
             None => {
-                let f = sectional_parts(ws, env, omega_rad_s, mu_rad);
+                let f = sectional_parts(ws, env, omega_rad_s, sin_mu);
                 let k = env.deep_water_wave_number(omega_rad_s);
                 let f = (f, nodes.integral(&self.pressure, k * sin_mu));
                 if let (Some(k), Some(v)) = (self.key.get_mut(self.n), self.force.get_mut(self.n)) {
@@ -841,16 +841,27 @@ impl ExcitationCache {
     }
 }
 
+/// sin µ rounded to a multiple of 2⁻⁴⁰. The sectional forces depend on the heading only
+/// through sin µ (hydro.md §5.1), so headings µ and π − µ share one computation; in floating
+/// point their sines can differ in the last bit (sin 120° ≠ sin 60°), and sin 180° is
+/// 1.2e−16, not 0. Rounded, they are equal, and head and following seas carry exactly no
+/// transverse phase. The change in k sin µ, below 1e−12 of k, is far inside the method's
+/// accuracy.
+pub(crate) fn transverse_sine(mu_rad: f64) -> f64 {
+    const SCALE: f64 = (1u64 << 40) as f64;
+    libm::round(libm::sin(mu_rad) * SCALE) / SCALE
+}
+
 /// hydro.md §5: sectional FK + diffraction (zero when the section is beyond the solver's
 /// range and has no potentials: very short waves, negligible force).
 fn sectional_parts(
     ws: &Workspace,
     env: &Environment,
     omega_rad_s: f64,
-    mu_rad: f64,
+    sin_mu: f64,
 ) -> crate::section::excitation::SectionalForce {
     let (fk, fd) = if ws.potentials.len > 0 {
-        exciting_force(&ws.potentials, env, omega_rad_s, mu_rad)
+        exciting_force_at_sine(&ws.potentials, env, omega_rad_s, sin_mu)
     } else {
         Default::default()
     };

@@ -49,41 +49,64 @@ pub fn exciting_force(
     omega_rad_s: f64,
     mu_rad: f64,
 ) -> (SectionalForce, SectionalForce) {
+    exciting_force_at_sine(pot, env, omega_rad_s, libm::sin(mu_rad))
+}
+
+/// [`exciting_force`] for the heading whose sine is `sin_mu`: the sectional forces depend on
+/// the heading only through the transverse wavenumber k sin µ.
+pub fn exciting_force_at_sine(
+    pot: &Potentials,
+    env: &Environment,
+    omega_rad_s: f64,
+    sin_mu: f64,
+) -> (SectionalForce, SectionalForce) {
     let k = env.deep_water_wave_number(omega_rad_s);
-    let s = libm::sin(mu_rad);
-    let rho_g = env.water_density_kg_m3 * env.gravity_m_s2;
-    let rho_w2 = env.water_density_kg_m3 * omega_rad_s * omega_rad_s;
-    let mut fk = SectionalForce::default();
-    let mut df = SectionalForce::default();
-    let i = C64::new(0.0, 1.0);
-    // The node geometry and the decay e^{−k y₂} come with the potentials (computed once per
-    // section and frequency): only the transverse phase depends on the heading.
+    let s = sin_mu;
+    // On the right half (y = x₂) the incident factor is R = e^{−k y₂} e^{−ik x₂ s}; on the
+    // left half (y = −x₂) its conjugate. So p_R + p_L = 2 Re R, p_R − p_L = 2i Im R, and
+    // the diffraction kernels (n_z − i s n_y) of the two halves are conjugates too: each
+    // force is a real sum over the right half times a constant (hydro.md §5.1–5.2).
+    let (mut fk3, mut fk2, mut fk4) = (0.0, 0.0, 0.0);
+    let zero = C64::new(0.0, 0.0);
+    let (mut d3, mut d2, mut d4) = (zero, zero, zero);
     let n = pot.len.min(MAX_NODES);
     for q in 0..n {
         let w = pot.weight[q];
         let (x, y, dx, dy) = (pot.x[q], pot.y[q], pot.dx[q], pot.dy[q]);
         let decay = pot.decay[q];
-        // e^{−iky sin µ} on the right (y = x₂) and left (y = −x₂) halves: complex
-        // conjugates; no trigonometry at all in beam-free (head and following) seas.
-        let right = if s == 0.0 {
-            C64::new(decay, 0.0)
+        // No trigonometry at all in head and following seas (s = 0).
+        let (rc, rs) = if s == 0.0 {
+            (decay, 0.0)
         } else {
-            crate::linalg::cmath::polar(decay, -k * x * s)
+            let r = crate::linalg::cmath::polar(decay, -k * x * s);
+            (r.re, r.im)
         };
-        let left = right.conj();
         let n4 = x * dx + y * dy;
         // Froude–Krylov: f3 = ∫ (p_R + p_L) x₂', f2 = ∫ (p_R − p_L) y₂', f4 = ∫ (p_R − p_L) N4.
-        fk.f3 += (right + left) * (rho_g * dx * w);
-        fk.f2 += (right - left) * (rho_g * dy * w);
-        fk.f4 += (right - left) * (rho_g * n4 * w);
-        // Diffraction: Σ ψ e^{kz}e^{−iky s}(n_z − i s n_y) over both halves.
-        let kern_r = right * (C64::new(-dx, 0.0) + i * (s * dy));
-        let kern_l = left * (C64::new(-dx, 0.0) - i * (s * dy));
-        let (h, sw, r) = (-pot.heave[q], pot.sway[q], -pot.roll[q]);
-        df.f3 += (h * kern_r + h * kern_l) * (rho_w2 * w);
-        df.f2 += (sw * kern_r - sw * kern_l) * (rho_w2 * w);
-        df.f4 += (r * kern_r - r * kern_l) * (rho_w2 * w);
+        fk3 += rc * dx * w;
+        fk2 += rs * dy * w;
+        fk4 += rs * n4 * w;
+        // Diffraction kernel on the right half: R (−x₂' + i s y₂').
+        let kern_re = -rc * dx - s * rs * dy;
+        let kern_im = s * rc * dy - rs * dx;
+        d3 += pot.heave[q] * (kern_re * w);
+        d2 += pot.sway[q] * (kern_im * w);
+        d4 += pot.roll[q] * (kern_im * w);
     }
+    let rho_g2 = 2.0 * env.water_density_kg_m3 * env.gravity_m_s2;
+    let rho_w2 = 2.0 * env.water_density_kg_m3 * omega_rad_s * omega_rad_s;
+    let i = C64::new(0.0, 1.0);
+    let fk = SectionalForce {
+        f2: C64::new(0.0, rho_g2 * fk2),
+        f3: C64::new(rho_g2 * fk3, 0.0),
+        f4: C64::new(0.0, rho_g2 * fk4),
+    };
+    // Ship-mode potentials ψ3 = −φ3, ψ2 = φ2, ψ4 = −φ4 (module note).
+    let df = SectionalForce {
+        f2: i * d2 * rho_w2,
+        f3: -d3 * rho_w2,
+        f4: -(i * d4) * rho_w2,
+    };
     (fk, df)
 }
 

@@ -15,7 +15,7 @@ pub use coefficients::{
     default_multipoles, section_coefficients, transfer_roll, SectionCoefficients,
     DEFAULT_MULTIPOLES, XI_MAX,
 };
-pub use excitation::{exciting_force, SectionalForce};
+pub use excitation::{exciting_force, exciting_force_at_sine, SectionalForce};
 pub use lewis::{LewisForm, SectionShape};
 pub use multipole::{Potentials, SectionSolver, MAX_MULTIPOLES, MAX_NODES};
 

@@ -274,12 +274,16 @@ struct Wave {
     psi_h: C64,
     phi_s: C64,
     psi_s: C64,
+    /// |e^u| = e^{−K y₂}.
+    decay: f64,
 }
 
 fn wave_terms(k: f64, ln_k: f64, nd: &Node) -> Wave {
     let z = nd.z;
     let u = C64::new(-k * z.im, k * z.re);
-    let eu = cmath::exp(u);
+    // e^u = polar(e^{Re u}, Im u), as cmath::exp, keeping the modulus for the potentials.
+    let decay = libm::exp(u.re);
+    let eu = cmath::polar(decay, u.im);
     let ee = exp_e1_given(u, eu, || nd.ln_iz + ln_k);
     // W_s = −Ee − iπ e^u
     let ws = C64::new(-ee.re + PI * eu.im, -ee.im - PI * eu.re);
@@ -297,6 +301,7 @@ fn wave_terms(k: f64, ln_k: f64, nd: &Node) -> Wave {
         // Φ0 = Re W_d/(πK) − i Re W_ra ; Ψ0 = Im W_d/(πK) − i Im W_ra, W_ra = −i e^u
         phi_s: C64::new(wd.re / pk, -eu.im),
         psi_s: C64::new(wd.im / pk, eu.re),
+        decay,
     }
 }
 
@@ -720,6 +725,15 @@ const EMPTY_LEWIS: LewisForm = LewisForm {
 struct Scratch {
     /// Weighted wave stream functions by node: heave re, im; sway re, im.
     wpsi: [[f64; MAX_NODES]; 4],
+    /// The wave potentials Φ0 of pass 1 by node (heave, sway), kept for the potentials so
+    /// that each node's E1 is evaluated once per frequency.
+    wphi: [[C64; MAX_NODES]; 2],
+    /// e^{−K y₂} by node (the modulus of e^u in pass 1).
+    decay: [f64; MAX_NODES],
+    /// Potentials being summed, real and imaginary parts apart (heave, sway, roll), so that
+    /// the sums over the multipoles are plain multiply-adds over contiguous nodes.
+    pot_re: [[f64; MAX_NODES]; 3],
+    pot_im: [[f64; MAX_NODES]; 3],
     /// The Gram matrix G(K), factored in place.
     gram: SpdMatrix,
     /// The infinite-frequency system of `prepare` (kept here, not on the stack).
@@ -748,6 +762,10 @@ impl SectionSolver {
         problems: [PROBLEM_ZERO; 2],
         scratch: Scratch {
             wpsi: [[0.0; MAX_NODES]; 4],
+            wphi: [[C64::new(0.0, 0.0); MAX_NODES]; 2],
+            decay: [0.0; MAX_NODES],
+            pot_re: [[0.0; MAX_NODES]; 3],
+            pot_im: [[0.0; MAX_NODES]; 3],
             gram: SpdMatrix {
                 n: 0,
                 a: [0.0; PACKED],
@@ -883,11 +901,21 @@ impl SectionSolver {
         let ln_k = libm::log(k);
         // Reused scratch (no per-call zeroing of the large buffers: only the used part is
         // written before it is read).
-        let Scratch { wpsi, gram, .. } = &mut self.scratch;
-        // Pass 1: the wave terms (one E1 per node), weighted stream functions by node.
+        let Scratch {
+            wpsi,
+            wphi,
+            decay,
+            gram,
+            ..
+        } = &mut self.scratch;
+        // Pass 1: the wave terms (one E1 per node), weighted stream functions by node; the
+        // potentials and the decay are kept for `fill_potentials`.
         let mut proj = [PROJ_ZERO, PROJ_ZERO];
         for (q, nd) in self.nodes.iter().enumerate() {
             let wave = wave_terms(k, ln_k, nd);
+            wphi[0][q] = wave.phi_h;
+            wphi[1][q] = wave.phi_s;
+            decay[q] = wave.decay;
             wpsi[0][q] = wave.psi_h.re * nd.w;
             wpsi[1][q] = wave.psi_h.im * nd.w;
             wpsi[2][q] = wave.psi_s.re * nd.w;
@@ -966,7 +994,7 @@ impl SectionSolver {
         }
     }
 
-    fn fill_potentials(&self, k: f64, h: &Solved, a: &Solved, pot: &mut Potentials) {
+    fn fill_potentials(&mut self, k: f64, h: &Solved, a: &Solved, pot: &mut Potentials) {
         // φ = c0 Φ0 + Σ_j (β_j cos + γ_j sin) at the parities of each problem.
         let n = self.n.min(MAX_MULTIPOLES);
         let nt = n + 3;
@@ -996,11 +1024,17 @@ impl SectionSolver {
                 anti_se[r][m + 2] += kp * c3;
             }
         }
-        let nq = self.nodes.nq;
-        let ln_k = libm::log(k);
+        let nq = self.nodes.nq.min(MAX_NODES);
+        let Scratch {
+            wphi,
+            decay,
+            pot_re,
+            pot_im,
+            ..
+        } = &mut self.scratch;
         pot.len = nq;
+        let c0 = [h.c0[0], a.c0[0], a.c0[1]];
         for (q, nd) in self.nodes.iter().enumerate() {
-            let wave = wave_terms(k, ln_k, nd);
             pot.theta[q] = nd.theta;
             pot.weight[q] = nd.w;
             // The node geometry, prepared once per section (node(): n3 = x₂', n2 = −y₂'),
@@ -1009,26 +1043,72 @@ impl SectionSolver {
             pot.y[q] = nd.z.im;
             pot.dx[q] = nd.n3;
             pot.dy[q] = -nd.n2;
-            pot.decay[q] = libm::exp(-k * nd.z.im);
-            pot.heave[q] = h.c0[0] * wave.phi_h;
-            pot.sway[q] = a.c0[0] * wave.phi_s;
-            pot.roll[q] = a.c0[1] * wave.phi_s;
-        }
-        let axpy = |out: &mut [C64; MAX_NODES], c: C64, col: &[f64; MAX_NODES]| {
-            if c.re != 0.0 || c.im != 0.0 {
-                for (o, t) in out.iter_mut().zip(col.iter()).take(nq) {
-                    *o += c * *t;
-                }
+            pot.decay[q] = decay[q];
+            // The wave part c0 Φ0, with Φ0 of pass 1 (heave; sway and roll share Φ0).
+            let start = [c0[0] * wphi[0][q], c0[1] * wphi[1][q], c0[2] * wphi[1][q]];
+            for (r, v) in start.into_iter().enumerate() {
+                pot_re[r][q] = v.re;
+                pot_im[r][q] = v.im;
             }
-        };
-        for j in 0..nt {
-            axpy(&mut pot.heave, heave_ce[j], &self.table[CE][j]);
-            axpy(&mut pot.heave, heave_so[j], &self.table[SO][j]);
-            axpy(&mut pot.sway, anti_co[0][j], &self.table[CO][j]);
-            axpy(&mut pot.sway, anti_se[0][j], &self.table[SE][j]);
-            axpy(&mut pot.roll, anti_co[1][j], &self.table[CO][j]);
-            axpy(&mut pot.roll, anti_se[1][j], &self.table[SE][j]);
         }
+        // Each problem's two parities of row j are added in one pass over the nodes, in the
+        // order (cos row, then sin row) of the sum above.
+        for j in 0..nt.min(TRIG) {
+            let terms = [
+                (heave_ce[j], CE, heave_so[j], SO),
+                (anti_co[0][j], CO, anti_se[0][j], SE),
+                (anti_co[1][j], CO, anti_se[1][j], SE),
+            ];
+            for ((re, im), (c1, t1, c2, t2)) in pot_re.iter_mut().zip(pot_im.iter_mut()).zip(terms)
+            {
+                axpy2(
+                    re,
+                    im,
+                    nq,
+                    (c1, &self.table[t1][j]),
+                    (c2, &self.table[t2][j]),
+                );
+            }
+        }
+        for q in 0..nq {
+            pot.heave[q] = C64::new(pot_re[0][q], pot_im[0][q]);
+            pot.sway[q] = C64::new(pot_re[1][q], pot_im[1][q]);
+            pot.roll[q] = C64::new(pot_re[2][q], pot_im[2][q]);
+        }
+    }
+}
+
+/// `(re, im) += c1 t1 + c2 t2` over the first `nq` nodes, in that order, each term skipped
+/// when its coefficient is zero (a multipole the sum does not use).
+fn axpy2(
+    re: &mut [f64; MAX_NODES],
+    im: &mut [f64; MAX_NODES],
+    nq: usize,
+    (c1, t1): (C64, &[f64; MAX_NODES]),
+    (c2, t2): (C64, &[f64; MAX_NODES]),
+) {
+    let used = |c: C64| c.re != 0.0 || c.im != 0.0;
+    let nodes = re.iter_mut().zip(im.iter_mut()).take(nq);
+    match (used(c1), used(c2)) {
+        (true, true) => {
+            for ((r, i), (a, b)) in nodes.zip(t1.iter().zip(t2.iter())) {
+                *r = (*r + c1.re * a) + c2.re * b;
+                *i = (*i + c1.im * a) + c2.im * b;
+            }
+        }
+        (true, false) => {
+            for ((r, i), a) in nodes.zip(t1.iter()) {
+                *r += c1.re * a;
+                *i += c1.im * a;
+            }
+        }
+        (false, true) => {
+            for ((r, i), b) in nodes.zip(t2.iter()) {
+                *r += c2.re * b;
+                *i += c2.im * b;
+            }
+        }
+        (false, false) => {}
     }
 }
 
