@@ -28,8 +28,9 @@ use core::f64::consts::{FRAC_PI_2, FRAC_PI_4, PI};
 
 /// Capacity: the largest number of multipoles per problem.
 pub const MAX_MULTIPOLES: usize = 60;
-/// Capacity: the largest number of quadrature nodes on the half contour (the default rule
-/// 2N + 16 at N = [`MAX_MULTIPOLES`]).
+/// Capacity: the largest number of quadrature nodes on the half contour, 2N + 16 at
+/// N = [`MAX_MULTIPOLES`] (the default rule is 2N + 4; the rest is room for convergence
+/// studies with more nodes).
 pub const MAX_NODES: usize = 2 * MAX_MULTIPOLES + 16;
 /// Fewest nodes used.
 pub const MIN_NODES: usize = 64;
@@ -775,12 +776,13 @@ impl SectionSolver {
         gauss: GaussRule::EMPTY,
     };
 
-    /// The number of nodes used with `n` multipoles: 2n + 16, at least 64, at most
+    /// The number of nodes used with `n` multipoles: 2n + 4, at least 64, at most
     /// [`MAX_NODES`]. The spec suggests max(4n, 96) (hydro.md §2.3); measured here, the
-    /// coefficients with 2n + 16 agree with those of 4n nodes to better than 1e-6 relative
-    /// (test `quadrature_oversampling_does_not_change_the_answer`) at 60 % of the cost.
+    /// coefficients agree with those of 4n nodes (or the capacity) to 6e-10 relative, and to
+    /// 4e-12 for n ≥ 30 (test `quadrature_oversampling_does_not_change_the_answer`, six
+    /// shapes, ξ = 0.01–20): 64 nodes at the default N = 30, half the cost of 4n.
     pub fn node_count(n: usize) -> usize {
-        (2 * n + 16).clamp(MIN_NODES, MAX_NODES)
+        (2 * n + 4).clamp(MIN_NODES, MAX_NODES)
     }
 
     /// [`SectionSolver::prepare`] with an explicit number of nodes (n+2 ..= [`MAX_NODES`]).

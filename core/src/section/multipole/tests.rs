@@ -790,13 +790,13 @@ fn quadrature_oversampling_does_not_change_the_answer() {
             area_m2: sigma * bt,
         };
         let lewis = LewisForm::fit(&shape).unwrap();
-        // 4N nodes fit the capacity (2·60 + 16) up to N = 34.
-        for n in [10usize, 20, 30, 34] {
+        // 4N nodes fit the capacity (2·60 + 16) up to N = 34; above, the capacity.
+        for n in [10usize, 20, 30, 34, 45, 60] {
             let mut a = SectionSolver::EMPTY;
             let mut b = SectionSolver::EMPTY;
             a.prepare(&lewis, n);
             b.prepare_with_nodes(&lewis, n, 4 * n);
-            for xi in [0.05, 0.5, 1.0, 2.0, 5.0, 12.0] {
+            for xi in [0.01, 0.05, 0.5, 1.0, 2.0, 5.0, 12.0, 20.0] {
                 let k = 2.0 * xi / bt;
                 let (ra, rb) = (a.solve(k, None).unwrap(), b.solve(k, None).unwrap());
                 for (x, y) in [
@@ -811,6 +811,6 @@ fn quadrature_oversampling_does_not_change_the_answer() {
             }
         }
     }
-    // Measured 5e-10; 1e-8 leaves room for other shapes without hiding a real dependence.
+    // Measured 6e-10 (N = 10), 4e-12 for N ≥ 30; 1e-8 leaves room for other shapes without hiding a real dependence.
     assert!(worst <= 1e-8, "largest relative change {worst:e}");
 }
