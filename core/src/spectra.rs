@@ -283,15 +283,28 @@ pub fn response_moments(
         }
         prev = w;
     }
-    let s = |i: usize| match (rao_amplitude.get(i), omegas.get(i)) {
-        (Some(r), Some(&w)) => r * r * spectrum.density(w, gravity_m_s2),
-        _ => 0.0,
+    // One pass, the spectrum evaluated once per frequency (it costs an exp and a power);
+    // each moment is the trapezoid sum Σ ½(ω_{i+1} − ω_i)(f_i + f_{i+1}) of `trapezoid`.
+    let integrand = |w: f64, r: f64| {
+        let s = r * r * spectrum.density(w, gravity_m_s2);
+        let w2 = w * w;
+        [s, w2 * s, w2 * w2 * s]
     };
-    let w2 = |i: usize| omegas.get(i).map_or(0.0, |w| w * w);
+    let mut m = [0.0; 3];
+    let mut prev: Option<(f64, [f64; 3])> = None;
+    for (&w, &r) in omegas.iter().zip(rao_amplitude) {
+        let f = integrand(w, r);
+        if let Some((a, fa)) = prev {
+            for ((mj, fj), gj) in m.iter_mut().zip(fa).zip(f) {
+                *mj += 0.5 * (w - a) * (fj + gj);
+            }
+        }
+        prev = Some((w, f));
+    }
     Ok(Moments {
-        m0: trapezoid(omegas, s),
-        m2: trapezoid(omegas, |i| w2(i) * s(i)),
-        m4: trapezoid(omegas, |i| w2(i) * w2(i) * s(i)),
+        m0: m[0],
+        m2: m[1],
+        m4: m[2],
     })
 }
 

@@ -23,7 +23,8 @@
 use super::lewis::LewisForm;
 use crate::error::{Error, Result};
 use crate::linalg::{cmath, C64};
-use crate::special::{e1::exp_e1_given, gauss};
+use crate::special::e1::{exp_e1_given, exp_e1_lanes, Lanes, LANES};
+use crate::special::gauss;
 use core::f64::consts::{FRAC_PI_2, FRAC_PI_4, PI};
 
 /// Capacity: the largest number of multipoles per problem.
@@ -280,12 +281,22 @@ struct Wave {
 }
 
 fn wave_terms(k: f64, ln_k: f64, nd: &Node) -> Wave {
+    let (u, decay, eu) = wave_argument(k, nd);
+    let ee = exp_e1_given(u, eu, || nd.ln_iz + ln_k);
+    wave_from(k, nd.z, eu, decay, ee)
+}
+
+/// u = iKz₂ at a node, e^{Re u} = e^{−K y₂} and e^u = polar(e^{Re u}, Im u) (as cmath::exp,
+/// keeping the modulus for the potentials).
+fn wave_argument(k: f64, nd: &Node) -> (C64, f64, C64) {
     let z = nd.z;
     let u = C64::new(-k * z.im, k * z.re);
-    // e^u = polar(e^{Re u}, Im u), as cmath::exp, keeping the modulus for the potentials.
     let decay = libm::exp(u.re);
-    let eu = cmath::polar(decay, u.im);
-    let ee = exp_e1_given(u, eu, || nd.ln_iz + ln_k);
+    (u, decay, cmath::polar(decay, u.im))
+}
+
+/// The wave terms from e^u and `ee` = e^u E1(u).
+fn wave_from(k: f64, z: C64, eu: C64, decay: f64, ee: C64) -> Wave {
     // W_s = −Ee − iπ e^u
     let ws = C64::new(-ee.re + PI * eu.im, -ee.im - PI * eu.re);
     // W_d = −iK Ee + 1/z + πK e^u
@@ -913,29 +924,34 @@ impl SectionSolver {
         // Pass 1: the wave terms (one E1 per node), weighted stream functions by node; the
         // potentials and the decay are kept for `fill_potentials`.
         let mut proj = [PROJ_ZERO, PROJ_ZERO];
-        for (q, nd) in self.nodes.iter().enumerate() {
-            let wave = wave_terms(k, ln_k, nd);
-            wphi[0][q] = wave.phi_h;
-            wphi[1][q] = wave.phi_s;
-            decay[q] = wave.decay;
-            wpsi[0][q] = wave.psi_h.re * nd.w;
-            wpsi[1][q] = wave.psi_h.im * nd.w;
-            wpsi[2][q] = wave.psi_s.re * nd.w;
-            wpsi[3][q] = wave.psi_s.im * nd.w;
-            wave_scalars(
-                &mut proj[0],
-                Symmetry::Symmetric,
-                nd,
-                wave.psi_h,
-                wave.phi_h,
-            );
-            wave_scalars(
-                &mut proj[1],
-                Symmetry::Antisymmetric,
-                nd,
-                wave.psi_s,
-                wave.phi_s,
-            );
+        let nodes = self.nodes.nodes.get(..nq).unwrap_or(&[]);
+        for (chunk, first) in nodes.chunks(LANES).zip((0..).step_by(LANES)) {
+            // The E1 of LANES nodes together (a short last chunk repeats its first node).
+            let (mut u, mut eu, mut ln_u) = (Lanes::default(), Lanes::default(), Lanes::default());
+            let mut decay_l = [0.0; LANES];
+            for l in 0..LANES {
+                let Some(nd) = chunk.get(l).or(chunk.first()) else {
+                    break;
+                };
+                let (ul, dl, el) = wave_argument(k, nd);
+                (u.re[l], u.im[l]) = (ul.re, ul.im);
+                (eu.re[l], eu.im[l]) = (el.re, el.im);
+                decay_l[l] = dl;
+                let lu = nd.ln_iz + ln_k;
+                (ln_u.re[l], ln_u.im[l]) = (lu.re, lu.im);
+            }
+            let ee = exp_e1_lanes(&u, &eu, &ln_u);
+            for (l, nd) in chunk.iter().enumerate() {
+                let q = first + l;
+                let wave = wave_from(
+                    k,
+                    nd.z,
+                    C64::new(eu.re[l], eu.im[l]),
+                    decay_l[l],
+                    C64::new(ee.re[l], ee.im[l]),
+                );
+                pass_one(q, nd, &wave, wpsi, wphi, decay, &mut proj);
+            }
         }
         // Pass 2: Σ_q w Ψ0 × (sin, cos) at the parities each problem uses.
         let mut sums = WaveSums::ZERO;
@@ -1203,6 +1219,35 @@ fn dot2(t: &[f64], a: &[f64], b: &[f64]) -> (f64, f64) {
         rb += x * z;
     }
     (ra, rb)
+}
+
+/// Pass 1 of [`SectionSolver::solve`] at node `q`: keep Φ0 and the decay for the potentials,
+/// the weighted Ψ0 for the wave sums, and add the node's scalar products.
+fn pass_one(
+    q: usize,
+    nd: &Node,
+    wave: &Wave,
+    wpsi: &mut [[f64; MAX_NODES]; 4],
+    wphi: &mut [[C64; MAX_NODES]; 2],
+    decay: &mut [f64; MAX_NODES],
+    proj: &mut [Projections; 2],
+) {
+    let [wh, ws] = wphi;
+    let (Some(ph), Some(ps), Some(d)) = (wh.get_mut(q), ws.get_mut(q), decay.get_mut(q)) else {
+        return;
+    };
+    (*ph, *ps, *d) = (wave.phi_h, wave.phi_s, wave.decay);
+    for (row, v) in
+        wpsi.iter_mut()
+            .zip([wave.psi_h.re, wave.psi_h.im, wave.psi_s.re, wave.psi_s.im])
+    {
+        if let Some(x) = row.get_mut(q) {
+            *x = v * nd.w;
+        }
+    }
+    let [ph, pa] = proj;
+    wave_scalars(ph, Symmetry::Symmetric, nd, wave.psi_h, wave.phi_h);
+    wave_scalars(pa, Symmetry::Antisymmetric, nd, wave.psi_s, wave.phi_s);
 }
 
 /// The wave column's scalar products at one node: s, t and the wave force projections.

@@ -133,5 +133,145 @@ pub fn e1(u: C64) -> C64 {
     }
 }
 
+/// Arguments evaluated together by [`exp_e1_lanes`].
+pub const LANES: usize = 4;
+
+/// `LANES` complex numbers as separate real and imaginary parts (lane l is `(re[l], im[l])`),
+/// so that the lane loops below are plain element-wise arithmetic the compiler vectorises.
+#[derive(Debug, Clone, Copy, PartialEq, Default)]
+pub struct Lanes {
+    /// Real parts.
+    pub re: [f64; LANES],
+    /// Imaginary parts.
+    pub im: [f64; LANES],
+}
+
+/// [`exp_e1_given`] for [`LANES`] arguments at once, bit for bit the scalar result in every
+/// lane: `u`, `e^u` and `ln u` per lane. When every lane takes the same algorithm, the lanes
+/// advance together, each stopping (its value frozen) where the scalar loop stops; otherwise
+/// each lane is evaluated alone.
+pub fn exp_e1_lanes(u: &Lanes, eu: &Lanes, ln_u: &Lanes) -> Lanes {
+    let series =
+        core::array::from_fn::<bool, LANES, _>(|l| uses_series(C64::new(u.re[l], u.im[l])));
+    if series.iter().all(|&s| s) {
+        let e1 = e1_series_lanes(u, ln_u);
+        // e^u · E1(u), complex product per lane.
+        let mut out = Lanes::default();
+        for l in 0..LANES {
+            out.re[l] = eu.re[l] * e1.re[l] - eu.im[l] * e1.im[l];
+            out.im[l] = eu.re[l] * e1.im[l] + eu.im[l] * e1.re[l];
+        }
+        out
+    } else if series.iter().all(|&s| !s) {
+        exp_e1_continued_fraction_lanes(u)
+    } else {
+        let mut out = Lanes::default();
+        for l in 0..LANES {
+            let v = exp_e1_given(
+                C64::new(u.re[l], u.im[l]),
+                C64::new(eu.re[l], eu.im[l]),
+                || C64::new(ln_u.re[l], ln_u.im[l]),
+            );
+            (out.re[l], out.im[l]) = (v.re, v.im);
+        }
+        out
+    }
+}
+
+/// [`e1_series_with_log`] per lane, with the scalar function's arithmetic in the same order
+/// (num-complex's product `(ac − bd, ad + bc)`), so each lane has the scalar bits.
+fn e1_series_lanes(u: &Lanes, ln_u: &Lanes) -> Lanes {
+    let (ur, ui) = (&u.re, &u.im);
+    let mut u2r = [0.0; LANES];
+    let mut u2i = [0.0; LANES];
+    let (mut or, mut oi) = ([0.0; LANES], [0.0; LANES]);
+    let (mut er, mut ei) = ([0.0; LANES], [0.0; LANES]);
+    let (mut sr, mut si) = ([0.0; LANES], [0.0; LANES]);
+    for l in 0..LANES {
+        u2r[l] = ur[l] * ur[l] - ui[l] * ui[l];
+        u2i[l] = ur[l] * ui[l] + ui[l] * ur[l];
+        (or[l], oi[l]) = (-ur[l], -ui[l]); // t_1 = −u
+        (er[l], ei[l]) = (u2r[l] * 0.5, u2i[l] * 0.5); // t_2 = u²/2
+        sr[l] = or[l] + er[l] * 0.5;
+        si[l] = oi[l] + ei[l] * 0.5;
+    }
+    let tol = f64::EPSILON * f64::EPSILON * 0.0625;
+    let mut active = [true; LANES];
+    let mut n = 1;
+    while n + 3 < MAX_TERMS {
+        let (ro, re) = (pair_recip(n), pair_recip(n + 1));
+        let (r2, r3) = (recip(n + 2), recip(n + 3));
+        for l in 0..LANES {
+            // odd *= u² ro; even *= u² re
+            let (tr, ti) = (u2r[l] * ro, u2i[l] * ro);
+            (or[l], oi[l]) = (or[l] * tr - oi[l] * ti, oi[l] * tr + or[l] * ti);
+            let (tr, ti) = (u2r[l] * re, u2i[l] * re);
+            (er[l], ei[l]) = (er[l] * tr - ei[l] * ti, ei[l] * tr + er[l] * ti);
+            let (aor, aoi) = (or[l] * r2, oi[l] * r2);
+            let (aer, aei) = (er[l] * r3, ei[l] * r3);
+            let (nsr, nsi) = (sr[l] + (aor + aer), si[l] + (aoi + aei));
+            let small =
+                (aor * aor + aoi * aoi) + (aer * aer + aei * aei) <= tol * (nsr * nsr + nsi * nsi);
+            if active[l] {
+                (sr[l], si[l]) = (nsr, nsi);
+                active[l] = !small;
+            }
+        }
+        n += 2;
+        if !active.iter().any(|&a| a) {
+            break;
+        }
+    }
+    let mut out = Lanes::default();
+    for l in 0..LANES {
+        out.re[l] = (-EULER_GAMMA - ln_u.re[l]) - sr[l];
+        out.im[l] = (0.0 - ln_u.im[l]) - si[l];
+    }
+    out
+}
+
+/// [`exp_e1_continued_fraction`] per lane, the scalar arithmetic in the same order
+/// (num-complex's quotient `((ac + bd)/|w|², (bc − ad)/|w|²)`).
+fn exp_e1_continued_fraction_lanes(u: &Lanes) -> Lanes {
+    let tiny = 1e-300;
+    let (mut br, mut bi) = ([0.0; LANES], [0.0; LANES]);
+    let (mut cr, mut ci) = ([1.0 / tiny; LANES], [0.0; LANES]);
+    let (mut dr, mut di) = ([0.0; LANES], [0.0; LANES]);
+    for l in 0..LANES {
+        (br[l], bi[l]) = (u.re[l] + 1.0, u.im[l]);
+        (dr[l], di[l]) = div(1.0, 0.0, br[l], bi[l]);
+    }
+    let (mut hr, mut hi) = (dr, di);
+    let mut active = [true; LANES];
+    for i in 1..MAX_TERMS {
+        let an = -((i * i) as f64);
+        for l in 0..LANES {
+            br[l] += 2.0;
+            (dr[l], di[l]) = div(1.0, 0.0, dr[l] * an + br[l], di[l] * an + bi[l]);
+            let (qr, qi) = div(an, 0.0, cr[l], ci[l]);
+            (cr[l], ci[l]) = (br[l] + qr, bi[l] + qi);
+            let (delr, deli) = (cr[l] * dr[l] - ci[l] * di[l], cr[l] * di[l] + ci[l] * dr[l]);
+            let (nhr, nhi) = (hr[l] * delr - hi[l] * deli, hi[l] * delr + hr[l] * deli);
+            let (xr, xi) = (delr - 1.0, deli);
+            let done = xr * xr + xi * xi <= f64::EPSILON * f64::EPSILON;
+            if active[l] {
+                (hr[l], hi[l]) = (nhr, nhi);
+                active[l] = !done;
+            }
+        }
+        if !active.iter().any(|&a| a) {
+            break;
+        }
+    }
+    Lanes { re: hr, im: hi }
+}
+
+/// (a + ib)/(c + id) as num-complex divides: `((ac + bd)/n, (bc − ad)/n)`, n = c² + d².
+#[inline(always)]
+fn div(a: f64, b: f64, c: f64, d: f64) -> (f64, f64) {
+    let n = c * c + d * d;
+    ((a * c + b * d) / n, (b * c - a * d) / n)
+}
+
 #[cfg(test)]
 mod tests;

@@ -478,3 +478,58 @@ fn upper_side_of_the_cut() {
         assert!((v.im + core::f64::consts::PI).abs() <= 1e-12 * v.norm().max(1.0));
     }
 }
+
+#[test]
+fn lanes_give_the_scalar_bits() {
+    // exp_e1_lanes must be exp_e1_given lane by lane, bit for bit, whichever algorithms the
+    // lanes take: all series, all continued fraction, and mixed. Arguments on a polar grid of
+    // the second quadrant (the solver's), |u| from 1e-3 to 60, taken four at a time in an
+    // order that makes every kind of chunk occur.
+    let mut us = [C64::new(0.0, 0.0); 400];
+    let mut n = 0;
+    for i in 0..20 {
+        let r = 1e-3 * libm::pow(6e4, i as f64 / 19.0);
+        for j in 0..20 {
+            let a = core::f64::consts::FRAC_PI_2 * (1.0 + 0.999 * j as f64 / 19.0);
+            us[n] = C64::new(r * libm::cos(a), r * libm::sin(a));
+            n += 1;
+        }
+    }
+    let (mut series, mut fraction, mut mixed) = (0, 0, 0);
+    for step in [1usize, 7, 20] {
+        for start in (0..us.len()).step_by(LANES) {
+            let pick = |l: usize| us[(start + l * step) % us.len()];
+            let (mut u, mut eu, mut ln_u) = (Lanes::default(), Lanes::default(), Lanes::default());
+            for l in 0..LANES {
+                let v = pick(l);
+                (u.re[l], u.im[l]) = (v.re, v.im);
+                let e = cmath::exp(v);
+                (eu.re[l], eu.im[l]) = (e.re, e.im);
+                let lg = cmath::ln(v);
+                (ln_u.re[l], ln_u.im[l]) = (lg.re, lg.im);
+            }
+            let kinds = (0..LANES).filter(|&l| uses_series(pick(l))).count();
+            match kinds {
+                0 => fraction += 1,
+                LANES => series += 1,
+                _ => mixed += 1,
+            }
+            let got = exp_e1_lanes(&u, &eu, &ln_u);
+            for l in 0..LANES {
+                let v = pick(l);
+                let want = exp_e1_given(v, cmath::exp(v), || cmath::ln(v));
+                assert_eq!(
+                    (got.re[l].to_bits(), got.im[l].to_bits()),
+                    (want.re.to_bits(), want.im.to_bits()),
+                    "u = {v}: lanes {} {}, scalar {want}",
+                    got.re[l],
+                    got.im[l]
+                );
+            }
+        }
+    }
+    assert!(
+        series > 0 && fraction > 0 && mixed > 0,
+        "{series} {fraction} {mixed}"
+    );
+}
