@@ -220,7 +220,7 @@
  bytes: the initialisation tag). Exactly the workspace of a 64-bit target; 32-bit targets
  (smaller `usize` fields) use a little less of it, so the C struct is the same everywhere.
  */
-#define SSMLP_WAVE_WORKSPACE_WORDS 56356
+#define SSMLP_WAVE_WORKSPACE_WORDS 56628
 
 /*
  Stations of [`SsmlpSectionalLoads`] (= `SSMLP_MAX_STATIONS`).

@@ -34,7 +34,7 @@ module ssmlp
   integer(c_int32_t), parameter :: SSMLP_GROUNDING_PENETRABLE = 3
   integer(c_int32_t), parameter :: SSMLP_OBSERVED_DRAFTS = 0
   integer(c_int32_t), parameter :: SSMLP_MAX_CONTACTS = 2
-  integer(c_int32_t), parameter :: SSMLP_WAVE_WORKSPACE_WORDS = 56356
+  integer(c_int32_t), parameter :: SSMLP_WAVE_WORKSPACE_WORDS = 56628
   integer(c_int32_t), parameter :: SSMLP_MAX_STATIONS_LOADS = 64
   integer(c_int32_t), parameter :: SSMLP_SPECTRUM_BRETSCHNEIDER = 0
   integer(c_int32_t), parameter :: SSMLP_SPECTRUM_BRETSCHNEIDER_TZ = 1

@@ -15,7 +15,7 @@ use crate::environment::Environment;
 use crate::error::{positive, Error, Field, Result};
 use crate::hull::MAX_STATIONS;
 use crate::linalg::C64;
-use crate::section::lewis::{LewisForm, SectionShape};
+use crate::section::lewis::{Angle, LewisForm, SectionShape};
 use crate::special::gauss;
 use core::f64::consts::{FRAC_PI_4, PI};
 
@@ -40,7 +40,8 @@ pub const PRESSURE_NODES: usize = NODES;
 /// integrate many sections build it once.
 #[derive(Debug, Clone, Copy)]
 pub struct PressureRule {
-    theta: [f64; NODES],
+    /// The Lewis map's sines and cosines at each node θ (the same for every section).
+    angle: [Angle; NODES],
     weight: [f64; NODES],
     n: usize,
 }
@@ -52,7 +53,7 @@ impl PressureRule {
         let mut w = [0.0; NODES];
         let n = gauss::nodes_into(NODES, &mut t, &mut w);
         PressureRule {
-            theta: t.map(|ti| FRAC_PI_4 * (ti + 1.0)),
+            angle: t.map(|ti| Angle::new(FRAC_PI_4 * (ti + 1.0))),
             weight: w.map(|wi| FRAC_PI_4 * wi),
             n,
         }
@@ -103,17 +104,17 @@ impl PressureNodes {
             y: [0.0; NODES],
             wdx: [0.0; NODES],
         };
-        for (((&theta, &w), (x, y)), wdx) in rule
-            .theta
+        for (((angle, &w), (x, y)), wdx) in rule
+            .angle
             .iter()
             .zip(rule.weight.iter())
             .zip(p.x.iter_mut().zip(p.y.iter_mut()))
             .zip(p.wdx.iter_mut())
             .take(rule.n)
         {
-            let (x2, y2) = lewis.point(theta);
+            let (x2, y2) = lewis.point_at(angle);
             (*x, *y) = (x2, y2);
-            *wdx = w * lewis.tangent(theta).0;
+            *wdx = w * lewis.tangent_at(angle).0;
         }
         p
     }

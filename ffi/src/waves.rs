@@ -34,7 +34,7 @@ const _: () = assert!(SSMLP_MAX_CONTACTS == MAX_CONTACTS);
 /// Size of the wave workspace in 64-bit words (`sizeof(SsmlpWaveWorkspace)` is 8 more
 /// bytes: the initialisation tag). Exactly the workspace of a 64-bit target; 32-bit targets
 /// (smaller `usize` fields) use a little less of it, so the C struct is the same everywhere.
-pub const SSMLP_WAVE_WORKSPACE_WORDS: usize = 56356;
+pub const SSMLP_WAVE_WORKSPACE_WORDS: usize = 56628;
 const _: () = assert!(SSMLP_WAVE_WORKSPACE_WORDS * 8 >= core::mem::size_of::<Workspace>());
 #[cfg(target_pointer_width = "64")]
 const _: () = assert!(SSMLP_WAVE_WORKSPACE_WORDS * 8 == core::mem::size_of::<Workspace>());

@@ -91,6 +91,31 @@ pub fn coefficients(beam: f64, draft: f64, sigma: f64) -> (f64, f64, f64) {
     (a1, a3, m)
 }
 
+/// The sines and cosines of θ and 3θ that the Lewis map uses at a contour angle θ.
+#[derive(Debug, Clone, Copy, PartialEq, Default)]
+pub struct Angle {
+    /// sin θ.
+    pub sin1: f64,
+    /// cos θ.
+    pub cos1: f64,
+    /// sin 3θ.
+    pub sin3: f64,
+    /// cos 3θ.
+    pub cos3: f64,
+}
+
+impl Angle {
+    /// The four values at θ.
+    pub fn new(theta: f64) -> Angle {
+        Angle {
+            sin1: sin(theta),
+            cos1: cos(theta),
+            sin3: sin(3.0 * theta),
+            cos3: cos(3.0 * theta),
+        }
+    }
+}
+
 impl LewisForm {
     /// Fit the Lewis form of a wet section (`shape.is_dry()` false), clipping σ to just
     /// inside the admissible range when needed.
@@ -129,19 +154,30 @@ impl LewisForm {
 
     /// Point of the contour at θ (0 keel … π/2 waterline), 2-D frame (x₂, y₂ down), m.
     pub fn point(&self, theta: f64) -> (f64, f64) {
+        self.point_at(&Angle::new(theta))
+    }
+
+    /// [`LewisForm::point`] at an angle whose sines and cosines are already known (a
+    /// quadrature rule used on many sections).
+    pub fn point_at(&self, t: &Angle) -> (f64, f64) {
         let (a1, a3, m) = (self.a1, self.a3, self.m);
         (
-            m * ((1.0 + a1) * sin(theta) - a3 * sin(3.0 * theta)),
-            m * ((1.0 - a1) * cos(theta) + a3 * cos(3.0 * theta)),
+            m * ((1.0 + a1) * t.sin1 - a3 * t.sin3),
+            m * ((1.0 - a1) * t.cos1 + a3 * t.cos3),
         )
     }
 
     /// dx₂/dθ and dy₂/dθ at θ.
     pub fn tangent(&self, theta: f64) -> (f64, f64) {
+        self.tangent_at(&Angle::new(theta))
+    }
+
+    /// [`LewisForm::tangent`] at an angle whose sines and cosines are already known.
+    pub fn tangent_at(&self, t: &Angle) -> (f64, f64) {
         let (a1, a3, m) = (self.a1, self.a3, self.m);
         (
-            m * ((1.0 + a1) * cos(theta) - 3.0 * a3 * cos(3.0 * theta)),
-            m * (-(1.0 - a1) * sin(theta) - 3.0 * a3 * sin(3.0 * theta)),
+            m * ((1.0 + a1) * t.cos1 - 3.0 * a3 * t.cos3),
+            m * (-(1.0 - a1) * t.sin1 - 3.0 * a3 * t.sin3),
         )
     }
 

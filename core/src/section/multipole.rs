@@ -30,11 +30,11 @@ use core::f64::consts::{FRAC_PI_2, FRAC_PI_4, PI};
 /// Capacity: the largest number of multipoles per problem.
 pub const MAX_MULTIPOLES: usize = 60;
 /// Capacity: the largest number of quadrature nodes on the half contour, 2N + 16 at
-/// N = [`MAX_MULTIPOLES`] (the default rule is 2N + 4; the rest is room for convergence
+/// N = [`MAX_MULTIPOLES`] (the default rule is 2N − 2; the rest is room for convergence
 /// studies with more nodes).
 pub const MAX_NODES: usize = 2 * MAX_MULTIPOLES + 16;
-/// Fewest nodes used.
-pub const MIN_NODES: usize = 64;
+/// Fewest nodes used (the rule of [`SectionSolver::node_count`] at N = 30).
+pub const MIN_NODES: usize = 58;
 const MAX_COLS: usize = MAX_MULTIPOLES + 1;
 const PACKED: usize = MAX_COLS * (MAX_COLS + 1) / 2;
 const MAX_POWER: usize = 2 * MAX_MULTIPOLES + 4;
@@ -61,6 +61,8 @@ struct Node {
     z: C64,
     /// ln(i z₂), so that ln u = ln K + ln(i z₂) for u = iKz₂ (K > 0 keeps the branch).
     ln_iz: C64,
+    /// 1/z₂ (the dipole's near field, the same at every frequency).
+    z_inv: C64,
     /// Generalised normals × dθ: N2 = −y₂', N3 = x₂', N4 = x₂x₂' + y₂y₂'.
     n2: f64,
     n3: f64,
@@ -77,6 +79,7 @@ fn node(lewis: &LewisForm, theta: f64, w: f64) -> Node {
         zeta_inv: C64::new(libm::cos(alpha), -libm::sin(alpha)),
         z: C64::new(x, y),
         ln_iz: cmath::ln(C64::new(-y, x)),
+        z_inv: cmath::inv(C64::new(x, y)),
         n2: -dy,
         n3: dx,
         n4: x * dx + y * dy,
@@ -283,7 +286,7 @@ struct Wave {
 fn wave_terms(k: f64, ln_k: f64, nd: &Node) -> Wave {
     let (u, decay, eu) = wave_argument(k, nd);
     let ee = exp_e1_given(u, eu, || nd.ln_iz + ln_k);
-    wave_from(k, nd.z, eu, decay, ee)
+    wave_from(k, nd, eu, decay, ee)
 }
 
 /// u = iKz₂ at a node, e^{Re u} = e^{−K y₂} and e^u = polar(e^{Re u}, Im u) (as cmath::exp,
@@ -296,11 +299,11 @@ fn wave_argument(k: f64, nd: &Node) -> (C64, f64, C64) {
 }
 
 /// The wave terms from e^u and `ee` = e^u E1(u).
-fn wave_from(k: f64, z: C64, eu: C64, decay: f64, ee: C64) -> Wave {
+fn wave_from(k: f64, nd: &Node, eu: C64, decay: f64, ee: C64) -> Wave {
     // W_s = −Ee − iπ e^u
     let ws = C64::new(-ee.re + PI * eu.im, -ee.im - PI * eu.re);
     // W_d = −iK Ee + 1/z + πK e^u
-    let zi = cmath::inv(z);
+    let zi = nd.z_inv;
     let wd = C64::new(
         k * ee.im + zi.re + PI * k * eu.re,
         -k * ee.re + zi.im + PI * k * eu.im,
@@ -765,6 +768,7 @@ impl SectionSolver {
                 zeta_inv: C64::new(0.0, 0.0),
                 z: C64::new(0.0, 0.0),
                 ln_iz: C64::new(0.0, 0.0),
+                z_inv: C64::new(0.0, 0.0),
                 n2: 0.0,
                 n3: 0.0,
                 n4: 0.0,
@@ -787,13 +791,15 @@ impl SectionSolver {
         gauss: GaussRule::EMPTY,
     };
 
-    /// The number of nodes used with `n` multipoles: 2n + 4, at least 64, at most
-    /// [`MAX_NODES`]. The spec suggests max(4n, 96) (hydro.md §2.3); measured here, the
-    /// coefficients agree with those of 4n nodes (or the capacity) to 6e-10 relative, and to
-    /// 4e-12 for n ≥ 30 (test `quadrature_oversampling_does_not_change_the_answer`, six
-    /// shapes, ξ = 0.01–20): 64 nodes at the default N = 30, half the cost of 4n.
+    /// The number of nodes used with `n` multipoles: 2n − 2, at least [`MIN_NODES`], at
+    /// most [`MAX_NODES`]. The spec suggests max(4n, 96) (hydro.md §2.3); measured here, the
+    /// coefficients agree with those of 4n nodes (or the capacity) to 2.4e-9 relative at the
+    /// default N = 30 and 6e-10 or better elsewhere (test
+    /// `quadrature_oversampling_does_not_change_the_answer`, six shapes, ξ = 0.01–20, N =
+    /// 10–60), five orders below the truncation error of N = 30 (hydro.md §2.6): 58 nodes at
+    /// N = 30, under half the cost of 4n.
     pub fn node_count(n: usize) -> usize {
-        (2 * n + 4).clamp(MIN_NODES, MAX_NODES)
+        (2 * n).saturating_sub(2).clamp(MIN_NODES, MAX_NODES)
     }
 
     /// [`SectionSolver::prepare`] with an explicit number of nodes (n+2 ..= [`MAX_NODES`]).
@@ -945,7 +951,7 @@ impl SectionSolver {
                 let q = first + l;
                 let wave = wave_from(
                     k,
-                    nd.z,
+                    nd,
                     C64::new(eu.re[l], eu.im[l]),
                     decay_l[l],
                     C64::new(ee.re[l], ee.im[l]),

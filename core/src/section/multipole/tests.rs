@@ -811,6 +811,6 @@ fn quadrature_oversampling_does_not_change_the_answer() {
             }
         }
     }
-    // Measured 6e-10 (N = 10), 4e-12 for N ≥ 30; 1e-8 leaves room for other shapes without hiding a real dependence.
+    // Measured 2.4e-9 (N = 30 on 58 nodes), 6e-10 or less elsewhere; 1e-8 leaves room for other shapes without hiding a real dependence.
     assert!(worst <= 1e-8, "largest relative change {worst:e}");
 }
