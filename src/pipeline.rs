@@ -6,7 +6,9 @@ use ssmlp_core::dynamics::{hydrodynamics_sweep_recorded, solve_with, Condition, 
 use ssmlp_core::dynamics::{Response, StripRecord, SweepRecord, Workspace};
 use ssmlp_core::linalg::C64;
 use ssmlp_core::loading::Loading;
-use ssmlp_core::spectra::{hs_at_design, response_statistics, Spectrum, Statistic};
+use ssmlp_core::spectra::{
+    hs_at_design, response_moments_tabulated, statistics, Spectrum, Statistic,
+};
 use ssmlp_core::wave_loads::{sectional_loads_recorded, SectionalLoads};
 use ssmlp_core::Result;
 
@@ -192,6 +194,23 @@ pub struct MomentInSea {
     pub max_total: f64,
 }
 
+/// The spectrum's density on the grid's frequencies, m²·s (validated as `response_moments`
+/// validates it).
+fn sea_density(grid: &Grid, spectrum: &Spectrum, gravity: f64) -> Result<Vec<f64>> {
+    spectrum.validate()?;
+    if !(gravity.is_finite() && gravity > 0.0) {
+        return Err(ssmlp_core::Error::invalid(
+            ssmlp_core::Field::Gravity,
+            gravity,
+        ));
+    }
+    Ok(grid
+        .omegas
+        .iter()
+        .map(|&w| spectrum.density(w, gravity))
+        .collect())
+}
+
 /// [`MomentInSea`] for heading `i_heading`, sea `spectrum`, statistic `which` over
 /// `duration_s`, still-water moments `still` (N·m per station).
 #[allow(clippy::too_many_arguments)]
@@ -213,10 +232,13 @@ pub fn moment_in_sea(
         max_station: 0,
         max_total: 0.0,
     };
+    // The sea's spectrum on the grid, once for every station (response_statistics would
+    // evaluate it per station).
+    let density = sea_density(grid, spectrum, gravity)?;
     for k in 0..n {
         let rao = moment_rao(grid, loads, i_heading, k);
-        let s = response_statistics(&grid.omegas, &rao, spectrum, gravity, duration_s)?;
-        let a = s.amplitude(which);
+        let m = response_moments_tabulated(&grid.omegas, &rao, &density)?;
+        let a = statistics(m, duration_s)?.amplitude(which);
         out.wave[k] = a;
         out.hog[k] = still[k] + a;
         out.sag[k] = still[k] - a;

@@ -283,17 +283,52 @@ pub fn response_moments(
         }
         prev = w;
     }
-    // One pass, the spectrum evaluated once per frequency (it costs an exp and a power);
-    // each moment is the trapezoid sum Σ ½(ω_{i+1} − ω_i)(f_i + f_{i+1}) of `trapezoid`.
-    let integrand = |w: f64, r: f64| {
-        let s = r * r * spectrum.density(w, gravity_m_s2);
-        let w2 = w * w;
-        [s, w2 * s, w2 * w2 * s]
-    };
+    Ok(moments_of(omegas, rao_amplitude, |w| {
+        spectrum.density(w, gravity_m_s2)
+    }))
+}
+
+/// [`response_moments`] with the wave spectrum already evaluated on the grid (`density[i]`
+/// at `omegas[i]`, m²·s): many responses in one sea share one evaluation.
+pub fn response_moments_tabulated(
+    omegas: &[f64],
+    rao_amplitude: &[f64],
+    density: &[f64],
+) -> Result<Moments> {
+    if omegas.len() != rao_amplitude.len() || omegas.len() != density.len() || omegas.len() < 2 {
+        return Err(Error::invalid(Field::Count, omegas.len() as f64));
+    }
+    let mut prev = 0.0;
+    for (i, ((&w, &r), &d)) in omegas.iter().zip(rao_amplitude).zip(density).enumerate() {
+        if !(w.is_finite() && w > prev) {
+            return Err(Error::invalid(Field::Frequency, w).at_index(i));
+        }
+        if !(r.is_finite() && r >= 0.0) {
+            return Err(Error::invalid(Field::ResponseAmplitude, r).at_index(i));
+        }
+        if !(d.is_finite() && d >= 0.0) {
+            return Err(Error::invalid(Field::SpectrumTable, d).at_index(i));
+        }
+        prev = w;
+    }
+    let mut i = 0;
+    Ok(moments_of(omegas, rao_amplitude, |_| {
+        let d = density.get(i).copied().unwrap_or(0.0);
+        i += 1;
+        d
+    }))
+}
+
+/// m0, m2, m4 by the trapezoidal rule (hydro.md §9) in one pass, the wave spectrum `density`
+/// called once per frequency, in order (it costs an exp and a power): each moment is
+/// Σ ½(ω_{i+1} − ω_i)(f_i + f_{i+1}) with f = ωⁿ |RAO|² S.
+fn moments_of(omegas: &[f64], rao: &[f64], mut density: impl FnMut(f64) -> f64) -> Moments {
     let mut m = [0.0; 3];
     let mut prev: Option<(f64, [f64; 3])> = None;
-    for (&w, &r) in omegas.iter().zip(rao_amplitude) {
-        let f = integrand(w, r);
+    for (&w, &r) in omegas.iter().zip(rao) {
+        let s = r * r * density(w);
+        let w2 = w * w;
+        let f = [s, w2 * s, w2 * w2 * s];
         if let Some((a, fa)) = prev {
             for ((mj, fj), gj) in m.iter_mut().zip(fa).zip(f) {
                 *mj += 0.5 * (w - a) * (fj + gj);
@@ -301,11 +336,11 @@ pub fn response_moments(
         }
         prev = Some((w, f));
     }
-    Ok(Moments {
+    Moments {
         m0: m[0],
         m2: m[1],
         m4: m[2],
-    })
+    }
 }
 
 /// The wave spectrum's own m0 on a grid, over (Hs/4)²: the share of the sea's energy the
@@ -748,5 +783,36 @@ mod tests {
         assert_eq!(t.density(5.0, G), 0.0);
         let hs = t.significant_height(G);
         assert!((hs / 2.0 - 1.0).abs() < 0.02, "{hs}");
+    }
+
+    #[test]
+    fn tabulated_density_gives_the_same_moments() {
+        // The sea evaluated once on the grid must give response_moments' sums bit for bit,
+        // and each moment must be the trapezoid of its integrand (independent sum here).
+        let ws: [f64; 60] = core::array::from_fn(|i| 0.2 + 0.05 * i as f64);
+        let rao: [f64; 60] = core::array::from_fn(|i| 1.0 / (1.0 + (ws[i] - 1.1).powi(2)));
+        let sea = Spectrum::Jonswap {
+            hs_m: 3.0,
+            tp_s: 8.0,
+            gamma: 3.3,
+        };
+        let density: [f64; 60] = core::array::from_fn(|i| sea.density(ws[i], G));
+        let a = response_moments(&ws, &rao, &sea, G).unwrap();
+        let b = response_moments_tabulated(&ws, &rao, &density).unwrap();
+        assert_eq!(a, b);
+        let m2 = trapezoid(&ws, |i| ws[i] * ws[i] * rao[i] * rao[i] * density[i]);
+        assert!((b.m2 - m2).abs() <= 1e-14 * m2, "{} {m2}", b.m2);
+        // A density that is negative or not finite names the table and the frequency.
+        let mut bad = density;
+        bad[7] = -1.0;
+        assert!(matches!(
+            response_moments_tabulated(&ws, &rao, &bad),
+            Err(Error::Invalid {
+                field: Field::SpectrumTable,
+                index: 7,
+                ..
+            })
+        ));
+        assert!(response_moments_tabulated(&ws, &rao, &density[..59]).is_err());
     }
 }
