@@ -143,7 +143,15 @@ impl PressureNodes {
         let s: f64 = if q == 0.0 {
             terms.map(|(_, w)| w).sum()
         } else {
-            terms.map(|(&x, &w)| w * libm::cos(q * x)).sum()
+            // The phases of all nodes, then their cosines in one vectorised pass.
+            let n = self.n.min(NODES);
+            let mut phase = [0.0; NODES];
+            for (p, &x) in phase.iter_mut().zip(self.x.iter()).take(n) {
+                *p = q * x;
+            }
+            let mut cos = [0.0; NODES];
+            crate::special::trig::cos_into(&phase[..n], &mut cos);
+            terms.zip(cos.iter()).map(|((_, &w), &c)| w * c).sum()
         };
         2.0 * s
     }
@@ -373,8 +381,12 @@ impl FittedStations {
                     p[h] = v;
                     p[H - 1 - h] = v;
                 }
-                for ((fh, &ph), &c) in f.iter_mut().zip(p.iter()).zip(kc.iter()) {
-                    *fh = crate::linalg::cmath::polar(ph, -c * x);
+                // p e^{−ikx cos µ} for every heading, the phases in one vectorised pass.
+                let phase: [f64; H] = core::array::from_fn(|h| -kc[h] * x);
+                let (mut sin, mut cos) = ([0.0; H], [0.0; H]);
+                crate::special::trig::sincos_into(&phase, &mut sin, &mut cos);
+                for (((fh, &ph), &s), &c) in f.iter_mut().zip(p.iter()).zip(&sin).zip(&cos) {
+                    *fh = C64::new(ph * c, ph * s);
                 }
             }
             if let Some((x0, f0)) = prev {

@@ -70,17 +70,21 @@ pub fn exciting_force_at_sine(
     let zero = C64::new(0.0, 0.0);
     let (mut d3, mut d2, mut d4) = (zero, zero, zero);
     let n = pot.len.min(MAX_NODES);
+    // The transverse phases −k x₂ s of all nodes in one vectorised pass (none at all in head
+    // and following seas, s = 0).
+    let (mut sin, mut cos) = ([0.0; MAX_NODES], [1.0; MAX_NODES]);
+    if s != 0.0 {
+        let mut phase = [0.0; MAX_NODES];
+        for (p, &x) in phase.iter_mut().zip(pot.x.iter()).take(n) {
+            *p = -k * x * s;
+        }
+        crate::special::trig::sincos_into(&phase[..n], &mut sin, &mut cos);
+    }
     for q in 0..n {
         let w = pot.weight[q];
         let (x, y, dx, dy) = (pot.x[q], pot.y[q], pot.dx[q], pot.dy[q]);
         let decay = pot.decay[q];
-        // No trigonometry at all in head and following seas (s = 0).
-        let (rc, rs) = if s == 0.0 {
-            (decay, 0.0)
-        } else {
-            let r = crate::linalg::cmath::polar(decay, -k * x * s);
-            (r.re, r.im)
-        };
+        let (rc, rs) = (decay * cos[q], decay * sin[q]);
         let n4 = x * dx + y * dy;
         // Froude–Krylov: f3 = ∫ (p_R + p_L) x₂', f2 = ∫ (p_R − p_L) y₂', f4 = ∫ (p_R − p_L) N4.
         fk3 += rc * dx * w;

@@ -24,7 +24,7 @@ use super::lewis::LewisForm;
 use crate::error::{Error, Result};
 use crate::linalg::{cmath, C64};
 use crate::special::e1::{exp_e1_given, exp_e1_lanes, Lanes, LANES};
-use crate::special::gauss;
+use crate::special::{gauss, trig};
 use core::f64::consts::{FRAC_PI_2, FRAC_PI_4, PI};
 
 /// Capacity: the largest number of multipoles per problem.
@@ -289,13 +289,21 @@ fn wave_terms(k: f64, ln_k: f64, nd: &Node) -> Wave {
     wave_from(k, nd, eu, decay, ee)
 }
 
-/// u = iKz₂ at a node, e^{Re u} = e^{−K y₂} and e^u = polar(e^{Re u}, Im u) (as cmath::exp,
-/// keeping the modulus for the potentials).
+/// u = iKz₂ at a node, e^{Re u} = e^{−K y₂} and e^u = e^{Re u} (cos Im u, sin Im u),
+/// keeping the modulus for the potentials.
 fn wave_argument(k: f64, nd: &Node) -> (C64, f64, C64) {
+    let (u, decay) = wave_exponent(k, nd);
+    let (mut s, mut c) = ([0.0], [0.0]);
+    trig::sincos_into(&[u.im], &mut s, &mut c);
+    (u, decay, C64::new(decay * c[0], decay * s[0]))
+}
+
+/// u = iKz₂ and e^{Re u}; the phase Im u is left to the caller's sines and cosines (the
+/// kernel of [`trig`], the same for one node or a chunk).
+fn wave_exponent(k: f64, nd: &Node) -> (C64, f64) {
     let z = nd.z;
     let u = C64::new(-k * z.im, k * z.re);
-    let decay = libm::exp(u.re);
-    (u, decay, cmath::polar(decay, u.im))
+    (u, libm::exp(u.re))
 }
 
 /// The wave terms from e^u and `ee` = e^u E1(u).
@@ -939,12 +947,17 @@ impl SectionSolver {
                 let Some(nd) = chunk.get(l).or(chunk.first()) else {
                     break;
                 };
-                let (ul, dl, el) = wave_argument(k, nd);
+                let (ul, dl) = wave_exponent(k, nd);
                 (u.re[l], u.im[l]) = (ul.re, ul.im);
-                (eu.re[l], eu.im[l]) = (el.re, el.im);
                 decay_l[l] = dl;
                 let lu = nd.ln_iz + ln_k;
                 (ln_u.re[l], ln_u.im[l]) = (lu.re, lu.im);
+            }
+            // e^u = e^{Re u} (cos Im u, sin Im u), the chunk's phases together.
+            let (mut sin, mut cos) = ([0.0; LANES], [0.0; LANES]);
+            trig::sincos_into(&u.im, &mut sin, &mut cos);
+            for l in 0..LANES {
+                (eu.re[l], eu.im[l]) = (decay_l[l] * cos[l], decay_l[l] * sin[l]);
             }
             let ee = exp_e1_lanes(&u, &eu, &ln_u);
             for (l, nd) in chunk.iter().enumerate() {

@@ -2,3 +2,4 @@
 
 pub mod e1;
 pub mod gauss;
+pub mod trig;
