@@ -146,10 +146,13 @@ pub struct Lanes {
     pub im: [f64; LANES],
 }
 
-/// [`exp_e1_given`] for [`LANES`] arguments at once, bit for bit the scalar result in every
-/// lane: `u`, `e^u` and `ln u` per lane. When every lane takes the same algorithm, the lanes
-/// advance together, each stopping (its value frozen) where the scalar loop stops; otherwise
-/// each lane is evaluated alone.
+/// [`exp_e1_given`] for [`LANES`] arguments at once: `u`, `e^u` and `ln u` per lane. When
+/// every lane takes the same algorithm, the lanes advance together, with the scalar loop's
+/// arithmetic, until every lane meets the scalar stopping rule; a lane that met it earlier
+/// takes the few further terms too (each below 2⁻⁵⁴ of its sum, so within an ulp or two of
+/// the scalar value, test `lanes_agree_with_the_scalar_function`). The loop has no per-lane
+/// branch and vectorises. A chunk whose lanes take different algorithms is evaluated lane by
+/// lane.
 pub fn exp_e1_lanes(u: &Lanes, eu: &Lanes, ln_u: &Lanes) -> Lanes {
     let series =
         core::array::from_fn::<bool, LANES, _>(|l| uses_series(C64::new(u.re[l], u.im[l])));
@@ -179,7 +182,7 @@ pub fn exp_e1_lanes(u: &Lanes, eu: &Lanes, ln_u: &Lanes) -> Lanes {
 }
 
 /// [`e1_series_with_log`] per lane, with the scalar function's arithmetic in the same order
-/// (num-complex's product `(ac − bd, ad + bc)`), so each lane has the scalar bits.
+/// (num-complex's product `(ac − bd, ad + bc)`).
 fn e1_series_lanes(u: &Lanes, ln_u: &Lanes) -> Lanes {
     let (ur, ui) = (&u.re, &u.im);
     let mut u2r = [0.0; LANES];
@@ -196,11 +199,11 @@ fn e1_series_lanes(u: &Lanes, ln_u: &Lanes) -> Lanes {
         si[l] = oi[l] + ei[l] * 0.5;
     }
     let tol = f64::EPSILON * f64::EPSILON * 0.0625;
-    let mut active = [true; LANES];
     let mut n = 1;
     while n + 3 < MAX_TERMS {
         let (ro, re) = (pair_recip(n), pair_recip(n + 1));
         let (r2, r3) = (recip(n + 2), recip(n + 3));
+        let mut small = [false; LANES];
         for l in 0..LANES {
             // odd *= u² ro; even *= u² re
             let (tr, ti) = (u2r[l] * ro, u2i[l] * ro);
@@ -209,16 +212,12 @@ fn e1_series_lanes(u: &Lanes, ln_u: &Lanes) -> Lanes {
             (er[l], ei[l]) = (er[l] * tr - ei[l] * ti, ei[l] * tr + er[l] * ti);
             let (aor, aoi) = (or[l] * r2, oi[l] * r2);
             let (aer, aei) = (er[l] * r3, ei[l] * r3);
-            let (nsr, nsi) = (sr[l] + (aor + aer), si[l] + (aoi + aei));
-            let small =
-                (aor * aor + aoi * aoi) + (aer * aer + aei * aei) <= tol * (nsr * nsr + nsi * nsi);
-            if active[l] {
-                (sr[l], si[l]) = (nsr, nsi);
-                active[l] = !small;
-            }
+            (sr[l], si[l]) = (sr[l] + (aor + aer), si[l] + (aoi + aei));
+            small[l] = (aor * aor + aoi * aoi) + (aer * aer + aei * aei)
+                <= tol * (sr[l] * sr[l] + si[l] * si[l]);
         }
         n += 2;
-        if !active.iter().any(|&a| a) {
+        if small.iter().all(|&d| d) {
             break;
         }
     }
@@ -242,24 +241,20 @@ fn exp_e1_continued_fraction_lanes(u: &Lanes) -> Lanes {
         (dr[l], di[l]) = div(1.0, 0.0, br[l], bi[l]);
     }
     let (mut hr, mut hi) = (dr, di);
-    let mut active = [true; LANES];
     for i in 1..MAX_TERMS {
         let an = -((i * i) as f64);
+        let mut done = [false; LANES];
         for l in 0..LANES {
             br[l] += 2.0;
             (dr[l], di[l]) = div(1.0, 0.0, dr[l] * an + br[l], di[l] * an + bi[l]);
             let (qr, qi) = div(an, 0.0, cr[l], ci[l]);
             (cr[l], ci[l]) = (br[l] + qr, bi[l] + qi);
             let (delr, deli) = (cr[l] * dr[l] - ci[l] * di[l], cr[l] * di[l] + ci[l] * dr[l]);
-            let (nhr, nhi) = (hr[l] * delr - hi[l] * deli, hi[l] * delr + hr[l] * deli);
+            (hr[l], hi[l]) = (hr[l] * delr - hi[l] * deli, hi[l] * delr + hr[l] * deli);
             let (xr, xi) = (delr - 1.0, deli);
-            let done = xr * xr + xi * xi <= f64::EPSILON * f64::EPSILON;
-            if active[l] {
-                (hr[l], hi[l]) = (nhr, nhi);
-                active[l] = !done;
-            }
+            done[l] = xr * xr + xi * xi <= f64::EPSILON * f64::EPSILON;
         }
-        if !active.iter().any(|&a| a) {
+        if done.iter().all(|&d| d) {
             break;
         }
     }
