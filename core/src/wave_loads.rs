@@ -282,29 +282,39 @@ pub fn sectional_loads_recorded(
     if forces.len() != lf {
         return Err(Error::invalid(Field::Count, forces.len() as f64));
     }
-    for case in 0..out.len() {
-        let (io, ih) = (case / nh.max(1), case % nh.max(1));
-        let Some(&omega) = omegas.get(io) else {
-            continue;
-        };
-        let mut r = Resultant::ZERO;
+    // Chunks of cases with stations outermost, as in `sectional_loads_sweep`: each station's
+    // view (its section cut) is made once per chunk, not once per case; each case still
+    // sums its stations in order.
+    const CHUNK: usize = 64;
+    let n_total = out.len();
+    let mut start = 0;
+    while start < n_total {
+        let end = usize::min(start + CHUNK, n_total);
+        let mut res = [Resultant::ZERO; CHUNK];
         for i in 0..n {
             let st = ctx.station(cond, i);
-            let slot = i * nw + io;
-            let strip = match (st.has_section, strips.get(slot), forces.get(slot * nh + ih)) {
-                (true, Some(c), Some(f)) => Some((
-                    c.coefficients(),
-                    StationForce {
-                        surge: f[0],
-                        sway: f[1],
-                        heave: f[2],
-                        roll: f[3],
-                    },
-                )),
-                _ => None,
-            };
-            ctx.step(cond, loading, &st, case, omega, strip, &mut r, out);
+            for (case, r) in (start..end).zip(res.iter_mut()) {
+                let (io, ih) = (case / nh.max(1), case % nh.max(1));
+                let Some(&omega) = omegas.get(io) else {
+                    continue;
+                };
+                let slot = i * nw + io;
+                let strip = match (st.has_section, strips.get(slot), forces.get(slot * nh + ih)) {
+                    (true, Some(c), Some(f)) => Some((
+                        c.coefficients(),
+                        StationForce {
+                            surge: f[0],
+                            sway: f[1],
+                            heave: f[2],
+                            roll: f[3],
+                        },
+                    )),
+                    _ => None,
+                };
+                ctx.step(cond, loading, &st, case, omega, strip, r, out);
+            }
         }
+        start = end;
     }
     ctx.finish(out, omegas)
 }

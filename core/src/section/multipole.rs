@@ -1088,24 +1088,27 @@ impl SectionSolver {
                 pot_im[r][q] = v.im;
             }
         }
-        // Each problem's two parities of row j are added in one pass over the nodes, in the
-        // order (cos row, then sin row) of the sum above.
-        for j in 0..nt.min(TRIG) {
-            let terms = [
-                (heave_ce[j], CE, heave_so[j], SO),
-                (anti_co[0][j], CO, anti_se[0][j], SE),
-                (anti_co[1][j], CO, anti_se[1][j], SE),
-            ];
-            for ((re, im), (c1, t1, c2, t2)) in pot_re.iter_mut().zip(pot_im.iter_mut()).zip(terms)
-            {
-                axpy2(
-                    re,
-                    im,
-                    nq,
-                    (c1, &self.table[t1][j]),
-                    (c2, &self.table[t2][j]),
-                );
-            }
+        // Each problem's sum, a block of nodes at a time (see `add_rows`).
+        let nt = nt.min(TRIG);
+        let [re_h, re_s, re_r] = pot_re;
+        let [im_h, im_s, im_r] = pot_im;
+        add_rows(
+            re_h,
+            im_h,
+            nq,
+            nt,
+            (&heave_ce, &self.table[CE]),
+            (&heave_so, &self.table[SO]),
+        );
+        for (re, im, r) in [(re_s, im_s, 0), (re_r, im_r, 1)] {
+            add_rows(
+                re,
+                im,
+                nq,
+                nt,
+                (&anti_co[r], &self.table[CO]),
+                (&anti_se[r], &self.table[SE]),
+            );
         }
         for q in 0..nq {
             pot.heave[q] = C64::new(pot_re[0][q], pot_im[0][q]);
@@ -1115,37 +1118,48 @@ impl SectionSolver {
     }
 }
 
-/// `(re, im) += c1 t1 + c2 t2` over the first `nq` nodes, in that order, each term skipped
-/// when its coefficient is zero (a multipole the sum does not use).
-fn axpy2(
+/// Nodes per block of [`add_rows`] (the capacity is a multiple of it).
+const BLOCK: usize = 8;
+const _: () = assert!(MAX_NODES % BLOCK == 0);
+
+/// `(re, im) += Σ_j (c1_j t1_j + c2_j t2_j)` over the first `nq` nodes, j = 0 … nt − 1 in
+/// order and, for each j, the t1 row before the t2 row: each node gets the additions of a
+/// row-by-row pass in the same order. The nodes go in blocks of [`BLOCK`] held in registers
+/// for the whole sum (a row-by-row pass loads and stores the sums once per row); a block may
+/// run past `nq` into the capacity, whose sums are never read.
+fn add_rows(
     re: &mut [f64; MAX_NODES],
     im: &mut [f64; MAX_NODES],
     nq: usize,
-    (c1, t1): (C64, &[f64; MAX_NODES]),
-    (c2, t2): (C64, &[f64; MAX_NODES]),
+    nt: usize,
+    (c1, t1): (&[C64; TRIG], &[[f64; MAX_NODES]; TRIG]),
+    (c2, t2): (&[C64; TRIG], &[[f64; MAX_NODES]; TRIG]),
 ) {
-    let used = |c: C64| c.re != 0.0 || c.im != 0.0;
-    let nodes = re.iter_mut().zip(im.iter_mut()).take(nq);
-    match (used(c1), used(c2)) {
-        (true, true) => {
-            for ((r, i), (a, b)) in nodes.zip(t1.iter().zip(t2.iter())) {
-                *r = (*r + c1.re * a) + c2.re * b;
-                *i = (*i + c1.im * a) + c2.im * b;
+    let blocks = re
+        .chunks_exact_mut(BLOCK)
+        .zip(im.chunks_exact_mut(BLOCK))
+        .take(nq.div_ceil(BLOCK));
+    for (qb, (re_b, im_b)) in blocks.enumerate() {
+        let q0 = qb * BLOCK;
+        let (mut ar, mut ai) = ([0.0; BLOCK], [0.0; BLOCK]);
+        ar.copy_from_slice(re_b);
+        ai.copy_from_slice(im_b);
+        let rows = c1
+            .iter()
+            .zip(c2.iter())
+            .zip(t1.iter().zip(t2.iter()))
+            .take(nt);
+        for ((x, y), (ra, rb)) in rows {
+            let (Some(a), Some(b)) = (ra.get(q0..q0 + BLOCK), rb.get(q0..q0 + BLOCK)) else {
+                continue;
+            };
+            for l in 0..BLOCK {
+                ar[l] = (ar[l] + x.re * a[l]) + y.re * b[l];
+                ai[l] = (ai[l] + x.im * a[l]) + y.im * b[l];
             }
         }
-        (true, false) => {
-            for ((r, i), a) in nodes.zip(t1.iter()) {
-                *r += c1.re * a;
-                *i += c1.im * a;
-            }
-        }
-        (false, true) => {
-            for ((r, i), b) in nodes.zip(t2.iter()) {
-                *r += c2.re * b;
-                *i += c2.im * b;
-            }
-        }
-        (false, false) => {}
+        re_b.copy_from_slice(&ar);
+        im_b.copy_from_slice(&ai);
     }
 }
 
