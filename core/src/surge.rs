@@ -348,7 +348,7 @@ impl FittedStations {
     }
 
     /// [`haskind_surge_damping`] on the fitted stations, stations outermost: each section's
-    /// contour nodes are evaluated once per frequency and serve all 37 headings (only
+    /// contour nodes are evaluated once per frequency and serve all the headings (only
     /// cos(q y) depends on the heading). Same rule, same result to round-off.
     pub fn haskind_damping(
         &self,
@@ -358,11 +358,14 @@ impl FittedStations {
     ) -> Result<f64> {
         env.validate()?;
         positive(Field::Frequency, omega_rad_s)?;
-        const H: usize = HEADINGS / 2 + 1;
+        const H: usize = MAX_HEADINGS / 2 + 1;
         let k = env.deep_water_wave_number(omega_rad_s);
-        let mu: [f64; H] = core::array::from_fn(haskind_heading);
-        let kc = mu.map(|m| k * libm::cos(m));
-        let ks = mu.map(|m| k * libm::sin(m));
+        let (length, beam) = self.extent();
+        let m = haskind_headings(k, length, beam);
+        let nh = m / 2 + 1;
+        let mu: [f64; H] = core::array::from_fn(|i| haskind_heading(i, m));
+        let kc = mu.map(|a| k * libm::cos(a));
+        let ks = mu.map(|a| k * libm::sin(a));
         let zero = C64::new(0.0, 0.0);
         let mut total = [zero; H];
         let mut prev: Option<(f64, [C64; H])> = None;
@@ -376,37 +379,77 @@ impl FittedStations {
                 // The pressure integral depends on the heading through sin µ only, and
                 // sin µ = sin(π − µ): compute it for 0 ≤ µ ≤ π/2 and mirror.
                 let mut p = [0.0; H];
-                for h in 0..=H / 2 {
-                    let v = nodes.integral(&weights, ks[h]);
-                    p[h] = v;
-                    p[H - 1 - h] = v;
+                for (h, &q) in ks.iter().enumerate().take(m / 4 + 1) {
+                    let v = nodes.integral(&weights, q);
+                    for j in [h, nh - 1 - h] {
+                        if let Some(slot) = p.get_mut(j) {
+                            *slot = v;
+                        }
+                    }
                 }
                 // p e^{−ikx cos µ} for every heading, the phases in one vectorised pass.
                 let phase: [f64; H] = core::array::from_fn(|h| -kc[h] * x);
                 let (mut sin, mut cos) = ([0.0; H], [0.0; H]);
-                crate::special::trig::sincos_into(&phase, &mut sin, &mut cos);
-                for (((fh, &ph), &s), &c) in f.iter_mut().zip(p.iter()).zip(&sin).zip(&cos) {
+                crate::special::trig::sincos_into(&phase[..nh], &mut sin, &mut cos);
+                for (((fh, &ph), &s), &c) in f.iter_mut().zip(p.iter()).zip(&sin).zip(&cos).take(nh)
+                {
                     *fh = C64::new(ph * c, ph * s);
                 }
             }
             if let Some((x0, f0)) = prev {
-                for ((t, a), b) in total.iter_mut().zip(f0.iter()).zip(f.iter()) {
+                for ((t, a), b) in total.iter_mut().zip(f0.iter()).zip(f.iter()).take(nh) {
                     *t += (*a + *b) * (0.5 * (x - x0));
                 }
             }
             prev = Some((x, f));
         }
         let rho_g = env.water_density_kg_m3 * env.gravity_m_s2;
-        haskind_sum(env, omega_rad_s, |h, _| match (total.get(h), kc.get(h)) {
-            (Some(t), Some(c)) => Ok(C64::new(0.0, c * rho_g) * t),
-            _ => Err(Error::invalid(Field::Count, h as f64)),
+        haskind_sum(env, omega_rad_s, m, |h, _| {
+            match (total.get(h), kc.get(h)) {
+                (Some(t), Some(c)) => Ok(C64::new(0.0, c * rho_g) * t),
+                _ => Err(Error::invalid(Field::Count, h as f64)),
+            }
         })
+    }
+
+    /// Length over the stations and the largest beam, m (the Haskind rule's scale).
+    fn extent(&self) -> (f64, f64) {
+        let xs = self.x.get(..self.n).unwrap_or(&[]);
+        let length = match (xs.first(), xs.last()) {
+            (Some(a), Some(b)) => b - a,
+            _ => 0.0,
+        };
+        let beam = self
+            .lewis
+            .iter()
+            .take(self.n)
+            .flatten()
+            .fold(0.0, |b: f64, l| b.max(l.beam));
+        (length, beam)
     }
 }
 
-/// Headings of the Haskind integral (trapezoidal rule on a periodic integrand: spectrally
-/// accurate).
-const HEADINGS: usize = 72;
+/// Most headings of the Haskind integral.
+const MAX_HEADINGS: usize = 256;
+
+/// Headings of the Haskind integral's trapezoidal rule at wave number `k` on a hull of
+/// `length` and largest `beam` (m). The integrand |X1(µ)|² is periodic and, through the
+/// phases k x cos µ and k y sin µ over the hull, band-limited to about k(L + B) Fourier
+/// modes; the rule is exact for fewer modes than it has points. So k(L + B) + 32 (the
+/// Bessel tails beyond the band), a multiple of 4 (0, π/2 and π are nodes, for the
+/// symmetries), at least 16, at most [`MAX_HEADINGS`]: B11 agrees with twice the headings
+/// to 1e-12 (test `haskind_heading_count_is_converged`, a 54 m barge and a 120 m hull up to
+/// 4 rad/s), where a fixed 72 headings was 8 % off for the barge at 4 rad/s. Above the cap,
+/// k(L + B) > 224 (a 120 m ship beyond about 4 rad/s, where surge radiates next to
+/// nothing), the rule is the cap's and B11 is approximate.
+fn haskind_headings(k: f64, length: f64, beam: f64) -> usize {
+    let modes = k * (length.max(0.0) + beam.max(0.0)) + 32.0;
+    if !modes.is_finite() || modes >= MAX_HEADINGS as f64 {
+        return MAX_HEADINGS;
+    }
+    let m = libm::ceil(modes / 4.0) as usize * 4;
+    m.clamp(16, MAX_HEADINGS)
+}
 
 /// Surge radiation damping by the Haskind relation, kg/s:
 /// `B11 = ω³/(4πρg³) ∫_0^{2π} |X1(µ)|² dµ`.
@@ -416,35 +459,41 @@ pub fn haskind_surge_damping<S: Stations + ?Sized>(
     omega_rad_s: f64,
 ) -> Result<f64> {
     let rule = PressureRule::new();
-    haskind_sum(env, omega_rad_s, |_, mu| {
+    check_stations(stations)?;
+    let n = stations.len();
+    let length = if n > 0 {
+        stations.station(n - 1).x_m - stations.station(0).x_m
+    } else {
+        0.0
+    };
+    let beam = (0..n).fold(0.0, |b: f64, i| b.max(stations.station(i).shape.beam_m));
+    let m = haskind_headings(env.deep_water_wave_number(omega_rad_s), length, beam);
+    haskind_sum(env, omega_rad_s, m, |_, mu| {
         surge_exciting_force_with(&rule, env, stations, omega_rad_s, mu)
     })
 }
 
-/// Heading `i` of the Haskind rule, rad.
-fn haskind_heading(i: usize) -> f64 {
-    2.0 * PI * i as f64 / HEADINGS as f64
+/// Heading `i` of the Haskind rule of `m` headings, rad.
+fn haskind_heading(i: usize, m: usize) -> f64 {
+    2.0 * PI * i as f64 / m as f64
 }
 
-/// `ω³/(4πρg³) ∫_0^{2π} |X1(µ)|² dµ` by the trapezoidal rule on [`HEADINGS`] headings, with
+/// `ω³/(4πρg³) ∫_0^{2π} |X1(µ)|² dµ` by the trapezoidal rule on `m` headings (even), with
 /// `force(i, µ_i)` the surge force at heading `i`.
 fn haskind_sum(
     env: &Environment,
     omega_rad_s: f64,
+    m: usize,
     force: impl Fn(usize, f64) -> Result<C64>,
 ) -> Result<f64> {
     // Lewis sections are port–starboard symmetric, so |X1(µ)| = |X1(2π − µ)|: sum the
     // headings 0..=π and count the interior ones twice (halves the work, same rule).
     let mut sum = 0.0;
-    for i in 0..=HEADINGS / 2 {
-        let twice = if i == 0 || i == HEADINGS / 2 {
-            1.0
-        } else {
-            2.0
-        };
-        sum += twice * force(i, haskind_heading(i))?.norm_sqr();
+    for i in 0..=m / 2 {
+        let twice = if i == 0 || i == m / 2 { 1.0 } else { 2.0 };
+        sum += twice * force(i, haskind_heading(i, m))?.norm_sqr();
     }
-    let integral = sum * 2.0 * PI / HEADINGS as f64;
+    let integral = sum * 2.0 * PI / m as f64;
     let (rho, g) = (env.water_density_kg_m3, env.gravity_m_s2);
     let b11 = omega_rad_s * omega_rad_s * omega_rad_s / (4.0 * PI * rho * g * g * g) * integral;
     crate::error::finite(Field::SectionBeam, b11)
@@ -606,5 +655,37 @@ mod tests {
             surge_exciting_force(&env, h.slice(), 1.0, 0.0),
             Err(Error::Invalid { index: 3, .. })
         ));
+    }
+
+    #[test]
+    fn haskind_heading_count_is_converged() {
+        // The adaptive rule against twice as many headings (the band-limit argument of
+        // haskind_headings), on the box barge and a long slender hull, ω = 0.5–4 rad/s (the
+        // long hull at 4 rad/s is at the cap, k(L + B) = 222); and the fitted-stations path
+        // equals the generic one.
+        let env = Environment::default();
+        let rule = PressureRule::new();
+        for h in [
+            box_hull(54.0, 18.0, 2.737, 41),
+            box_hull(120.0, 16.0, 6.5, 41),
+        ] {
+            let (length, beam) = (h.s[h.n - 1].x_m - h.s[0].x_m, h.s[0].shape.beam_m);
+            let fitted = FittedStations::fit(h.slice()).unwrap();
+            for omega in [0.5, 1.0, 2.0, 3.0, 3.5, 4.0] {
+                let k = env.deep_water_wave_number(omega);
+                let m = haskind_headings(k, length, beam);
+                let b = haskind_surge_damping(&env, h.slice(), omega).unwrap();
+                let fine = haskind_sum(&env, omega, (2 * m).min(2 * MAX_HEADINGS), |_, mu| {
+                    surge_exciting_force_with(&rule, &env, h.slice(), omega, mu)
+                })
+                .unwrap();
+                assert!(
+                    (b - fine).abs() <= 1e-12 * fine.abs(),
+                    "ω {omega}: {b} vs {fine}"
+                );
+                let bf = fitted.haskind_damping(&rule, &env, omega).unwrap();
+                assert!((bf - b).abs() <= 1e-12 * b.abs(), "ω {omega}: {bf} vs {b}");
+            }
+        }
     }
 }
