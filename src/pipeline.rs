@@ -2,7 +2,9 @@
 //! and contact forces reused across soils, sectional loads, and the bending-moment
 //! statistics against a design value (hydro.md §8–10).
 
-use ssmlp_core::dynamics::{hydrodynamics_sweep_recorded, solve_with, Condition, Hydrodynamics};
+use ssmlp_core::dynamics::{
+    hydrodynamics_sweep_recorded, solve_headings, Condition, Hydrodynamics, MAX_CONTACTS,
+};
 use ssmlp_core::dynamics::{Response, StripRecord, SweepRecord, Workspace};
 use ssmlp_core::linalg::C64;
 use ssmlp_core::loading::Loading;
@@ -132,11 +134,24 @@ pub fn hydrodynamics(cond: &Condition, grid: &Grid) -> Result<Hydro> {
 /// Motions and contact forces for `cond` with hydrodynamics `hydro` of the same grid.
 pub fn responses(cond: &Condition, grid: &Grid, hydro: &[Hydrodynamics]) -> Result<Vec<Response>> {
     let nh = grid.headings.len().max(1);
-    hydro
-        .iter()
-        .enumerate()
-        .map(|(i, h)| solve_with(cond, grid.omegas[i / nh], h))
-        .collect()
+    let mut out = vec![
+        Response {
+            motion: [C64::new(0.0, 0.0); 6],
+            contact_force: [[C64::new(0.0, 0.0); 6]; MAX_CONTACTS],
+            n_contacts: 0,
+            rcond: 0.0,
+        };
+        hydro.len()
+    ];
+    // One factored system per frequency for all its headings (same results as solve_with).
+    for ((chunk, o), &omega) in hydro
+        .chunks(nh)
+        .zip(out.chunks_mut(nh))
+        .zip(grid.omegas.iter())
+    {
+        solve_headings(cond, omega, chunk, o)?;
+    }
+    Ok(out)
 }
 
 /// Sectional loads on the grid, moments about the axis `axis_z_m` above the baseline, from

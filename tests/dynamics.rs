@@ -448,3 +448,39 @@ fn viscous_roll_damping_lowers_the_roll_peak_and_nothing_else() {
         })
     ));
 }
+
+#[test]
+fn one_factored_system_serves_every_heading() {
+    // solve_headings factors the frequency's system once for all its headings: the results
+    // must be solve_with's per heading, bit for bit; hydrodynamics whose matrices differ
+    // from the first's are solved on their own; a wrong-sized output is refused.
+    let b = barge();
+    let mut ws = workspace();
+    let c = grounded_contacts(&b, Soil::preset(SoilKind::Sand), 2.0e6);
+    let cond = grounded(&b, &c, c[0].patch.position.x);
+    let (omegas, headings) = ([0.4, 1.1], [0.0, 0.6, 1.5, 3.0]);
+    let mut hy = vec![ssmlp_core::dynamics::Hydrodynamics::ZERO; 8];
+    ssmlp_core::dynamics::hydrodynamics_sweep(&cond, &omegas, &headings, &mut ws, &mut hy).unwrap();
+    // The last heading of the second frequency gets other matrices (as if from another grid).
+    hy[7].added_mass[2][2] *= 1.5;
+    let mut out = vec![ssmlp_core::dynamics::solve_with(&cond, 0.4, &hy[0]).unwrap(); 8];
+    for (iw, &w) in omegas.iter().enumerate() {
+        let (hs, os) = (&hy[iw * 4..iw * 4 + 4], &mut out[iw * 4..iw * 4 + 4]);
+        ssmlp_core::dynamics::solve_headings(&cond, w, hs, os).unwrap();
+        for (h, o) in hs.iter().zip(os.iter()) {
+            let one = ssmlp_core::dynamics::solve_with(&cond, w, h).unwrap();
+            assert_eq!(one.motion, o.motion);
+            assert_eq!(one.contact_force, o.contact_force);
+            assert_eq!(one.rcond.to_bits(), o.rcond.to_bits());
+        }
+    }
+    assert_ne!(out[7].motion, out[6].motion);
+    let e = ssmlp_core::dynamics::solve_headings(&cond, 0.4, &hy[..4], &mut out[..3]);
+    assert!(matches!(
+        e,
+        Err(Error::Invalid {
+            field: Field::Count,
+            ..
+        })
+    ));
+}

@@ -928,54 +928,103 @@ pub fn solve_motions(
 /// of `cond` may differ from those the hydrodynamics were computed with, as long as the hull,
 /// drafts, reference point and frequency are the same (issue 5 item 8: reuse across soils).
 pub fn solve_with(cond: &Condition, omega_rad_s: f64, h: &Hydrodynamics) -> Result<Response> {
-    let c = restoring(cond)?; // validates `cond`
-    positive(Field::Frequency, omega_rad_s)?;
-    let m = mass_matrix(cond);
-    let (kd, each) = soil_impedances(cond, omega_rad_s)?;
-    let w2 = omega_rad_s * omega_rad_s;
-    let mut z = MAT6_ZERO;
-    for i in 0..6 {
-        for j in 0..6 {
-            z[i][j] = C64::new(
-                -w2 * (m[i][j] + h.added_mass[i][j]) + c[i][j],
-                omega_rad_s * h.damping[i][j],
-            ) + kd[i][j];
-        }
+    MotionSystem::new(cond, omega_rad_s, h)?.response(cond, &h.exciting)
+}
+
+/// [`solve_with`] for the headings of one frequency: `hydro` holds their hydrodynamics, which
+/// share the added mass and damping (they do not depend on the heading, hydro.md §4), so the
+/// 6×6 system, the soil impedances and the LU factors are made once and solved for each
+/// heading's exciting force; the results are those of [`solve_with`] per heading, bit for
+/// bit. Hydrodynamics whose matrices differ from the first's are solved on their own.
+/// `out` must be as long as `hydro`.
+pub fn solve_headings(
+    cond: &Condition,
+    omega_rad_s: f64,
+    hydro: &[Hydrodynamics],
+    out: &mut [Response],
+) -> Result<()> {
+    if out.len() != hydro.len() {
+        return Err(Error::invalid(Field::Count, out.len() as f64));
     }
-    // Viscous roll damping (issue 5 item 6): a fraction of critical on the roll diagonal.
-    let zeta = cond.roll_damping_fraction;
-    if zeta > 0.0 {
-        let stiffness = c[3][3] + kd[3][3].re;
-        let inertia = m[3][3] + h.added_mass[3][3];
-        if !(stiffness > 0.0 && inertia > 0.0) {
-            return Err(Error::invalid(Field::RollDamping, stiffness));
-        }
-        z[3][3] += C64::new(
-            0.0,
-            omega_rad_s * 2.0 * zeta * libm::sqrt(inertia * stiffness),
-        );
-    }
-    let lu = Lu6::factor(&z)?;
-    let x = lu.solve(&h.exciting);
-    check_solution(&x)?;
-    let mut out = Response {
-        motion: x,
-        contact_force: [VEC6_ZERO; MAX_CONTACTS],
-        n_contacts: cond.contacts.len() as u32,
-        rcond: lu.rcond(),
+    let Some(first) = hydro.first() else {
+        return Ok(());
     };
-    for ((cf, k), c) in out
-        .contact_force
-        .iter_mut()
-        .zip(each.iter())
-        .zip(cond.contacts)
-    {
-        let p = c.patch.position;
-        let xp = point_motion(&x, relative_to_r(cond, p.x, p.y, p.z));
-        let kx = mat6_mul_vec(k, &xp);
-        for (o, v) in cf.iter_mut().zip(kx.iter()) {
-            *o = -*v;
-        }
+    let system = MotionSystem::new(cond, omega_rad_s, first)?;
+    for (h, o) in hydro.iter().zip(out.iter_mut()) {
+        *o = if h.added_mass == first.added_mass && h.damping == first.damping {
+            system.response(cond, &h.exciting)?
+        } else {
+            solve_with(cond, omega_rad_s, h)?
+        };
     }
-    Ok(out)
+    Ok(())
+}
+
+/// The factored motion system of one frequency: `[−ω²(M + A) + iωB + C + Kd]` (hydro.md §4)
+/// with its LU factors, and each contact's impedance for the contact forces.
+struct MotionSystem {
+    lu: Lu6,
+    rcond: f64,
+    each: [Mat6; MAX_CONTACTS],
+}
+
+impl MotionSystem {
+    fn new(cond: &Condition, omega_rad_s: f64, h: &Hydrodynamics) -> Result<MotionSystem> {
+        let c = restoring(cond)?; // validates `cond`
+        positive(Field::Frequency, omega_rad_s)?;
+        let m = mass_matrix(cond);
+        let (kd, each) = soil_impedances(cond, omega_rad_s)?;
+        let w2 = omega_rad_s * omega_rad_s;
+        let mut z = MAT6_ZERO;
+        for i in 0..6 {
+            for j in 0..6 {
+                z[i][j] = C64::new(
+                    -w2 * (m[i][j] + h.added_mass[i][j]) + c[i][j],
+                    omega_rad_s * h.damping[i][j],
+                ) + kd[i][j];
+            }
+        }
+        // Viscous roll damping (issue 5 item 6): a fraction of critical on the roll diagonal.
+        let zeta = cond.roll_damping_fraction;
+        if zeta > 0.0 {
+            let stiffness = c[3][3] + kd[3][3].re;
+            let inertia = m[3][3] + h.added_mass[3][3];
+            if !(stiffness > 0.0 && inertia > 0.0) {
+                return Err(Error::invalid(Field::RollDamping, stiffness));
+            }
+            z[3][3] += C64::new(
+                0.0,
+                omega_rad_s * 2.0 * zeta * libm::sqrt(inertia * stiffness),
+            );
+        }
+        let lu = Lu6::factor(&z)?;
+        let rcond = lu.rcond();
+        Ok(MotionSystem { lu, rcond, each })
+    }
+
+    /// Motions and contact forces for the exciting force `f`.
+    fn response(&self, cond: &Condition, f: &Vec6) -> Result<Response> {
+        let x = self.lu.solve(f);
+        check_solution(&x)?;
+        let mut out = Response {
+            motion: x,
+            contact_force: [VEC6_ZERO; MAX_CONTACTS],
+            n_contacts: cond.contacts.len() as u32,
+            rcond: self.rcond,
+        };
+        for ((cf, k), c) in out
+            .contact_force
+            .iter_mut()
+            .zip(self.each.iter())
+            .zip(cond.contacts)
+        {
+            let p = c.patch.position;
+            let xp = point_motion(&x, relative_to_r(cond, p.x, p.y, p.z));
+            let kx = mat6_mul_vec(k, &xp);
+            for (o, v) in cf.iter_mut().zip(kx.iter()) {
+                *o = -*v;
+            }
+        }
+        Ok(out)
+    }
 }

@@ -1099,9 +1099,16 @@ pub unsafe extern "C" fn ssmlp_wave_responses(
         f => condition_arg(f),
     };
     let r = condition(hull, c, &mut buf).and_then(|cond| {
-        for (i, (hd, o)) in hy.iter().zip(out.iter_mut()).enumerate() {
-            let w = om.get(i / n_headings.max(1)).copied().unwrap_or(f64::NAN);
-            *o = dynamics::solve_with(&cond, w, hd).map_err(|e| e.at_index(i))?;
+        // One factored system per frequency for its headings; on an error, the frequency's
+        // cases one by one, to name the case that failed.
+        let nh = n_headings.max(1);
+        for (io, (hs, os)) in hy.chunks(nh).zip(out.chunks_mut(nh)).enumerate() {
+            let w = om.get(io).copied().unwrap_or(f64::NAN);
+            if dynamics::solve_headings(&cond, w, hs, os).is_err() {
+                for (j, (hd, o)) in hs.iter().zip(os.iter_mut()).enumerate() {
+                    *o = dynamics::solve_with(&cond, w, hd).map_err(|e| e.at_index(io * nh + j))?;
+                }
+            }
         }
         Ok(())
     });
