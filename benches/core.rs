@@ -140,8 +140,8 @@ fn pipeline_stages() {
 /// 13 embedments 0–6 ft × the 7 headings) reusing the hydrodynamics across soils.
 fn motions() {
     use ssmlp_core::dynamics::{
-        hydrodynamics_sweep, solve_motions, solve_with, Condition, Contact, Hydrodynamics,
-        RigidBody, Workspace,
+        hydrodynamics_sweep, solve_headings, solve_motions, solve_with, Condition, Contact,
+        Hydrodynamics, RigidBody, Workspace,
     };
     use ssmlp_core::environment::Environment;
     use ssmlp_core::hull::Hull;
@@ -208,11 +208,12 @@ fn motions() {
     let t_hydro = t0.elapsed().as_secs_f64();
     let t1 = Instant::now();
     let mut checksum = 0.0;
+    let nh = headings.len();
+    let mut resp = vec![solve_with(&grounded, omegas[0], &hydro[0]).unwrap(); nh];
     for (iw, &w) in omegas.iter().enumerate() {
-        for ih in 0..headings.len() {
-            let r = solve_with(&grounded, w, &hydro[iw * headings.len() + ih]).unwrap();
-            checksum += r.motion[2].norm();
-        }
+        // One factored system per frequency for its headings (solve_headings).
+        solve_headings(&grounded, w, &hydro[iw * nh..(iw + 1) * nh], &mut resp).unwrap();
+        checksum += resp.iter().map(|r| r.motion[2].norm()).sum::<f64>();
     }
     let t_solve = t1.elapsed().as_secs_f64();
     println!(
@@ -233,10 +234,8 @@ fn motions() {
             let mut cond = grounded;
             cond.contacts = &c;
             for (iw, &w) in omegas.iter().enumerate() {
-                for ih in 0..headings.len() {
-                    let r = solve_with(&cond, w, &hydro[iw * headings.len() + ih]).unwrap();
-                    checksum += r.motion[2].norm();
-                }
+                solve_headings(&cond, w, &hydro[iw * nh..(iw + 1) * nh], &mut resp).unwrap();
+                checksum += resp.iter().map(|r| r.motion[2].norm()).sum::<f64>();
             }
             n += headings.len();
         }
