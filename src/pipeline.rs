@@ -189,7 +189,12 @@ pub fn moment_rao(
     station: usize,
 ) -> Vec<f64> {
     (0..grid.omegas.len())
-        .map(|io| loads[grid.index(io, i_heading)].vertical_moment[station].norm())
+        .map(|io| {
+            // |M| as √(re² + im²): moments of ~1e12 N·m square far inside f64's range, and
+            // the root is several times cheaper than hypot's overflow-safe scaling.
+            let m = loads[grid.index(io, i_heading)].vertical_moment[station];
+            (m.re * m.re + m.im * m.im).sqrt()
+        })
         .collect()
 }
 
