@@ -3,7 +3,7 @@
  * whose stack is a buffer filled with a pattern, and afterwards the deepest overwritten byte
  * tells how much was used (the "thread_baseline" entry is what the C library itself puts on a
  * thread's stack: its descriptor and TLS). Then the whole pipeline, the wave stage included
- * (its 420 kB workspace is the caller's, static here), runs on only 64 KiB.
+ * (its 453 kB workspace is the caller's, static here), runs on only 64 KiB.
  */
 #define _POSIX_C_SOURCE 200112L
 #include <pthread.h>

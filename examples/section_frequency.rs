@@ -3,11 +3,12 @@
 //!
 //! ```sh
 //! cargo build --release --example section_frequency
-//! valgrind --tool=callgrind --toggle-collect='*SectionSolver*coefficients*' \
+//! valgrind --tool=callgrind --toggle-collect='*SectionSolver*solve*' \
 //!     target/release/examples/section_frequency
 //! ```
 //!
-//! Only the per-frequency call is collected; the per-section preparation runs outside it.
+//! Only the per-frequency solve is collected (with fat LTO the `coefficients` wrapper is
+//! inlined); the per-section preparation runs outside it.
 
 use ssmlp_core::environment::Environment;
 use ssmlp_core::section::{SectionShape, SectionSolver};

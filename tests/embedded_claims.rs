@@ -35,8 +35,8 @@ fn stack_use_is_measured_and_the_pipeline_fits_64_kib() {
         );
     }
     assert!(entry("section_coefficients_n60") - base < 56.0 * 1024.0);
-    // The wave stage keeps its 420 kB workspace and bulk outputs in the caller's memory;
-    // what is left on the stack is per-section scratch (measured 29 / 21 / 37 kB).
+    // The wave stage keeps its 453 kB workspace and bulk outputs in the caller's memory;
+    // what is left on the stack is per-section scratch (measured 37 / 29 / 39 kB).
     for name in [
         "wave_hydrodynamics",
         "wave_responses_and_motion_at",
