@@ -408,6 +408,56 @@ fn wave_stage_survives_adversarial_input() {
                     assert!((p.re - q.re).hypot(p.im - q.im) <= 1e-12 * peak + 1e-300);
                 }
             }
+            // A non-finite load axis is refused by both paths, each naming its own
+            // axis_z_m argument (10th of ssmlp_wave_loads, 14th of the recorded variant).
+            let (mut d_solve, mut d_rec) =
+                (SsmlpDiagnostics::default(), SsmlpDiagnostics::default());
+            let st_solve = unsafe {
+                ssmlp_wave_loads(
+                    &*hull,
+                    &*loading,
+                    &cond,
+                    omegas.as_ptr(),
+                    nw,
+                    heads.as_ptr(),
+                    nh,
+                    hydro.as_ptr(),
+                    resp.as_ptr(),
+                    f64::NAN,
+                    &mut *ws,
+                    again.as_mut_ptr(),
+                    need,
+                    &mut len,
+                    &mut d_solve,
+                )
+            };
+            let st_rec = unsafe {
+                ssmlp_wave_loads_recorded(
+                    &*hull,
+                    &*loading,
+                    &cond,
+                    omegas.as_ptr(),
+                    nw,
+                    heads.as_ptr(),
+                    nh,
+                    hydro.as_ptr(),
+                    resp.as_ptr(),
+                    strips.as_ptr(),
+                    ls,
+                    forces.as_ptr(),
+                    lf,
+                    f64::INFINITY,
+                    fast.as_mut_ptr(),
+                    need,
+                    &mut len,
+                    &mut d_rec,
+                )
+            };
+            assert_eq!(
+                (st_solve, st_rec),
+                (SsmlpStatus::InvalidLoadAxis, SsmlpStatus::InvalidLoadAxis)
+            );
+            assert_eq!((d_solve.arg_index, d_rec.arg_index), (10, 14));
         } else {
             assert!(fast.iter().all(|x| x.n_stations == 0));
         }

@@ -1442,7 +1442,9 @@ unsafe fn loads_into(
         Field::Heading => 6,
         Field::Count => 8,
         Field::ReferencePoint => 3,
+        // axis_z_m: the 10th argument of ssmlp_wave_loads, the 14th of the recorded variant.
         Field::LoadAxis if recorded => 14,
+        Field::LoadAxis => 10,
         f => condition_arg(f) + 1,
     };
     match r {
