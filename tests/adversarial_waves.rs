@@ -350,49 +350,59 @@ fn wave_stage_survives_adversarial_input() {
         }
         assert_eq!(hydro_rec, hydro, "recording changed the hydrodynamics");
         let mut fast = vec![*zeroed::<SsmlpSectionalLoads>(); need];
-        let axis = rng.value(0.0, d, 10);
         let mut again = vec![*zeroed::<SsmlpSectionalLoads>(); need];
-        let st_again = unsafe {
-            ssmlp_wave_loads(
-                &*hull,
-                &*loading,
-                &cond,
-                omegas.as_ptr(),
-                nw,
-                heads.as_ptr(),
-                nh,
-                hydro.as_ptr(),
-                resp.as_ptr(),
-                axis,
-                &mut *ws,
-                again.as_mut_ptr(),
-                need,
-                &mut len,
-                &mut diag,
-            )
-        };
-        let st_fast = unsafe {
-            ssmlp_wave_loads_recorded(
-                &*hull,
-                &*loading,
-                &cond,
-                omegas.as_ptr(),
-                nw,
-                heads.as_ptr(),
-                nh,
-                hydro.as_ptr(),
-                resp.as_ptr(),
-                strips.as_ptr(),
-                ls,
-                forces.as_ptr(),
-                lf,
-                axis,
-                fast.as_mut_ptr(),
-                need,
-                &mut len,
-                &mut diag,
-            )
-        };
+        // Both load paths at one load axis: (status, diagnostics) of ssmlp_wave_loads (into
+        // `again`) and of ssmlp_wave_loads_recorded (into `fast`).
+        let mut both_paths =
+            |axis: f64, again: &mut [SsmlpSectionalLoads], fast: &mut [SsmlpSectionalLoads]| {
+                let (mut d_solve, mut d_rec) =
+                    (SsmlpDiagnostics::default(), SsmlpDiagnostics::default());
+                let mut len = 0usize;
+                let st_solve = unsafe {
+                    ssmlp_wave_loads(
+                        &*hull,
+                        &*loading,
+                        &cond,
+                        omegas.as_ptr(),
+                        nw,
+                        heads.as_ptr(),
+                        nh,
+                        hydro.as_ptr(),
+                        resp.as_ptr(),
+                        axis,
+                        &mut *ws,
+                        again.as_mut_ptr(),
+                        need,
+                        &mut len,
+                        &mut d_solve,
+                    )
+                };
+                let st_rec = unsafe {
+                    ssmlp_wave_loads_recorded(
+                        &*hull,
+                        &*loading,
+                        &cond,
+                        omegas.as_ptr(),
+                        nw,
+                        heads.as_ptr(),
+                        nh,
+                        hydro.as_ptr(),
+                        resp.as_ptr(),
+                        strips.as_ptr(),
+                        ls,
+                        forces.as_ptr(),
+                        lf,
+                        axis,
+                        fast.as_mut_ptr(),
+                        need,
+                        &mut len,
+                        &mut d_rec,
+                    )
+                };
+                ((st_solve, d_solve), (st_rec, d_rec))
+            };
+        let axis = rng.value(0.0, d, 10);
+        let ((st_again, _), (st_fast, _)) = both_paths(axis, &mut again, &mut fast);
         assert_eq!(
             st_fast, st_again,
             "the two load paths disagree on the status"
@@ -410,54 +420,14 @@ fn wave_stage_survives_adversarial_input() {
             }
             // A non-finite load axis is refused by both paths, each naming its own
             // axis_z_m argument (10th of ssmlp_wave_loads, 14th of the recorded variant).
-            let (mut d_solve, mut d_rec) =
-                (SsmlpDiagnostics::default(), SsmlpDiagnostics::default());
-            let st_solve = unsafe {
-                ssmlp_wave_loads(
-                    &*hull,
-                    &*loading,
-                    &cond,
-                    omegas.as_ptr(),
-                    nw,
-                    heads.as_ptr(),
-                    nh,
-                    hydro.as_ptr(),
-                    resp.as_ptr(),
-                    f64::NAN,
-                    &mut *ws,
-                    again.as_mut_ptr(),
-                    need,
-                    &mut len,
-                    &mut d_solve,
-                )
-            };
-            let st_rec = unsafe {
-                ssmlp_wave_loads_recorded(
-                    &*hull,
-                    &*loading,
-                    &cond,
-                    omegas.as_ptr(),
-                    nw,
-                    heads.as_ptr(),
-                    nh,
-                    hydro.as_ptr(),
-                    resp.as_ptr(),
-                    strips.as_ptr(),
-                    ls,
-                    forces.as_ptr(),
-                    lf,
-                    f64::INFINITY,
-                    fast.as_mut_ptr(),
-                    need,
-                    &mut len,
-                    &mut d_rec,
-                )
-            };
-            assert_eq!(
-                (st_solve, st_rec),
-                (SsmlpStatus::InvalidLoadAxis, SsmlpStatus::InvalidLoadAxis)
-            );
-            assert_eq!((d_solve.arg_index, d_rec.arg_index), (10, 14));
+            for bad in [f64::NAN, f64::INFINITY] {
+                let ((st_solve, d_solve), (st_rec, d_rec)) = both_paths(bad, &mut again, &mut fast);
+                assert_eq!(
+                    (st_solve, st_rec),
+                    (SsmlpStatus::InvalidLoadAxis, SsmlpStatus::InvalidLoadAxis)
+                );
+                assert_eq!((d_solve.arg_index, d_rec.arg_index), (10, 14));
+            }
         } else {
             assert!(fast.iter().all(|x| x.n_stations == 0));
         }
