@@ -206,50 +206,42 @@ pub fn sectional_loads_sweep(
     let ctx = Setup::new(
         cond, loading, omegas, headings, hydro, responses, axis_z_m, out,
     )?;
-    let (env, nh, n) = (&cond.env, headings.len(), ctx.n);
+    let (env, nh) = (&cond.env, headings.len());
     let xi_max = xi_max(cond, omegas);
     let rule = PressureRule::new();
-    // The resultants live in a fixed array per chunk of cases to stay allocation-free;
-    // stations are outermost so that each section is prepared once per chunk.
-    const CHUNK: usize = 64;
-    let n_total = out.len();
-    let mut start = 0;
-    while start < n_total {
-        let end = usize::min(start + CHUNK, n_total);
-        let mut res = [Resultant::ZERO; CHUNK];
-        for i in 0..n {
-            let st = ctx.station(cond, i);
-            if st.has_section {
-                ws.solver
-                    .prepare_shape(&st.cut.shape(), cond.multipoles, xi_max)
-                    .map_err(|e| e.at_index(i))?;
-            }
-            let nodes = PressureNodes::new(&rule, ws.solver.lewis());
-            let mut last_omega = None;
-            let mut cache = ExcitationCache::new(&nodes, 0.0);
-            let mut coeffs = crate::section::SectionCoefficients::default();
-            for (case, r) in (start..end).zip(res.iter_mut()) {
-                let (io, ih) = (case / nh.max(1), case % nh.max(1));
-                let (Some(&omega), Some(&mu)) = (omegas.get(io), headings.get(ih)) else {
-                    continue;
-                };
-                let force = if st.has_section {
-                    if last_omega != Some(io) {
-                        coeffs = station_coefficients(ws, env, omega, st.zw)
-                            .map_err(|e| e.at_index(i))?;
-                        last_omega = Some(io);
-                        cache = ExcitationCache::new(&nodes, env.deep_water_wave_number(omega));
-                    }
-                    Some(cache.force(ws, env, &nodes, omega, mu, st.x, st.zw))
-                } else {
-                    None
-                };
-                let strip = force.map(|f| (coeffs, f));
-                ctx.step(cond, loading, &st, case, omega, strip, r, out);
-            }
+    // Each station's section is prepared once per chunk of cases.
+    ctx.in_chunks(cond, out.len(), |st, cases, res| {
+        let i = st.i;
+        if st.has_section {
+            ws.solver
+                .prepare_shape(&st.cut.shape(), cond.multipoles, xi_max)
+                .map_err(|e| e.at_index(i))?;
         }
-        start = end;
-    }
+        let nodes = PressureNodes::new(&rule, ws.solver.lewis());
+        let mut last_omega = None;
+        let mut cache = ExcitationCache::new(&nodes, 0.0);
+        let mut coeffs = crate::section::SectionCoefficients::default();
+        for (case, r) in cases.zip(res.iter_mut()) {
+            let (io, ih) = (case / nh.max(1), case % nh.max(1));
+            let (Some(&omega), Some(&mu)) = (omegas.get(io), headings.get(ih)) else {
+                continue;
+            };
+            let force = if st.has_section {
+                if last_omega != Some(io) {
+                    coeffs =
+                        station_coefficients(ws, env, omega, st.zw).map_err(|e| e.at_index(i))?;
+                    last_omega = Some(io);
+                    cache = ExcitationCache::new(&nodes, env.deep_water_wave_number(omega));
+                }
+                Some(cache.force(ws, env, &nodes, omega, mu, st.x, st.zw))
+            } else {
+                None
+            };
+            let strip = force.map(|f| (coeffs, f));
+            ctx.step(cond, loading, st, case, omega, strip, r, out);
+        }
+        Ok(())
+    })?;
     ctx.finish(out, omegas)
 }
 
@@ -282,42 +274,35 @@ pub fn sectional_loads_recorded(
     if forces.len() != lf {
         return Err(Error::invalid(Field::Count, forces.len() as f64));
     }
-    // Chunks of cases with stations outermost, as in `sectional_loads_sweep`: each station's
-    // view (its section cut) is made once per chunk, not once per case; each case still
-    // sums its stations in order.
-    const CHUNK: usize = 64;
-    let n_total = out.len();
-    let mut start = 0;
-    while start < n_total {
-        let end = usize::min(start + CHUNK, n_total);
-        let mut res = [Resultant::ZERO; CHUNK];
-        for i in 0..n {
-            let st = ctx.station(cond, i);
-            for (case, r) in (start..end).zip(res.iter_mut()) {
-                let (io, ih) = (case / nh.max(1), case % nh.max(1));
-                let Some(&omega) = omegas.get(io) else {
-                    continue;
-                };
-                let slot = i * nw + io;
-                let strip = match (st.has_section, strips.get(slot), forces.get(slot * nh + ih)) {
-                    (true, Some(c), Some(f)) => Some((
-                        c.coefficients(),
-                        StationForce {
-                            surge: f[0],
-                            sway: f[1],
-                            heave: f[2],
-                            roll: f[3],
-                        },
-                    )),
-                    _ => None,
-                };
-                ctx.step(cond, loading, &st, case, omega, strip, r, out);
-            }
+    // Each station's view (its section cut) is made once per chunk of cases.
+    ctx.in_chunks(cond, out.len(), |st, cases, res| {
+        for (case, r) in cases.zip(res.iter_mut()) {
+            let (io, ih) = (case / nh.max(1), case % nh.max(1));
+            let Some(&omega) = omegas.get(io) else {
+                continue;
+            };
+            let slot = st.i * nw + io;
+            let strip = match (st.has_section, strips.get(slot), forces.get(slot * nh + ih)) {
+                (true, Some(c), Some(f)) => Some((
+                    c.coefficients(),
+                    StationForce {
+                        surge: f[0],
+                        sway: f[1],
+                        heave: f[2],
+                        roll: f[3],
+                    },
+                )),
+                _ => None,
+            };
+            ctx.step(cond, loading, st, case, omega, strip, r, out);
         }
-        start = end;
-    }
+        Ok(())
+    })?;
     ctx.finish(out, omegas)
 }
+
+/// Cases per chunk of the loads loops ([`Setup::in_chunks`]).
+const CASE_CHUNK: usize = 64;
 
 /// One station of the condition as the loads see it.
 struct StationView {
@@ -408,6 +393,31 @@ impl<'a> Setup<'a> {
             hydro,
             responses,
         })
+    }
+
+    /// The `n_cases` cases in chunks of [`CASE_CHUNK`], stations outermost within a chunk:
+    /// `visit(station, cases, resultants)` for each station of each chunk. The chunk's
+    /// resultants live in a fixed array (no allocation), and what a station costs once (its
+    /// section cut, a prepared section) is paid once per chunk, not once per case; each
+    /// case still sums its stations in order.
+    fn in_chunks(
+        &self,
+        cond: &Condition,
+        n_cases: usize,
+        mut visit: impl FnMut(
+            &StationView,
+            core::ops::Range<usize>,
+            &mut [Resultant; CASE_CHUNK],
+        ) -> Result<()>,
+    ) -> Result<()> {
+        for start in (0..n_cases).step_by(CASE_CHUNK) {
+            let end = usize::min(start + CASE_CHUNK, n_cases);
+            let mut res = [Resultant::ZERO; CASE_CHUNK];
+            for i in 0..self.n {
+                visit(&self.station(cond, i), start..end, &mut res)?;
+            }
+        }
+        Ok(())
     }
 
     fn station(&self, cond: &Condition, i: usize) -> StationView {
