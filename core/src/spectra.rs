@@ -283,9 +283,8 @@ pub fn response_moments(
         }
         prev = w;
     }
-    Ok(moments_of(omegas, rao_amplitude, |w| {
-        spectrum.density(w, gravity_m_s2)
-    }))
+    let density = omegas.iter().map(|&w| spectrum.density(w, gravity_m_s2));
+    Ok(moments_of(omegas, rao_amplitude, density))
 }
 
 /// [`response_moments`] with the wave spectrum already evaluated on the grid (`density[i]`
@@ -311,22 +310,17 @@ pub fn response_moments_tabulated(
         }
         prev = w;
     }
-    let mut i = 0;
-    Ok(moments_of(omegas, rao_amplitude, |_| {
-        let d = density.get(i).copied().unwrap_or(0.0);
-        i += 1;
-        d
-    }))
+    Ok(moments_of(omegas, rao_amplitude, density.iter().copied()))
 }
 
-/// m0, m2, m4 by the trapezoidal rule (hydro.md §9) in one pass, the wave spectrum `density`
-/// called once per frequency, in order (it costs an exp and a power): each moment is
-/// Σ ½(ω_{i+1} − ω_i)(f_i + f_{i+1}) with f = ωⁿ |RAO|² S.
-fn moments_of(omegas: &[f64], rao: &[f64], mut density: impl FnMut(f64) -> f64) -> Moments {
+/// m0, m2, m4 by the trapezoidal rule (hydro.md §9) in one pass, with the wave spectrum's
+/// `density` at each of `omegas` in order (each evaluated once: it costs an exp and a
+/// power): each moment is Σ ½(ω_{i+1} − ω_i)(f_i + f_{i+1}) with f = ωⁿ |RAO|² S.
+fn moments_of(omegas: &[f64], rao: &[f64], density: impl Iterator<Item = f64>) -> Moments {
     let mut m = [0.0; 3];
     let mut prev: Option<(f64, [f64; 3])> = None;
-    for (&w, &r) in omegas.iter().zip(rao) {
-        let s = r * r * density(w);
+    for ((&w, &r), d) in omegas.iter().zip(rao).zip(density) {
+        let s = r * r * d;
         let w2 = w * w;
         let f = [s, w2 * s, w2 * w2 * s];
         if let Some((a, fa)) = prev {
