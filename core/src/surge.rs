@@ -363,9 +363,12 @@ impl FittedStations {
         let (length, beam) = self.extent();
         let m = haskind_headings(k, length, beam);
         let nh = m / 2 + 1;
-        let mu: [f64; H] = core::array::from_fn(|i| haskind_heading(i, m));
-        let kc = mu.map(|a| k * libm::cos(a));
-        let ks = mu.map(|a| k * libm::sin(a));
+        // k cos µ and k sin µ of the rule's headings 0..=π (the rest of the arrays unused).
+        let (mut kc, mut ks) = ([0.0; H], [0.0; H]);
+        for (i, (c, s)) in kc.iter_mut().zip(ks.iter_mut()).enumerate().take(nh) {
+            let mu = haskind_heading(i, m);
+            (*c, *s) = (k * libm::cos(mu), k * libm::sin(mu));
+        }
         let zero = C64::new(0.0, 0.0);
         let mut total = [zero; H];
         let mut prev: Option<(f64, [C64; H])> = None;
