@@ -193,6 +193,7 @@ fn motions() {
             position: Vec3::new(x_c, 0.0, 0.0),
         },
         static_reaction_n: reaction,
+        static_reaction_x_m: x_c,
     };
     let omegas: Vec<f64> = (0..196).map(|i| 0.10 + 0.02 * i as f64).collect();
     let headings: Vec<f64> = (0..7).map(|i| f64::to_radians(30.0 * i as f64)).collect();

@@ -494,6 +494,10 @@ enum SsmlpStatus
      */
     SSMLP_STATUS_INVALID_LOAD_AXIS = -55,
     /*
+     The centre of a contact's static reaction, m: finite and within the contact's length.
+     */
+    SSMLP_STATUS_INVALID_REACTION_CENTRE = -56,
+    /*
      The centre of ground reaction lies outside the contact (the observations are not
      consistent with the scenario: the paper's rule).
      */
@@ -1201,6 +1205,12 @@ typedef struct {
      Static ground reaction on this contact, N (≥ 0).
      */
     double static_reaction_n;
+    /*
+     Centre of the static reaction along the ship (hull datum), m: within the contact's
+     length (`x_m` ± `length_m`/2); the reaction is spread over the contact by the shelf
+     rule about this centre.
+     */
+    double static_reaction_x_m;
 } SsmlpContact;
 
 /*

@@ -207,6 +207,7 @@ pub fn grounded_parts(case: &Case, eq: Equilibrium, soil: soil::Soil, e: f64) ->
                 position: ssmlp_core::conventions::Vec3::new(0.0, 0.0, 0.0),
             },
             static_reaction_n: 0.0,
+            static_reaction_x_m: 0.0,
         };
         return Grounded {
             eq,

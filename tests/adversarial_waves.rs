@@ -188,6 +188,7 @@ fn wave_stage_survives_adversarial_input() {
             };
             c.z_m = rng.value(0.0, 1.0, 10);
             c.static_reaction_n = rng.value(0.0, 0.2, 10) * cond.body.mass_kg * 9.81;
+            c.static_reaction_x_m = c.x_m + rng.value(-0.5, 0.5, 10) * c.length_m;
         }
         cond.reference_x_m = rng.value(-0.5 * l, 0.5 * l, 20);
         cond.reference_height_m = rng.value(-d, d, 20);

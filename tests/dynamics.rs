@@ -116,6 +116,7 @@ fn grounded_contacts(b: &Barge, soil: Soil, reaction: f64) -> [Contact; 1] {
             },
         },
         static_reaction_n: reaction,
+        static_reaction_x_m: b.hull.x_ap + 0.8 * b.length,
     }]
 }
 

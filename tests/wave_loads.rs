@@ -301,3 +301,120 @@ fn an_off_centre_contact_still_closes() {
         assert!(l.worst_closure() < 1e-10, "case {i}: {:?}", l.closure);
     }
 }
+
+/// A free-floating box (L 54 m, B 18 m, T 2.74 m) hogging in still water: 79 % of its mass
+/// in 10 m blocks at the ends, the rest uniform (about 90 MN·m at midships).
+fn hogging_box() -> Barge {
+    let env = Environment::default();
+    let (l, b, t) = (54.0, 18.0, 2.74);
+    let hull = Hull::box_barge(l, b, 5.0, 41).unwrap();
+    let mass = env.water_density_kg_m3 * l * b * t;
+    let ends = 0.79 * mass;
+    let mut loading = Loading::uniform(&hull, mass - ends, 4.0, [0.35 * b, 1.0, 1.0]).unwrap();
+    loading.add_item(&hull, 0.5 * ends, -27.0, -17.0).unwrap();
+    loading.add_item(&hull, 0.5 * ends, 17.0, 27.0).unwrap();
+    let k = loading.longitudinal_gyradius(&hull);
+    loading.gyradius = [0.35 * b, k, k];
+    Barge { hull, loading, env }
+}
+
+/// Still-water shear and moment of a free-floating condition (no reaction).
+fn still_water(b: &Barge, t: f64) -> ssmlp_core::statics::loads::SectionLoads {
+    use ssmlp_core::hull::MAX_STATIONS;
+    use ssmlp_core::statics::distribution::Distribution;
+    let rho_g = b.env.water_density_kg_m3 * b.env.gravity_m_s2;
+    let mut lin = [0.0; MAX_STATIONS];
+    let mut con = [0.0; MAX_STATIONS];
+    for (i, l) in lin.iter_mut().enumerate().take(b.hull.stations().len()) {
+        *l = rho_g * b.hull.section_at(i, t, t).area;
+    }
+    for (c, w) in con.iter_mut().zip(b.loading.mass_per_length.iter()) {
+        *c = -b.env.gravity_m_s2 * w;
+    }
+    let w = b.loading.total_mass(&b.hull) * b.env.gravity_m_s2;
+    ssmlp_core::statics::loads::integrate(&b.hull, &lin, &con, &Distribution::point(0.0, 0.0), w)
+}
+
+fn box_floating(b: &Barge, t: f64) -> Condition<'_> {
+    Condition {
+        env: b.env,
+        hull: &b.hull,
+        draft_aft_m: t,
+        draft_fwd_m: t,
+        body: RigidBody::from_loading(&b.hull, &b.loading).unwrap(),
+        contacts: &[],
+        reference_x_m: 0.0,
+        reference_height_m: 0.0,
+        multipoles: 0,
+        roll_damping_fraction: 0.0,
+    }
+}
+
+#[test]
+fn loads_are_in_ship_axes() {
+    // Class rules and strip codes give sectional loads in ship axes. In earth axes the
+    // still-water moment M_s turned by roll θx shows as a horizontal moment θx·M_s, by yaw as
+    // a torsion θz·M_s, and the still-water shear V_s as a horizontal shear θx·V_s.
+    //
+    // The long-wave limit decides it without a reference code: a free ship riding a long
+    // wave sees, in its own axes, an effective gravity g(1 + kζ) normal to its waterplane
+    // (the fluid's acceleration −gkζ added to g). Weight, buoyancy and inertia all scale
+    // with it, so per unit amplitude the vertical loads tend to k × the still-water loads
+    // and the horizontal loads and torsion to o(k). ω = 0.05 rad/s: kL = 0.014 on this 54 m
+    // box, so the leading-order statements hold to a few per cent of k × the largest
+    // still-water load of each kind (5 %: the phase of the wave changes by kL cos µ along
+    // the hull; the earth-axis horizontal moment is of order 100 % of that scale).
+    let b = hogging_box();
+    let t = 2.74;
+    let sw = still_water(&b, t);
+    let m_s = sw.moment[..sw.n].iter().fold(0.0f64, |a, m| a.max(m.abs()));
+    let v_s = sw.shear[..sw.n].iter().fold(0.0f64, |a, v| a.max(v.abs()));
+    assert!((m_s - 90e6).abs() < 5e6, "still-water moment {m_s}");
+    let cond = box_floating(&b, t);
+    let omega = 0.05;
+    let (resp, l) = run(&cond, &b.loading, &[0.3, omega], &[60.0], t);
+    let mid = 20;
+    eprintln!(
+        "omega 0.3, mu 60, x 0: horizontal BM {:.4} MN m/m, torsion {:.4} MN m/m, horizontal shear {:.4} MN/m (roll {:.3e}, yaw {:.3e} rad/m)",
+        l[0].horizontal_moment[mid].norm() / 1e6,
+        l[0].torsion[mid].norm() / 1e6,
+        l[0].horizontal_shear[mid].norm() / 1e6,
+        resp[0].motion[3].norm(),
+        resp[0].motion[5].norm(),
+    );
+    let k = omega * omega / b.env.gravity_m_s2;
+    let long = &l[1];
+    let mut worst = [0.0f64; 5];
+    for i in 0..sw.n {
+        for (j, (name, value, expected, scale)) in [
+            (
+                "vertical shear",
+                long.vertical_shear[i],
+                k * sw.shear[i].abs(),
+                v_s,
+            ),
+            (
+                "vertical moment",
+                long.vertical_moment[i],
+                k * sw.moment[i].abs(),
+                m_s,
+            ),
+            ("horizontal shear", long.horizontal_shear[i], 0.0, v_s),
+            ("horizontal moment", long.horizontal_moment[i], 0.0, m_s),
+            ("torsion", long.torsion[i], 0.0, m_s),
+        ]
+        .into_iter()
+        .enumerate()
+        {
+            let err = (value.norm() - expected).abs() / (k * scale);
+            worst[j] = worst[j].max(err);
+            assert!(
+                err < 0.05,
+                "station {i}: {name} {} against {expected} (k·static {})",
+                value.norm(),
+                k * scale
+            );
+        }
+    }
+    eprintln!("long-wave limit, worst error / (k·static): {worst:?}");
+}

@@ -115,6 +115,7 @@ module ssmlp
   integer(c_int32_t), parameter :: SSMLP_STATUS_INVALID_ROLL_DAMPING = -53
   integer(c_int32_t), parameter :: SSMLP_STATUS_INVALID_RESPONSE_AMPLITUDE = -54
   integer(c_int32_t), parameter :: SSMLP_STATUS_INVALID_LOAD_AXIS = -55
+  integer(c_int32_t), parameter :: SSMLP_STATUS_INVALID_REACTION_CENTRE = -56
   integer(c_int32_t), parameter :: SSMLP_STATUS_REACTION_OUTSIDE_CONTACT = 4
   integer(c_int32_t), parameter :: SSMLP_STATUS_NOT_AGROUND = 5
   integer(c_int32_t), parameter :: SSMLP_STATUS_SINGULAR = 1
@@ -217,7 +218,7 @@ module ssmlp
 
   type, bind(c) :: ssmlp_contact_t
     type(ssmlp_soil_t) :: soil
-    real(c_double) :: length_m, breadth_m, embedment_m, x_m, y_m, z_m, static_reaction_n
+    real(c_double) :: length_m, breadth_m, embedment_m, x_m, y_m, z_m, static_reaction_n, static_reaction_x_m
   end type
 
   type, bind(c) :: ssmlp_condition_t

@@ -68,7 +68,9 @@ impl RigidBody {
 
 /// One contact with the ground: the soil, its patch (position in hull coordinates: x in the
 /// hull's datum, y to port, z above the baseline, at the centre of the contact base) and the
-/// static ground reaction it carries.
+/// static ground reaction it carries, with the centre where that reaction acts (the soil's
+/// impedance acts at the patch centre; the still-water reaction at its own centre, which
+/// for a shelf is where the equilibrium put it, docs/statics.md §2.6).
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct Contact {
     /// The soil under the patch.
@@ -77,9 +79,31 @@ pub struct Contact {
     pub patch: ContactPatch,
     /// Static ground reaction carried by this patch, N (upward on the ship, ≥ 0).
     pub static_reaction_n: f64,
+    /// Centre of the static reaction along the ship (hull datum), m: within the patch's
+    /// length; the patch spreads the reaction as the shelf rule does
+    /// ([`crate::statics::distribution::Distribution::shelf`]).
+    pub static_reaction_x_m: f64,
 }
 
 impl Contact {
+    /// The patch's extent along the ship (hull datum), m: aft and forward ends.
+    pub fn span(&self) -> (f64, f64) {
+        let half = 0.5 * self.patch.length_m;
+        (self.patch.position.x - half, self.patch.position.x + half)
+    }
+
+    /// The static reaction as the loads spread it along the patch (the shelf rule with
+    /// the reaction's centre; a point when the patch has no length).
+    pub fn static_distribution(&self) -> crate::statics::distribution::Distribution {
+        let (lo, hi) = self.span();
+        let (r, x) = (self.static_reaction_n, self.static_reaction_x_m);
+        if hi > lo {
+            crate::statics::distribution::Distribution::shelf(lo, hi, r, x)
+        } else {
+            crate::statics::distribution::Distribution::point(x, r)
+        }
+    }
+
     /// The contacts of a grounded equilibrium on `soil` (statics.md §2): one patch over the
     /// contact (pinnacle, shelf, penetrable shelf) carrying the whole reaction; for two
     /// pinnacles, one patch at each carrying its lever-rule share, each taken as square
@@ -105,6 +129,7 @@ impl Contact {
                 soil,
                 patch: patch(eq.patch_breadth, x),
                 static_reaction_n: r,
+                static_reaction_x_m: x,
             };
             return ([one(x1, r1), one(x2, r2)], 2);
         }
@@ -112,6 +137,7 @@ impl Contact {
             soil,
             patch: patch(eq.patch_length, eq.patch_x),
             static_reaction_n: eq.reaction,
+            static_reaction_x_m: eq.reaction_x,
         };
         ([c, c], 1)
     }
@@ -240,6 +266,12 @@ pub fn validate(cond: &Condition) -> Result<()> {
         let r = finite(Field::GroundReaction, c.static_reaction_n)?;
         if r < 0.0 {
             return Err(Error::invalid(Field::GroundReaction, r));
+        }
+        let (lo, hi) = c.span();
+        let x = c.static_reaction_x_m;
+        let slack = 1e-9 * (1.0 + cond.hull.lpp());
+        if !(x >= lo - slack && x <= hi + slack) {
+            return Err(Error::invalid(Field::ReactionCentre, x));
         }
     }
     Ok(())
@@ -382,7 +414,7 @@ pub fn restoring(cond: &Condition) -> Result<[[f64; 6]; 6]> {
             c.patch.position.z,
         );
         rz += c.static_reaction_n * p.z;
-        rx += c.static_reaction_n * p.x;
+        rx += c.static_reaction_n * (c.static_reaction_x_m - cond.reference_x_m);
         ry += c.static_reaction_n * p.y;
     }
     let mut k = [[0.0; 6]; 6];

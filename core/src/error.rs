@@ -96,6 +96,9 @@ pub enum Field {
     ResponseAmplitude,
     /// The height of the load axis above the baseline, m: finite.
     LoadAxis,
+    /// The centre of a contact's static reaction along the ship, m: finite and within the
+    /// contact's length.
+    ReactionCentre,
 }
 
 impl Field {
@@ -148,6 +151,7 @@ impl Field {
             Field::RollDamping => "roll_damping",
             Field::ResponseAmplitude => "rao",
             Field::LoadAxis => "axis_z_m",
+            Field::ReactionCentre => "static_reaction_x_m",
         }
     }
 }

@@ -27,6 +27,10 @@
 //! horizontal shear = port-ward force on the aft part, horizontal moment = the z-moment and
 //! torsion the x-moment of the aft part's loads about the cut.
 //!
+//! Axes: the loads are given in ship axes, which turn with the ship (the still-water load,
+//! turned by the rotation, is taken out: [`Resultant::at_cut`]); the closure is taken in
+//! earth axes, where the equations of motion are written.
+//!
 //! Closure: at the forward end the whole ship is aft of the cut, and the sum is the residual
 //! of the equations of motion. It is exact to round-off when the rigid body used for the
 //! motions is the loading's ([`crate::dynamics::RigidBody::from_loading`], with pitch and yaw
@@ -64,7 +68,8 @@ pub struct SectionalLoads {
     pub horizontal_moment: [C64; MAX_STATIONS],
     /// Torsion (x-moment of the aft part about the cut).
     pub torsion: [C64; MAX_STATIONS],
-    /// Closure residual at the forward end, relative: |V_end| / (ρ g A_wp) for the shears and
+    /// Closure residual at the forward end (the earth-axis loads there: the residual of the
+    /// equations of motion), relative: |V_end| / (ρ g A_wp) for the shears and
     /// |M_end| / (ρ g A_wp L) for the moments, in the order vertical shear, vertical moment,
     /// horizontal shear, horizontal moment, torsion.
     pub closure: [f64; 5],
@@ -100,12 +105,15 @@ fn cross_rc(r: Vec3, f: &V3) -> V3 {
 }
 
 /// Running resultant of the loads added so far: force, moment about R, and the static
-/// vertical force whose lever changes were included.
+/// vertical forces whose lever changes were included (their sum and their first moments
+/// in x and y about R, for the turn into ship axes at the cut).
 #[derive(Debug, Clone, Copy)]
 struct Resultant {
     force: V3,
     moment: V3,
     static_fz: f64,
+    static_fz_x: f64,
+    static_fz_y: f64,
 }
 
 impl Resultant {
@@ -113,6 +121,8 @@ impl Resultant {
         force: V3_ZERO,
         moment: V3_ZERO,
         static_fz: 0.0,
+        static_fz_x: 0.0,
+        static_fz_y: 0.0,
     };
 
     /// Add the load `f` (force, moment about r) acting at `r` (relative to R), and a static
@@ -129,18 +139,57 @@ impl Resultant {
         self.moment[0] += d[1] * fs;
         self.moment[1] -= d[0] * fs;
         self.static_fz += fs;
+        self.static_fz_x += fs * r.x;
+        self.static_fz_y += fs * r.y;
     }
 
-    /// The internal loads at the cut point `c` (relative to R): (V_z, M_vert, V_y, M_horiz,
-    /// torsion).
-    fn at_cut(&self, c: Vec3, theta: &V3) -> [C64; 5] {
+    /// The internal loads at the cut point `c` (relative to R) in ship axes and in earth
+    /// axes: (V_z, M_vert, V_y, M_horiz, torsion) each.
+    ///
+    /// The sums give the first-order load in earth axes about the displaced cut. The ship's
+    /// axes are turned by θ, so a vector's ship-axis components are `v − θ × v` to first
+    /// order; only the zeroth-order (still-water) load `F0 = (0, 0, ΣFs)`,
+    /// `M0 = Σ (r − c) × (0, 0, Fs)` contributes, giving `−θ × F0` and `−θ × M0`
+    /// (docs/wave-loads.md, "Ship axes"): e.g. the horizontal moment gains roll × the still-water
+    /// moment and the yaw × still-water-moment part of the earth-axis torsion cancels.
+    fn at_cut(&self, c: Vec3, theta: &V3) -> ([C64; 5], [C64; 5]) {
         let arm = cross_rc(c, &self.force);
         let d = rotate(theta, c);
-        let mx = self.moment[0] - arm[0] - d[1] * self.static_fz;
-        let my = self.moment[1] - arm[1] + d[0] * self.static_fz;
-        let mz = self.moment[2] - arm[2];
-        [self.force[2], -my, self.force[1], mz, mx]
+        let earth_m = [
+            self.moment[0] - arm[0] - d[1] * self.static_fz,
+            self.moment[1] - arm[1] + d[0] * self.static_fz,
+            self.moment[2] - arm[2],
+        ];
+        let earth = [
+            self.force[2],
+            -earth_m[1],
+            self.force[1],
+            earth_m[2],
+            earth_m[0],
+        ];
+        let (mut f, mut m) = (self.force, earth_m);
+        let f0 = [0.0, 0.0, self.static_fz];
+        let m0 = [
+            self.static_fz_y - c.y * self.static_fz,
+            -(self.static_fz_x - c.x * self.static_fz),
+            0.0,
+        ];
+        let (tf, tm) = (cross_cr(theta, f0), cross_cr(theta, m0));
+        for k in 0..3 {
+            f[k] -= tf[k];
+            m[k] -= tm[k];
+        }
+        ([f[2], -m[1], f[1], m[2], m[0]], earth)
     }
+}
+
+/// θ × v for a complex θ and a real v.
+fn cross_cr(theta: &V3, v: [f64; 3]) -> V3 {
+    [
+        theta[1] * v[2] - theta[2] * v[1],
+        theta[2] * v[0] - theta[0] * v[2],
+        theta[0] * v[1] - theta[1] * v[0],
+    ]
 }
 
 /// θ × r for a small rotation θ (complex) and a real point r.
@@ -504,8 +553,11 @@ impl<'a> Setup<'a> {
         };
         let mut at = *r;
         add_contacts(&mut at, cond, resp, st.x_hull, &theta);
-        let l = at.at_cut(c, &theta);
+        let (l, earth) = at.at_cut(c, &theta);
         if let Some(o) = out.get_mut(case) {
+            if st.i + 1 == self.n {
+                o.closure = self.closure(earth);
+            }
             for (a, v) in [
                 &mut o.vertical_shear,
                 &mut o.vertical_moment,
@@ -527,27 +579,30 @@ impl<'a> Setup<'a> {
         r.add(points[1], &VEC_ZERO, fs * st.w_right, &theta);
     }
 
-    /// Closure residuals and the finiteness check of every case.
-    fn finish(&self, out: &mut [SectionalLoads], omegas: &[f64]) -> Result<()> {
+    /// The relative closure residuals of the earth-axis loads at the forward end: the
+    /// residual of the equations of motion, which the matrices write in earth axes.
+    fn closure(&self, earth: [C64; 5]) -> [f64; 5] {
         let force_scale = self.rho_g * self.waterplane;
         let moment_scale = force_scale * self.lpp;
+        let scales = [
+            force_scale,
+            moment_scale,
+            force_scale,
+            moment_scale,
+            moment_scale,
+        ];
+        let mut c = [0.0; 5];
+        for ((c, v), s) in c.iter_mut().zip(earth).zip(scales) {
+            let a = crate::linalg::cmath::abs(v);
+            *c = if s > 0.0 { a / s } else { a };
+        }
+        c
+    }
+
+    /// The finiteness check of every case.
+    fn finish(&self, out: &mut [SectionalLoads], omegas: &[f64]) -> Result<()> {
         let n = self.n;
         for o in out.iter_mut() {
-            let last = n.saturating_sub(1).min(MAX_STATIONS - 1);
-            let ends = [
-                (o.vertical_shear[last], force_scale),
-                (o.vertical_moment[last], moment_scale),
-                (o.horizontal_shear[last], force_scale),
-                (o.horizontal_moment[last], moment_scale),
-                (o.torsion[last], moment_scale),
-            ];
-            for (c, (v, s)) in o.closure.iter_mut().zip(ends) {
-                *c = if s > 0.0 {
-                    crate::linalg::cmath::abs(v) / s
-                } else {
-                    crate::linalg::cmath::abs(v)
-                };
-            }
             all_finite(
                 [
                     &o.vertical_shear,
@@ -663,12 +718,13 @@ fn add_interval_mass(
     }
 }
 
-/// The part of each contact aft of the cut at `x_cut` (hull x): its dynamic force and moment
-/// and its static reaction, spread uniformly over the contact length.
+/// The part of each contact aft of the cut at `x_cut` (hull x): its dynamic force and moment,
+/// spread uniformly over the contact length, and its static reaction as the contact
+/// distributes it ([`crate::dynamics::Contact::static_distribution`], the still-water rule).
 fn add_contacts(r: &mut Resultant, cond: &Condition, resp: &Response, x_cut: f64, theta: &V3) {
     for (c, f) in cond.contacts.iter().zip(resp.contact_force.iter()) {
         let len = c.patch.length_m;
-        let lo = c.patch.position.x - 0.5 * len;
+        let (lo, _) = c.span();
         let share = if len > 0.0 {
             ((x_cut - lo) / len).clamp(0.0, 1.0)
         } else if x_cut >= c.patch.position.x {
@@ -676,15 +732,13 @@ fn add_contacts(r: &mut Resultant, cond: &Condition, resp: &Response, x_cut: f64
         } else {
             0.0
         };
-        if share <= 0.0 {
-            continue;
+        let at = |x: f64| relative_to_r(cond, x, c.patch.position.y, c.patch.position.z);
+        if share > 0.0 {
+            r.add(at(lo + 0.5 * share * len), &scale(f, share), 0.0, theta);
         }
-        let p = relative_to_r(
-            cond,
-            lo + 0.5 * share * len,
-            c.patch.position.y,
-            c.patch.position.z,
-        );
-        r.add(p, &scale(f, share), c.static_reaction_n * share, theta);
+        let (fs, ms) = c.static_distribution().aft_of(x_cut);
+        if fs > 0.0 {
+            r.add(at(ms / fs), &VEC_ZERO, fs, theta);
+        }
     }
 }

@@ -7,7 +7,7 @@ use core::ffi::c_char;
 use ssmlp_core::{Error, Field};
 
 /// All statuses, for lookups and tests.
-const ALL: [SsmlpStatus; 57] = [
+const ALL: [SsmlpStatus; 58] = [
     SsmlpStatus::Ok,
     SsmlpStatus::NullArgument,
     SsmlpStatus::InvalidArgument,
@@ -60,6 +60,7 @@ const ALL: [SsmlpStatus; 57] = [
     SsmlpStatus::InvalidRollDamping,
     SsmlpStatus::InvalidResponseAmplitude,
     SsmlpStatus::InvalidLoadAxis,
+    SsmlpStatus::InvalidReactionCentre,
     SsmlpStatus::Singular,
     SsmlpStatus::NoConvergence,
     SsmlpStatus::OutOfValidityRange,
@@ -175,6 +176,8 @@ pub enum SsmlpStatus {
     InvalidResponseAmplitude = -54,
     /// The height of the load axis above the baseline, m: finite.
     InvalidLoadAxis = -55,
+    /// The centre of a contact's static reaction, m: finite and within the contact's length.
+    InvalidReactionCentre = -56,
     /// The centre of ground reaction lies outside the contact (the observations are not
     /// consistent with the scenario: the paper's rule).
     ReactionOutsideContact = 4,
@@ -238,6 +241,7 @@ impl SsmlpStatus {
             Field::RollDamping => SsmlpStatus::InvalidRollDamping,
             Field::ResponseAmplitude => SsmlpStatus::InvalidResponseAmplitude,
             Field::LoadAxis => SsmlpStatus::InvalidLoadAxis,
+            Field::ReactionCentre => SsmlpStatus::InvalidReactionCentre,
         }
     }
 
@@ -318,6 +322,9 @@ impl SsmlpStatus {
             SsmlpStatus::InvalidRollDamping => c"roll damping: fraction of critical 0 <= zeta < 1, Ikeda inputs finite and >= 0",
             SsmlpStatus::InvalidResponseAmplitude => c"RAO values must be finite and >= 0",
             SsmlpStatus::InvalidLoadAxis => c"axis_z_m must be finite",
+            SsmlpStatus::InvalidReactionCentre => {
+                c"static_reaction_x_m must be finite and within the contact's length"
+            }
             SsmlpStatus::ReactionOutsideContact => {
                 c"centre of ground reaction outside the contact: observations inconsistent with the scenario"
             }
@@ -390,6 +397,7 @@ impl SsmlpStatus {
             SsmlpStatus::InvalidRollDamping => c"SSMLP_STATUS_INVALID_ROLL_DAMPING",
             SsmlpStatus::InvalidResponseAmplitude => c"SSMLP_STATUS_INVALID_RESPONSE_AMPLITUDE",
             SsmlpStatus::InvalidLoadAxis => c"SSMLP_STATUS_INVALID_LOAD_AXIS",
+            SsmlpStatus::InvalidReactionCentre => c"SSMLP_STATUS_INVALID_REACTION_CENTRE",
             SsmlpStatus::Singular => c"SSMLP_STATUS_SINGULAR",
             SsmlpStatus::NoConvergence => c"SSMLP_STATUS_NO_CONVERGENCE",
             SsmlpStatus::OutOfValidityRange => c"SSMLP_STATUS_OUT_OF_VALIDITY_RANGE",

@@ -93,6 +93,10 @@ pub struct SsmlpContact {
     pub z_m: f64,
     /// Static ground reaction on this contact, N (≥ 0).
     pub static_reaction_n: f64,
+    /// Centre of the static reaction along the ship (hull datum), m: within the contact's
+    /// length (`x_m` ± `length_m`/2); the reaction is spread over the contact by the shelf
+    /// rule about this centre.
+    pub static_reaction_x_m: f64,
 }
 
 /// One loading condition in waves (with the hull passed alongside).
@@ -299,6 +303,7 @@ impl From<&SsmlpContact> for Contact {
                 },
             },
             static_reaction_n: c.static_reaction_n,
+            static_reaction_x_m: c.static_reaction_x_m,
         }
     }
 }
@@ -315,6 +320,7 @@ impl From<&Contact> for SsmlpContact {
             y_m: p.position.y,
             z_m: p.position.z,
             static_reaction_n: c.static_reaction_n,
+            static_reaction_x_m: c.static_reaction_x_m,
         }
     }
 }
@@ -397,6 +403,7 @@ const PLACEHOLDER: Contact = Contact {
         },
     },
     static_reaction_n: 0.0,
+    static_reaction_x_m: 0.0,
 };
 
 /// The core condition of a C condition; its contacts go to `buf`.
@@ -443,6 +450,7 @@ fn empty_condition(env: SsmlpEnvironment) -> SsmlpCondition {
         y_m: 0.0,
         z_m: 0.0,
         static_reaction_n: 0.0,
+        static_reaction_x_m: 0.0,
     };
     SsmlpCondition {
         env,

@@ -101,6 +101,7 @@ fuzz_target!(|data: &[u8]| {
         c.y_m = i.value(-b, b);
         c.z_m = i.value(-1.0, d);
         c.static_reaction_n = i.value(-1.0, 1e8);
+        c.static_reaction_x_m = c.x_m + i.value(-1.0, 1.0) * c.length_m;
     }
     cond.draft_aft_m = i.value(0.0, 1.5) * t;
     cond.draft_fwd_m = i.value(0.0, 1.5) * t;

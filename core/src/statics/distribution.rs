@@ -70,6 +70,26 @@ impl Distribution {
         self.points[0].0 * self.points[0].1 + self.points[1].0 * self.points[1].1 + m[1]
     }
 
+    /// The part at or aft of `x`: its force (N) and its moment about x = 0 (Σ F x, N·m).
+    /// Points at `x` count as aft of it.
+    pub fn aft_of(&self, x: f64) -> (f64, f64) {
+        let (mut f, mut m) = (0.0, 0.0);
+        for &(xp, fp) in &self.points {
+            if xp <= x {
+                f += fp;
+                m += fp * xp;
+            }
+        }
+        let (x0, x1, q0, _) = self.line;
+        if x1 > x0 && x > x0 {
+            let end = x.min(x1);
+            let [s0, s1, _] = crate::hull::linear_moments(x0, end, q0, self.q_at(end));
+            f += s0;
+            m += s1;
+        }
+        (f, m)
+    }
+
     /// Line load value at x (0 outside the line).
     pub fn q_at(&self, x: f64) -> f64 {
         let (x0, x1, q0, q1) = self.line;
