@@ -124,6 +124,27 @@ pub fn dynamic_coefficients(s: Shape, psi: f64, a0: f64, kb: &[f64; 6]) -> ([f64
     )
 }
 
+/// The side walls' share of the horizontal dashpot brackets, `4δ(ψ + λ)` for X and
+/// `4δ(1 + ψλ)` for Y (the δ terms of [`dynamic_coefficients`]' `c_x`, `c_y` times the
+/// normalised stiffness): radiation from walls of depth E, uniform over that depth.
+pub fn wall_dashpot_brackets(s: Shape, psi: f64) -> [f64; 2] {
+    let Shape { lam, dlt } = s;
+    [4.0 * dlt * (psi + lam), 4.0 * dlt * (1.0 + psi * lam)]
+}
+
+/// The horizontal–rocking coupling about the base centre (docs/soil.md "Side-wall
+/// coupling"): the stiffness part of the horizontal impedance (static times k(a0), with its
+/// hysteretic damping) at a height E/3, as NIST prints it, and the side walls' radiation
+/// `wall` (its imaginary part ω C_walls, uniform over the depth 0 … E) at its own centroid
+/// E/2. The rocking dashpots' embedment term `(4/3)(…)δ³` is the second moment `∫ z²` of
+/// the same wall radiation, so the damping block [[C_h, C_hr], [C_hr, C_r]] contains the
+/// Gram matrix of (1, z) over the walls and is positive semidefinite for every soil,
+/// embedment and frequency; `(E/3)` of the whole complex K_h is not (soft and hard rock at
+/// low a0, where the rocking dashpot is mostly that embedment term).
+pub fn wall_coupling(e: f64, stiffness: C64, wall: f64) -> C64 {
+    stiffness * (e / 3.0) + C64::new(0.0, 0.5 * e * wall)
+}
+
 /// The impedance of one rectangular foundation, foundation frame, about the base centre.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct FoundationImpedance {
@@ -133,9 +154,11 @@ pub struct FoundationImpedance {
     pub static_stiffness: [f64; 6],
     /// Dashpot C = K_s c B/Vs of each mode at this frequency (N·s/m or N·m·s/rad).
     pub dashpot: [f64; 6],
-    /// K[X, RY] = K[RY, X] = +(E/3) K_X(ω) (soil.md §3.3).
+    /// K[X, RY] = K[RY, X]: +(E/3) times the stiffness (and hysteretic) part of K_X, plus
+    /// the first moment of the side walls' radiation, `iω (E/2) C_X,walls`
+    /// ([`wall_coupling`], docs/soil.md "Side-wall coupling").
     pub coupling_x_ry: C64,
-    /// K[Y, RX] = K[RX, Y] = −(E/3) K_Y(ω).
+    /// K[Y, RX] = K[RX, Y]: the same for Y, with the sign of the right-hand rule (−).
     pub coupling_y_rx: C64,
     /// a0 = ωB/Vs.
     pub a0: f64,
@@ -207,12 +230,16 @@ pub fn impedance(
     if psi_raw > PSI_CAP {
         flags |= FLAG_PSI_CAPPED;
     }
+    let stiffness_part =
+        |m: usize| C64::new(diagonal[m].re, static_stiffness[m] * 2.0 * beta * k[m]);
+    let walls = wall_dashpot_brackets(shape, psi);
+    let wall_radiation = |m: usize| g * b * a0 * walls[m];
     Ok(FoundationImpedance {
         diagonal,
         static_stiffness,
         dashpot,
-        coupling_x_ry: diagonal[X] * (e / 3.0),
-        coupling_y_rx: diagonal[Y] * (-e / 3.0),
+        coupling_x_ry: wall_coupling(e, stiffness_part(X), wall_radiation(X)),
+        coupling_y_rx: -wall_coupling(e, stiffness_part(Y), wall_radiation(Y)),
         a0,
         flags,
     })

@@ -364,9 +364,15 @@ fn transfer_contains_the_paper_eq24_terms_and_the_second_order_ones() {
 }
 
 #[test]
-fn coupling_is_the_horizontal_impedance_at_a_third_of_the_embedment() {
-    // K15 = +(E/3) K11 and K24 = −(E/3) K22 in ship axes, for both mappings (soil.md §5).
+fn coupling_is_the_stiffness_at_a_third_and_the_wall_radiation_at_half_the_embedment() {
+    // In ship axes, for both mappings (soil.md §5): Re K15 = +(E/3) Re K11 and
+    // Re K24 = −(E/3) Re K22 (NIST's coupling of the stiffness); the damping coupling is
+    // the side walls' share of the horizontal dashpot at its centroid E/2 (docs/soil.md
+    // "Side-wall coupling"). The share is the δ term of the Pais & Kausel bracket,
+    // written out here from λ, δ and ψ: 4δ(ψ + λ) of 4[λ + δ(ψ + λ)] for X, and
+    // 4δ(1 + ψλ) of 4[λ + δ(1 + ψλ)] for Y.
     let soil = Soil::preset(SoilKind::SoftRock);
+    let psi = foundation::psi(soil.poisson_ratio);
     for (lx, ly) in [(10.0, 18.0), (18.0, 10.0)] {
         let e = 2.5;
         let p = ContactPatch {
@@ -376,16 +382,29 @@ fn coupling_is_the_horizontal_impedance_at_a_third_of_the_embedment() {
             position: Vec3::default(),
         };
         let (k, _) = impedance_at_base(&soil, &p, 1.3).unwrap();
-        assert!((k[0][4] - k[0][0] * (e / 3.0)).norm() <= 1e-12 * k[0][0].norm());
-        assert!((k[1][3] + k[1][1] * (e / 3.0)).norm() <= 1e-12 * k[1][1].norm());
-        // A horizontal impedance at height E/3 above the base, moved to the base: its
-        // first-order coupling term is the same (kinematics::impedance_about).
+        let (long, short) = (f64::max(lx, ly), f64::min(lx, ly));
+        let (lam, dlt) = (long / short, e / (0.5 * short));
+        let wall_x = dlt * (psi + lam) / (lam + dlt * (psi + lam));
+        let wall_y = dlt * (1.0 + psi * lam) / (lam + dlt * (1.0 + psi * lam));
+        // Surge is along the foundation's X when the patch is longer than wide.
+        let (surge_wall, sway_wall) = if lx >= ly {
+            (wall_x, wall_y)
+        } else {
+            (wall_y, wall_x)
+        };
+        let tol = |z: C64| 1e-12 * z.norm();
+        assert!((k[0][4].re - k[0][0].re * (e / 3.0)).abs() <= tol(k[0][0]));
+        assert!((k[1][3].re + k[1][1].re * (e / 3.0)).abs() <= tol(k[1][1]));
+        assert!((k[0][4].im - k[0][0].im * surge_wall * (e / 2.0)).abs() <= tol(k[0][0]));
+        assert!((k[1][3].im + k[1][1].im * sway_wall * (e / 2.0)).abs() <= tol(k[1][1]));
+        // The stiffness part is a horizontal spring at height E/3 above the base, moved to
+        // the base: its first-order coupling term (kinematics::impedance_about).
         let mut spring = [[C64::new(0.0, 0.0); 6]; 6];
-        spring[0][0] = k[0][0];
-        spring[1][1] = k[1][1];
+        spring[0][0] = C64::new(k[0][0].re, 0.0);
+        spring[1][1] = C64::new(k[1][1].re, 0.0);
         let moved = impedance_about(&spring, Vec3::new(0.0, 0.0, e / 3.0));
-        assert!((moved[0][4] - k[0][4]).norm() <= 1e-12 * k[0][4].norm());
-        assert!((moved[1][3] - k[1][3]).norm() <= 1e-12 * k[1][3].norm());
+        assert!((moved[0][4].re - k[0][4].re).abs() <= 1e-12 * k[0][4].norm());
+        assert!((moved[1][3].re - k[1][3].re).abs() <= 1e-12 * k[1][3].norm());
     }
 }
 
@@ -663,4 +682,83 @@ fn bad_input_names_the_field() {
     };
     let k = impedance(&good, &deep, 1.0).unwrap();
     assert_ne!(k.flags & foundation::FLAG_EMBEDMENT_EXTRAPOLATED, 0);
+}
+
+/// The smallest pivot of the Cholesky factorisation of a symmetric real 6×6 matrix,
+/// relative to its largest diagonal entry (negative: not positive semidefinite). A leading
+/// minor that fails is reported as its (negative) pivot.
+fn smallest_cholesky_pivot(m: &[[f64; 6]; 6]) -> f64 {
+    let scale = (0..6).map(|i| m[i][i].abs()).fold(0.0, f64::max);
+    let mut l = [[0.0f64; 6]; 6];
+    let mut worst = f64::INFINITY;
+    for j in 0..6 {
+        let d = m[j][j] - (0..j).map(|k| l[j][k] * l[j][k]).sum::<f64>();
+        worst = worst.min(d / scale);
+        if d <= 0.0 {
+            return worst;
+        }
+        l[j][j] = libm::sqrt(d);
+        for i in j + 1..6 {
+            let s = m[i][j] - (0..j).map(|k| l[i][k] * l[j][k]).sum::<f64>();
+            l[i][j] = s / l[j][j];
+        }
+    }
+    worst
+}
+
+#[test]
+fn soil_damping_is_passive_for_every_soil_embedment_and_frequency() {
+    // The soil takes energy, never gives it: the power ½ ω vᵀ Im(K) v is ≥ 0 for every
+    // velocity, so Im K (radiation and hysteretic damping together) must be positive
+    // semidefinite, about the base and about any reference point (Tᵀ Im K T keeps that).
+    // Every preset, two user soils, hysteretic damping 0 and 5 %, E/B 0 … 2 (B the
+    // half-width), L/B 1 … 4 in both orientations, ω 0.02 … 6 rad/s. Tolerance −1e-12 of the
+    // largest diagonal entry: round-off of the factorisation.
+    let mut soils = [
+        Soil::preset(SoilKind::Clay),
+        Soil::preset(SoilKind::Sand),
+        Soil::preset(SoilKind::SoftRock),
+        Soil::preset(SoilKind::HardRock),
+        Soil {
+            shear_modulus_pa: 2e10,
+            poisson_ratio: 0.2,
+            density_kg_m3: 2700.0,
+            hysteretic_damping: 0.0,
+        },
+        Soil {
+            shear_modulus_pa: 5e6,
+            poisson_ratio: 0.49,
+            density_kg_m3: 1600.0,
+            hysteretic_damping: 0.0,
+        },
+    ];
+    let mut worst = (f64::INFINITY, 0usize, 0.0, 0.0, 0.0);
+    for beta in [0.0, 0.05] {
+        for (si, s) in soils.iter_mut().enumerate() {
+            s.hysteretic_damping = beta;
+            for (lx, ly) in [(6.0, 6.0), (3.0, 12.0), (24.0, 6.0), (18.0, 9.0)] {
+                let half_width = 0.5 * f64::min(lx, ly);
+                for e_over_b in [0.0, 0.05, 0.2, 0.5, 1.0, 1.5, 2.0] {
+                    let p = ContactPatch {
+                        length_m: lx,
+                        breadth_m: ly,
+                        embedment_m: e_over_b * half_width,
+                        position: Vec3::new(-35.0, 4.0, -3.0),
+                    };
+                    for omega in [0.02, 0.1, 0.3, 0.6, 1.0, 1.5, 2.5, 4.0, 6.0] {
+                        let k = impedance(s, &p, omega).unwrap();
+                        for m in [&k.at_base, &k.about_reference] {
+                            let d: [[f64; 6]; 6] =
+                                core::array::from_fn(|i| core::array::from_fn(|j| m[i][j].im));
+                            let pivot = smallest_cholesky_pivot(&d);
+                            if pivot < worst.0 {
+                                worst = (pivot, si, e_over_b, omega, beta);
+                            }
+                        }
+                    }
+                }
+            }
+        }
+    }
+    assert!(worst.0 >= -1e-12, "(pivot, soil, E/B, ω, β) = {worst:?}");
 }
