@@ -13,8 +13,8 @@ use ssmlp_core::spectra::{response_statistics, Statistic, Statistics};
 use ssmlp_core::statics::distribution::Distribution;
 use ssmlp_core::statics::grounding::{free_floating, Equilibrium};
 use ssmlp_core::statics::salvage::{
-    freeing_force, lightering_change, neutral_loading_point, refloat_rise, tide_equilibrium,
-    FreeingForce,
+    contact_equilibrium, freeing_force, lightering_change, neutral_loading_point, refloat_rise,
+    tide_equilibrium, FreeingForce,
 };
 use ssmlp_core::statics::{equilibrium, still_water_loads, Scenario, SectionLoads};
 use ssmlp_core::wave_loads::SectionalLoads;
@@ -242,10 +242,26 @@ pub fn design_values(case: &Case, rule: &RuleBending) -> (f64, f64) {
     }
 }
 
+/// Which state the analysis stands on.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Basis {
+    /// Afloat: the free-floating equilibrium.
+    Afloat,
+    /// The observation itself holds the contact (two points, a shelf, water depths).
+    Observed,
+    /// The observation re-solved on the contact (one pinnacle seen through drafts: the
+    /// drafts' own reaction centre is not on the pinnacle).
+    ResolvedOnContact,
+}
+
 /// Statics only: equilibrium, still water, rule, salvage figures, tide table (`ssmlp tide`).
 pub struct Statics {
-    /// Equilibrium.
+    /// The equilibrium every stage uses: on the contact ([`Basis`]).
     pub eq: Equilibrium,
+    /// The state the observations give as they are (the same as `eq` unless re-solved).
+    pub observed: Equilibrium,
+    /// How `eq` was obtained.
+    pub basis: Basis,
     /// Still-water loads.
     pub still: SectionLoads,
     /// Rule moments.
@@ -267,14 +283,31 @@ pub struct Statics {
 /// The statics of a case.
 pub fn statics(case: &Case) -> Result<Statics, AnalysisError> {
     let s = &case.ship;
-    let eq = match &case.grounding {
-        Some(g) => equilibrium(&s.hull, &s.loading, &s.env, g).at("equilibrium")?,
-        None => floating_equilibrium(case)?,
+    let (observed, eq, basis) = match &case.grounding {
+        Some(g) => {
+            let observed = equilibrium(&s.hull, &s.loading, &s.env, g).at("equilibrium")?;
+            let eq = contact_equilibrium(&s.hull, &s.loading, &s.env, g).at("equilibrium")?;
+            // The same state to round-off (1e-9 of W and of L): the observation held the contact.
+            let same = (eq.reaction - observed.reaction).abs() <= 1e-9 * eq.weight
+                && (eq.reaction_x - observed.reaction_x).abs() <= 1e-9 * s.hull.lpp();
+            let basis = if same {
+                Basis::Observed
+            } else {
+                Basis::ResolvedOnContact
+            };
+            (observed, eq, basis)
+        }
+        None => {
+            let eq = floating_equilibrium(case)?;
+            (eq, eq, Basis::Afloat)
+        }
     };
     let still = still_water_loads(&s.hull, &s.loading, &s.env, &eq).at("still water")?;
     let rule = rule_bending(s.hull.lpp(), 2.0 * max_half_breadth(case), case.rule_cb).at("rule")?;
     let mut out = Statics {
         eq,
+        observed,
+        basis,
         still,
         rule,
         paik_pedersen: None,

@@ -247,6 +247,7 @@ fn write_report(o: &mut String, case: &Case, r: &Results) -> std::fmt::Result {
 
     writeln!(o, "\n2. EQUILIBRIUM\n{rule_line}")?;
     let e = &r.statics.eq;
+    writeln!(o, "basis           {}", basis_text(case, &r.statics))?;
     writeln!(
         o,
         "drafts          aft {:.3} {l}, fwd {:.3} {l} (trim {:.3} {l} by the {})",
@@ -671,6 +672,35 @@ fn write_report(o: &mut String, case: &Case, r: &Results) -> std::fmt::Result {
     Ok(())
 }
 
+/// Which equilibrium every section of a report stands on, in words, with the observed
+/// state's own figures when the two differ.
+fn basis_text(case: &Case, st: &crate::analysis::Statics) -> String {
+    use crate::analysis::Basis;
+    let u = case.units;
+    let (l, f) = (u.length(), u.force());
+    match st.basis {
+        Basis::Afloat => "afloat: the free-floating equilibrium".to_string(),
+        Basis::Observed => {
+            "as observed (the observations hold the contact); every section, the tide table, \
+             lightering and the sweep use it"
+                .to_string()
+        }
+        Basis::ResolvedOnContact => {
+            let ob = &st.observed;
+            format!(
+                "re-solved on the contact: the keel height at the pinnacle held and the trim \
+                 re-solved, because the observed drafts alone put R {:.2} {f} at x {:.3} {l} \
+                 (drafts aft {:.3} fwd {:.3} {l}), off the pinnacle; every section, the tide \
+                 table, lightering and the sweep use the re-solved state",
+                u.force_of(ob.reaction),
+                u.len(ob.reaction_x),
+                u.len(ob.hydro.draft_aft),
+                u.len(ob.hydro.draft_fwd),
+            )
+        }
+    }
+}
+
 /// The text of `ssmlp tide`: reaction over the tide table, refloat level, lightering.
 pub fn tide_report(case: &Case, st: &crate::analysis::Statics) -> String {
     let u = case.units;
@@ -683,9 +713,10 @@ pub fn tide_report(case: &Case, st: &crate::analysis::Statics) -> String {
         env!("CARGO_PKG_VERSION"),
         case.title
     );
+    let _ = writeln!(o, "basis: {}", basis_text(case, st));
     let _ = writeln!(
         o,
-        "observed state: R {:.2} {f} at x {:.3} {l}, drafts aft {:.3} fwd {:.3} {l}, largest still-water moment {:.1} {mo}",
+        "at tide 0: R {:.2} {f} at x {:.3} {l}, drafts aft {:.3} fwd {:.3} {l}, largest still-water moment {:.1} {mo}",
         u.force_of(e.reaction),
         u.len(e.reaction_x),
         u.len(e.hydro.draft_aft),

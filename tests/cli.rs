@@ -734,7 +734,7 @@ fn tanker_sweep_and_tide() {
     assert!(out.status.success(), "{}", text(&out.stderr));
     let t = text(&out.stdout);
     // The paper's tanker: R 11 449 kN at 1 m (ours 11 138 kN, the parametric hull, within 3 %).
-    let r0 = number_after(&t, "observed state: R");
+    let r0 = number_after(&t, "at tide 0: R");
     assert!((r0 - r.statics.eq.reaction / 1e3).abs() < 0.01);
     assert!((r0 / 11449.0 - 1.0).abs() < 0.03);
     assert!((number_after(&t, "the water must rise") - 1.0).abs() < 1e-3);
@@ -960,4 +960,71 @@ depth_second = 9.0
     assert!(report.contains("contact 2") && report.contains("ground force, contact 2"));
     assert!(report.contains("item \"deck cargo forward\": 150.00 LT"));
     assert!(ssmlp::tables::ground_raos(&case, &r).unwrap().1.len() > 1000);
+}
+
+/// One pinnacle seen through drafts: the drafts alone put the reaction's centre off the
+/// pinnacle (a point contact cannot hold that state), so the analysis re-solves on the
+/// contact and every section uses that one state: the report's R is the tide table's row at
+/// tide 0, a lightering over the pinnacle changes R by exactly the weight removed (the
+/// moment balance about the pinnacle is untouched), and the sweep's tide-0 rows carry the
+/// same R. The report says which state it used and what the drafts alone gave.
+#[test]
+fn one_pinnacle_from_drafts_uses_one_equilibrium_everywhere() {
+    let dir = scratch("pinnacle-drafts");
+    // The on-contact drafts of the tanker at 1 m rise are aft 10.971 m, fwd 9.275 m; 3 cm
+    // more by the head moves the drafts' own centre of reaction off the pinnacle.
+    let toml = std::fs::read_to_string(root().join("cases/tanker.toml"))
+        .unwrap()
+        .replace("omega_step = 0.02", "omega_step = 0.25")
+        .replace("omega_count = 146", "omega_count = 12")
+        .replace(
+            "rise = 1.0                     # m: keel at the contact raised 1 m above its free-floating height",
+            "draft_aft = 10.96\ndraft_fwd = 9.30",
+        )
+        .replace(
+            "name = \"500 t from the forepeak tanks\"\nmass = 500.0                   # t\nx = 80.0",
+            "name = \"300 t over the pinnacle\"\nmass = 300.0\nx = 85.725",
+        )
+        .replace("embedments = [0, 1, 2, 3]", "embedments = [1]")
+        .replace("tides = [0, 1.0]", "tides = [0, 0.25]");
+    std::fs::write(dir.join("case.toml"), &toml).unwrap();
+    let out = ssmlp(&["run", "case.toml", "--out", "out"], &dir);
+    assert!(out.status.success(), "{}", text(&out.stderr));
+    let report = std::fs::read_to_string(dir.join("out/report.txt")).unwrap();
+    assert!(
+        report.contains("basis           re-solved on the contact"),
+        "{report}"
+    );
+    let observed_r = number_after(&report, "because the observed drafts alone put R");
+    let r = number_after(&report, "ground reaction R =");
+    assert!(
+        (observed_r - r).abs() > 1.0,
+        "{observed_r} vs {r}: not a test"
+    );
+    // The tide table's row at 0 is the report's R.
+    let tide_r = report
+        .lines()
+        .skip_while(|l| !l.starts_with("tide table"))
+        .find(|l| l.trim_start().starts_with("0.000 "))
+        .and_then(|l| l.split_whitespace().nth(1))
+        .map(|c| c.parse::<f64>().unwrap())
+        .unwrap_or_else(|| panic!("no tide-0 row in\n{report}"));
+    assert!((tide_r - r).abs() <= 0.01, "tide 0 {tide_r} vs report {r}");
+    // 300 t over the pinnacle: R changes by exactly −300 t × g.
+    let change = number_after(&report, "at x 85.725 m: R changes by");
+    let expected = -300.0 * 9.80665;
+    assert!((change - expected).abs() <= 0.01, "{change} vs {expected}");
+    // The sweep's tide-0 rows carry the same R.
+    let out = ssmlp(&["sweep", "case.toml", "--out", "sweep"], &dir);
+    assert!(out.status.success(), "{}", text(&out.stderr));
+    let csv = std::fs::read_to_string(dir.join("sweep/sweep.csv")).unwrap();
+    let header: Vec<&str> = csv.lines().next().unwrap().split(',').collect();
+    let col = header
+        .iter()
+        .position(|h| h.starts_with("R "))
+        .unwrap_or_else(|| panic!("no reaction column in {header:?}"));
+    for row in csv.lines().skip(1).filter(|l| l.starts_with("0.0000,")) {
+        let v: f64 = row.split(',').nth(col).unwrap().parse().unwrap();
+        assert!((v - r).abs() <= 0.01, "sweep {v} vs report {r}");
+    }
 }

@@ -28,6 +28,22 @@ pub fn tide_equilibrium(
     shifted(hull, env, grounding, &base, h, base.weight, base.lcg)
 }
 
+/// The equilibrium on the contact: the observed state re-solved with the contact held as
+/// the scenario holds it (statics.md §2.2), the state every what-if starts from (the tide
+/// table's level 0, lightering, the refloat level). Where the observation already is such
+/// a state (two contact points, a shelf, water depths) it is the observation itself. For
+/// one pinnacle seen through drafts it is not: the drafts put the reaction's centre where
+/// the moment balance puts it, anywhere on the contact's length, while a point contact
+/// carries it at the pinnacle; so the keel height there is held and the trim re-solved.
+pub fn contact_equilibrium(
+    hull: &Hull,
+    loading: &Loading,
+    env: &Environment,
+    grounding: &Grounding,
+) -> Result<Equilibrium> {
+    tide_equilibrium(hull, loading, env, grounding, 0.0)
+}
+
 /// Equilibrium with weight `w` at `x_g` and the water `h` higher than in `base`, contact held.
 fn shifted(
     hull: &Hull,
@@ -160,7 +176,8 @@ pub fn refloat_rise(
 }
 
 /// Change of the reaction when `mass` (kg) is removed at `x` (m), the contact held
-/// (statics.md §2.4): positive when the reaction grows.
+/// (statics.md §2.4), from the equilibrium on the contact ([`contact_equilibrium`]):
+/// positive when the reaction grows.
 pub fn lightering_change(
     hull: &Hull,
     loading: &Loading,
@@ -172,11 +189,12 @@ pub fn lightering_change(
     finite(Field::Mass, mass)?;
     finite(Field::ContactPosition, x)?;
     let base = equilibrium(hull, loading, env, grounding)?;
+    let before = shifted(hull, env, grounding, &base, 0.0, base.weight, base.lcg)?;
     let g = env.gravity_m_s2;
     let w2 = base.weight - mass * g;
     let xg2 = (base.weight * base.lcg - mass * g * x) / w2;
     let eq = shifted(hull, env, grounding, &base, 0.0, w2, xg2)?;
-    Ok(eq.reaction - base.reaction)
+    Ok(eq.reaction - before.reaction)
 }
 
 /// The neutral loading point of a ship on one pinnacle, m (x datum): removing weight there
