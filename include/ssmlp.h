@@ -310,6 +310,10 @@ enum SsmlpStatus
      */
     SSMLP_STATUS_UNSUPPORTED = -5,
     /*
+     A pointer argument is not aligned for its type (`diag->value`: the address).
+     */
+    SSMLP_STATUS_MISALIGNED_ARGUMENT = -6,
+    /*
      Soil shear modulus not finite and > 0.
      */
     SSMLP_STATUS_INVALID_SHEAR_MODULUS = -10,

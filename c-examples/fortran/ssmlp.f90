@@ -69,6 +69,7 @@ module ssmlp
   integer(c_int32_t), parameter :: SSMLP_STATUS_BUFFER_TOO_SMALL = -3
   integer(c_int32_t), parameter :: SSMLP_STATUS_VERSION_MISMATCH = -4
   integer(c_int32_t), parameter :: SSMLP_STATUS_UNSUPPORTED = -5
+  integer(c_int32_t), parameter :: SSMLP_STATUS_MISALIGNED_ARGUMENT = -6
   integer(c_int32_t), parameter :: SSMLP_STATUS_INVALID_SHEAR_MODULUS = -10
   integer(c_int32_t), parameter :: SSMLP_STATUS_INVALID_POISSON_RATIO = -11
   integer(c_int32_t), parameter :: SSMLP_STATUS_INVALID_SOIL_DENSITY = -12

@@ -35,3 +35,50 @@ pub(crate) unsafe fn slice<'a, T>(p: *const T, n: usize) -> Option<&'a [T]> {
         Some(unsafe { core::slice::from_raw_parts(p, n) })
     }
 }
+
+/// A pointer argument as the alignment check sees it: its address, the alignment its type
+/// needs, and its 1-based position in the function's parameter list.
+pub(crate) struct PtrArg {
+    address: usize,
+    align: usize,
+    position: u32,
+}
+
+/// The alignment check's view of pointer argument `p` at 1-based `position`.
+pub(crate) fn arg<T>(p: *const T, position: u32) -> PtrArg {
+    PtrArg {
+        address: p as usize,
+        align: core::mem::align_of::<T>(),
+        position,
+    }
+}
+
+/// Refuse the first argument of `args` that is not NULL and not aligned for its type,
+/// with `MISALIGNED_ARGUMENT`, its position and its address in `diag` (written only when
+/// `diag` is itself NULL or aligned). Every status-returning entry point calls it first,
+/// so nothing after it forms a reference or a slice from a misaligned pointer.
+///
+/// # Safety
+/// `diag` must be NULL, misaligned (then it is not written), or valid for one write.
+pub(crate) unsafe fn aligned(
+    diag: *mut crate::types::SsmlpDiagnostics,
+    args: &[PtrArg],
+) -> Result<(), crate::status::SsmlpStatus> {
+    // Alignments are powers of two.
+    let misaligned = |address: usize, align: usize| address & align.wrapping_sub(1) != 0;
+    let Some(bad) = args.iter().find(|a| misaligned(a.address, a.align)) else {
+        return Ok(());
+    };
+    let status = crate::status::SsmlpStatus::MisalignedArgument;
+    let d = if misaligned(
+        diag as usize,
+        core::mem::align_of::<crate::types::SsmlpDiagnostics>(),
+    ) {
+        core::ptr::null_mut()
+    } else {
+        diag
+    };
+    // SAFETY: `d` is NULL or `diag`, aligned and valid for one write per the contract.
+    unsafe { crate::status::refuse(status, bad.position, bad.address as f64, d) };
+    Err(status)
+}

@@ -186,6 +186,10 @@ impl From<&SsmlpSectionCoefficients> for SectionCoefficients {
 /// `out` must be NULL or valid for one write.
 #[no_mangle]
 pub unsafe extern "C" fn ssmlp_environment_default(out: *mut SsmlpEnvironment) -> SsmlpStatus {
+    // SAFETY: addresses are only compared; `diag` is written only when aligned.
+    if let Err(s) = unsafe { ptr::aligned(core::ptr::null_mut(), &[ptr::arg(out, 1)]) } {
+        return s;
+    }
     if out.is_null() {
         return SsmlpStatus::NullArgument;
     }
@@ -210,6 +214,15 @@ pub unsafe extern "C" fn ssmlp_section_coefficients(
     n_multipoles: u32,
     out: *mut SsmlpSectionCoefficients,
 ) -> SsmlpStatus {
+    // SAFETY: addresses are only compared; `diag` is written only when aligned.
+    if let Err(s) = unsafe {
+        ptr::aligned(
+            core::ptr::null_mut(),
+            &[ptr::arg(env, 1), ptr::arg(shape, 2), ptr::arg(out, 5)],
+        )
+    } {
+        return s;
+    }
     // SAFETY: forwarded contract; optional outputs NULL.
     unsafe {
         ssmlp_section_coefficients_ex(
@@ -239,6 +252,21 @@ pub unsafe extern "C" fn ssmlp_section_coefficients_ex(
     out_checks: *mut SsmlpSectionChecks,
     diag: *mut SsmlpDiagnostics,
 ) -> SsmlpStatus {
+    // SAFETY: addresses are only compared; `diag` is written only when aligned.
+    if let Err(s) = unsafe {
+        ptr::aligned(
+            diag,
+            &[
+                ptr::arg(env, 1),
+                ptr::arg(shape, 2),
+                ptr::arg(out, 5),
+                ptr::arg(out_checks, 6),
+                ptr::arg(diag, 7),
+            ],
+        )
+    } {
+        return s;
+    }
     // SAFETY: the inputs are NULL or readable per the contract.
     let (e, s) = match unsafe { (ptr::read(env), ptr::read(shape)) } {
         (Some(e), Some(s)) if !out.is_null() => (e, s),
@@ -293,6 +321,15 @@ pub unsafe extern "C" fn ssmlp_section_transfer_roll(
     z_m: f64,
     out: *mut SsmlpSectionCoefficients,
 ) -> SsmlpStatus {
+    // SAFETY: addresses are only compared; `diag` is written only when aligned.
+    if let Err(s) = unsafe {
+        ptr::aligned(
+            core::ptr::null_mut(),
+            &[ptr::arg(input, 1), ptr::arg(out, 3)],
+        )
+    } {
+        return s;
+    }
     // SAFETY: `input` is NULL or readable.
     let Some(c) = (unsafe { ptr::read(input) }) else {
         return SsmlpStatus::NullArgument;
@@ -365,6 +402,10 @@ pub unsafe extern "C" fn ssmlp_surge_added_mass(
     length_m: f64,
     out_kg: *mut f64,
 ) -> SsmlpStatus {
+    // SAFETY: addresses are only compared; `diag` is written only when aligned.
+    if let Err(s) = unsafe { ptr::aligned(core::ptr::null_mut(), &[ptr::arg(out_kg, 4)]) } {
+        return s;
+    }
     if out_kg.is_null() {
         return SsmlpStatus::NullArgument;
     }
@@ -397,6 +438,21 @@ pub unsafe extern "C" fn ssmlp_surge_excitation(
     out: *mut crate::types::SsmlpComplex,
     diag: *mut SsmlpDiagnostics,
 ) -> SsmlpStatus {
+    // SAFETY: addresses are only compared; `diag` is written only when aligned.
+    if let Err(s) = unsafe {
+        ptr::aligned(
+            diag,
+            &[
+                ptr::arg(env, 1),
+                ptr::arg(x_m, 2),
+                ptr::arg(shapes, 3),
+                ptr::arg(out, 7),
+                ptr::arg(diag, 8),
+            ],
+        )
+    } {
+        return s;
+    }
     // SAFETY: forwarded contracts.
     let Some(e) = (unsafe { ptr::read(env) }) else {
         // SAFETY: `diag` NULL or writable.
@@ -446,6 +502,21 @@ pub unsafe extern "C" fn ssmlp_surge_damping(
     out_kg_s: *mut f64,
     diag: *mut SsmlpDiagnostics,
 ) -> SsmlpStatus {
+    // SAFETY: addresses are only compared; `diag` is written only when aligned.
+    if let Err(s) = unsafe {
+        ptr::aligned(
+            diag,
+            &[
+                ptr::arg(env, 1),
+                ptr::arg(x_m, 2),
+                ptr::arg(shapes, 3),
+                ptr::arg(out_kg_s, 6),
+                ptr::arg(diag, 7),
+            ],
+        )
+    } {
+        return s;
+    }
     // SAFETY: forwarded contracts.
     let Some(e) = (unsafe { ptr::read(env) }) else {
         // SAFETY: `diag` NULL or writable.

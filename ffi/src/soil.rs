@@ -108,6 +108,10 @@ impl From<SsmlpContactPatch> for ContactPatch {
 /// `out` must be NULL or valid for one write.
 #[no_mangle]
 pub unsafe extern "C" fn ssmlp_soil_preset(soil_kind: i32, out: *mut SsmlpSoil) -> SsmlpStatus {
+    // SAFETY: addresses are only compared; `diag` is written only when aligned.
+    if let Err(s) = unsafe { ptr::aligned(core::ptr::null_mut(), &[ptr::arg(out, 2)]) } {
+        return s;
+    }
     if out.is_null() {
         return SsmlpStatus::NullArgument;
     }
@@ -133,6 +137,15 @@ pub unsafe extern "C" fn ssmlp_soil_impedance(
     omega_rad_s: f64,
     out: *mut SsmlpMat6,
 ) -> SsmlpStatus {
+    // SAFETY: addresses are only compared; `diag` is written only when aligned.
+    if let Err(s) = unsafe {
+        ptr::aligned(
+            core::ptr::null_mut(),
+            &[ptr::arg(soil, 1), ptr::arg(patch, 2), ptr::arg(out, 4)],
+        )
+    } {
+        return s;
+    }
     // SAFETY: forwarded contract; the optional outputs are NULL.
     unsafe {
         ssmlp_soil_impedance_ex(
@@ -164,6 +177,22 @@ pub unsafe extern "C" fn ssmlp_soil_impedance_ex(
     out_flags: *mut u32,
     diag: *mut SsmlpDiagnostics,
 ) -> SsmlpStatus {
+    // SAFETY: addresses are only compared; `diag` is written only when aligned.
+    if let Err(s) = unsafe {
+        ptr::aligned(
+            diag,
+            &[
+                ptr::arg(soil, 1),
+                ptr::arg(patch, 2),
+                ptr::arg(out, 4),
+                ptr::arg(out_at_base, 5),
+                ptr::arg(out_flags, 6),
+                ptr::arg(diag, 7),
+            ],
+        )
+    } {
+        return s;
+    }
     // SAFETY: the caller guarantees `soil` and `patch` are NULL or readable.
     let (s, p) = match unsafe { (ptr::read(soil), ptr::read(patch)) } {
         (Some(s), Some(p)) if !out.is_null() => (s, p),

@@ -18,6 +18,15 @@ pub unsafe extern "C" fn ssmlp_lu6_solve(
     b: *const SsmlpComplex,
     x: *mut SsmlpComplex,
 ) -> SsmlpStatus {
+    // SAFETY: addresses are only compared; `diag` is written only when aligned.
+    if let Err(s) = unsafe {
+        ptr::aligned(
+            core::ptr::null_mut(),
+            &[ptr::arg(a, 1), ptr::arg(b, 2), ptr::arg(x, 3)],
+        )
+    } {
+        return s;
+    }
     // SAFETY: forwarded contract; one right-hand side, optional outputs NULL.
     unsafe { ssmlp_lu6_solve_many(a, b, 1, x, core::ptr::null_mut(), core::ptr::null_mut()) }
 }
@@ -38,6 +47,21 @@ pub unsafe extern "C" fn ssmlp_lu6_solve_many(
     rcond: *mut f64,
     diag: *mut SsmlpDiagnostics,
 ) -> SsmlpStatus {
+    // SAFETY: addresses are only compared; `diag` is written only when aligned.
+    if let Err(s) = unsafe {
+        ptr::aligned(
+            diag,
+            &[
+                ptr::arg(a, 1),
+                ptr::arg(b, 2),
+                ptr::arg(x, 4),
+                ptr::arg(rcond, 5),
+                ptr::arg(diag, 6),
+            ],
+        )
+    } {
+        return s;
+    }
     // SAFETY: `a` is NULL or readable per the contract.
     let Some(a) = (unsafe { ptr::read(a) }) else {
         // SAFETY: `diag` is NULL or writable.

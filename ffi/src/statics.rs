@@ -502,6 +502,10 @@ pub unsafe extern "C" fn ssmlp_hull_box(
     n_stations: u32,
     out: *mut SsmlpHull,
 ) -> SsmlpStatus {
+    // SAFETY: addresses are only compared; `diag` is written only when aligned.
+    if let Err(s) = unsafe { ptr::aligned(core::ptr::null_mut(), &[ptr::arg(out, 5)]) } {
+        return s;
+    }
     if out.is_null() {
         return SsmlpStatus::NullArgument;
     }
@@ -546,6 +550,10 @@ pub unsafe extern "C" fn ssmlp_hull_ship_form(
     n_stations: u32,
     out: *mut SsmlpHull,
 ) -> SsmlpStatus {
+    // SAFETY: addresses are only compared; `diag` is written only when aligned.
+    if let Err(s) = unsafe { ptr::aligned(core::ptr::null_mut(), &[ptr::arg(out, 9)]) } {
+        return s;
+    }
     if out.is_null() {
         return SsmlpStatus::NullArgument;
     }
@@ -592,6 +600,22 @@ pub unsafe extern "C" fn ssmlp_hull_from_arrays(
     out: *mut SsmlpHull,
     diag: *mut SsmlpDiagnostics,
 ) -> SsmlpStatus {
+    // SAFETY: addresses are only compared; `diag` is written only when aligned.
+    if let Err(s) = unsafe {
+        ptr::aligned(
+            diag,
+            &[
+                ptr::arg(x_m, 1),
+                ptr::arg(n_points, 2),
+                ptr::arg(z_m, 4),
+                ptr::arg(y_m, 5),
+                ptr::arg(out, 9),
+                ptr::arg(diag, 10),
+            ],
+        )
+    } {
+        return s;
+    }
     if n_stations > MAX_STATIONS {
         // SAFETY: `diag` NULL or writable.
         return unsafe {
@@ -665,6 +689,15 @@ pub unsafe extern "C" fn ssmlp_hydrostatics(
     draft_fwd_m: f64,
     out: *mut SsmlpHydrostatics,
 ) -> SsmlpStatus {
+    // SAFETY: addresses are only compared; `diag` is written only when aligned.
+    if let Err(s) = unsafe {
+        ptr::aligned(
+            core::ptr::null_mut(),
+            &[ptr::arg(hull, 1), ptr::arg(env, 2), ptr::arg(out, 5)],
+        )
+    } {
+        return s;
+    }
     // SAFETY: forwarded contract.
     let (Some(h), Some(e)) = (unsafe { hull.as_ref() }, unsafe { ptr::read(env) }) else {
         return SsmlpStatus::NullArgument;
@@ -701,6 +734,20 @@ pub unsafe extern "C" fn ssmlp_loading_displacement(
     gyradius_m: *const f64,
     out: *mut SsmlpLoading,
 ) -> SsmlpStatus {
+    // SAFETY: addresses are only compared; `diag` is written only when aligned.
+    if let Err(s) = unsafe {
+        ptr::aligned(
+            core::ptr::null_mut(),
+            &[
+                ptr::arg(hull, 1),
+                ptr::arg(env, 2),
+                ptr::arg(gyradius_m, 7),
+                ptr::arg(out, 8),
+            ],
+        )
+    } {
+        return s;
+    }
     // SAFETY: forwarded contract.
     let (Some(h), Some(e), Some(g)) = (
         unsafe { hull.as_ref() },
@@ -739,6 +786,15 @@ pub unsafe extern "C" fn ssmlp_loading_uniform(
     gyradius_m: *const f64,
     out: *mut SsmlpLoading,
 ) -> SsmlpStatus {
+    // SAFETY: addresses are only compared; `diag` is written only when aligned.
+    if let Err(s) = unsafe {
+        ptr::aligned(
+            core::ptr::null_mut(),
+            &[ptr::arg(hull, 1), ptr::arg(gyradius_m, 4), ptr::arg(out, 5)],
+        )
+    } {
+        return s;
+    }
     // SAFETY: forwarded contract.
     let (Some(h), Some(g)) = (unsafe { hull.as_ref() }, unsafe {
         ptr::slice(gyradius_m, 3)
@@ -775,6 +831,15 @@ pub unsafe extern "C" fn ssmlp_loading_add_item(
     x_end_m: f64,
     out: *mut SsmlpLoading,
 ) -> SsmlpStatus {
+    // SAFETY: addresses are only compared; `diag` is written only when aligned.
+    if let Err(s) = unsafe {
+        ptr::aligned(
+            core::ptr::null_mut(),
+            &[ptr::arg(hull, 1), ptr::arg(input, 2), ptr::arg(out, 6)],
+        )
+    } {
+        return s;
+    }
     // SAFETY: forwarded contract.
     let (Some(h), Some(l)) = (unsafe { hull.as_ref() }, unsafe { input.as_ref() }) else {
         return SsmlpStatus::NullArgument;
@@ -807,6 +872,22 @@ pub unsafe extern "C" fn ssmlp_ground_equilibrium(
     out: *mut SsmlpEquilibrium,
     diag: *mut SsmlpDiagnostics,
 ) -> SsmlpStatus {
+    // SAFETY: addresses are only compared; `diag` is written only when aligned.
+    if let Err(s) = unsafe {
+        ptr::aligned(
+            diag,
+            &[
+                ptr::arg(hull, 1),
+                ptr::arg(loading, 2),
+                ptr::arg(env, 3),
+                ptr::arg(grounding, 4),
+                ptr::arg(out, 5),
+                ptr::arg(diag, 6),
+            ],
+        )
+    } {
+        return s;
+    }
     // SAFETY: forwarded contract.
     let parts = unsafe {
         (
@@ -855,6 +936,21 @@ pub unsafe extern "C" fn ssmlp_lost_buoyancy(
     reaction_n: *mut f64,
     centre_x_m: *mut f64,
 ) -> SsmlpStatus {
+    // SAFETY: addresses are only compared; `diag` is written only when aligned.
+    if let Err(s) = unsafe {
+        ptr::aligned(
+            core::ptr::null_mut(),
+            &[
+                ptr::arg(hull, 1),
+                ptr::arg(loading, 2),
+                ptr::arg(env, 3),
+                ptr::arg(reaction_n, 6),
+                ptr::arg(centre_x_m, 7),
+            ],
+        )
+    } {
+        return s;
+    }
     // SAFETY: forwarded contract.
     let parts = unsafe { (hull.as_ref(), loading.as_ref(), ptr::read(env)) };
     let (Some(h), Some(l), Some(e)) = parts else {
@@ -898,6 +994,24 @@ pub unsafe extern "C" fn ssmlp_still_water_loads(
     out_len: *mut usize,
     closure: *mut f64,
 ) -> SsmlpStatus {
+    // SAFETY: addresses are only compared; `diag` is written only when aligned.
+    if let Err(s) = unsafe {
+        ptr::aligned(
+            core::ptr::null_mut(),
+            &[
+                ptr::arg(hull, 1),
+                ptr::arg(loading, 2),
+                ptr::arg(env, 3),
+                ptr::arg(equilibrium, 4),
+                ptr::arg(shear_n, 5),
+                ptr::arg(moment_nm, 6),
+                ptr::arg(out_len, 8),
+                ptr::arg(closure, 9),
+            ],
+        )
+    } {
+        return s;
+    }
     // SAFETY: forwarded contract.
     let parts = unsafe {
         (
@@ -954,6 +1068,10 @@ pub unsafe extern "C" fn ssmlp_rule_bending(
     block_coefficient: f64,
     out: *mut SsmlpRuleBending,
 ) -> SsmlpStatus {
+    // SAFETY: addresses are only compared; `diag` is written only when aligned.
+    if let Err(s) = unsafe { ptr::aligned(core::ptr::null_mut(), &[ptr::arg(out, 4)]) } {
+        return s;
+    }
     if out.is_null() {
         return SsmlpStatus::NullArgument;
     }
@@ -1001,6 +1119,21 @@ pub unsafe extern "C" fn ssmlp_paik_pedersen(
     out_len: *mut usize,
     reaction_n: *mut f64,
 ) -> SsmlpStatus {
+    // SAFETY: addresses are only compared; `diag` is written only when aligned.
+    if let Err(s) = unsafe {
+        ptr::aligned(
+            core::ptr::null_mut(),
+            &[
+                ptr::arg(hull, 1),
+                ptr::arg(env, 2),
+                ptr::arg(moment_nm, 7),
+                ptr::arg(out_len, 9),
+                ptr::arg(reaction_n, 10),
+            ],
+        )
+    } {
+        return s;
+    }
     // SAFETY: forwarded contract.
     let (Some(h), Some(e)) = (unsafe { hull.as_ref() }, unsafe { ptr::read(env) }) else {
         return SsmlpStatus::NullArgument;
@@ -1049,6 +1182,24 @@ pub unsafe extern "C" fn ssmlp_tide_reaction(
     refloat_rise_m: *mut f64,
     diag: *mut SsmlpDiagnostics,
 ) -> SsmlpStatus {
+    // SAFETY: addresses are only compared; `diag` is written only when aligned.
+    if let Err(s) = unsafe {
+        ptr::aligned(
+            diag,
+            &[
+                ptr::arg(hull, 1),
+                ptr::arg(loading, 2),
+                ptr::arg(env, 3),
+                ptr::arg(grounding, 4),
+                ptr::arg(rise_m, 5),
+                ptr::arg(reaction_n, 7),
+                ptr::arg(refloat_rise_m, 8),
+                ptr::arg(diag, 9),
+            ],
+        )
+    } {
+        return s;
+    }
     // SAFETY: forwarded contract.
     let parts = unsafe {
         (
@@ -1131,6 +1282,22 @@ pub unsafe extern "C" fn ssmlp_lightering_change(
     delta_reaction_n: *mut f64,
     neutral_x_m: *mut f64,
 ) -> SsmlpStatus {
+    // SAFETY: addresses are only compared; `diag` is written only when aligned.
+    if let Err(s) = unsafe {
+        ptr::aligned(
+            core::ptr::null_mut(),
+            &[
+                ptr::arg(hull, 1),
+                ptr::arg(loading, 2),
+                ptr::arg(env, 3),
+                ptr::arg(grounding, 4),
+                ptr::arg(delta_reaction_n, 7),
+                ptr::arg(neutral_x_m, 8),
+            ],
+        )
+    } {
+        return s;
+    }
     // SAFETY: forwarded contract.
     let parts = unsafe {
         (
@@ -1177,6 +1344,15 @@ pub unsafe extern "C" fn ssmlp_stability_aground(
     kg_m: f64,
     out: *mut SsmlpStabilityAground,
 ) -> SsmlpStatus {
+    // SAFETY: addresses are only compared; `diag` is written only when aligned.
+    if let Err(s) = unsafe {
+        ptr::aligned(
+            core::ptr::null_mut(),
+            &[ptr::arg(equilibrium, 1), ptr::arg(out, 3)],
+        )
+    } {
+        return s;
+    }
     // SAFETY: forwarded contract.
     let Some(q) = (unsafe { equilibrium.as_ref() }) else {
         return SsmlpStatus::NullArgument;
@@ -1215,6 +1391,10 @@ pub unsafe extern "C" fn ssmlp_freeing_force(
     contact_area_m2: f64,
     out: *mut SsmlpFreeingForce,
 ) -> SsmlpStatus {
+    // SAFETY: addresses are only compared; `diag` is written only when aligned.
+    if let Err(s) = unsafe { ptr::aligned(core::ptr::null_mut(), &[ptr::arg(out, 7)]) } {
+        return s;
+    }
     if out.is_null() {
         return SsmlpStatus::NullArgument;
     }
@@ -1255,6 +1435,15 @@ pub unsafe extern "C" fn ssmlp_hull_section(
     waterline_m: f64,
     out: *mut crate::section::SsmlpSectionShape,
 ) -> SsmlpStatus {
+    // SAFETY: addresses are only compared; `diag` is written only when aligned.
+    if let Err(s) = unsafe {
+        ptr::aligned(
+            core::ptr::null_mut(),
+            &[ptr::arg(hull, 1), ptr::arg(out, 4)],
+        )
+    } {
+        return s;
+    }
     // SAFETY: forwarded contract.
     let Some(h) = (unsafe { hull.as_ref() }) else {
         return SsmlpStatus::NullArgument;
@@ -1302,6 +1491,21 @@ pub unsafe extern "C" fn ssmlp_free_floating(
     draft_aft_m: *mut f64,
     draft_fwd_m: *mut f64,
 ) -> SsmlpStatus {
+    // SAFETY: addresses are only compared; `diag` is written only when aligned.
+    if let Err(s) = unsafe {
+        ptr::aligned(
+            core::ptr::null_mut(),
+            &[
+                ptr::arg(hull, 1),
+                ptr::arg(loading, 2),
+                ptr::arg(env, 3),
+                ptr::arg(draft_aft_m, 4),
+                ptr::arg(draft_fwd_m, 5),
+            ],
+        )
+    } {
+        return s;
+    }
     // SAFETY: forwarded contract.
     let parts = unsafe { (hull.as_ref(), loading.as_ref(), ptr::read(env)) };
     let (Some(h), Some(l), Some(e)) = parts else {

@@ -7,13 +7,14 @@ use core::ffi::c_char;
 use ssmlp_core::{Error, Field};
 
 /// All statuses, for lookups and tests.
-const ALL: [SsmlpStatus; 58] = [
+const ALL: [SsmlpStatus; 59] = [
     SsmlpStatus::Ok,
     SsmlpStatus::NullArgument,
     SsmlpStatus::InvalidArgument,
     SsmlpStatus::BufferTooSmall,
     SsmlpStatus::VersionMismatch,
     SsmlpStatus::Unsupported,
+    SsmlpStatus::MisalignedArgument,
     SsmlpStatus::InvalidShearModulus,
     SsmlpStatus::InvalidPoissonRatio,
     SsmlpStatus::InvalidSoilDensity,
@@ -84,6 +85,8 @@ pub enum SsmlpStatus {
     VersionMismatch = -4,
     /// The input asks for something not implemented (e.g. finite water depth).
     Unsupported = -5,
+    /// A pointer argument is not aligned for its type (`diag->value`: the address).
+    MisalignedArgument = -6,
     /// Soil shear modulus not finite and > 0.
     InvalidShearModulus = -10,
     /// Soil Poisson ratio not in (−1, 0.5).
@@ -256,6 +259,9 @@ impl SsmlpStatus {
             SsmlpStatus::Unsupported => {
                 c"unsupported input (e.g. finite water depth: deep water only)"
             }
+            SsmlpStatus::MisalignedArgument => {
+                c"a pointer argument is not aligned for its type (see the header's alignment)"
+            }
             SsmlpStatus::InvalidShearModulus => c"soil.shear_modulus_pa must be finite and > 0",
             SsmlpStatus::InvalidPoissonRatio => {
                 c"soil.poisson_ratio must be finite, > -1 and < 0.5"
@@ -351,6 +357,7 @@ impl SsmlpStatus {
             SsmlpStatus::BufferTooSmall => c"SSMLP_STATUS_BUFFER_TOO_SMALL",
             SsmlpStatus::VersionMismatch => c"SSMLP_STATUS_VERSION_MISMATCH",
             SsmlpStatus::Unsupported => c"SSMLP_STATUS_UNSUPPORTED",
+            SsmlpStatus::MisalignedArgument => c"SSMLP_STATUS_MISALIGNED_ARGUMENT",
             SsmlpStatus::InvalidShearModulus => c"SSMLP_STATUS_INVALID_SHEAR_MODULUS",
             SsmlpStatus::InvalidPoissonRatio => c"SSMLP_STATUS_INVALID_POISSON_RATIO",
             SsmlpStatus::InvalidSoilDensity => c"SSMLP_STATUS_INVALID_SOIL_DENSITY",

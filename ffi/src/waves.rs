@@ -490,6 +490,10 @@ pub unsafe extern "C" fn ssmlp_wave_workspace_init(
     size: usize,
     ws: *mut SsmlpWaveWorkspace,
 ) -> SsmlpStatus {
+    // SAFETY: addresses are only compared; `diag` is written only when aligned.
+    if let Err(s) = unsafe { ptr::aligned(core::ptr::null_mut(), &[ptr::arg(ws, 3)]) } {
+        return s;
+    }
     if ws.is_null() {
         return SsmlpStatus::NullArgument;
     }
@@ -542,6 +546,21 @@ pub unsafe extern "C" fn ssmlp_condition_floating(
     out: *mut SsmlpCondition,
     diag: *mut SsmlpDiagnostics,
 ) -> SsmlpStatus {
+    // SAFETY: addresses are only compared; `diag` is written only when aligned.
+    if let Err(s) = unsafe {
+        ptr::aligned(
+            diag,
+            &[
+                ptr::arg(hull, 1),
+                ptr::arg(loading, 2),
+                ptr::arg(env, 3),
+                ptr::arg(out, 6),
+                ptr::arg(diag, 7),
+            ],
+        )
+    } {
+        return s;
+    }
     // SAFETY: forwarded contract.
     let parts = unsafe { (hull.as_ref(), loading.as_ref(), ptr::read(env)) };
     let (Some(h), Some(l), Some(e)) = parts else {
@@ -597,6 +616,23 @@ pub unsafe extern "C" fn ssmlp_condition_grounded(
     out: *mut SsmlpCondition,
     diag: *mut SsmlpDiagnostics,
 ) -> SsmlpStatus {
+    // SAFETY: addresses are only compared; `diag` is written only when aligned.
+    if let Err(s) = unsafe {
+        ptr::aligned(
+            diag,
+            &[
+                ptr::arg(hull, 1),
+                ptr::arg(loading, 2),
+                ptr::arg(env, 3),
+                ptr::arg(equilibrium, 4),
+                ptr::arg(soil, 5),
+                ptr::arg(out, 6),
+                ptr::arg(diag, 7),
+            ],
+        )
+    } {
+        return s;
+    }
     // SAFETY: forwarded contract.
     let parts = unsafe {
         (
@@ -805,6 +841,15 @@ pub unsafe extern "C" fn ssmlp_wave_record_lengths(
     strips_len: *mut usize,
     forces_len: *mut usize,
 ) -> SsmlpStatus {
+    // SAFETY: addresses are only compared; `diag` is written only when aligned.
+    if let Err(s) = unsafe {
+        ptr::aligned(
+            core::ptr::null_mut(),
+            &[ptr::arg(strips_len, 4), ptr::arg(forces_len, 5)],
+        )
+    } {
+        return s;
+    }
     if strips_len.is_null() || forces_len.is_null() {
         return SsmlpStatus::NullArgument;
     }
@@ -844,6 +889,24 @@ pub unsafe extern "C" fn ssmlp_wave_hydrodynamics(
     out_len: *mut usize,
     diag: *mut SsmlpDiagnostics,
 ) -> SsmlpStatus {
+    // SAFETY: addresses are only compared; `diag` is written only when aligned.
+    if let Err(s) = unsafe {
+        ptr::aligned(
+            diag,
+            &[
+                ptr::arg(hull, 1),
+                ptr::arg(cond, 2),
+                ptr::arg(omegas_rad_s, 3),
+                ptr::arg(headings_rad, 5),
+                ptr::arg(ws, 7),
+                ptr::arg(out, 8),
+                ptr::arg(out_len, 10),
+                ptr::arg(diag, 11),
+            ],
+        )
+    } {
+        return s;
+    }
     // SAFETY: forwarded contract.
     unsafe {
         hydrodynamics_into(
@@ -1020,6 +1083,26 @@ pub unsafe extern "C" fn ssmlp_wave_hydro_recorded(
     forces_capacity: usize,
     diag: *mut SsmlpDiagnostics,
 ) -> SsmlpStatus {
+    // SAFETY: addresses are only compared; `diag` is written only when aligned.
+    if let Err(s) = unsafe {
+        ptr::aligned(
+            diag,
+            &[
+                ptr::arg(hull, 1),
+                ptr::arg(cond, 2),
+                ptr::arg(omegas_rad_s, 3),
+                ptr::arg(headings_rad, 5),
+                ptr::arg(ws, 7),
+                ptr::arg(out, 8),
+                ptr::arg(out_len, 10),
+                ptr::arg(strips, 11),
+                ptr::arg(forces, 13),
+                ptr::arg(diag, 15),
+            ],
+        )
+    } {
+        return s;
+    }
     let record = RecordArgs {
         strips,
         strips_capacity,
@@ -1068,6 +1151,23 @@ pub unsafe extern "C" fn ssmlp_wave_responses(
     out_len: *mut usize,
     diag: *mut SsmlpDiagnostics,
 ) -> SsmlpStatus {
+    // SAFETY: addresses are only compared; `diag` is written only when aligned.
+    if let Err(s) = unsafe {
+        ptr::aligned(
+            diag,
+            &[
+                ptr::arg(hull, 1),
+                ptr::arg(cond, 2),
+                ptr::arg(omegas_rad_s, 3),
+                ptr::arg(hydro, 6),
+                ptr::arg(out, 7),
+                ptr::arg(out_len, 9),
+                ptr::arg(diag, 10),
+            ],
+        )
+    } {
+        return s;
+    }
     let Some(needed) = n_omegas.checked_mul(n_headings) else {
         // SAFETY: `diag` NULL or writable.
         return unsafe { fail(Error::invalid(Field::Count, n_omegas as f64), |_| 5, diag) };
@@ -1153,6 +1253,20 @@ pub unsafe extern "C" fn ssmlp_wave_motion_at(
     z_m: f64,
     out: *mut SsmlpComplex,
 ) -> SsmlpStatus {
+    // SAFETY: addresses are only compared; `diag` is written only when aligned.
+    if let Err(s) = unsafe {
+        ptr::aligned(
+            core::ptr::null_mut(),
+            &[
+                ptr::arg(hull, 1),
+                ptr::arg(cond, 2),
+                ptr::arg(resp, 3),
+                ptr::arg(out, 7),
+            ],
+        )
+    } {
+        return s;
+    }
     // SAFETY: forwarded contract.
     let (Some(h), Some(c), Some(r)) = (unsafe { (hull.as_ref(), cond.as_ref(), resp.as_ref()) })
     else {
@@ -1212,6 +1326,27 @@ pub unsafe extern "C" fn ssmlp_wave_loads(
     out_len: *mut usize,
     diag: *mut SsmlpDiagnostics,
 ) -> SsmlpStatus {
+    // SAFETY: addresses are only compared; `diag` is written only when aligned.
+    if let Err(s) = unsafe {
+        ptr::aligned(
+            diag,
+            &[
+                ptr::arg(hull, 1),
+                ptr::arg(loading, 2),
+                ptr::arg(cond, 3),
+                ptr::arg(omegas_rad_s, 4),
+                ptr::arg(headings_rad, 6),
+                ptr::arg(hydro, 8),
+                ptr::arg(responses, 9),
+                ptr::arg(ws, 11),
+                ptr::arg(out, 12),
+                ptr::arg(out_len, 14),
+                ptr::arg(diag, 15),
+            ],
+        )
+    } {
+        return s;
+    }
     // SAFETY: forwarded contract.
     unsafe {
         loads_into(
@@ -1265,6 +1400,28 @@ pub unsafe extern "C" fn ssmlp_wave_loads_recorded(
     out_len: *mut usize,
     diag: *mut SsmlpDiagnostics,
 ) -> SsmlpStatus {
+    // SAFETY: addresses are only compared; `diag` is written only when aligned.
+    if let Err(s) = unsafe {
+        ptr::aligned(
+            diag,
+            &[
+                ptr::arg(hull, 1),
+                ptr::arg(loading, 2),
+                ptr::arg(cond, 3),
+                ptr::arg(omegas_rad_s, 4),
+                ptr::arg(headings_rad, 6),
+                ptr::arg(hydro, 8),
+                ptr::arg(responses, 9),
+                ptr::arg(strips, 10),
+                ptr::arg(forces, 12),
+                ptr::arg(out, 15),
+                ptr::arg(out_len, 17),
+                ptr::arg(diag, 18),
+            ],
+        )
+    } {
+        return s;
+    }
     let source = LoadSource::Record {
         strips,
         n_strips,
@@ -1530,6 +1687,20 @@ pub unsafe extern "C" fn ssmlp_spectrum_density(
     gravity_m_s2: f64,
     out: *mut f64,
 ) -> SsmlpStatus {
+    // SAFETY: addresses are only compared; `diag` is written only when aligned.
+    if let Err(s) = unsafe {
+        ptr::aligned(
+            core::ptr::null_mut(),
+            &[
+                ptr::arg(spectrum_in, 1),
+                ptr::arg(table_omega, 2),
+                ptr::arg(table_density, 3),
+                ptr::arg(out, 7),
+            ],
+        )
+    } {
+        return s;
+    }
     // SAFETY: forwarded contract.
     let parts = unsafe {
         (
@@ -1573,6 +1744,23 @@ pub unsafe extern "C" fn ssmlp_response_statistics(
     out: *mut SsmlpStatistics,
     diag: *mut SsmlpDiagnostics,
 ) -> SsmlpStatus {
+    // SAFETY: addresses are only compared; `diag` is written only when aligned.
+    if let Err(s) = unsafe {
+        ptr::aligned(
+            diag,
+            &[
+                ptr::arg(omegas_rad_s, 1),
+                ptr::arg(rao_amplitude, 2),
+                ptr::arg(spectrum_in, 4),
+                ptr::arg(table_omega, 5),
+                ptr::arg(table_density, 6),
+                ptr::arg(out, 10),
+                ptr::arg(diag, 11),
+            ],
+        )
+    } {
+        return s;
+    }
     // SAFETY: forwarded contract.
     let parts = unsafe {
         (
@@ -1639,6 +1827,22 @@ pub unsafe extern "C" fn ssmlp_hs_at_design(
     found: *mut u32,
     diag: *mut SsmlpDiagnostics,
 ) -> SsmlpStatus {
+    // SAFETY: addresses are only compared; `diag` is written only when aligned.
+    if let Err(s) = unsafe {
+        ptr::aligned(
+            diag,
+            &[
+                ptr::arg(omegas_rad_s, 1),
+                ptr::arg(rao_amplitude, 2),
+                ptr::arg(spectrum_in, 4),
+                ptr::arg(hs_m, 11),
+                ptr::arg(found, 12),
+                ptr::arg(diag, 13),
+            ],
+        )
+    } {
+        return s;
+    }
     // SAFETY: forwarded contract.
     let parts = unsafe {
         (
