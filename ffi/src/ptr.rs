@@ -21,14 +21,23 @@ pub(crate) unsafe fn write_opt<T>(p: *mut T, v: T) {
     }
 }
 
-/// A slice of `n` items at `p`; `(NULL, 0)` is the empty slice; `(NULL, n > 0)` is `None`.
+/// True when `n` items of `T` fit in one Rust slice (at most `isize::MAX` bytes): a larger
+/// count cannot describe a real array, and a slice of it would be undefined behaviour.
+pub(crate) fn fits<T>(n: usize) -> bool {
+    n.checked_mul(core::mem::size_of::<T>())
+        .is_some_and(|bytes| bytes <= isize::MAX as usize)
+}
+
+/// A slice of `n` items at `p`; `(NULL, 0)` is the empty slice; `(NULL, n > 0)` and a count
+/// that does not [`fits`] are `None` (entry points refuse such counts by [`counts`] first,
+/// with their own status).
 ///
 /// # Safety
 /// A non-NULL `p` must be valid for reads of `n` properly aligned `T`s for `'a`.
 pub(crate) unsafe fn slice<'a, T>(p: *const T, n: usize) -> Option<&'a [T]> {
     if n == 0 {
         Some(&[])
-    } else if p.is_null() {
+    } else if p.is_null() || !fits::<T>(n) {
         None
     } else {
         // SAFETY: non-NULL, valid for `n` reads per the contract.
@@ -80,5 +89,44 @@ pub(crate) unsafe fn aligned(
     };
     // SAFETY: `d` is NULL or `diag`, aligned and valid for one write per the contract.
     unsafe { crate::status::refuse(status, bad.position, bad.address as f64, d) };
+    Err(status)
+}
+
+/// A count argument as [`counts`] sees it: its value, whether it is allowed (it fits the
+/// arrays it sizes, and any range the function sets), and its 1-based position.
+pub(crate) struct CountArg {
+    n: usize,
+    ok: bool,
+    position: u32,
+}
+
+/// Count `n` at 1-based `position`, sizing arrays of `T`, allowed in `range`.
+pub(crate) fn count<T>(
+    n: usize,
+    range: core::ops::RangeInclusive<usize>,
+    position: u32,
+) -> CountArg {
+    CountArg {
+        n,
+        ok: fits::<T>(n) && range.contains(&n),
+        position,
+    }
+}
+
+/// Refuse the first count of `args` that is not allowed, with `INVALID_COUNT`, its
+/// position and its value in `diag`, before any slice is made from it.
+///
+/// # Safety
+/// `diag` must be NULL or valid for one write.
+pub(crate) unsafe fn counts(
+    diag: *mut crate::types::SsmlpDiagnostics,
+    args: &[CountArg],
+) -> Result<(), crate::status::SsmlpStatus> {
+    let Some(bad) = args.iter().find(|a| !a.ok) else {
+        return Ok(());
+    };
+    let status = crate::status::SsmlpStatus::InvalidCount;
+    // SAFETY: forwarded contract.
+    unsafe { crate::status::refuse(status, bad.position, bad.n as f64, diag) };
     Err(status)
 }

@@ -453,6 +453,19 @@ pub unsafe extern "C" fn ssmlp_surge_excitation(
     } {
         return s;
     }
+    // SAFETY: `diag` NULL or writable.
+    if let Err(s) = unsafe {
+        ptr::counts(
+            diag,
+            &[ptr::count::<SsmlpSectionShape>(
+                n_stations,
+                2..=crate::statics::SSMLP_MAX_STATIONS,
+                4,
+            )],
+        )
+    } {
+        return s;
+    }
     // SAFETY: forwarded contracts.
     let Some(e) = (unsafe { ptr::read(env) }) else {
         // SAFETY: `diag` NULL or writable.
@@ -513,6 +526,19 @@ pub unsafe extern "C" fn ssmlp_surge_damping(
                 ptr::arg(out_kg_s, 6),
                 ptr::arg(diag, 7),
             ],
+        )
+    } {
+        return s;
+    }
+    // SAFETY: `diag` NULL or writable.
+    if let Err(s) = unsafe {
+        ptr::counts(
+            diag,
+            &[ptr::count::<SsmlpSectionShape>(
+                n_stations,
+                2..=crate::statics::SSMLP_MAX_STATIONS,
+                4,
+            )],
         )
     } {
         return s;

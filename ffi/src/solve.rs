@@ -62,6 +62,15 @@ pub unsafe extern "C" fn ssmlp_lu6_solve_many(
     } {
         return s;
     }
+    // SAFETY: `diag` NULL or writable.
+    if let Err(s) = unsafe {
+        ptr::counts(
+            diag,
+            &[ptr::count::<[SsmlpComplex; 6]>(n_rhs, 0..=usize::MAX, 3)],
+        )
+    } {
+        return s;
+    }
     // SAFETY: `a` is NULL or readable per the contract.
     let Some(a) = (unsafe { ptr::read(a) }) else {
         // SAFETY: `diag` is NULL or writable.

@@ -616,6 +616,11 @@ pub unsafe extern "C" fn ssmlp_hull_from_arrays(
     } {
         return s;
     }
+    let n_ok = [ptr::count::<f64>(n_stations, 0..=usize::MAX, 3)];
+    // SAFETY: `diag` NULL or writable.
+    if let Err(s) = unsafe { ptr::counts(diag, &n_ok) } {
+        return s;
+    }
     if n_stations > MAX_STATIONS {
         // SAFETY: `diag` NULL or writable.
         return unsafe {
@@ -1012,6 +1017,15 @@ pub unsafe extern "C" fn ssmlp_still_water_loads(
     } {
         return s;
     }
+    // SAFETY: `diag` NULL or writable.
+    if let Err(s) = unsafe {
+        ptr::counts(
+            core::ptr::null_mut(),
+            &[ptr::count::<f64>(capacity, 0..=usize::MAX, 7)],
+        )
+    } {
+        return s;
+    }
     // SAFETY: forwarded contract.
     let parts = unsafe {
         (
@@ -1134,6 +1148,15 @@ pub unsafe extern "C" fn ssmlp_paik_pedersen(
     } {
         return s;
     }
+    // SAFETY: `diag` NULL or writable.
+    if let Err(s) = unsafe {
+        ptr::counts(
+            core::ptr::null_mut(),
+            &[ptr::count::<f64>(capacity, 0..=usize::MAX, 8)],
+        )
+    } {
+        return s;
+    }
     // SAFETY: forwarded contract.
     let (Some(h), Some(e)) = (unsafe { hull.as_ref() }, unsafe { ptr::read(env) }) else {
         return SsmlpStatus::NullArgument;
@@ -1198,6 +1221,10 @@ pub unsafe extern "C" fn ssmlp_tide_reaction(
             ],
         )
     } {
+        return s;
+    }
+    // SAFETY: `diag` NULL or writable.
+    if let Err(s) = unsafe { ptr::counts(diag, &[ptr::count::<f64>(n, 0..=usize::MAX, 6)]) } {
         return s;
     }
     // SAFETY: forwarded contract.

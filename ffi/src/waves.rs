@@ -907,6 +907,19 @@ pub unsafe extern "C" fn ssmlp_wave_hydrodynamics(
     } {
         return s;
     }
+    // SAFETY: `diag` NULL or writable.
+    if let Err(s) = unsafe {
+        ptr::counts(
+            diag,
+            &[
+                ptr::count::<f64>(n_omegas, 0..=usize::MAX, 4),
+                ptr::count::<f64>(n_headings, 0..=usize::MAX, 6),
+                ptr::count::<SsmlpHydrodynamics>(capacity, 0..=usize::MAX, 9),
+            ],
+        )
+    } {
+        return s;
+    }
     // SAFETY: forwarded contract.
     unsafe {
         hydrodynamics_into(
@@ -1103,6 +1116,21 @@ pub unsafe extern "C" fn ssmlp_wave_hydro_recorded(
     } {
         return s;
     }
+    // SAFETY: `diag` NULL or writable.
+    if let Err(s) = unsafe {
+        ptr::counts(
+            diag,
+            &[
+                ptr::count::<f64>(n_omegas, 0..=usize::MAX, 4),
+                ptr::count::<f64>(n_headings, 0..=usize::MAX, 6),
+                ptr::count::<SsmlpHydrodynamics>(capacity, 0..=usize::MAX, 9),
+                ptr::count::<SsmlpStripRecord>(strips_capacity, 0..=usize::MAX, 12),
+                ptr::count::<SsmlpStationForce>(forces_capacity, 0..=usize::MAX, 14),
+            ],
+        )
+    } {
+        return s;
+    }
     let record = RecordArgs {
         strips,
         strips_capacity,
@@ -1163,6 +1191,19 @@ pub unsafe extern "C" fn ssmlp_wave_responses(
                 ptr::arg(out, 7),
                 ptr::arg(out_len, 9),
                 ptr::arg(diag, 10),
+            ],
+        )
+    } {
+        return s;
+    }
+    // SAFETY: `diag` NULL or writable.
+    if let Err(s) = unsafe {
+        ptr::counts(
+            diag,
+            &[
+                ptr::count::<f64>(n_omegas, 0..=usize::MAX, 4),
+                ptr::count::<SsmlpHydrodynamics>(n_headings, 0..=usize::MAX, 5),
+                ptr::count::<SsmlpResponse>(capacity, 0..=usize::MAX, 8),
             ],
         )
     } {
@@ -1347,6 +1388,19 @@ pub unsafe extern "C" fn ssmlp_wave_loads(
     } {
         return s;
     }
+    // SAFETY: `diag` NULL or writable.
+    if let Err(s) = unsafe {
+        ptr::counts(
+            diag,
+            &[
+                ptr::count::<f64>(n_omegas, 0..=usize::MAX, 5),
+                ptr::count::<f64>(n_headings, 0..=usize::MAX, 7),
+                ptr::count::<SsmlpSectionalLoads>(capacity, 0..=usize::MAX, 13),
+            ],
+        )
+    } {
+        return s;
+    }
     // SAFETY: forwarded contract.
     unsafe {
         loads_into(
@@ -1417,6 +1471,21 @@ pub unsafe extern "C" fn ssmlp_wave_loads_recorded(
                 ptr::arg(out, 15),
                 ptr::arg(out_len, 17),
                 ptr::arg(diag, 18),
+            ],
+        )
+    } {
+        return s;
+    }
+    // SAFETY: `diag` NULL or writable.
+    if let Err(s) = unsafe {
+        ptr::counts(
+            diag,
+            &[
+                ptr::count::<f64>(n_omegas, 0..=usize::MAX, 5),
+                ptr::count::<f64>(n_headings, 0..=usize::MAX, 7),
+                ptr::count::<SsmlpStripRecord>(n_strips, 0..=usize::MAX, 11),
+                ptr::count::<SsmlpStationForce>(n_forces, 0..=usize::MAX, 13),
+                ptr::count::<SsmlpSectionalLoads>(capacity, 0..=usize::MAX, 16),
             ],
         )
     } {
@@ -1701,6 +1770,15 @@ pub unsafe extern "C" fn ssmlp_spectrum_density(
     } {
         return s;
     }
+    // SAFETY: `diag` NULL or writable.
+    if let Err(s) = unsafe {
+        ptr::counts(
+            core::ptr::null_mut(),
+            &[ptr::count::<f64>(table_len, 0..=usize::MAX, 4)],
+        )
+    } {
+        return s;
+    }
     // SAFETY: forwarded contract.
     let parts = unsafe {
         (
@@ -1756,6 +1834,18 @@ pub unsafe extern "C" fn ssmlp_response_statistics(
                 ptr::arg(table_density, 6),
                 ptr::arg(out, 10),
                 ptr::arg(diag, 11),
+            ],
+        )
+    } {
+        return s;
+    }
+    // SAFETY: `diag` NULL or writable.
+    if let Err(s) = unsafe {
+        ptr::counts(
+            diag,
+            &[
+                ptr::count::<f64>(n, 0..=usize::MAX, 3),
+                ptr::count::<f64>(table_len, 0..=usize::MAX, 7),
             ],
         )
     } {
@@ -1841,6 +1931,10 @@ pub unsafe extern "C" fn ssmlp_hs_at_design(
             ],
         )
     } {
+        return s;
+    }
+    // SAFETY: `diag` NULL or writable.
+    if let Err(s) = unsafe { ptr::counts(diag, &[ptr::count::<f64>(n, 0..=usize::MAX, 3)]) } {
         return s;
     }
     // SAFETY: forwarded contract.
