@@ -502,6 +502,10 @@ enum SsmlpStatus
      */
     SSMLP_STATUS_INVALID_REACTION_CENTRE = -56,
     /*
+     A section coefficient handed in is not finite.
+     */
+    SSMLP_STATUS_INVALID_SECTION_COEFFICIENT = -57,
+    /*
      The centre of ground reaction lies outside the contact (the observations are not
      consistent with the scenario: the paper's rule).
      */

@@ -418,3 +418,41 @@ fn loads_are_in_ship_axes() {
     }
     eprintln!("long-wave limit, worst error / (k·static): {worst:?}");
 }
+
+#[test]
+fn a_denormal_water_density_gives_finite_loads_or_an_error() {
+    // ρ = 5e-324 kg/m³ is positive and finite but scales the closure by 1/ρ. Hydrodynamics
+    // and motions of the normal condition, loads asked for a condition with that density
+    // (what a C caller can hand over): the loads must come back finite, closure included,
+    // or be refused naming the water density.
+    let mut b = barge(None);
+    let mu = [150f64.to_radians()];
+    let cond0 = floating(&b, 0.0, 0.0);
+    let mut ws = Box::new(Workspace::EMPTY);
+    let mut h = vec![Hydrodynamics::ZERO; 1];
+    hydrodynamics_sweep(&cond0, &[0.7], &mu, &mut ws, &mut h).unwrap();
+    let resp = vec![solve_with(&cond0, 0.7, &h[0]).unwrap()];
+    b.env.water_density_kg_m3 = 5e-324;
+    let cond = floating(&b, 0.0, 0.0);
+    let mut loads = vec![SectionalLoads::ZERO; 1];
+    match sectional_loads_sweep(
+        &cond,
+        &b.loading,
+        &[0.7],
+        &mu,
+        &h,
+        &resp,
+        2.0,
+        &mut ws,
+        &mut loads,
+    ) {
+        Err(ssmlp_core::Error::OutOfRange { field, .. }) => {
+            assert_eq!(field, ssmlp_core::Field::WaterDensity)
+        }
+        Err(e) => panic!("{e:?}"),
+        Ok(()) => {
+            let l = &loads[0];
+            assert!(l.closure.iter().all(|c| c.is_finite()), "{:?}", l.closure);
+        }
+    }
+}

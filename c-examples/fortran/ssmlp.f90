@@ -117,6 +117,7 @@ module ssmlp
   integer(c_int32_t), parameter :: SSMLP_STATUS_INVALID_RESPONSE_AMPLITUDE = -54
   integer(c_int32_t), parameter :: SSMLP_STATUS_INVALID_LOAD_AXIS = -55
   integer(c_int32_t), parameter :: SSMLP_STATUS_INVALID_REACTION_CENTRE = -56
+  integer(c_int32_t), parameter :: SSMLP_STATUS_INVALID_SECTION_COEFFICIENT = -57
   integer(c_int32_t), parameter :: SSMLP_STATUS_REACTION_OUTSIDE_CONTACT = 4
   integer(c_int32_t), parameter :: SSMLP_STATUS_NOT_AGROUND = 5
   integer(c_int32_t), parameter :: SSMLP_STATUS_SINGULAR = 1

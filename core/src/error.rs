@@ -99,6 +99,8 @@ pub enum Field {
     /// The centre of a contact's static reaction along the ship, m: finite and within the
     /// contact's length.
     ReactionCentre,
+    /// A 2-D section coefficient handed in (added mass, damping, their diagnostics): finite.
+    SectionCoefficient,
 }
 
 impl Field {
@@ -152,6 +154,7 @@ impl Field {
             Field::ResponseAmplitude => "rao",
             Field::LoadAxis => "axis_z_m",
             Field::ReactionCentre => "static_reaction_x_m",
+            Field::SectionCoefficient => "input (section coefficients)",
         }
     }
 }

@@ -362,6 +362,19 @@ impl Hull {
         Ok(())
     }
 
+    /// The largest breadth of any station at any height, m (twice the largest offset).
+    pub fn max_breadth(&self) -> f64 {
+        let n = self.stations().len();
+        let mut b = 0.0f64;
+        for (i, y) in self.y.iter().enumerate().take(n) {
+            let k = self.n_points.get(i).copied().unwrap_or(0) as usize;
+            for v in y.iter().take(k) {
+                b = b.max(2.0 * v);
+            }
+        }
+        b
+    }
+
     /// Stations used.
     pub fn stations(&self) -> &[f64] {
         &self.x[..(self.n_stations as usize).min(MAX_STATIONS)]

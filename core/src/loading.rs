@@ -86,6 +86,8 @@ impl Loading {
     /// over the intervals it overlaps (exact mass; the moment is exact for items that span
     /// whole intervals).
     pub fn add_item(&mut self, hull: &Hull, mass: f64, x_start: f64, x_end: f64) -> Result<()> {
+        hull.validate()?;
+        self.validate_parts(hull)?;
         finite(Field::Mass, mass)?;
         let xs = hull.stations();
         let (lo, hi) = (
@@ -99,17 +101,27 @@ impl Loading {
             return Err(Error::invalid(Field::ContactPosition, x_start));
         }
         let q = mass / (x_end - x_start);
-        for ((_, x0, x1), w) in hull.intervals().zip(self.mass_per_length.iter_mut()) {
+        let mut next = self.mass_per_length;
+        for ((_, x0, x1), w) in hull.intervals().zip(next.iter_mut()) {
             let overlap = f64::min(x_end, x1) - f64::max(x_start, x0);
             if overlap > 0.0 {
                 *w += q * overlap / (x1 - x0);
             }
         }
+        crate::error::all_finite(next.iter().copied(), Field::Mass, mass)?;
+        self.mass_per_length = next;
         Ok(())
     }
 
     /// Check against the hull: finite, non-negative masses, some mass, KG and radii > 0.
     pub fn validate(&self, hull: &Hull) -> Result<()> {
+        self.validate_parts(hull)?;
+        positive(Field::Mass, self.total_mass(hull))?;
+        Ok(())
+    }
+
+    /// [`Loading::validate`] without "some mass": an empty loading that items fill.
+    fn validate_parts(&self, hull: &Hull) -> Result<()> {
         for (i, w) in self
             .mass_per_length
             .iter()
@@ -124,7 +136,6 @@ impl Loading {
                 });
             }
         }
-        positive(Field::Mass, self.total_mass(hull))?;
         positive(Field::CentreOfGravity, self.kg)?;
         for r in self.gyradius {
             positive(Field::CentreOfGravity, r)?;

@@ -613,8 +613,9 @@ impl<'a> Setup<'a> {
                 ]
                 .into_iter()
                 .flat_map(|a| a.iter().take(n))
-                .flat_map(|z| [z.re, z.im]),
-                Field::Frequency,
+                .flat_map(|z| [z.re, z.im])
+                .chain(o.closure),
+                Field::WaterDensity,
                 omegas.first().copied().unwrap_or(0.0),
             )?;
         }

@@ -345,7 +345,7 @@ pub unsafe extern "C" fn ssmlp_section_transfer_roll(
             unsafe { out.write(r) };
             SsmlpStatus::Ok
         }
-        Err(_) => SsmlpStatus::InvalidTransferPoint,
+        Err(e) => crate::status::status_of(e),
     }
 }
 

@@ -4,7 +4,7 @@
 
 use crate::ptr;
 use crate::section::SsmlpEnvironment;
-use crate::status::{fail, null_arg, succeed, SsmlpStatus};
+use crate::status::{fail, null_arg, status_of, succeed, SsmlpStatus};
 use crate::types::SsmlpDiagnostics;
 use ssmlp_core::hull::{Hull, Hydrostatics, MAX_OFFSETS, MAX_STATIONS};
 use ssmlp_core::loading::Loading;
@@ -1390,7 +1390,10 @@ pub unsafe extern "C" fn ssmlp_stability_aground(
     if !(kg_m.is_finite() && kg_m > 0.0) {
         return SsmlpStatus::InvalidCentreOfGravity;
     }
-    let s = salvage::stability_aground(&equilibrium_from(q, &Hull::EMPTY), kg_m);
+    let s = match salvage::stability_aground(&equilibrium_from(q, &Hull::EMPTY), kg_m) {
+        Ok(s) => s,
+        Err(e) => return status_of(e),
+    };
     // SAFETY: non-NULL.
     unsafe {
         out.write(SsmlpStabilityAground {

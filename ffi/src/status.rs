@@ -7,7 +7,7 @@ use core::ffi::c_char;
 use ssmlp_core::{Error, Field};
 
 /// All statuses, for lookups and tests.
-const ALL: [SsmlpStatus; 59] = [
+const ALL: [SsmlpStatus; 60] = [
     SsmlpStatus::Ok,
     SsmlpStatus::NullArgument,
     SsmlpStatus::InvalidArgument,
@@ -62,6 +62,7 @@ const ALL: [SsmlpStatus; 59] = [
     SsmlpStatus::InvalidResponseAmplitude,
     SsmlpStatus::InvalidLoadAxis,
     SsmlpStatus::InvalidReactionCentre,
+    SsmlpStatus::InvalidSectionCoefficient,
     SsmlpStatus::Singular,
     SsmlpStatus::NoConvergence,
     SsmlpStatus::OutOfValidityRange,
@@ -181,6 +182,8 @@ pub enum SsmlpStatus {
     InvalidLoadAxis = -55,
     /// The centre of a contact's static reaction, m: finite and within the contact's length.
     InvalidReactionCentre = -56,
+    /// A section coefficient handed in is not finite.
+    InvalidSectionCoefficient = -57,
     /// The centre of ground reaction lies outside the contact (the observations are not
     /// consistent with the scenario: the paper's rule).
     ReactionOutsideContact = 4,
@@ -245,6 +248,7 @@ impl SsmlpStatus {
             Field::ResponseAmplitude => SsmlpStatus::InvalidResponseAmplitude,
             Field::LoadAxis => SsmlpStatus::InvalidLoadAxis,
             Field::ReactionCentre => SsmlpStatus::InvalidReactionCentre,
+            Field::SectionCoefficient => SsmlpStatus::InvalidSectionCoefficient,
         }
     }
 
@@ -331,6 +335,9 @@ impl SsmlpStatus {
             SsmlpStatus::InvalidReactionCentre => {
                 c"static_reaction_x_m must be finite and within the contact's length"
             }
+            SsmlpStatus::InvalidSectionCoefficient => {
+                c"every section coefficient handed in must be finite"
+            }
             SsmlpStatus::ReactionOutsideContact => {
                 c"centre of ground reaction outside the contact: observations inconsistent with the scenario"
             }
@@ -405,6 +412,7 @@ impl SsmlpStatus {
             SsmlpStatus::InvalidResponseAmplitude => c"SSMLP_STATUS_INVALID_RESPONSE_AMPLITUDE",
             SsmlpStatus::InvalidLoadAxis => c"SSMLP_STATUS_INVALID_LOAD_AXIS",
             SsmlpStatus::InvalidReactionCentre => c"SSMLP_STATUS_INVALID_REACTION_CENTRE",
+            SsmlpStatus::InvalidSectionCoefficient => c"SSMLP_STATUS_INVALID_SECTION_COEFFICIENT",
             SsmlpStatus::Singular => c"SSMLP_STATUS_SINGULAR",
             SsmlpStatus::NoConvergence => c"SSMLP_STATUS_NO_CONVERGENCE",
             SsmlpStatus::OutOfValidityRange => c"SSMLP_STATUS_OUT_OF_VALIDITY_RANGE",
@@ -439,6 +447,13 @@ pub extern "C" fn ssmlp_status_name(status: i32) -> *const c_char {
     }
 }
 
+/// The status of a core error, for the functions without diagnostics ([`fail`] gives the
+/// same status).
+pub(crate) fn status_of(err: Error) -> SsmlpStatus {
+    // SAFETY: a NULL `diag` is never written.
+    unsafe { fail(err, |_| 0, core::ptr::null_mut()) }
+}
+
 /// Turn a core error into a status, filling the optional diagnostics. `arg_of` gives the
 /// 1-based argument position that holds a field in the calling function.
 ///
@@ -459,8 +474,9 @@ pub(crate) unsafe fn fail(
             (SsmlpStatus::Unsupported, (arg_of(field), 0, value))
         }
         Error::NoConvergence { index } => (SsmlpStatus::NoConvergence, (0, index, f64::NAN)),
+        // Finite inputs whose results are not: a caller error, named by its field.
         Error::OutOfRange { field, value } => {
-            (SsmlpStatus::OutOfValidityRange, (arg_of(field), 0, value))
+            (SsmlpStatus::for_field(field), (arg_of(field), 0, value))
         }
         Error::ReactionOutsideContact { x, .. } => (SsmlpStatus::ReactionOutsideContact, (0, 0, x)),
         Error::NotAground { reaction } => (SsmlpStatus::NotAground, (0, 0, reaction)),

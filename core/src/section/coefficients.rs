@@ -315,6 +315,35 @@ impl SectionSolver {
 /// `a44(P) = a44(O) + 2 z a24(O) + z² a22` (same for b): a roll φ about P is a roll φ about O
 /// plus a sway z·φ of O (O lies z below P).
 pub fn transfer_roll(c: &SectionCoefficients, z_point: f64) -> Result<SectionCoefficients> {
+    let given = [
+        c.a22,
+        c.b22,
+        c.a24,
+        c.b24,
+        c.a44,
+        c.b44,
+        c.a33,
+        c.b33,
+        c.sigma_used,
+        c.energy_residual,
+        c.residual_heave,
+        c.residual_sway,
+        c.residual_roll,
+        c.reciprocity_residual,
+        c.wave_ratio_heave,
+        c.wave_ratio_sway,
+        c.wave_ratio_roll,
+        c.xi,
+    ];
+    for (i, v) in given.into_iter().enumerate() {
+        if !v.is_finite() {
+            return Err(Error::Invalid {
+                field: Field::SectionCoefficient,
+                index: i as u32,
+                value: v,
+            });
+        }
+    }
     if !z_point.is_finite() {
         return Err(Error::invalid(Field::TransferPoint, z_point));
     }

@@ -112,6 +112,58 @@ pub struct Equilibrium {
     pub residual: f64,
 }
 
+impl Equilibrium {
+    /// Check an equilibrium handed in from outside (the C ABI takes one as input): every
+    /// number finite, the weight > 0 and the reaction ≥ 0 (0: afloat).
+    pub fn validate(&self) -> Result<()> {
+        let h = &self.hydro;
+        crate::error::positive(Field::Mass, self.weight)?;
+        crate::error::non_negative(Field::GroundReaction, self.reaction)?;
+        let (x0, x1, q0, q1) = self.distribution.line;
+        let [(p0, f0), (p1, f1)] = self.distribution.points;
+        let drafts = [
+            h.draft_aft,
+            h.draft_fwd,
+            h.volume,
+            h.displacement,
+            h.lcb,
+            h.vcb,
+        ];
+        let plane = [
+            h.waterplane_area,
+            h.lcf,
+            h.i_t,
+            h.i_l,
+            h.km_t,
+            h.km_l,
+            h.lpp,
+        ];
+        for v in drafts.into_iter().chain(plane) {
+            crate::error::finite(Field::Draft, v)?;
+        }
+        let position = [
+            self.lcg,
+            self.reaction_x,
+            x0,
+            x1,
+            p0,
+            p1,
+            self.patch_x,
+            self.patch_z,
+        ];
+        for v in position {
+            crate::error::finite(Field::ContactPosition, v)?;
+        }
+        for v in [q0, q1, f0, f1] {
+            crate::error::finite(Field::GroundReaction, v)?;
+        }
+        crate::error::non_negative(Field::PatchLength, self.patch_length)?;
+        crate::error::non_negative(Field::PatchBreadth, self.patch_breadth)?;
+        crate::error::non_negative(Field::PatchEmbedment, self.patch_embedment)?;
+        Ok(())
+    }
+}
+
 /// Largest Newton iterations on trim.
 pub const MAX_ITERATIONS: u32 = 50;
 /// Moment residual tolerance, relative to W·Lpp.
@@ -278,8 +330,12 @@ pub fn lost_buoyancy(
     crate::error::finite(Field::Draft, t_a)?;
     crate::error::finite(Field::Draft, t_f)?;
     let w = loading.total_mass(hull) * env.gravity_m_s2;
-    let (r, m, h) = unbalance(hull, env, w, loading.lcg(hull), t_a, t_f)?;
-    Ok((r, if r != 0.0 { m / r } else { f64::NAN }, h))
+    let x_g = loading.lcg(hull);
+    let (r, m, h) = unbalance(hull, env, w, x_g, t_a, t_f)?;
+    // No reaction, no centre: the LCG is reported (any point balances a zero force).
+    let centre = if r != 0.0 { m / r } else { x_g };
+    crate::error::all_finite([w, r, centre], Field::Mass, w)?;
+    Ok((r, centre, h))
 }
 
 /// The grounded equilibrium of `hull` with `loading` for `grounding`.
@@ -307,6 +363,16 @@ pub fn equilibrium_for(
     crate::error::positive(Field::Mass, w)?;
     crate::error::finite(Field::ContactPosition, x_g)?;
     grounding.scenario.validate(hull)?;
+    // A contact is on the hull: no wider than the hull, no deeper into the ground than the
+    // hull is deep.
+    let b = grounding.contact_breadth;
+    if !(b.is_finite() && b >= 0.0 && b <= hull.max_breadth() * (1.0 + 1e-9)) {
+        return Err(Error::invalid(Field::PatchBreadth, b));
+    }
+    let e = grounding.scenario.embedment();
+    if e > hull.depth {
+        return Err(Error::invalid(Field::PatchEmbedment, e));
+    }
     let scenario = grounding.scenario;
     let e = scenario.embedment();
     let (lo, hi) = scenario.contact();

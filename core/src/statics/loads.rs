@@ -119,6 +119,8 @@ pub fn still_water_loads(
 ) -> Result<SectionLoads> {
     hull.validate()?;
     loading.validate(hull)?;
+    env.validate()?;
+    eq.validate()?;
     let rho_g = env.water_density_kg_m3 * env.gravity_m_s2;
     let mut lin = [0.0; MAX_STATIONS];
     let mut con = [0.0; MAX_STATIONS];
@@ -131,7 +133,12 @@ pub fn still_water_loads(
     }
     let loads = integrate(hull, &lin, &con, &eq.distribution, eq.weight);
     crate::error::all_finite(
-        loads.moment.iter().chain(loads.shear.iter()).copied(),
+        loads
+            .moment
+            .iter()
+            .chain(loads.shear.iter())
+            .copied()
+            .chain([loads.closure_shear, loads.closure_moment]),
         crate::Field::Mass,
         eq.weight,
     )?;

@@ -7,7 +7,7 @@ use super::grounding::{
     Scenario,
 };
 use crate::environment::Environment;
-use crate::error::{finite, non_negative, Error, Field, Result};
+use crate::error::{finite, non_negative, positive, Error, Field, Result};
 use crate::hull::Hull;
 use crate::loading::Loading;
 use crate::units::{n_to_kn, n_to_long_tons, n_to_short_tons};
@@ -230,16 +230,34 @@ pub struct StabilityAground {
 }
 
 /// Virtual rise of G as the reaction grows.
-pub fn stability_aground(eq: &Equilibrium, kg: f64) -> StabilityAground {
+pub fn stability_aground(eq: &Equilibrium, kg: f64) -> Result<StabilityAground> {
     let (w, r) = (eq.weight, eq.reaction);
-    let km = eq.hydro.km_t;
+    positive(Field::Mass, w)?;
+    positive(Field::CentreOfGravity, kg)?;
+    let r = non_negative(Field::GroundReaction, r)?;
+    // The water must carry something: at R ≥ W nothing floats and no waterplane acts.
+    if r >= w {
+        return Err(Error::invalid(Field::GroundReaction, r));
+    }
+    let km = finite(Field::Draft, eq.hydro.km_t)?;
     let kg_v = w * kg / (w - r);
-    StabilityAground {
+    let s = StabilityAground {
         kg_virtual: kg_v,
         gm_virtual: km - kg_v,
         gm_virtual_km: km - kg - r * km / w,
         righting_per_rad: (w - r) * (km - kg_v),
-    }
+    };
+    crate::error::all_finite(
+        [
+            s.kg_virtual,
+            s.gm_virtual,
+            s.gm_virtual_km,
+            s.righting_per_rad,
+        ],
+        Field::Mass,
+        w,
+    )?;
+    Ok(s)
 }
 
 /// Bottom types of the freeing-force table.

@@ -358,7 +358,7 @@ fn stability_and_freeing_force() {
     });
     let eq = equilibrium(&hull, &loading, &env, &g).unwrap();
     let kg = ft_to_m(6.58);
-    let s = stability_aground(&eq, kg);
+    let s = stability_aground(&eq, kg).unwrap();
     let rm1 = (eq.weight - eq.reaction) * s.gm_virtual;
     let rm2 = eq.weight * s.gm_virtual_km;
     assert!((rm1 - rm2).abs() < 1e-9 * rm1.abs());
