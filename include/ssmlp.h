@@ -201,14 +201,15 @@
 #define SSMLP_STANDARD_GRAVITY_M_S2 9.80665
 
 /*
- Major ABI version: changes when a signature or struct layout changes incompatibly.
+ Major ABI version: changes when a signature or struct layout changes incompatibly (while
+ it is 0, as semver has it, the minor version changes instead).
  */
 #define SSMLP_ABI_VERSION_MAJOR 0
 
 /*
- Minor ABI version: additions only.
+ Minor ABI version: additions only (at major 0: any change, breaking ones included).
  */
-#define SSMLP_ABI_VERSION_MINOR 1
+#define SSMLP_ABI_VERSION_MINOR 2
 
 /*
  Most contacts of a condition (two pinnacles).
@@ -515,6 +516,11 @@ enum SsmlpStatus
      */
     SSMLP_STATUS_NOT_AGROUND = 5,
     /*
+     The contact is at the centre of flotation: there is no neutral loading point (the
+     reaction change was written, the neutral point was not).
+     */
+    SSMLP_STATUS_NO_NEUTRAL_POINT = 6,
+    /*
      The matrix is singular to working precision (diagnostics: pivot column).
      */
     SSMLP_STATUS_SINGULAR = 1,
@@ -618,6 +624,10 @@ typedef struct {
      */
     uint32_t flags;
     /*
+     Padding, written 0 (every byte of the struct is defined).
+     */
+    uint32_t reserved;
+    /*
      Largest energy-balance residual (see the Rust docs of `energy_residual`).
      */
     double energy_residual;
@@ -663,6 +673,10 @@ typedef struct {
      Multipoles used per problem (0 when dry or asymptotic).
      */
     uint32_t multipoles;
+    /*
+     Padding, written 0 (every byte of the struct is defined).
+     */
+    uint32_t reserved;
 } SsmlpSectionChecks;
 
 /*
@@ -682,6 +696,10 @@ typedef struct {
      Index within that argument (array element, matrix entry row*6+col, pivot column…).
      */
     uint32_t index;
+    /*
+     Padding, written 0 (every byte of the struct is defined).
+     */
+    uint32_t reserved;
     /*
      The offending value (NaN where there is none).
      */
@@ -777,6 +795,10 @@ typedef struct {
      Stations used (2 ..= SSMLP_MAX_STATIONS).
      */
     uint32_t n_stations;
+    /*
+     Padding, written 0 (every byte of the struct is defined).
+     */
+    uint32_t reserved;
     /*
      Offset points used at each station (2 ..= SSMLP_MAX_OFFSETS).
      */
@@ -1019,6 +1041,10 @@ typedef struct {
      */
     uint32_t iterations;
     /*
+     Padding, written 0 (every byte of the struct is defined).
+     */
+    uint32_t reserved;
+    /*
      Final moment residual relative to W·Lpp.
      */
     double residual;
@@ -1068,6 +1094,10 @@ typedef struct {
      `SSMLP_RULE_FLAG_LENGTH_OUT_OF_RANGE` when L is outside 90–500 m.
      */
     uint32_t flags;
+    /*
+     Padding, written 0 (every byte of the struct is defined).
+     */
+    uint32_t reserved;
 } SsmlpRuleBending;
 
 /*
@@ -1328,6 +1358,10 @@ typedef struct {
      The section's validity flags at this frequency (`SSMLP_SECTION_FLAG_*`).
      */
     uint32_t flags;
+    /*
+     Padding, written 0 (every byte of the struct is defined).
+     */
+    uint32_t reserved;
 } SsmlpStripRecord;
 
 /*
@@ -1371,6 +1405,10 @@ typedef struct {
      */
     uint32_t n_contacts;
     /*
+     Padding, written 0 (every byte of the struct is defined).
+     */
+    uint32_t reserved;
+    /*
      Reciprocal condition number of the 6×6 system.
      */
     double rcond;
@@ -1386,6 +1424,10 @@ typedef struct {
      Stations filled.
      */
     uint32_t n_stations;
+    /*
+     Padding, written 0 (every byte of the struct is defined).
+     */
+    uint32_t reserved;
     /*
      Vertical shear, N/m.
      */
@@ -1742,8 +1784,11 @@ SsmlpStatus ssmlp_tide_reaction(const SsmlpHull *hull, const SsmlpLoading *loadi
 
 /*
  Change of the ground reaction (N, positive = grows) when `mass_kg` is removed at `x_m`,
- contact held; `neutral_x_m` (may be NULL) receives the neutral loading point of a single
- contact (exact hydrostatics, x_F − I_L/(A_w d)).
+ contact held, from the equilibrium on the contact; `neutral_x_m` (may be NULL) receives
+ the neutral loading point of a single contact (exact hydrostatics, x_F − I_L/(A_w d)).
+ `SSMLP_STATUS_NO_NEUTRAL_POINT` when the contact is at the centre of flotation: there is
+ none (removing weight anywhere changes R by the weight); `*delta_reaction_n` is written,
+ `*neutral_x_m` is not.
 
  # Safety
  Inputs NULL or readable; outputs NULL or writable.

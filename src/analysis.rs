@@ -344,7 +344,7 @@ pub fn statics(case: &Case) -> Result<Statics, AnalysisError> {
     );
     out.refloat_m = refloat_rise(&s.hull, &s.loading, &s.env, g).ok();
     if let Scenario::Pinnacle { x, .. } = g.scenario {
-        out.neutral_point_m = Some(neutral_loading_point(&eq, x));
+        out.neutral_point_m = neutral_loading_point(&eq, x);
     }
     for &h in &sv.tides_m {
         let row = match tide_equilibrium(&s.hull, &s.loading, &s.env, g, h) {

@@ -136,6 +136,7 @@ pub fn responses(cond: &Condition, grid: &Grid, hydro: &[Hydrodynamics]) -> Resu
     let nh = grid.headings.len().max(1);
     let mut out = vec![
         Response {
+            reserved: 0,
             motion: [C64::new(0.0, 0.0); 6],
             contact_force: [[C64::new(0.0, 0.0); 6]; MAX_CONTACTS],
             n_contacts: 0,

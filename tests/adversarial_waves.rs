@@ -243,6 +243,10 @@ fn wave_stage_survives_adversarial_input() {
             assert!(x.exciting.iter().all(c_finite));
         }
         let mut resp = vec![*zeroed::<SsmlpResponse>(); need];
+        // Every byte is written: the padding field comes back 0 over a 0xAA fill.
+        for r in resp.iter_mut() {
+            r.reserved = 0xAAAA_AAAA;
+        }
         let st = unsafe {
             ssmlp_wave_responses(
                 &*hull,
@@ -262,6 +266,7 @@ fn wave_stage_survives_adversarial_input() {
             continue;
         }
         for r in &resp {
+            assert_eq!(r.reserved, 0);
             assert!(r.motion.iter().all(c_finite) && r.rcond.is_finite());
             assert!(r.contact_force.iter().flatten().all(c_finite));
         }

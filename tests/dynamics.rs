@@ -485,3 +485,51 @@ fn one_factored_system_serves_every_heading() {
         })
     ));
 }
+
+#[test]
+fn a_contact_off_the_hull_is_refused() {
+    // 1 km forward, to port of the hull, below the keel, wider than the hull, embedded
+    // deeper than the hull is deep: each names the patch field it breaks.
+    let b = barge();
+    let base = grounded_contacts(&b, Soil::preset(SoilKind::Clay), 2.0e6);
+    let mut ws = workspace();
+    let depth = b.hull.depth;
+    type Spoil = fn(&mut Contact, f64, f64);
+    let cases: [(&str, Spoil, Field); 5] = [
+        (
+            "1 km forward",
+            |c, _, _| c.patch.position.x = 1000.0,
+            Field::PatchPosition,
+        ),
+        (
+            "to port",
+            |c, b, _| c.patch.position.y = b,
+            Field::PatchPosition,
+        ),
+        (
+            "below the keel",
+            |c, _, _| c.patch.position.z = -1.0,
+            Field::PatchPosition,
+        ),
+        (
+            "500 m wide",
+            |c, _, _| c.patch.breadth_m = 500.0,
+            Field::PatchBreadth,
+        ),
+        (
+            "100 m embedment",
+            |c, _, d| c.patch.embedment_m = 25.0 * d,
+            Field::PatchEmbedment,
+        ),
+    ];
+    for (what, spoil, field) in cases {
+        let mut contacts = base;
+        spoil(&mut contacts[0], b.breadth, depth);
+        contacts[0].static_reaction_x_m = contacts[0].patch.position.x;
+        let c = grounded(&b, &contacts, 0.0);
+        match solve_motions(&c, 0.8, 0.0, &mut ws) {
+            Err(Error::Invalid { field: f, .. }) => assert_eq!(f, field, "{what}"),
+            other => panic!("{what}: {other:?}"),
+        }
+    }
+}

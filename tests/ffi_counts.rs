@@ -19,6 +19,7 @@ fn refused(what: &str, status: SsmlpStatus, diag: &SsmlpDiagnostics, position: u
 
 fn diag() -> SsmlpDiagnostics {
     SsmlpDiagnostics {
+        reserved: 0,
         status: 0,
         arg_index: 0,
         index: 0,

@@ -333,3 +333,35 @@ fn section_coefficients_with_denormal_gravity_are_refused() {
         ],
     );
 }
+
+#[test]
+fn failures_leave_the_hull_alone_and_outputs_have_no_undefined_bytes() {
+    // A failing hull constructor writes nothing.
+    let mut h: Box<SsmlpHull> = Box::new(unsafe { std::mem::zeroed() });
+    h.x_ap_m = 42.0;
+    let s = unsafe { ssmlp_hull_ship_form(100.0, 20.0, 10.0, 6.0, 1.5, 0.8, 0.98, 21, &mut *h) };
+    assert_eq!(s, SsmlpStatus::InvalidArea);
+    assert_eq!(h.x_ap_m, 42.0, "ship_form wrote before failing");
+    let s = unsafe { ssmlp_hull_box(100.0, -20.0, 10.0, 21, &mut *h) };
+    assert!((s as i32) < 0);
+    assert_eq!(h.x_ap_m, 42.0, "hull_box wrote before failing");
+    // Every byte of an output is written: the explicit padding fields come back 0 from a
+    // buffer filled with 0xAA (callers that checksum or memcmp results see no garbage).
+    let (hull, loading) = barge();
+    let e = env();
+    let mut q: SsmlpEquilibrium = unsafe { std::mem::zeroed() };
+    unsafe { std::ptr::write_bytes(&mut q, 0xAA, 1) };
+    let mut d: SsmlpDiagnostics = unsafe { std::mem::zeroed() };
+    unsafe { std::ptr::write_bytes(&mut d, 0xAA, 1) };
+    let g = shelf();
+    let s = unsafe { ssmlp_ground_equilibrium(&*hull, &*loading, &e, &g, &mut q, &mut d) };
+    assert_eq!(s, SsmlpStatus::Ok);
+    assert_eq!((q.reserved, d.reserved), (0, 0));
+    let mut h2: Box<SsmlpHull> = Box::new(unsafe { std::mem::zeroed() });
+    unsafe { std::ptr::write_bytes(&mut *h2, 0xAA, 1) };
+    assert_eq!(
+        unsafe { ssmlp_hull_box(50.0, 10.0, 4.0, 11, &mut *h2) },
+        SsmlpStatus::Ok
+    );
+    assert_eq!(h2.reserved, 0);
+}

@@ -54,7 +54,7 @@ module ssmlp
   integer(c_int32_t), parameter :: SSMLP_BOTTOM_CORAL = 3
   integer(c_int32_t), parameter :: SSMLP_BOTTOM_ROCK = 4
   integer(c_int32_t), parameter :: SSMLP_ABI_VERSION_MAJOR = 0
-  integer(c_int32_t), parameter :: SSMLP_ABI_VERSION_MINOR = 1
+  integer(c_int32_t), parameter :: SSMLP_ABI_VERSION_MINOR = 2
   real(c_double), parameter :: SSMLP_FOOT_M = 0.3048_c_double
   real(c_double), parameter :: SSMLP_KIP_N = 4448.2216152605_c_double
   real(c_double), parameter :: SSMLP_LONG_TON_FORCE_N = 9964.01641818352_c_double
@@ -120,6 +120,7 @@ module ssmlp
   integer(c_int32_t), parameter :: SSMLP_STATUS_INVALID_SECTION_COEFFICIENT = -57
   integer(c_int32_t), parameter :: SSMLP_STATUS_REACTION_OUTSIDE_CONTACT = 4
   integer(c_int32_t), parameter :: SSMLP_STATUS_NOT_AGROUND = 5
+  integer(c_int32_t), parameter :: SSMLP_STATUS_NO_NEUTRAL_POINT = 6
   integer(c_int32_t), parameter :: SSMLP_STATUS_SINGULAR = 1
   integer(c_int32_t), parameter :: SSMLP_STATUS_NO_CONVERGENCE = 2
   integer(c_int32_t), parameter :: SSMLP_STATUS_OUT_OF_VALIDITY_RANGE = 3
@@ -128,6 +129,7 @@ module ssmlp
     integer(c_int32_t) :: status
     integer(c_int32_t) :: arg_index
     integer(c_int32_t) :: index
+    integer(c_int32_t) :: reserved   ! padding, written 0
     real(c_double) :: value
   end type
 
@@ -154,6 +156,7 @@ module ssmlp
   type, bind(c) :: ssmlp_section_coefficients_t
     real(c_double) :: a22, b22, a24, b24, a44, b44, a33, b33, sigma_used
     integer(c_int32_t) :: flags
+    integer(c_int32_t) :: reserved   ! padding, written 0
     real(c_double) :: energy_residual
   end type
 
@@ -161,10 +164,12 @@ module ssmlp
     real(c_double) :: residual_heave, residual_sway, residual_roll, reciprocity_residual
     real(c_double) :: wave_ratio_heave, wave_ratio_sway, wave_ratio_roll, xi
     integer(c_int32_t) :: multipoles
+    integer(c_int32_t) :: reserved   ! padding, written 0
   end type
 
   type, bind(c) :: ssmlp_hull_t
     integer(c_int32_t) :: n_stations
+    integer(c_int32_t) :: reserved   ! padding, written 0
     integer(c_int32_t) :: n_points(SSMLP_MAX_STATIONS)
     real(c_double) :: x_m(SSMLP_MAX_STATIONS)
     real(c_double) :: z_m(SSMLP_MAX_OFFSETS, SSMLP_MAX_STATIONS)
@@ -196,6 +201,7 @@ module ssmlp
     real(c_double) :: line_x0_m, line_x1_m, line_q0_n_m, line_q1_n_m
     real(c_double) :: patch_length_m, patch_breadth_m, patch_embedment_m, patch_x_m, patch_z_m
     integer(c_int32_t) :: iterations
+    integer(c_int32_t) :: reserved   ! padding, written 0
     real(c_double) :: residual
   end type
 
@@ -203,6 +209,7 @@ module ssmlp
     real(c_double) :: c1, wave_hog_nm, wave_sag_nm, still_water_hog_nm, still_water_sag_nm
     real(c_double) :: wave_hog_lt_ft, wave_sag_lt_ft, still_water_hog_lt_ft, still_water_sag_lt_ft
     integer(c_int32_t) :: flags
+    integer(c_int32_t) :: reserved   ! padding, written 0
   end type
 
   type, bind(c) :: ssmlp_stability_aground_t
@@ -241,6 +248,7 @@ module ssmlp
   type, bind(c) :: ssmlp_strip_record_t
     real(c_double) :: a22, b22, a24, b24, a44, b44, a33, b33
     integer(c_int32_t) :: flags
+    integer(c_int32_t) :: reserved   ! padding, written 0
   end type
 
   ! One station's wave force per unit length at one frequency and heading.
@@ -252,11 +260,13 @@ module ssmlp
     complex(c_double_complex) :: motion(6)
     complex(c_double_complex) :: contact_force(6, SSMLP_MAX_CONTACTS)
     integer(c_int32_t) :: n_contacts
+    integer(c_int32_t) :: reserved   ! padding, written 0
     real(c_double) :: rcond
   end type
 
   type, bind(c) :: ssmlp_sectional_loads_t
     integer(c_int32_t) :: n_stations
+    integer(c_int32_t) :: reserved   ! padding, written 0
     complex(c_double_complex) :: vertical_shear(SSMLP_MAX_STATIONS_LOADS)
     complex(c_double_complex) :: vertical_moment(SSMLP_MAX_STATIONS_LOADS)
     complex(c_double_complex) :: horizontal_shear(SSMLP_MAX_STATIONS_LOADS)

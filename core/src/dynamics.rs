@@ -211,6 +211,8 @@ pub struct Response {
     pub contact_force: [Vec6; MAX_CONTACTS],
     /// Number of contacts filled.
     pub n_contacts: u32,
+    /// Padding, written 0 (every byte of the struct is defined).
+    pub reserved: u32,
     /// Reciprocal condition number of the 6×6 system (1-norm).
     pub rcond: f64,
 }
@@ -267,12 +269,46 @@ pub fn validate(cond: &Condition) -> Result<()> {
         if r < 0.0 {
             return Err(Error::invalid(Field::GroundReaction, r));
         }
+        on_hull(cond.hull, &c.patch)?;
         let (lo, hi) = c.span();
         let x = c.static_reaction_x_m;
         let slack = 1e-9 * (1.0 + cond.hull.lpp());
         if !(x >= lo - slack && x <= hi + slack) {
             return Err(Error::invalid(Field::ReactionCentre, x));
         }
+    }
+    Ok(())
+}
+
+/// A contact patch on the hull: its centre between the end stations, within the hull's
+/// breadth and between the keel and the deck; no wider than the hull, embedded no deeper
+/// than the hull is deep (a slack of 1e-9 of the hull's size for round-off).
+fn on_hull(hull: &Hull, p: &crate::soil::ContactPatch) -> Result<()> {
+    let xs = hull.stations();
+    let (x0, x1) = (
+        xs.first().copied().unwrap_or(0.0),
+        xs.last().copied().unwrap_or(0.0),
+    );
+    let slack = 1e-9 * (1.0 + hull.lpp().abs() + hull.depth);
+    let half = 0.5 * hull.max_breadth();
+    let keel = (0..xs.len())
+        .filter_map(|i| hull.z.get(i).map(|z| z[0]))
+        .fold(f64::INFINITY, f64::min);
+    let c = p.position;
+    if !(c.x >= x0 - slack && c.x <= x1 + slack) {
+        return Err(Error::invalid(Field::PatchPosition, c.x));
+    }
+    if c.y.is_nan() || c.y.abs() > half + slack {
+        return Err(Error::invalid(Field::PatchPosition, c.y));
+    }
+    if !(c.z >= keel - slack && c.z <= hull.depth + slack) {
+        return Err(Error::invalid(Field::PatchPosition, c.z));
+    }
+    if p.breadth_m > 2.0 * half + slack {
+        return Err(Error::invalid(Field::PatchBreadth, p.breadth_m));
+    }
+    if p.embedment_m > hull.depth + slack {
+        return Err(Error::invalid(Field::PatchEmbedment, p.embedment_m));
     }
     Ok(())
 }
@@ -499,6 +535,8 @@ pub struct StripRecord {
     /// The section's validity flags at this frequency (`section::FLAG_*`: σ clipped,
     /// concave bottom, tumblehome, asymptote, no draft, poor convergence).
     pub flags: u32,
+    /// Padding, written 0 (every byte of the struct is defined).
+    pub reserved: u32,
 }
 
 impl From<&crate::section::SectionCoefficients> for StripRecord {
@@ -513,6 +551,7 @@ impl From<&crate::section::SectionCoefficients> for StripRecord {
             a33: c.a33,
             b33: c.b33,
             flags: c.flags,
+            reserved: 0,
         }
     }
 }
@@ -1042,6 +1081,7 @@ impl MotionSystem {
             motion: x,
             contact_force: [VEC6_ZERO; MAX_CONTACTS],
             n_contacts: cond.contacts.len() as u32,
+            reserved: 0,
             rcond: self.rcond,
         };
         for ((cf, k), c) in out

@@ -27,6 +27,8 @@ pub const MAX_OFFSETS: usize = 32;
 pub struct Hull {
     /// Number of stations used.
     pub n_stations: u32,
+    /// Padding, written 0 (every byte of the struct is defined).
+    pub reserved: u32,
     /// Offset points used at each station.
     pub n_points: [u32; MAX_STATIONS],
     /// Station positions, m, strictly increasing.
@@ -127,6 +129,7 @@ impl Hull {
     /// An empty hull (for static placement).
     pub const EMPTY: Hull = Hull {
         n_stations: 0,
+        reserved: 0,
         n_points: [0; MAX_STATIONS],
         x: [0.0; MAX_STATIONS],
         z: [[0.0; MAX_OFFSETS]; MAX_STATIONS],
@@ -197,7 +200,9 @@ impl Hull {
     ///   area is σ B T: a sharp bilge amidships, V-shaped ends.
     ///
     /// Errors when the coefficients are outside (0, 1), the section coefficient at the ends
-    /// would fall below 0.3, or the sizes are not positive.
+    /// would fall below 0.3, or the sizes are not positive; the arguments are checked
+    /// ([`Hull::ship_form_check`]) before anything is written, so `self` is unchanged on
+    /// error.
     #[allow(clippy::too_many_arguments)]
     pub fn fill_ship_form(
         &mut self,
@@ -210,28 +215,16 @@ impl Hull {
         midship_coefficient: f64,
         n_stations: usize,
     ) -> Result<()> {
-        Hull::box_barge_check(length, breadth, depth, n_stations)?;
-        crate::error::positive(Field::SectionDraft, draft)?;
-        if draft >= depth {
-            return Err(Error::invalid(Field::SectionDraft, draft));
-        }
-        let in_unit = |v: f64| v.is_finite() && v > 0.0 && v < 1.0;
-        for v in [
+        let (n, delta) = Hull::ship_form_check(
+            length,
+            breadth,
+            depth,
+            draft,
             block_coefficient,
             waterplane_coefficient,
             midship_coefficient,
-        ] {
-            if !in_unit(v) {
-                return Err(Error::invalid(Field::SectionArea, v));
-            }
-        }
-        let n = waterplane_coefficient / (1.0 - waterplane_coefficient);
-        let delta = (midship_coefficient * waterplane_coefficient - block_coefficient)
-            / (1.0 / (n + 1.0) - 1.0 / (2.0 * n + 1.0));
-        let sigma_end = midship_coefficient - delta;
-        if !(delta >= 0.0 && sigma_end >= 0.3) {
-            return Err(Error::invalid(Field::SectionArea, block_coefficient));
-        }
+            n_stations,
+        )?;
         const BELOW: usize = MAX_OFFSETS - 2;
         let h = self;
         *h = Hull::EMPTY;
@@ -257,6 +250,44 @@ impl Hull {
         h.x_fp = 0.5 * length;
         h.depth = depth;
         h.validate()
+    }
+
+    /// The argument checks of [`Hull::fill_ship_form`], without building anything: the
+    /// waterline exponent n and the sectional-area fall Δ when they pass.
+    #[allow(clippy::too_many_arguments)]
+    pub fn ship_form_check(
+        length: f64,
+        breadth: f64,
+        depth: f64,
+        draft: f64,
+        block_coefficient: f64,
+        waterplane_coefficient: f64,
+        midship_coefficient: f64,
+        n_stations: usize,
+    ) -> Result<(f64, f64)> {
+        Hull::box_barge_check(length, breadth, depth, n_stations)?;
+        crate::error::positive(Field::SectionDraft, draft)?;
+        if draft >= depth {
+            return Err(Error::invalid(Field::SectionDraft, draft));
+        }
+        let in_unit = |v: f64| v.is_finite() && v > 0.0 && v < 1.0;
+        for v in [
+            block_coefficient,
+            waterplane_coefficient,
+            midship_coefficient,
+        ] {
+            if !in_unit(v) {
+                return Err(Error::invalid(Field::SectionArea, v));
+            }
+        }
+        let n = waterplane_coefficient / (1.0 - waterplane_coefficient);
+        let delta = (midship_coefficient * waterplane_coefficient - block_coefficient)
+            / (1.0 / (n + 1.0) - 1.0 / (2.0 * n + 1.0));
+        let sigma_end = midship_coefficient - delta;
+        if !(delta >= 0.0 && sigma_end >= 0.3) {
+            return Err(Error::invalid(Field::SectionArea, block_coefficient));
+        }
+        Ok((n, delta))
     }
 
     /// A hull from plain arrays: `x[i]` station positions; station i has `n_points[i]` offset

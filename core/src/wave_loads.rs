@@ -58,6 +58,8 @@ use crate::surge::{soding_added_mass, PressureNodes, PressureRule};
 pub struct SectionalLoads {
     /// Stations filled.
     pub n: u32,
+    /// Padding, written 0 (every byte of the struct is defined).
+    pub reserved: u32,
     /// Vertical shear force (upward on the aft part).
     pub vertical_shear: [C64; MAX_STATIONS],
     /// Vertical bending moment (hogging positive).
@@ -79,6 +81,7 @@ impl SectionalLoads {
     /// All zero.
     pub const ZERO: SectionalLoads = SectionalLoads {
         n: 0,
+        reserved: 0,
         vertical_shear: [C64::new(0.0, 0.0); MAX_STATIONS],
         vertical_moment: [C64::new(0.0, 0.0); MAX_STATIONS],
         horizontal_shear: [C64::new(0.0, 0.0); MAX_STATIONS],

@@ -58,6 +58,8 @@ pub struct SsmlpSectionCoefficients {
     pub sigma_used: f64,
     /// `SSMLP_SECTION_FLAG_*`.
     pub flags: u32,
+    /// Padding, written 0 (every byte of the struct is defined).
+    pub reserved: u32,
     /// Largest energy-balance residual (see the Rust docs of `energy_residual`).
     pub energy_residual: f64,
 }
@@ -84,6 +86,8 @@ pub struct SsmlpSectionChecks {
     pub xi: f64,
     /// Multipoles used per problem (0 when dry or asymptotic).
     pub multipoles: u32,
+    /// Padding, written 0 (every byte of the struct is defined).
+    pub reserved: u32,
 }
 
 /// Capacity: the largest number of multipoles per problem.
@@ -146,6 +150,7 @@ impl From<SsmlpSectionShape> for SectionShape {
 impl From<&SectionCoefficients> for SsmlpSectionCoefficients {
     fn from(c: &SectionCoefficients) -> Self {
         SsmlpSectionCoefficients {
+            reserved: 0,
             a22: c.a22,
             b22: c.b22,
             a24: c.a24,
@@ -287,6 +292,7 @@ pub unsafe extern "C" fn ssmlp_section_coefficients_ex(
     match section::section_coefficients(&e.into(), &s.into(), omega_rad_s, n_multipoles) {
         Ok(c) => {
             let checks = SsmlpSectionChecks {
+                reserved: 0,
                 residual_heave: c.residual_heave,
                 residual_sway: c.residual_sway,
                 residual_roll: c.residual_roll,

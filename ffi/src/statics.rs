@@ -40,6 +40,8 @@ pub const SSMLP_OBSERVED_DEPTHS: i32 = 1;
 pub struct SsmlpHull {
     /// Stations used (2 ..= SSMLP_MAX_STATIONS).
     pub n_stations: u32,
+    /// Padding, written 0 (every byte of the struct is defined).
+    pub reserved: u32,
     /// Offset points used at each station (2 ..= SSMLP_MAX_OFFSETS).
     pub n_points: [u32; SSMLP_MAX_STATIONS],
     /// Station positions, m, strictly increasing.
@@ -173,6 +175,8 @@ pub struct SsmlpEquilibrium {
     pub patch_z_m: f64,
     /// Newton iterations (0 when the waterline was given).
     pub iterations: u32,
+    /// Padding, written 0 (every byte of the struct is defined).
+    pub reserved: u32,
     /// Final moment residual relative to W·Lpp.
     pub residual: f64,
 }
@@ -201,6 +205,8 @@ pub struct SsmlpRuleBending {
     pub still_water_sag_lt_ft: f64,
     /// `SSMLP_RULE_FLAG_LENGTH_OUT_OF_RANGE` when L is outside 90–500 m.
     pub flags: u32,
+    /// Padding, written 0 (every byte of the struct is defined).
+    pub reserved: u32,
 }
 
 /// Flag: rule length outside 90–500 m (C1 extrapolated).
@@ -401,6 +407,7 @@ impl From<&Equilibrium> for SsmlpEquilibrium {
     fn from(e: &Equilibrium) -> Self {
         let d = &e.distribution;
         SsmlpEquilibrium {
+            reserved: 0,
             hydro: (&e.hydro).into(),
             weight_n: e.weight,
             lcg_m: e.lcg,
@@ -557,8 +564,23 @@ pub unsafe extern "C" fn ssmlp_hull_ship_form(
     if out.is_null() {
         return SsmlpStatus::NullArgument;
     }
+    // Check the arguments first (outputs only on success), then fill in place: no 33 kB
+    // temporary.
+    if let Err(e) = Hull::ship_form_check(
+        length_m,
+        breadth_m,
+        depth_m,
+        draft_m,
+        block_coefficient,
+        waterplane_coefficient,
+        midship_coefficient,
+        n_stations as usize,
+    ) {
+        // SAFETY: no diagnostics.
+        return unsafe { fail(e, |_| 1, core::ptr::null_mut()) };
+    }
     // SAFETY: `out` valid for one SsmlpHull; zero bytes are a valid Hull (u32/f64 fields),
-    // and the layouts are identical (asserted above). Filled in place: no 33 kB temporary.
+    // and the layouts are identical (asserted above).
     let h = unsafe {
         core::ptr::write_bytes(out, 0, 1);
         &mut *out.cast::<Hull>()
@@ -1090,6 +1112,7 @@ pub unsafe extern "C" fn ssmlp_rule_bending(
         return SsmlpStatus::NullArgument;
     }
     let conv = |r: &rules::RuleBending| SsmlpRuleBending {
+        reserved: 0,
         c1: r.c1,
         wave_hog_nm: r.wave_hog,
         wave_sag_nm: r.wave_sag,
@@ -1293,8 +1316,11 @@ pub unsafe extern "C" fn ssmlp_tide_reaction(
 }
 
 /// Change of the ground reaction (N, positive = grows) when `mass_kg` is removed at `x_m`,
-/// contact held; `neutral_x_m` (may be NULL) receives the neutral loading point of a single
-/// contact (exact hydrostatics, x_F − I_L/(A_w d)).
+/// contact held, from the equilibrium on the contact; `neutral_x_m` (may be NULL) receives
+/// the neutral loading point of a single contact (exact hydrostatics, x_F − I_L/(A_w d)).
+/// `SSMLP_STATUS_NO_NEUTRAL_POINT` when the contact is at the centre of flotation: there is
+/// none (removing weight anywhere changes R by the weight); `*delta_reaction_n` is written,
+/// `*neutral_x_m` is not.
 ///
 /// # Safety
 /// Inputs NULL or readable; outputs NULL or writable.
@@ -1344,17 +1370,22 @@ pub unsafe extern "C" fn ssmlp_lightering_change(
     let (loading, env): (Loading, _) = (l.into(), e.into());
     let r = Grounding::try_from(g).and_then(|g| {
         let d = salvage::lightering_change(hull, &loading, &env, &g, mass_kg, x_m)?;
-        let eq = grounding::equilibrium(hull, &loading, &env, &g)?;
+        let eq = salvage::contact_equilibrium(hull, &loading, &env, &g)?;
         Ok((d, salvage::neutral_loading_point(&eq, eq.reaction_x)))
     });
     match r {
-        Ok((d, xn)) => {
+        Ok((d, Some(xn))) => {
             // SAFETY: non-NULL / optional outputs.
             unsafe {
                 delta_reaction_n.write(d);
                 ptr::write_opt(neutral_x_m, xn);
             }
             SsmlpStatus::Ok
+        }
+        Ok((d, None)) => {
+            // SAFETY: non-NULL.
+            unsafe { delta_reaction_n.write(d) };
+            SsmlpStatus::NoNeutralPoint
         }
         // SAFETY: no diagnostics.
         Err(err) => unsafe { fail(err, statics_arg, core::ptr::null_mut()) },

@@ -7,7 +7,7 @@ use core::ffi::c_char;
 use ssmlp_core::{Error, Field};
 
 /// All statuses, for lookups and tests.
-const ALL: [SsmlpStatus; 60] = [
+const ALL: [SsmlpStatus; 61] = [
     SsmlpStatus::Ok,
     SsmlpStatus::NullArgument,
     SsmlpStatus::InvalidArgument,
@@ -68,6 +68,7 @@ const ALL: [SsmlpStatus; 60] = [
     SsmlpStatus::OutOfValidityRange,
     SsmlpStatus::ReactionOutsideContact,
     SsmlpStatus::NotAground,
+    SsmlpStatus::NoNeutralPoint,
 ];
 
 /// Every status an ssmlp function returns (`typedef int32_t SsmlpStatus` in C).
@@ -189,6 +190,9 @@ pub enum SsmlpStatus {
     ReactionOutsideContact = 4,
     /// The ship is not aground for these observations (the reaction would be negative).
     NotAground = 5,
+    /// The contact is at the centre of flotation: there is no neutral loading point (the
+    /// reaction change was written, the neutral point was not).
+    NoNeutralPoint = 6,
     /// The matrix is singular to working precision (diagnostics: pivot column).
     Singular = 1,
     /// An iteration did not converge.
@@ -342,6 +346,9 @@ impl SsmlpStatus {
                 c"centre of ground reaction outside the contact: observations inconsistent with the scenario"
             }
             SsmlpStatus::NotAground => c"not aground: the ground reaction would be negative",
+            SsmlpStatus::NoNeutralPoint => {
+                c"no neutral loading point: the contact is at the centre of flotation"
+            }
             SsmlpStatus::Singular => {
                 c"matrix singular to working precision (diagnostics: pivot column)"
             }
@@ -418,6 +425,7 @@ impl SsmlpStatus {
             SsmlpStatus::OutOfValidityRange => c"SSMLP_STATUS_OUT_OF_VALIDITY_RANGE",
             SsmlpStatus::ReactionOutsideContact => c"SSMLP_STATUS_REACTION_OUTSIDE_CONTACT",
             SsmlpStatus::NotAground => c"SSMLP_STATUS_NOT_AGROUND",
+            SsmlpStatus::NoNeutralPoint => c"SSMLP_STATUS_NO_NEUTRAL_POINT",
         }
     }
 
@@ -490,6 +498,7 @@ pub(crate) unsafe fn fail(
         ptr::write_opt(
             diag,
             SsmlpDiagnostics {
+                reserved: 0,
                 status: status as i32,
                 arg_index: d.0,
                 index: d.1,
@@ -510,6 +519,7 @@ pub(crate) unsafe fn null_arg(arg: u32, diag: *mut SsmlpDiagnostics) -> SsmlpSta
         ptr::write_opt(
             diag,
             SsmlpDiagnostics {
+                reserved: 0,
                 status: SsmlpStatus::NullArgument as i32,
                 arg_index: arg,
                 index: 0,
@@ -536,6 +546,7 @@ pub(crate) unsafe fn refuse(
         ptr::write_opt(
             diag,
             SsmlpDiagnostics {
+                reserved: 0,
                 status: status as i32,
                 arg_index: arg,
                 index: 0,
@@ -556,6 +567,7 @@ pub(crate) unsafe fn succeed(diag: *mut SsmlpDiagnostics) -> SsmlpStatus {
         ptr::write_opt(
             diag,
             SsmlpDiagnostics {
+                reserved: 0,
                 status: 0,
                 arg_index: 0,
                 index: 0,

@@ -33,6 +33,8 @@ pub struct SsmlpDiagnostics {
     pub arg_index: u32,
     /// Index within that argument (array element, matrix entry row*6+col, pivot column…).
     pub index: u32,
+    /// Padding, written 0 (every byte of the struct is defined).
+    pub reserved: u32,
     /// The offending value (NaN where there is none).
     pub value: f64,
 }

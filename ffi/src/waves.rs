@@ -149,6 +149,8 @@ pub struct SsmlpResponse {
     pub contact_force: [[SsmlpComplex; 6]; SSMLP_MAX_CONTACTS],
     /// Contacts filled.
     pub n_contacts: u32,
+    /// Padding, written 0 (every byte of the struct is defined).
+    pub reserved: u32,
     /// Reciprocal condition number of the 6×6 system.
     pub rcond: f64,
 }
@@ -161,6 +163,8 @@ pub struct SsmlpResponse {
 pub struct SsmlpSectionalLoads {
     /// Stations filled.
     pub n_stations: u32,
+    /// Padding, written 0 (every byte of the struct is defined).
+    pub reserved: u32,
     /// Vertical shear, N/m.
     pub vertical_shear: [SsmlpComplex; SSMLP_MAX_STATIONS_LOADS],
     /// Vertical bending moment, N·m/m.
@@ -199,6 +203,8 @@ pub struct SsmlpStripRecord {
     pub b33: f64,
     /// The section's validity flags at this frequency (`SSMLP_SECTION_FLAG_*`).
     pub flags: u32,
+    /// Padding, written 0 (every byte of the struct is defined).
+    pub reserved: u32,
 }
 
 /// One station's wave force per unit length and unit wave amplitude at one frequency and
@@ -358,6 +364,7 @@ fn v6(v: &[SsmlpComplex; 6]) -> Vec6 {
 impl From<&SsmlpResponse> for Response {
     fn from(r: &SsmlpResponse) -> Self {
         Response {
+            reserved: 0,
             motion: v6(&r.motion),
             contact_force: r.contact_force.map(|f| v6(&f)),
             n_contacts: r.n_contacts.min(MAX_CONTACTS as u32),
@@ -1273,6 +1280,7 @@ pub unsafe extern "C" fn ssmlp_wave_responses(
 }
 
 const ZERO_RESPONSE: Response = Response {
+    reserved: 0,
     motion: [C64::new(0.0, 0.0); 6],
     contact_force: [[C64::new(0.0, 0.0); 6]; MAX_CONTACTS],
     n_contacts: 0,

@@ -43,7 +43,9 @@ fuzz_target!(|data: &[u8]| {
     {
         assert!(finite(&mat(&k)) && finite(&mat(&kb)));
     }
-    let _ = unsafe { ssmlp_soil_impedance(&soil, &patch, omega, &mut k) };
+    let before = mat(&k);
+    let st = unsafe { ssmlp_soil_impedance(&soil, &patch, omega, &mut k) };
+    ssmlp_fuzz::ok_finite_or_untouched("soil_impedance", st, &before, &mat(&k));
     // A random matrix and right-hand sides.
     let mut a = SsmlpMat6::default();
     for r in a.m.iter_mut() {
@@ -69,8 +71,16 @@ fuzz_target!(|data: &[u8]| {
         assert!(rcond.is_finite() && x.iter().all(|z| z.re.is_finite() && z.im.is_finite()));
     }
     if n_rhs > 0 {
-        let _ = unsafe { ssmlp_lu6_solve(&a, b.as_ptr(), x.as_mut_ptr()) };
+        let flat = |x: &[SsmlpComplex]| x.iter().flat_map(|z| [z.re, z.im]).collect::<Vec<_>>();
+        let before = flat(&x[..6]);
+        let st = unsafe { ssmlp_lu6_solve(&a, b.as_ptr(), x.as_mut_ptr()) };
+        ssmlp_fuzz::ok_finite_or_untouched("lu6_solve", st, &before, &flat(&x[..6]));
     }
-    let _ =
+    // No output to write to: refused when there are right-hand sides (with none, the call
+    // only factors and reports).
+    let st =
         unsafe { ssmlp_lu6_solve_many(&a, b.as_ptr(), n_rhs, null_mut(), null_mut(), null_mut()) };
+    if n_rhs > 0 {
+        assert_eq!(st, SsmlpStatus::NullArgument);
+    }
 });

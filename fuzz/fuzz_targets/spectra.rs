@@ -103,5 +103,5 @@ fuzz_target!(|data: &[u8]| {
     }
     let code = i.f64().to_bits() as i32;
     assert!(!ssmlp_status_str(code).is_null() && !ssmlp_status_name(code).is_null());
-    let _ = ssmlp_abi_version();
+    assert_eq!(ssmlp_abi_version() >> 16, SSMLP_ABI_VERSION_MAJOR);
 });

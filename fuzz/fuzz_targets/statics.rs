@@ -3,7 +3,7 @@
 #![no_main]
 use libfuzzer_sys::fuzz_target;
 use ssmlp_ffi::*;
-use ssmlp_fuzz::{finite, Input};
+use ssmlp_fuzz::{finite, ok_finite_or_untouched, Input};
 use std::ptr::null_mut;
 
 fuzz_target!(|data: &[u8]| {
@@ -112,7 +112,7 @@ fuzz_target!(|data: &[u8]| {
         return;
     }
     let copy = *loading;
-    let _ = unsafe {
+    let st = unsafe {
         ssmlp_loading_add_item(
             &*hull,
             &copy,
@@ -122,6 +122,12 @@ fuzz_target!(|data: &[u8]| {
             &mut *loading,
         )
     };
+    let numbers = |l: &SsmlpLoading| {
+        let mut v = l.mass_per_length_kg_m.to_vec();
+        v.extend([l.kg_m, l.gyradius_roll_m, l.gyradius_pitch_m, l.gyradius_yaw_m]);
+        v
+    };
+    ok_finite_or_untouched("loading_add_item", st, &numbers(&copy), &numbers(&loading));
     let (mut ta, mut tf) = (0.0, 0.0);
     if unsafe { ssmlp_free_floating(&*hull, &*loading, &env, &mut ta, &mut tf) } == SsmlpStatus::Ok
     {
@@ -140,8 +146,8 @@ fuzz_target!(|data: &[u8]| {
         depth1_m: i.value(0.0, d),
         depth2_m: i.value(0.0, d),
     };
-    let (mut r, mut x) = (0.0, 0.0);
-    let _ = unsafe {
+    let (mut r, mut x) = (-7.0, -7.0);
+    let st = unsafe {
         ssmlp_lost_buoyancy(
             &*hull,
             &*loading,
@@ -152,6 +158,7 @@ fuzz_target!(|data: &[u8]| {
             &mut x,
         )
     };
+    ok_finite_or_untouched("lost_buoyancy", st, &[-7.0, -7.0], &[r, x]);
     let mut eq = SsmlpEquilibrium::default();
     let mut diag = SsmlpDiagnostics::default();
     if unsafe { ssmlp_ground_equilibrium(&*hull, &*loading, &env, &g, &mut eq, &mut diag) }
@@ -184,11 +191,22 @@ fuzz_target!(|data: &[u8]| {
             assert!(finite(&sh[..n]) && finite(&mo[..n]));
         }
         let mut s = SsmlpStabilityAground::default();
-        let _ = unsafe { ssmlp_stability_aground(&eq, i.value(0.0, d), &mut s) };
+        let st = unsafe { ssmlp_stability_aground(&eq, i.value(0.0, d), &mut s) };
+        ok_finite_or_untouched(
+            "stability_aground",
+            st,
+            &[0.0; 4],
+            &[
+                s.kg_virtual_m,
+                s.gm_virtual_m,
+                s.gm_virtual_km_m,
+                s.righting_per_rad_nm,
+            ],
+        );
         let rises: Vec<f64> = (0..i.count(8)).map(|_| i.value(-3.0, 3.0)).collect();
-        let mut out = vec![0.0; rises.len().max(1)];
-        let mut refloat = 0.0;
-        let _ = unsafe {
+        let mut out = vec![-7.0; rises.len().max(1)];
+        let mut refloat = -7.0;
+        let st = unsafe {
             ssmlp_tide_reaction(
                 &*hull,
                 &*loading,
@@ -201,8 +219,11 @@ fuzz_target!(|data: &[u8]| {
                 &mut diag,
             )
         };
-        let (mut dr, mut nx) = (0.0, 0.0);
-        let _ = unsafe {
+        let mut got = out[..rises.len()].to_vec();
+        got.push(refloat);
+        ok_finite_or_untouched("tide_reaction", st, &vec![-7.0; rises.len() + 1], &got);
+        let (mut dr, mut nx) = (-7.0, -7.0);
+        let st = unsafe {
             ssmlp_lightering_change(
                 &*hull,
                 &*loading,
@@ -214,6 +235,11 @@ fuzz_target!(|data: &[u8]| {
                 &mut nx,
             )
         };
+        if st == SsmlpStatus::NoNeutralPoint {
+            assert!(dr.is_finite() && nx == -7.0, "lightering_change: {dr} {nx}");
+        } else {
+            ok_finite_or_untouched("lightering_change", st, &[-7.0, -7.0], &[dr, nx]);
+        }
     }
     let mut ff = SsmlpFreeingForce::default();
     if unsafe {
@@ -231,12 +257,18 @@ fuzz_target!(|data: &[u8]| {
         assert!(finite(&[ff.total_n, ff.total_lt]));
     }
     let mut rb: SsmlpRuleBending = unsafe { std::mem::zeroed() };
-    let _ = unsafe { ssmlp_rule_bending(l, b, i.value(0.3, 1.1), &mut rb) };
+    let st = unsafe { ssmlp_rule_bending(l, b, i.value(0.3, 1.1), &mut rb) };
+    ok_finite_or_untouched(
+        "rule_bending",
+        st,
+        &[0.0; 4],
+        &[rb.c1, rb.wave_hog_nm, rb.wave_sag_nm, rb.still_water_hog_nm],
+    );
     let cap = i.count(70);
-    let mut m = vec![0.0; cap.max(1)];
+    let mut m = vec![-7.0; cap.max(1)];
     let mut n = 0usize;
-    let mut rr = 0.0;
-    let _ = unsafe {
+    let mut rr = -7.0;
+    let st = unsafe {
         ssmlp_paik_pedersen(
             &*hull,
             &env,
@@ -250,4 +282,9 @@ fuzz_target!(|data: &[u8]| {
             &mut rr,
         )
     };
+    if st == SsmlpStatus::Ok {
+        assert!(n <= cap && finite(&m[..n]) && rr.is_finite());
+    } else {
+        assert!(rr == -7.0 && m.iter().all(|v| *v == -7.0), "paik_pedersen: {st:?}");
+    }
 });

@@ -291,7 +291,36 @@ fuzz_target!(|data: &[u8]| {
         ..Default::default()
     };
     let soil = cond.contacts[0].soil;
-    let _ = unsafe {
+    let numbers = |c: &SsmlpCondition| {
+        let mut v = vec![
+            c.draft_aft_m,
+            c.draft_fwd_m,
+            c.reference_x_m,
+            c.reference_height_m,
+            c.body.mass_kg,
+            c.body.cog_x_m,
+            c.body.cog_z_m,
+            c.body.gyradius_roll_m,
+            c.body.gyradius_pitch_m,
+            c.body.gyradius_yaw_m,
+        ];
+        for k in &c.contacts[..(c.n_contacts as usize).min(c.contacts.len())] {
+            v.extend([
+                k.length_m,
+                k.breadth_m,
+                k.embedment_m,
+                k.x_m,
+                k.y_m,
+                k.z_m,
+                k.static_reaction_n,
+                k.static_reaction_x_m,
+            ]);
+        }
+        v
+    };
+    let before = numbers(&gc);
+    let st = unsafe {
         ssmlp_condition_grounded(&*hull, &*loading, &env, &eq, &soil, &mut gc, &mut diag)
     };
+    ssmlp_fuzz::ok_finite_or_untouched("condition_grounded", st, &before, &numbers(&gc));
 });

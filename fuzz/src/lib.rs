@@ -49,3 +49,23 @@ impl Input<'_> {
 pub fn finite(v: &[f64]) -> bool {
     v.iter().all(|x| x.is_finite())
 }
+
+/// What every call must give back: on `SSMLP_STATUS_OK` every output number finite; on
+/// failure a status that names a problem and the outputs exactly as they were before
+/// (`before`, read from the same places). The `what` names the call in the panic.
+pub fn ok_finite_or_untouched(
+    what: &str,
+    status: ssmlp_ffi::SsmlpStatus,
+    before: &[f64],
+    after: &[f64],
+) {
+    if status == ssmlp_ffi::SsmlpStatus::Ok {
+        assert!(finite(after), "{what}: OK with {after:?}");
+    } else {
+        assert_eq!(
+            before.iter().map(|v| v.to_bits()).collect::<Vec<_>>(),
+            after.iter().map(|v| v.to_bits()).collect::<Vec<_>>(),
+            "{what}: {status:?} but the outputs changed"
+        );
+    }
+}

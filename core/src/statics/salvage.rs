@@ -199,9 +199,12 @@ pub fn lightering_change(
 
 /// The neutral loading point of a ship on one pinnacle, m (x datum): removing weight there
 /// leaves the reaction unchanged, `x_n = x_F − I_L/(A_w d)`, d = x_p − x_F (statics.md §2.4).
-pub fn neutral_loading_point(eq: &Equilibrium, x_contact: f64) -> f64 {
+/// `None` when there is none: with the contact at the centre of flotation (d = 0) removing
+/// weight anywhere changes the reaction by exactly the weight removed.
+pub fn neutral_loading_point(eq: &Equilibrium, x_contact: f64) -> Option<f64> {
     let d = x_contact - eq.hydro.lcf;
-    eq.hydro.lcf - eq.hydro.i_l / (eq.hydro.waterplane_area * d)
+    let x = eq.hydro.lcf - eq.hydro.i_l / (eq.hydro.waterplane_area * d);
+    x.is_finite().then_some(x)
 }
 
 /// The Navy form of the neutral loading point, `x_n = x_F − MT1·L/(TPI·d)` with MT1 from GM_L

@@ -240,7 +240,7 @@ fn lightering_and_the_neutral_loading_point() {
     assert!((mid + 2.7).abs() < 0.05 * 2.7, "midships {mid}");
     assert!((stern - 5.0).abs() < 0.05 * 5.0, "stern {stern}");
     // Exact hydrostatics: removing a small weight at the exact neutral point changes nothing.
-    let xn = neutral_loading_point(&eq, x);
+    let xn = neutral_loading_point(&eq, x).unwrap();
     let dn = lightering_change(&hull, &loading, &env, &g, 1000.0, xn).unwrap();
     assert!(
         dn.abs() < 1e-3 * 1000.0 * env.gravity_m_s2,
