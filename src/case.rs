@@ -440,6 +440,107 @@ impl Rule {
     }
 }
 
+/// The physically possible range of a case field, SI (cases/README.md, "Files and ranges"): a
+/// finite number outside it is a typing or unit mistake (1e308 m, a density in kg/m³ given
+/// where t/m³ is read), refused at `check` time with the range in the case's units.
+struct Plausible {
+    what: &'static str,
+    lo: f64,
+    hi: f64,
+    /// The case unit of the quantity: how the message prints the range.
+    unit: Quantity,
+    hint: &'static str,
+}
+
+#[derive(Clone, Copy)]
+enum Quantity {
+    Length,
+    Mass,
+    Density,
+    Acceleration,
+    Stress,
+    /// Printed as given (rad/s, s, h, m/s, a ratio).
+    AsGiven(&'static str),
+}
+
+/// Largest length anywhere in a case, m: ten kilometres (a hull, a depth, a position).
+const MAX_LENGTH_M: f64 = 1.0e4;
+
+impl Plausible {
+    const fn new(what: &'static str, lo: f64, hi: f64, unit: Quantity) -> Plausible {
+        Plausible {
+            what,
+            lo,
+            hi,
+            unit,
+            hint: "",
+        }
+    }
+
+    /// The range of `field` (its last dotted name, list index dropped), if it has one.
+    fn of(field: &str) -> Option<Plausible> {
+        use Quantity::*;
+        let name = field.rsplit('.').next().unwrap_or(field);
+        let name = name.split('[').next().unwrap_or(name);
+        let length = |what| Plausible::new(what, -MAX_LENGTH_M, MAX_LENGTH_M, Length);
+        let size = |what| Plausible::new(what, 0.0, MAX_LENGTH_M, Length);
+        Some(match name {
+            "x" | "x_ap" | "x_fp" | "x_start" | "x_end" | "x1" | "x2" => length("position"),
+            "tide_from" | "tide_to" | "tides" | "rise" => length("water level"),
+            "length" | "breadth" | "depth" | "draft" | "draft_aft" | "draft_fwd" | "kg"
+            | "roll_gyradius" | "pitch_gyradius" | "yaw_gyradius" | "contact_breadth"
+            | "depth_first" | "depth_second" | "water_depth" | "moment_axis" | "tide_step" => {
+                size("length")
+            }
+            "embedment" | "embedments" => Plausible::new("embedment", 0.0, 100.0, Length),
+            "hs" | "hs_max" => Plausible::new("significant wave height", 0.0, 40.0, Length),
+            "ulen" => Plausible::new("WAMIT length scale", 1e-3, MAX_LENGTH_M, Length),
+            "mass" => Plausible::new("mass", -1e10, 1e10, Mass),
+            "water_density" => Plausible {
+                hint: " (sea or fresh water)",
+                ..Plausible::new("water density", 900.0, 1100.0, Density)
+            },
+            "density" => Plausible::new("soil density", 1000.0, 4000.0, Density),
+            "gravity" => Plausible {
+                hint: " (on Earth)",
+                ..Plausible::new("gravity", 9.7, 9.9, Acceleration)
+            },
+            "shear_modulus" => Plausible::new("soil shear modulus", 1e4, 1e12, Stress),
+            "adhesion" => Plausible::new("adhesion", 0.0, 1e8, Stress),
+            "duration_hours" => Plausible::new("storm duration", 0.0, 168.0, AsGiven("h")),
+            "omega_from" | "omega_step" => {
+                Plausible::new("wave frequency", 0.0, 20.0, AsGiven("rad/s"))
+            }
+            "tp" | "tz" | "t1" | "period" => Plausible::new("wave period", 0.0, 60.0, AsGiven("s")),
+            "wind_speed" => Plausible::new("wind speed", 0.0, 100.0, AsGiven("m/s")),
+            "friction" => Plausible::new("friction coefficient", 0.0, 2.0, AsGiven("")),
+            _ => return None,
+        })
+    }
+
+    /// The range in the case's units (`scale`: case unit → SI) and the unit's name.
+    fn in_units(&self, units: UnitSystem, scale: f64) -> (f64, f64, &'static str) {
+        let unit = match self.unit {
+            Quantity::Length => units.length(),
+            Quantity::Mass => units.mass(),
+            Quantity::Density => units.density(),
+            Quantity::Acceleration => units.acceleration(),
+            Quantity::Stress => units.stress(),
+            Quantity::AsGiven(u) => u,
+        };
+        let round = |v: f64| {
+            let r = v / scale;
+            if r != 0.0 {
+                let p = 10f64.powi(4 - r.abs().log10().ceil() as i32);
+                (r * p).round() / p
+            } else {
+                r
+            }
+        };
+        (round(self.lo), round(self.hi), unit)
+    }
+}
+
 struct Ctx<'a> {
     file: &'a str,
     src: &'a str,
@@ -490,10 +591,26 @@ impl Ctx<'_> {
             return Err(self.err(
                 &s.span(),
                 field,
-                format!("{v} is not allowed: give {}", rule.says()),
+                format!("{} is not allowed: give {}", short(v), rule.says()),
             ));
         }
-        Ok(v * scale)
+        let si = v * scale;
+        if let Some(p) = Plausible::of(field) {
+            if !(si >= p.lo && si <= p.hi) {
+                let (lo, hi, unit) = p.in_units(self.units, scale);
+                return Err(self.err(
+                    &s.span(),
+                    field,
+                    format!(
+                        "{} is outside what a {} can be here: give {lo} … {hi} {unit}{}",
+                        short(v),
+                        p.what,
+                        p.hint
+                    ),
+                ));
+            }
+        }
+        Ok(si)
     }
 
     /// A name from a list.
@@ -519,6 +636,82 @@ impl Ctx<'_> {
     fn core(&self, span: &Range<usize>, field: &str, e: ssmlp_core::Error) -> CaseError {
         self.err(span, field, describe_in(&e, self.units))
     }
+}
+
+/// The rows (x, z, y) of an offsets CSV in the case's length unit, columns found by the
+/// header's names `x`, `y` and `z` in any order (cases/README.md, `[hull]`). Errors
+/// name the CSV's own file and line and quote at most the offending cell, shortened.
+fn offsets_rows(
+    text: &str,
+    p: &Path,
+    units: UnitSystem,
+) -> Result<Vec<(f64, f64, f64)>, CaseError> {
+    let file = p.display().to_string();
+    let err = |line: usize, field: &str, message: String| CaseError {
+        file: file.clone(),
+        line,
+        field: field.into(),
+        message,
+    };
+    let mut rdr = csv::ReaderBuilder::new()
+        .comment(Some(b'#'))
+        .trim(csv::Trim::All)
+        .from_reader(text.as_bytes());
+    let header = rdr
+        .headers()
+        .map_err(|e| err(1, "hull.offsets_csv", format!("not a CSV table: {e}")))?
+        .clone();
+    let column = |name: &str| header.iter().position(|h| h.eq_ignore_ascii_case(name));
+    let (Some(cx), Some(cy), Some(cz)) = (column("x"), column("y"), column("z")) else {
+        return Err(err(
+            header.position().map_or(1, |q| q.line() as usize),
+            "hull.offsets_csv",
+            "the first row must name the columns x, y and z (any order)".into(),
+        ));
+    };
+    let mut rows = Vec::new();
+    for (row, rec) in rdr.records().enumerate() {
+        let rec = rec.map_err(|e| err(row + 2, "hull.offsets_csv", format!("{e}")))?;
+        let line = rec.position().map_or(row + 2, |q| q.line() as usize);
+        let get = |i: usize, name: &str| -> Result<f64, CaseError> {
+            let cell = rec.get(i).unwrap_or("");
+            cell.parse::<f64>()
+                .ok()
+                .filter(|v| v.is_finite() && v.abs() <= MAX_LENGTH_M / units.length_m())
+                .ok_or_else(|| {
+                    err(
+                        line,
+                        &format!("hull.offsets_csv column {name}"),
+                        format!(
+                            "\"{}\" is not a length in {} (a number of at most {} in size)",
+                            shortened(cell),
+                            units.length(),
+                            MAX_LENGTH_M / units.length_m()
+                        ),
+                    )
+                })
+        };
+        rows.push((get(cx, "x")?, get(cz, "z")?, get(cy, "y")?));
+    }
+    Ok(rows)
+}
+
+/// A number as a message shows it: plain, or in exponent form when very large or small.
+fn short(v: f64) -> String {
+    if v != 0.0 && !(1e-4..1e7).contains(&v.abs()) {
+        format!("{v:e}")
+    } else {
+        format!("{v}")
+    }
+}
+
+/// At most 24 characters of a cell, for messages.
+fn shortened(cell: &str) -> String {
+    let mut out: String = cell.chars().take(24).collect();
+    if cell.chars().count() > 24 {
+        out.push('…');
+    }
+    out
 }
 
 /// Where a field was given, if it was.
@@ -620,11 +813,11 @@ impl Case {
     /// Read and check the case file at `path`.
     pub fn load(path: &Path) -> Result<Case, CaseError> {
         let file = path.display().to_string();
-        let src = std::fs::read_to_string(path).map_err(|e| CaseError {
+        let src = crate::input::read_bounded(path).map_err(|message| CaseError {
             file: file.clone(),
             line: 0,
             field: "(file)".into(),
-            message: format!("cannot read it: {e}"),
+            message,
         })?;
         let dir = path.parent().map(Path::to_path_buf).unwrap_or_default();
         Case::from_str(&src, &file, &dir)
@@ -1045,47 +1238,18 @@ fn stations_hull(cx: &Ctx, h: &S<RawHull>) -> Result<(Box<Hull>, String), CaseEr
         (Some(path), None) => {
             let p = cx.dir.join(path.get_ref());
             source = format!("offsets from {}", path.get_ref());
-            let mut rdr = csv::ReaderBuilder::new()
-                .comment(Some(b'#'))
-                .trim(csv::Trim::All)
-                .from_path(&p)
-                .map_err(|e| {
-                    cx.err(
-                        &path.span(),
-                        "hull.offsets_csv",
-                        format!("cannot read {}: {e}", p.display()),
-                    )
-                })?;
-            let mut last_x = f64::NAN;
-            for (row, rec) in rdr.records().enumerate() {
-                let rec = rec.map_err(|e| {
-                    cx.err(
-                        &path.span(),
-                        "hull.offsets_csv",
-                        format!("{}: {e}", p.display()),
-                    )
-                })?;
-                let line = rec.position().map_or(row + 2, |q| q.line() as usize);
-                let get = |i: usize, name: &str| -> Result<f64, CaseError> {
-                    rec.get(i)
-                        .and_then(|s| s.parse::<f64>().ok())
-                        .filter(|v| v.is_finite())
-                        .ok_or_else(|| CaseError {
-                            file: p.display().to_string(),
-                            line,
-                            field: format!("hull.offsets_csv column {name}"),
-                            message: format!(
-                                "\"{}\" is not a number (columns: x, z, y in {})",
-                                rec.get(i).unwrap_or(""),
-                                cx.units.length()
-                            ),
-                        })
-                };
-                let (x, z, y) = (get(0, "x")? * lm, get(1, "z")? * lm, get(2, "y")? * lm);
-                if x != last_x {
+            let text = crate::input::read_bounded(&p).map_err(|m| {
+                cx.err(
+                    &path.span(),
+                    "hull.offsets_csv",
+                    format!("{}: {m}", p.display()),
+                )
+            })?;
+            for (x, z, y) in offsets_rows(&text, &p, cx.units)? {
+                let (x, z, y) = (x * lm, z * lm, y * lm);
+                if xs.last() != Some(&x) {
                     xs.push(x);
                     np.push(0usize);
-                    last_x = x;
                 }
                 if let Some(n) = np.last_mut() {
                     *n += 1;

@@ -10,6 +10,7 @@
 
 pub mod analysis;
 pub mod case;
+pub mod input;
 pub mod output;
 pub mod paper;
 pub mod pipeline;

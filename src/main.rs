@@ -37,7 +37,8 @@ enum Command {
     Run {
         /// The case file (TOML); leave out for the built-in paper box barge.
         case: Option<PathBuf>,
-        /// Output directory (default: ssmlp-out/<case name>).
+        /// Output folder (default: ssmlp-out/<case name>), replaced whole; refused if it
+        /// holds files that are not an ssmlp run's.
         #[arg(long)]
         out: Option<PathBuf>,
         /// Do not print the report to the terminal.
@@ -53,7 +54,8 @@ enum Command {
     Sweep {
         /// The case file (TOML); leave out for the built-in paper box barge.
         case: Option<PathBuf>,
-        /// Output directory (default: ssmlp-out/<case name>).
+        /// Output folder (default: ssmlp-out/<case name>-sweep), replaced whole; refused if
+        /// it holds files that are not an ssmlp run's.
         #[arg(long)]
         out: Option<PathBuf>,
     },
@@ -61,7 +63,8 @@ enum Command {
     Tide {
         /// The case file (TOML); leave out for the built-in paper box barge.
         case: Option<PathBuf>,
-        /// Output directory (default: ssmlp-out/<case name>).
+        /// Output folder (default: ssmlp-out/<case name>-tide), replaced whole; refused if
+        /// it holds files that are not an ssmlp run's.
         #[arg(long)]
         out: Option<PathBuf>,
     },
@@ -80,13 +83,15 @@ fn load(case: &Option<PathBuf>) -> Result<Case, ExitCode> {
     })
 }
 
-fn out_dir(out: &Option<PathBuf>, case: &Option<PathBuf>) -> PathBuf {
+/// The output folder: `--out`, or `ssmlp-out/<case name><suffix>` (each subcommand its own
+/// folder, since a folder is replaced whole by the next run that writes it).
+fn out_dir(out: &Option<PathBuf>, case: &Option<PathBuf>, suffix: &str) -> PathBuf {
     out.clone().unwrap_or_else(|| {
         let stem = case
             .as_ref()
             .and_then(|p| p.file_stem())
             .map_or("barge".into(), |s| s.to_string_lossy().into_owned());
-        Path::new("ssmlp-out").join(stem)
+        Path::new("ssmlp-out").join(format!("{stem}{suffix}"))
     })
 }
 
@@ -106,7 +111,7 @@ fn run(case_path: Option<PathBuf>, out: Option<PathBuf>, quiet: bool) -> Result<
     let case = load(&case_path)?;
     let results = analysis::run(&case).map_err(failed)?;
     let files = output::run_files(&case, &results).map_err(failed)?;
-    let dir = out_dir(&out, &case_path);
+    let dir = out_dir(&out, &case_path, "");
     write(&dir, &files)?;
     if !quiet {
         if let Some((_, report)) = files.iter().find(|(n, _)| n == output::REPORT) {
@@ -162,7 +167,7 @@ fn sweep(case_path: Option<PathBuf>, out: Option<PathBuf>) -> Result<(), ExitCod
     bar.finish_and_clear();
     let csv = ssmlp::sweep::csv(&case, &rows).map_err(failed)?;
     let svg = ssmlp::sweep::summary_plot(&case, &rows).map_err(failed)?;
-    let dir = out_dir(&out, &case_path);
+    let dir = out_dir(&out, &case_path, "-sweep");
     write(
         &dir,
         &[
@@ -217,7 +222,7 @@ fn tide(case_path: Option<PathBuf>, out: Option<PathBuf>) -> Result<(), ExitCode
     let text = ssmlp::report::tide_report(&case, &st);
     let csv = ssmlp::tables::tide_table(&case, &st.tide).map_err(failed)?;
     let svg = ssmlp::plots::r_vs_tide(&case, &st.tide, st.refloat_m).map_err(failed)?;
-    let dir = out_dir(&out, &case_path);
+    let dir = out_dir(&out, &case_path, "-tide");
     write(
         &dir,
         &[

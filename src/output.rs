@@ -1,6 +1,7 @@
-//! The files of a run, assembled in memory and then written (issue 6 item 1): the case is
-//! fully computed and every file rendered before the output directory is touched, so bad
-//! input or a failed analysis never leaves a partial report.
+//! The files of a run, assembled in memory and then written: the case is fully computed and
+//! every file rendered before the output folder is touched, so bad input or a failed
+//! analysis never leaves a partial report, and the folder is then put in place whole
+//! ([`write_all`]).
 
 use std::path::Path;
 
@@ -46,15 +47,146 @@ pub fn run_files(case: &Case, r: &Results) -> Result<Vec<(String, Vec<u8>)>, Str
             wamit::conventions(&sc, r.reference, &case.title).into_bytes(),
         ));
     }
+    let names: Vec<&str> = files.iter().map(|(n, _)| n.as_str()).collect();
+    let list = format!(
+        "\nFILES OF THIS RUN\n{}\n{MANIFEST} gives the size and SHA-256 of each; a file not \
+         listed there is not this run's.\n",
+        names.join(", ")
+    );
+    if let Some((_, report)) = files.first_mut() {
+        report.extend_from_slice(list.as_bytes());
+    }
     Ok(files)
 }
 
-/// Write `files` into `dir` (created if needed).
+/// The manifest of an output folder: written last, it lists every file of the run with its
+/// size and SHA-256, so a folder without it (or whose files disagree with it) is not a
+/// complete run.
+pub const MANIFEST: &str = "MANIFEST.txt";
+
+/// Write `files` as the folder `dir`, whole or not at all (docs/outputs.md):
+///
+/// - everything is written into a new sibling folder first, the manifest last, each file
+///   synced, and that folder is then renamed to `dir`: a run killed or out of disk leaves
+///   the previous folder (or none), never a complete-looking mix;
+/// - an existing `dir` is replaced only when it is an ssmlp output folder (it has a
+///   manifest) or empty, so a re-run leaves no stale file behind and nobody else's files
+///   are deleted; a `dir` that is a symbolic link, a file, or a folder of other files is
+///   refused;
+/// - nothing inside the new folder existed before, so no symbolic link is ever followed.
 pub fn write_all(dir: &Path, files: &[(String, Vec<u8>)]) -> Result<(), String> {
-    std::fs::create_dir_all(dir).map_err(|e| format!("cannot create {}: {e}", dir.display()))?;
-    for (name, bytes) in files {
-        let p = dir.join(name);
-        std::fs::write(&p, bytes).map_err(|e| format!("cannot write {}: {e}", p.display()))?;
+    for (name, _) in files {
+        let plain = !name.is_empty()
+            && !name.contains(['/', '\\'])
+            && name != "."
+            && name != ".."
+            && name != MANIFEST;
+        if !plain {
+            return Err(format!("internal: bad output file name {name:?}"));
+        }
     }
+    let replace = existing(dir)?;
+    let parent = match dir.parent() {
+        Some(p) if !p.as_os_str().is_empty() => p.to_path_buf(),
+        _ => std::path::PathBuf::from("."),
+    };
+    std::fs::create_dir_all(&parent)
+        .map_err(|e| format!("cannot create {}: {e}", parent.display()))?;
+    let tmp = sibling(dir, &parent, "new");
+    std::fs::create_dir(&tmp).map_err(|e| format!("cannot create {}: {e}", tmp.display()))?;
+    let built = fill(&tmp, files);
+    let swapped = built.and_then(|()| swap(dir, &tmp, &parent, replace));
+    if swapped.is_err() {
+        let _ = std::fs::remove_dir_all(&tmp);
+    }
+    swapped
+}
+
+/// Whether `dir` exists and may be replaced; refuses what must not be.
+fn existing(dir: &Path) -> Result<bool, String> {
+    let meta = match std::fs::symlink_metadata(dir) {
+        Ok(m) => m,
+        Err(e) if e.kind() == std::io::ErrorKind::NotFound => return Ok(false),
+        Err(e) => return Err(format!("cannot look at {}: {e}", dir.display())),
+    };
+    if meta.file_type().is_symlink() {
+        return Err(format!(
+            "{} is a symbolic link: give --out a real folder",
+            dir.display()
+        ));
+    }
+    if !meta.is_dir() {
+        return Err(format!("{} exists and is not a folder", dir.display()));
+    }
+    let ours = dir.join(MANIFEST).is_file();
+    let empty = std::fs::read_dir(dir)
+        .map_err(|e| format!("cannot read {}: {e}", dir.display()))?
+        .next()
+        .is_none();
+    if ours || empty {
+        Ok(true)
+    } else {
+        Err(format!(
+            "{} holds files that are not an ssmlp run's (no {MANIFEST}): give another --out, \
+             or empty it",
+            dir.display()
+        ))
+    }
+}
+
+/// A fresh name beside `dir` for its `what` (new or old) copy.
+fn sibling(dir: &Path, parent: &Path, what: &str) -> std::path::PathBuf {
+    let stem = dir
+        .file_name()
+        .map_or("out".into(), |s| s.to_string_lossy().into_owned());
+    let nanos = std::time::SystemTime::now()
+        .duration_since(std::time::UNIX_EPOCH)
+        .map_or(0, |d| d.subsec_nanos());
+    parent.join(format!(".{stem}.{what}-{}-{nanos}", std::process::id()))
+}
+
+/// Write every file into the new folder `tmp`, then the manifest; each synced to disk.
+fn fill(tmp: &Path, files: &[(String, Vec<u8>)]) -> Result<(), String> {
+    use sha2::{Digest, Sha256};
+    use std::io::Write;
+    let put = |name: &str, bytes: &[u8]| -> Result<(), String> {
+        let p = tmp.join(name);
+        let mut f = std::fs::File::create_new(&p)
+            .map_err(|e| format!("cannot write {}: {e}", p.display()))?;
+        f.write_all(bytes)
+            .and_then(|()| f.sync_all())
+            .map_err(|e| format!("cannot write {}: {e}", p.display()))
+    };
+    let mut manifest = format!(
+        "# ssmlp {} output: every file of this run, its size in bytes and its SHA-256
+",
+        env!("CARGO_PKG_VERSION")
+    );
+    for (name, bytes) in files {
+        put(name, bytes)?;
+        let hash: String = Sha256::digest(bytes)
+            .iter()
+            .map(|b| format!("{b:02x}"))
+            .collect();
+        manifest.push_str(&format!("{hash}  {:>10}  {name}\n", bytes.len()));
+    }
+    put(MANIFEST, manifest.as_bytes())
+}
+
+/// Put `tmp` in the place of `dir`; the old folder, if any, is moved aside first and removed
+/// after (put back if the new one cannot take its place).
+fn swap(dir: &Path, tmp: &Path, parent: &Path, replace: bool) -> Result<(), String> {
+    let moved =
+        |e: std::io::Error| format!("cannot move {} to {}: {e}", tmp.display(), dir.display());
+    if !replace {
+        return std::fs::rename(tmp, dir).map_err(moved);
+    }
+    let old = sibling(dir, parent, "old");
+    std::fs::rename(dir, &old).map_err(|e| format!("cannot replace {}: {e}", dir.display()))?;
+    if let Err(e) = std::fs::rename(tmp, dir) {
+        let _ = std::fs::rename(&old, dir);
+        return Err(moved(e));
+    }
+    let _ = std::fs::remove_dir_all(&old);
     Ok(())
 }

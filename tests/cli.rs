@@ -1028,3 +1028,214 @@ fn one_pinnacle_from_drafts_uses_one_equilibrium_everywhere() {
         assert!((v - r).abs() <= 0.01, "sweep {v} vs report {r}");
     }
 }
+
+/// Extreme finite values are typing or unit mistakes: `check` refuses each with exit 1, the
+/// file, the line, the right field and the range in the case's units (feet here), before
+/// any computation. The WAMIT length scale cannot be tiny either (it divided into NaN).
+#[test]
+fn extreme_values_are_refused_at_check_with_file_line_field_and_units() {
+    let dir = scratch("extreme");
+    let good = coarse_barge();
+    for (what, from, to, field, line) in [
+        ("depth", "depth = 13.153", "depth = 1e308", "hull.depth", 19),
+        (
+            "breadth",
+            "breadth = 59.06",
+            "breadth = 1e308",
+            "hull.breadth",
+            18,
+        ),
+        ("KG", "kg = 6.58 ", "kg = 1e308 ", "loading.kg", 27),
+        (
+            "embedment",
+            "embedment = 1.0 ",
+            "embedment = 1e308 ",
+            "soil.embedment",
+            42,
+        ),
+        ("Hs", "hs = 5.0 ", "hs = 1e308 ", "sea[0].hs", 57),
+        (
+            "duration",
+            "duration_hours = 3.0",
+            "duration_hours = 1e308",
+            "waves.duration_hours",
+            51,
+        ),
+        (
+            "lightering x",
+            "x = 80.0 ",
+            "x = 1e308 ",
+            "salvage.lighten[0].x",
+            78,
+        ),
+        (
+            "gravity",
+            "gravity = 32.1740486",
+            "gravity = 1e308",
+            "environment.gravity",
+            12,
+        ),
+        (
+            "metres for feet",
+            "gravity = 32.1740486",
+            "gravity = 9.80665",
+            "environment.gravity",
+            12,
+        ),
+        ("ulen", "ulen = 3.28084", "ulen = 1e-300", "export.ulen", 93),
+    ] {
+        assert!(good.contains(from), "{what}: {from}");
+        let name = format!("{}.toml", what.replace(' ', "_"));
+        std::fs::write(dir.join(&name), good.replacen(from, to, 1)).unwrap();
+        let out = ssmlp(&["check", &name], &dir);
+        let err = text(&out.stderr);
+        assert_eq!(out.status.code(), Some(1), "{what}: {err}");
+        assert!(
+            err.contains(&format!("{name}:{line}: {field}:")),
+            "{what}: {err}"
+        );
+        assert!(
+            err.contains("ft") || err.contains("h") || what == "ulen",
+            "{what}: {err}"
+        );
+        assert!(err.len() < 300, "{what}: a 300-digit number? {err}");
+    }
+}
+
+/// A case file or offsets CSV that is a device, a FIFO or huge is refused at once, naming
+/// the file; an offsets CSV that is not one (here a password file) is refused without
+/// echoing more than a short cell of it.
+#[test]
+fn inputs_are_bounded_regular_files() {
+    let dir = scratch("inputs");
+    for p in ["/dev/zero", "/dev/null"] {
+        let out = ssmlp(&["check", p], &dir);
+        let err = text(&out.stderr);
+        assert_eq!(out.status.code(), Some(1), "{p}: {err}");
+        assert!(
+            err.contains(p) && err.contains("not a regular file"),
+            "{err}"
+        );
+    }
+    let fifo = dir.join("case.fifo");
+    assert!(Command::new("mkfifo")
+        .arg(&fifo)
+        .status()
+        .unwrap()
+        .success());
+    let out = ssmlp(&["check", fifo.to_str().unwrap()], &dir);
+    assert_eq!(out.status.code(), Some(1));
+    assert!(text(&out.stderr).contains("not a regular file"));
+    let big = dir.join("big.toml");
+    let f = std::fs::File::create(&big).unwrap();
+    f.set_len(ssmlp::input::MAX_INPUT_BYTES + 1).unwrap();
+    let out = ssmlp(&["check", "big.toml"], &dir);
+    assert_eq!(out.status.code(), Some(1));
+    assert!(text(&out.stderr).contains("big.toml") && text(&out.stderr).contains("MiB limit"));
+    // Offsets from a file that is not an offsets table.
+    let shadow = "root:$6$abcdefghijklmnopqrstuvwxyz0123456789:19000:0:99999:7:::\n\
+                  daemon:*:19000:0:99999:7:::\n";
+    std::fs::write(dir.join("secret.csv"), shadow).unwrap();
+    let base = coarse_barge();
+    let (a, b) = (
+        base.find("[hull]\n").unwrap() + 7,
+        base.find("\n[loading]").unwrap(),
+    );
+    for csv in ["secret.csv", "/dev/zero"] {
+        let case = base.replacen(
+            &base[a..b],
+            &format!(
+                "type = \"stations\"\nx_ap = -88.575\nx_fp = 88.575\ndepth = 13.153\noffsets_csv = \"{csv}\"\n"
+            ),
+            1,
+        );
+        std::fs::write(dir.join("c.toml"), case).unwrap();
+        let out = ssmlp(&["check", "c.toml"], &dir);
+        let err = text(&out.stderr);
+        assert_eq!(out.status.code(), Some(1), "{csv}: {err}");
+        assert!(
+            !err.contains("abcdefghijklmnopqrstuvwxyz") && !err.contains("daemon"),
+            "{err}"
+        );
+    }
+    // A header row naming x, y, z in any order is read by name.
+    std::fs::write(
+        dir.join("bad-cell.csv"),
+        "y,x,z\n9.0,-88.575,0\n9.0,-88.575,abcdefghijklmnopqrstuvwxyz0123456789\n",
+    )
+    .unwrap();
+    let case = base.replacen(
+        &base[a..b],
+        "type = \"stations\"\nx_ap = -88.575\nx_fp = 88.575\ndepth = 13.153\noffsets_csv = \"bad-cell.csv\"\n",
+        1,
+    );
+    std::fs::write(dir.join("c.toml"), case).unwrap();
+    let out = ssmlp(&["check", "c.toml"], &dir);
+    let err = text(&out.stderr);
+    assert!(
+        err.contains("bad-cell.csv:3: hull.offsets_csv column z"),
+        "{err}"
+    );
+    assert!(
+        err.contains("abcdefghijklmnopqrstuvwx…") && !err.contains("0123456789"),
+        "{err}"
+    );
+}
+
+/// An output folder is put in place whole: every file listed with its size and SHA-256 in
+/// the manifest (and by name in the report), a re-run leaves no stale file, and a symbolic
+/// link or a folder of somebody else's files is refused without touching what it holds.
+#[test]
+fn output_folders_are_whole_listed_and_never_follow_links() {
+    use sha2::{Digest, Sha256};
+    let dir = scratch("outputs");
+    std::fs::write(dir.join("c.toml"), coarse_barge()).unwrap();
+    let out = ssmlp(&["run", "c.toml", "--out", "out", "-q"], &dir);
+    assert!(out.status.success(), "{}", text(&out.stderr));
+    let manifest = std::fs::read_to_string(dir.join("out/MANIFEST.txt")).unwrap();
+    let mut listed = 0;
+    for line in manifest.lines().filter(|l| !l.starts_with('#')) {
+        let parts: Vec<&str> = line.split_whitespace().collect();
+        let bytes = std::fs::read(dir.join("out").join(parts[2])).unwrap();
+        let hash: String = Sha256::digest(&bytes)
+            .iter()
+            .map(|b| format!("{b:02x}"))
+            .collect();
+        assert_eq!(
+            (parts[0], parts[1]),
+            (hash.as_str(), bytes.len().to_string().as_str())
+        );
+        listed += 1;
+    }
+    let on_disk = std::fs::read_dir(dir.join("out")).unwrap().count();
+    assert_eq!(listed + 1, on_disk, "every file but the manifest is listed");
+    let report = std::fs::read_to_string(dir.join("out/report.txt")).unwrap();
+    assert!(report.contains("FILES OF THIS RUN") && report.contains("motion_raos.csv"));
+    // A re-run replaces the folder: a stale file from before is gone.
+    std::fs::write(dir.join("out/ssmlp.9"), "stale").unwrap();
+    let out = ssmlp(&["run", "c.toml", "--out", "out", "-q"], &dir);
+    assert!(out.status.success(), "{}", text(&out.stderr));
+    assert!(!dir.join("out/ssmlp.9").exists());
+    // Somebody else's folder, and a link, are refused (exit 4) and left as they were.
+    std::fs::create_dir_all(dir.join("theirs")).unwrap();
+    std::fs::write(dir.join("theirs/notes.txt"), "mine").unwrap();
+    let out = ssmlp(&["run", "c.toml", "--out", "theirs", "-q"], &dir);
+    assert_eq!(out.status.code(), Some(4), "{}", text(&out.stderr));
+    assert!(text(&out.stderr).contains("not an ssmlp run's"));
+    assert_eq!(
+        std::fs::read_to_string(dir.join("theirs/notes.txt")).unwrap(),
+        "mine"
+    );
+    std::os::unix::fs::symlink(dir.join("theirs"), dir.join("link")).unwrap();
+    let out = ssmlp(&["run", "c.toml", "--out", "link", "-q"], &dir);
+    assert_eq!(out.status.code(), Some(4));
+    assert!(text(&out.stderr).contains("symbolic link"));
+    assert_eq!(std::fs::read_dir(dir.join("theirs")).unwrap().count(), 1);
+    // No temporary folder is left beside the outputs.
+    let leftovers: Vec<_> = std::fs::read_dir(&dir)
+        .unwrap()
+        .filter_map(|e| e.ok())
+        .filter(|e| e.file_name().to_string_lossy().starts_with('.'))
+        .collect();
+    assert!(leftovers.is_empty(), "{leftovers:?}");
+}
