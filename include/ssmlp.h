@@ -507,6 +507,46 @@ enum SsmlpStatus
      */
     SSMLP_STATUS_INVALID_SECTION_COEFFICIENT = -57,
     /*
+     A bottom slope, rad: finite.
+     */
+    SSMLP_STATUS_INVALID_BOTTOM_SLOPE = -58,
+    /*
+     An undrained shear strength of the bottom, Pa: finite and ≥ 0.
+     */
+    SSMLP_STATUS_INVALID_SHEAR_STRENGTH = -59,
+    /*
+     A contact area, m²: finite and ≥ 0.
+     */
+    SSMLP_STATUS_INVALID_CONTACT_AREA = -60,
+    /*
+     A bottom type code: one of `SSMLP_BOTTOM_*`.
+     */
+    SSMLP_STATUS_INVALID_BOTTOM_KIND = -61,
+    /*
+     A spectrum kind code: one of `SSMLP_SPECTRUM_*`.
+     */
+    SSMLP_STATUS_INVALID_SPECTRUM_KIND = -62,
+    /*
+     A statistic code: one of `SSMLP_STATISTIC_*`.
+     */
+    SSMLP_STATUS_INVALID_STATISTIC_KIND = -63,
+    /*
+     A still-water value of a response (a load) for a total: finite.
+     */
+    SSMLP_STATUS_INVALID_STILL_WATER_VALUE = -64,
+    /*
+     A design value a total is compared with: finite and not 0.
+     */
+    SSMLP_STATUS_INVALID_DESIGN_VALUE = -65,
+    /*
+     A motion amplitude, contact force or rcond handed in (a response): finite.
+     */
+    SSMLP_STATUS_INVALID_MOTION = -66,
+    /*
+     A point whose motion is asked for, m: finite, near enough for its motion to be finite.
+     */
+    SSMLP_STATUS_INVALID_MOTION_POINT = -67,
+    /*
      The centre of ground reaction lies outside the contact (the observations are not
      consistent with the scenario: the paper's rule).
      */
@@ -1805,7 +1845,10 @@ SsmlpStatus ssmlp_stability_aground(const SsmlpEquilibrium *equilibrium, double 
 
 /*
  Freeing force μR + R sin β + s_u A for a reaction (N) on a bottom (`SSMLP_BOTTOM_*`); `mu`
- ≤ 0 takes the bottom's typical value (overridable defaults, statics.md §2.7).
+ ≤ 0 takes the bottom's typical value (overridable defaults, statics.md §2.7); a NaN or
+ infinite `mu` is refused. Each input has its own status: `reaction_n` ground reaction,
+ `bottom` bottom kind, `mu` friction, `slope_rad` bottom slope,
+ `undrained_shear_strength_pa` shear strength, `contact_area_m2` contact area.
 
  # Safety
  `out` NULL or writable.

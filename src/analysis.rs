@@ -335,7 +335,8 @@ pub fn statics(case: &Case) -> Result<Statics, AnalysisError> {
         freeing_force(
             eq.reaction,
             sv.bottom,
-            sv.friction,
+            // 0 asks the core for the bottom's typical value.
+            sv.friction.unwrap_or(0.0),
             sv.slope_rad,
             sv.adhesion_pa,
             area,

@@ -320,8 +320,8 @@ pub struct Lighten {
 pub struct Salvage {
     /// The bottom type.
     pub bottom: Bottom,
-    /// Friction coefficient (NaN: the bottom's typical value).
-    pub friction: f64,
+    /// Friction coefficient; `None`: the bottom's typical value.
+    pub friction: Option<f64>,
     /// Slope to pull up, rad.
     pub slope_rad: f64,
     /// Clay adhesion s_u, Pa.
@@ -1881,7 +1881,7 @@ const BOTTOMS: [&str; 5] = ["mud-clay", "sand", "gravel", "coral", "rock"];
 fn salvage(cx: &Ctx, raw: &RawCase, lm: f64, km: f64, pa: f64) -> Result<Salvage, CaseError> {
     let mut s = Salvage {
         bottom: Bottom::Sand,
-        friction: f64::NAN,
+        friction: None,
         slope_rad: 0.0,
         adhesion_pa: 0.0,
         tides_m: Vec::new(),
@@ -1902,7 +1902,7 @@ fn salvage(cx: &Ctx, raw: &RawCase, lm: f64, km: f64, pa: f64) -> Result<Salvage
         };
     }
     if let Some(mu) = cx.opt(&r.friction, "salvage.friction", Rule::Positive, 1.0)? {
-        s.friction = mu;
+        s.friction = Some(mu);
     }
     s.slope_rad = cx
         .opt(

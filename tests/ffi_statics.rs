@@ -170,7 +170,7 @@ fn equilibrium_loads_stability_and_freeing() {
     assert!((f.total_lt - 74.1).abs() < 0.05 && (f.total_short_tons - 83.0).abs() < 0.05);
     assert_eq!(
         unsafe { ssmlp_freeing_force(1.0, 9, 0.3, 0.0, 0.0, 0.0, &mut f) },
-        SsmlpStatus::InvalidScenario
+        SsmlpStatus::InvalidBottomKind
     );
     let mut rb = SsmlpRuleBending::default();
     assert_eq!(

@@ -118,6 +118,16 @@ module ssmlp
   integer(c_int32_t), parameter :: SSMLP_STATUS_INVALID_LOAD_AXIS = -55
   integer(c_int32_t), parameter :: SSMLP_STATUS_INVALID_REACTION_CENTRE = -56
   integer(c_int32_t), parameter :: SSMLP_STATUS_INVALID_SECTION_COEFFICIENT = -57
+  integer(c_int32_t), parameter :: SSMLP_STATUS_INVALID_BOTTOM_SLOPE = -58
+  integer(c_int32_t), parameter :: SSMLP_STATUS_INVALID_SHEAR_STRENGTH = -59
+  integer(c_int32_t), parameter :: SSMLP_STATUS_INVALID_CONTACT_AREA = -60
+  integer(c_int32_t), parameter :: SSMLP_STATUS_INVALID_BOTTOM_KIND = -61
+  integer(c_int32_t), parameter :: SSMLP_STATUS_INVALID_SPECTRUM_KIND = -62
+  integer(c_int32_t), parameter :: SSMLP_STATUS_INVALID_STATISTIC_KIND = -63
+  integer(c_int32_t), parameter :: SSMLP_STATUS_INVALID_STILL_WATER_VALUE = -64
+  integer(c_int32_t), parameter :: SSMLP_STATUS_INVALID_DESIGN_VALUE = -65
+  integer(c_int32_t), parameter :: SSMLP_STATUS_INVALID_MOTION = -66
+  integer(c_int32_t), parameter :: SSMLP_STATUS_INVALID_MOTION_POINT = -67
   integer(c_int32_t), parameter :: SSMLP_STATUS_REACTION_OUTSIDE_CONTACT = 4
   integer(c_int32_t), parameter :: SSMLP_STATUS_NOT_AGROUND = 5
   integer(c_int32_t), parameter :: SSMLP_STATUS_NO_NEUTRAL_POINT = 6

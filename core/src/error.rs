@@ -101,6 +101,26 @@ pub enum Field {
     ReactionCentre,
     /// A 2-D section coefficient handed in (added mass, damping, their diagnostics): finite.
     SectionCoefficient,
+    /// A bottom slope, rad: finite.
+    BottomSlope,
+    /// An undrained shear strength of the bottom, Pa: finite and ≥ 0.
+    ShearStrength,
+    /// A contact area, m²: finite and ≥ 0.
+    ContactArea,
+    /// A bottom type code: one of `SSMLP_BOTTOM_*`.
+    BottomKind,
+    /// A spectrum kind code: one of `SSMLP_SPECTRUM_*`.
+    SpectrumKind,
+    /// A statistic code: one of `SSMLP_STATISTIC_*`.
+    StatisticKind,
+    /// A still-water value of a response (a load) for a total: finite.
+    StillWaterValue,
+    /// A design value a total is compared with: finite and not 0.
+    DesignValue,
+    /// A motion amplitude, contact force or rcond handed in (a response): finite.
+    Motion,
+    /// A point whose motion is asked for, m: finite, near enough for its motion to be finite.
+    MotionPoint,
 }
 
 impl Field {
@@ -155,6 +175,16 @@ impl Field {
             Field::LoadAxis => "axis_z_m",
             Field::ReactionCentre => "static_reaction_x_m",
             Field::SectionCoefficient => "input (section coefficients)",
+            Field::BottomSlope => "slope_rad",
+            Field::ShearStrength => "undrained_shear_strength_pa",
+            Field::ContactArea => "contact_area_m2",
+            Field::BottomKind => "bottom",
+            Field::SpectrumKind => "spectrum.kind",
+            Field::StatisticKind => "statistic_kind",
+            Field::StillWaterValue => "still_water",
+            Field::DesignValue => "design",
+            Field::Motion => "resp (motions and contact forces)",
+            Field::MotionPoint => "x_m/y_m/z_m (point)",
         }
     }
 }

@@ -476,11 +476,11 @@ pub fn hs_at_design(
     design: f64,
     hs_max_m: f64,
 ) -> Result<Option<f64>> {
-    finite(Field::Mass, still_water)?;
-    finite(Field::Mass, design)?;
+    finite(Field::StillWaterValue, still_water)?;
+    finite(Field::DesignValue, design)?;
     positive(Field::WaveHeight, hs_max_m)?;
     if design == 0.0 {
-        return Err(Error::invalid(Field::Mass, design));
+        return Err(Error::invalid(Field::DesignValue, design));
     }
     // Excess of the total on the design's side over the design, at height hs.
     let excess = |hs: f64| -> Result<f64> {

@@ -4,7 +4,7 @@
 
 use crate::ptr;
 use crate::section::SsmlpEnvironment;
-use crate::status::{fail, null_arg, status_of, succeed, SsmlpStatus};
+use crate::status::{fail, first_invalid, null_arg, status_of, succeed, SsmlpStatus};
 use crate::types::SsmlpDiagnostics;
 use ssmlp_core::hull::{Hull, Hydrostatics, MAX_OFFSETS, MAX_STATIONS};
 use ssmlp_core::loading::Loading;
@@ -1261,24 +1261,48 @@ pub unsafe extern "C" fn ssmlp_tide_reaction(
         )
     };
     let (Some(h), Some(l), Some(e), Some(g), Some(rises)) = parts else {
+        let arg = [
+            hull.is_null(),
+            loading.is_null(),
+            env.is_null(),
+            grounding.is_null(),
+        ]
+        .iter()
+        .position(|n| *n)
+        .map_or(5, |i| i as u32 + 1);
         // SAFETY: `diag` NULL or writable.
-        return unsafe { null_arg(0, diag) };
+        return unsafe { null_arg(arg, diag) };
     };
     if n > 0 && reaction_n.is_null() {
         // SAFETY: `diag` NULL or writable.
         return unsafe { null_arg(7, diag) };
     }
     let hull = core_hull(h);
-    let (loading, env): (Loading, _) = (l.into(), e.into());
-    let g = match Grounding::try_from(g) {
-        Ok(g) => g,
+    let (loading, env): (Loading, ssmlp_core::environment::Environment) = (l.into(), e.into());
+    let grounding = Grounding::try_from(g);
+    let rises_ok = rises.iter().enumerate().try_for_each(|(i, &r)| {
+        ssmlp_core::error::finite(Field::Draft, r)
+            .map(drop)
+            .map_err(|e| e.at_index(i))
+    });
+    if let Some((k, err)) = first_invalid([
+        (1, hull.validate()),
+        (2, loading.validate(hull)),
+        (3, env.validate()),
+        (4, grounding.map(drop)),
+        (5, rises_ok),
+    ]) {
         // SAFETY: `diag` NULL or writable.
-        Err(err) => return unsafe { fail(err, statics_arg, diag) },
+        return unsafe { fail(err, |_| k, diag) };
+    }
+    let Ok(g) = grounding else {
+        return SsmlpStatus::InvalidScenario;
     };
+    // What fails from here is the grounding's geometry or observations: argument 4.
     let refloat = match salvage::refloat_rise(hull, &loading, &env, &g) {
         Ok(r) => r,
         // SAFETY: `diag` NULL or writable.
-        Err(err) => return unsafe { fail(err, statics_arg, diag) },
+        Err(err) => return unsafe { fail(err, |_| 4, diag) },
     };
     // Compute everything before writing (outputs only on success).
     let mut values = [0.0; 256];
@@ -1300,7 +1324,7 @@ pub unsafe extern "C" fn ssmlp_tide_reaction(
                 Ok(eq) => eq.reaction,
                 Err(ssmlp_core::Error::NotAground { .. }) => 0.0,
                 // SAFETY: `diag` NULL or writable.
-                Err(err) => return unsafe { fail(err, statics_arg, diag) },
+                Err(err) => return unsafe { fail(err, |_| 4, diag) },
             }
         };
     }
@@ -1438,7 +1462,10 @@ pub unsafe extern "C" fn ssmlp_stability_aground(
 }
 
 /// Freeing force μR + R sin β + s_u A for a reaction (N) on a bottom (`SSMLP_BOTTOM_*`); `mu`
-/// ≤ 0 takes the bottom's typical value (overridable defaults, statics.md §2.7).
+/// ≤ 0 takes the bottom's typical value (overridable defaults, statics.md §2.7); a NaN or
+/// infinite `mu` is refused. Each input has its own status: `reaction_n` ground reaction,
+/// `bottom` bottom kind, `mu` friction, `slope_rad` bottom slope,
+/// `undrained_shear_strength_pa` shear strength, `contact_area_m2` contact area.
 ///
 /// # Safety
 /// `out` NULL or writable.
@@ -1480,7 +1507,7 @@ pub unsafe extern "C" fn ssmlp_freeing_force(
         total_kn: f.total_kn,
     };
     // SAFETY: `out` non-NULL.
-    unsafe { finish(r, conv, out, core::ptr::null_mut(), |_| 1) }
+    unsafe { finish(r, conv, out, core::ptr::null_mut(), |_| 0) }
 }
 
 /// Station `station` of the hull cut at a waterline `waterline_m` above the baseline: beam,

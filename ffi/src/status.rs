@@ -7,7 +7,7 @@ use core::ffi::c_char;
 use ssmlp_core::{Error, Field};
 
 /// All statuses, for lookups and tests.
-const ALL: [SsmlpStatus; 61] = [
+const ALL: [SsmlpStatus; 71] = [
     SsmlpStatus::Ok,
     SsmlpStatus::NullArgument,
     SsmlpStatus::InvalidArgument,
@@ -63,6 +63,16 @@ const ALL: [SsmlpStatus; 61] = [
     SsmlpStatus::InvalidLoadAxis,
     SsmlpStatus::InvalidReactionCentre,
     SsmlpStatus::InvalidSectionCoefficient,
+    SsmlpStatus::InvalidBottomSlope,
+    SsmlpStatus::InvalidShearStrength,
+    SsmlpStatus::InvalidContactArea,
+    SsmlpStatus::InvalidBottomKind,
+    SsmlpStatus::InvalidSpectrumKind,
+    SsmlpStatus::InvalidStatisticKind,
+    SsmlpStatus::InvalidStillWaterValue,
+    SsmlpStatus::InvalidDesignValue,
+    SsmlpStatus::InvalidMotion,
+    SsmlpStatus::InvalidMotionPoint,
     SsmlpStatus::Singular,
     SsmlpStatus::NoConvergence,
     SsmlpStatus::OutOfValidityRange,
@@ -185,6 +195,26 @@ pub enum SsmlpStatus {
     InvalidReactionCentre = -56,
     /// A section coefficient handed in is not finite.
     InvalidSectionCoefficient = -57,
+    /// A bottom slope, rad: finite.
+    InvalidBottomSlope = -58,
+    /// An undrained shear strength of the bottom, Pa: finite and ≥ 0.
+    InvalidShearStrength = -59,
+    /// A contact area, m²: finite and ≥ 0.
+    InvalidContactArea = -60,
+    /// A bottom type code: one of `SSMLP_BOTTOM_*`.
+    InvalidBottomKind = -61,
+    /// A spectrum kind code: one of `SSMLP_SPECTRUM_*`.
+    InvalidSpectrumKind = -62,
+    /// A statistic code: one of `SSMLP_STATISTIC_*`.
+    InvalidStatisticKind = -63,
+    /// A still-water value of a response (a load) for a total: finite.
+    InvalidStillWaterValue = -64,
+    /// A design value a total is compared with: finite and not 0.
+    InvalidDesignValue = -65,
+    /// A motion amplitude, contact force or rcond handed in (a response): finite.
+    InvalidMotion = -66,
+    /// A point whose motion is asked for, m: finite, near enough for its motion to be finite.
+    InvalidMotionPoint = -67,
     /// The centre of ground reaction lies outside the contact (the observations are not
     /// consistent with the scenario: the paper's rule).
     ReactionOutsideContact = 4,
@@ -253,6 +283,16 @@ impl SsmlpStatus {
             Field::LoadAxis => SsmlpStatus::InvalidLoadAxis,
             Field::ReactionCentre => SsmlpStatus::InvalidReactionCentre,
             Field::SectionCoefficient => SsmlpStatus::InvalidSectionCoefficient,
+            Field::BottomSlope => SsmlpStatus::InvalidBottomSlope,
+            Field::ShearStrength => SsmlpStatus::InvalidShearStrength,
+            Field::ContactArea => SsmlpStatus::InvalidContactArea,
+            Field::BottomKind => SsmlpStatus::InvalidBottomKind,
+            Field::SpectrumKind => SsmlpStatus::InvalidSpectrumKind,
+            Field::StatisticKind => SsmlpStatus::InvalidStatisticKind,
+            Field::StillWaterValue => SsmlpStatus::InvalidStillWaterValue,
+            Field::DesignValue => SsmlpStatus::InvalidDesignValue,
+            Field::Motion => SsmlpStatus::InvalidMotion,
+            Field::MotionPoint => SsmlpStatus::InvalidMotionPoint,
         }
     }
 
@@ -342,6 +382,16 @@ impl SsmlpStatus {
             SsmlpStatus::InvalidSectionCoefficient => {
                 c"every section coefficient handed in must be finite"
             }
+            SsmlpStatus::InvalidBottomSlope => c"slope_rad must be finite",
+            SsmlpStatus::InvalidShearStrength => c"undrained_shear_strength_pa must be finite and >= 0",
+            SsmlpStatus::InvalidContactArea => c"contact_area_m2 must be finite and >= 0",
+            SsmlpStatus::InvalidBottomKind => c"bottom must be one of the SSMLP_BOTTOM_* codes",
+            SsmlpStatus::InvalidSpectrumKind => c"spectrum.kind must be one of the SSMLP_SPECTRUM_* codes",
+            SsmlpStatus::InvalidStatisticKind => c"statistic_kind must be one of the SSMLP_STATISTIC_* codes",
+            SsmlpStatus::InvalidStillWaterValue => c"still_water must be finite",
+            SsmlpStatus::InvalidDesignValue => c"design must be finite and not 0",
+            SsmlpStatus::InvalidMotion => c"every motion and contact force of a response handed in must be finite",
+            SsmlpStatus::InvalidMotionPoint => c"the point x_m, y_m, z_m must be finite and near enough for a finite motion",
             SsmlpStatus::ReactionOutsideContact => {
                 c"centre of ground reaction outside the contact: observations inconsistent with the scenario"
             }
@@ -420,6 +470,16 @@ impl SsmlpStatus {
             SsmlpStatus::InvalidLoadAxis => c"SSMLP_STATUS_INVALID_LOAD_AXIS",
             SsmlpStatus::InvalidReactionCentre => c"SSMLP_STATUS_INVALID_REACTION_CENTRE",
             SsmlpStatus::InvalidSectionCoefficient => c"SSMLP_STATUS_INVALID_SECTION_COEFFICIENT",
+            SsmlpStatus::InvalidBottomSlope => c"SSMLP_STATUS_INVALID_BOTTOM_SLOPE",
+            SsmlpStatus::InvalidShearStrength => c"SSMLP_STATUS_INVALID_SHEAR_STRENGTH",
+            SsmlpStatus::InvalidContactArea => c"SSMLP_STATUS_INVALID_CONTACT_AREA",
+            SsmlpStatus::InvalidBottomKind => c"SSMLP_STATUS_INVALID_BOTTOM_KIND",
+            SsmlpStatus::InvalidSpectrumKind => c"SSMLP_STATUS_INVALID_SPECTRUM_KIND",
+            SsmlpStatus::InvalidStatisticKind => c"SSMLP_STATUS_INVALID_STATISTIC_KIND",
+            SsmlpStatus::InvalidStillWaterValue => c"SSMLP_STATUS_INVALID_STILL_WATER_VALUE",
+            SsmlpStatus::InvalidDesignValue => c"SSMLP_STATUS_INVALID_DESIGN_VALUE",
+            SsmlpStatus::InvalidMotion => c"SSMLP_STATUS_INVALID_MOTION",
+            SsmlpStatus::InvalidMotionPoint => c"SSMLP_STATUS_INVALID_MOTION_POINT",
             SsmlpStatus::Singular => c"SSMLP_STATUS_SINGULAR",
             SsmlpStatus::NoConvergence => c"SSMLP_STATUS_NO_CONVERGENCE",
             SsmlpStatus::OutOfValidityRange => c"SSMLP_STATUS_OUT_OF_VALIDITY_RANGE",
@@ -453,6 +513,17 @@ pub extern "C" fn ssmlp_status_name(status: i32) -> *const c_char {
         Some(s) => s.name().as_ptr(),
         None => c"SSMLP_STATUS_UNKNOWN".as_ptr(),
     }
+}
+
+/// The first argument whose own check fails, with its error: each struct argument is
+/// checked on its own, in the order of the parameters (`(1-based position, check)`), so an
+/// error raised while checking argument k names k, whatever its field.
+pub(crate) fn first_invalid(
+    checks: impl IntoIterator<Item = (u32, ssmlp_core::Result<()>)>,
+) -> Option<(u32, Error)> {
+    checks
+        .into_iter()
+        .find_map(|(k, r)| r.err().map(|e| (k, e)))
 }
 
 /// The status of a core error, for the functions without diagnostics ([`fail`] gives the

@@ -11,7 +11,7 @@ use crate::ptr;
 use crate::section::SsmlpEnvironment;
 use crate::soil::SsmlpSoil;
 use crate::statics::{core_hull, equilibrium_from, SsmlpEquilibrium, SsmlpHull, SsmlpLoading};
-use crate::status::{fail, null_arg, refuse, succeed, SsmlpStatus};
+use crate::status::{fail, first_invalid, null_arg, refuse, status_of, succeed, SsmlpStatus};
 use crate::types::{SsmlpComplex, SsmlpDiagnostics};
 use crate::version::SSMLP_ABI_VERSION_MAJOR;
 use ssmlp_core::conventions::Vec3;
@@ -587,10 +587,27 @@ pub unsafe extern "C" fn ssmlp_condition_floating(
     }
     let hull = core_hull(h);
     let loading: Loading = l.into();
+    let env: ssmlp_core::environment::Environment = e.into();
+    if let Some((k, err)) = first_invalid([
+        (1, hull.validate()),
+        (2, loading.validate(hull)),
+        (3, env.validate()),
+        (
+            4,
+            ssmlp_core::error::finite(Field::Draft, draft_aft_m).map(drop),
+        ),
+        (
+            5,
+            ssmlp_core::error::finite(Field::Draft, draft_fwd_m).map(drop),
+        ),
+    ]) {
+        // SAFETY: `diag` NULL or writable.
+        return unsafe { fail(err, |_| k, diag) };
+    }
     let r = RigidBody::from_loading(hull, &loading).and_then(|body| {
         let mut c = empty_condition(e);
-        c.draft_aft_m = ssmlp_core::error::finite(Field::Draft, draft_aft_m)?;
-        c.draft_fwd_m = ssmlp_core::error::finite(Field::Draft, draft_fwd_m)?;
+        c.draft_aft_m = draft_aft_m;
+        c.draft_fwd_m = draft_fwd_m;
         c.body = body.into();
         c.reference_x_m = body.cog_x_m;
         let mut buf = [PLACEHOLDER; MAX_CONTACTS];
@@ -671,8 +688,18 @@ pub unsafe extern "C" fn ssmlp_condition_grounded(
     let loading: Loading = l.into();
     let eq = equilibrium_from(q, hull);
     let soil = Soil::from(s);
+    let env: ssmlp_core::environment::Environment = e.into();
+    if let Some((k, err)) = first_invalid([
+        (1, hull.validate()),
+        (2, loading.validate(hull)),
+        (3, env.validate()),
+        (4, eq.validate()),
+        (5, soil.validate()),
+    ]) {
+        // SAFETY: `diag` NULL or writable.
+        return unsafe { fail(err, |_| k, diag) };
+    }
     let r = RigidBody::from_loading(hull, &loading).and_then(|body| {
-        soil.validate()?;
         let (contacts, n) = Contact::from_equilibrium(&eq, soil);
         let mut c = empty_condition(e);
         c.draft_aft_m = eq.hydro.draft_aft;
@@ -1287,6 +1314,26 @@ const ZERO_RESPONSE: Response = Response {
     rcond: 0.0,
 };
 
+/// A response handed in: every motion, contact force and the rcond finite.
+fn response_check(r: &Response) -> ssmlp_core::Result<()> {
+    let values = r
+        .motion
+        .iter()
+        .chain(r.contact_force.iter().flatten())
+        .flat_map(|z| [z.re, z.im])
+        .chain([r.rcond]);
+    for (i, v) in values.enumerate() {
+        if !v.is_finite() {
+            return Err(Error::Invalid {
+                field: Field::Motion,
+                index: i as u32,
+                value: v,
+            });
+        }
+    }
+    Ok(())
+}
+
 /// The motion of the point (x in the hull's datum, y to port, z above the baseline) for the
 /// response `resp` of `cond` (e.g. the centre of gravity): 6 complex amplitudes to `out`.
 ///
@@ -1324,17 +1371,27 @@ pub unsafe extern "C" fn ssmlp_wave_motion_at(
     if out.is_null() {
         return SsmlpStatus::NullArgument;
     }
-    if !(x_m.is_finite() && y_m.is_finite() && z_m.is_finite()) {
-        return SsmlpStatus::InvalidArgument;
-    }
     let hull = core_hull(h);
     let mut buf = [PLACEHOLDER; MAX_CONTACTS];
-    match condition(hull, c, &mut buf) {
+    let cond = condition(hull, c, &mut buf);
+    let response = Response::from(r);
+    let point = |v: f64| ssmlp_core::error::finite(Field::MotionPoint, v).map(drop);
+    if let Some((_, err)) = first_invalid([
+        (1, hull.validate()),
+        (2, cond.and_then(|c| dynamics::validate(&c))),
+        (3, response_check(&response)),
+        (4, point(x_m)),
+        (5, point(y_m)),
+        (6, point(z_m)),
+    ]) {
+        return status_of(err);
+    }
+    match cond {
         Ok(cond) => {
-            let m = Response::from(r).motion_at(&cond, x_m, y_m, z_m);
+            let m = response.motion_at(&cond, x_m, y_m, z_m);
             if !m.iter().all(|z| z.re.is_finite() && z.im.is_finite()) {
                 // A point so far away that its lever arm overflows the motion.
-                return SsmlpStatus::InvalidArgument;
+                return SsmlpStatus::InvalidMotionPoint;
             }
             for (i, v) in m.iter().enumerate() {
                 // SAFETY: valid for 6 writes.
@@ -1651,6 +1708,33 @@ unsafe fn loads_into(
     let hull = core_hull(h);
     let loading: Loading = l.into();
     let mut buf = [PLACEHOLDER; MAX_CONTACTS];
+    let checked_cond = condition(hull, c, &mut buf).and_then(|c| dynamics::validate(&c));
+    let hydro_ok = hy.iter().enumerate().try_for_each(|(i, h)| {
+        let values = h
+            .added_mass
+            .iter()
+            .chain(h.damping.iter())
+            .flatten()
+            .copied();
+        let forces = h.exciting.iter().flat_map(|z| [z.re, z.im]);
+        ssmlp_core::error::all_finite(values.chain(forces), Field::MatrixEntry, i as f64)
+            .map_err(|_| Error::invalid(Field::MatrixEntry, i as f64).at_index(i))
+    });
+    let responses_ok = rs
+        .iter()
+        .enumerate()
+        .try_for_each(|(i, r)| response_check(r).map_err(|e| e.at_index(i)));
+    if let Some((k, err)) = first_invalid([
+        (1, hull.validate()),
+        (2, loading.validate(hull)),
+        (3, checked_cond),
+        (8, hydro_ok),
+        (9, responses_ok),
+    ]) {
+        out.fill(SectionalLoads::ZERO);
+        // SAFETY: `diag` NULL or writable.
+        return unsafe { fail(err, |_| k, diag) };
+    }
     let r = match engine {
         Engine::Solve(ws) => condition(hull, c, &mut buf)
             .and_then(|cond| {
@@ -1732,7 +1816,7 @@ fn spectrum<'a>(
             omega: table_omega,
             density: table_density,
         },
-        k => return Err(Error::invalid(Field::SpectrumTable, k as f64)),
+        k => return Err(Error::invalid(Field::SpectrumKind, k as f64)),
     };
     sp.validate()?;
     Ok(sp)
@@ -1743,7 +1827,7 @@ fn statistic(code: i32) -> ssmlp_core::Result<Statistic> {
         SSMLP_STATISTIC_SIGNIFICANT => Ok(Statistic::Significant),
         SSMLP_STATISTIC_MOST_PROBABLE_MAX => Ok(Statistic::MostProbableMaximum),
         SSMLP_STATISTIC_EXPECTED_MAX => Ok(Statistic::ExpectedMaximum),
-        k => Err(Error::invalid(Field::Count, k as f64)),
+        k => Err(Error::invalid(Field::StatisticKind, k as f64)),
     }
 }
 
@@ -1965,8 +2049,13 @@ pub unsafe extern "C" fn ssmlp_hs_at_design(
         // SAFETY: `diag` NULL or writable.
         return unsafe { null_arg(if hs_m.is_null() { 11 } else { 12 }, diag) };
     }
-    let r = spectrum(s, &[], &[]).and_then(|sp| {
-        let which = statistic(statistic_kind)?;
+    // The spectrum's own fields (its Hs among them) are argument 4.
+    let sp = match spectrum(s, &[], &[]) {
+        Ok(sp) => sp,
+        // SAFETY: `diag` NULL or writable.
+        Err(e) => return unsafe { fail(e, |_| 4, diag) },
+    };
+    let r = statistic(statistic_kind).and_then(|which| {
         spectra::hs_at_design(
             om,
             ra,
@@ -1997,9 +2086,12 @@ pub unsafe extern "C" fn ssmlp_hs_at_design(
                 |f| match f {
                     Field::Frequency => 1,
                     Field::ResponseAmplitude => 2,
+                    Field::Count => 3,
+                    Field::Gravity => 5,
                     Field::Duration => 6,
-                    Field::Count => 7,
-                    Field::Mass => 9,
+                    Field::StatisticKind => 7,
+                    Field::StillWaterValue => 8,
+                    Field::DesignValue => 9,
                     Field::WaveHeight => 10,
                     _ => 4,
                 },

@@ -287,7 +287,7 @@ impl Bottom {
             2 => Bottom::Gravel,
             3 => Bottom::Coral,
             4 => Bottom::Rock,
-            _ => return Err(Error::invalid(Field::Scenario, f64::from(c))),
+            _ => return Err(Error::invalid(Field::BottomKind, f64::from(c))),
         })
     }
 
@@ -335,15 +335,17 @@ pub fn freeing_force(
     su_pa: f64,
     area_m2: f64,
 ) -> Result<FreeingForce> {
-    non_negative(Field::Friction, reaction)?;
-    let mu = if mu.is_finite() && mu > 0.0 {
+    non_negative(Field::GroundReaction, reaction)?;
+    // 0 (or less) asks for the bottom's typical value; a NaN or an infinity is a mistake.
+    let mu = finite(Field::Friction, mu)?;
+    let mu = if mu > 0.0 {
         mu
     } else {
         bottom.typical_friction()
     };
-    finite(Field::Friction, slope_rad)?;
-    non_negative(Field::Friction, su_pa)?;
-    non_negative(Field::Friction, area_m2)?;
+    finite(Field::BottomSlope, slope_rad)?;
+    non_negative(Field::ShearStrength, su_pa)?;
+    non_negative(Field::ContactArea, area_m2)?;
     let friction = mu * reaction;
     let slope = reaction * libm::sin(slope_rad);
     let adhesion = su_pa * area_m2;

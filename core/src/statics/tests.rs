@@ -369,15 +369,17 @@ fn stability_and_freeing_force() {
             && (f.total_short_tons - 83.0).abs() < 0.05
             && (f.total_kn - 738.3).abs() < 0.5
     );
-    let t = freeing_force(
+    // μ = 0 asks for the bottom's typical value; a NaN μ is a mistake, refused.
+    assert!(freeing_force(
         long_tons_to_n(247.0),
         Bottom::Rock,
         f64::NAN,
         0.05,
         2e4,
-        50.0,
+        50.0
     )
-    .unwrap();
+    .is_err());
+    let t = freeing_force(long_tons_to_n(247.0), Bottom::Rock, 0.0, 0.05, 2e4, 50.0).unwrap();
     assert_eq!(t.mu, Bottom::Rock.typical_friction());
     assert!((t.total - (t.friction + t.slope + 1e6)).abs() < 1e-6);
     assert!(freeing_force(-1.0, Bottom::Sand, 0.3, 0.0, 0.0, 0.0).is_err());
