@@ -74,6 +74,9 @@ fn eight_threads_give_the_serial_results() {
 fn a_cpp_caller_links_through_the_header() {
     let exe = out_dir().join("soil_impedance_cpp");
     let cxx = std::env::var("CXX").unwrap_or_else(|_| "g++".into());
+    if !common::have_tool(&cxx, "the C++ example") {
+        return;
+    }
     let o = Command::new(cxx)
         .args([
             "-std=c++17",

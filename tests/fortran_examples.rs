@@ -54,6 +54,9 @@ fn fortran_program_runs_the_barge() {
     std::fs::create_dir_all(&dir).unwrap();
     let exe = dir.join("barge");
     let fc = std::env::var("FC").unwrap_or_else(|_| "gfortran".into());
+    if !common::have_tool(&fc, "the Fortran example") {
+        return;
+    }
     let o = Command::new(fc)
         .args(["-std=f2008", "-Wall", "-Werror", "-J"])
         .arg(&dir)

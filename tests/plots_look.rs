@@ -5,6 +5,8 @@
 //! value is reached, the heave resonance of beam seas where the RAO table puts it, and the
 //! reaction falling as the tide rises.
 
+mod common;
+
 use std::path::Path;
 use std::process::Command;
 
@@ -89,6 +91,9 @@ fn render(dir: &Path, name: &str, svg: &str) -> Image {
 
 #[test]
 fn the_plots_show_what_they_should() {
+    if !common::have_tool("rsvg-convert", "the plots' pixels") {
+        return;
+    }
     let dir = std::env::temp_dir().join(format!("ssmlp-look-{}", std::process::id()));
     std::fs::create_dir_all(&dir).unwrap();
     let case = Case::built_in().unwrap();

@@ -28,7 +28,7 @@
 //! torsion the x-moment of the aft part's loads about the cut.
 //!
 //! Axes: the loads are given in ship axes, which turn with the ship (the still-water load,
-//! turned by the rotation, is taken out: [`Resultant::at_cut`]); the closure is taken in
+//! turned by the rotation, is taken out: `Resultant::at_cut`); the closure is taken in
 //! earth axes, where the equations of motion are written.
 //!
 //! Closure: at the forward end the whole ship is aft of the cut, and the sum is the residual

@@ -50,6 +50,28 @@ pub fn staticlib() -> &'static Path {
     })
 }
 
+/// The variable that turns every skipped check into a failure (CI sets it: nothing may go
+/// unchecked where CI runs).
+pub const REQUIRE_TOOLS: &str = "SSMLP_REQUIRE_TOOLS";
+
+/// Whether the optional tool `program` runs (`program --version`). When it does not, the
+/// test says so loudly on stderr (`SKIPPED: <program> not found: <what> is not checked`)
+/// and skips that check, or fails when [`REQUIRE_TOOLS`] is set.
+pub fn have_tool(program: &str, what: &str) -> bool {
+    let ok = Command::new(program)
+        .arg("--version")
+        .output()
+        .is_ok_and(|o| o.status.success());
+    if !ok {
+        assert!(
+            std::env::var_os(REQUIRE_TOOLS).is_none(),
+            "{program} not found and {REQUIRE_TOOLS} is set: {what} must be checked here"
+        );
+        eprintln!("SKIPPED: {program} not found: {what} is not checked");
+    }
+    ok
+}
+
 /// The C compiler: `$CC` or `cc`.
 pub fn cc() -> String {
     std::env::var("CC").unwrap_or_else(|_| "cc".into())
@@ -131,7 +153,7 @@ pub fn run_c_example_checked(name: &str) -> String {
         output, sanitized,
         "{name}: sanitized build printed something else"
     );
-    if Command::new("valgrind").arg("--version").output().is_ok() {
+    if have_tool("valgrind", &format!("{name} under valgrind")) {
         let under = run(Command::new("valgrind")
             .args(["-q", "--error-exitcode=1"])
             .arg(&plain));
