@@ -8,37 +8,13 @@
 // Every unsafe block below passes pointers to live locals of the right size, or NULL on purpose.
 #![allow(clippy::undocumented_unsafe_blocks)]
 
+mod common;
+
+use common::abi_env as env;
 use ssmlp_ffi::*;
 use std::ptr::null_mut;
 
 const FT: f64 = 0.3048;
-
-fn env() -> SsmlpEnvironment {
-    let mut e = SsmlpEnvironment {
-        water_density_kg_m3: 0.0,
-        gravity_m_s2: 0.0,
-        water_depth_m: 0.0,
-    };
-    unsafe { ssmlp_environment_default(&mut e) };
-    e
-}
-
-fn barge() -> (Box<SsmlpHull>, Box<SsmlpLoading>) {
-    let e = env();
-    let mut hull: Box<SsmlpHull> = Box::new(unsafe { std::mem::zeroed() });
-    assert_eq!(
-        unsafe { ssmlp_hull_box(177.15 * FT, 59.06 * FT, 13.153 * FT, 21, &mut *hull) },
-        SsmlpStatus::Ok
-    );
-    let mut loading: Box<SsmlpLoading> = Box::new(unsafe { std::mem::zeroed() });
-    let gyr = [6.3, 13.5, 13.5];
-    let t = 8.98 * FT;
-    let st = unsafe {
-        ssmlp_loading_displacement(&*hull, &e, t, t, 1, 6.58 * FT, gyr.as_ptr(), &mut *loading)
-    };
-    assert_eq!(st, SsmlpStatus::Ok);
-    (hull, loading)
-}
 
 /// The status and the argument position a call reported.
 fn named(what: &str, got: (SsmlpStatus, &SsmlpDiagnostics), status: SsmlpStatus, arg: u32) {
@@ -190,7 +166,7 @@ fn hs_at_design_names_each_argument() {
 
 #[test]
 fn conditions_blame_the_argument_that_is_wrong() {
-    let (hull, loading) = barge();
+    let (hull, loading) = common::abi_barge(21);
     let e = env();
     let t = 8.98 * FT;
     let mut bad_hull = *hull;
@@ -298,7 +274,7 @@ fn conditions_blame_the_argument_that_is_wrong() {
 
 #[test]
 fn wave_motion_and_loads_blame_the_response_they_were_given() {
-    let (hull, loading) = barge();
+    let (hull, loading) = common::abi_barge(21);
     let e = env();
     let t = 8.98 * FT;
     let mut c: SsmlpCondition = unsafe { std::mem::zeroed() };

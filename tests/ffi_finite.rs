@@ -6,45 +6,13 @@
 // Every unsafe block below passes pointers to live locals of the right size, or NULL on purpose.
 #![allow(clippy::undocumented_unsafe_blocks)]
 
+mod common;
+
+use common::abi_env as env;
 use ssmlp_ffi::*;
 use std::ptr::null_mut;
 
 const FT: f64 = 0.3048;
-
-fn env() -> SsmlpEnvironment {
-    let mut e = SsmlpEnvironment {
-        water_density_kg_m3: 0.0,
-        gravity_m_s2: 0.0,
-        water_depth_m: 0.0,
-    };
-    unsafe { ssmlp_environment_default(&mut e) };
-    e
-}
-
-fn barge() -> (Box<SsmlpHull>, Box<SsmlpLoading>) {
-    let e = env();
-    let mut hull: Box<SsmlpHull> = Box::new(unsafe { std::mem::zeroed() });
-    assert_eq!(
-        unsafe { ssmlp_hull_box(177.15 * FT, 59.06 * FT, 13.153 * FT, 41, &mut *hull) },
-        SsmlpStatus::Ok
-    );
-    let mut loading: Box<SsmlpLoading> = Box::new(unsafe { std::mem::zeroed() });
-    let gyr = [6.3, 13.5, 13.5];
-    let st = unsafe {
-        ssmlp_loading_displacement(
-            &*hull,
-            &e,
-            8.98 * FT,
-            8.98 * FT,
-            1,
-            6.58 * FT,
-            gyr.as_ptr(),
-            &mut *loading,
-        )
-    };
-    assert_eq!(st, SsmlpStatus::Ok);
-    (hull, loading)
-}
 
 fn shelf() -> SsmlpGrounding {
     SsmlpGrounding {
@@ -75,7 +43,7 @@ fn finite_or_refused(what: &str, status: SsmlpStatus, values: &[f64]) {
 
 #[test]
 fn loading_add_item_refuses_what_it_cannot_add() {
-    let (hull, loading) = barge();
+    let (hull, loading) = common::abi_barge(41);
     let mut bad = *loading;
     bad.kg_m = f64::NAN;
     let mut out = *loading;
@@ -145,7 +113,7 @@ fn section_transfer_roll_stays_finite() {
 
 #[test]
 fn stability_aground_of_an_impossible_equilibrium_is_refused() {
-    let (hull, loading) = barge();
+    let (hull, loading) = common::abi_barge(41);
     let e = env();
     let mut q: SsmlpEquilibrium = unsafe { std::mem::zeroed() };
     let g = shelf();
@@ -178,7 +146,7 @@ fn stability_aground_of_an_impossible_equilibrium_is_refused() {
 
 #[test]
 fn lost_buoyancy_never_returns_a_non_finite_reaction() {
-    let (hull, loading) = barge();
+    let (hull, loading) = common::abi_barge(41);
     let e = env();
     let mut heavy = *loading;
     for m in heavy.mass_per_length_kg_m.iter_mut() {
@@ -195,7 +163,7 @@ fn lost_buoyancy_never_returns_a_non_finite_reaction() {
 
 #[test]
 fn still_water_loads_refuse_a_corrupt_equilibrium() {
-    let (hull, loading) = barge();
+    let (hull, loading) = common::abi_barge(41);
     let e = env();
     let mut q: SsmlpEquilibrium = unsafe { std::mem::zeroed() };
     let g = shelf();
@@ -237,7 +205,7 @@ fn still_water_loads_refuse_a_corrupt_equilibrium() {
 
 #[test]
 fn ground_equilibrium_refuses_impossible_contacts() {
-    let (hull, loading) = barge();
+    let (hull, loading) = common::abi_barge(41);
     let e = env();
     let b = 59.06 * FT;
     for (what, g) in [
@@ -347,7 +315,7 @@ fn failures_leave_the_hull_alone_and_outputs_have_no_undefined_bytes() {
     assert_eq!(h.x_ap_m, 42.0, "hull_box wrote before failing");
     // Every byte of an output is written: the explicit padding fields come back 0 from a
     // buffer filled with 0xAA (callers that checksum or memcmp results see no garbage).
-    let (hull, loading) = barge();
+    let (hull, loading) = common::abi_barge(41);
     let e = env();
     let mut q: SsmlpEquilibrium = unsafe { std::mem::zeroed() };
     unsafe { std::ptr::write_bytes(&mut q, 0xAA, 1) };

@@ -4,39 +4,16 @@
 // Every unsafe block below passes pointers to live locals of the right size, or NULL on purpose.
 #![allow(clippy::undocumented_unsafe_blocks)]
 
+mod common;
+
 use ssmlp_ffi::*;
 use std::ptr::{null, null_mut};
 
 const FT: f64 = 0.3048;
 
 fn barge() -> (Box<SsmlpHull>, Box<SsmlpLoading>, SsmlpEnvironment) {
-    let mut env = SsmlpEnvironment {
-        water_density_kg_m3: 0.0,
-        gravity_m_s2: 0.0,
-        water_depth_m: 0.0,
-    };
-    unsafe { ssmlp_environment_default(&mut env) };
-    let mut hull: Box<SsmlpHull> = Box::new(unsafe { std::mem::zeroed() });
-    assert_eq!(
-        unsafe { ssmlp_hull_box(177.15 * FT, 59.06 * FT, 13.153 * FT, 41, &mut *hull) },
-        SsmlpStatus::Ok
-    );
-    let mut loading: Box<SsmlpLoading> = Box::new(unsafe { std::mem::zeroed() });
-    let gyr = [6.3, 13.5, 13.5];
-    let st = unsafe {
-        ssmlp_loading_displacement(
-            &*hull,
-            &env,
-            8.98 * FT,
-            8.98 * FT,
-            1,
-            6.58 * FT,
-            gyr.as_ptr(),
-            &mut *loading,
-        )
-    };
-    assert_eq!(st, SsmlpStatus::Ok);
-    (hull, loading, env)
+    let (hull, loading) = common::abi_barge(41);
+    (hull, loading, common::abi_env())
 }
 
 fn pinnacle(depth_ft: f64) -> SsmlpGrounding {

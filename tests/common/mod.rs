@@ -200,3 +200,40 @@ pub fn at_sig(a: f64, b: f64, sig: i32) -> bool {
     let e = b.abs().log10().floor();
     (a - b).abs() <= 0.5 * 10f64.powf(e - f64::from(sig - 1)) * (1.0 + 1e-9)
 }
+
+/// The C ABI's default environment (sea water, standard gravity, deep).
+pub fn abi_env() -> ssmlp_ffi::SsmlpEnvironment {
+    let mut e = ssmlp_ffi::SsmlpEnvironment {
+        water_density_kg_m3: 0.0,
+        gravity_m_s2: 0.0,
+        water_depth_m: 0.0,
+    };
+    // SAFETY: `e` is a live local.
+    let st = unsafe { ssmlp_ffi::ssmlp_environment_default(&mut e) };
+    assert_eq!(st, ssmlp_ffi::SsmlpStatus::Ok);
+    e
+}
+
+/// The paper's box barge through the C ABI (177.15 × 59.06 × 13.153 ft, `n_stations`
+/// stations) with a uniform loading of its displacement at 8.98 ft, KG 6.58 ft.
+pub fn abi_barge(n_stations: u32) -> (Box<ssmlp_ffi::SsmlpHull>, Box<ssmlp_ffi::SsmlpLoading>) {
+    use ssmlp_ffi::*;
+    const FT: f64 = 0.3048;
+    let e = abi_env();
+    // SAFETY: all-zero bytes are valid for these plain-number structs.
+    let mut hull: Box<SsmlpHull> = Box::new(unsafe { std::mem::zeroed() });
+    // SAFETY: `hull` is live and writable.
+    let st =
+        unsafe { ssmlp_hull_box(177.15 * FT, 59.06 * FT, 13.153 * FT, n_stations, &mut *hull) };
+    assert_eq!(st, SsmlpStatus::Ok);
+    // SAFETY: as above.
+    let mut loading: Box<SsmlpLoading> = Box::new(unsafe { std::mem::zeroed() });
+    let gyr = [6.3, 13.5, 13.5];
+    let t = 8.98 * FT;
+    // SAFETY: live locals of the right sizes.
+    let st = unsafe {
+        ssmlp_loading_displacement(&*hull, &e, t, t, 1, 6.58 * FT, gyr.as_ptr(), &mut *loading)
+    };
+    assert_eq!(st, SsmlpStatus::Ok);
+    (hull, loading)
+}
