@@ -91,7 +91,7 @@ fn render(dir: &Path, name: &str, svg: &str) -> Image {
 
 #[test]
 fn the_plots_show_what_they_should() {
-    if !common::have_tool("rsvg-convert", "the plots' pixels") {
+    if !common::have_tool("rsvg-convert", "the look of the plots") {
         return;
     }
     let dir = std::env::temp_dir().join(format!("ssmlp-look-{}", std::process::id()));

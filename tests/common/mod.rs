@@ -67,7 +67,13 @@ pub fn have_tool(program: &str, what: &str) -> bool {
             std::env::var_os(REQUIRE_TOOLS).is_none(),
             "{program} not found and {REQUIRE_TOOLS} is set: {what} must be checked here"
         );
-        eprintln!("SKIPPED: {program} not found: {what} is not checked");
+        // Straight to the process's stderr: the test harness captures `eprintln!` of a
+        // passing test, and a skip must be seen.
+        use std::io::Write as _;
+        let _ = writeln!(
+            std::io::stderr().lock(),
+            "SKIPPED: {program} not found: {what} is not checked"
+        );
     }
     ok
 }
