@@ -1,0 +1,43 @@
+#!/usr/bin/env bash
+# Install ssmlp as a C library under a prefix, as C projects expect it:
+#   PREFIX/lib/libssmlp.a                 the static library (release-lto profile, panic handler;
+#                                         no std, no allocation, needs only mem* from libc)
+#   PREFIX/include/ssmlp.h                the header
+#   PREFIX/lib/pkgconfig/ssmlp.pc         for `pkg-config --cflags --libs ssmlp`
+#   PREFIX/share/ssmlp/fortran/ssmlp.f90  the Fortran module's source (compile it with your
+#                                         compiler: `gfortran -c ssmlp.f90`)
+# Usage: bash scripts/install-c-library.sh [--prefix DIR]   (default /usr/local; DESTDIR is
+# put in front of it, for packaging). Only the host's static library is installed here: the
+# ARM and bare-metal builds are the recipes of .ci/arm.sh and .ci/firmware.sh.
+set -euo pipefail
+cd "$(dirname "$0")/.."
+prefix=/usr/local
+while [ $# -gt 0 ]; do
+  case "$1" in
+    --prefix) prefix=${2:?--prefix needs a folder}; shift 2 ;;
+    --prefix=*) prefix=${1#*=}; shift ;;
+    -h|--help) sed -n '2,13p' "$0" | sed 's/^# \{0,1\}//'; exit 0 ;;
+    *) echo "install-c-library.sh: unknown argument $1 (see --help)" >&2; exit 2 ;;
+  esac
+done
+case "$prefix" in /*) ;; *) prefix=$PWD/$prefix ;; esac
+cargo rustc -p ssmlp-ffi --locked --profile release-lto --features panic-handler \
+  --crate-type staticlib --target-dir target/install
+version=$(sed -n 's/^version = "\(.*\)"/\1/p' Cargo.toml | head -1)
+root="${DESTDIR:-}$prefix"
+install -d "$root/lib/pkgconfig" "$root/include" "$root/share/ssmlp/fortran"
+install -m 644 target/install/release-lto/libssmlp_ffi.a "$root/lib/libssmlp.a"
+install -m 644 include/ssmlp.h "$root/include/ssmlp.h"
+install -m 644 c-examples/fortran/ssmlp.f90 "$root/share/ssmlp/fortran/ssmlp.f90"
+cat > "$root/lib/pkgconfig/ssmlp.pc" <<PC
+prefix=$prefix
+libdir=\${prefix}/lib
+includedir=\${prefix}/include
+
+Name: ssmlp
+Description: Stranded Ship Motion and Loads Program, C ABI (no std, no allocation)
+Version: $version
+Cflags: -I\${includedir}
+Libs: -L\${libdir} -lssmlp
+PC
+echo "installed libssmlp.a, ssmlp.h, ssmlp.pc and the Fortran module under $root"
