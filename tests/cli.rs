@@ -1031,7 +1031,8 @@ fn one_pinnacle_from_drafts_uses_one_equilibrium_everywhere() {
 
 /// Extreme finite values are typing or unit mistakes: `check` refuses each with exit 1, the
 /// file, the line, the right field and the range in the case's units (feet here), before
-/// any computation. The WAMIT length scale cannot be tiny either (it divided into NaN).
+/// any computation. The WAMIT length scale cannot be tiny either (it divides the exported
+/// values: a tiny one overflows them).
 #[test]
 fn extreme_values_are_refused_at_check_with_file_line_field_and_units() {
     let dir = scratch("extreme");

@@ -1,9 +1,10 @@
 //! The right code and the right argument: each bad field gets its own negative status, and
 //! `SsmlpDiagnostics.arg_index` names the parameter it came from (its 1-based position in
-//! the prototype), for the cases an outside verification found wrong: a bad hull blamed on
-//! the loading, the freeing force's four fields sharing one code (and μ = NaN silently
-//! becoming 0.4), Hs-at-design's indices, the tide table's rises, a bad motion blamed on
-//! the frequencies, and unknown spectrum, statistic and bottom codes.
+//! the prototype): a bad hull is the hull's (not the loading's), each of the freeing
+//! force's fields has its own code (and μ = NaN is refused, not read as "typical"), each
+//! argument of Hs-at-design is named, a bad tide rise is argument 5 at its index, a bad
+//! motion is the responses' argument (not the frequencies'), and unknown spectrum,
+//! statistic and bottom codes have their own codes.
 
 // Every unsafe block below passes pointers to live locals of the right size, or NULL on purpose.
 #![allow(clippy::undocumented_unsafe_blocks)]

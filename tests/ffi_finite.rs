@@ -1,7 +1,8 @@
 //! Never a NaN or an infinity behind `SSMLP_STATUS_OK`, and never a contact off the hull:
-//! the inputs that produced them once (an outside verification's reproducers) are refused
-//! with a negative status naming the field, or give finite outputs. Each case also says
-//! that a failure leaves the outputs as they were.
+//! inputs that overflow or corrupt a result (NaN KG, zero weight, an overflowing weight, a
+//! corrupt equilibrium, denormal gravity, contacts wider than the hull…) are refused with a
+//! negative status naming the field, or give finite outputs, and a failure leaves the
+//! outputs as they were.
 
 // Every unsafe block below passes pointers to live locals of the right size, or NULL on purpose.
 #![allow(clippy::undocumented_unsafe_blocks)]
