@@ -283,6 +283,11 @@ pub fn validate(cond: &Condition) -> Result<()> {
 /// A contact patch on the hull: its centre between the end stations, within the hull's
 /// breadth and between the keel and the deck; no wider than the hull, embedded no deeper
 /// than the hull is deep (a slack of 1e-9 of the hull's size for round-off).
+///
+/// This runs for every motion solve, so the station nearest the patch is tried first: its
+/// breadth is at most the hull's and its keel at least the hull's lowest, so a patch that
+/// fits it fits the hull, and only a patch that does not is measured against the whole
+/// hull (which gives the error).
 fn on_hull(hull: &Hull, p: &crate::soil::ContactPatch) -> Result<()> {
     let xs = hull.stations();
     let (x0, x1) = (
@@ -290,27 +295,49 @@ fn on_hull(hull: &Hull, p: &crate::soil::ContactPatch) -> Result<()> {
         xs.last().copied().unwrap_or(0.0),
     );
     let slack = 1e-9 * (1.0 + hull.lpp().abs() + hull.depth);
-    let half = 0.5 * hull.max_breadth();
-    let keel = (0..xs.len())
-        .filter_map(|i| hull.z.get(i).map(|z| z[0]))
-        .fold(f64::INFINITY, f64::min);
     let c = p.position;
     if !(c.x >= x0 - slack && c.x <= x1 + slack) {
         return Err(Error::invalid(Field::PatchPosition, c.x));
     }
-    if c.y.is_nan() || c.y.abs() > half + slack {
-        return Err(Error::invalid(Field::PatchPosition, c.y));
+    let within = |half: f64, keel: f64| -> Result<()> {
+        if c.y.is_nan() || c.y.abs() > half + slack {
+            return Err(Error::invalid(Field::PatchPosition, c.y));
+        }
+        if !(c.z >= keel - slack && c.z <= hull.depth + slack) {
+            return Err(Error::invalid(Field::PatchPosition, c.z));
+        }
+        if p.breadth_m > 2.0 * half + slack {
+            return Err(Error::invalid(Field::PatchBreadth, p.breadth_m));
+        }
+        if p.embedment_m > hull.depth + slack {
+            return Err(Error::invalid(Field::PatchEmbedment, p.embedment_m));
+        }
+        Ok(())
+    };
+    let nearest = xs
+        .iter()
+        .enumerate()
+        .min_by(|a, b| (a.1 - c.x).abs().total_cmp(&(b.1 - c.x).abs()))
+        .map_or(0, |(i, _)| i);
+    let (half_there, keel_there) = station_extent(hull, nearest);
+    if within(half_there, keel_there).is_ok() {
+        return Ok(());
     }
-    if !(c.z >= keel - slack && c.z <= hull.depth + slack) {
-        return Err(Error::invalid(Field::PatchPosition, c.z));
-    }
-    if p.breadth_m > 2.0 * half + slack {
-        return Err(Error::invalid(Field::PatchBreadth, p.breadth_m));
-    }
-    if p.embedment_m > hull.depth + slack {
-        return Err(Error::invalid(Field::PatchEmbedment, p.embedment_m));
-    }
-    Ok(())
+    let keel = (0..xs.len())
+        .map(|i| station_extent(hull, i).1)
+        .fold(f64::INFINITY, f64::min);
+    within(0.5 * hull.max_breadth(), keel)
+}
+
+/// Station `i`'s widest half-breadth and its keel height (lowest offset), m.
+fn station_extent(hull: &Hull, i: usize) -> (f64, f64) {
+    let k = hull.n_points.get(i).copied().unwrap_or(0) as usize;
+    let half = hull
+        .y
+        .get(i)
+        .map_or(0.0, |y| y.iter().take(k).fold(0.0f64, |a, v| a.max(*v)));
+    let keel = hull.z.get(i).map_or(f64::INFINITY, |z| z[0]);
+    (half, keel)
 }
 
 /// Rigid-body mass matrix about R (hydro.md §4, "Mass matrix").
