@@ -171,28 +171,23 @@ impl Resultant {
             earth_m[0],
         ];
         let (mut f, mut m) = (self.force, earth_m);
-        let f0 = [0.0, 0.0, self.static_fz];
-        let m0 = [
-            self.static_fz_y - c.y * self.static_fz,
-            -(self.static_fz_x - c.x * self.static_fz),
-            0.0,
-        ];
-        let (tf, tm) = (cross_cr(theta, f0), cross_cr(theta, m0));
+        let f0 = Vec3 {
+            x: 0.0,
+            y: 0.0,
+            z: self.static_fz,
+        };
+        let m0 = Vec3 {
+            x: self.static_fz_y - c.y * self.static_fz,
+            y: -(self.static_fz_x - c.x * self.static_fz),
+            z: 0.0,
+        };
+        let (tf, tm) = (rotate(theta, f0), rotate(theta, m0));
         for k in 0..3 {
             f[k] -= tf[k];
             m[k] -= tm[k];
         }
         ([f[2], -m[1], f[1], m[2], m[0]], earth)
     }
-}
-
-/// θ × v for a complex θ and a real v.
-fn cross_cr(theta: &V3, v: [f64; 3]) -> V3 {
-    [
-        theta[1] * v[2] - theta[2] * v[1],
-        theta[2] * v[0] - theta[0] * v[2],
-        theta[0] * v[1] - theta[1] * v[0],
-    ]
 }
 
 /// θ × r for a small rotation θ (complex) and a real point r.
