@@ -49,7 +49,7 @@ int main(void) {
             b[i].im += a.m[i][j].re * xi + a.m[i][j].im * xr;
         }
     }
-    st = ssmlp_lu6_solve(&a, b, x);
+    st = ssmlp_lu6_solve(&a, b, 1, x, NULL, NULL);
     for (i = 0; i < 6; i++) {
         double er = x[i].re - (i + 1.0), ei = x[i].im + 0.5 * i;
         double e = er * er + ei * ei;
@@ -62,11 +62,11 @@ int main(void) {
     x[0].re = 12345.0;
     {
         SsmlpDiagnostics d;
-        st = ssmlp_lu6_solve_many(&a, b, 1, x, NULL, &d);
+        st = ssmlp_lu6_solve(&a, b, 1, x, NULL, &d);
         printf("singular status=%d pivot_column=%u untouched=%d message=\"%s\"\n", (int)st,
                (unsigned)d.index, x[0].re == 12345.0, ssmlp_status_str(st));
     }
-    printf("null status=%d unknown=\"%s\"\n", (int)ssmlp_lu6_solve(NULL, b, x),
+    printf("null status=%d unknown=\"%s\"\n", (int)ssmlp_lu6_solve(NULL, b, 1, x, NULL, NULL),
            ssmlp_status_str(424242));
     return 0;
 }

@@ -56,10 +56,10 @@ static int waves(const SsmlpEnvironment *env, SsmlpGrounding g) {
     g.draft_aft_m = 10.60 * FT;
     st = ssmlp_ground_equilibrium(&hull, &loading, env, &g, &eq, &diag);
     if (st != SSMLP_STATUS_OK) { fprintf(stderr, "equilibrium: %s\n", ssmlp_status_str(st)); return 1; }
-    ssmlp_soil_preset(SSMLP_SOIL_CLAY, &clay);
+    ssmlp_soil_preset(SSMLP_SOIL_CLAY, &clay, NULL);
     st = ssmlp_condition_grounded(&hull, &loading, env, &eq, &clay, &cond, &diag);
     if (st != SSMLP_STATUS_OK) { fprintf(stderr, "condition: %s\n", ssmlp_status_str(st)); return 1; }
-    st = ssmlp_wave_workspace_init(SSMLP_ABI_VERSION_MAJOR, sizeof ws, &ws);
+    st = ssmlp_wave_workspace_init(SSMLP_ABI_VERSION_MAJOR, sizeof ws, &ws, NULL);
     if (st != SSMLP_STATUS_OK) { fprintf(stderr, "workspace: %s\n", ssmlp_status_str(st)); return 1; }
     st = ssmlp_wave_hydrodynamics(&hull, &cond, omegas, N_OMEGA, &heading, 1, &ws, hydro, N_OMEGA, &n,
                                   &diag);
@@ -68,7 +68,7 @@ static int waves(const SsmlpEnvironment *env, SsmlpGrounding g) {
     if (st != SSMLP_STATUS_OK) { fprintf(stderr, "responses: %s\n", ssmlp_status_str(st)); return 1; }
     for (i = 0; i < N_OMEGA; i++) {
         SsmlpComplex gm[6];
-        ssmlp_wave_motion_at(&hull, &cond, &resp[i], cond.body.cog_x_m, 0.0, cond.body.cog_z_m, gm);
+        ssmlp_wave_motion_at(&hull, &cond, &resp[i], cond.body.cog_x_m, 0.0, cond.body.cog_z_m, gm, NULL);
         printf("heave omega=%.2f rao_cog=%.6e rao_r=%.6e contact_force_kn_per_m=%.6e\n", omegas[i],
                hypot(gm[2].re, gm[2].im), hypot(resp[i].motion[2].re, resp[i].motion[2].im),
                hypot(resp[i].contact_force[0][2].re, resp[i].contact_force[0][2].im) / 1e3);
@@ -81,7 +81,7 @@ static int waves(const SsmlpEnvironment *env, SsmlpGrounding g) {
         /* The same loads from a recorded sweep: equal to the re-solving path's (same arithmetic). */
         size_t ls = 0, lf = 0;
         double worst = 0.0, peak = 0.0;
-        st = ssmlp_wave_record_lengths(hull.n_stations, N_OMEGA, 1, &ls, &lf);
+        st = ssmlp_wave_record_lengths(hull.n_stations, N_OMEGA, 1, &ls, &lf, NULL);
         if (st != SSMLP_STATUS_OK || ls > N_RECORD || lf > N_RECORD) { fprintf(stderr, "record lengths\n"); return 1; }
         st = ssmlp_wave_hydro_recorded(&hull, &cond, omegas, N_OMEGA, &heading, 1, &ws, hydro_rec, N_OMEGA, &n,
                                        strips, N_RECORD, forces, N_RECORD, &diag);
@@ -100,7 +100,7 @@ static int waves(const SsmlpEnvironment *env, SsmlpGrounding g) {
         printf("loads recorded strips=%zu forces=%zu max_moment_difference_relative=%.1e\n", ls, lf,
                peak > 0.0 ? worst / peak : worst);
     }
-    st = ssmlp_still_water_loads(&hull, &loading, env, &eq, shear, still, SSMLP_MAX_STATIONS, &ns, NULL);
+    st = ssmlp_still_water_loads(&hull, &loading, env, &eq, shear, still, SSMLP_MAX_STATIONS, &ns, NULL, NULL);
     if (st != SSMLP_STATUS_OK) { fprintf(stderr, "still water: %s\n", ssmlp_status_str(st)); return 1; }
     {
         double worst = 0.0;
@@ -109,7 +109,7 @@ static int waves(const SsmlpEnvironment *env, SsmlpGrounding g) {
                 if (loads[i].closure[k] > worst) worst = loads[i].closure[k];
         printf("loads closure_worst=%.1e\n", worst);
     }
-    ssmlp_rule_bending(177.15 * FT, 59.06 * FT, 1.0, &rule);
+    ssmlp_rule_bending(177.15 * FT, 59.06 * FT, 1.0, &rule, NULL);
     for (hs_ft = 1; hs_ft <= 7; hs_ft++) {
         SsmlpSpectrum sea = {SSMLP_SPECTRUM_ONE_PARAMETER, 0, 0.0, 0.0, 0.0, 0.0};
         double best = 0.0, at = 0.0;
@@ -161,15 +161,15 @@ int main(void) {
     int row;
     int32_t st;
 
-    ssmlp_environment_default(&env);
-    st = ssmlp_hull_box(177.15 * FT, 59.06 * FT, 13.153 * FT, 41, &hull);
+    ssmlp_environment_default(&env, NULL);
+    st = ssmlp_hull_box(177.15 * FT, 59.06 * FT, 13.153 * FT, 41, &hull, NULL);
     if (st != SSMLP_STATUS_OK) { fprintf(stderr, "hull: %s\n", ssmlp_status_str(st)); return 1; }
     gyr[0] = 0.35 * 59.06 * FT;
     /* Pitch and yaw radii of the uniform mass itself (L / sqrt 12), so that the rigid body and
      * the sectional loads in waves agree (their closure). */
     gyr[1] = 177.15 * FT / sqrt(12.0);
     gyr[2] = gyr[1];
-    st = ssmlp_loading_displacement(&hull, &env, 8.98 * FT, 8.98 * FT, 1, 6.58 * FT, gyr, &loading);
+    st = ssmlp_loading_displacement(&hull, &env, 8.98 * FT, 8.98 * FT, 1, 6.58 * FT, gyr, &loading, NULL);
     if (st != SSMLP_STATUS_OK) { fprintf(stderr, "loading: %s\n", ssmlp_status_str(st)); return 1; }
 
     g.scenario = SSMLP_GROUNDING_SHELF;
@@ -185,14 +185,15 @@ int main(void) {
         g.draft_fwd_m = drafts[row - 1][0] * FT;
         g.draft_aft_m = drafts[row - 1][1] * FT;
         /* The salvor's first sum (lost buoyancy), then the scenario with its contact check. */
-        st = ssmlp_lost_buoyancy(&hull, &loading, &env, g.draft_aft_m, g.draft_fwd_m, &r_lost, &x_lost);
+        st = ssmlp_lost_buoyancy(&hull, &loading, &env, g.draft_aft_m, g.draft_fwd_m, &r_lost, &x_lost, NULL);
         if (st != SSMLP_STATUS_OK) { fprintf(stderr, "lost buoyancy: %s\n", ssmlp_status_str(st)); return 1; }
         st = ssmlp_ground_equilibrium(&hull, &loading, &env, &g, &eq, &diag);
         printf("row=%d reaction_lt=%.2f centre_ft=%.2f status=%s\n", row, r_lost / LT, x_lost / FT,
                ssmlp_status_name(st));
         if (st != SSMLP_STATUS_OK) continue;
         st = ssmlp_still_water_loads(&hull, &loading, &env, &eq, shear, moment, SSMLP_MAX_STATIONS,
-                                     &n, closure);
+                                     &n, closure,
+                                     NULL);
         if (st != SSMLP_STATUS_OK || n != 41) { fprintf(stderr, "loads: %s\n", ssmlp_status_str(st)); return 1; }
         {
             size_t imax = 0;
@@ -204,7 +205,7 @@ int main(void) {
     }
     {
         SsmlpRuleBending rb;
-        st = ssmlp_rule_bending(177.15 * FT, 59.06 * FT, 1.0, &rb);
+        st = ssmlp_rule_bending(177.15 * FT, 59.06 * FT, 1.0, &rb, NULL);
         printf("rule status=%d wave_sag_lt_ft=%.1f wave_hog_lt_ft=%.1f length_out_of_range=%d\n", (int)st,
                rb.wave_sag_lt_ft, rb.wave_hog_lt_ft, (rb.flags & SSMLP_RULE_FLAG_LENGTH_OUT_OF_RANGE) != 0);
     }

@@ -39,18 +39,18 @@ int main(void) {
 
     for (i = 0; i < N_OMEGA; i++) omegas[i] = 0.1 + 0.05 * (double)i;
     for (j = 0; j < N_HEADING; j++) headings[j] = headings_deg[j] * pi / 180.0;
-    ssmlp_environment_default(&env);
-    st = ssmlp_hull_box(length, breadth, 13.153 * FT, 41, &hull);
+    ssmlp_environment_default(&env, NULL);
+    st = ssmlp_hull_box(length, breadth, 13.153 * FT, 41, &hull, NULL);
     if (st != SSMLP_STATUS_OK) { fprintf(stderr, "hull: %s\n", ssmlp_status_str(st)); return 1; }
     gyr[0] = 0.35 * breadth;
     gyr[1] = 0.25 * length;
     gyr[2] = 0.25 * length;
     /* Mass = displaced mass at 8.98 ft, spread uniformly; KG = the draft (G on the waterline). */
-    st = ssmlp_loading_displacement(&hull, &env, draft, draft, 1, draft, gyr, &loading);
+    st = ssmlp_loading_displacement(&hull, &env, draft, draft, 1, draft, gyr, &loading, NULL);
     if (st != SSMLP_STATUS_OK) { fprintf(stderr, "loading: %s\n", ssmlp_status_str(st)); return 1; }
     st = ssmlp_condition_floating(&hull, &loading, &env, draft, draft, &cond, &diag);
     if (st != SSMLP_STATUS_OK) { fprintf(stderr, "condition: %s\n", ssmlp_status_str(st)); return 1; }
-    st = ssmlp_wave_workspace_init(SSMLP_ABI_VERSION_MAJOR, sizeof ws, &ws);
+    st = ssmlp_wave_workspace_init(SSMLP_ABI_VERSION_MAJOR, sizeof ws, &ws, NULL);
     if (st != SSMLP_STATUS_OK) { fprintf(stderr, "workspace: %s\n", ssmlp_status_str(st)); return 1; }
     st = ssmlp_wave_hydrodynamics(&hull, &cond, omegas, N_OMEGA, headings, N_HEADING, &ws, hydro,
                                   N_OMEGA * N_HEADING, &n, &diag);
@@ -66,7 +66,7 @@ int main(void) {
         for (j = 0; j < N_HEADING; j++) {
             SsmlpComplex g[6];
             const SsmlpResponse *r = &resp[i * N_HEADING + j];
-            st = ssmlp_wave_motion_at(&hull, &cond, r, cond.body.cog_x_m, 0.0, cond.body.cog_z_m, g);
+            st = ssmlp_wave_motion_at(&hull, &cond, r, cond.body.cog_x_m, 0.0, cond.body.cog_z_m, g, NULL);
             if (st != SSMLP_STATUS_OK) { fprintf(stderr, "motion: %s\n", ssmlp_status_str(st)); return 1; }
             printf("omega=%.2f heading_deg=%.0f surge=%.6e sway=%.6e heave=%.6e roll=%.6e pitch=%.6e "
                    "yaw=%.6e\n",

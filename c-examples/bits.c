@@ -22,18 +22,18 @@ int main(void) {
     double gyr[3] = {6.3, 13.5, 13.5}, shear[SSMLP_MAX_STATIONS], moment[SSMLP_MAX_STATIONS];
     size_t n, i;
     int j;
-    ssmlp_environment_default(&env);
-    ssmlp_soil_preset(SSMLP_SOIL_CLAY, &soil);
-    ssmlp_soil_impedance(&soil, &patch, 1.0, &k);
+    ssmlp_environment_default(&env, NULL);
+    ssmlp_soil_preset(SSMLP_SOIL_CLAY, &soil, NULL);
+    ssmlp_soil_impedance(&soil, &patch, 1.0, &k, NULL, NULL, NULL);
     for (j = 0; j < 6; j++) printf("k%d%d %a %a\n", j + 1, j + 1, k.m[j][j].re, k.m[j][j].im);
     printf("k35 %a k15 %a\n", k.m[2][4].re, k.m[0][4].re);
     for (j = 1; j <= 4; j++) {
-        ssmlp_section_coefficients(&env, &mid, 0.5 * j, 0, &c);
+        ssmlp_section_coefficients(&env, &mid, 0.5 * j, 0, &c, NULL, NULL);
         printf("omega %d a33 %a b33 %a a22 %a b22 %a a44 %a b44 %a a24 %a\n", j, c.a33, c.b33, c.a22,
                c.b22, c.a44, c.b44, c.a24);
     }
-    ssmlp_hull_box(177.15 * SSMLP_FOOT_M, 59.06 * SSMLP_FOOT_M, 13.153 * SSMLP_FOOT_M, 41, &hull);
-    ssmlp_loading_displacement(&hull, &env, 8.98 * SSMLP_FOOT_M, 8.98 * SSMLP_FOOT_M, 1, 6.58 * SSMLP_FOOT_M, gyr, &loading);
+    ssmlp_hull_box(177.15 * SSMLP_FOOT_M, 59.06 * SSMLP_FOOT_M, 13.153 * SSMLP_FOOT_M, 41, &hull, NULL);
+    ssmlp_loading_displacement(&hull, &env, 8.98 * SSMLP_FOOT_M, 8.98 * SSMLP_FOOT_M, 1, 6.58 * SSMLP_FOOT_M, gyr, &loading, NULL);
     g.scenario = SSMLP_GROUNDING_PINNACLE;
     g.observation = SSMLP_OBSERVED_DEPTHS;
     g.x1_m = 83.5 * SSMLP_FOOT_M;
@@ -42,7 +42,7 @@ int main(void) {
     if (ssmlp_ground_equilibrium(&hull, &loading, &env, &g, &eq, NULL) != SSMLP_STATUS_OK) return 1;
     printf("reaction %a drafts %a %a iterations %u\n", eq.reaction_n, eq.hydro.draft_aft_m,
            eq.hydro.draft_fwd_m, (unsigned)eq.iterations);
-    ssmlp_still_water_loads(&hull, &loading, &env, &eq, shear, moment, SSMLP_MAX_STATIONS, &n, NULL);
+    ssmlp_still_water_loads(&hull, &loading, &env, &eq, shear, moment, SSMLP_MAX_STATIONS, &n, NULL, NULL);
     for (i = 0; i < n; i += 8) printf("moment %u %a\n", (unsigned)i, moment[i]);
     return 0;
 }

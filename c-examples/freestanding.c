@@ -116,11 +116,11 @@ static int analysis(void) {
     double gyr[3], shear[SSMLP_MAX_STATIONS], moment[SSMLP_MAX_STATIONS], omega = 1.0, mu = 0.0;
     size_t n;
     long heave_micro, bm_kn_m;
-    ssmlp_environment_default(&env);
-    if (ssmlp_hull_box(177.15 * ft, 59.06 * ft, 13.153 * ft, 41, &hull) != SSMLP_STATUS_OK) return 10;
+    ssmlp_environment_default(&env, NULL);
+    if (ssmlp_hull_box(177.15 * ft, 59.06 * ft, 13.153 * ft, 41, &hull, NULL) != SSMLP_STATUS_OK) return 10;
     gyr[0] = 0.35 * 59.06 * ft;
     gyr[1] = gyr[2] = 0.2887 * 177.15 * ft;
-    if (ssmlp_loading_displacement(&hull, &env, 8.98 * ft, 8.98 * ft, 1, 6.58 * ft, gyr, &loading) !=
+    if (ssmlp_loading_displacement(&hull, &env, 8.98 * ft, 8.98 * ft, 1, 6.58 * ft, gyr, &loading, NULL) !=
         SSMLP_STATUS_OK)
         return 11;
     memset(&g, 0, sizeof g);
@@ -133,12 +133,12 @@ static int analysis(void) {
     g.draft_aft_m = 10.60 * ft;
     g.draft_fwd_m = 5.70 * ft;
     if (ssmlp_ground_equilibrium(&hull, &loading, &env, &g, &eq, NULL) != SSMLP_STATUS_OK) return 12;
-    if (ssmlp_still_water_loads(&hull, &loading, &env, &eq, shear, moment, SSMLP_MAX_STATIONS, &n, NULL) !=
+    if (ssmlp_still_water_loads(&hull, &loading, &env, &eq, shear, moment, SSMLP_MAX_STATIONS, &n, NULL, NULL) !=
         SSMLP_STATUS_OK)
         return 13;
-    if (ssmlp_soil_preset(SSMLP_SOIL_CLAY, &clay) != SSMLP_STATUS_OK) return 14;
+    if (ssmlp_soil_preset(SSMLP_SOIL_CLAY, &clay, NULL) != SSMLP_STATUS_OK) return 14;
     if (ssmlp_condition_grounded(&hull, &loading, &env, &eq, &clay, &cond, NULL) != SSMLP_STATUS_OK) return 15;
-    if (ssmlp_wave_workspace_init(SSMLP_ABI_VERSION_MAJOR, sizeof ws, &ws) != SSMLP_STATUS_OK) return 16;
+    if (ssmlp_wave_workspace_init(SSMLP_ABI_VERSION_MAJOR, sizeof ws, &ws, NULL) != SSMLP_STATUS_OK) return 16;
     if (ssmlp_wave_hydrodynamics(&hull, &cond, &omega, 1, &mu, 1, &ws, &h, 1, &n, NULL) != SSMLP_STATUS_OK)
         return 17;
     if (ssmlp_wave_responses(&hull, &cond, &omega, 1, 1, &h, &r, 1, &n, NULL) != SSMLP_STATUS_OK) return 18;
@@ -168,12 +168,12 @@ static int run(void) {
     int i, j;
     long k33;
 
-    if (ssmlp_soil_preset(SSMLP_SOIL_CLAY, &clay) != SSMLP_STATUS_OK) return 1;
+    if (ssmlp_soil_preset(SSMLP_SOIL_CLAY, &clay, NULL) != SSMLP_STATUS_OK) return 1;
     patch.length_m = 10.0 * SSMLP_FOOT_M;
     patch.breadth_m = 59.06 * SSMLP_FOOT_M;
     patch.embedment_m = 1.0 * SSMLP_FOOT_M;
     patch.x_m = patch.y_m = patch.z_m = 0.0;
-    if (ssmlp_soil_impedance(&clay, &patch, 0.0, &k) != SSMLP_STATUS_OK) return 2;
+    if (ssmlp_soil_impedance(&clay, &patch, 0.0, &k, NULL, NULL, NULL) != SSMLP_STATUS_OK) return 2;
     /* soil.md section 11: K33 = 2.2740e5 kip/ft at the base. */
     k33 = (long)(k.m[2][2].re * SSMLP_FOOT_M / SSMLP_KIP_N + 0.5);
     put("freestanding k33_kip_ft=");
@@ -187,7 +187,7 @@ static int run(void) {
             a.m[i][j].im = (i == j) ? 1.0 : 0.0;
         }
     for (i = 0; i < 6; i++) { b[i].re = 1.0; b[i].im = 0.0; }
-    if (ssmlp_lu6_solve(&a, b, x) != SSMLP_STATUS_OK) return 4;
+    if (ssmlp_lu6_solve(&a, b, 1, x, NULL, NULL) != SSMLP_STATUS_OK) return 4;
     /* Check the residual A x - b in integer millionths. */
     for (i = 0; i < 6; i++) {
         double rr = -b[i].re, ri = -b[i].im;

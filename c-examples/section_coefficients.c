@@ -15,7 +15,7 @@ int main(void) {
     int i;
     int32_t st;
 
-    if (ssmlp_environment_default(&env) != SSMLP_STATUS_OK) return 1;
+    if (ssmlp_environment_default(&env, NULL) != SSMLP_STATUS_OK) return 1;
     mid.beam_m = 59.06 * SSMLP_FOOT_M;
     mid.draft_m = 8.98 * SSMLP_FOOT_M;
     mid.area_m2 = mid.beam_m * mid.draft_m;
@@ -23,7 +23,7 @@ int main(void) {
            mid.draft_m, mid.area_m2, env.water_density_kg_m3, env.gravity_m_s2);
     for (i = 1; i <= 20; i++) {
         double omega = 0.2 * i;
-        st = ssmlp_section_coefficients_ex(&env, &mid, omega, 0, &c, &checks, &diag);
+        st = ssmlp_section_coefficients(&env, &mid, omega, 0, &c, &checks, &diag);
         if (st != SSMLP_STATUS_OK) {
             fprintf(stderr, "omega %.2f: %s\n", omega, ssmlp_status_str(st));
             return 1;
@@ -39,17 +39,17 @@ int main(void) {
     {
         SsmlpSectionCoefficients at_g;
         double z = (6.58 - 8.98) * SSMLP_FOOT_M;
-        ssmlp_section_coefficients(&env, &mid, 1.0, 0, &c);
-        st = ssmlp_section_transfer_roll(&c, z, &at_g);
+        ssmlp_section_coefficients(&env, &mid, 1.0, 0, &c, NULL, NULL);
+        st = ssmlp_section_transfer_roll(&c, z, &at_g, NULL);
         printf("transfer status=%d z_m=%.6f a44=%.9e a24=%.9e\n", (int)st, z, at_g.a44, at_g.a24);
     }
     /* A dry section and a bad one. */
     mid.draft_m = 0.0;
     mid.area_m2 = 0.0;
-    st = ssmlp_section_coefficients(&env, &mid, 1.0, 0, &c);
+    st = ssmlp_section_coefficients(&env, &mid, 1.0, 0, &c, NULL, NULL);
     printf("dry status=%d flags=%u a33=%.1f\n", (int)st, (unsigned)c.flags, c.a33);
     mid.draft_m = -1.0;
-    st = ssmlp_section_coefficients_ex(&env, &mid, 1.0, 0, &c, NULL, &diag);
+    st = ssmlp_section_coefficients(&env, &mid, 1.0, 0, &c, NULL, &diag);
     printf("bad status=%d arg_index=%u value=%.1f message=\"%s\"\n", (int)st,
            (unsigned)diag.arg_index, diag.value, ssmlp_status_str(st));
     return 0;

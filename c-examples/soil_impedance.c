@@ -56,7 +56,7 @@ int main(void) {
     printf("ssmlp_abi_version=%u.%u header=%d.%d\n", (unsigned)(ssmlp_abi_version() >> 16),
            (unsigned)(ssmlp_abi_version() & 0xffffu), SSMLP_ABI_VERSION_MAJOR,
            SSMLP_ABI_VERSION_MINOR);
-    st = ssmlp_soil_preset(SSMLP_SOIL_CLAY, &clay);
+    st = ssmlp_soil_preset(SSMLP_SOIL_CLAY, &clay, NULL);
     if (st != SSMLP_STATUS_OK) {
         fprintf(stderr, "preset: %s\n", ssmlp_status_str(st));
         return 1;
@@ -72,7 +72,7 @@ int main(void) {
     patch.z_m = -6.58 * FT_M;
 
     for (i = 0; i < 2; i++) {
-        st = ssmlp_soil_impedance_ex(&clay, &patch, omegas[i], &at_cog, &at_base, &flags, &diag);
+        st = ssmlp_soil_impedance(&clay, &patch, omegas[i], &at_cog, &at_base, &flags, &diag);
         if (st != SSMLP_STATUS_OK) {
             fprintf(stderr, "impedance: %s (argument %u)\n", ssmlp_status_str(st),
                     (unsigned)diag.arg_index);
@@ -87,14 +87,14 @@ int main(void) {
     /* The plain entry point gives the same matrix about the reference point. */
     {
         SsmlpMat6 plain;
-        st = ssmlp_soil_impedance(&clay, &patch, 1.0, &plain);
+        st = ssmlp_soil_impedance(&clay, &patch, 1.0, &plain, NULL, NULL, NULL);
         printf("plain_status=%d plain_equals_ex=%d\n", (int)st,
                plain.m[4][4].re == at_cog.m[4][4].re && plain.m[2][2].im == at_cog.m[2][2].im);
     }
 
     /* Bad input: an incompressible soil is refused with a status naming the field. */
     clay.poisson_ratio = 0.5;
-    st = ssmlp_soil_impedance_ex(&clay, &patch, 1.0, &at_cog, NULL, NULL, &diag);
+    st = ssmlp_soil_impedance(&clay, &patch, 1.0, &at_cog, NULL, NULL, &diag);
     printf("bad_input status=%d arg_index=%u value=%.3f message=\"%s\"\n", (int)st,
            (unsigned)diag.arg_index, diag.value, ssmlp_status_str(st));
     return 0;

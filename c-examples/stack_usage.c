@@ -25,8 +25,8 @@ static void *soil(void *arg) {
     SsmlpContactPatch p = {3.048, 18.0, 0.3, 25.0, 0.0, -2.0};
     SsmlpMat6 k;
     (void)arg;
-    ssmlp_soil_preset(SSMLP_SOIL_CLAY, &s);
-    ssmlp_soil_impedance(&s, &p, 1.0, &k);
+    ssmlp_soil_preset(SSMLP_SOIL_CLAY, &s, NULL);
+    ssmlp_soil_impedance(&s, &p, 1.0, &k, NULL, NULL, NULL);
     sink = k.m[2][2].re;
     return NULL;
 }
@@ -40,7 +40,7 @@ static void *lu(void *arg) {
         b[i].re = 1.0; b[i].im = 0.0;
         for (j = 0; j < 6; j++) { a.m[i][j].re = (i == j) ? 4.0 : 0.5; a.m[i][j].im = 0.1; }
     }
-    ssmlp_lu6_solve(&a, b, x);
+    ssmlp_lu6_solve(&a, b, 1, x, NULL, NULL);
     sink = x[0].re;
     return NULL;
 }
@@ -49,7 +49,7 @@ static void *section(void *arg) {
     SsmlpSectionShape s = {18.0, 2.737, 49.3};
     SsmlpSectionCoefficients c;
     (void)arg;
-    ssmlp_section_coefficients(&env, &s, 1.0, SSMLP_MAX_MULTIPOLES, &c);
+    ssmlp_section_coefficients(&env, &s, 1.0, SSMLP_MAX_MULTIPOLES, &c, NULL, NULL);
     sink = c.a33;
     return NULL;
 }
@@ -57,8 +57,8 @@ static void *section(void *arg) {
 static void *setup(void *arg) {
     double gyr[3] = {6.3, 13.5, 13.5};
     (void)arg;
-    ssmlp_hull_box(54.0, 18.0, 4.0, 41, &hull);
-    ssmlp_loading_displacement(&hull, &env, 2.737, 2.737, 1, 2.0, gyr, &loading);
+    ssmlp_hull_box(54.0, 18.0, 4.0, 41, &hull, NULL);
+    ssmlp_loading_displacement(&hull, &env, 2.737, 2.737, 1, 2.0, gyr, &loading, NULL);
     return NULL;
 }
 
@@ -74,7 +74,7 @@ static void *statics(void *arg) {
     g.x1_m = 24.0; g.x2_m = 27.0;
     g.draft_aft_m = 3.23; g.draft_fwd_m = 1.74;
     ssmlp_ground_equilibrium(&hull, &loading, &env, &g, &eq, NULL);
-    ssmlp_still_water_loads(&hull, &loading, &env, &eq, shear, moment, SSMLP_MAX_STATIONS, &n, NULL);
+    ssmlp_still_water_loads(&hull, &loading, &env, &eq, shear, moment, SSMLP_MAX_STATIONS, &n, NULL, NULL);
     sink = moment[20];
     return NULL;
 }
@@ -122,8 +122,8 @@ static void *wave_setup(void *arg) {
     g.x1_m = 24.0; g.x2_m = 27.0;
     g.draft_aft_m = 3.23; g.draft_fwd_m = 1.74;
     ssmlp_ground_equilibrium(&hull, &loading, &env, &g, &eq, NULL);
-    ssmlp_soil_preset(SSMLP_SOIL_CLAY, &clay);
-    ssmlp_wave_workspace_init(SSMLP_ABI_VERSION_MAJOR, sizeof ws, &ws);
+    ssmlp_soil_preset(SSMLP_SOIL_CLAY, &clay, NULL);
+    ssmlp_wave_workspace_init(SSMLP_ABI_VERSION_MAJOR, sizeof ws, &ws, NULL);
     ssmlp_condition_grounded(&hull, &loading, &env, &eq, &clay, &cond, NULL);
     return NULL;
 }
@@ -141,7 +141,7 @@ static void *wave_responses(void *arg) {
     SsmlpComplex g[6];
     (void)arg;
     ssmlp_wave_responses(&hull, &cond, omegas, 2, 2, hydro, resp, 4, &n, NULL);
-    ssmlp_wave_motion_at(&hull, &cond, &resp[0], 0.0, 0.0, 2.0, g);
+    ssmlp_wave_motion_at(&hull, &cond, &resp[0], 0.0, 0.0, 2.0, g, NULL);
     sink = g[2].re;
     return NULL;
 }
@@ -162,7 +162,7 @@ static SsmlpStationForce forces[256];
 static void *wave_recorded(void *arg) {
     size_t n, ls = 0, lf = 0;
     (void)arg;
-    ssmlp_wave_record_lengths(hull.n_stations, 2, 2, &ls, &lf);
+    ssmlp_wave_record_lengths(hull.n_stations, 2, 2, &ls, &lf, NULL);
     ssmlp_wave_hydro_recorded(&hull, &cond, omegas, 2, headings, 2, &ws, hydro, 4, &n, strips, 256, forces,
                               256, NULL);
     ssmlp_wave_loads_recorded(&hull, &loading, &cond, omegas, 2, headings, 2, hydro, resp, strips, ls,
@@ -224,7 +224,7 @@ int main(void) {
         {"spectra_statistics_and_design_hs", statistics},
         {"everything", everything}};
     size_t i;
-    ssmlp_environment_default(&env);
+    ssmlp_environment_default(&env, NULL);
     setup(NULL); /* fill the static hull and loading the statics entries use */
     wave_setup(NULL);
     wave_hydrodynamics(NULL);

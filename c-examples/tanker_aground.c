@@ -53,12 +53,12 @@ int main(void) {
     int32_t st;
 
     for (i = 0; i < N_OMEGA; i++) omegas[i] = 0.1 + 0.05 * (double)i;
-    ssmlp_environment_default(&env);
-    st = ssmlp_hull_ship_form(L, B, D, T, 0.8316, 0.84, 0.995, 41, &hull);
+    ssmlp_environment_default(&env, NULL);
+    st = ssmlp_hull_ship_form(L, B, D, T, 0.8316, 0.84, 0.995, 41, &hull, NULL);
     CHECK("hull");
     gyr[0] = 0.35 * B;
     gyr[1] = gyr[2] = 1.0;
-    st = ssmlp_loading_displacement(&hull, &env, T, T, 0, 0.6 * D, gyr, &loading);
+    st = ssmlp_loading_displacement(&hull, &env, T, T, 0, 0.6 * D, gyr, &loading, NULL);
     CHECK("loading");
     /* Pitch and yaw radii of the distribution (mass constant per interval: exact sums). */
     for (i = 0; i + 1 < hull.n_stations; i++) {
@@ -69,7 +69,7 @@ int main(void) {
         mxx += w * (c * c + h * h / 12.0);
     }
     loading.gyradius_pitch_m = loading.gyradius_yaw_m = sqrt(mxx / m - (mx / m) * (mx / m));
-    st = ssmlp_free_floating(&hull, &loading, &env, &ta, &tf);
+    st = ssmlp_free_floating(&hull, &loading, &env, &ta, &tf, NULL);
     CHECK("free floating");
 
     g.scenario = SSMLP_GROUNDING_PINNACLE;
@@ -89,8 +89,8 @@ int main(void) {
         printf("reaction rise_m=%d reaction_kn=%.1f centre_m=%.3f paper_kn=%s\n", rise, eq.reaction_n / 1e3,
                eq.reaction_x_m, rise == 1 ? "11449" : "22867");
     }
-    ssmlp_soil_preset(SSMLP_SOIL_CLAY, &clay);
-    st = ssmlp_wave_workspace_init(SSMLP_ABI_VERSION_MAJOR, sizeof ws, &ws);
+    ssmlp_soil_preset(SSMLP_SOIL_CLAY, &clay, NULL);
+    st = ssmlp_wave_workspace_init(SSMLP_ABI_VERSION_MAJOR, sizeof ws, &ws, NULL);
     CHECK("workspace");
     /* Hydrodynamics once (hull, drafts and R do not change with the embedment). */
     st = ssmlp_condition_grounded(&hull, &loading, &env, &eq, &clay, &cond, &diag);
@@ -111,7 +111,8 @@ int main(void) {
             SsmlpComplex gm[6];
             double h;
             ssmlp_wave_motion_at(&hull, &cond, &resp[i * N_HEADING + 1], cond.body.cog_x_m, 0.0,
-                                 cond.body.cog_z_m, gm);
+                                 cond.body.cog_z_m, gm,
+                                 NULL);
             h = amp(&gm[2]);
             mean += h / N_OMEGA;
             if (omegas[i] >= 0.5 && h > peak) { peak = h; at = omegas[i]; }
@@ -128,9 +129,9 @@ int main(void) {
     st = ssmlp_wave_loads(&hull, &loading, &cond, omegas, N_OMEGA, headings, N_HEADING, hydro, resp, T, &ws,
                           loads, N_OMEGA * N_HEADING, &n, &diag);
     CHECK("wave loads");
-    st = ssmlp_still_water_loads(&hull, &loading, &env, &eq, shear, still, SSMLP_MAX_STATIONS, &ns, NULL);
+    st = ssmlp_still_water_loads(&hull, &loading, &env, &eq, shear, still, SSMLP_MAX_STATIONS, &ns, NULL, NULL);
     CHECK("still water");
-    ssmlp_rule_bending(L, B, 0.83, &rule);
+    ssmlp_rule_bending(L, B, 0.83, &rule, NULL);
     design = rule.wave_sag_nm + rule.still_water_sag_nm;
     for (hs = 1; hs <= 5; hs++) {
         SsmlpSpectrum sea = {SSMLP_SPECTRUM_ONE_PARAMETER, 0, 0.0, 0.0, 0.0, 0.0};

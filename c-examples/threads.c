@@ -39,7 +39,7 @@ static double waves(int id, int round) {
     g.x1_m = 24.0; g.x2_m = 27.0;
     g.draft_aft_m = 3.23; g.draft_fwd_m = 1.74; /* the cases differ by soil, frequency, heading */
     if (ssmlp_ground_equilibrium(&small, &small_loading, &env, &g, &eq, NULL) != SSMLP_STATUS_OK) return -1.0;
-    ssmlp_soil_preset(id % 4, &soil);
+    ssmlp_soil_preset(id % 4, &soil, NULL);
     if (ssmlp_condition_grounded(&small, &small_loading, &env, &eq, &soil, &cond, NULL) != SSMLP_STATUS_OK)
         return -2.0;
     if (ssmlp_wave_hydrodynamics(&small, &cond, &omega, 1, &heading, 1, &ws[id], &h, 1, &n, NULL) !=
@@ -63,11 +63,11 @@ static double run_case(int id, int round) {
     SsmlpGrounding g;
     SsmlpEquilibrium eq;
     double total = 0.0;
-    ssmlp_soil_preset(id % 4, &s);
+    ssmlp_soil_preset(id % 4, &s, NULL);
     p.embedment_m = 0.1 * (round % 5);
-    ssmlp_soil_impedance(&s, &p, 0.2 + 0.05 * round, &k);
+    ssmlp_soil_impedance(&s, &p, 0.2 + 0.05 * round, &k, NULL, NULL, NULL);
     total += k.m[4][4].re + k.m[2][2].im;
-    ssmlp_section_coefficients(&env, &shape, 0.3 + 0.1 * id + 0.01 * round, 0, &c);
+    ssmlp_section_coefficients(&env, &shape, 0.3 + 0.1 * id + 0.01 * round, 0, &c, NULL, NULL);
     total += c.a33 + c.b22 + c.a44;
     memset(&g, 0, sizeof g);
     g.scenario = SSMLP_GROUNDING_SHELF;
@@ -97,13 +97,13 @@ int main(void) {
     Job jobs[THREADS];
     double gyr[3] = {6.3, 13.5, 13.5};
     int i, r, mismatches = 0;
-    ssmlp_environment_default(&env);
-    ssmlp_hull_box(54.0, 18.0, 4.0, 41, &hull);
-    ssmlp_loading_displacement(&hull, &env, 2.737, 2.737, 1, 2.0, gyr, &loading);
-    ssmlp_hull_box(54.0, 18.0, 4.0, 9, &small);
-    ssmlp_loading_displacement(&small, &env, 2.737, 2.737, 1, 2.0, gyr, &small_loading);
+    ssmlp_environment_default(&env, NULL);
+    ssmlp_hull_box(54.0, 18.0, 4.0, 41, &hull, NULL);
+    ssmlp_loading_displacement(&hull, &env, 2.737, 2.737, 1, 2.0, gyr, &loading, NULL);
+    ssmlp_hull_box(54.0, 18.0, 4.0, 9, &small, NULL);
+    ssmlp_loading_displacement(&small, &env, 2.737, 2.737, 1, 2.0, gyr, &small_loading, NULL);
     for (i = 0; i < THREADS; i++)
-        if (ssmlp_wave_workspace_init(SSMLP_ABI_VERSION_MAJOR, sizeof ws[i], &ws[i]) != SSMLP_STATUS_OK) return 1;
+        if (ssmlp_wave_workspace_init(SSMLP_ABI_VERSION_MAJOR, sizeof ws[i], &ws[i], NULL) != SSMLP_STATUS_OK) return 1;
     for (i = 0; i < THREADS; i++) {
         jobs[i].id = i;
         if (pthread_create(&t[i], NULL, work, &jobs[i]) != 0) return 1;

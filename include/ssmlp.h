@@ -166,6 +166,11 @@
 #define SSMLP_BOTTOM_ROCK 4
 
 /*
+ The most water-level changes one [`ssmlp_tide_reaction`] call takes.
+ */
+#define SSMLP_MAX_TIDE_LEVELS 256
+
+/*
  International foot, m.
  */
 #define SSMLP_FOOT_M 0.3048
@@ -204,12 +209,12 @@
  Major ABI version: changes when a signature or struct layout changes incompatibly (while
  it is 0, as semver has it, the minor version changes instead).
  */
-#define SSMLP_ABI_VERSION_MAJOR 0
+#define SSMLP_ABI_VERSION_MAJOR 1
 
 /*
  Minor ABI version: additions only (at major 0: any change, breaking ones included).
  */
-#define SSMLP_ABI_VERSION_MINOR 2
+#define SSMLP_ABI_VERSION_MINOR 0
 
 /*
  Most contacts of a condition (two pinnacles).
@@ -601,6 +606,33 @@ typedef struct {
 } SsmlpEnvironment;
 
 /*
+ Details of a failure, written (when the pointer is not NULL) by functions that take one.
+ No global "last error": the caller owns this.
+ */
+typedef struct {
+    /*
+     The status the call returned.
+     */
+    int32_t status;
+    /*
+     1-based position of the offending argument in the call, 0 if none.
+     */
+    uint32_t arg_index;
+    /*
+     Index within that argument (array element, matrix entry row*6+col, pivot column…).
+     */
+    uint32_t index;
+    /*
+     Padding, written 0 (every byte of the struct is defined).
+     */
+    uint32_t reserved;
+    /*
+     The offending value (NaN where there is none).
+     */
+    double value;
+} SsmlpDiagnostics;
+
+/*
  A grounded section as the strip theory sees it.
  */
 typedef struct {
@@ -718,33 +750,6 @@ typedef struct {
      */
     uint32_t reserved;
 } SsmlpSectionChecks;
-
-/*
- Details of a failure, written (when the pointer is not NULL) by functions that take one.
- No global "last error": the caller owns this.
- */
-typedef struct {
-    /*
-     The status the call returned.
-     */
-    int32_t status;
-    /*
-     1-based position of the offending argument in the call, 0 if none.
-     */
-    uint32_t arg_index;
-    /*
-     Index within that argument (array element, matrix entry row*6+col, pivot column…).
-     */
-    uint32_t index;
-    /*
-     Padding, written 0 (every byte of the struct is defined).
-     */
-    uint32_t reserved;
-    /*
-     The offending value (NaN where there is none).
-     */
-    double value;
-} SsmlpDiagnostics;
 
 /*
  A complex double, `{ re, im }`: the layout of C99 `double _Complex` and Fortran
@@ -1582,30 +1587,22 @@ extern "C" {
  Fill `*out` with sea water (1025 kg/m³), standard gravity and deep water.
 
  # Safety
- `out` must be NULL or valid for one write.
+ `out` and `diag` must be NULL or valid for one write.
  */
-SsmlpStatus ssmlp_environment_default(SsmlpEnvironment *out);
+SsmlpStatus ssmlp_environment_default(SsmlpEnvironment *out, SsmlpDiagnostics *diag);
 
 /*
  Added mass and damping of one section at `omega_rad_s` (> 0), deep water, by Lewis form
  and Ursell–Tasai multipoles. `n_multipoles` 0 takes `SSMLP_DEFAULT_MULTIPOLES`; at most
  `SSMLP_MAX_MULTIPOLES`. A section with no draft gives zeros and
  `SSMLP_SECTION_FLAG_NO_DRAFT`; above the solver's range the infinite-frequency limit is
- returned with `SSMLP_SECTION_FLAG_ASYMPTOTE`.
-
- # Safety
- Each pointer must be NULL or valid for one read (inputs) or write (`out`).
- */
-SsmlpStatus ssmlp_section_coefficients(const SsmlpEnvironment *env, const SsmlpSectionShape *shape, double omega_rad_s, uint32_t n_multipoles, SsmlpSectionCoefficients *out);
-
-/*
- As [`ssmlp_section_coefficients`], with optional outputs (each may be NULL): the
- built-in checks of the solve and diagnostics.
+ returned with `SSMLP_SECTION_FLAG_ASYMPTOTE`. Optional output (may be NULL): the
+ built-in checks of the solve.
 
  # Safety
  Each pointer must be NULL or valid for one read (inputs) or write (outputs).
  */
-SsmlpStatus ssmlp_section_coefficients_ex(const SsmlpEnvironment *env, const SsmlpSectionShape *shape, double omega_rad_s, uint32_t n_multipoles, SsmlpSectionCoefficients *out, SsmlpSectionChecks *out_checks, SsmlpDiagnostics *diag);
+SsmlpStatus ssmlp_section_coefficients(const SsmlpEnvironment *env, const SsmlpSectionShape *shape, double omega_rad_s, size_t n_multipoles, SsmlpSectionCoefficients *out, SsmlpSectionChecks *out_checks, SsmlpDiagnostics *diag);
 
 /*
  Roll coefficients of `*input` moved to a point on the centre line `z_m` metres above the
@@ -1613,17 +1610,17 @@ SsmlpStatus ssmlp_section_coefficients_ex(const SsmlpEnvironment *env, const Ssm
  same for damping. `out` may equal `input`.
 
  # Safety
- `input` must be NULL or valid for one read, `out` NULL or valid for one write.
+ `input` must be NULL or valid for one read, `out` and `diag` NULL or valid for one write.
  */
-SsmlpStatus ssmlp_section_transfer_roll(const SsmlpSectionCoefficients *input, double z_m, SsmlpSectionCoefficients *out);
+SsmlpStatus ssmlp_section_transfer_roll(const SsmlpSectionCoefficients *input, double z_m, SsmlpSectionCoefficients *out, SsmlpDiagnostics *diag);
 
 /*
  Söding's surge added mass `2.7 ρ ∇^{5/3} / L²` (hydro.md §3), kg.
 
  # Safety
- `out_kg` must be NULL or valid for one write.
+ `out_kg` and `diag` must be NULL or valid for one write.
  */
-SsmlpStatus ssmlp_surge_added_mass(double water_density_kg_m3, double volume_m3, double length_m, double *out_kg);
+SsmlpStatus ssmlp_surge_added_mass(double water_density_kg_m3, double volume_m3, double length_m, double *out_kg, SsmlpDiagnostics *diag);
 
 /*
  The Froude–Krylov surge exciting force per unit wave amplitude (N/m, complex, phase
@@ -1650,59 +1647,43 @@ SsmlpStatus ssmlp_surge_damping(const SsmlpEnvironment *env, const double *x_m, 
  tabulated, ρ = G/Vs² (within 0.12 % of the table's ρ).
 
  # Safety
- `out` must be NULL or valid for one write.
+ `out` and `diag` must be NULL or valid for one write.
  */
-SsmlpStatus ssmlp_soil_preset(int32_t soil_kind, SsmlpSoil *out);
+SsmlpStatus ssmlp_soil_preset(int32_t soil_kind, SsmlpSoil *out, SsmlpDiagnostics *diag);
 
 /*
  The 6×6 complex soil impedance of `patch` on `soil` at `omega_rad_s` (≥ 0; 0 is static),
  about the reference point the patch position is measured from (full Tᵀ K T transfer).
-
- # Safety
- Each pointer must be NULL or valid for one read (inputs) or write (`out`).
- */
-SsmlpStatus ssmlp_soil_impedance(const SsmlpSoil *soil, const SsmlpContactPatch *patch, double omega_rad_s, SsmlpMat6 *out);
-
-/*
- As [`ssmlp_soil_impedance`], with optional outputs (each may be NULL): the impedance at
- the centre of the contact base (ship axes), the validity flags (`SSMLP_SOIL_FLAG_*`;
- extrapolations are flagged, not refused) and diagnostics.
+ Optional outputs (each may be NULL): the impedance at the centre of the contact base
+ (ship axes) and the validity flags (`SSMLP_SOIL_FLAG_*`; extrapolations are flagged, not
+ refused).
 
  # Safety
  Each pointer must be NULL or valid for one read (inputs) or write (outputs); `out` and
  `out_at_base` must not overlap.
  */
-SsmlpStatus ssmlp_soil_impedance_ex(const SsmlpSoil *soil, const SsmlpContactPatch *patch, double omega_rad_s, SsmlpMat6 *out, SsmlpMat6 *out_at_base, uint32_t *out_flags, SsmlpDiagnostics *diag);
-
-/*
- Solve `a x = b` for one right-hand side `b[6]` into `x[6]` (LU with partial pivoting).
- `SSMLP_STATUS_SINGULAR` when a pivot falls below 6ε times the largest entry.
-
- # Safety
- `a` must be NULL or valid for one read, `b` for six reads and `x` for six writes; `x`
- may alias `b`.
- */
-SsmlpStatus ssmlp_lu6_solve(const SsmlpMat6 *a, const SsmlpComplex *b, SsmlpComplex *x);
+SsmlpStatus ssmlp_soil_impedance(const SsmlpSoil *soil, const SsmlpContactPatch *patch, double omega_rad_s, SsmlpMat6 *out, SsmlpMat6 *out_at_base, uint32_t *out_flags, SsmlpDiagnostics *diag);
 
 /*
  Solve `a x_k = b_k` for `n_rhs` right-hand sides stored one after another (`b[6*k + i]`),
- factoring once. Optional outputs (may be NULL): the reciprocal condition number in the
- 1-norm, and diagnostics (singular: `index` = pivot column; bad entry: its index).
+ factoring once (LU with partial pivoting). `SSMLP_STATUS_SINGULAR` when a pivot falls
+ below 6ε times the largest entry (`diag.index` = the pivot column). Optional output (may
+ be NULL): the reciprocal condition number in the 1-norm.
 
  # Safety
  `a` must be NULL or valid for one read; `b` for `6*n_rhs` reads; `x` for `6*n_rhs`
  writes (it may alias `b` exactly); `rcond` and `diag` NULL or valid for one write.
  */
-SsmlpStatus ssmlp_lu6_solve_many(const SsmlpMat6 *a, const SsmlpComplex *b, size_t n_rhs, SsmlpComplex *x, double *rcond, SsmlpDiagnostics *diag);
+SsmlpStatus ssmlp_lu6_solve(const SsmlpMat6 *a, const SsmlpComplex *b, size_t n_rhs, SsmlpComplex *x, double *rcond, SsmlpDiagnostics *diag);
 
 /*
  A box barge of length × breadth × depth with `n_stations` equally spaced stations from
  −L/2 (AP) to +L/2 (FP), datum midships.
 
  # Safety
- `out` must be NULL or writable.
+ `out` and `diag` must be NULL or writable.
  */
-SsmlpStatus ssmlp_hull_box(double length_m, double breadth_m, double depth_m, uint32_t n_stations, SsmlpHull *out);
+SsmlpStatus ssmlp_hull_box(double length_m, double breadth_m, double depth_m, size_t n_stations, SsmlpHull *out, SsmlpDiagnostics *diag);
 
 /*
  A parametric ship form (the core's `Hull::fill_ship_form`): waterline `B/2 (1 − |ξ|^n)`
@@ -1712,9 +1693,9 @@ SsmlpStatus ssmlp_hull_box(double length_m, double breadth_m, double depth_m, ui
  Series 60 tanker).
 
  # Safety
- `out` must be NULL or writable.
+ `out` and `diag` must be NULL or writable.
  */
-SsmlpStatus ssmlp_hull_ship_form(double length_m, double breadth_m, double depth_m, double draft_m, double block_coefficient, double waterplane_coefficient, double midship_coefficient, uint32_t n_stations, SsmlpHull *out);
+SsmlpStatus ssmlp_hull_ship_form(double length_m, double breadth_m, double depth_m, double draft_m, double block_coefficient, double waterplane_coefficient, double midship_coefficient, size_t n_stations, SsmlpHull *out, SsmlpDiagnostics *diag);
 
 /*
  A hull from plain arrays: `n_stations` positions `x_m`; station i has `n_points[i]`
@@ -1723,42 +1704,42 @@ SsmlpStatus ssmlp_hull_ship_form(double length_m, double breadth_m, double depth
  # Safety
  Arrays NULL or valid for the stated reads; `out`, `diag` NULL or writable.
  */
-SsmlpStatus ssmlp_hull_from_arrays(const double *x_m, const uint32_t *n_points, size_t n_stations, const double *z_m, const double *y_m, double x_ap_m, double x_fp_m, double depth_m, SsmlpHull *out, SsmlpDiagnostics *diag);
+SsmlpStatus ssmlp_hull_from_arrays(const double *x_m, const size_t *n_points, size_t n_stations, const double *z_m, const double *y_m, double x_ap_m, double x_fp_m, double depth_m, SsmlpHull *out, SsmlpDiagnostics *diag);
 
 /*
  Hydrostatics at drafts `draft_aft_m`, `draft_fwd_m` at the perpendiculars.
 
  # Safety
- Inputs NULL or readable; `out` NULL or writable.
+ Inputs NULL or readable; `out`, `diag` NULL or writable.
  */
-SsmlpStatus ssmlp_hydrostatics(const SsmlpHull *hull, const SsmlpEnvironment *env, double draft_aft_m, double draft_fwd_m, SsmlpHydrostatics *out);
+SsmlpStatus ssmlp_hydrostatics(const SsmlpHull *hull, const SsmlpEnvironment *env, double draft_aft_m, double draft_fwd_m, SsmlpHydrostatics *out, SsmlpDiagnostics *diag);
 
 /*
  A loading whose weight equals the free-floating displacement at the drafts, spread
  uniformly (`uniform` ≠ 0) or with the buoyancy; KG and radii of gyration as given.
 
  # Safety
- Inputs NULL or readable; `out` NULL or writable.
+ Inputs NULL or readable (`gyradius_m` for 3 reads); `out`, `diag` NULL or writable.
  */
-SsmlpStatus ssmlp_loading_displacement(const SsmlpHull *hull, const SsmlpEnvironment *env, double draft_aft_m, double draft_fwd_m, int32_t uniform, double kg_m, const double *gyradius_m, SsmlpLoading *out);
+SsmlpStatus ssmlp_loading_displacement(const SsmlpHull *hull, const SsmlpEnvironment *env, double draft_aft_m, double draft_fwd_m, int32_t uniform, double kg_m, const double *gyradius_m, SsmlpLoading *out, SsmlpDiagnostics *diag);
 
 /*
  `mass_kg` spread uniformly from the first to the last station, KG and radii as given
  (`gyradius_m[3]`: roll, pitch, yaw).
 
  # Safety
- Inputs NULL or readable; `out` NULL or writable.
+ Inputs NULL or readable (`gyradius_m` for 3 reads); `out`, `diag` NULL or writable.
  */
-SsmlpStatus ssmlp_loading_uniform(const SsmlpHull *hull, double mass_kg, double kg_m, const double *gyradius_m, SsmlpLoading *out);
+SsmlpStatus ssmlp_loading_uniform(const SsmlpHull *hull, double mass_kg, double kg_m, const double *gyradius_m, SsmlpLoading *out, SsmlpDiagnostics *diag);
 
 /*
  `*out` = `*input` with `mass_kg` (negative removes) spread over [x_start_m, x_end_m];
  `out` may equal `input`.
 
  # Safety
- Inputs NULL or readable; `out` NULL or writable.
+ Inputs NULL or readable; `out`, `diag` NULL or writable.
  */
-SsmlpStatus ssmlp_loading_add_item(const SsmlpHull *hull, const SsmlpLoading *input, double mass_kg, double x_start_m, double x_end_m, SsmlpLoading *out);
+SsmlpStatus ssmlp_loading_add_item(const SsmlpHull *hull, const SsmlpLoading *input, double mass_kg, double x_start_m, double x_end_m, SsmlpLoading *out, SsmlpDiagnostics *diag);
 
 /*
  The grounded equilibrium: ground reaction, its centre and distribution, the grounded
@@ -1778,7 +1759,7 @@ SsmlpStatus ssmlp_ground_equilibrium(const SsmlpHull *hull, const SsmlpLoading *
  # Safety
  Inputs NULL or readable; outputs NULL or writable.
  */
-SsmlpStatus ssmlp_lost_buoyancy(const SsmlpHull *hull, const SsmlpLoading *loading, const SsmlpEnvironment *env, double draft_aft_m, double draft_fwd_m, double *reaction_n, double *centre_x_m);
+SsmlpStatus ssmlp_lost_buoyancy(const SsmlpHull *hull, const SsmlpLoading *loading, const SsmlpEnvironment *env, double draft_aft_m, double draft_fwd_m, double *reaction_n, double *centre_x_m, SsmlpDiagnostics *diag);
 
 /*
  Still-water shear (N) and bending moment (N·m, hogging positive) at every station of the
@@ -1788,33 +1769,34 @@ SsmlpStatus ssmlp_lost_buoyancy(const SsmlpHull *hull, const SsmlpLoading *loadi
 
  # Safety
  Inputs NULL or readable; outputs NULL or valid for `capacity` writes; `out_len`,
- `closure` (2 doubles) NULL or writable.
+ `closure` (2 doubles), `diag` NULL or writable.
  */
-SsmlpStatus ssmlp_still_water_loads(const SsmlpHull *hull, const SsmlpLoading *loading, const SsmlpEnvironment *env, const SsmlpEquilibrium *equilibrium, double *shear_n, double *moment_nm, size_t capacity, size_t *out_len, double *closure);
+SsmlpStatus ssmlp_still_water_loads(const SsmlpHull *hull, const SsmlpLoading *loading, const SsmlpEnvironment *env, const SsmlpEquilibrium *equilibrium, double *shear_n, double *moment_nm, size_t capacity, size_t *out_len, double *closure, SsmlpDiagnostics *diag);
 
 /*
  IACS UR S11 / ABS rule bending moments for length, breadth (m) and block coefficient.
 
  # Safety
- `out` NULL or writable.
+ `out`, `diag` NULL or writable.
  */
-SsmlpStatus ssmlp_rule_bending(double length_m, double breadth_m, double block_coefficient, SsmlpRuleBending *out);
+SsmlpStatus ssmlp_rule_bending(double length_m, double breadth_m, double block_coefficient, SsmlpRuleBending *out, SsmlpDiagnostics *diag);
 
 /*
  Paik & Pedersen's static grounding moment at every station (N·m) for a vertical
- displacement `z_m` of the point `x_g_m`, hull at drafts (t_a, t_f); `stiffness_n_m` and
- `reaction_n` may be NULL.
+ displacement `z_m` of the point `x_g_m`, hull at drafts (t_a, t_f); `reaction_n` may be
+ NULL.
 
  # Safety
  Inputs NULL or readable; `moment_nm` NULL or valid for `capacity` writes; the rest NULL or
  writable.
  */
-SsmlpStatus ssmlp_paik_pedersen(const SsmlpHull *hull, const SsmlpEnvironment *env, double draft_aft_m, double draft_fwd_m, double x_g_m, double z_m, double *moment_nm, size_t capacity, size_t *out_len, double *reaction_n);
+SsmlpStatus ssmlp_paik_pedersen(const SsmlpHull *hull, const SsmlpEnvironment *env, double draft_aft_m, double draft_fwd_m, double x_g_m, double z_m, double *moment_nm, size_t capacity, size_t *out_len, double *reaction_n, SsmlpDiagnostics *diag);
 
 /*
  The ground reaction (N) after each water-level change `rise_m[i]` (rise positive) from the
  grounded state, contact held; levels at or above the refloat rise give 0. Optional
- `refloat_rise_m` (may be NULL) receives the rise at which the ship floats free.
+ `refloat_rise_m` (may be NULL) receives the rise at which the ship floats free. At most
+ `SSMLP_MAX_TIDE_LEVELS` levels.
 
  # Safety
  Inputs NULL or readable (`rise_m` for `n` reads); `reaction_n` NULL or valid for `n`
@@ -1833,15 +1815,15 @@ SsmlpStatus ssmlp_tide_reaction(const SsmlpHull *hull, const SsmlpLoading *loadi
  # Safety
  Inputs NULL or readable; outputs NULL or writable.
  */
-SsmlpStatus ssmlp_lightering_change(const SsmlpHull *hull, const SsmlpLoading *loading, const SsmlpEnvironment *env, const SsmlpGrounding *grounding, double mass_kg, double x_m, double *delta_reaction_n, double *neutral_x_m);
+SsmlpStatus ssmlp_lightering_change(const SsmlpHull *hull, const SsmlpLoading *loading, const SsmlpEnvironment *env, const SsmlpGrounding *grounding, double mass_kg, double x_m, double *delta_reaction_n, double *neutral_x_m, SsmlpDiagnostics *diag);
 
 /*
  Stability aground of an equilibrium for a KG (m).
 
  # Safety
- `equilibrium` NULL or readable; `out` NULL or writable.
+ `equilibrium` NULL or readable; `out`, `diag` NULL or writable.
  */
-SsmlpStatus ssmlp_stability_aground(const SsmlpEquilibrium *equilibrium, double kg_m, SsmlpStabilityAground *out);
+SsmlpStatus ssmlp_stability_aground(const SsmlpEquilibrium *equilibrium, double kg_m, SsmlpStabilityAground *out, SsmlpDiagnostics *diag);
 
 /*
  Freeing force μR + R sin β + s_u A for a reaction (N) on a bottom (`SSMLP_BOTTOM_*`); `mu`
@@ -1851,9 +1833,9 @@ SsmlpStatus ssmlp_stability_aground(const SsmlpEquilibrium *equilibrium, double 
  `undrained_shear_strength_pa` shear strength, `contact_area_m2` contact area.
 
  # Safety
- `out` NULL or writable.
+ `out`, `diag` NULL or writable.
  */
-SsmlpStatus ssmlp_freeing_force(double reaction_n, int32_t bottom, double mu, double slope_rad, double undrained_shear_strength_pa, double contact_area_m2, SsmlpFreeingForce *out);
+SsmlpStatus ssmlp_freeing_force(double reaction_n, int32_t bottom, double mu, double slope_rad, double undrained_shear_strength_pa, double contact_area_m2, SsmlpFreeingForce *out, SsmlpDiagnostics *diag);
 
 /*
  Station `station` of the hull cut at a waterline `waterline_m` above the baseline: beam,
@@ -1861,9 +1843,9 @@ SsmlpStatus ssmlp_freeing_force(double reaction_n, int32_t bottom, double mu, do
  when it is out of the water. `station` < n_stations.
 
  # Safety
- `hull` NULL or readable; `out` NULL or writable.
+ `hull` NULL or readable; `out`, `diag` NULL or writable.
  */
-SsmlpStatus ssmlp_hull_section(const SsmlpHull *hull, uint32_t station, double waterline_m, SsmlpSectionShape *out);
+SsmlpStatus ssmlp_hull_section(const SsmlpHull *hull, size_t station, double waterline_m, SsmlpSectionShape *out, SsmlpDiagnostics *diag);
 
 /*
  The free-floating waterline of the loaded hull (no contact): drafts at the
@@ -1872,7 +1854,7 @@ SsmlpStatus ssmlp_hull_section(const SsmlpHull *hull, uint32_t station, double w
  # Safety
  Inputs NULL or readable; outputs NULL or writable.
  */
-SsmlpStatus ssmlp_free_floating(const SsmlpHull *hull, const SsmlpLoading *loading, const SsmlpEnvironment *env, double *draft_aft_m, double *draft_fwd_m);
+SsmlpStatus ssmlp_free_floating(const SsmlpHull *hull, const SsmlpLoading *loading, const SsmlpEnvironment *env, double *draft_aft_m, double *draft_fwd_m, SsmlpDiagnostics *diag);
 
 /*
  A static, NUL-terminated description of `status`; never NULL; unknown codes give
@@ -1900,7 +1882,7 @@ uint32_t ssmlp_abi_version(void);
  # Safety
  `ws` NULL or valid for writes of `size` bytes, 8-byte aligned.
  */
-SsmlpStatus ssmlp_wave_workspace_init(uint32_t abi_major, size_t size, SsmlpWaveWorkspace *ws);
+SsmlpStatus ssmlp_wave_workspace_init(uint32_t abi_major, size_t size, SsmlpWaveWorkspace *ws, SsmlpDiagnostics *diag);
 
 /*
  A free-floating condition of the loading at drafts `draft_aft_m`, `draft_fwd_m` (e.g. the
@@ -1930,7 +1912,7 @@ SsmlpStatus ssmlp_condition_grounded(const SsmlpHull *hull, const SsmlpLoading *
  # Safety
  `strips_len`, `forces_len` NULL or writable.
  */
-SsmlpStatus ssmlp_wave_record_lengths(size_t n_stations, size_t n_omegas, size_t n_headings, size_t *strips_len, size_t *forces_len);
+SsmlpStatus ssmlp_wave_record_lengths(size_t n_stations, size_t n_omegas, size_t n_headings, size_t *strips_len, size_t *forces_len, SsmlpDiagnostics *diag);
 
 /*
  Hydrodynamics of the condition for every frequency and heading:
@@ -1978,9 +1960,9 @@ SsmlpStatus ssmlp_wave_responses(const SsmlpHull *hull, const SsmlpCondition *co
  response `resp` of `cond` (e.g. the centre of gravity): 6 complex amplitudes to `out`.
 
  # Safety
- Inputs NULL or readable; `out` NULL or valid for 6 writes.
+ Inputs NULL or readable; `out` NULL or valid for 6 writes; `diag` NULL or writable.
  */
-SsmlpStatus ssmlp_wave_motion_at(const SsmlpHull *hull, const SsmlpCondition *cond, const SsmlpResponse *resp, double x_m, double y_m, double z_m, SsmlpComplex *out);
+SsmlpStatus ssmlp_wave_motion_at(const SsmlpHull *hull, const SsmlpCondition *cond, const SsmlpResponse *resp, double x_m, double y_m, double z_m, SsmlpComplex *out, SsmlpDiagnostics *diag);
 
 /*
  Sectional loads for every entry of a sweep (hydrodynamics and responses of the same grid),
@@ -2016,10 +1998,10 @@ SsmlpStatus ssmlp_wave_loads_recorded(const SsmlpHull *hull, const SsmlpLoading 
  otherwise).
 
  # Safety
- `spectrum` NULL or readable; tables NULL or valid for `table_len` reads; `out` NULL or
- writable.
+ `spectrum` NULL or readable; tables NULL or valid for `table_len` reads; `out`, `diag`
+ NULL or writable.
  */
-SsmlpStatus ssmlp_spectrum_density(const SsmlpSpectrum *spectrum_in, const double *table_omega, const double *table_density, size_t table_len, double omega_rad_s, double gravity_m_s2, double *out);
+SsmlpStatus ssmlp_spectrum_density(const SsmlpSpectrum *spectrum_in, const double *table_omega, const double *table_density, size_t table_len, double omega_rad_s, double gravity_m_s2, double *out, SsmlpDiagnostics *diag);
 
 /*
  Short-term statistics of a response with amplitude operator `rao_amplitude[i]` at

@@ -80,7 +80,7 @@ fn soil_lu_and_sections_survive_adversarial_input() {
         let sentinel = SsmlpMat6::default();
         let (mut out, mut base, mut flags) = (sentinel, sentinel, 0u32);
         let st = unsafe {
-            ssmlp_soil_impedance_ex(
+            ssmlp_soil_impedance(
                 &soil,
                 &patch,
                 omega,
@@ -100,7 +100,16 @@ fn soil_lu_and_sections_survive_adversarial_input() {
                 im: 0.0,
             }; 6];
             let mut x = [SsmlpComplex { re: 7.0, im: 7.0 }; 6];
-            let st = unsafe { ssmlp_lu6_solve(&out, b.as_ptr(), x.as_mut_ptr()) };
+            let st = unsafe {
+                ssmlp_lu6_solve(
+                    &out,
+                    b.as_ptr(),
+                    1,
+                    x.as_mut_ptr(),
+                    std::ptr::null_mut(),
+                    std::ptr::null_mut(),
+                )
+            };
             let xs: Vec<f64> = x.iter().flat_map(|c| [c.re, c.im]).collect();
             if st == SsmlpStatus::Ok {
                 assert!(finite(&xs), "LU gave non-finite output for a finite system");
@@ -116,7 +125,7 @@ fn soil_lu_and_sections_survive_adversarial_input() {
         gravity_m_s2: 0.0,
         water_depth_m: 0.0,
     };
-    unsafe { ssmlp_environment_default(&mut env) };
+    unsafe { ssmlp_environment_default(&mut env, std::ptr::null_mut()) };
     for i in 0..600 {
         let e = if i % 10 == 0 {
             SsmlpEnvironment {
@@ -133,14 +142,14 @@ fn soil_lu_and_sections_survive_adversarial_input() {
             area_m2: rng.value(0.0, 800.0),
         };
         let omega = rng.value(0.01, 6.0);
-        let n = (rng.next() % 64) as u32;
+        let n = (rng.next() % 64) as usize;
         let sentinel = SsmlpSectionCoefficients {
             a33: 123.0,
             ..Default::default()
         };
         let mut c = sentinel;
         let st = unsafe {
-            ssmlp_section_coefficients_ex(&e, &shape, omega, n, &mut c, null_mut(), null_mut())
+            ssmlp_section_coefficients(&e, &shape, omega, n, &mut c, null_mut(), null_mut())
         };
         if st == SsmlpStatus::Ok {
             let v = [
@@ -170,7 +179,7 @@ fn statics_survive_adversarial_input() {
         gravity_m_s2: 0.0,
         water_depth_m: 0.0,
     };
-    unsafe { ssmlp_environment_default(&mut env) };
+    unsafe { ssmlp_environment_default(&mut env, std::ptr::null_mut()) };
     let mut hull: Box<SsmlpHull> = Box::new(unsafe { std::mem::zeroed() });
     let mut loading: Box<SsmlpLoading> = Box::new(unsafe { std::mem::zeroed() });
     for _ in 0..400 {
@@ -184,10 +193,10 @@ fn statics_survive_adversarial_input() {
                     + if rng.next() % 50 == 0 { f64::NAN } else { 0.0 }
             })
             .collect();
-        let np: Vec<u32> = (0..n)
+        let np: Vec<usize> = (0..n)
             .map(|_| if rng.next() % 60 == 0 { 1 } else { 3 })
             .collect();
-        let total: usize = np.iter().map(|&v| v as usize).sum();
+        let total: usize = np.iter().sum();
         let depth = rng.value(2.0, 30.0);
         let z: Vec<f64> = (0..total).map(|k| depth * (k % 3) as f64 / 2.0).collect();
         let y: Vec<f64> = (0..total).map(|_| rng.value(0.5, 25.0)).collect();
@@ -225,6 +234,7 @@ fn statics_survive_adversarial_input() {
                 rng.value(0.5, depth),
                 gyr.as_ptr(),
                 &mut *loading,
+                std::ptr::null_mut(),
             )
         };
         if st != SsmlpStatus::Ok {
@@ -238,6 +248,7 @@ fn statics_survive_adversarial_input() {
                 rng.value(0.0, depth),
                 rng.value(0.0, depth),
                 &mut h,
+                std::ptr::null_mut(),
             )
         } == SsmlpStatus::Ok
         {
@@ -298,6 +309,7 @@ fn statics_survive_adversarial_input() {
                     cap.min(64),
                     &mut len,
                     null_mut(),
+                    std::ptr::null_mut(),
                 )
             };
             if st == SsmlpStatus::Ok {
@@ -334,14 +346,16 @@ fn statics_survive_adversarial_input() {
                     rng.value(-l, l),
                     &mut dr,
                     null_mut(),
+                    std::ptr::null_mut(),
                 )
             } == SsmlpStatus::Ok
             {
                 assert!(dr.is_finite());
             }
             let mut s = SsmlpStabilityAground::default();
-            if unsafe { ssmlp_stability_aground(&eq, rng.value(0.1, depth), &mut s) }
-                == SsmlpStatus::Ok
+            if unsafe {
+                ssmlp_stability_aground(&eq, rng.value(0.1, depth), &mut s, std::ptr::null_mut())
+            } == SsmlpStatus::Ok
             {
                 assert!(finite(&[s.kg_virtual_m, s.gm_virtual_m]));
             }
@@ -361,6 +375,7 @@ fn statics_survive_adversarial_input() {
                 64,
                 &mut len,
                 &mut r,
+                std::ptr::null_mut(),
             )
         } == SsmlpStatus::Ok
         {
@@ -379,6 +394,7 @@ fn statics_survive_adversarial_input() {
                 rng.value(0.0, 1e5),
                 rng.value(0.0, 1e3),
                 &mut f,
+                std::ptr::null_mut(),
             )
         };
         if st == SsmlpStatus::Ok {
@@ -390,6 +406,7 @@ fn statics_survive_adversarial_input() {
                 rng.value(1.0, 80.0),
                 rng.value(0.0, 1.2),
                 &mut rb,
+                std::ptr::null_mut(),
             )
         } == SsmlpStatus::Ok
         {

@@ -59,7 +59,7 @@ fn zeroed<T>() -> Box<T> {
 fn wave_stage_survives_adversarial_input() {
     let mut rng = Rng(0x005e_ed0f_5ea5);
     let mut env: SsmlpEnvironment = *zeroed();
-    unsafe { ssmlp_environment_default(&mut env) };
+    unsafe { ssmlp_environment_default(&mut env, std::ptr::null_mut()) };
     let mut hull: Box<SsmlpHull> = zeroed();
     let mut loading: Box<SsmlpLoading> = zeroed();
     let mut ws: Box<SsmlpWaveWorkspace> = zeroed();
@@ -93,12 +93,15 @@ fn wave_stage_survives_adversarial_input() {
                 SSMLP_ABI_VERSION_MAJOR + 1,
                 std::mem::size_of::<SsmlpWaveWorkspace>(),
                 &mut *ws,
+                std::ptr::null_mut(),
             )
         },
         SsmlpStatus::VersionMismatch
     );
     assert_eq!(
-        unsafe { ssmlp_wave_workspace_init(SSMLP_ABI_VERSION_MAJOR, 8, &mut *ws) },
+        unsafe {
+            ssmlp_wave_workspace_init(SSMLP_ABI_VERSION_MAJOR, 8, &mut *ws, std::ptr::null_mut())
+        },
         SsmlpStatus::VersionMismatch
     );
     assert_eq!(
@@ -107,6 +110,7 @@ fn wave_stage_survives_adversarial_input() {
                 SSMLP_ABI_VERSION_MAJOR,
                 std::mem::size_of::<SsmlpWaveWorkspace>(),
                 &mut *ws,
+                std::ptr::null_mut(),
             )
         },
         SsmlpStatus::Ok
@@ -119,7 +123,7 @@ fn wave_stage_survives_adversarial_input() {
             rng.value(2.0, 40.0, 40),
             rng.value(2.0, 25.0, 40),
         );
-        let n_st = 3 + (rng.next() % 9) as u32;
+        let n_st = 3 + (rng.next() % 9) as usize;
         let st = if round % 3 == 0 {
             unsafe {
                 ssmlp_hull_ship_form(
@@ -132,10 +136,11 @@ fn wave_stage_survives_adversarial_input() {
                     rng.value(0.9, 0.999, 20),
                     n_st,
                     &mut *hull,
+                    std::ptr::null_mut(),
                 )
             }
         } else {
-            unsafe { ssmlp_hull_box(l, b, d, n_st, &mut *hull) }
+            unsafe { ssmlp_hull_box(l, b, d, n_st, &mut *hull, std::ptr::null_mut()) }
         };
         if st != SsmlpStatus::Ok {
             continue;
@@ -156,6 +161,7 @@ fn wave_stage_survives_adversarial_input() {
                 rng.value(0.1, 1.0, 30) * d,
                 gyr.as_ptr(),
                 &mut *loading,
+                std::ptr::null_mut(),
             )
         };
         if st != SsmlpStatus::Ok {
@@ -172,7 +178,9 @@ fn wave_stage_survives_adversarial_input() {
         cond.n_contacts = n_c;
         for c in cond.contacts.iter_mut() {
             let kind = (rng.next() % 5) as i32 - 1; // -1 and 4 invalid
-            if unsafe { ssmlp_soil_preset(kind, &mut c.soil) } != SsmlpStatus::Ok {
+            if unsafe { ssmlp_soil_preset(kind, &mut c.soil, std::ptr::null_mut()) }
+                != SsmlpStatus::Ok
+            {
                 c.soil.shear_modulus_pa = rng.value(1e5, 1e9, 4);
                 c.soil.poisson_ratio = rng.value(0.0, 0.49, 4);
                 c.soil.density_kg_m3 = rng.value(1000.0, 3000.0, 4);
@@ -280,6 +288,7 @@ fn wave_stage_survives_adversarial_input() {
                 0.0,
                 rng.value(0.0, d, 5),
                 g.as_mut_ptr(),
+                std::ptr::null_mut(),
             )
         };
         if st == SsmlpStatus::Ok {
@@ -323,7 +332,9 @@ fn wave_stage_survives_adversarial_input() {
         let (mut ls, mut lf) = (0, 0);
         let n_st = hull.n_stations as usize;
         assert_eq!(
-            unsafe { ssmlp_wave_record_lengths(n_st, nw, nh, &mut ls, &mut lf) },
+            unsafe {
+                ssmlp_wave_record_lengths(n_st, nw, nh, &mut ls, &mut lf, std::ptr::null_mut())
+            },
             SsmlpStatus::Ok
         );
         let short = rng.next() % 8 == 0;
@@ -488,13 +499,17 @@ fn wave_stage_survives_adversarial_input() {
         SsmlpStatus::NullArgument
     );
     assert_eq!(
-        unsafe { ssmlp_wave_record_lengths(41, 2, 2, null_mut(), null_mut()) },
+        unsafe {
+            ssmlp_wave_record_lengths(41, 2, 2, null_mut(), null_mut(), std::ptr::null_mut())
+        },
         SsmlpStatus::NullArgument
     );
     let (mut a, mut b) = (0, 0);
     assert_eq!(
-        unsafe { ssmlp_wave_record_lengths(usize::MAX, 2, 2, &mut a, &mut b) },
-        SsmlpStatus::InvalidArgument
+        unsafe {
+            ssmlp_wave_record_lengths(usize::MAX, 2, 2, &mut a, &mut b, std::ptr::null_mut())
+        },
+        SsmlpStatus::InvalidCount
     );
     assert_eq!(
         unsafe {
@@ -519,7 +534,7 @@ fn wave_stage_survives_adversarial_input() {
         SsmlpStatus::NullArgument
     );
     assert_eq!(
-        unsafe { ssmlp_wave_workspace_init(0, 0, null_mut()) },
+        unsafe { ssmlp_wave_workspace_init(0, 0, null_mut(), std::ptr::null_mut()) },
         SsmlpStatus::NullArgument
     );
 }
@@ -594,6 +609,7 @@ fn spectra_and_statistics_survive_adversarial_input() {
                 rng.value(0.0, 5.0, 5),
                 9.81,
                 &mut density,
+                std::ptr::null_mut(),
             )
         };
         if st == SsmlpStatus::Ok {

@@ -27,7 +27,7 @@ fn named(what: &str, got: (SsmlpStatus, &SsmlpDiagnostics), status: SsmlpStatus,
 fn freeing_force_names_each_field() {
     let mut out = SsmlpFreeingForce::default();
     let call = |r: f64, b: i32, mu: f64, s: f64, su: f64, a: f64, out: &mut SsmlpFreeingForce| unsafe {
-        ssmlp_freeing_force(r, b, mu, s, su, a, out)
+        ssmlp_freeing_force(r, b, mu, s, su, a, out, std::ptr::null_mut())
     };
     for (what, st, want) in [
         (
@@ -208,7 +208,7 @@ fn conditions_blame_the_argument_that_is_wrong() {
         SsmlpStatus::Ok
     );
     let mut soil: SsmlpSoil = unsafe { std::mem::zeroed() };
-    unsafe { ssmlp_soil_preset(SSMLP_SOIL_CLAY, &mut soil) };
+    unsafe { ssmlp_soil_preset(SSMLP_SOIL_CLAY, &mut soil, std::ptr::null_mut()) };
     let s =
         unsafe { ssmlp_condition_grounded(&bad_hull, &*loading, &e, &q, &soil, &mut c, &mut d) };
     named(
@@ -293,6 +293,7 @@ fn wave_motion_and_loads_blame_the_response_they_were_given() {
                 SSMLP_ABI_VERSION_MAJOR,
                 std::mem::size_of::<SsmlpWaveWorkspace>(),
                 &mut *ws,
+                std::ptr::null_mut(),
             )
         },
         SsmlpStatus::Ok
@@ -336,13 +337,46 @@ fn wave_motion_and_loads_blame_the_response_they_were_given() {
     let mut bad = rs[0];
     bad.motion[2].re = f64::NAN;
     let mut m = [SsmlpComplex::default(); 6];
-    let s = unsafe { ssmlp_wave_motion_at(&*hull, &c, &bad, 0.0, 0.0, 2.0, m.as_mut_ptr()) };
+    let s = unsafe {
+        ssmlp_wave_motion_at(
+            &*hull,
+            &c,
+            &bad,
+            0.0,
+            0.0,
+            2.0,
+            m.as_mut_ptr(),
+            std::ptr::null_mut(),
+        )
+    };
     assert_eq!(s, SsmlpStatus::InvalidMotion);
-    let s = unsafe { ssmlp_wave_motion_at(&*hull, &c, &rs[0], f64::NAN, 0.0, 2.0, m.as_mut_ptr()) };
+    let s = unsafe {
+        ssmlp_wave_motion_at(
+            &*hull,
+            &c,
+            &rs[0],
+            f64::NAN,
+            0.0,
+            2.0,
+            m.as_mut_ptr(),
+            std::ptr::null_mut(),
+        )
+    };
     assert_eq!(s, SsmlpStatus::InvalidMotionPoint);
     let mut bad_hull = *hull;
     bad_hull.x_m[4] = f64::NAN;
-    let s = unsafe { ssmlp_wave_motion_at(&bad_hull, &c, &rs[0], 0.0, 0.0, 2.0, m.as_mut_ptr()) };
+    let s = unsafe {
+        ssmlp_wave_motion_at(
+            &bad_hull,
+            &c,
+            &rs[0],
+            0.0,
+            0.0,
+            2.0,
+            m.as_mut_ptr(),
+            std::ptr::null_mut(),
+        )
+    };
     assert_eq!(s, SsmlpStatus::InvalidStationPosition);
     // The loads: a bad motion is argument 9 (the responses), not 4 (the frequencies).
     let mut loads: Vec<SsmlpSectionalLoads> = vec![unsafe { std::mem::zeroed() }; 1];
@@ -414,6 +448,7 @@ fn an_unknown_spectrum_kind_has_its_own_code() {
             0.8,
             9.81,
             &mut v,
+            std::ptr::null_mut(),
         )
     };
     assert_eq!(s, SsmlpStatus::InvalidSpectrumKind);

@@ -18,7 +18,7 @@ fn clay() -> SsmlpSoil {
         hysteretic_damping: 0.0,
     };
     assert_eq!(
-        unsafe { ssmlp_soil_preset(SSMLP_SOIL_CLAY, &mut s) },
+        unsafe { ssmlp_soil_preset(SSMLP_SOIL_CLAY, &mut s, std::ptr::null_mut()) },
         SsmlpStatus::Ok
     );
     s
@@ -51,20 +51,23 @@ fn presets_match_the_core_and_bad_codes_are_refused() {
         (SSMLP_SOIL_HARD_ROCK, SoilKind::HardRock),
     ] {
         let mut s = clay();
-        assert_eq!(unsafe { ssmlp_soil_preset(code, &mut s) }, SsmlpStatus::Ok);
+        assert_eq!(
+            unsafe { ssmlp_soil_preset(code, &mut s, std::ptr::null_mut()) },
+            SsmlpStatus::Ok
+        );
         assert_eq!(Soil::from(s), Soil::preset(kind));
     }
     let mut s = clay();
     let before = s;
     for bad in [-1, 4, i32::MAX, i32::MIN] {
         assert_eq!(
-            unsafe { ssmlp_soil_preset(bad, &mut s) },
+            unsafe { ssmlp_soil_preset(bad, &mut s, std::ptr::null_mut()) },
             SsmlpStatus::InvalidSoilKind
         );
         assert_eq!(s, before);
     }
     assert_eq!(
-        unsafe { ssmlp_soil_preset(0, null_mut()) },
+        unsafe { ssmlp_soil_preset(0, null_mut(), std::ptr::null_mut()) },
         SsmlpStatus::NullArgument
     );
 }
@@ -76,8 +79,7 @@ fn impedance_through_the_abi_equals_the_core() {
     let mut base = sentinel();
     let mut flags = 0u32;
     let mut d = SsmlpDiagnostics::default();
-    let st =
-        unsafe { ssmlp_soil_impedance_ex(&s, &p, 0.9, &mut out, &mut base, &mut flags, &mut d) };
+    let st = unsafe { ssmlp_soil_impedance(&s, &p, 0.9, &mut out, &mut base, &mut flags, &mut d) };
     assert_eq!(st, SsmlpStatus::Ok);
     assert_eq!(d.status, 0);
     let core = soil::impedance(
@@ -96,7 +98,17 @@ fn impedance_through_the_abi_equals_the_core() {
     assert_eq!(flags, core.flags);
     let mut plain = sentinel();
     assert_eq!(
-        unsafe { ssmlp_soil_impedance(&s, &p, 0.9, &mut plain) },
+        unsafe {
+            ssmlp_soil_impedance(
+                &s,
+                &p,
+                0.9,
+                &mut plain,
+                std::ptr::null_mut(),
+                std::ptr::null_mut(),
+                std::ptr::null_mut(),
+            )
+        },
         SsmlpStatus::Ok
     );
     assert_eq!(plain, out);
@@ -175,7 +187,7 @@ fn every_bad_soil_or_patch_field_has_its_own_status() {
         let mut flags = 777u32;
         let mut d = SsmlpDiagnostics::default();
         let st = unsafe {
-            ssmlp_soil_impedance_ex(&s, &p, omega, &mut out, null_mut(), &mut flags, &mut d)
+            ssmlp_soil_impedance(&s, &p, omega, &mut out, null_mut(), &mut flags, &mut d)
         };
         assert_eq!(st, want);
         assert_eq!(d.status, want as i32);
@@ -196,22 +208,46 @@ fn null_pointers_are_refused_with_the_argument_named() {
     let mut d = SsmlpDiagnostics::default();
     unsafe {
         assert_eq!(
-            ssmlp_soil_impedance(null(), &p, 1.0, &mut out),
+            ssmlp_soil_impedance(
+                null(),
+                &p,
+                1.0,
+                &mut out,
+                std::ptr::null_mut(),
+                std::ptr::null_mut(),
+                std::ptr::null_mut()
+            ),
             SsmlpStatus::NullArgument
         );
         assert_eq!(
-            ssmlp_soil_impedance(&s, null(), 1.0, &mut out),
+            ssmlp_soil_impedance(
+                &s,
+                null(),
+                1.0,
+                &mut out,
+                std::ptr::null_mut(),
+                std::ptr::null_mut(),
+                std::ptr::null_mut()
+            ),
             SsmlpStatus::NullArgument
         );
         assert_eq!(
-            ssmlp_soil_impedance(&s, &p, 1.0, null_mut()),
+            ssmlp_soil_impedance(
+                &s,
+                &p,
+                1.0,
+                null_mut(),
+                std::ptr::null_mut(),
+                std::ptr::null_mut(),
+                std::ptr::null_mut()
+            ),
             SsmlpStatus::NullArgument
         );
-        let st = ssmlp_soil_impedance_ex(null(), &p, 1.0, &mut out, null_mut(), null_mut(), &mut d);
+        let st = ssmlp_soil_impedance(null(), &p, 1.0, &mut out, null_mut(), null_mut(), &mut d);
         assert_eq!((st, d.arg_index), (SsmlpStatus::NullArgument, 1));
-        let st = ssmlp_soil_impedance_ex(&s, null(), 1.0, &mut out, null_mut(), null_mut(), &mut d);
+        let st = ssmlp_soil_impedance(&s, null(), 1.0, &mut out, null_mut(), null_mut(), &mut d);
         assert_eq!((st, d.arg_index), (SsmlpStatus::NullArgument, 2));
-        let st = ssmlp_soil_impedance_ex(&s, &p, 1.0, null_mut(), null_mut(), null_mut(), &mut d);
+        let st = ssmlp_soil_impedance(&s, &p, 1.0, null_mut(), null_mut(), null_mut(), &mut d);
         assert_eq!(st, SsmlpStatus::NullArgument);
         assert_eq!(d.arg_index, 4);
     }
@@ -221,15 +257,36 @@ fn null_pointers_are_refused_with_the_argument_named() {
     let mut x = [SsmlpComplex::default(); 6];
     unsafe {
         assert_eq!(
-            ssmlp_lu6_solve(null(), b.as_ptr(), x.as_mut_ptr()),
+            ssmlp_lu6_solve(
+                null(),
+                b.as_ptr(),
+                1,
+                x.as_mut_ptr(),
+                std::ptr::null_mut(),
+                std::ptr::null_mut()
+            ),
             SsmlpStatus::NullArgument
         );
         assert_eq!(
-            ssmlp_lu6_solve(&a, null(), x.as_mut_ptr()),
+            ssmlp_lu6_solve(
+                &a,
+                null(),
+                1,
+                x.as_mut_ptr(),
+                std::ptr::null_mut(),
+                std::ptr::null_mut()
+            ),
             SsmlpStatus::NullArgument
         );
         assert_eq!(
-            ssmlp_lu6_solve(&a, b.as_ptr(), null_mut()),
+            ssmlp_lu6_solve(
+                &a,
+                b.as_ptr(),
+                1,
+                null_mut(),
+                std::ptr::null_mut(),
+                std::ptr::null_mut()
+            ),
             SsmlpStatus::NullArgument
         );
         // (NULL, 0) is an empty set of right-hand sides.
@@ -238,7 +295,7 @@ fn null_pointers_are_refused_with_the_argument_named() {
             eye.m[i][i].re = 1.0;
         }
         assert_eq!(
-            ssmlp_lu6_solve_many(&eye, null(), 0, null_mut(), null_mut(), null_mut()),
+            ssmlp_lu6_solve(&eye, null(), 0, null_mut(), null_mut(), null_mut()),
             SsmlpStatus::Ok
         );
     }
@@ -269,7 +326,7 @@ fn lu_through_the_abi_solves_many_and_reports_bad_entries() {
     let mut x = b;
     let mut rcond = 0.0;
     let mut d = SsmlpDiagnostics::default();
-    let st = unsafe { ssmlp_lu6_solve_many(&a, b.as_ptr(), 3, x.as_mut_ptr(), &mut rcond, &mut d) };
+    let st = unsafe { ssmlp_lu6_solve(&a, b.as_ptr(), 3, x.as_mut_ptr(), &mut rcond, &mut d) };
     assert_eq!(st, SsmlpStatus::Ok);
     assert!(rcond > 0.1 && rcond <= 1.0, "rcond {rcond}");
     for k in 0..3 {
@@ -287,20 +344,20 @@ fn lu_through_the_abi_solves_many_and_reports_bad_entries() {
     let mut inplace = b;
     let p = inplace.as_mut_ptr();
     assert_eq!(
-        unsafe { ssmlp_lu6_solve_many(&a, p, 3, p, null_mut(), null_mut()) },
+        unsafe { ssmlp_lu6_solve(&a, p, 3, p, null_mut(), null_mut()) },
         SsmlpStatus::Ok
     );
     assert_eq!(inplace, x);
     // A NaN in the second right-hand side: nothing is written, the index is named.
     b[6 + 2].im = f64::NAN;
     let mut y = [SsmlpComplex { re: 9.0, im: 9.0 }; 18];
-    let st = unsafe { ssmlp_lu6_solve_many(&a, b.as_ptr(), 3, y.as_mut_ptr(), null_mut(), &mut d) };
+    let st = unsafe { ssmlp_lu6_solve(&a, b.as_ptr(), 3, y.as_mut_ptr(), null_mut(), &mut d) };
     assert_eq!(st, SsmlpStatus::InvalidRightHandSide);
     assert_eq!((d.arg_index, d.index), (2, 8));
     assert!(y.iter().all(|v| v.re == 9.0));
     // A non-finite matrix entry.
     a.m[3][1].re = f64::INFINITY;
-    let st = unsafe { ssmlp_lu6_solve_many(&a, x.as_ptr(), 1, y.as_mut_ptr(), null_mut(), &mut d) };
+    let st = unsafe { ssmlp_lu6_solve(&a, x.as_ptr(), 1, y.as_mut_ptr(), null_mut(), &mut d) };
     assert_eq!(st, SsmlpStatus::InvalidMatrix);
     assert_eq!((d.arg_index, d.index), (1, 3 * 6 + 1));
 }
@@ -335,7 +392,7 @@ fn surge_through_the_abi_equals_the_core() {
         water_depth_m: 0.0,
     };
     assert_eq!(
-        unsafe { ssmlp_environment_default(&mut env) },
+        unsafe { ssmlp_environment_default(&mut env, std::ptr::null_mut()) },
         SsmlpStatus::Ok
     );
     let n = 21;
@@ -429,12 +486,12 @@ fn surge_through_the_abi_equals_the_core() {
     );
     let mut a = 0.0;
     assert_eq!(
-        unsafe { ssmlp_surge_added_mass(1025.0, 2663.0, 54.0, &mut a) },
+        unsafe { ssmlp_surge_added_mass(1025.0, 2663.0, 54.0, &mut a, std::ptr::null_mut()) },
         SsmlpStatus::Ok
     );
     assert!((a - 2.7 * 1025.0 * 2663f64.powf(5.0 / 3.0) / (54.0 * 54.0)).abs() < 1e-6 * a);
     assert_eq!(
-        unsafe { ssmlp_surge_added_mass(1025.0, -1.0, 54.0, &mut a) },
+        unsafe { ssmlp_surge_added_mass(1025.0, -1.0, 54.0, &mut a, std::ptr::null_mut()) },
         SsmlpStatus::InvalidVolume
     );
 }
@@ -448,7 +505,7 @@ fn section_coefficients_through_the_abi() {
         gravity_m_s2: 0.0,
         water_depth_m: 0.0,
     };
-    unsafe { ssmlp_environment_default(&mut env) };
+    unsafe { ssmlp_environment_default(&mut env, std::ptr::null_mut()) };
     let shape = SsmlpSectionShape {
         beam_m: 2.0,
         draft_m: 1.0,
@@ -457,9 +514,8 @@ fn section_coefficients_through_the_abi() {
     let mut out = SsmlpSectionCoefficients::default();
     let mut checks = SsmlpSectionChecks::default();
     let mut d = SsmlpDiagnostics::default();
-    let st = unsafe {
-        ssmlp_section_coefficients_ex(&env, &shape, 1.5, 20, &mut out, &mut checks, &mut d)
-    };
+    let st =
+        unsafe { ssmlp_section_coefficients(&env, &shape, 1.5, 20, &mut out, &mut checks, &mut d) };
     assert_eq!(st, SsmlpStatus::Ok);
     let c = section_coefficients(
         &Environment::default(),
@@ -482,7 +538,7 @@ fn section_coefficients_through_the_abi() {
         ..Default::default()
     };
     for (omega, n, env_mod, want, arg) in [
-        (0.0, 0u32, 0, SsmlpStatus::InvalidFrequency, 3u32),
+        (0.0, 0usize, 0, SsmlpStatus::InvalidFrequency, 3u32),
         (1.0, 61, 0, SsmlpStatus::InvalidMultipoleCount, 4),
         (1.0, 0, 1, SsmlpStatus::Unsupported, 1),
         (1.0, 0, 2, SsmlpStatus::InvalidGravity, 1),
@@ -495,21 +551,23 @@ fn section_coefficients_through_the_abi() {
         }
         let mut o = sentinel;
         let st = unsafe {
-            ssmlp_section_coefficients_ex(
-                &e,
-                &shape,
-                omega,
-                n,
-                &mut o,
-                std::ptr::null_mut(),
-                &mut d,
-            )
+            ssmlp_section_coefficients(&e, &shape, omega, n, &mut o, std::ptr::null_mut(), &mut d)
         };
         assert_eq!((st, d.arg_index), (want, arg));
         assert_eq!(o, sentinel);
     }
     assert_eq!(
-        unsafe { ssmlp_section_coefficients(&env, std::ptr::null(), 1.0, 0, &mut out) },
+        unsafe {
+            ssmlp_section_coefficients(
+                &env,
+                std::ptr::null(),
+                1.0,
+                0,
+                &mut out,
+                std::ptr::null_mut(),
+                std::ptr::null_mut(),
+            )
+        },
         SsmlpStatus::NullArgument
     );
 }

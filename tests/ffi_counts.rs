@@ -30,7 +30,7 @@ fn diag() -> SsmlpDiagnostics {
 fn env() -> SsmlpEnvironment {
     let mut e = std::mem::MaybeUninit::<SsmlpEnvironment>::uninit();
     assert_eq!(
-        unsafe { ssmlp_environment_default(e.as_mut_ptr()) },
+        unsafe { ssmlp_environment_default(e.as_mut_ptr(), std::ptr::null_mut()) },
         SsmlpStatus::Ok
     );
     unsafe { e.assume_init() }
@@ -52,7 +52,16 @@ fn absurd_counts_are_refused_before_a_slice_is_made() {
         let mut d = diag();
         let mut out = 0.0;
         let s = unsafe {
-            ssmlp_spectrum_density(&sea, four.as_ptr(), four.as_ptr(), n, 1.0, 9.81, &mut out)
+            ssmlp_spectrum_density(
+                &sea,
+                four.as_ptr(),
+                four.as_ptr(),
+                n,
+                1.0,
+                9.81,
+                &mut out,
+                std::ptr::null_mut(),
+            )
         };
         assert_eq!(s, SsmlpStatus::InvalidCount, "spectrum_density {n}");
         let s = unsafe {
@@ -133,7 +142,7 @@ fn absurd_counts_are_refused_before_a_slice_is_made() {
         refused("surge_damping", s, &d, 4, n);
         let mut x = [SsmlpComplex::default(); 6];
         let mut rc = 0.0;
-        let s = unsafe { ssmlp_lu6_solve_many(null(), null(), n, x.as_mut_ptr(), &mut rc, &mut d) };
+        let s = unsafe { ssmlp_lu6_solve(null(), null(), n, x.as_mut_ptr(), &mut rc, &mut d) };
         refused("lu6_solve_many", s, &d, 3, n);
         let s = unsafe {
             ssmlp_tide_reaction(

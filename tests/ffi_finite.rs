@@ -48,18 +48,50 @@ fn loading_add_item_refuses_what_it_cannot_add() {
     let mut bad = *loading;
     bad.kg_m = f64::NAN;
     let mut out = *loading;
-    let s = unsafe { ssmlp_loading_add_item(&*hull, &bad, 1e5, -10.0, 10.0, &mut out) };
+    let s = unsafe {
+        ssmlp_loading_add_item(
+            &*hull,
+            &bad,
+            1e5,
+            -10.0,
+            10.0,
+            &mut out,
+            std::ptr::null_mut(),
+        )
+    };
     assert_eq!(s, SsmlpStatus::InvalidCentreOfGravity);
     assert_eq!(out, *loading, "outputs untouched on failure");
     for (a, b) in [(f64::NAN, 10.0), (-10.0, f64::NAN), (-1e3, 10.0)] {
-        let s = unsafe { ssmlp_loading_add_item(&*hull, &*loading, 1e5, a, b, &mut out) };
+        let s = unsafe {
+            ssmlp_loading_add_item(&*hull, &*loading, 1e5, a, b, &mut out, std::ptr::null_mut())
+        };
         assert!((s as i32) < 0, "x {a}..{b}: {s:?}");
     }
     let mut h = *hull;
     h.x_m[3] = f64::NAN;
-    let s = unsafe { ssmlp_loading_add_item(&h, &*loading, 1e5, -10.0, 10.0, &mut out) };
+    let s = unsafe {
+        ssmlp_loading_add_item(
+            &h,
+            &*loading,
+            1e5,
+            -10.0,
+            10.0,
+            &mut out,
+            std::ptr::null_mut(),
+        )
+    };
     assert_eq!(s, SsmlpStatus::InvalidStationPosition);
-    let s = unsafe { ssmlp_loading_add_item(&*hull, &*loading, 1e308, -10.0, 10.0, &mut out) };
+    let s = unsafe {
+        ssmlp_loading_add_item(
+            &*hull,
+            &*loading,
+            1e308,
+            -10.0,
+            10.0,
+            &mut out,
+            std::ptr::null_mut(),
+        )
+    };
     finite_or_refused("add_item 1e308 kg", s, &out.mass_per_length_kg_m);
 }
 
@@ -92,7 +124,7 @@ fn section_transfer_roll_stays_finite() {
     ];
     for (c, z) in cases {
         let mut out = SsmlpSectionCoefficients::default();
-        let s = unsafe { ssmlp_section_transfer_roll(&c, z, &mut out) };
+        let s = unsafe { ssmlp_section_transfer_roll(&c, z, &mut out, std::ptr::null_mut()) };
         finite_or_refused(
             "transfer_roll",
             s,
@@ -131,7 +163,7 @@ fn stability_aground_of_an_impossible_equilibrium_is_refused() {
         bad.weight_n = w;
         bad.reaction_n = r;
         let mut out = SsmlpStabilityAground::default();
-        let s = unsafe { ssmlp_stability_aground(&bad, 2.0, &mut out) };
+        let s = unsafe { ssmlp_stability_aground(&bad, 2.0, &mut out, std::ptr::null_mut()) };
         finite_or_refused(
             "stability_aground",
             s,
@@ -154,11 +186,33 @@ fn lost_buoyancy_never_returns_a_non_finite_reaction() {
         *m = 1.7e306;
     }
     let (mut r, mut x) = (0.0, 0.0);
-    let s = unsafe { ssmlp_lost_buoyancy(&*hull, &heavy, &e, 2.0, 2.0, &mut r, &mut x) };
+    let s = unsafe {
+        ssmlp_lost_buoyancy(
+            &*hull,
+            &heavy,
+            &e,
+            2.0,
+            2.0,
+            &mut r,
+            &mut x,
+            std::ptr::null_mut(),
+        )
+    };
     finite_or_refused("lost_buoyancy overflow", s, &[r, x]);
     // R exactly 0 (afloat at the loading's own drafts, by construction of the loading).
     let t = 8.98 * FT;
-    let s = unsafe { ssmlp_lost_buoyancy(&*hull, &*loading, &e, t, t, &mut r, &mut x) };
+    let s = unsafe {
+        ssmlp_lost_buoyancy(
+            &*hull,
+            &*loading,
+            &e,
+            t,
+            t,
+            &mut r,
+            &mut x,
+            std::ptr::null_mut(),
+        )
+    };
     finite_or_refused("lost_buoyancy at R = 0", s, &[r, x]);
 }
 
@@ -195,6 +249,7 @@ fn still_water_loads_refuse_a_corrupt_equilibrium() {
                 64,
                 &mut n,
                 c.as_mut_ptr(),
+                std::ptr::null_mut(),
             )
         };
         let mut all: Vec<f64> = v[..n.min(64)].to_vec();
@@ -284,7 +339,7 @@ fn section_coefficients_with_denormal_gravity_are_refused() {
     let mut out = SsmlpSectionCoefficients::default();
     let mut checks = SsmlpSectionChecks::default();
     let s = unsafe {
-        ssmlp_section_coefficients_ex(&e, &shape, 0.8, 0, &mut out, &mut checks, null_mut())
+        ssmlp_section_coefficients(&e, &shape, 0.8, 0, &mut out, &mut checks, null_mut())
     };
     finite_or_refused(
         "section_coefficients_ex",
@@ -308,10 +363,23 @@ fn failures_leave_the_hull_alone_and_outputs_have_no_undefined_bytes() {
     // A failing hull constructor writes nothing.
     let mut h: Box<SsmlpHull> = Box::new(unsafe { std::mem::zeroed() });
     h.x_ap_m = 42.0;
-    let s = unsafe { ssmlp_hull_ship_form(100.0, 20.0, 10.0, 6.0, 1.5, 0.8, 0.98, 21, &mut *h) };
+    let s = unsafe {
+        ssmlp_hull_ship_form(
+            100.0,
+            20.0,
+            10.0,
+            6.0,
+            1.5,
+            0.8,
+            0.98,
+            21,
+            &mut *h,
+            std::ptr::null_mut(),
+        )
+    };
     assert_eq!(s, SsmlpStatus::InvalidArea);
     assert_eq!(h.x_ap_m, 42.0, "ship_form wrote before failing");
-    let s = unsafe { ssmlp_hull_box(100.0, -20.0, 10.0, 21, &mut *h) };
+    let s = unsafe { ssmlp_hull_box(100.0, -20.0, 10.0, 21, &mut *h, std::ptr::null_mut()) };
     assert!((s as i32) < 0);
     assert_eq!(h.x_ap_m, 42.0, "hull_box wrote before failing");
     // Every byte of an output is written: the explicit padding fields come back 0 from a
@@ -329,7 +397,7 @@ fn failures_leave_the_hull_alone_and_outputs_have_no_undefined_bytes() {
     let mut h2: Box<SsmlpHull> = Box::new(unsafe { std::mem::zeroed() });
     unsafe { std::ptr::write_bytes(&mut *h2, 0xAA, 1) };
     assert_eq!(
-        unsafe { ssmlp_hull_box(50.0, 10.0, 4.0, 11, &mut *h2) },
+        unsafe { ssmlp_hull_box(50.0, 10.0, 4.0, 11, &mut *h2, std::ptr::null_mut()) },
         SsmlpStatus::Ok
     );
     assert_eq!(h2.reserved, 0);

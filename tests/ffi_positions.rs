@@ -1,12 +1,14 @@
-//! Argument positions cannot drift from the signatures: in every exported function of
-//! `ffi/src`, each `ptr::arg(name, N)` (the alignment check) and `ptr::count::<T>(name, …, N)`
-//! (the count check) gives N = the 1-based position of `name` in that function's
-//! parameter list, and every pointer parameter is in the alignment check.
+//! Argument positions cannot drift from the signatures. Every status-returning entry point
+//! of `ffi/src` names its parameters once, in order, with `positions!(…)`: the diagnostics
+//! then name a parameter as `at::<name>`, and the alignment and count checks are built from
+//! the same names (`arg!(p)`, `count!(T, n, …)`). This test checks that each list is its
+//! function's signature, that every pointer parameter is in the alignment check, and that
+//! no position is typed as a number.
 
 /// An exported function: its name, its parameters in order (name, type), and its body.
 type Function = (String, Vec<(String, String)>, String);
 
-/// Each exported function of a source file.
+/// Each exported function of a source file that returns a status.
 fn functions(src: &str) -> Vec<Function> {
     let mut out = Vec::new();
     let mut rest = src;
@@ -24,69 +26,74 @@ fn functions(src: &str) -> Vec<Function> {
             .map(|(n, t)| (n.trim().to_string(), t.trim().to_string()))
             .collect();
         let body_end = after.find("\n}\n").unwrap_or(after.len());
-        out.push((name, params, after[close..body_end].to_string()));
+        if after[close..]
+            .trim_start_matches(')')
+            .trim_start()
+            .starts_with("-> SsmlpStatus")
+        {
+            out.push((name, params, after[close..body_end].to_string()));
+        }
         rest = &after[body_end..];
     }
     out
 }
 
-/// The `(name, N)` pairs of every `marker(name, …, N)` call in `body`.
-fn calls(body: &str, marker: &str) -> Vec<(String, u32)> {
-    let mut found = Vec::new();
-    for piece in body.split(marker).skip(1) {
-        let Some(end) = piece.find(')') else { continue };
-        let inner = &piece[..end];
-        // `ptr::count::<T>(…)`: the arguments start after the type's `(`.
-        let inner = match (inner.find('('), inner.find(',')) {
-            (Some(o), Some(c)) if o < c => &inner[o + 1..],
-            (Some(o), None) => &inner[o + 1..],
-            _ => inner,
-        };
-        let parts: Vec<&str> = inner.split(',').map(str::trim).collect();
-        if let (Some(name), Some(Ok(n))) = (parts.first(), parts.last().map(|p| p.parse::<u32>())) {
-            found.push((name.to_string(), n));
-        }
-    }
-    found
+/// The identifiers inside the first `marker(…)` of `body` (None if absent).
+fn list_after(body: &str, marker: &str) -> Option<Vec<String>> {
+    let start = body.find(marker)? + marker.len();
+    let end = start + body[start..].find(')')?;
+    Some(
+        body[start..end]
+            .split(',')
+            .map(|p| p.trim().to_string())
+            .filter(|p| !p.is_empty())
+            .collect(),
+    )
+}
+
+/// Every `arg!(name)` of `body`.
+fn aligned_names(body: &str) -> Vec<String> {
+    body.split("arg!(")
+        .skip(1)
+        .filter_map(|p| p.split_once(')').map(|(n, _)| n.trim().to_string()))
+        .collect()
 }
 
 #[test]
-fn argument_positions_match_the_signatures() {
+fn positions_are_the_signatures() {
     let dir = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("ffi/src");
-    let mut checked = 0;
-    let mut unchecked = Vec::new();
+    let mut functions_checked = 0;
+    let mut problems = Vec::new();
     for entry in std::fs::read_dir(dir).unwrap() {
-        let src = std::fs::read_to_string(entry.unwrap().path()).unwrap();
+        let path = entry.unwrap().path();
+        let src = std::fs::read_to_string(&path).unwrap();
         for (name, params, body) in functions(&src) {
-            let position = |p: &str| {
-                params
-                    .iter()
-                    .position(|(q, _)| q == p)
-                    .map(|i| i as u32 + 1)
-            };
-            for marker in ["ptr::arg(", "ptr::count::<"] {
-                for (arg, n) in calls(&body, marker) {
-                    assert_eq!(position(&arg), Some(n), "{name}: {marker}{arg}, {n})");
-                    checked += 1;
+            functions_checked += 1;
+            let names: Vec<String> = params.iter().map(|(n, _)| n.clone()).collect();
+            match list_after(&body, "positions!(") {
+                Some(list) if list == names => {}
+                Some(list) => problems.push(format!("{name}: positions!{list:?} ≠ {names:?}")),
+                None => problems.push(format!("{name}: no positions!")),
+            }
+            if params.last().map(|(n, _)| n.as_str()) != Some("diag") {
+                problems.push(format!("{name}: the last parameter is not `diag`"));
+            }
+            let aligned = aligned_names(&body);
+            for (p, t) in &params {
+                if t.starts_with('*') && !aligned.contains(p) {
+                    problems.push(format!("{name}: pointer `{p}` not in the alignment check"));
                 }
             }
-            if !body.contains("ptr::aligned(") {
-                continue;
-            }
-            let listed: Vec<String> = calls(&body, "ptr::arg(")
-                .into_iter()
-                .map(|(a, _)| a)
-                .collect();
-            for (p, t) in &params {
-                if t.starts_with('*') && !listed.contains(p) {
-                    unchecked.push(format!("{name}: {p}"));
+            for forbidden in ["ptr::arg(", "ptr::count::<", ".null(1", ".null(2", "|_| 1"] {
+                if body.contains(forbidden) {
+                    problems.push(format!("{name}: `{forbidden}` types a position by hand"));
                 }
             }
         }
     }
+    assert!(problems.is_empty(), "{problems:#?}");
     assert!(
-        unchecked.is_empty(),
-        "pointers not in the alignment check: {unchecked:?}"
+        functions_checked >= 40,
+        "only {functions_checked} functions"
     );
-    assert!(checked > 200, "only {checked} positions checked");
 }

@@ -60,7 +60,17 @@ fn tide_table_refloat_and_lightering() {
     let mut xn = 0.0;
     let ten = 10.0 * SSMLP_LONG_TON_MASS_KG;
     let st = unsafe {
-        ssmlp_lightering_change(&*hull, &*loading, &env, &g, ten, 0.0, &mut delta, &mut xn)
+        ssmlp_lightering_change(
+            &*hull,
+            &*loading,
+            &env,
+            &g,
+            ten,
+            0.0,
+            &mut delta,
+            &mut xn,
+            std::ptr::null_mut(),
+        )
     };
     assert_eq!(st, SsmlpStatus::Ok);
     assert!((delta / lt + 2.7).abs() < 0.15, "{}", delta / lt);
@@ -105,6 +115,7 @@ fn equilibrium_loads_stability_and_freeing() {
             10,
             &mut n,
             null_mut(),
+            std::ptr::null_mut(),
         )
     };
     assert_eq!((st, n), (SsmlpStatus::BufferTooSmall, 41));
@@ -121,13 +132,14 @@ fn equilibrium_loads_stability_and_freeing() {
             64,
             &mut n,
             closure.as_mut_ptr(),
+            std::ptr::null_mut(),
         )
     };
     assert_eq!(st, SsmlpStatus::Ok);
     assert!(closure[0].abs() < 1e-9 && closure[1].abs() < 1e-9 && moment[0] == 0.0);
     let mut s = SsmlpStabilityAground::default();
     assert_eq!(
-        unsafe { ssmlp_stability_aground(&eq, 6.58 * FT, &mut s) },
+        unsafe { ssmlp_stability_aground(&eq, 6.58 * FT, &mut s, std::ptr::null_mut()) },
         SsmlpStatus::Ok
     );
     assert!(s.kg_virtual_m > 6.58 * FT && s.gm_virtual_m < eq.hydro.km_t_m - 6.58 * FT);
@@ -141,17 +153,18 @@ fn equilibrium_loads_stability_and_freeing() {
             0.0,
             0.0,
             &mut f,
+            std::ptr::null_mut(),
         )
     };
     assert_eq!(st, SsmlpStatus::Ok);
     assert!((f.total_lt - 74.1).abs() < 0.05 && (f.total_short_tons - 83.0).abs() < 0.05);
     assert_eq!(
-        unsafe { ssmlp_freeing_force(1.0, 9, 0.3, 0.0, 0.0, 0.0, &mut f) },
+        unsafe { ssmlp_freeing_force(1.0, 9, 0.3, 0.0, 0.0, 0.0, &mut f, std::ptr::null_mut()) },
         SsmlpStatus::InvalidBottomKind
     );
     let mut rb = SsmlpRuleBending::default();
     assert_eq!(
-        unsafe { ssmlp_rule_bending(190.5, 29.26, 0.83, &mut rb) },
+        unsafe { ssmlp_rule_bending(190.5, 29.26, 0.83, &mut rb, std::ptr::null_mut()) },
         SsmlpStatus::Ok
     );
     assert!((rb.wave_sag_nm / 1e6 / -1716.40 - 1.0).abs() < 5e-4 && rb.flags == 0);
@@ -169,6 +182,7 @@ fn equilibrium_loads_stability_and_freeing() {
             64,
             &mut n,
             &mut r,
+            std::ptr::null_mut(),
         )
     };
     assert_eq!(st, SsmlpStatus::Ok);
@@ -227,7 +241,7 @@ fn statics_errors_are_named() {
     assert_eq!(d.arg_index, 1);
     // Hull from arrays: out-of-order stations are named with their index.
     let x = [0.0, 10.0, 5.0];
-    let np = [2u32, 2, 2];
+    let np = [2usize, 2, 2];
     let z = [0.0, 5.0, 0.0, 5.0, 0.0, 5.0];
     let y = [3.0; 6];
     let mut h: Box<SsmlpHull> = Box::new(unsafe { std::mem::zeroed() });
@@ -249,7 +263,7 @@ fn statics_errors_are_named() {
         (st, d.arg_index, d.index),
         (SsmlpStatus::InvalidStationPosition, 1, 2)
     );
-    let st = unsafe { ssmlp_hull_box(10.0, 2.0, 1.0, 1000, &mut *h) };
+    let st = unsafe { ssmlp_hull_box(10.0, 2.0, 1.0, 1000, &mut *h, std::ptr::null_mut()) };
     assert_eq!(st, SsmlpStatus::InvalidCount);
 }
 
@@ -262,23 +276,32 @@ fn sections_and_the_free_waterline_through_the_abi() {
         area_m2: 0.0,
     };
     assert_eq!(
-        unsafe { ssmlp_hull_section(&*hull, 20, 8.98 * FT, &mut s) },
+        unsafe { ssmlp_hull_section(&*hull, 20, 8.98 * FT, &mut s, std::ptr::null_mut()) },
         SsmlpStatus::Ok
     );
     assert!((s.beam_m / FT - 59.06).abs() < 1e-9 && (s.draft_m / FT - 8.98).abs() < 1e-9);
     assert!((s.area_m2 - 59.06 * 8.98 * FT * FT).abs() < 1e-9);
     assert_eq!(
-        unsafe { ssmlp_hull_section(&*hull, 20, -1.0, &mut s) },
+        unsafe { ssmlp_hull_section(&*hull, 20, -1.0, &mut s, std::ptr::null_mut()) },
         SsmlpStatus::Ok
     );
     assert_eq!((s.beam_m, s.draft_m, s.area_m2), (0.0, 0.0, 0.0));
     assert_eq!(
-        unsafe { ssmlp_hull_section(&*hull, 41, 1.0, &mut s) },
+        unsafe { ssmlp_hull_section(&*hull, 41, 1.0, &mut s, std::ptr::null_mut()) },
         SsmlpStatus::InvalidCount
     );
     let (mut ta, mut tf) = (0.0, 0.0);
     assert_eq!(
-        unsafe { ssmlp_free_floating(&*hull, &*loading, &env, &mut ta, &mut tf) },
+        unsafe {
+            ssmlp_free_floating(
+                &*hull,
+                &*loading,
+                &env,
+                &mut ta,
+                &mut tf,
+                std::ptr::null_mut(),
+            )
+        },
         SsmlpStatus::Ok
     );
     // The loading is the displacement at 8.98 ft level: it floats there.

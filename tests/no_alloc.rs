@@ -44,10 +44,10 @@ fn workload(hull: &mut SsmlpHull, loading: &mut SsmlpLoading) -> f64 {
     let mut sum = 0.0;
     unsafe {
         let mut env = std::mem::zeroed::<SsmlpEnvironment>();
-        ssmlp_environment_default(&mut env);
+        ssmlp_environment_default(&mut env, std::ptr::null_mut());
         let mut soil = std::mem::zeroed::<SsmlpSoil>();
         assert_eq!(
-            ssmlp_soil_preset(SSMLP_SOIL_CLAY, &mut soil),
+            ssmlp_soil_preset(SSMLP_SOIL_CLAY, &mut soil, std::ptr::null_mut()),
             SsmlpStatus::Ok
         );
         let patch = SsmlpContactPatch {
@@ -60,7 +60,15 @@ fn workload(hull: &mut SsmlpHull, loading: &mut SsmlpLoading) -> f64 {
         };
         let mut k = std::mem::zeroed::<SsmlpMat6>();
         assert_eq!(
-            ssmlp_soil_impedance(&soil, &patch, 1.0, &mut k),
+            ssmlp_soil_impedance(
+                &soil,
+                &patch,
+                1.0,
+                &mut k,
+                std::ptr::null_mut(),
+                std::ptr::null_mut(),
+                std::ptr::null_mut()
+            ),
             SsmlpStatus::Ok
         );
         sum += k.m[2][2].re;
@@ -71,7 +79,14 @@ fn workload(hull: &mut SsmlpHull, loading: &mut SsmlpLoading) -> f64 {
             a.m[i][i].re += 1e9;
         }
         assert_eq!(
-            ssmlp_lu6_solve(&a, b.as_ptr(), x.as_mut_ptr()),
+            ssmlp_lu6_solve(
+                &a,
+                b.as_ptr(),
+                1,
+                x.as_mut_ptr(),
+                std::ptr::null_mut(),
+                std::ptr::null_mut()
+            ),
             SsmlpStatus::Ok
         );
         sum += x[0].re;
@@ -82,14 +97,35 @@ fn workload(hull: &mut SsmlpHull, loading: &mut SsmlpLoading) -> f64 {
         };
         let mut c = SsmlpSectionCoefficients::default();
         assert_eq!(
-            ssmlp_section_coefficients(&env, &shape, 1.0, 60, &mut c),
+            ssmlp_section_coefficients(
+                &env,
+                &shape,
+                1.0,
+                60,
+                &mut c,
+                std::ptr::null_mut(),
+                std::ptr::null_mut()
+            ),
             SsmlpStatus::Ok
         );
         sum += c.a33;
-        assert_eq!(ssmlp_hull_box(54.0, 18.0, 4.0, 41, hull), SsmlpStatus::Ok);
+        assert_eq!(
+            ssmlp_hull_box(54.0, 18.0, 4.0, 41, hull, std::ptr::null_mut()),
+            SsmlpStatus::Ok
+        );
         let gyr = [6.3, 13.5, 13.5];
         assert_eq!(
-            ssmlp_loading_displacement(hull, &env, 2.737, 2.737, 1, 2.0, gyr.as_ptr(), loading),
+            ssmlp_loading_displacement(
+                hull,
+                &env,
+                2.737,
+                2.737,
+                1,
+                2.0,
+                gyr.as_ptr(),
+                loading,
+                std::ptr::null_mut()
+            ),
             SsmlpStatus::Ok
         );
         let g = SsmlpGrounding {
@@ -119,6 +155,7 @@ fn workload(hull: &mut SsmlpHull, loading: &mut SsmlpLoading) -> f64 {
                 moment.as_mut_ptr(),
                 64,
                 &mut n,
+                std::ptr::null_mut(),
                 std::ptr::null_mut()
             ),
             SsmlpStatus::Ok
@@ -160,7 +197,7 @@ fn workload(hull: &mut SsmlpHull, loading: &mut SsmlpLoading) -> f64 {
         sum += b11;
         let mut rb = SsmlpRuleBending::default();
         assert_eq!(
-            ssmlp_rule_bending(190.5, 29.26, 0.83, &mut rb),
+            ssmlp_rule_bending(190.5, 29.26, 0.83, &mut rb, std::ptr::null_mut()),
             SsmlpStatus::Ok
         );
         sum += rb.wave_sag_nm;
@@ -202,7 +239,7 @@ fn wave_workload(hull: &SsmlpHull, loading: &SsmlpLoading, b: &mut WaveBuffers) 
     let mut sum = 0.0;
     unsafe {
         let mut env = std::mem::zeroed::<SsmlpEnvironment>();
-        ssmlp_environment_default(&mut env);
+        ssmlp_environment_default(&mut env, std::ptr::null_mut());
         let g = SsmlpGrounding {
             scenario: SSMLP_GROUNDING_SHELF,
             observation: SSMLP_OBSERVED_DRAFTS,
@@ -219,7 +256,7 @@ fn wave_workload(hull: &SsmlpHull, loading: &SsmlpLoading, b: &mut WaveBuffers) 
             SsmlpStatus::Ok
         );
         let mut soil = std::mem::zeroed::<SsmlpSoil>();
-        ssmlp_soil_preset(SSMLP_SOIL_SAND, &mut soil);
+        ssmlp_soil_preset(SSMLP_SOIL_SAND, &mut soil, std::ptr::null_mut());
         let mut cond = std::mem::zeroed::<SsmlpCondition>();
         assert_eq!(
             ssmlp_condition_grounded(hull, loading, &env, &eq, &soil, &mut cond, null),
@@ -260,7 +297,16 @@ fn wave_workload(hull: &SsmlpHull, loading: &SsmlpLoading, b: &mut WaveBuffers) 
         );
         let mut at = [SsmlpComplex::default(); 6];
         assert_eq!(
-            ssmlp_wave_motion_at(hull, &cond, &b.resp[0], 0.0, 0.0, 2.0, at.as_mut_ptr()),
+            ssmlp_wave_motion_at(
+                hull,
+                &cond,
+                &b.resp[0],
+                0.0,
+                0.0,
+                2.0,
+                at.as_mut_ptr(),
+                std::ptr::null_mut()
+            ),
             SsmlpStatus::Ok
         );
         sum += at[2].re;
@@ -288,7 +334,14 @@ fn wave_workload(hull: &SsmlpHull, loading: &SsmlpLoading, b: &mut WaveBuffers) 
         // The recorded path: the sweep with its record, then the loads from it.
         let (mut ls, mut lf) = (0, 0);
         assert_eq!(
-            ssmlp_wave_record_lengths(hull.n_stations as usize, 2, 2, &mut ls, &mut lf),
+            ssmlp_wave_record_lengths(
+                hull.n_stations as usize,
+                2,
+                2,
+                &mut ls,
+                &mut lf,
+                std::ptr::null_mut()
+            ),
             SsmlpStatus::Ok
         );
         assert_eq!(
@@ -385,7 +438,7 @@ fn wave_workload(hull: &SsmlpHull, loading: &SsmlpLoading, b: &mut WaveBuffers) 
         sum += hs;
         let mut d = 0.0;
         assert_eq!(
-            ssmlp_spectrum_density(&sea, p, p, 0, 0.8, 9.81, &mut d),
+            ssmlp_spectrum_density(&sea, p, p, 0, 0.8, 9.81, &mut d, std::ptr::null_mut()),
             SsmlpStatus::Ok
         );
         sum += d;
@@ -409,7 +462,14 @@ fn the_wave_stage_allocates_nothing() {
     };
     let size = std::mem::size_of::<SsmlpWaveWorkspace>();
     assert_eq!(
-        unsafe { ssmlp_wave_workspace_init(SSMLP_ABI_VERSION_MAJOR, size, &mut *b.ws) },
+        unsafe {
+            ssmlp_wave_workspace_init(
+                SSMLP_ABI_VERSION_MAJOR,
+                size,
+                &mut *b.ws,
+                std::ptr::null_mut(),
+            )
+        },
         SsmlpStatus::Ok
     );
     let _warm = wave_workload(&hull, &loading, &mut b);

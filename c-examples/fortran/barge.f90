@@ -33,26 +33,27 @@ program barge
   integer(c_size_t) :: n
   integer(c_int32_t) :: st
 
-  st = ssmlp_environment_default(env)
-  st = ssmlp_hull_box(177.15d0 * ft, 59.06d0 * ft, 13.153d0 * ft, 41, hull)
+  st = ssmlp_environment_default(env, c_null_ptr)
+  st = ssmlp_hull_box(177.15d0 * ft, 59.06d0 * ft, 13.153d0 * ft, 41_c_size_t, hull, c_null_ptr)
   call check(st, "hull")
   gyr = [0.35d0 * 59.06d0 * ft, 0.25d0 * 177.15d0 * ft, 0.25d0 * 177.15d0 * ft]
-  st = ssmlp_loading_displacement(hull, env, 8.98d0 * ft, 8.98d0 * ft, 1, 6.58d0 * ft, gyr, loading)
+  st = ssmlp_loading_displacement(hull, env, 8.98d0 * ft, 8.98d0 * ft, 1, 6.58d0 * ft, gyr, loading, &
+      c_null_ptr)
   call check(st, "loading")
   g = ssmlp_grounding_t(SSMLP_GROUNDING_SHELF, SSMLP_OBSERVED_DRAFTS, 78.575d0 * ft, 88.575d0 * ft, &
       0d0, 59.055d0 * ft, 0d0, 10.60d0 * ft, 5.70d0 * ft, 0d0, 0d0)
   st = ssmlp_ground_equilibrium(hull, loading, env, g, eq, c_loc(diag))
   call check(st, "equilibrium")
   st = ssmlp_still_water_loads(hull, loading, env, eq, shear, moment, int(SSMLP_MAX_STATIONS, c_size_t), &
-      n, c_null_ptr)
+      n, c_null_ptr, c_null_ptr)
   call check(st, "loads")
   write (*, '(a, es16.9, a, es16.9, a, es16.9, a, i0)') 'fortran reaction_lt=', &
       eq%reaction_n / SSMLP_LONG_TON_FORCE_N, ' centre_ft=', eq%reaction_x_m / ft, &
       ' midships_bm_lt_ft=', moment(21) / SSMLP_LONG_TON_FOOT_NM, ' stations=', n
 
-  st = ssmlp_soil_preset(SSMLP_SOIL_CLAY, clay)
+  st = ssmlp_soil_preset(SSMLP_SOIL_CLAY, clay, c_null_ptr)
   patch = ssmlp_contact_patch_t(10d0 * ft, 59.06d0 * ft, 1d0 * ft, 0d0, 0d0, 0d0)
-  st = ssmlp_soil_impedance(clay, patch, 1d0, k)
+  st = ssmlp_soil_impedance(clay, patch, 1d0, k, c_null_ptr, c_null_ptr, c_null_ptr)
   call check(st, "soil")
   ! C m[2][2] (heave) is m(3, 3); C m[0][4] (surge-pitch) is m(5, 1).
   write (*, '(a, es16.9, a, es16.9, a, es16.9)') 'fortran k33_kip_ft=', &
@@ -60,18 +61,19 @@ program barge
       ' k15_kip=', real(k%m(5, 1)) / SSMLP_KIP_N
 
   mid = ssmlp_section_shape_t(59.06d0 * ft, 8.98d0 * ft, 59.06d0 * 8.98d0 * ft * ft)
-  st = ssmlp_section_coefficients(env, mid, 1d0, 0, c)
+  st = ssmlp_section_coefficients(env, mid, 1d0, 0_c_size_t, c, c_null_ptr, c_null_ptr)
   call check(st, "section")
   write (*, '(a, es16.9, a, es16.9, a, i0)') 'fortran a33=', c%a33, ' b33=', c%b33, ' flags=', c%flags
 
-  st = ssmlp_rule_bending(177.15d0 * ft, 59.06d0 * ft, 1d0, rule)
+  st = ssmlp_rule_bending(177.15d0 * ft, 59.06d0 * ft, 1d0, rule, c_null_ptr)
   write (*, '(a, es16.9, a, i0)') 'fortran wave_sag_lt_ft=', rule%wave_sag_lt_ft, ' rule_flags=', rule%flags
 
   ! The wave stage: grounded in clay, stern seas (heading 0), three frequencies; heave at R
   ! and the vertical bending moment at midships per unit wave amplitude.
   st = ssmlp_condition_grounded(hull, loading, env, eq, clay, cond, c_loc(diag))
   call check(st, "condition")
-  st = ssmlp_wave_workspace_init(SSMLP_ABI_VERSION_MAJOR, int(c_sizeof(ws), c_size_t), ws)
+  st = ssmlp_wave_workspace_init(SSMLP_ABI_VERSION_MAJOR, int(c_sizeof(ws), c_size_t), ws, &
+      c_null_ptr)
   call check(st, "workspace")
   omegas = [0.5d0, 1.0d0, 1.5d0]
   headings = [0d0]
@@ -85,7 +87,8 @@ program barge
       8.98d0 * ft, ws, wl, 3_c_size_t, n, c_loc(diag))
   call check(st, "wave loads")
   ! The same loads from a recorded sweep (no section solved twice).
-  st = ssmlp_wave_record_lengths(41_c_size_t, 3_c_size_t, 1_c_size_t, n_strips, n_forces)
+  st = ssmlp_wave_record_lengths(41_c_size_t, 3_c_size_t, 1_c_size_t, n_strips, n_forces, &
+      c_null_ptr)
   call check(st, "record lengths")
   st = ssmlp_wave_hydro_recorded(hull, cond, omegas, 3_c_size_t, headings, 1_c_size_t, ws, hydro_rec, &
       3_c_size_t, n, strips, n_strips, forces, n_forces, c_loc(diag))

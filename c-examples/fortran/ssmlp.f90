@@ -28,6 +28,7 @@ module ssmlp
   integer(c_int32_t), parameter :: SSMLP_SOIL_FLAG_PSI_CAPPED = 8
   integer(c_int32_t), parameter :: SSMLP_MAX_STATIONS = 64
   integer(c_int32_t), parameter :: SSMLP_MAX_OFFSETS = 32
+  integer(c_int32_t), parameter :: SSMLP_MAX_TIDE_LEVELS = 256
   integer(c_int32_t), parameter :: SSMLP_GROUNDING_PINNACLE = 0
   integer(c_int32_t), parameter :: SSMLP_GROUNDING_TWO_PINNACLES = 1
   integer(c_int32_t), parameter :: SSMLP_GROUNDING_SHELF = 2
@@ -53,8 +54,8 @@ module ssmlp
   integer(c_int32_t), parameter :: SSMLP_BOTTOM_GRAVEL = 2
   integer(c_int32_t), parameter :: SSMLP_BOTTOM_CORAL = 3
   integer(c_int32_t), parameter :: SSMLP_BOTTOM_ROCK = 4
-  integer(c_int32_t), parameter :: SSMLP_ABI_VERSION_MAJOR = 0
-  integer(c_int32_t), parameter :: SSMLP_ABI_VERSION_MINOR = 2
+  integer(c_int32_t), parameter :: SSMLP_ABI_VERSION_MAJOR = 1
+  integer(c_int32_t), parameter :: SSMLP_ABI_VERSION_MINOR = 0
   real(c_double), parameter :: SSMLP_FOOT_M = 0.3048_c_double
   real(c_double), parameter :: SSMLP_KIP_N = 4448.2216152605_c_double
   real(c_double), parameter :: SSMLP_LONG_TON_FORCE_N = 9964.01641818352_c_double
@@ -314,25 +315,19 @@ module ssmlp
       import :: c_ptr, c_int32_t
       integer(c_int32_t), value :: status
     end function
-    integer(c_int32_t) function ssmlp_environment_default(out) bind(c, name="ssmlp_environment_default")
-      import :: c_int32_t, ssmlp_environment_t
+    integer(c_int32_t, diag) function ssmlp_environment_default(out) bind(c, name="ssmlp_environment_default")
+      import :: c_ptr, c_int32_t, ssmlp_environment_t
       type(ssmlp_environment_t), intent(out) :: out
+      type(c_ptr), value :: diag
     end function
-    integer(c_int32_t) function ssmlp_soil_preset(kind, out) bind(c, name="ssmlp_soil_preset")
-      import :: c_int32_t, ssmlp_soil_t
+    integer(c_int32_t, diag) function ssmlp_soil_preset(kind, out) bind(c, name="ssmlp_soil_preset")
+      import :: c_ptr, c_int32_t, ssmlp_soil_t
       integer(c_int32_t), value :: kind
       type(ssmlp_soil_t), intent(out) :: out
+      type(c_ptr), value :: diag
     end function
-    integer(c_int32_t) function ssmlp_soil_impedance(soil, patch, omega, out) &
-        bind(c, name="ssmlp_soil_impedance")
-      import :: c_int32_t, c_double, ssmlp_soil_t, ssmlp_contact_patch_t, ssmlp_mat6_t
-      type(ssmlp_soil_t), intent(in) :: soil
-      type(ssmlp_contact_patch_t), intent(in) :: patch
-      real(c_double), value :: omega
-      type(ssmlp_mat6_t), intent(out) :: out
-    end function
-    integer(c_int32_t) function ssmlp_soil_impedance_ex(soil, patch, omega, out, out_at_base, &
-        out_flags, diag) bind(c, name="ssmlp_soil_impedance_ex")
+    integer(c_int32_t) function ssmlp_soil_impedance(soil, patch, omega, out, out_at_base, &
+        out_flags, diag) bind(c, name="ssmlp_soil_impedance")
       import :: c_int32_t, c_double, c_ptr, ssmlp_soil_t, ssmlp_contact_patch_t, ssmlp_mat6_t
       type(ssmlp_soil_t), intent(in) :: soil
       type(ssmlp_contact_patch_t), intent(in) :: patch
@@ -340,14 +335,8 @@ module ssmlp
       type(ssmlp_mat6_t), intent(out) :: out
       type(c_ptr), value :: out_at_base, out_flags, diag
     end function
-    integer(c_int32_t) function ssmlp_lu6_solve(a, b, x) bind(c, name="ssmlp_lu6_solve")
-      import :: c_int32_t, c_double_complex, ssmlp_mat6_t
-      type(ssmlp_mat6_t), intent(in) :: a
-      complex(c_double_complex), intent(in) :: b(6)
-      complex(c_double_complex), intent(out) :: x(6)
-    end function
-    integer(c_int32_t) function ssmlp_lu6_solve_many(a, b, n_rhs, x, rcond, diag) &
-        bind(c, name="ssmlp_lu6_solve_many")
+    integer(c_int32_t) function ssmlp_lu6_solve(a, b, n_rhs, x, rcond, diag) &
+        bind(c, name="ssmlp_lu6_solve")
       import :: c_int32_t, c_double_complex, c_size_t, c_ptr, ssmlp_mat6_t
       type(ssmlp_mat6_t), intent(in) :: a
       complex(c_double_complex), intent(in) :: b(*)
@@ -355,38 +344,31 @@ module ssmlp
       complex(c_double_complex), intent(out) :: x(*)
       type(c_ptr), value :: rcond, diag
     end function
-    integer(c_int32_t) function ssmlp_section_coefficients(env, shape, omega, n_multipoles, out) &
-        bind(c, name="ssmlp_section_coefficients")
-      import :: c_int32_t, c_double, ssmlp_environment_t, ssmlp_section_shape_t, ssmlp_section_coefficients_t
-      type(ssmlp_environment_t), intent(in) :: env
-      type(ssmlp_section_shape_t), intent(in) :: shape
-      real(c_double), value :: omega
-      integer(c_int32_t), value :: n_multipoles
-      type(ssmlp_section_coefficients_t), intent(out) :: out
-    end function
-    integer(c_int32_t) function ssmlp_section_coefficients_ex(env, shape, omega, n_multipoles, out, &
-        out_checks, diag) bind(c, name="ssmlp_section_coefficients_ex")
-      import :: c_int32_t, c_double, c_ptr, ssmlp_environment_t, ssmlp_section_shape_t, &
+    integer(c_int32_t) function ssmlp_section_coefficients(env, shape, omega, n_multipoles, out, &
+        out_checks, diag) bind(c, name="ssmlp_section_coefficients")
+      import :: c_size_t, c_int32_t, c_double, c_ptr, ssmlp_environment_t, ssmlp_section_shape_t, &
           ssmlp_section_coefficients_t
       type(ssmlp_environment_t), intent(in) :: env
       type(ssmlp_section_shape_t), intent(in) :: shape
       real(c_double), value :: omega
-      integer(c_int32_t), value :: n_multipoles
+      integer(c_size_t), value :: n_multipoles
       type(ssmlp_section_coefficients_t), intent(out) :: out
       type(c_ptr), value :: out_checks, diag
     end function
-    integer(c_int32_t) function ssmlp_section_transfer_roll(input, z_m, out) &
+    integer(c_int32_t, diag) function ssmlp_section_transfer_roll(input, z_m, out) &
         bind(c, name="ssmlp_section_transfer_roll")
-      import :: c_int32_t, c_double, ssmlp_section_coefficients_t
+      import :: c_ptr, c_int32_t, c_double, ssmlp_section_coefficients_t
       type(ssmlp_section_coefficients_t), intent(in) :: input
       real(c_double), value :: z_m
       type(ssmlp_section_coefficients_t), intent(out) :: out
+      type(c_ptr), value :: diag
     end function
-    integer(c_int32_t) function ssmlp_surge_added_mass(rho, volume_m3, length_m, out_kg) &
+    integer(c_int32_t, diag) function ssmlp_surge_added_mass(rho, volume_m3, length_m, out_kg) &
         bind(c, name="ssmlp_surge_added_mass")
-      import :: c_int32_t, c_double
+      import :: c_ptr, c_int32_t, c_double
       real(c_double), value :: rho, volume_m3, length_m
       real(c_double), intent(out) :: out_kg
+      type(c_ptr), value :: diag
     end function
     integer(c_int32_t) function ssmlp_surge_excitation(env, x_m, shapes, n, omega, heading, out, diag) &
         bind(c, name="ssmlp_surge_excitation")
@@ -411,43 +393,46 @@ module ssmlp
       real(c_double), intent(out) :: out_kg_s
       type(c_ptr), value :: diag
     end function
-    integer(c_int32_t) function ssmlp_hull_box(length_m, breadth_m, depth_m, n_stations, out) &
+    integer(c_int32_t, diag) function ssmlp_hull_box(length_m, breadth_m, depth_m, n_stations, out) &
         bind(c, name="ssmlp_hull_box")
-      import :: c_int32_t, c_double, ssmlp_hull_t
+      import :: c_size_t, c_ptr, c_int32_t, c_double, ssmlp_hull_t
       real(c_double), value :: length_m, breadth_m, depth_m
-      integer(c_int32_t), value :: n_stations
+      integer(c_size_t), value :: n_stations
       type(ssmlp_hull_t), intent(out) :: out
+      type(c_ptr), value :: diag
     end function
     integer(c_int32_t) function ssmlp_hull_from_arrays(x_m, n_points, n_stations, z_m, y_m, x_ap_m, &
         x_fp_m, depth_m, out, diag) bind(c, name="ssmlp_hull_from_arrays")
       import :: c_int32_t, c_double, c_size_t, c_ptr, ssmlp_hull_t
       real(c_double), intent(in) :: x_m(*)
-      integer(c_int32_t), intent(in) :: n_points(*)
+      integer(c_size_t), intent(in) :: n_points(*)
       integer(c_size_t), value :: n_stations
       real(c_double), intent(in) :: z_m(*), y_m(*)
       real(c_double), value :: x_ap_m, x_fp_m, depth_m
       type(ssmlp_hull_t), intent(out) :: out
       type(c_ptr), value :: diag
     end function
-    integer(c_int32_t) function ssmlp_hull_section(hull, station, waterline_m, out) &
+    integer(c_int32_t, diag) function ssmlp_hull_section(hull, station, waterline_m, out) &
         bind(c, name="ssmlp_hull_section")
-      import :: c_int32_t, c_double, ssmlp_hull_t, ssmlp_section_shape_t
+      import :: c_size_t, c_ptr, c_int32_t, c_double, ssmlp_hull_t, ssmlp_section_shape_t
       type(ssmlp_hull_t), intent(in) :: hull
-      integer(c_int32_t), value :: station
+      integer(c_size_t), value :: station
       real(c_double), value :: waterline_m
       type(ssmlp_section_shape_t), intent(out) :: out
+      type(c_ptr), value :: diag
     end function
-    integer(c_int32_t) function ssmlp_hydrostatics(hull, env, draft_aft_m, draft_fwd_m, out) &
+    integer(c_int32_t, diag) function ssmlp_hydrostatics(hull, env, draft_aft_m, draft_fwd_m, out) &
         bind(c, name="ssmlp_hydrostatics")
-      import :: c_int32_t, c_double, ssmlp_hull_t, ssmlp_environment_t, ssmlp_hydrostatics_t
+      import :: c_ptr, c_int32_t, c_double, ssmlp_hull_t, ssmlp_environment_t, ssmlp_hydrostatics_t
       type(ssmlp_hull_t), intent(in) :: hull
       type(ssmlp_environment_t), intent(in) :: env
       real(c_double), value :: draft_aft_m, draft_fwd_m
       type(ssmlp_hydrostatics_t), intent(out) :: out
+      type(c_ptr), value :: diag
     end function
-    integer(c_int32_t) function ssmlp_loading_displacement(hull, env, draft_aft_m, draft_fwd_m, &
+    integer(c_int32_t, diag) function ssmlp_loading_displacement(hull, env, draft_aft_m, draft_fwd_m, &
         uniform, kg_m, gyradius_m, out) bind(c, name="ssmlp_loading_displacement")
-      import :: c_int32_t, c_double, ssmlp_hull_t, ssmlp_environment_t, ssmlp_loading_t
+      import :: c_ptr, c_int32_t, c_double, ssmlp_hull_t, ssmlp_environment_t, ssmlp_loading_t
       type(ssmlp_hull_t), intent(in) :: hull
       type(ssmlp_environment_t), intent(in) :: env
       real(c_double), value :: draft_aft_m, draft_fwd_m
@@ -455,30 +440,34 @@ module ssmlp
       real(c_double), value :: kg_m
       real(c_double), intent(in) :: gyradius_m(3)
       type(ssmlp_loading_t), intent(out) :: out
+      type(c_ptr), value :: diag
     end function
-    integer(c_int32_t) function ssmlp_loading_uniform(hull, mass_kg, kg_m, gyradius_m, out) &
+    integer(c_int32_t, diag) function ssmlp_loading_uniform(hull, mass_kg, kg_m, gyradius_m, out) &
         bind(c, name="ssmlp_loading_uniform")
-      import :: c_int32_t, c_double, ssmlp_hull_t, ssmlp_loading_t
+      import :: c_ptr, c_int32_t, c_double, ssmlp_hull_t, ssmlp_loading_t
       type(ssmlp_hull_t), intent(in) :: hull
       real(c_double), value :: mass_kg, kg_m
       real(c_double), intent(in) :: gyradius_m(3)
       type(ssmlp_loading_t), intent(out) :: out
+      type(c_ptr), value :: diag
     end function
-    integer(c_int32_t) function ssmlp_loading_add_item(hull, input, mass_kg, x_start_m, x_end_m, out) &
+    integer(c_int32_t, diag) function ssmlp_loading_add_item(hull, input, mass_kg, x_start_m, x_end_m, out) &
         bind(c, name="ssmlp_loading_add_item")
-      import :: c_int32_t, c_double, ssmlp_hull_t, ssmlp_loading_t
+      import :: c_ptr, c_int32_t, c_double, ssmlp_hull_t, ssmlp_loading_t
       type(ssmlp_hull_t), intent(in) :: hull
       type(ssmlp_loading_t), intent(in) :: input
       real(c_double), value :: mass_kg, x_start_m, x_end_m
       type(ssmlp_loading_t), intent(inout) :: out
+      type(c_ptr), value :: diag
     end function
-    integer(c_int32_t) function ssmlp_free_floating(hull, loading, env, draft_aft_m, draft_fwd_m) &
+    integer(c_int32_t, diag) function ssmlp_free_floating(hull, loading, env, draft_aft_m, draft_fwd_m) &
         bind(c, name="ssmlp_free_floating")
-      import :: c_int32_t, c_double, ssmlp_hull_t, ssmlp_loading_t, ssmlp_environment_t
+      import :: c_ptr, c_int32_t, c_double, ssmlp_hull_t, ssmlp_loading_t, ssmlp_environment_t
       type(ssmlp_hull_t), intent(in) :: hull
       type(ssmlp_loading_t), intent(in) :: loading
       type(ssmlp_environment_t), intent(in) :: env
       real(c_double), intent(out) :: draft_aft_m, draft_fwd_m
+      type(c_ptr), value :: diag
     end function
     integer(c_int32_t) function ssmlp_ground_equilibrium(hull, loading, env, grounding, out, diag) &
         bind(c, name="ssmlp_ground_equilibrium")
@@ -491,16 +480,17 @@ module ssmlp
       type(ssmlp_equilibrium_t), intent(out) :: out
       type(c_ptr), value :: diag
     end function
-    integer(c_int32_t) function ssmlp_lost_buoyancy(hull, loading, env, draft_aft_m, draft_fwd_m, &
+    integer(c_int32_t, diag) function ssmlp_lost_buoyancy(hull, loading, env, draft_aft_m, draft_fwd_m, &
         reaction_n, centre_x_m) bind(c, name="ssmlp_lost_buoyancy")
-      import :: c_int32_t, c_double, ssmlp_hull_t, ssmlp_loading_t, ssmlp_environment_t
+      import :: c_ptr, c_int32_t, c_double, ssmlp_hull_t, ssmlp_loading_t, ssmlp_environment_t
       type(ssmlp_hull_t), intent(in) :: hull
       type(ssmlp_loading_t), intent(in) :: loading
       type(ssmlp_environment_t), intent(in) :: env
       real(c_double), value :: draft_aft_m, draft_fwd_m
       real(c_double), intent(out) :: reaction_n, centre_x_m
+      type(c_ptr), value :: diag
     end function
-    integer(c_int32_t) function ssmlp_still_water_loads(hull, loading, env, equilibrium, shear_n, &
+    integer(c_int32_t, diag) function ssmlp_still_water_loads(hull, loading, env, equilibrium, shear_n, &
         moment_nm, capacity, out_len, closure) bind(c, name="ssmlp_still_water_loads")
       import :: c_int32_t, c_double, c_size_t, c_ptr, ssmlp_hull_t, ssmlp_loading_t, ssmlp_environment_t, &
           ssmlp_equilibrium_t
@@ -512,14 +502,16 @@ module ssmlp
       integer(c_size_t), value :: capacity
       integer(c_size_t), intent(out) :: out_len
       type(c_ptr), value :: closure
+      type(c_ptr), value :: diag
     end function
-    integer(c_int32_t) function ssmlp_rule_bending(length_m, breadth_m, cb, out) &
+    integer(c_int32_t, diag) function ssmlp_rule_bending(length_m, breadth_m, cb, out) &
         bind(c, name="ssmlp_rule_bending")
-      import :: c_int32_t, c_double, ssmlp_rule_bending_t
+      import :: c_ptr, c_int32_t, c_double, ssmlp_rule_bending_t
       real(c_double), value :: length_m, breadth_m, cb
       type(ssmlp_rule_bending_t), intent(out) :: out
+      type(c_ptr), value :: diag
     end function
-    integer(c_int32_t) function ssmlp_paik_pedersen(hull, env, draft_aft_m, draft_fwd_m, x_g_m, z_m, &
+    integer(c_int32_t, diag) function ssmlp_paik_pedersen(hull, env, draft_aft_m, draft_fwd_m, x_g_m, z_m, &
         moment_nm, capacity, out_len, reaction_n) bind(c, name="ssmlp_paik_pedersen")
       import :: c_int32_t, c_double, c_size_t, c_ptr, ssmlp_hull_t, ssmlp_environment_t
       type(ssmlp_hull_t), intent(in) :: hull
@@ -529,6 +521,7 @@ module ssmlp
       integer(c_size_t), value :: capacity
       integer(c_size_t), intent(out) :: out_len
       type(c_ptr), value :: reaction_n
+      type(c_ptr), value :: diag
     end function
     integer(c_int32_t) function ssmlp_tide_reaction(hull, loading, env, grounding, rise_m, n, &
         reaction_n, refloat_rise_m, diag) bind(c, name="ssmlp_tide_reaction")
@@ -543,7 +536,7 @@ module ssmlp
       real(c_double), intent(out) :: reaction_n(*)
       type(c_ptr), value :: refloat_rise_m, diag
     end function
-    integer(c_int32_t) function ssmlp_lightering_change(hull, loading, env, grounding, mass_kg, x_m, &
+    integer(c_int32_t, diag) function ssmlp_lightering_change(hull, loading, env, grounding, mass_kg, x_m, &
         delta_reaction_n, neutral_x_m) bind(c, name="ssmlp_lightering_change")
       import :: c_int32_t, c_double, c_ptr, ssmlp_hull_t, ssmlp_loading_t, ssmlp_environment_t, &
           ssmlp_grounding_t
@@ -554,35 +547,40 @@ module ssmlp
       real(c_double), value :: mass_kg, x_m
       real(c_double), intent(out) :: delta_reaction_n
       type(c_ptr), value :: neutral_x_m
+      type(c_ptr), value :: diag
     end function
-    integer(c_int32_t) function ssmlp_stability_aground(equilibrium, kg_m, out) &
+    integer(c_int32_t, diag) function ssmlp_stability_aground(equilibrium, kg_m, out) &
         bind(c, name="ssmlp_stability_aground")
-      import :: c_int32_t, c_double, ssmlp_equilibrium_t, ssmlp_stability_aground_t
+      import :: c_ptr, c_int32_t, c_double, ssmlp_equilibrium_t, ssmlp_stability_aground_t
       type(ssmlp_equilibrium_t), intent(in) :: equilibrium
       real(c_double), value :: kg_m
       type(ssmlp_stability_aground_t), intent(out) :: out
+      type(c_ptr), value :: diag
     end function
-    integer(c_int32_t) function ssmlp_freeing_force(reaction_n, bottom, mu, slope_rad, su_pa, area_m2, &
+    integer(c_int32_t, diag) function ssmlp_freeing_force(reaction_n, bottom, mu, slope_rad, su_pa, area_m2, &
         out) bind(c, name="ssmlp_freeing_force")
-      import :: c_int32_t, c_double, ssmlp_freeing_force_t
+      import :: c_ptr, c_int32_t, c_double, ssmlp_freeing_force_t
       real(c_double), value :: reaction_n
       integer(c_int32_t), value :: bottom
       real(c_double), value :: mu, slope_rad, su_pa, area_m2
       type(ssmlp_freeing_force_t), intent(out) :: out
+      type(c_ptr), value :: diag
     end function
-    integer(c_int32_t) function ssmlp_hull_ship_form(length_m, breadth_m, depth_m, draft_m, cb, cw, cm, &
+    integer(c_int32_t, diag) function ssmlp_hull_ship_form(length_m, breadth_m, depth_m, draft_m, cb, cw, cm, &
         n_stations, out) bind(c, name="ssmlp_hull_ship_form")
-      import :: c_int32_t, c_double, ssmlp_hull_t
+      import :: c_size_t, c_ptr, c_int32_t, c_double, ssmlp_hull_t
       real(c_double), value :: length_m, breadth_m, depth_m, draft_m, cb, cw, cm
-      integer(c_int32_t), value :: n_stations
+      integer(c_size_t), value :: n_stations
       type(ssmlp_hull_t), intent(out) :: out
+      type(c_ptr), value :: diag
     end function
-    integer(c_int32_t) function ssmlp_wave_workspace_init(abi_major, size, ws) &
+    integer(c_int32_t, diag) function ssmlp_wave_workspace_init(abi_major, size, ws) &
         bind(c, name="ssmlp_wave_workspace_init")
-      import :: c_int32_t, c_size_t, ssmlp_wave_workspace_t
+      import :: c_ptr, c_int32_t, c_size_t, ssmlp_wave_workspace_t
       integer(c_int32_t), value :: abi_major
       integer(c_size_t), value :: size
       type(ssmlp_wave_workspace_t), intent(inout) :: ws
+      type(c_ptr), value :: diag
     end function
     integer(c_int32_t) function ssmlp_condition_floating(hull, loading, env, draft_aft_m, draft_fwd_m, &
         out, diag) bind(c, name="ssmlp_condition_floating")
@@ -635,14 +633,15 @@ module ssmlp
       integer(c_size_t), intent(out) :: out_len
       type(c_ptr), value :: diag
     end function
-    integer(c_int32_t) function ssmlp_wave_motion_at(hull, cond, resp, x_m, y_m, z_m, out) &
+    integer(c_int32_t, diag) function ssmlp_wave_motion_at(hull, cond, resp, x_m, y_m, z_m, out) &
         bind(c, name="ssmlp_wave_motion_at")
-      import :: c_int32_t, c_double, c_double_complex, ssmlp_hull_t, ssmlp_condition_t, ssmlp_response_t
+      import :: c_ptr, c_int32_t, c_double, c_double_complex, ssmlp_hull_t, ssmlp_condition_t, ssmlp_response_t
       type(ssmlp_hull_t), intent(in) :: hull
       type(ssmlp_condition_t), intent(in) :: cond
       type(ssmlp_response_t), intent(in) :: resp
       real(c_double), value :: x_m, y_m, z_m
       complex(c_double_complex), intent(out) :: out(6)
+      type(c_ptr), value :: diag
     end function
     integer(c_int32_t) function ssmlp_wave_loads(hull, loading, cond, omegas, n_omegas, headings, &
         n_headings, hydro, responses, axis_z_m, ws, out, capacity, out_len, diag) &
@@ -663,11 +662,12 @@ module ssmlp
       integer(c_size_t), intent(out) :: out_len
       type(c_ptr), value :: diag
     end function
-    integer(c_int32_t) function ssmlp_wave_record_lengths(n_stations, n_omegas, n_headings, &
+    integer(c_int32_t, diag) function ssmlp_wave_record_lengths(n_stations, n_omegas, n_headings, &
         strips_len, forces_len) bind(c, name="ssmlp_wave_record_lengths")
-      import :: c_int32_t, c_size_t
+      import :: c_ptr, c_int32_t, c_size_t
       integer(c_size_t), value :: n_stations, n_omegas, n_headings
       integer(c_size_t), intent(out) :: strips_len, forces_len
+      type(c_ptr), value :: diag
     end function
     integer(c_int32_t) function ssmlp_wave_hydro_recorded(hull, cond, omegas, n_omegas, headings, &
         n_headings, ws, out, capacity, out_len, strips, strips_capacity, forces, forces_capacity, &
@@ -711,7 +711,7 @@ module ssmlp
       integer(c_size_t), intent(out) :: out_len
       type(c_ptr), value :: diag
     end function
-    integer(c_int32_t) function ssmlp_spectrum_density(spectrum, table_omega, table_density, &
+    integer(c_int32_t, diag) function ssmlp_spectrum_density(spectrum, table_omega, table_density, &
         table_len, omega, gravity, out) bind(c, name="ssmlp_spectrum_density")
       import :: c_int32_t, c_double, c_size_t, c_ptr, ssmlp_spectrum_t
       type(ssmlp_spectrum_t), intent(in) :: spectrum
@@ -719,6 +719,7 @@ module ssmlp
       integer(c_size_t), value :: table_len
       real(c_double), value :: omega, gravity
       real(c_double), intent(out) :: out
+      type(c_ptr), value :: diag
     end function
     integer(c_int32_t) function ssmlp_response_statistics(omegas, rao, n, spectrum, table_omega, &
         table_density, table_len, gravity, duration_s, out, diag) &

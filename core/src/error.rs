@@ -269,6 +269,23 @@ impl Error {
             other => other,
         }
     }
+
+    /// The same error with its index moved on by `by` (an element of the `k`-th block of an
+    /// array of blocks: `by` = k × the block length).
+    pub fn at_index_offset(self, by: u32) -> Self {
+        match self {
+            Error::Invalid {
+                field,
+                index,
+                value,
+            } => Error::Invalid {
+                field,
+                index: index.saturating_add(by),
+                value,
+            },
+            other => other,
+        }
+    }
 }
 
 /// Result type of the core.

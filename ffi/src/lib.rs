@@ -12,7 +12,9 @@
 #![no_std]
 #![deny(missing_docs)]
 
+#[macro_use]
 mod ptr;
+mod diag;
 pub mod section;
 pub mod soil;
 pub mod solve;

@@ -1,5 +1,50 @@
 //! Pointer helpers: NULL checks in one place (rustls-ffi `try_ref_from_ptr!`, zlib-rs
-//! `slice_from_raw_parts`).
+//! `slice_from_raw_parts`), and the argument positions every entry point reports.
+//!
+//! An entry point names its parameters once, in signature order, with `positions!`; the
+//! diagnostics then name a parameter as `at::<name>` (never a number typed by hand), and
+//! `arg!` / `count!` build the alignment and count checks from the same names.
+//! `tests/ffi_positions.rs` checks that every list is its signature.
+
+use crate::diag::Diag;
+
+/// `positions!(a, b, c)` defines, inside the calling function, a module `at` with the
+/// 1-based position of each parameter: `at::a == 1`, `at::b == 2`, `at::c == 3`.
+macro_rules! positions {
+    ($($p:ident),+ $(,)?) => {
+        #[allow(non_upper_case_globals, dead_code)]
+        mod at {
+            positions!(@from 1u32; $($p),+);
+        }
+    };
+    (@from $n:expr; $p:ident $(, $rest:ident)*) => {
+        pub const $p: u32 = $n;
+        positions!(@from $n + 1; $($rest),*);
+    };
+    (@from $n:expr;) => {};
+}
+
+/// `arg!(p)`: pointer parameter `p` as the alignment check sees it, at `at::p`.
+macro_rules! arg {
+    ($p:ident) => {
+        $crate::ptr::arg($p, at::$p)
+    };
+}
+
+/// `null!(a, b, …)`: the position of the first of the listed pointer parameters that is NULL.
+macro_rules! null {
+    ($($p:ident),+ $(,)?) => {
+        $crate::ptr::first_null(&[$(($p.is_null(), at::$p)),+])
+    };
+}
+
+/// `count!(T, n, range)`: count parameter `n` sizing arrays of `T`, allowed in `range`, at
+/// `at::n`.
+macro_rules! count {
+    ($t:ty, $n:ident, $range:expr) => {
+        $crate::ptr::count::<$t>($n, $range, at::$n)
+    };
+}
 
 /// Copy `*p` out, or `None` when `p` is NULL.
 ///
@@ -62,34 +107,35 @@ pub(crate) fn arg<T>(p: *const T, position: u32) -> PtrArg {
     }
 }
 
-/// Refuse the first argument of `args` that is not NULL and not aligned for its type,
-/// with `MISALIGNED_ARGUMENT`, its position and its address in `diag` (written only when
-/// `diag` is itself NULL or aligned). Every status-returning entry point calls it first,
-/// so nothing after it forms a reference or a slice from a misaligned pointer.
+/// The start of every entry point: refuse the first argument of `args` that is not NULL and
+/// not aligned for its type, with `MISALIGNED_ARGUMENT`, its position and its address (in
+/// `diag` when `diag` is itself NULL or aligned; `args` lists `diag` too), then wrap `diag`
+/// for the rest of the call. Nothing after it forms a reference or a slice from a misaligned pointer.
 ///
 /// # Safety
-/// `diag` must be NULL, misaligned (then it is not written), or valid for one write.
-pub(crate) unsafe fn aligned(
+/// `diag` must be NULL, misaligned (then it is never written), or valid for writes of one
+/// `SsmlpDiagnostics` for the rest of the call.
+pub(crate) unsafe fn enter(
     diag: *mut crate::types::SsmlpDiagnostics,
     args: &[PtrArg],
-) -> Result<(), crate::status::SsmlpStatus> {
+) -> Result<Diag, crate::status::SsmlpStatus> {
     // Alignments are powers of two.
     let misaligned = |address: usize, align: usize| address & align.wrapping_sub(1) != 0;
-    let Some(bad) = args.iter().find(|a| misaligned(a.address, a.align)) else {
-        return Ok(());
-    };
-    let status = crate::status::SsmlpStatus::MisalignedArgument;
-    let d = if misaligned(
+    let diag_ok = !misaligned(
         diag as usize,
         core::mem::align_of::<crate::types::SsmlpDiagnostics>(),
-    ) {
-        core::ptr::null_mut()
-    } else {
-        diag
-    };
-    // SAFETY: `d` is NULL or `diag`, aligned and valid for one write per the contract.
-    unsafe { crate::status::refuse(status, bad.position, bad.address as f64, d) };
-    Err(status)
+    );
+    // SAFETY: an aligned `diag` is NULL or writable for the call per the contract; a
+    // misaligned one is replaced by NULL.
+    let d = unsafe { Diag::new(if diag_ok { diag } else { core::ptr::null_mut() }) };
+    match args.iter().find(|a| misaligned(a.address, a.align)) {
+        None => Ok(d),
+        Some(bad) => Err(d.refuse(
+            crate::status::SsmlpStatus::MisalignedArgument,
+            bad.position,
+            bad.address as f64,
+        )),
+    }
 }
 
 /// A count argument as [`counts`] sees it: its value, whether it is allowed (it fits the
@@ -114,19 +160,19 @@ pub(crate) fn count<T>(
 }
 
 /// Refuse the first count of `args` that is not allowed, with `INVALID_COUNT`, its
-/// position and its value in `diag`, before any slice is made from it.
-///
-/// # Safety
-/// `diag` must be NULL or valid for one write.
-pub(crate) unsafe fn counts(
-    diag: *mut crate::types::SsmlpDiagnostics,
-    args: &[CountArg],
-) -> Result<(), crate::status::SsmlpStatus> {
-    let Some(bad) = args.iter().find(|a| !a.ok) else {
-        return Ok(());
-    };
-    let status = crate::status::SsmlpStatus::InvalidCount;
-    // SAFETY: forwarded contract.
-    unsafe { crate::status::refuse(status, bad.position, bad.n as f64, diag) };
-    Err(status)
+/// position and its value, before any slice is made from it.
+pub(crate) fn counts(diag: Diag, args: &[CountArg]) -> Result<(), crate::status::SsmlpStatus> {
+    match args.iter().find(|a| !a.ok) {
+        None => Ok(()),
+        Some(bad) => Err(diag.refuse(
+            crate::status::SsmlpStatus::InvalidCount,
+            bad.position,
+            bad.n as f64,
+        )),
+    }
+}
+
+/// The position of the first NULL of `(is_null, position)` pairs.
+pub(crate) fn first_null(ptrs: &[(bool, u32)]) -> Option<u32> {
+    ptrs.iter().find(|(null, _)| *null).map(|(_, at)| *at)
 }

@@ -1,8 +1,9 @@
 //! Section hydrodynamics through the C ABI (spec hydro.md §1–3, §6; issue "Section
 //! hydrodynamics").
 
+use crate::diag::Diag;
 use crate::ptr;
-use crate::status::{fail, null_arg, succeed, SsmlpStatus};
+use crate::status::SsmlpStatus;
 use crate::types::SsmlpDiagnostics;
 use ssmlp_core::environment::Environment;
 use ssmlp_core::section::{self, SectionCoefficients, SectionShape};
@@ -188,108 +189,74 @@ impl From<&SsmlpSectionCoefficients> for SectionCoefficients {
 /// Fill `*out` with sea water (1025 kg/m³), standard gravity and deep water.
 ///
 /// # Safety
-/// `out` must be NULL or valid for one write.
+/// `out` and `diag` must be NULL or valid for one write.
 #[no_mangle]
-pub unsafe extern "C" fn ssmlp_environment_default(out: *mut SsmlpEnvironment) -> SsmlpStatus {
-    // SAFETY: addresses are only compared; `diag` is written only when aligned.
-    if let Err(s) = unsafe { ptr::aligned(core::ptr::null_mut(), &[ptr::arg(out, 1)]) } {
-        return s;
-    }
+pub unsafe extern "C" fn ssmlp_environment_default(
+    out: *mut SsmlpEnvironment,
+    diag: *mut SsmlpDiagnostics,
+) -> SsmlpStatus {
+    positions!(out, diag);
+    // SAFETY: addresses are only compared; `diag` is NULL or writable per the contract.
+    let diag = match unsafe { ptr::enter(diag, &[arg!(out), arg!(diag)]) } {
+        Ok(d) => d,
+        Err(s) => return s,
+    };
     if out.is_null() {
-        return SsmlpStatus::NullArgument;
+        return diag.null(at::out);
     }
     // SAFETY: non-NULL and writable per the contract.
     unsafe { out.write(Environment::default().into()) };
-    SsmlpStatus::Ok
+    diag.succeed()
 }
 
 /// Added mass and damping of one section at `omega_rad_s` (> 0), deep water, by Lewis form
 /// and Ursell–Tasai multipoles. `n_multipoles` 0 takes `SSMLP_DEFAULT_MULTIPOLES`; at most
 /// `SSMLP_MAX_MULTIPOLES`. A section with no draft gives zeros and
 /// `SSMLP_SECTION_FLAG_NO_DRAFT`; above the solver's range the infinite-frequency limit is
-/// returned with `SSMLP_SECTION_FLAG_ASYMPTOTE`.
+/// returned with `SSMLP_SECTION_FLAG_ASYMPTOTE`. Optional output (may be NULL): the
+/// built-in checks of the solve.
 ///
 /// # Safety
-/// Each pointer must be NULL or valid for one read (inputs) or write (`out`).
+/// Each pointer must be NULL or valid for one read (inputs) or write (outputs).
 #[no_mangle]
 pub unsafe extern "C" fn ssmlp_section_coefficients(
     env: *const SsmlpEnvironment,
     shape: *const SsmlpSectionShape,
     omega_rad_s: f64,
-    n_multipoles: u32,
-    out: *mut SsmlpSectionCoefficients,
-) -> SsmlpStatus {
-    // SAFETY: addresses are only compared; `diag` is written only when aligned.
-    if let Err(s) = unsafe {
-        ptr::aligned(
-            core::ptr::null_mut(),
-            &[ptr::arg(env, 1), ptr::arg(shape, 2), ptr::arg(out, 5)],
-        )
-    } {
-        return s;
-    }
-    // SAFETY: forwarded contract; optional outputs NULL.
-    unsafe {
-        ssmlp_section_coefficients_ex(
-            env,
-            shape,
-            omega_rad_s,
-            n_multipoles,
-            out,
-            core::ptr::null_mut(),
-            core::ptr::null_mut(),
-        )
-    }
-}
-
-/// As [`ssmlp_section_coefficients`], with optional outputs (each may be NULL): the
-/// built-in checks of the solve and diagnostics.
-///
-/// # Safety
-/// Each pointer must be NULL or valid for one read (inputs) or write (outputs).
-#[no_mangle]
-pub unsafe extern "C" fn ssmlp_section_coefficients_ex(
-    env: *const SsmlpEnvironment,
-    shape: *const SsmlpSectionShape,
-    omega_rad_s: f64,
-    n_multipoles: u32,
+    n_multipoles: usize,
     out: *mut SsmlpSectionCoefficients,
     out_checks: *mut SsmlpSectionChecks,
     diag: *mut SsmlpDiagnostics,
 ) -> SsmlpStatus {
-    // SAFETY: addresses are only compared; `diag` is written only when aligned.
-    if let Err(s) = unsafe {
-        ptr::aligned(
-            diag,
-            &[
-                ptr::arg(env, 1),
-                ptr::arg(shape, 2),
-                ptr::arg(out, 5),
-                ptr::arg(out_checks, 6),
-                ptr::arg(diag, 7),
-            ],
-        )
-    } {
-        return s;
-    }
+    positions!(env, shape, omega_rad_s, n_multipoles, out, out_checks, diag);
+    let args = [
+        arg!(env),
+        arg!(shape),
+        arg!(out),
+        arg!(out_checks),
+        arg!(diag),
+    ];
+    // SAFETY: addresses are only compared; `diag` is NULL or writable per the contract.
+    let diag = match unsafe { ptr::enter(diag, &args) } {
+        Ok(d) => d,
+        Err(s) => return s,
+    };
     // SAFETY: the inputs are NULL or readable per the contract.
     let (e, s) = match unsafe { (ptr::read(env), ptr::read(shape)) } {
         (Some(e), Some(s)) if !out.is_null() => (e, s),
-        // SAFETY: `diag` is NULL or writable.
-        (None, _) => return unsafe { null_arg(1, diag) },
-        // SAFETY: as above.
-        (_, None) => return unsafe { null_arg(2, diag) },
-        // SAFETY: as above.
-        _ => return unsafe { null_arg(5, diag) },
+        (None, _) => return diag.null(at::env),
+        (_, None) => return diag.null(at::shape),
+        _ => return diag.null(at::out),
     };
     let arg_of = |f: Field| match f {
-        Field::WaterDensity | Field::Gravity | Field::WaterDepth => 1,
-        Field::SectionBeam | Field::SectionDraft | Field::SectionArea => 2,
-        Field::Frequency => 3,
-        Field::MultipoleCount => 4,
-        _ => 0,
+        Field::WaterDensity | Field::Gravity | Field::WaterDepth => at::env,
+        Field::Frequency => at::omega_rad_s,
+        Field::MultipoleCount => at::n_multipoles,
+        _ => at::shape,
     };
-    match section::section_coefficients(&e.into(), &s.into(), omega_rad_s, n_multipoles) {
+    // A count beyond u32 is beyond SSMLP_MAX_MULTIPOLES: the core refuses the saturated value.
+    let n = u32::try_from(n_multipoles).unwrap_or(u32::MAX);
+    match section::section_coefficients(&e.into(), &s.into(), omega_rad_s, n) {
         Ok(c) => {
             let checks = SsmlpSectionChecks {
                 reserved: 0,
@@ -307,11 +274,10 @@ pub unsafe extern "C" fn ssmlp_section_coefficients_ex(
             unsafe {
                 out.write((&c).into());
                 ptr::write_opt(out_checks, checks);
-                succeed(diag)
             }
+            diag.succeed()
         }
-        // SAFETY: `diag` is NULL or writable.
-        Err(err) => unsafe { fail(err, arg_of, diag) },
+        Err(err) => diag.fail(err, arg_of),
     }
 }
 
@@ -320,38 +286,40 @@ pub unsafe extern "C" fn ssmlp_section_coefficients_ex(
 /// same for damping. `out` may equal `input`.
 ///
 /// # Safety
-/// `input` must be NULL or valid for one read, `out` NULL or valid for one write.
+/// `input` must be NULL or valid for one read, `out` and `diag` NULL or valid for one write.
 #[no_mangle]
 pub unsafe extern "C" fn ssmlp_section_transfer_roll(
     input: *const SsmlpSectionCoefficients,
     z_m: f64,
     out: *mut SsmlpSectionCoefficients,
+    diag: *mut SsmlpDiagnostics,
 ) -> SsmlpStatus {
-    // SAFETY: addresses are only compared; `diag` is written only when aligned.
-    if let Err(s) = unsafe {
-        ptr::aligned(
-            core::ptr::null_mut(),
-            &[ptr::arg(input, 1), ptr::arg(out, 3)],
-        )
-    } {
-        return s;
-    }
+    positions!(input, z_m, out, diag);
+    // SAFETY: addresses are only compared; `diag` is NULL or writable per the contract.
+    let diag = match unsafe { ptr::enter(diag, &[arg!(input), arg!(out), arg!(diag)]) } {
+        Ok(d) => d,
+        Err(s) => return s,
+    };
     // SAFETY: `input` is NULL or readable.
     let Some(c) = (unsafe { ptr::read(input) }) else {
-        return SsmlpStatus::NullArgument;
+        return diag.null(at::input);
     };
     if out.is_null() {
-        return SsmlpStatus::NullArgument;
+        return diag.null(at::out);
     }
+    let arg_of = |f: Field| match f {
+        Field::TransferPoint => at::z_m,
+        _ => at::input,
+    };
     match section::transfer_roll(&(&c).into(), z_m) {
         Ok(t) => {
             let mut r = SsmlpSectionCoefficients::from(&t);
             r.flags = c.flags;
             // SAFETY: non-NULL and writable; `c` was copied out before this write.
             unsafe { out.write(r) };
-            SsmlpStatus::Ok
+            diag.succeed()
         }
-        Err(e) => crate::status::status_of(e),
+        Err(e) => diag.fail(e, arg_of),
     }
 }
 
@@ -400,30 +368,62 @@ unsafe fn stations<'a>(
 /// Söding's surge added mass `2.7 ρ ∇^{5/3} / L²` (hydro.md §3), kg.
 ///
 /// # Safety
-/// `out_kg` must be NULL or valid for one write.
+/// `out_kg` and `diag` must be NULL or valid for one write.
 #[no_mangle]
 pub unsafe extern "C" fn ssmlp_surge_added_mass(
     water_density_kg_m3: f64,
     volume_m3: f64,
     length_m: f64,
     out_kg: *mut f64,
+    diag: *mut SsmlpDiagnostics,
 ) -> SsmlpStatus {
-    // SAFETY: addresses are only compared; `diag` is written only when aligned.
-    if let Err(s) = unsafe { ptr::aligned(core::ptr::null_mut(), &[ptr::arg(out_kg, 4)]) } {
-        return s;
-    }
+    positions!(water_density_kg_m3, volume_m3, length_m, out_kg, diag);
+    // SAFETY: addresses are only compared; `diag` is NULL or writable per the contract.
+    let diag = match unsafe { ptr::enter(diag, &[arg!(out_kg), arg!(diag)]) } {
+        Ok(d) => d,
+        Err(s) => return s,
+    };
     if out_kg.is_null() {
-        return SsmlpStatus::NullArgument;
+        return diag.null(at::out_kg);
     }
+    let arg_of = |f: Field| match f {
+        Field::WaterDensity => at::water_density_kg_m3,
+        Field::Volume => at::volume_m3,
+        _ => at::length_m,
+    };
     match ssmlp_core::surge::soding_added_mass(water_density_kg_m3, volume_m3, length_m) {
         Ok(a) => {
             // SAFETY: non-NULL, writable.
             unsafe { out_kg.write(a) };
-            SsmlpStatus::Ok
+            diag.succeed()
         }
-        Err(ssmlp_core::Error::Invalid { field, .. }) => SsmlpStatus::for_field(field),
-        Err(_) => SsmlpStatus::InvalidArgument,
+        Err(e) => diag.fail(e, arg_of),
     }
+}
+
+/// The stations of a surge call, or the status that refuses them.
+///
+/// # Safety
+/// As [`stations`].
+unsafe fn surge_stations<'a>(
+    diag: Diag,
+    x_m: *const f64,
+    shapes: *const SsmlpSectionShape,
+    n_stations: usize,
+    at: [u32; 3],
+) -> Result<CStations<'a>, SsmlpStatus> {
+    let [at_x, at_shapes, at_n] = at;
+    ptr::counts(
+        diag,
+        &[ptr::count::<SsmlpSectionShape>(
+            n_stations,
+            2..=crate::statics::SSMLP_MAX_STATIONS,
+            at_n,
+        )],
+    )?;
+    // SAFETY: forwarded contract.
+    unsafe { stations(x_m, shapes, n_stations) }
+        .ok_or_else(|| diag.null(if x_m.is_null() { at_x } else { at_shapes }))
 }
 
 /// The Froude–Krylov surge exciting force per unit wave amplitude (N/m, complex, phase
@@ -444,65 +444,49 @@ pub unsafe extern "C" fn ssmlp_surge_excitation(
     out: *mut crate::types::SsmlpComplex,
     diag: *mut SsmlpDiagnostics,
 ) -> SsmlpStatus {
-    // SAFETY: addresses are only compared; `diag` is written only when aligned.
-    if let Err(s) = unsafe {
-        ptr::aligned(
-            diag,
-            &[
-                ptr::arg(env, 1),
-                ptr::arg(x_m, 2),
-                ptr::arg(shapes, 3),
-                ptr::arg(out, 7),
-                ptr::arg(diag, 8),
-            ],
-        )
-    } {
-        return s;
-    }
-    // SAFETY: `diag` NULL or writable.
-    if let Err(s) = unsafe {
-        ptr::counts(
-            diag,
-            &[ptr::count::<SsmlpSectionShape>(
-                n_stations,
-                2..=crate::statics::SSMLP_MAX_STATIONS,
-                4,
-            )],
-        )
-    } {
-        return s;
-    }
+    positions!(
+        env,
+        x_m,
+        shapes,
+        n_stations,
+        omega_rad_s,
+        heading_rad,
+        out,
+        diag
+    );
+    let args = [arg!(env), arg!(x_m), arg!(shapes), arg!(out), arg!(diag)];
+    // SAFETY: addresses are only compared; `diag` is NULL or writable per the contract.
+    let diag = match unsafe { ptr::enter(diag, &args) } {
+        Ok(d) => d,
+        Err(s) => return s,
+    };
     // SAFETY: forwarded contracts.
     let Some(e) = (unsafe { ptr::read(env) }) else {
-        // SAFETY: `diag` NULL or writable.
-        return unsafe { null_arg(1, diag) };
+        return diag.null(at::env);
     };
-    // SAFETY: forwarded contracts.
-    let Some(st) = (unsafe { stations(x_m, shapes, n_stations) }) else {
-        // SAFETY: `diag` NULL or writable.
-        return unsafe { null_arg(if x_m.is_null() { 2 } else { 3 }, diag) };
+    let positions = [at::x_m, at::shapes, at::n_stations];
+    // SAFETY: forwarded contract.
+    let st = match unsafe { surge_stations(diag, x_m, shapes, n_stations, positions) } {
+        Ok(st) => st,
+        Err(s) => return s,
     };
     if out.is_null() {
-        // SAFETY: `diag` NULL or writable.
-        return unsafe { null_arg(7, diag) };
+        return diag.null(at::out);
     }
     let arg_of = |f: Field| match f {
-        Field::WaterDensity | Field::Gravity | Field::WaterDepth => 1,
-        Field::StationPosition => 2,
-        Field::SectionBeam | Field::SectionDraft | Field::SectionArea => 3,
-        Field::Frequency => 5,
-        _ => 0,
+        Field::WaterDensity | Field::Gravity | Field::WaterDepth => at::env,
+        Field::StationPosition => at::x_m,
+        Field::Frequency => at::omega_rad_s,
+        Field::Heading => at::heading_rad,
+        _ => at::shapes,
     };
     match ssmlp_core::surge::surge_exciting_force(&e.into(), &st, omega_rad_s, heading_rad) {
         Ok(x) => {
-            // SAFETY: non-NULL, writable; `diag` NULL or writable.
-            unsafe {
-                out.write(x.into());
-                succeed(diag)
-            }
+            // SAFETY: non-NULL, writable.
+            unsafe { out.write(x.into()) };
+            diag.succeed()
         }
-        // SAFETY: `diag` NULL or writable.
-        Err(err) => unsafe { fail(err, arg_of, diag) },
+        Err(err) => diag.fail(err, arg_of),
     }
 }
 
@@ -521,64 +505,44 @@ pub unsafe extern "C" fn ssmlp_surge_damping(
     out_kg_s: *mut f64,
     diag: *mut SsmlpDiagnostics,
 ) -> SsmlpStatus {
-    // SAFETY: addresses are only compared; `diag` is written only when aligned.
-    if let Err(s) = unsafe {
-        ptr::aligned(
-            diag,
-            &[
-                ptr::arg(env, 1),
-                ptr::arg(x_m, 2),
-                ptr::arg(shapes, 3),
-                ptr::arg(out_kg_s, 6),
-                ptr::arg(diag, 7),
-            ],
-        )
-    } {
-        return s;
-    }
-    // SAFETY: `diag` NULL or writable.
-    if let Err(s) = unsafe {
-        ptr::counts(
-            diag,
-            &[ptr::count::<SsmlpSectionShape>(
-                n_stations,
-                2..=crate::statics::SSMLP_MAX_STATIONS,
-                4,
-            )],
-        )
-    } {
-        return s;
-    }
+    positions!(env, x_m, shapes, n_stations, omega_rad_s, out_kg_s, diag);
+    let args = [
+        arg!(env),
+        arg!(x_m),
+        arg!(shapes),
+        arg!(out_kg_s),
+        arg!(diag),
+    ];
+    // SAFETY: addresses are only compared; `diag` is NULL or writable per the contract.
+    let diag = match unsafe { ptr::enter(diag, &args) } {
+        Ok(d) => d,
+        Err(s) => return s,
+    };
     // SAFETY: forwarded contracts.
     let Some(e) = (unsafe { ptr::read(env) }) else {
-        // SAFETY: `diag` NULL or writable.
-        return unsafe { null_arg(1, diag) };
+        return diag.null(at::env);
     };
-    // SAFETY: forwarded contracts.
-    let Some(st) = (unsafe { stations(x_m, shapes, n_stations) }) else {
-        // SAFETY: `diag` NULL or writable.
-        return unsafe { null_arg(if x_m.is_null() { 2 } else { 3 }, diag) };
+    let positions = [at::x_m, at::shapes, at::n_stations];
+    // SAFETY: forwarded contract.
+    let st = match unsafe { surge_stations(diag, x_m, shapes, n_stations, positions) } {
+        Ok(st) => st,
+        Err(s) => return s,
     };
     if out_kg_s.is_null() {
-        // SAFETY: `diag` NULL or writable.
-        return unsafe { null_arg(6, diag) };
+        return diag.null(at::out_kg_s);
     }
     let arg_of = |f: Field| match f {
-        Field::WaterDensity | Field::Gravity | Field::WaterDepth => 1,
-        Field::StationPosition => 2,
-        Field::SectionBeam | Field::SectionDraft | Field::SectionArea => 3,
-        Field::Frequency => 5,
-        _ => 0,
+        Field::WaterDensity | Field::Gravity | Field::WaterDepth => at::env,
+        Field::StationPosition => at::x_m,
+        Field::Frequency => at::omega_rad_s,
+        _ => at::shapes,
     };
     match ssmlp_core::surge::haskind_surge_damping(&e.into(), &st, omega_rad_s) {
         Ok(b) => {
-            // SAFETY: non-NULL, writable; `diag` NULL or writable.
-            unsafe {
-                out_kg_s.write(b);
-                succeed(diag)
-            }
+            // SAFETY: non-NULL, writable.
+            unsafe { out_kg_s.write(b) };
+            diag.succeed()
         }
-        // SAFETY: `diag` NULL or writable.
-        Err(err) => unsafe { fail(err, arg_of, diag) },
+        Err(err) => diag.fail(err, arg_of),
     }
 }

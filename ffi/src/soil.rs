@@ -1,7 +1,7 @@
 //! Soil impedance through the C ABI (spec soil.md; issue "Foundations").
 
 use crate::ptr;
-use crate::status::{fail, null_arg, succeed, SsmlpStatus};
+use crate::status::SsmlpStatus;
 use crate::types::{SsmlpDiagnostics, SsmlpMat6};
 use ssmlp_core::conventions::Vec3;
 use ssmlp_core::soil::{self, foundation, ContactPatch, Soil, SoilKind};
@@ -105,70 +105,43 @@ impl From<SsmlpContactPatch> for ContactPatch {
 /// tabulated, ρ = G/Vs² (within 0.12 % of the table's ρ).
 ///
 /// # Safety
-/// `out` must be NULL or valid for one write.
+/// `out` and `diag` must be NULL or valid for one write.
 #[no_mangle]
-pub unsafe extern "C" fn ssmlp_soil_preset(soil_kind: i32, out: *mut SsmlpSoil) -> SsmlpStatus {
-    // SAFETY: addresses are only compared; `diag` is written only when aligned.
-    if let Err(s) = unsafe { ptr::aligned(core::ptr::null_mut(), &[ptr::arg(out, 2)]) } {
-        return s;
-    }
+pub unsafe extern "C" fn ssmlp_soil_preset(
+    soil_kind: i32,
+    out: *mut SsmlpSoil,
+    diag: *mut SsmlpDiagnostics,
+) -> SsmlpStatus {
+    positions!(soil_kind, out, diag);
+    // SAFETY: addresses are only compared; `diag` is NULL or writable per the contract.
+    let diag = match unsafe { ptr::enter(diag, &[arg!(out), arg!(diag)]) } {
+        Ok(d) => d,
+        Err(s) => return s,
+    };
     if out.is_null() {
-        return SsmlpStatus::NullArgument;
+        return diag.null(at::out);
     }
     match SoilKind::from_code(soil_kind) {
         Ok(kind) => {
             // SAFETY: non-NULL, valid for one write per the contract.
             unsafe { out.write(Soil::preset(kind).into()) };
-            SsmlpStatus::Ok
+            diag.succeed()
         }
-        Err(_) => SsmlpStatus::InvalidSoilKind,
+        Err(e) => diag.fail_at(e, at::soil_kind),
     }
 }
 
 /// The 6×6 complex soil impedance of `patch` on `soil` at `omega_rad_s` (≥ 0; 0 is static),
 /// about the reference point the patch position is measured from (full Tᵀ K T transfer).
-///
-/// # Safety
-/// Each pointer must be NULL or valid for one read (inputs) or write (`out`).
-#[no_mangle]
-pub unsafe extern "C" fn ssmlp_soil_impedance(
-    soil: *const SsmlpSoil,
-    patch: *const SsmlpContactPatch,
-    omega_rad_s: f64,
-    out: *mut SsmlpMat6,
-) -> SsmlpStatus {
-    // SAFETY: addresses are only compared; `diag` is written only when aligned.
-    if let Err(s) = unsafe {
-        ptr::aligned(
-            core::ptr::null_mut(),
-            &[ptr::arg(soil, 1), ptr::arg(patch, 2), ptr::arg(out, 4)],
-        )
-    } {
-        return s;
-    }
-    // SAFETY: forwarded contract; the optional outputs are NULL.
-    unsafe {
-        ssmlp_soil_impedance_ex(
-            soil,
-            patch,
-            omega_rad_s,
-            out,
-            core::ptr::null_mut(),
-            core::ptr::null_mut(),
-            core::ptr::null_mut(),
-        )
-    }
-}
-
-/// As [`ssmlp_soil_impedance`], with optional outputs (each may be NULL): the impedance at
-/// the centre of the contact base (ship axes), the validity flags (`SSMLP_SOIL_FLAG_*`;
-/// extrapolations are flagged, not refused) and diagnostics.
+/// Optional outputs (each may be NULL): the impedance at the centre of the contact base
+/// (ship axes) and the validity flags (`SSMLP_SOIL_FLAG_*`; extrapolations are flagged, not
+/// refused).
 ///
 /// # Safety
 /// Each pointer must be NULL or valid for one read (inputs) or write (outputs); `out` and
 /// `out_at_base` must not overlap.
 #[no_mangle]
-pub unsafe extern "C" fn ssmlp_soil_impedance_ex(
+pub unsafe extern "C" fn ssmlp_soil_impedance(
     soil: *const SsmlpSoil,
     patch: *const SsmlpContactPatch,
     omega_rad_s: f64,
@@ -177,38 +150,33 @@ pub unsafe extern "C" fn ssmlp_soil_impedance_ex(
     out_flags: *mut u32,
     diag: *mut SsmlpDiagnostics,
 ) -> SsmlpStatus {
-    // SAFETY: addresses are only compared; `diag` is written only when aligned.
-    if let Err(s) = unsafe {
-        ptr::aligned(
-            diag,
-            &[
-                ptr::arg(soil, 1),
-                ptr::arg(patch, 2),
-                ptr::arg(out, 4),
-                ptr::arg(out_at_base, 5),
-                ptr::arg(out_flags, 6),
-                ptr::arg(diag, 7),
-            ],
-        )
-    } {
-        return s;
-    }
+    positions!(soil, patch, omega_rad_s, out, out_at_base, out_flags, diag);
+    let args = [
+        arg!(soil),
+        arg!(patch),
+        arg!(out),
+        arg!(out_at_base),
+        arg!(out_flags),
+        arg!(diag),
+    ];
+    // SAFETY: addresses are only compared; `diag` is NULL or writable per the contract.
+    let diag = match unsafe { ptr::enter(diag, &args) } {
+        Ok(d) => d,
+        Err(s) => return s,
+    };
     // SAFETY: the caller guarantees `soil` and `patch` are NULL or readable.
     let (s, p) = match unsafe { (ptr::read(soil), ptr::read(patch)) } {
         (Some(s), Some(p)) if !out.is_null() => (s, p),
-        // SAFETY: `diag` is NULL or writable.
-        (None, _) => return unsafe { null_arg(1, diag) },
-        // SAFETY: as above.
-        (_, None) => return unsafe { null_arg(2, diag) },
-        // SAFETY: as above.
-        _ => return unsafe { null_arg(4, diag) },
+        (None, _) => return diag.null(at::soil),
+        (_, None) => return diag.null(at::patch),
+        _ => return diag.null(at::out),
     };
     let arg_of = |f: Field| match f {
-        Field::Frequency => 3,
+        Field::Frequency => at::omega_rad_s,
         Field::PatchLength | Field::PatchBreadth | Field::PatchEmbedment | Field::PatchPosition => {
-            2
+            at::patch
         }
-        _ => 1,
+        _ => at::soil,
     };
     match soil::impedance(&s.into(), &p.into(), omega_rad_s) {
         Ok(k) => {
@@ -217,10 +185,9 @@ pub unsafe extern "C" fn ssmlp_soil_impedance_ex(
                 out.write(SsmlpMat6::from(&k.about_reference));
                 ptr::write_opt(out_at_base, SsmlpMat6::from(&k.at_base));
                 ptr::write_opt(out_flags, k.flags);
-                succeed(diag)
             }
+            diag.succeed()
         }
-        // SAFETY: `diag` is NULL or writable.
-        Err(e) => unsafe { fail(e, arg_of, diag) },
+        Err(e) => diag.fail(e, arg_of),
     }
 }

@@ -1,45 +1,21 @@
 //! The hand-written 6×6 complex LU through the C ABI.
 
 use crate::ptr;
-use crate::status::{fail, null_arg, succeed, SsmlpStatus};
+use crate::status::SsmlpStatus;
 use crate::types::{SsmlpComplex, SsmlpDiagnostics, SsmlpMat6};
 use ssmlp_core::linalg::{check_rhs, Lu6, Mat6, Vec6, C64};
 use ssmlp_core::Field;
 
-/// Solve `a x = b` for one right-hand side `b[6]` into `x[6]` (LU with partial pivoting).
-/// `SSMLP_STATUS_SINGULAR` when a pivot falls below 6ε times the largest entry.
-///
-/// # Safety
-/// `a` must be NULL or valid for one read, `b` for six reads and `x` for six writes; `x`
-/// may alias `b`.
-#[no_mangle]
-pub unsafe extern "C" fn ssmlp_lu6_solve(
-    a: *const SsmlpMat6,
-    b: *const SsmlpComplex,
-    x: *mut SsmlpComplex,
-) -> SsmlpStatus {
-    // SAFETY: addresses are only compared; `diag` is written only when aligned.
-    if let Err(s) = unsafe {
-        ptr::aligned(
-            core::ptr::null_mut(),
-            &[ptr::arg(a, 1), ptr::arg(b, 2), ptr::arg(x, 3)],
-        )
-    } {
-        return s;
-    }
-    // SAFETY: forwarded contract; one right-hand side, optional outputs NULL.
-    unsafe { ssmlp_lu6_solve_many(a, b, 1, x, core::ptr::null_mut(), core::ptr::null_mut()) }
-}
-
 /// Solve `a x_k = b_k` for `n_rhs` right-hand sides stored one after another (`b[6*k + i]`),
-/// factoring once. Optional outputs (may be NULL): the reciprocal condition number in the
-/// 1-norm, and diagnostics (singular: `index` = pivot column; bad entry: its index).
+/// factoring once (LU with partial pivoting). `SSMLP_STATUS_SINGULAR` when a pivot falls
+/// below 6ε times the largest entry (`diag.index` = the pivot column). Optional output (may
+/// be NULL): the reciprocal condition number in the 1-norm.
 ///
 /// # Safety
 /// `a` must be NULL or valid for one read; `b` for `6*n_rhs` reads; `x` for `6*n_rhs`
 /// writes (it may alias `b` exactly); `rcond` and `diag` NULL or valid for one write.
 #[no_mangle]
-pub unsafe extern "C" fn ssmlp_lu6_solve_many(
+pub unsafe extern "C" fn ssmlp_lu6_solve(
     a: *const SsmlpMat6,
     b: *const SsmlpComplex,
     n_rhs: usize,
@@ -47,75 +23,41 @@ pub unsafe extern "C" fn ssmlp_lu6_solve_many(
     rcond: *mut f64,
     diag: *mut SsmlpDiagnostics,
 ) -> SsmlpStatus {
-    // SAFETY: addresses are only compared; `diag` is written only when aligned.
-    if let Err(s) = unsafe {
-        ptr::aligned(
-            diag,
-            &[
-                ptr::arg(a, 1),
-                ptr::arg(b, 2),
-                ptr::arg(x, 4),
-                ptr::arg(rcond, 5),
-                ptr::arg(diag, 6),
-            ],
-        )
-    } {
-        return s;
-    }
-    // SAFETY: `diag` NULL or writable.
-    if let Err(s) = unsafe {
-        ptr::counts(
-            diag,
-            &[ptr::count::<[SsmlpComplex; 6]>(n_rhs, 0..=usize::MAX, 3)],
-        )
-    } {
+    positions!(a, b, n_rhs, x, rcond, diag);
+    // SAFETY: addresses are only compared; `diag` is NULL or writable per the contract.
+    let diag =
+        match unsafe { ptr::enter(diag, &[arg!(a), arg!(b), arg!(x), arg!(rcond), arg!(diag)]) } {
+            Ok(d) => d,
+            Err(s) => return s,
+        };
+    if let Err(s) = ptr::counts(diag, &[count!([SsmlpComplex; 6], n_rhs, 0..=usize::MAX)]) {
         return s;
     }
     // SAFETY: `a` is NULL or readable per the contract.
     let Some(a) = (unsafe { ptr::read(a) }) else {
-        // SAFETY: `diag` is NULL or writable.
-        return unsafe { null_arg(1, diag) };
+        return diag.null(at::a);
     };
-    let Some(n) = n_rhs.checked_mul(6) else {
-        // SAFETY: `diag` is NULL or writable.
-        return unsafe {
-            fail(
-                ssmlp_core::Error::invalid(Field::RightHandSide, n_rhs as f64),
-                |_| 3,
-                diag,
-            )
-        };
-    };
-    if n > 0 && (b.is_null() || x.is_null()) {
-        // SAFETY: `diag` is NULL or writable.
-        return unsafe { null_arg(if b.is_null() { 2 } else { 4 }, diag) };
+    if n_rhs > 0 && (b.is_null() || x.is_null()) {
+        return diag.null(if b.is_null() { at::b } else { at::x });
     }
-    let arg_of = |f: Field| if f == Field::MatrixEntry { 1 } else { 2 };
+    let arg_of = |f: Field| {
+        if f == Field::MatrixEntry {
+            at::a
+        } else {
+            at::b
+        }
+    };
     let mat: Mat6 = (&a).into();
     let lu = match Lu6::factor(&mat) {
         Ok(lu) => lu,
-        // SAFETY: `diag` is NULL or writable.
-        Err(e) => return unsafe { fail(e, arg_of, diag) },
+        Err(e) => return diag.fail(e, arg_of),
     };
     // Check every right-hand side before writing anything (outputs only on success).
     for k in 0..n_rhs {
         // SAFETY: k < n_rhs and `b` is valid for 6*n_rhs reads.
         let rhs = unsafe { read_vec6(b, k) };
         if let Err(e) = check_rhs(&rhs) {
-            let e = match e {
-                ssmlp_core::Error::Invalid {
-                    field,
-                    index,
-                    value,
-                } => ssmlp_core::Error::Invalid {
-                    field,
-                    index: (6 * k) as u32 + index,
-                    value,
-                },
-                other => other,
-            };
-            // SAFETY: `diag` is NULL or writable.
-            return unsafe { fail(e, arg_of, diag) };
+            return diag.fail(e.at_index_offset(6 * k as u32), arg_of);
         }
     }
     // Solve everything first (x may alias b), refusing any overflowed solution, then write.
@@ -123,8 +65,7 @@ pub unsafe extern "C" fn ssmlp_lu6_solve_many(
         // SAFETY: k < n_rhs and `b` is valid for 6*n_rhs reads.
         let sol = lu.solve(&unsafe { read_vec6(b, k) });
         if let Err(e) = ssmlp_core::linalg::check_solution(&sol) {
-            // SAFETY: `diag` is NULL or writable.
-            return unsafe { fail(e, arg_of, diag) };
+            return diag.fail(e, arg_of);
         }
     }
     for k in 0..n_rhs {
@@ -135,11 +76,9 @@ pub unsafe extern "C" fn ssmlp_lu6_solve_many(
             unsafe { x.add(6 * k + i).write((*v).into()) };
         }
     }
-    // SAFETY: optional outputs, NULL or writable.
-    unsafe {
-        ptr::write_opt(rcond, lu.rcond());
-        succeed(diag)
-    }
+    // SAFETY: optional output, NULL or writable.
+    unsafe { ptr::write_opt(rcond, lu.rcond()) };
+    diag.succeed()
 }
 
 /// Right-hand side `k` of the `b` array.

@@ -2,16 +2,19 @@
 //! at rest"): hull, hydrostatics, loading, the four grounding scenarios, still-water loads,
 //! rule and Paik–Pedersen moments, tide, lightering, stability aground, freeing force.
 
+use crate::diag::Diag;
 use crate::ptr;
 use crate::section::SsmlpEnvironment;
-use crate::status::{fail, first_invalid, null_arg, status_of, succeed, SsmlpStatus};
+use crate::status::{first_invalid, SsmlpStatus};
 use crate::types::SsmlpDiagnostics;
+use ssmlp_core::environment::Environment;
+use ssmlp_core::error::{finite, positive};
 use ssmlp_core::hull::{Hull, Hydrostatics, MAX_OFFSETS, MAX_STATIONS};
 use ssmlp_core::loading::Loading;
 use ssmlp_core::statics::grounding::{self, Equilibrium, Grounding, Observation, Scenario};
 use ssmlp_core::statics::{loads, salvage, Distribution};
 use ssmlp_core::units::nm_to_long_ton_ft;
-use ssmlp_core::{rules, Field};
+use ssmlp_core::{rules, Error, Field};
 
 /// Capacity: stations per hull.
 pub const SSMLP_MAX_STATIONS: usize = 64;
@@ -456,43 +459,55 @@ pub(crate) fn equilibrium_from(e: &SsmlpEquilibrium, hull: &Hull) -> Equilibrium
     }
 }
 
-/// Which argument holds a field, for the statics functions taking (hull, loading, env,
-/// grounding, …).
-fn statics_arg(f: Field) -> u32 {
-    match f {
-        Field::StationPosition
-        | Field::OffsetHeight
-        | Field::HalfBreadth
-        | Field::Perpendiculars
-        | Field::Length
-        | Field::Count => 1,
-        Field::Mass | Field::CentreOfGravity => 2,
-        Field::WaterDensity | Field::Gravity | Field::WaterDepth => 3,
-        _ => 4,
+/// Where a field of the (hull, loading, env, grounding) arguments is, given their
+/// positions: each struct's own fields are its own; anything else the grounding's.
+#[derive(Clone, Copy)]
+struct StaticsAt {
+    hull: u32,
+    loading: u32,
+    env: u32,
+    rest: u32,
+}
+
+impl StaticsAt {
+    fn of(self, f: Field) -> u32 {
+        match f {
+            Field::StationPosition
+            | Field::OffsetHeight
+            | Field::HalfBreadth
+            | Field::Perpendiculars
+            | Field::Length
+            | Field::Count => self.hull,
+            Field::Mass | Field::CentreOfGravity => self.loading,
+            Field::WaterDensity | Field::Gravity | Field::WaterDepth => self.env,
+            _ => self.rest,
+        }
     }
 }
 
-/// Write `v` or report the error.
+/// A scalar argument's own check, for [`first_invalid`].
+fn own<T>(at: u32, r: ssmlp_core::Result<T>) -> (u32, ssmlp_core::Result<()>) {
+    (at, r.map(drop))
+}
+
+/// Write `conv(v)` to `out` and succeed, or report the error.
 ///
 /// # Safety
-/// `out` must be non-NULL and writable; `diag` NULL or writable.
+/// `out` must be non-NULL and writable.
 unsafe fn finish<T, U>(
     r: ssmlp_core::Result<T>,
     conv: impl FnOnce(&T) -> U,
     out: *mut U,
-    diag: *mut SsmlpDiagnostics,
-    arg_of: fn(Field) -> u32,
+    diag: Diag,
+    arg_of: impl Fn(Field) -> u32,
 ) -> SsmlpStatus {
     match r {
         Ok(v) => {
             // SAFETY: forwarded contract.
-            unsafe {
-                out.write(conv(&v));
-                succeed(diag)
-            }
+            unsafe { out.write(conv(&v)) };
+            diag.succeed()
         }
-        // SAFETY: forwarded contract.
-        Err(e) => unsafe { fail(e, arg_of, diag) },
+        Err(e) => diag.fail(e, arg_of),
     }
 }
 
@@ -500,28 +515,37 @@ unsafe fn finish<T, U>(
 /// −L/2 (AP) to +L/2 (FP), datum midships.
 ///
 /// # Safety
-/// `out` must be NULL or writable.
+/// `out` and `diag` must be NULL or writable.
 #[no_mangle]
 pub unsafe extern "C" fn ssmlp_hull_box(
     length_m: f64,
     breadth_m: f64,
     depth_m: f64,
-    n_stations: u32,
+    n_stations: usize,
     out: *mut SsmlpHull,
+    diag: *mut SsmlpDiagnostics,
 ) -> SsmlpStatus {
-    // SAFETY: addresses are only compared; `diag` is written only when aligned.
-    if let Err(s) = unsafe { ptr::aligned(core::ptr::null_mut(), &[ptr::arg(out, 5)]) } {
-        return s;
-    }
+    positions!(length_m, breadth_m, depth_m, n_stations, out, diag);
+    // SAFETY: addresses are only compared; `diag` is NULL or writable per the contract.
+    let diag = match unsafe { ptr::enter(diag, &[arg!(out), arg!(diag)]) } {
+        Ok(d) => d,
+        Err(s) => return s,
+    };
     if out.is_null() {
-        return SsmlpStatus::NullArgument;
+        return diag.null(at::out);
     }
-    // SAFETY: non-NULL, writable.
     // Check the arguments on a scratch-free path first (outputs only on success), then fill
     // the caller's hull in place: no 33 kB temporary.
-    if let Err(e) = Hull::box_barge_check(length_m, breadth_m, depth_m, n_stations as usize) {
-        // SAFETY: no diagnostics.
-        return unsafe { fail(e, |_| 1, core::ptr::null_mut()) };
+    if let Some((k, e)) = first_invalid([
+        own(at::length_m, positive(Field::Length, length_m)),
+        own(at::breadth_m, positive(Field::SectionBeam, breadth_m)),
+        own(at::depth_m, positive(Field::Length, depth_m)),
+        own(
+            at::n_stations,
+            Hull::box_barge_check(length_m, breadth_m, depth_m, n_stations),
+        ),
+    ]) {
+        return diag.fail_at(e, k);
     }
     // SAFETY: `out` valid for one SsmlpHull; zero bytes are a valid Hull (u32/f64 fields),
     // and the layouts are identical (asserted above).
@@ -529,10 +553,12 @@ pub unsafe extern "C" fn ssmlp_hull_box(
         core::ptr::write_bytes(out, 0, 1);
         &mut *out.cast::<Hull>()
     };
-    match h.fill_box(length_m, breadth_m, depth_m, n_stations as usize) {
-        Ok(()) => SsmlpStatus::Ok,
-        // SAFETY: no diagnostics.
-        Err(e) => unsafe { fail(e, |_| 1, core::ptr::null_mut()) },
+    match h.fill_box(length_m, breadth_m, depth_m, n_stations) {
+        Ok(()) => diag.succeed(),
+        Err(e) => {
+            *h = Hull::EMPTY;
+            diag.fail_at(e, at::n_stations)
+        }
     }
 }
 
@@ -543,7 +569,7 @@ pub unsafe extern "C" fn ssmlp_hull_box(
 /// Series 60 tanker).
 ///
 /// # Safety
-/// `out` must be NULL or writable.
+/// `out` and `diag` must be NULL or writable.
 #[no_mangle]
 #[allow(clippy::too_many_arguments)]
 pub unsafe extern "C" fn ssmlp_hull_ship_form(
@@ -554,18 +580,53 @@ pub unsafe extern "C" fn ssmlp_hull_ship_form(
     block_coefficient: f64,
     waterplane_coefficient: f64,
     midship_coefficient: f64,
-    n_stations: u32,
+    n_stations: usize,
     out: *mut SsmlpHull,
+    diag: *mut SsmlpDiagnostics,
 ) -> SsmlpStatus {
-    // SAFETY: addresses are only compared; `diag` is written only when aligned.
-    if let Err(s) = unsafe { ptr::aligned(core::ptr::null_mut(), &[ptr::arg(out, 9)]) } {
-        return s;
-    }
+    positions!(
+        length_m,
+        breadth_m,
+        depth_m,
+        draft_m,
+        block_coefficient,
+        waterplane_coefficient,
+        midship_coefficient,
+        n_stations,
+        out,
+        diag
+    );
+    // SAFETY: addresses are only compared; `diag` is NULL or writable per the contract.
+    let diag = match unsafe { ptr::enter(diag, &[arg!(out), arg!(diag)]) } {
+        Ok(d) => d,
+        Err(s) => return s,
+    };
     if out.is_null() {
-        return SsmlpStatus::NullArgument;
+        return diag.null(at::out);
     }
-    // Check the arguments first (outputs only on success), then fill in place: no 33 kB
-    // temporary.
+    // Each scalar on its own first, then the form as a whole; outputs only on success, and
+    // filled in place: no 33 kB temporary.
+    let coefficient = |v: f64| {
+        if v.is_finite() && v > 0.0 && v <= 1.0 {
+            Ok(())
+        } else {
+            Err(Error::invalid(Field::SectionArea, v))
+        }
+    };
+    if let Some((k, e)) = first_invalid([
+        own(at::length_m, positive(Field::Length, length_m)),
+        own(at::breadth_m, positive(Field::SectionBeam, breadth_m)),
+        own(at::depth_m, positive(Field::Length, depth_m)),
+        own(at::draft_m, positive(Field::SectionDraft, draft_m)),
+        own(at::block_coefficient, coefficient(block_coefficient)),
+        own(
+            at::waterplane_coefficient,
+            coefficient(waterplane_coefficient),
+        ),
+        own(at::midship_coefficient, coefficient(midship_coefficient)),
+    ]) {
+        return diag.fail_at(e, k);
+    }
     if let Err(e) = Hull::ship_form_check(
         length_m,
         breadth_m,
@@ -574,10 +635,20 @@ pub unsafe extern "C" fn ssmlp_hull_ship_form(
         block_coefficient,
         waterplane_coefficient,
         midship_coefficient,
-        n_stations as usize,
+        n_stations,
     ) {
-        // SAFETY: no diagnostics.
-        return unsafe { fail(e, |_| 1, core::ptr::null_mut()) };
+        let k = match e {
+            Error::Invalid {
+                field: Field::Count,
+                ..
+            } => at::n_stations,
+            Error::Invalid {
+                field: Field::SectionDraft,
+                ..
+            } => at::draft_m,
+            _ => at::block_coefficient,
+        };
+        return diag.fail_at(e, k);
     }
     // SAFETY: `out` valid for one SsmlpHull; zero bytes are a valid Hull (u32/f64 fields),
     // and the layouts are identical (asserted above).
@@ -593,13 +664,12 @@ pub unsafe extern "C" fn ssmlp_hull_ship_form(
         block_coefficient,
         waterplane_coefficient,
         midship_coefficient,
-        n_stations as usize,
+        n_stations,
     ) {
-        Ok(()) => SsmlpStatus::Ok,
+        Ok(()) => diag.succeed(),
         Err(e) => {
             *h = Hull::EMPTY;
-            // SAFETY: no diagnostics.
-            unsafe { fail(e, |_| 1, core::ptr::null_mut()) }
+            diag.fail_at(e, at::block_coefficient)
         }
     }
 }
@@ -610,9 +680,10 @@ pub unsafe extern "C" fn ssmlp_hull_ship_form(
 /// # Safety
 /// Arrays NULL or valid for the stated reads; `out`, `diag` NULL or writable.
 #[no_mangle]
+#[allow(clippy::too_many_arguments)]
 pub unsafe extern "C" fn ssmlp_hull_from_arrays(
     x_m: *const f64,
-    n_points: *const u32,
+    n_points: *const usize,
     n_stations: usize,
     z_m: *const f64,
     y_m: *const f64,
@@ -622,59 +693,49 @@ pub unsafe extern "C" fn ssmlp_hull_from_arrays(
     out: *mut SsmlpHull,
     diag: *mut SsmlpDiagnostics,
 ) -> SsmlpStatus {
-    // SAFETY: addresses are only compared; `diag` is written only when aligned.
-    if let Err(s) = unsafe {
-        ptr::aligned(
-            diag,
-            &[
-                ptr::arg(x_m, 1),
-                ptr::arg(n_points, 2),
-                ptr::arg(z_m, 4),
-                ptr::arg(y_m, 5),
-                ptr::arg(out, 9),
-                ptr::arg(diag, 10),
-            ],
-        )
-    } {
+    positions!(x_m, n_points, n_stations, z_m, y_m, x_ap_m, x_fp_m, depth_m, out, diag);
+    let args = [
+        arg!(x_m),
+        arg!(n_points),
+        arg!(z_m),
+        arg!(y_m),
+        arg!(out),
+        arg!(diag),
+    ];
+    // SAFETY: addresses are only compared; `diag` is NULL or writable per the contract.
+    let diag = match unsafe { ptr::enter(diag, &args) } {
+        Ok(d) => d,
+        Err(s) => return s,
+    };
+    if let Err(s) = ptr::counts(diag, &[count!(f64, n_stations, 0..=MAX_STATIONS)]) {
         return s;
-    }
-    let n_ok = [ptr::count::<f64>(n_stations, 0..=usize::MAX, 3)];
-    // SAFETY: `diag` NULL or writable.
-    if let Err(s) = unsafe { ptr::counts(diag, &n_ok) } {
-        return s;
-    }
-    if n_stations > MAX_STATIONS {
-        // SAFETY: `diag` NULL or writable.
-        return unsafe {
-            fail(
-                ssmlp_core::Error::invalid(Field::Count, n_stations as f64),
-                |_| 3,
-                diag,
-            )
-        };
     }
     // SAFETY: forwarded contract.
     let (Some(x), Some(np)) = (unsafe { ptr::slice(x_m, n_stations) }, unsafe {
         ptr::slice(n_points, n_stations)
     }) else {
-        // SAFETY: `diag` NULL or writable.
-        return unsafe { null_arg(if x_m.is_null() { 1 } else { 2 }, diag) };
+        return diag.null(if x_m.is_null() { at::x_m } else { at::n_points });
     };
     let mut counts = [0usize; MAX_STATIONS];
     for (c, n) in counts.iter_mut().zip(np) {
-        *c = (*n as usize).min(MAX_OFFSETS + 1);
+        *c = (*n).min(MAX_OFFSETS + 1);
     }
     let total: usize = counts.iter().take(n_stations).sum();
     // SAFETY: forwarded contract.
     let (Some(z), Some(y)) = (unsafe { ptr::slice(z_m, total) }, unsafe {
         ptr::slice(y_m, total)
     }) else {
-        // SAFETY: `diag` NULL or writable.
-        return unsafe { null_arg(if z_m.is_null() { 4 } else { 5 }, diag) };
+        return diag.null(if z_m.is_null() { at::z_m } else { at::y_m });
     };
     if out.is_null() {
-        // SAFETY: `diag` NULL or writable.
-        return unsafe { null_arg(9, diag) };
+        return diag.null(at::out);
+    }
+    if let Some((k, e)) = first_invalid([
+        own(at::x_ap_m, finite(Field::Perpendiculars, x_ap_m)),
+        own(at::x_fp_m, finite(Field::Perpendiculars, x_fp_m)),
+        own(at::depth_m, positive(Field::Length, depth_m)),
+    ]) {
+        return diag.fail_at(e, k);
     }
     let r = Hull::from_arrays(
         x,
@@ -685,29 +746,28 @@ pub unsafe extern "C" fn ssmlp_hull_from_arrays(
         x_fp_m,
         depth_m,
     );
-    let arg = |f: Field| match f {
-        Field::StationPosition => 1,
-        Field::Count => 2,
-        Field::OffsetHeight => 4,
-        Field::HalfBreadth => 5,
-        _ => 6,
+    let arg_of = |f: Field| match f {
+        Field::StationPosition => at::x_m,
+        Field::Count => at::n_points,
+        Field::OffsetHeight => at::z_m,
+        Field::HalfBreadth => at::y_m,
+        Field::Perpendiculars => at::x_ap_m,
+        _ => at::depth_m,
     };
-    // SAFETY: `out` non-NULL; `diag` NULL or writable.
-    unsafe {
-        match r {
-            Ok(h) => {
-                write_hull(out, &h);
-                succeed(diag)
-            }
-            Err(e) => fail(e, arg, diag),
+    match r {
+        Ok(h) => {
+            // SAFETY: `out` non-NULL and writable.
+            unsafe { write_hull(out, &h) };
+            diag.succeed()
         }
+        Err(e) => diag.fail(e, arg_of),
     }
 }
 
 /// Hydrostatics at drafts `draft_aft_m`, `draft_fwd_m` at the perpendiculars.
 ///
 /// # Safety
-/// Inputs NULL or readable; `out` NULL or writable.
+/// Inputs NULL or readable; `out`, `diag` NULL or writable.
 #[no_mangle]
 pub unsafe extern "C" fn ssmlp_hydrostatics(
     hull: *const SsmlpHull,
@@ -715,42 +775,60 @@ pub unsafe extern "C" fn ssmlp_hydrostatics(
     draft_aft_m: f64,
     draft_fwd_m: f64,
     out: *mut SsmlpHydrostatics,
+    diag: *mut SsmlpDiagnostics,
 ) -> SsmlpStatus {
-    // SAFETY: addresses are only compared; `diag` is written only when aligned.
-    if let Err(s) = unsafe {
-        ptr::aligned(
-            core::ptr::null_mut(),
-            &[ptr::arg(hull, 1), ptr::arg(env, 2), ptr::arg(out, 5)],
-        )
-    } {
-        return s;
-    }
+    positions!(hull, env, draft_aft_m, draft_fwd_m, out, diag);
+    let args = [arg!(hull), arg!(env), arg!(out), arg!(diag)];
+    // SAFETY: addresses are only compared; `diag` is NULL or writable per the contract.
+    let diag = match unsafe { ptr::enter(diag, &args) } {
+        Ok(d) => d,
+        Err(s) => return s,
+    };
     // SAFETY: forwarded contract.
     let (Some(h), Some(e)) = (unsafe { hull.as_ref() }, unsafe { ptr::read(env) }) else {
-        return SsmlpStatus::NullArgument;
+        return diag.null(if hull.is_null() { at::hull } else { at::env });
     };
     if out.is_null() {
-        return SsmlpStatus::NullArgument;
+        return diag.null(at::out);
     }
     let hull = core_hull(h);
+    let env: Environment = e.into();
+    if let Some((k, e)) = first_invalid([
+        (at::hull, hull.validate()),
+        (at::env, env.validate()),
+        own(at::draft_aft_m, finite(Field::Draft, draft_aft_m)),
+        own(at::draft_fwd_m, finite(Field::Draft, draft_fwd_m)),
+    ]) {
+        return diag.fail_at(e, k);
+    }
     // SAFETY: `out` non-NULL.
     unsafe {
         finish(
-            hull.hydrostatics(&e.into(), draft_aft_m, draft_fwd_m),
+            hull.hydrostatics(&env, draft_aft_m, draft_fwd_m),
             |x| x.into(),
             out,
-            core::ptr::null_mut(),
-            statics_arg,
+            diag,
+            |_| at::draft_aft_m,
         )
     }
+}
+
+/// The radii of gyration `gyradius_m[3]` (roll, pitch, yaw), each finite and positive.
+fn gyradii(g: &[f64]) -> ssmlp_core::Result<[f64; 3]> {
+    let mut r = [0.0; 3];
+    for (i, (r, &v)) in r.iter_mut().zip(g).enumerate() {
+        *r = positive(Field::Length, v).map_err(|e| e.at_index(i))?;
+    }
+    Ok(r)
 }
 
 /// A loading whose weight equals the free-floating displacement at the drafts, spread
 /// uniformly (`uniform` ≠ 0) or with the buoyancy; KG and radii of gyration as given.
 ///
 /// # Safety
-/// Inputs NULL or readable; `out` NULL or writable.
+/// Inputs NULL or readable (`gyradius_m` for 3 reads); `out`, `diag` NULL or writable.
 #[no_mangle]
+#[allow(clippy::too_many_arguments)]
 pub unsafe extern "C" fn ssmlp_loading_displacement(
     hull: *const SsmlpHull,
     env: *const SsmlpEnvironment,
@@ -760,51 +838,67 @@ pub unsafe extern "C" fn ssmlp_loading_displacement(
     kg_m: f64,
     gyradius_m: *const f64,
     out: *mut SsmlpLoading,
+    diag: *mut SsmlpDiagnostics,
 ) -> SsmlpStatus {
-    // SAFETY: addresses are only compared; `diag` is written only when aligned.
-    if let Err(s) = unsafe {
-        ptr::aligned(
-            core::ptr::null_mut(),
-            &[
-                ptr::arg(hull, 1),
-                ptr::arg(env, 2),
-                ptr::arg(gyradius_m, 7),
-                ptr::arg(out, 8),
-            ],
-        )
-    } {
-        return s;
-    }
+    positions!(
+        hull,
+        env,
+        draft_aft_m,
+        draft_fwd_m,
+        uniform,
+        kg_m,
+        gyradius_m,
+        out,
+        diag
+    );
+    let args = [
+        arg!(hull),
+        arg!(env),
+        arg!(gyradius_m),
+        arg!(out),
+        arg!(diag),
+    ];
+    // SAFETY: addresses are only compared; `diag` is NULL or writable per the contract.
+    let diag = match unsafe { ptr::enter(diag, &args) } {
+        Ok(d) => d,
+        Err(s) => return s,
+    };
     // SAFETY: forwarded contract.
     let (Some(h), Some(e), Some(g)) = (
         unsafe { hull.as_ref() },
         unsafe { ptr::read(env) },
         unsafe { ptr::slice(gyradius_m, 3) },
     ) else {
-        return SsmlpStatus::NullArgument;
+        return diag.null(null!(hull, env, gyradius_m).unwrap_or(0));
     };
     if out.is_null() {
-        return SsmlpStatus::NullArgument;
+        return diag.null(at::out);
     }
     let hull = core_hull(h);
-    let r = Loading::displacement_at(
-        hull,
-        &e.into(),
-        draft_aft_m,
-        draft_fwd_m,
-        uniform != 0,
-        kg_m,
-        [g[0], g[1], g[2]],
-    );
+    let env: Environment = e.into();
+    let g = gyradii(g);
+    if let Some((k, e)) = first_invalid([
+        (at::hull, hull.validate()),
+        (at::env, env.validate()),
+        own(at::draft_aft_m, finite(Field::Draft, draft_aft_m)),
+        own(at::draft_fwd_m, finite(Field::Draft, draft_fwd_m)),
+        own(at::kg_m, finite(Field::CentreOfGravity, kg_m)),
+        own(at::gyradius_m, g),
+    ]) {
+        return diag.fail_at(e, k);
+    }
+    let r = g.and_then(|g| {
+        Loading::displacement_at(hull, &env, draft_aft_m, draft_fwd_m, uniform != 0, kg_m, g)
+    });
     // SAFETY: `out` non-NULL.
-    unsafe { finish(r, |l| l.into(), out, core::ptr::null_mut(), statics_arg) }
+    unsafe { finish(r, |l| l.into(), out, diag, |_| at::draft_aft_m) }
 }
 
 /// `mass_kg` spread uniformly from the first to the last station, KG and radii as given
 /// (`gyradius_m[3]`: roll, pitch, yaw).
 ///
 /// # Safety
-/// Inputs NULL or readable; `out` NULL or writable.
+/// Inputs NULL or readable (`gyradius_m` for 3 reads); `out`, `diag` NULL or writable.
 #[no_mangle]
 pub unsafe extern "C" fn ssmlp_loading_uniform(
     hull: *const SsmlpHull,
@@ -812,43 +906,44 @@ pub unsafe extern "C" fn ssmlp_loading_uniform(
     kg_m: f64,
     gyradius_m: *const f64,
     out: *mut SsmlpLoading,
+    diag: *mut SsmlpDiagnostics,
 ) -> SsmlpStatus {
-    // SAFETY: addresses are only compared; `diag` is written only when aligned.
-    if let Err(s) = unsafe {
-        ptr::aligned(
-            core::ptr::null_mut(),
-            &[ptr::arg(hull, 1), ptr::arg(gyradius_m, 4), ptr::arg(out, 5)],
-        )
-    } {
-        return s;
-    }
+    positions!(hull, mass_kg, kg_m, gyradius_m, out, diag);
+    let args = [arg!(hull), arg!(gyradius_m), arg!(out), arg!(diag)];
+    // SAFETY: addresses are only compared; `diag` is NULL or writable per the contract.
+    let diag = match unsafe { ptr::enter(diag, &args) } {
+        Ok(d) => d,
+        Err(s) => return s,
+    };
     // SAFETY: forwarded contract.
     let (Some(h), Some(g)) = (unsafe { hull.as_ref() }, unsafe {
         ptr::slice(gyradius_m, 3)
     }) else {
-        return SsmlpStatus::NullArgument;
+        return diag.null(null!(hull, gyradius_m).unwrap_or(0));
     };
     if out.is_null() {
-        return SsmlpStatus::NullArgument;
+        return diag.null(at::out);
     }
     let hull = core_hull(h);
-    // SAFETY: `out` non-NULL.
-    unsafe {
-        finish(
-            Loading::uniform(hull, mass_kg, kg_m, [g[0], g[1], g[2]]),
-            |l| l.into(),
-            out,
-            core::ptr::null_mut(),
-            statics_arg,
-        )
+    let g = gyradii(g);
+    if let Some((k, e)) = first_invalid([
+        (at::hull, hull.validate()),
+        own(at::mass_kg, positive(Field::Mass, mass_kg)),
+        own(at::kg_m, finite(Field::CentreOfGravity, kg_m)),
+        own(at::gyradius_m, g),
+    ]) {
+        return diag.fail_at(e, k);
     }
+    let r = g.and_then(|g| Loading::uniform(hull, mass_kg, kg_m, g));
+    // SAFETY: `out` non-NULL.
+    unsafe { finish(r, |l| l.into(), out, diag, |_| at::mass_kg) }
 }
 
 /// `*out` = `*input` with `mass_kg` (negative removes) spread over [x_start_m, x_end_m];
 /// `out` may equal `input`.
 ///
 /// # Safety
-/// Inputs NULL or readable; `out` NULL or writable.
+/// Inputs NULL or readable; `out`, `diag` NULL or writable.
 #[no_mangle]
 pub unsafe extern "C" fn ssmlp_loading_add_item(
     hull: *const SsmlpHull,
@@ -857,30 +952,103 @@ pub unsafe extern "C" fn ssmlp_loading_add_item(
     x_start_m: f64,
     x_end_m: f64,
     out: *mut SsmlpLoading,
+    diag: *mut SsmlpDiagnostics,
 ) -> SsmlpStatus {
-    // SAFETY: addresses are only compared; `diag` is written only when aligned.
-    if let Err(s) = unsafe {
-        ptr::aligned(
-            core::ptr::null_mut(),
-            &[ptr::arg(hull, 1), ptr::arg(input, 2), ptr::arg(out, 6)],
-        )
-    } {
-        return s;
-    }
+    positions!(hull, input, mass_kg, x_start_m, x_end_m, out, diag);
+    let args = [arg!(hull), arg!(input), arg!(out), arg!(diag)];
+    // SAFETY: addresses are only compared; `diag` is NULL or writable per the contract.
+    let diag = match unsafe { ptr::enter(diag, &args) } {
+        Ok(d) => d,
+        Err(s) => return s,
+    };
     // SAFETY: forwarded contract.
     let (Some(h), Some(l)) = (unsafe { hull.as_ref() }, unsafe { input.as_ref() }) else {
-        return SsmlpStatus::NullArgument;
+        return diag.null(null!(hull, input).unwrap_or(0));
     };
     if out.is_null() {
-        return SsmlpStatus::NullArgument;
+        return diag.null(at::out);
     }
     let hull = core_hull(h);
     let mut loading: Loading = l.into();
+    if let Some((k, e)) = first_invalid([
+        (at::hull, hull.validate()),
+        (at::input, loading.validate(hull)),
+        own(at::mass_kg, finite(Field::Mass, mass_kg)),
+        own(at::x_start_m, finite(Field::StationPosition, x_start_m)),
+        own(at::x_end_m, finite(Field::StationPosition, x_end_m)),
+    ]) {
+        return diag.fail_at(e, k);
+    }
     let r = loading
         .add_item(hull, mass_kg, x_start_m, x_end_m)
         .map(|_| loading);
+    let arg_of = |f: Field| match f {
+        Field::StationPosition => at::x_start_m,
+        _ => at::mass_kg,
+    };
     // SAFETY: `out` non-NULL; the input was copied before this write.
-    unsafe { finish(r, |l| l.into(), out, core::ptr::null_mut(), statics_arg) }
+    unsafe { finish(r, |l| l.into(), out, diag, arg_of) }
+}
+
+/// The (hull, loading, env, grounding) arguments read and each checked on its own, in
+/// order; the error names the position of the first that fails.
+struct Grounded<'a> {
+    hull: &'a Hull,
+    loading: Loading,
+    env: Environment,
+    grounding: Grounding,
+}
+
+/// Read and check the grounded-ship arguments at positions `at`.
+///
+/// # Safety
+/// Each pointer NULL or readable.
+unsafe fn grounded<'a>(
+    diag: Diag,
+    hull: *const SsmlpHull,
+    loading: *const SsmlpLoading,
+    env: *const SsmlpEnvironment,
+    grounding: *const SsmlpGrounding,
+    at: StaticsAt,
+) -> Result<Grounded<'a>, SsmlpStatus> {
+    // SAFETY: forwarded contract.
+    let parts = unsafe {
+        (
+            hull.as_ref(),
+            loading.as_ref(),
+            ptr::read(env),
+            grounding.as_ref(),
+        )
+    };
+    let (Some(h), Some(l), Some(e), Some(g)) = parts else {
+        let k = ptr::first_null(&[
+            (hull.is_null(), at.hull),
+            (loading.is_null(), at.loading),
+            (env.is_null(), at.env),
+            (grounding.is_null(), at.rest),
+        ]);
+        return Err(diag.null(k.unwrap_or(0)));
+    };
+    let hull = core_hull(h);
+    let (loading, env): (Loading, Environment) = (l.into(), e.into());
+    let g = Grounding::try_from(g);
+    if let Some((k, e)) = first_invalid([
+        (at.hull, hull.validate()),
+        (at.loading, loading.validate(hull)),
+        (at.env, env.validate()),
+        (at.rest, g.map(drop)),
+    ]) {
+        return Err(diag.fail_at(e, k));
+    }
+    match g {
+        Ok(grounding) => Ok(Grounded {
+            hull,
+            loading,
+            env,
+            grounding,
+        }),
+        Err(e) => Err(diag.fail_at(e, at.rest)),
+    }
 }
 
 /// The grounded equilibrium: ground reaction, its centre and distribution, the grounded
@@ -899,53 +1067,37 @@ pub unsafe extern "C" fn ssmlp_ground_equilibrium(
     out: *mut SsmlpEquilibrium,
     diag: *mut SsmlpDiagnostics,
 ) -> SsmlpStatus {
-    // SAFETY: addresses are only compared; `diag` is written only when aligned.
-    if let Err(s) = unsafe {
-        ptr::aligned(
-            diag,
-            &[
-                ptr::arg(hull, 1),
-                ptr::arg(loading, 2),
-                ptr::arg(env, 3),
-                ptr::arg(grounding, 4),
-                ptr::arg(out, 5),
-                ptr::arg(diag, 6),
-            ],
-        )
-    } {
-        return s;
-    }
-    // SAFETY: forwarded contract.
-    let parts = unsafe {
-        (
-            hull.as_ref(),
-            loading.as_ref(),
-            ptr::read(env),
-            grounding.as_ref(),
-        )
+    positions!(hull, loading, env, grounding, out, diag);
+    let args = [
+        arg!(hull),
+        arg!(loading),
+        arg!(env),
+        arg!(grounding),
+        arg!(out),
+        arg!(diag),
+    ];
+    // SAFETY: addresses are only compared; `diag` is NULL or writable per the contract.
+    let diag = match unsafe { ptr::enter(diag, &args) } {
+        Ok(d) => d,
+        Err(s) => return s,
     };
-    let (Some(h), Some(l), Some(e), Some(g)) = parts else {
-        let arg = if hull.is_null() {
-            1
-        } else if loading.is_null() {
-            2
-        } else if env.is_null() {
-            3
-        } else {
-            4
-        };
-        // SAFETY: `diag` NULL or writable.
-        return unsafe { null_arg(arg, diag) };
+    let at = StaticsAt {
+        hull: at::hull,
+        loading: at::loading,
+        env: at::env,
+        rest: at::grounding,
+    };
+    // SAFETY: forwarded contract.
+    let g = match unsafe { grounded(diag, hull, loading, env, grounding, at) } {
+        Ok(g) => g,
+        Err(s) => return s,
     };
     if out.is_null() {
-        // SAFETY: `diag` NULL or writable.
-        return unsafe { null_arg(5, diag) };
+        return diag.null(at::out);
     }
-    let hull = core_hull(h);
-    let r =
-        Grounding::try_from(g).and_then(|g| grounding::equilibrium(hull, &l.into(), &e.into(), &g));
-    // SAFETY: `out` non-NULL; `diag` NULL or writable.
-    unsafe { finish(r, |q| q.into(), out, diag, statics_arg) }
+    let r = grounding::equilibrium(g.hull, &g.loading, &g.env, &g.grounding);
+    // SAFETY: `out` non-NULL.
+    unsafe { finish(r, |q| q.into(), out, diag, |f| at.of(f)) }
 }
 
 /// The lost-buoyancy reaction at observed drafts, before any contact check: `R = W − ρg∇` (N)
@@ -954,6 +1106,7 @@ pub unsafe extern "C" fn ssmlp_ground_equilibrium(
 /// # Safety
 /// Inputs NULL or readable; outputs NULL or writable.
 #[no_mangle]
+#[allow(clippy::too_many_arguments)]
 pub unsafe extern "C" fn ssmlp_lost_buoyancy(
     hull: *const SsmlpHull,
     loading: *const SsmlpLoading,
@@ -962,42 +1115,61 @@ pub unsafe extern "C" fn ssmlp_lost_buoyancy(
     draft_fwd_m: f64,
     reaction_n: *mut f64,
     centre_x_m: *mut f64,
+    diag: *mut SsmlpDiagnostics,
 ) -> SsmlpStatus {
-    // SAFETY: addresses are only compared; `diag` is written only when aligned.
-    if let Err(s) = unsafe {
-        ptr::aligned(
-            core::ptr::null_mut(),
-            &[
-                ptr::arg(hull, 1),
-                ptr::arg(loading, 2),
-                ptr::arg(env, 3),
-                ptr::arg(reaction_n, 6),
-                ptr::arg(centre_x_m, 7),
-            ],
-        )
-    } {
-        return s;
-    }
+    positions!(
+        hull,
+        loading,
+        env,
+        draft_aft_m,
+        draft_fwd_m,
+        reaction_n,
+        centre_x_m,
+        diag
+    );
+    let args = [
+        arg!(hull),
+        arg!(loading),
+        arg!(env),
+        arg!(reaction_n),
+        arg!(centre_x_m),
+        arg!(diag),
+    ];
+    // SAFETY: addresses are only compared; `diag` is NULL or writable per the contract.
+    let diag = match unsafe { ptr::enter(diag, &args) } {
+        Ok(d) => d,
+        Err(s) => return s,
+    };
     // SAFETY: forwarded contract.
     let parts = unsafe { (hull.as_ref(), loading.as_ref(), ptr::read(env)) };
     let (Some(h), Some(l), Some(e)) = parts else {
-        return SsmlpStatus::NullArgument;
+        return diag.null(null!(hull, loading, env).unwrap_or(0));
     };
-    if reaction_n.is_null() || centre_x_m.is_null() {
-        return SsmlpStatus::NullArgument;
+    if let Some(k) = null!(reaction_n, centre_x_m) {
+        return diag.null(k);
     }
     let hull = core_hull(h);
-    match grounding::lost_buoyancy(hull, &l.into(), &e.into(), draft_aft_m, draft_fwd_m) {
+    let (loading, env): (Loading, Environment) = (l.into(), e.into());
+    if let Some((k, e)) = first_invalid([
+        (at::hull, hull.validate()),
+        (at::loading, loading.validate(hull)),
+        (at::env, env.validate()),
+        own(at::draft_aft_m, finite(Field::Draft, draft_aft_m)),
+        own(at::draft_fwd_m, finite(Field::Draft, draft_fwd_m)),
+    ]) {
+        return diag.fail_at(e, k);
+    }
+    match grounding::lost_buoyancy(hull, &loading, &env, draft_aft_m, draft_fwd_m) {
         Ok((r, x, _)) => {
             // SAFETY: non-NULL, writable.
             unsafe {
                 reaction_n.write(r);
                 centre_x_m.write(x);
             }
-            SsmlpStatus::Ok
+            diag.succeed()
         }
-        // SAFETY: no diagnostics.
-        Err(err) => unsafe { fail(err, statics_arg, core::ptr::null_mut()) },
+        // What fails here is the combination (a weight or a volume that overflows).
+        Err(err) => diag.fail_at(err, at::loading),
     }
 }
 
@@ -1008,8 +1180,9 @@ pub unsafe extern "C" fn ssmlp_lost_buoyancy(
 ///
 /// # Safety
 /// Inputs NULL or readable; outputs NULL or valid for `capacity` writes; `out_len`,
-/// `closure` (2 doubles) NULL or writable.
+/// `closure` (2 doubles), `diag` NULL or writable.
 #[no_mangle]
+#[allow(clippy::too_many_arguments)]
 pub unsafe extern "C" fn ssmlp_still_water_loads(
     hull: *const SsmlpHull,
     loading: *const SsmlpLoading,
@@ -1020,32 +1193,37 @@ pub unsafe extern "C" fn ssmlp_still_water_loads(
     capacity: usize,
     out_len: *mut usize,
     closure: *mut f64,
+    diag: *mut SsmlpDiagnostics,
 ) -> SsmlpStatus {
-    // SAFETY: addresses are only compared; `diag` is written only when aligned.
-    if let Err(s) = unsafe {
-        ptr::aligned(
-            core::ptr::null_mut(),
-            &[
-                ptr::arg(hull, 1),
-                ptr::arg(loading, 2),
-                ptr::arg(env, 3),
-                ptr::arg(equilibrium, 4),
-                ptr::arg(shear_n, 5),
-                ptr::arg(moment_nm, 6),
-                ptr::arg(out_len, 8),
-                ptr::arg(closure, 9),
-            ],
-        )
-    } {
-        return s;
-    }
-    // SAFETY: `diag` NULL or writable.
-    if let Err(s) = unsafe {
-        ptr::counts(
-            core::ptr::null_mut(),
-            &[ptr::count::<f64>(capacity, 0..=usize::MAX, 7)],
-        )
-    } {
+    positions!(
+        hull,
+        loading,
+        env,
+        equilibrium,
+        shear_n,
+        moment_nm,
+        capacity,
+        out_len,
+        closure,
+        diag
+    );
+    let args = [
+        arg!(hull),
+        arg!(loading),
+        arg!(env),
+        arg!(equilibrium),
+        arg!(shear_n),
+        arg!(moment_nm),
+        arg!(out_len),
+        arg!(closure),
+        arg!(diag),
+    ];
+    // SAFETY: addresses are only compared; `diag` is NULL or writable per the contract.
+    let diag = match unsafe { ptr::enter(diag, &args) } {
+        Ok(d) => d,
+        Err(s) => return s,
+    };
+    if let Err(s) = ptr::counts(diag, &[count!(f64, capacity, 0..=usize::MAX)]) {
         return s;
     }
     // SAFETY: forwarded contract.
@@ -1058,19 +1236,29 @@ pub unsafe extern "C" fn ssmlp_still_water_loads(
         )
     };
     let (Some(h), Some(l), Some(e), Some(q)) = parts else {
-        return SsmlpStatus::NullArgument;
+        return diag.null(null!(hull, loading, env, equilibrium).unwrap_or(0));
     };
-    if out_len.is_null() || shear_n.is_null() || moment_nm.is_null() {
-        return SsmlpStatus::NullArgument;
+    if let Some(k) = null!(shear_n, moment_nm, out_len) {
+        return diag.null(k);
     }
     let hull = core_hull(h);
+    let (loading, env): (Loading, Environment) = (l.into(), e.into());
+    let eq = equilibrium_from(q, hull);
+    if let Some((k, e)) = first_invalid([
+        (at::hull, hull.validate()),
+        (at::loading, loading.validate(hull)),
+        (at::env, env.validate()),
+        (at::equilibrium, eq.validate()),
+    ]) {
+        return diag.fail_at(e, k);
+    }
     let n = hull.stations().len();
     // SAFETY: `out_len` non-NULL.
     unsafe { out_len.write(n) };
     if capacity < n {
-        return SsmlpStatus::BufferTooSmall;
+        return diag.refuse(SsmlpStatus::BufferTooSmall, at::capacity, n as f64);
     }
-    match loads::still_water_loads(hull, &l.into(), &e.into(), &equilibrium_from(q, hull)) {
+    match loads::still_water_loads(hull, &loading, &env, &eq) {
         Ok(sl) => {
             for (i, (v, m)) in sl.shear.iter().zip(sl.moment.iter()).take(n).enumerate() {
                 // SAFETY: i < n ≤ capacity.
@@ -1086,30 +1274,32 @@ pub unsafe extern "C" fn ssmlp_still_water_loads(
                     closure.add(1).write(sl.closure_moment);
                 }
             }
-            SsmlpStatus::Ok
+            diag.succeed()
         }
-        // SAFETY: no diagnostics here.
-        Err(err) => unsafe { fail(err, statics_arg, core::ptr::null_mut()) },
+        Err(err) => diag.fail_at(err, at::equilibrium),
     }
 }
 
 /// IACS UR S11 / ABS rule bending moments for length, breadth (m) and block coefficient.
 ///
 /// # Safety
-/// `out` NULL or writable.
+/// `out`, `diag` NULL or writable.
 #[no_mangle]
 pub unsafe extern "C" fn ssmlp_rule_bending(
     length_m: f64,
     breadth_m: f64,
     block_coefficient: f64,
     out: *mut SsmlpRuleBending,
+    diag: *mut SsmlpDiagnostics,
 ) -> SsmlpStatus {
-    // SAFETY: addresses are only compared; `diag` is written only when aligned.
-    if let Err(s) = unsafe { ptr::aligned(core::ptr::null_mut(), &[ptr::arg(out, 4)]) } {
-        return s;
-    }
+    positions!(length_m, breadth_m, block_coefficient, out, diag);
+    // SAFETY: addresses are only compared; `diag` is NULL or writable per the contract.
+    let diag = match unsafe { ptr::enter(diag, &[arg!(out), arg!(diag)]) } {
+        Ok(d) => d,
+        Err(s) => return s,
+    };
     if out.is_null() {
-        return SsmlpStatus::NullArgument;
+        return diag.null(at::out);
     }
     let conv = |r: &rules::RuleBending| SsmlpRuleBending {
         reserved: 0,
@@ -1124,26 +1314,35 @@ pub unsafe extern "C" fn ssmlp_rule_bending(
         still_water_sag_lt_ft: nm_to_long_ton_ft(r.still_water_sag),
         flags: r.flags,
     };
-    // SAFETY: `out` non-NULL.
-    unsafe {
-        finish(
-            rules::rule_bending(length_m, breadth_m, block_coefficient),
-            conv,
-            out,
-            core::ptr::null_mut(),
-            |_| 1,
-        )
+    if let Some((k, e)) = first_invalid([
+        own(at::length_m, positive(Field::Length, length_m)),
+        own(at::breadth_m, positive(Field::SectionBeam, breadth_m)),
+        own(
+            at::block_coefficient,
+            positive(Field::SectionArea, block_coefficient),
+        ),
+    ]) {
+        return diag.fail_at(e, k);
     }
+    let arg_of = |f: Field| match f {
+        Field::Length => at::length_m,
+        Field::SectionBeam => at::breadth_m,
+        _ => at::block_coefficient,
+    };
+    let r = rules::rule_bending(length_m, breadth_m, block_coefficient);
+    // SAFETY: `out` non-NULL.
+    unsafe { finish(r, conv, out, diag, arg_of) }
 }
 
 /// Paik & Pedersen's static grounding moment at every station (N·m) for a vertical
-/// displacement `z_m` of the point `x_g_m`, hull at drafts (t_a, t_f); `stiffness_n_m` and
-/// `reaction_n` may be NULL.
+/// displacement `z_m` of the point `x_g_m`, hull at drafts (t_a, t_f); `reaction_n` may be
+/// NULL.
 ///
 /// # Safety
 /// Inputs NULL or readable; `moment_nm` NULL or valid for `capacity` writes; the rest NULL or
 /// writable.
 #[no_mangle]
+#[allow(clippy::too_many_arguments)]
 pub unsafe extern "C" fn ssmlp_paik_pedersen(
     hull: *const SsmlpHull,
     env: *const SsmlpEnvironment,
@@ -1155,46 +1354,68 @@ pub unsafe extern "C" fn ssmlp_paik_pedersen(
     capacity: usize,
     out_len: *mut usize,
     reaction_n: *mut f64,
+    diag: *mut SsmlpDiagnostics,
 ) -> SsmlpStatus {
-    // SAFETY: addresses are only compared; `diag` is written only when aligned.
-    if let Err(s) = unsafe {
-        ptr::aligned(
-            core::ptr::null_mut(),
-            &[
-                ptr::arg(hull, 1),
-                ptr::arg(env, 2),
-                ptr::arg(moment_nm, 7),
-                ptr::arg(out_len, 9),
-                ptr::arg(reaction_n, 10),
-            ],
-        )
-    } {
-        return s;
-    }
-    // SAFETY: `diag` NULL or writable.
-    if let Err(s) = unsafe {
-        ptr::counts(
-            core::ptr::null_mut(),
-            &[ptr::count::<f64>(capacity, 0..=usize::MAX, 8)],
-        )
-    } {
+    positions!(
+        hull,
+        env,
+        draft_aft_m,
+        draft_fwd_m,
+        x_g_m,
+        z_m,
+        moment_nm,
+        capacity,
+        out_len,
+        reaction_n,
+        diag
+    );
+    let args = [
+        arg!(hull),
+        arg!(env),
+        arg!(moment_nm),
+        arg!(out_len),
+        arg!(reaction_n),
+        arg!(diag),
+    ];
+    // SAFETY: addresses are only compared; `diag` is NULL or writable per the contract.
+    let diag = match unsafe { ptr::enter(diag, &args) } {
+        Ok(d) => d,
+        Err(s) => return s,
+    };
+    if let Err(s) = ptr::counts(diag, &[count!(f64, capacity, 0..=usize::MAX)]) {
         return s;
     }
     // SAFETY: forwarded contract.
     let (Some(h), Some(e)) = (unsafe { hull.as_ref() }, unsafe { ptr::read(env) }) else {
-        return SsmlpStatus::NullArgument;
+        return diag.null(null!(hull, env).unwrap_or(0));
     };
-    if out_len.is_null() || moment_nm.is_null() {
-        return SsmlpStatus::NullArgument;
+    if let Some(k) = null!(moment_nm, out_len) {
+        return diag.null(k);
     }
     let hull = core_hull(h);
+    let env: Environment = e.into();
+    if let Some((k, e)) = first_invalid([
+        (at::hull, hull.validate()),
+        (at::env, env.validate()),
+        own(at::draft_aft_m, finite(Field::Draft, draft_aft_m)),
+        own(at::draft_fwd_m, finite(Field::Draft, draft_fwd_m)),
+        own(at::x_g_m, finite(Field::ContactPosition, x_g_m)),
+        own(at::z_m, finite(Field::ContactDepth, z_m)),
+    ]) {
+        return diag.fail_at(e, k);
+    }
     let n = hull.stations().len();
     // SAFETY: non-NULL.
     unsafe { out_len.write(n) };
     if capacity < n {
-        return SsmlpStatus::BufferTooSmall;
+        return diag.refuse(SsmlpStatus::BufferTooSmall, at::capacity, n as f64);
     }
-    match rules::paik_pedersen(hull, &e.into(), draft_aft_m, draft_fwd_m, x_g_m, z_m) {
+    let arg_of = |f: Field| match f {
+        Field::ContactPosition => at::x_g_m,
+        Field::ContactDepth => at::z_m,
+        _ => at::draft_aft_m,
+    };
+    match rules::paik_pedersen(hull, &env, draft_aft_m, draft_fwd_m, x_g_m, z_m) {
         Ok((_, r, sl)) => {
             for (i, m) in sl.moment.iter().take(n).enumerate() {
                 // SAFETY: i < n ≤ capacity.
@@ -1202,21 +1423,25 @@ pub unsafe extern "C" fn ssmlp_paik_pedersen(
             }
             // SAFETY: optional output.
             unsafe { ptr::write_opt(reaction_n, r) };
-            SsmlpStatus::Ok
+            diag.succeed()
         }
-        // SAFETY: no diagnostics.
-        Err(err) => unsafe { fail(err, statics_arg, core::ptr::null_mut()) },
+        Err(err) => diag.fail(err, arg_of),
     }
 }
 
+/// The most water-level changes one [`ssmlp_tide_reaction`] call takes.
+pub const SSMLP_MAX_TIDE_LEVELS: usize = 256;
+
 /// The ground reaction (N) after each water-level change `rise_m[i]` (rise positive) from the
 /// grounded state, contact held; levels at or above the refloat rise give 0. Optional
-/// `refloat_rise_m` (may be NULL) receives the rise at which the ship floats free.
+/// `refloat_rise_m` (may be NULL) receives the rise at which the ship floats free. At most
+/// `SSMLP_MAX_TIDE_LEVELS` levels.
 ///
 /// # Safety
 /// Inputs NULL or readable (`rise_m` for `n` reads); `reaction_n` NULL or valid for `n`
 /// writes; `refloat_rise_m`, `diag` NULL or writable.
 #[no_mangle]
+#[allow(clippy::too_many_arguments)]
 pub unsafe extern "C" fn ssmlp_tide_reaction(
     hull: *const SsmlpHull,
     loading: *const SsmlpLoading,
@@ -1228,103 +1453,75 @@ pub unsafe extern "C" fn ssmlp_tide_reaction(
     refloat_rise_m: *mut f64,
     diag: *mut SsmlpDiagnostics,
 ) -> SsmlpStatus {
-    // SAFETY: addresses are only compared; `diag` is written only when aligned.
-    if let Err(s) = unsafe {
-        ptr::aligned(
-            diag,
-            &[
-                ptr::arg(hull, 1),
-                ptr::arg(loading, 2),
-                ptr::arg(env, 3),
-                ptr::arg(grounding, 4),
-                ptr::arg(rise_m, 5),
-                ptr::arg(reaction_n, 7),
-                ptr::arg(refloat_rise_m, 8),
-                ptr::arg(diag, 9),
-            ],
-        )
-    } {
-        return s;
-    }
-    // SAFETY: `diag` NULL or writable.
-    if let Err(s) = unsafe { ptr::counts(diag, &[ptr::count::<f64>(n, 0..=usize::MAX, 6)]) } {
-        return s;
-    }
-    // SAFETY: forwarded contract.
-    let parts = unsafe {
-        (
-            hull.as_ref(),
-            loading.as_ref(),
-            ptr::read(env),
-            grounding.as_ref(),
-            ptr::slice(rise_m, n),
-        )
+    positions!(
+        hull,
+        loading,
+        env,
+        grounding,
+        rise_m,
+        n,
+        reaction_n,
+        refloat_rise_m,
+        diag
+    );
+    let args = [
+        arg!(hull),
+        arg!(loading),
+        arg!(env),
+        arg!(grounding),
+        arg!(rise_m),
+        arg!(reaction_n),
+        arg!(refloat_rise_m),
+        arg!(diag),
+    ];
+    // SAFETY: addresses are only compared; `diag` is NULL or writable per the contract.
+    let diag = match unsafe { ptr::enter(diag, &args) } {
+        Ok(d) => d,
+        Err(s) => return s,
     };
-    let (Some(h), Some(l), Some(e), Some(g), Some(rises)) = parts else {
-        let arg = [
-            hull.is_null(),
-            loading.is_null(),
-            env.is_null(),
-            grounding.is_null(),
-        ]
-        .iter()
-        .position(|n| *n)
-        .map_or(5, |i| i as u32 + 1);
-        // SAFETY: `diag` NULL or writable.
-        return unsafe { null_arg(arg, diag) };
+    if let Err(s) = ptr::counts(diag, &[count!(f64, n, 0..=SSMLP_MAX_TIDE_LEVELS)]) {
+        return s;
+    }
+    let at = StaticsAt {
+        hull: at::hull,
+        loading: at::loading,
+        env: at::env,
+        rest: at::grounding,
+    };
+    // SAFETY: forwarded contract.
+    let g = match unsafe { grounded(diag, hull, loading, env, grounding, at) } {
+        Ok(g) => g,
+        Err(s) => return s,
+    };
+    // SAFETY: forwarded contract.
+    let Some(rises) = (unsafe { ptr::slice(rise_m, n) }) else {
+        return diag.null(at::rise_m);
     };
     if n > 0 && reaction_n.is_null() {
-        // SAFETY: `diag` NULL or writable.
-        return unsafe { null_arg(7, diag) };
+        return diag.null(at::reaction_n);
     }
-    let hull = core_hull(h);
-    let (loading, env): (Loading, ssmlp_core::environment::Environment) = (l.into(), e.into());
-    let grounding = Grounding::try_from(g);
-    let rises_ok = rises.iter().enumerate().try_for_each(|(i, &r)| {
-        ssmlp_core::error::finite(Field::Draft, r)
-            .map(drop)
-            .map_err(|e| e.at_index(i))
-    });
-    if let Some((k, err)) = first_invalid([
-        (1, hull.validate()),
-        (2, loading.validate(hull)),
-        (3, env.validate()),
-        (4, grounding.map(drop)),
-        (5, rises_ok),
-    ]) {
-        // SAFETY: `diag` NULL or writable.
-        return unsafe { fail(err, |_| k, diag) };
+    let rises_ok = rises
+        .iter()
+        .enumerate()
+        .try_for_each(|(i, &r)| finite(Field::Draft, r).map(drop).map_err(|e| e.at_index(i)));
+    if let Err(e) = rises_ok {
+        return diag.fail_at(e, at::rise_m);
     }
-    let Ok(g) = grounding else {
-        return SsmlpStatus::InvalidScenario;
-    };
-    // What fails from here is the grounding's geometry or observations: argument 4.
-    let refloat = match salvage::refloat_rise(hull, &loading, &env, &g) {
+    // What fails from here is the grounding's geometry or observations.
+    let refloat = match salvage::refloat_rise(g.hull, &g.loading, &g.env, &g.grounding) {
         Ok(r) => r,
-        // SAFETY: `diag` NULL or writable.
-        Err(err) => return unsafe { fail(err, |_| 4, diag) },
+        Err(err) => return diag.fail_at(err, at::grounding),
     };
     // Compute everything before writing (outputs only on success).
-    let mut values = [0.0; 256];
-    if n > values.len() {
-        // SAFETY: `diag` NULL or writable.
-        return unsafe {
-            fail(
-                ssmlp_core::Error::invalid(Field::Count, n as f64),
-                |_| 6,
-                diag,
-            )
-        };
-    }
+    let mut values = [0.0; SSMLP_MAX_TIDE_LEVELS];
     for (v, &h) in values.iter_mut().zip(rises) {
         *v = if h >= refloat {
             0.0
         } else {
-            match salvage::tide_equilibrium(hull, &loading, &env, &g, h) {
+            match salvage::tide_equilibrium(g.hull, &g.loading, &g.env, &g.grounding, h) {
                 Ok(eq) => eq.reaction,
                 Err(ssmlp_core::Error::NotAground { .. }) => 0.0,
-                // SAFETY: `diag` NULL or writable.
-                Err(err) => return unsafe { fail(err, |_| 4, diag) },
+                Err(err) => return diag.fail_at(err, at::grounding),
             }
         };
     }
@@ -1332,11 +1529,9 @@ pub unsafe extern "C" fn ssmlp_tide_reaction(
         // SAFETY: i < n, `reaction_n` valid for n writes.
         unsafe { reaction_n.add(i).write(*v) };
     }
-    // SAFETY: optional outputs.
-    unsafe {
-        ptr::write_opt(refloat_rise_m, refloat);
-        succeed(diag)
-    }
+    // SAFETY: optional output.
+    unsafe { ptr::write_opt(refloat_rise_m, refloat) };
+    diag.succeed()
 }
 
 /// Change of the ground reaction (N, positive = grows) when `mass_kg` is removed at `x_m`,
@@ -1349,6 +1544,7 @@ pub unsafe extern "C" fn ssmlp_tide_reaction(
 /// # Safety
 /// Inputs NULL or readable; outputs NULL or writable.
 #[no_mangle]
+#[allow(clippy::too_many_arguments)]
 pub unsafe extern "C" fn ssmlp_lightering_change(
     hull: *const SsmlpHull,
     loading: *const SsmlpLoading,
@@ -1358,45 +1554,62 @@ pub unsafe extern "C" fn ssmlp_lightering_change(
     x_m: f64,
     delta_reaction_n: *mut f64,
     neutral_x_m: *mut f64,
+    diag: *mut SsmlpDiagnostics,
 ) -> SsmlpStatus {
-    // SAFETY: addresses are only compared; `diag` is written only when aligned.
-    if let Err(s) = unsafe {
-        ptr::aligned(
-            core::ptr::null_mut(),
-            &[
-                ptr::arg(hull, 1),
-                ptr::arg(loading, 2),
-                ptr::arg(env, 3),
-                ptr::arg(grounding, 4),
-                ptr::arg(delta_reaction_n, 7),
-                ptr::arg(neutral_x_m, 8),
-            ],
-        )
-    } {
-        return s;
-    }
-    // SAFETY: forwarded contract.
-    let parts = unsafe {
-        (
-            hull.as_ref(),
-            loading.as_ref(),
-            ptr::read(env),
-            grounding.as_ref(),
-        )
+    positions!(
+        hull,
+        loading,
+        env,
+        grounding,
+        mass_kg,
+        x_m,
+        delta_reaction_n,
+        neutral_x_m,
+        diag
+    );
+    let args = [
+        arg!(hull),
+        arg!(loading),
+        arg!(env),
+        arg!(grounding),
+        arg!(delta_reaction_n),
+        arg!(neutral_x_m),
+        arg!(diag),
+    ];
+    // SAFETY: addresses are only compared; `diag` is NULL or writable per the contract.
+    let diag = match unsafe { ptr::enter(diag, &args) } {
+        Ok(d) => d,
+        Err(s) => return s,
     };
-    let (Some(h), Some(l), Some(e), Some(g)) = parts else {
-        return SsmlpStatus::NullArgument;
+    let at = StaticsAt {
+        hull: at::hull,
+        loading: at::loading,
+        env: at::env,
+        rest: at::grounding,
+    };
+    // SAFETY: forwarded contract.
+    let g = match unsafe { grounded(diag, hull, loading, env, grounding, at) } {
+        Ok(g) => g,
+        Err(s) => return s,
     };
     if delta_reaction_n.is_null() {
-        return SsmlpStatus::NullArgument;
+        return diag.null(at::delta_reaction_n);
     }
-    let hull = core_hull(h);
-    let (loading, env): (Loading, _) = (l.into(), e.into());
-    let r = Grounding::try_from(g).and_then(|g| {
-        let d = salvage::lightering_change(hull, &loading, &env, &g, mass_kg, x_m)?;
-        let eq = salvage::contact_equilibrium(hull, &loading, &env, &g)?;
+    if let Some((k, e)) = first_invalid([
+        own(at::mass_kg, finite(Field::Mass, mass_kg)),
+        own(at::x_m, finite(Field::StationPosition, x_m)),
+    ]) {
+        return diag.fail_at(e, k);
+    }
+    let r = salvage::contact_equilibrium(g.hull, &g.loading, &g.env, &g.grounding).and_then(|eq| {
+        let d = salvage::lightering_change(g.hull, &g.loading, &g.env, &g.grounding, mass_kg, x_m)?;
         Ok((d, salvage::neutral_loading_point(&eq, eq.reaction_x)))
     });
+    let arg_of = |f: Field| match f {
+        Field::Mass => at::mass_kg,
+        Field::StationPosition => at::x_m,
+        _ => at::grounding,
+    };
     match r {
         Ok((d, Some(xn))) => {
             // SAFETY: non-NULL / optional outputs.
@@ -1404,50 +1617,52 @@ pub unsafe extern "C" fn ssmlp_lightering_change(
                 delta_reaction_n.write(d);
                 ptr::write_opt(neutral_x_m, xn);
             }
-            SsmlpStatus::Ok
+            diag.succeed()
         }
         Ok((d, None)) => {
             // SAFETY: non-NULL.
             unsafe { delta_reaction_n.write(d) };
-            SsmlpStatus::NoNeutralPoint
+            diag.refuse(SsmlpStatus::NoNeutralPoint, 0, f64::NAN)
         }
-        // SAFETY: no diagnostics.
-        Err(err) => unsafe { fail(err, statics_arg, core::ptr::null_mut()) },
+        Err(err) => diag.fail(err, arg_of),
     }
 }
 
 /// Stability aground of an equilibrium for a KG (m).
 ///
 /// # Safety
-/// `equilibrium` NULL or readable; `out` NULL or writable.
+/// `equilibrium` NULL or readable; `out`, `diag` NULL or writable.
 #[no_mangle]
 pub unsafe extern "C" fn ssmlp_stability_aground(
     equilibrium: *const SsmlpEquilibrium,
     kg_m: f64,
     out: *mut SsmlpStabilityAground,
+    diag: *mut SsmlpDiagnostics,
 ) -> SsmlpStatus {
-    // SAFETY: addresses are only compared; `diag` is written only when aligned.
-    if let Err(s) = unsafe {
-        ptr::aligned(
-            core::ptr::null_mut(),
-            &[ptr::arg(equilibrium, 1), ptr::arg(out, 3)],
-        )
-    } {
-        return s;
-    }
+    positions!(equilibrium, kg_m, out, diag);
+    let args = [arg!(equilibrium), arg!(out), arg!(diag)];
+    // SAFETY: addresses are only compared; `diag` is NULL or writable per the contract.
+    let diag = match unsafe { ptr::enter(diag, &args) } {
+        Ok(d) => d,
+        Err(s) => return s,
+    };
     // SAFETY: forwarded contract.
     let Some(q) = (unsafe { equilibrium.as_ref() }) else {
-        return SsmlpStatus::NullArgument;
+        return diag.null(at::equilibrium);
     };
     if out.is_null() {
-        return SsmlpStatus::NullArgument;
+        return diag.null(at::out);
     }
-    if !(kg_m.is_finite() && kg_m > 0.0) {
-        return SsmlpStatus::InvalidCentreOfGravity;
+    let eq = equilibrium_from(q, &Hull::EMPTY);
+    if let Some((k, e)) = first_invalid([
+        (at::equilibrium, eq.validate()),
+        own(at::kg_m, positive(Field::CentreOfGravity, kg_m)),
+    ]) {
+        return diag.fail_at(e, k);
     }
-    let s = match salvage::stability_aground(&equilibrium_from(q, &Hull::EMPTY), kg_m) {
+    let s = match salvage::stability_aground(&eq, kg_m) {
         Ok(s) => s,
-        Err(e) => return status_of(e),
+        Err(e) => return diag.fail_at(e, at::equilibrium),
     };
     // SAFETY: non-NULL.
     unsafe {
@@ -1458,7 +1673,7 @@ pub unsafe extern "C" fn ssmlp_stability_aground(
             righting_per_rad_nm: s.righting_per_rad,
         })
     };
-    SsmlpStatus::Ok
+    diag.succeed()
 }
 
 /// Freeing force μR + R sin β + s_u A for a reaction (N) on a bottom (`SSMLP_BOTTOM_*`); `mu`
@@ -1468,8 +1683,9 @@ pub unsafe extern "C" fn ssmlp_stability_aground(
 /// `undrained_shear_strength_pa` shear strength, `contact_area_m2` contact area.
 ///
 /// # Safety
-/// `out` NULL or writable.
+/// `out`, `diag` NULL or writable.
 #[no_mangle]
+#[allow(clippy::too_many_arguments)]
 pub unsafe extern "C" fn ssmlp_freeing_force(
     reaction_n: f64,
     bottom: i32,
@@ -1478,13 +1694,25 @@ pub unsafe extern "C" fn ssmlp_freeing_force(
     undrained_shear_strength_pa: f64,
     contact_area_m2: f64,
     out: *mut SsmlpFreeingForce,
+    diag: *mut SsmlpDiagnostics,
 ) -> SsmlpStatus {
-    // SAFETY: addresses are only compared; `diag` is written only when aligned.
-    if let Err(s) = unsafe { ptr::aligned(core::ptr::null_mut(), &[ptr::arg(out, 7)]) } {
-        return s;
-    }
+    positions!(
+        reaction_n,
+        bottom,
+        mu,
+        slope_rad,
+        undrained_shear_strength_pa,
+        contact_area_m2,
+        out,
+        diag
+    );
+    // SAFETY: addresses are only compared; `diag` is NULL or writable per the contract.
+    let diag = match unsafe { ptr::enter(diag, &[arg!(out), arg!(diag)]) } {
+        Ok(d) => d,
+        Err(s) => return s,
+    };
     if out.is_null() {
-        return SsmlpStatus::NullArgument;
+        return diag.null(at::out);
     }
     let r = salvage::Bottom::from_code(bottom).and_then(|b| {
         salvage::freeing_force(
@@ -1506,8 +1734,16 @@ pub unsafe extern "C" fn ssmlp_freeing_force(
         total_short_tons: f.total_short_tons,
         total_kn: f.total_kn,
     };
+    let arg_of = |f: Field| match f {
+        Field::GroundReaction => at::reaction_n,
+        Field::BottomKind => at::bottom,
+        Field::Friction => at::mu,
+        Field::BottomSlope => at::slope_rad,
+        Field::ShearStrength => at::undrained_shear_strength_pa,
+        _ => at::contact_area_m2,
+    };
     // SAFETY: `out` non-NULL.
-    unsafe { finish(r, conv, out, core::ptr::null_mut(), |_| 0) }
+    unsafe { finish(r, conv, out, diag, arg_of) }
 }
 
 /// Station `station` of the hull cut at a waterline `waterline_m` above the baseline: beam,
@@ -1515,45 +1751,41 @@ pub unsafe extern "C" fn ssmlp_freeing_force(
 /// when it is out of the water. `station` < n_stations.
 ///
 /// # Safety
-/// `hull` NULL or readable; `out` NULL or writable.
+/// `hull` NULL or readable; `out`, `diag` NULL or writable.
 #[no_mangle]
 pub unsafe extern "C" fn ssmlp_hull_section(
     hull: *const SsmlpHull,
-    station: u32,
+    station: usize,
     waterline_m: f64,
     out: *mut crate::section::SsmlpSectionShape,
+    diag: *mut SsmlpDiagnostics,
 ) -> SsmlpStatus {
-    // SAFETY: addresses are only compared; `diag` is written only when aligned.
-    if let Err(s) = unsafe {
-        ptr::aligned(
-            core::ptr::null_mut(),
-            &[ptr::arg(hull, 1), ptr::arg(out, 4)],
-        )
-    } {
-        return s;
-    }
+    positions!(hull, station, waterline_m, out, diag);
+    let args = [arg!(hull), arg!(out), arg!(diag)];
+    // SAFETY: addresses are only compared; `diag` is NULL or writable per the contract.
+    let diag = match unsafe { ptr::enter(diag, &args) } {
+        Ok(d) => d,
+        Err(s) => return s,
+    };
     // SAFETY: forwarded contract.
     let Some(h) = (unsafe { hull.as_ref() }) else {
-        return SsmlpStatus::NullArgument;
+        return diag.null(at::hull);
     };
     if out.is_null() {
-        return SsmlpStatus::NullArgument;
+        return diag.null(at::out);
     }
     let hull = core_hull(h);
     if let Err(e) = hull.validate() {
-        // SAFETY: no diagnostics.
-        return unsafe { fail(e, |_| 1, core::ptr::null_mut()) };
+        return diag.fail_at(e, at::hull);
     }
-    if station as usize >= hull.stations().len() {
-        return SsmlpStatus::InvalidCount;
+    if station >= hull.stations().len() {
+        return diag.refuse(SsmlpStatus::InvalidCount, at::station, station as f64);
     }
-    if !waterline_m.is_finite() {
-        return SsmlpStatus::InvalidDraftValue;
-    }
-    let c = hull.section(station as usize, waterline_m);
-    if !(c.beam.is_finite() && c.draft.is_finite() && c.area.is_finite()) {
+    let c = hull.section(station, waterline_m);
+    if !(waterline_m.is_finite() && c.beam.is_finite() && c.draft.is_finite() && c.area.is_finite())
+    {
         // A waterline so far from the hull that the area overflows.
-        return SsmlpStatus::InvalidDraftValue;
+        return diag.refuse(SsmlpStatus::InvalidDraftValue, at::waterline_m, waterline_m);
     }
     // SAFETY: non-NULL, writable.
     unsafe {
@@ -1563,7 +1795,7 @@ pub unsafe extern "C" fn ssmlp_hull_section(
             area_m2: c.area,
         })
     };
-    SsmlpStatus::Ok
+    diag.succeed()
 }
 
 /// The free-floating waterline of the loaded hull (no contact): drafts at the
@@ -1578,45 +1810,46 @@ pub unsafe extern "C" fn ssmlp_free_floating(
     env: *const SsmlpEnvironment,
     draft_aft_m: *mut f64,
     draft_fwd_m: *mut f64,
+    diag: *mut SsmlpDiagnostics,
 ) -> SsmlpStatus {
-    // SAFETY: addresses are only compared; `diag` is written only when aligned.
-    if let Err(s) = unsafe {
-        ptr::aligned(
-            core::ptr::null_mut(),
-            &[
-                ptr::arg(hull, 1),
-                ptr::arg(loading, 2),
-                ptr::arg(env, 3),
-                ptr::arg(draft_aft_m, 4),
-                ptr::arg(draft_fwd_m, 5),
-            ],
-        )
-    } {
-        return s;
-    }
+    positions!(hull, loading, env, draft_aft_m, draft_fwd_m, diag);
+    let args = [
+        arg!(hull),
+        arg!(loading),
+        arg!(env),
+        arg!(draft_aft_m),
+        arg!(draft_fwd_m),
+        arg!(diag),
+    ];
+    // SAFETY: addresses are only compared; `diag` is NULL or writable per the contract.
+    let diag = match unsafe { ptr::enter(diag, &args) } {
+        Ok(d) => d,
+        Err(s) => return s,
+    };
     // SAFETY: forwarded contract.
     let parts = unsafe { (hull.as_ref(), loading.as_ref(), ptr::read(env)) };
     let (Some(h), Some(l), Some(e)) = parts else {
-        return SsmlpStatus::NullArgument;
+        return diag.null(null!(hull, loading, env).unwrap_or(0));
     };
-    if draft_aft_m.is_null() || draft_fwd_m.is_null() {
-        return SsmlpStatus::NullArgument;
+    if let Some(k) = null!(draft_aft_m, draft_fwd_m) {
+        return diag.null(k);
     }
     let hull = core_hull(h);
     let loading: Loading = l.into();
-    let env: ssmlp_core::environment::Environment = e.into();
-    let r = hull
-        .validate()
-        .and_then(|_| env.validate())
-        .and_then(|_| loading.validate(hull))
-        .and_then(|_| {
-            grounding::free_floating(
-                hull,
-                &env,
-                loading.total_mass(hull) * env.gravity_m_s2,
-                loading.lcg(hull),
-            )
-        });
+    let env: Environment = e.into();
+    if let Some((k, e)) = first_invalid([
+        (at::hull, hull.validate()),
+        (at::loading, loading.validate(hull)),
+        (at::env, env.validate()),
+    ]) {
+        return diag.fail_at(e, k);
+    }
+    let r = grounding::free_floating(
+        hull,
+        &env,
+        loading.total_mass(hull) * env.gravity_m_s2,
+        loading.lcg(hull),
+    );
     match r {
         Ok((ta, tf, _)) => {
             // SAFETY: non-NULL, writable.
@@ -1624,9 +1857,8 @@ pub unsafe extern "C" fn ssmlp_free_floating(
                 draft_aft_m.write(ta);
                 draft_fwd_m.write(tf);
             }
-            SsmlpStatus::Ok
+            diag.succeed()
         }
-        // SAFETY: no diagnostics.
-        Err(err) => unsafe { fail(err, statics_arg, core::ptr::null_mut()) },
+        Err(err) => diag.fail_at(err, at::loading),
     }
 }

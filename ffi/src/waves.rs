@@ -7,11 +7,12 @@
 //! frequency × heading grid and reused by the responses (across soils and reactions) and the
 //! loads (issue 5 item 8).
 
+use crate::diag::Diag;
 use crate::ptr;
 use crate::section::SsmlpEnvironment;
 use crate::soil::SsmlpSoil;
 use crate::statics::{core_hull, equilibrium_from, SsmlpEquilibrium, SsmlpHull, SsmlpLoading};
-use crate::status::{fail, first_invalid, null_arg, refuse, status_of, succeed, SsmlpStatus};
+use crate::status::{first_invalid, SsmlpStatus};
 use crate::types::{SsmlpComplex, SsmlpDiagnostics};
 use crate::version::SSMLP_ABI_VERSION_MAJOR;
 use ssmlp_core::conventions::Vec3;
@@ -473,16 +474,79 @@ fn empty_condition(env: SsmlpEnvironment) -> SsmlpCondition {
     }
 }
 
-/// The argument position of a field in the condition-taking calls: 1 hull, 2 condition.
-fn condition_arg(f: Field) -> u32 {
+/// Which of the (hull, condition) arguments at `hull`, `cond` holds a field: the hull's
+/// geometry is the hull's, everything else the condition's.
+fn condition_field(f: Field, hull: u32, cond: u32) -> u32 {
     match f {
         Field::StationPosition
         | Field::OffsetHeight
         | Field::HalfBreadth
         | Field::Perpendiculars
-        | Field::Length => 1,
-        _ => 2,
+        | Field::Length => hull,
+        _ => cond,
     }
+}
+
+/// The positions of the arguments the two hydrodynamics entry points share (the same
+/// names in both).
+struct SweepAt {
+    hull: u32,
+    cond: u32,
+    omegas_rad_s: u32,
+    headings_rad: u32,
+    n_headings: u32,
+    ws: u32,
+    out: [u32; 3],
+}
+
+/// The [`SweepAt`] of the calling entry point, from its `at` module.
+macro_rules! sweep_at {
+    () => {
+        SweepAt {
+            hull: at::hull,
+            cond: at::cond,
+            omegas_rad_s: at::omegas_rad_s,
+            headings_rad: at::headings_rad,
+            n_headings: at::n_headings,
+            ws: at::ws,
+            out: [at::out, at::capacity, at::out_len],
+        }
+    };
+}
+
+/// The positions of the arguments the two loads entry points share (the same names in
+/// both).
+struct LoadsAt {
+    hull: u32,
+    loading: u32,
+    cond: u32,
+    omegas_rad_s: u32,
+    n_omegas: u32,
+    headings_rad: u32,
+    n_headings: u32,
+    hydro: u32,
+    responses: u32,
+    axis_z_m: u32,
+    out: [u32; 3],
+}
+
+/// The [`LoadsAt`] of the calling entry point, from its `at` module.
+macro_rules! loads_at {
+    () => {
+        LoadsAt {
+            hull: at::hull,
+            loading: at::loading,
+            cond: at::cond,
+            omegas_rad_s: at::omegas_rad_s,
+            n_omegas: at::n_omegas,
+            headings_rad: at::headings_rad,
+            n_headings: at::n_headings,
+            hydro: at::hydro,
+            responses: at::responses,
+            axis_z_m: at::axis_z_m,
+            out: [at::out, at::capacity, at::out_len],
+        }
+    };
 }
 
 /// Initialise a caller-owned wave workspace. `abi_major` = `SSMLP_ABI_VERSION_MAJOR` and
@@ -496,16 +560,26 @@ pub unsafe extern "C" fn ssmlp_wave_workspace_init(
     abi_major: u32,
     size: usize,
     ws: *mut SsmlpWaveWorkspace,
+    diag: *mut SsmlpDiagnostics,
 ) -> SsmlpStatus {
-    // SAFETY: addresses are only compared; `diag` is written only when aligned.
-    if let Err(s) = unsafe { ptr::aligned(core::ptr::null_mut(), &[ptr::arg(ws, 3)]) } {
-        return s;
-    }
+    positions!(abi_major, size, ws, diag);
+    // SAFETY: addresses are only compared; `diag` is NULL or writable per the contract.
+    let diag = match unsafe { ptr::enter(diag, &[arg!(ws), arg!(diag)]) } {
+        Ok(d) => d,
+        Err(s) => return s,
+    };
     if ws.is_null() {
-        return SsmlpStatus::NullArgument;
+        return diag.null(at::ws);
     }
-    if abi_major != SSMLP_ABI_VERSION_MAJOR || size != core::mem::size_of::<SsmlpWaveWorkspace>() {
-        return SsmlpStatus::VersionMismatch;
+    if abi_major != SSMLP_ABI_VERSION_MAJOR {
+        return diag.refuse(
+            SsmlpStatus::VersionMismatch,
+            at::abi_major,
+            abi_major as f64,
+        );
+    }
+    if size != core::mem::size_of::<SsmlpWaveWorkspace>() {
+        return diag.refuse(SsmlpStatus::VersionMismatch, at::size, size as f64);
     }
     // SAFETY: `ws` is valid for writes of the whole struct; `opaque` is 8-aligned and at least
     // the size of a `Workspace` (asserted above), whose alignment is ≤ 8. A `Workspace` is
@@ -516,7 +590,7 @@ pub unsafe extern "C" fn ssmlp_wave_workspace_init(
         core::ptr::addr_of_mut!((*ws).opaque).write_bytes(0, 1);
         core::ptr::addr_of_mut!((*ws).tag).write(WORKSPACE_TAG);
     }
-    SsmlpStatus::Ok
+    diag.succeed()
 }
 
 /// The initialised workspace behind `ws`: `NULL_ARGUMENT` for NULL, `INVALID_ARGUMENT` when
@@ -553,56 +627,42 @@ pub unsafe extern "C" fn ssmlp_condition_floating(
     out: *mut SsmlpCondition,
     diag: *mut SsmlpDiagnostics,
 ) -> SsmlpStatus {
-    // SAFETY: addresses are only compared; `diag` is written only when aligned.
-    if let Err(s) = unsafe {
-        ptr::aligned(
+    positions!(hull, loading, env, draft_aft_m, draft_fwd_m, out, diag);
+    // SAFETY: addresses are only compared; `diag` is NULL or writable per the contract.
+    let diag = match unsafe {
+        ptr::enter(
             diag,
-            &[
-                ptr::arg(hull, 1),
-                ptr::arg(loading, 2),
-                ptr::arg(env, 3),
-                ptr::arg(out, 6),
-                ptr::arg(diag, 7),
-            ],
+            &[arg!(hull), arg!(loading), arg!(env), arg!(out), arg!(diag)],
         )
     } {
-        return s;
-    }
+        Ok(d) => d,
+        Err(s) => return s,
+    };
     // SAFETY: forwarded contract.
     let parts = unsafe { (hull.as_ref(), loading.as_ref(), ptr::read(env)) };
     let (Some(h), Some(l), Some(e)) = parts else {
-        let arg = if hull.is_null() {
-            1
-        } else if loading.is_null() {
-            2
-        } else {
-            3
-        };
-        // SAFETY: `diag` NULL or writable.
-        return unsafe { null_arg(arg, diag) };
+        return diag.null(null!(hull, loading, env).unwrap_or(0));
     };
     if out.is_null() {
-        // SAFETY: `diag` NULL or writable.
-        return unsafe { null_arg(6, diag) };
+        return diag.null(at::out);
     }
     let hull = core_hull(h);
     let loading: Loading = l.into();
     let env: ssmlp_core::environment::Environment = e.into();
     if let Some((k, err)) = first_invalid([
-        (1, hull.validate()),
-        (2, loading.validate(hull)),
-        (3, env.validate()),
+        (at::hull, hull.validate()),
+        (at::loading, loading.validate(hull)),
+        (at::env, env.validate()),
         (
-            4,
+            at::draft_aft_m,
             ssmlp_core::error::finite(Field::Draft, draft_aft_m).map(drop),
         ),
         (
-            5,
+            at::draft_fwd_m,
             ssmlp_core::error::finite(Field::Draft, draft_fwd_m).map(drop),
         ),
     ]) {
-        // SAFETY: `diag` NULL or writable.
-        return unsafe { fail(err, |_| k, diag) };
+        return diag.fail(err, |_| k);
     }
     let r = RigidBody::from_loading(hull, &loading).and_then(|body| {
         let mut c = empty_condition(e);
@@ -615,12 +675,13 @@ pub unsafe extern "C" fn ssmlp_condition_floating(
         Ok(c)
     });
     let arg = |f: Field| match f {
-        Field::Mass | Field::CentreOfGravity => 2,
-        Field::WaterDensity | Field::Gravity | Field::WaterDepth => 3,
-        Field::Draft => 4,
-        _ => 1,
+        Field::Mass | Field::CentreOfGravity => at::loading,
+        Field::WaterDensity | Field::Gravity | Field::WaterDepth => at::env,
+        Field::Draft => at::draft_aft_m,
+        _ => at::hull,
     };
-    finish(r, out, diag, arg)
+    // SAFETY: `out` is non-NULL and writable.
+    unsafe { finish(r, out, diag, arg) }
 }
 
 /// The grounded condition of an equilibrium (from `ssmlp_ground_equilibrium`) on `soil`:
@@ -640,23 +701,25 @@ pub unsafe extern "C" fn ssmlp_condition_grounded(
     out: *mut SsmlpCondition,
     diag: *mut SsmlpDiagnostics,
 ) -> SsmlpStatus {
-    // SAFETY: addresses are only compared; `diag` is written only when aligned.
-    if let Err(s) = unsafe {
-        ptr::aligned(
+    positions!(hull, loading, env, equilibrium, soil, out, diag);
+    // SAFETY: addresses are only compared; `diag` is NULL or writable per the contract.
+    let diag = match unsafe {
+        ptr::enter(
             diag,
             &[
-                ptr::arg(hull, 1),
-                ptr::arg(loading, 2),
-                ptr::arg(env, 3),
-                ptr::arg(equilibrium, 4),
-                ptr::arg(soil, 5),
-                ptr::arg(out, 6),
-                ptr::arg(diag, 7),
+                arg!(hull),
+                arg!(loading),
+                arg!(env),
+                arg!(equilibrium),
+                arg!(soil),
+                arg!(out),
+                arg!(diag),
             ],
         )
     } {
-        return s;
-    }
+        Ok(d) => d,
+        Err(s) => return s,
+    };
     // SAFETY: forwarded contract.
     let parts = unsafe {
         (
@@ -668,21 +731,10 @@ pub unsafe extern "C" fn ssmlp_condition_grounded(
         )
     };
     let (Some(h), Some(l), Some(e), Some(q), Some(s)) = parts else {
-        let arg = [
-            hull.is_null(),
-            loading.is_null(),
-            env.is_null(),
-            equilibrium.is_null(),
-        ]
-        .iter()
-        .position(|n| *n)
-        .map_or(5, |i| i as u32 + 1);
-        // SAFETY: `diag` NULL or writable.
-        return unsafe { null_arg(arg, diag) };
+        return diag.null(null!(hull, loading, env, equilibrium, soil).unwrap_or(0));
     };
     if out.is_null() {
-        // SAFETY: `diag` NULL or writable.
-        return unsafe { null_arg(6, diag) };
+        return diag.null(at::out);
     }
     let hull = core_hull(h);
     let loading: Loading = l.into();
@@ -690,14 +742,13 @@ pub unsafe extern "C" fn ssmlp_condition_grounded(
     let soil = Soil::from(s);
     let env: ssmlp_core::environment::Environment = e.into();
     if let Some((k, err)) = first_invalid([
-        (1, hull.validate()),
-        (2, loading.validate(hull)),
-        (3, env.validate()),
-        (4, eq.validate()),
-        (5, soil.validate()),
+        (at::hull, hull.validate()),
+        (at::loading, loading.validate(hull)),
+        (at::env, env.validate()),
+        (at::equilibrium, eq.validate()),
+        (at::soil, soil.validate()),
     ]) {
-        // SAFETY: `diag` NULL or writable.
-        return unsafe { fail(err, |_| k, diag) };
+        return diag.fail(err, |_| k);
     }
     let r = RigidBody::from_loading(hull, &loading).and_then(|body| {
         let (contacts, n) = Contact::from_equilibrium(&eq, soil);
@@ -715,37 +766,40 @@ pub unsafe extern "C" fn ssmlp_condition_grounded(
         Ok(c)
     });
     let arg = |f: Field| match f {
-        Field::Mass | Field::CentreOfGravity => 2,
-        Field::WaterDensity | Field::Gravity | Field::WaterDepth => 3,
+        Field::Mass | Field::CentreOfGravity => at::loading,
+        Field::WaterDensity | Field::Gravity | Field::WaterDepth => at::env,
         Field::SoilShearModulus
         | Field::SoilPoissonRatio
         | Field::SoilDensity
-        | Field::SoilHystereticDamping => 5,
+        | Field::SoilHystereticDamping => at::soil,
         Field::StationPosition
         | Field::OffsetHeight
         | Field::HalfBreadth
         | Field::Perpendiculars
-        | Field::Length => 1,
-        _ => 4,
+        | Field::Length => at::hull,
+        _ => at::equilibrium,
     };
-    finish(r, out, diag, arg)
+    // SAFETY: `out` is non-NULL and writable.
+    unsafe { finish(r, out, diag, arg) }
 }
 
 /// Write `v` on success, else report.
-fn finish<T>(
+///
+/// # Safety
+/// `out` must be non-NULL and writable.
+unsafe fn finish<T>(
     r: ssmlp_core::Result<T>,
     out: *mut T,
-    diag: *mut SsmlpDiagnostics,
+    diag: Diag,
     arg: impl Fn(Field) -> u32,
 ) -> SsmlpStatus {
     match r {
-        // SAFETY: callers pass a non-NULL, writable `out` and a NULL-or-writable `diag`.
-        Ok(v) => unsafe {
-            out.write(v);
-            succeed(diag)
-        },
-        // SAFETY: `diag` NULL or writable.
-        Err(e) => unsafe { fail(e, arg, diag) },
+        Ok(v) => {
+            // SAFETY: forwarded contract.
+            unsafe { out.write(v) };
+            diag.succeed()
+        }
+        Err(e) => diag.fail(e, arg),
     }
 }
 
@@ -791,71 +845,54 @@ const _: () = {
     assert!(offset_of!(SsmlpStationForce, roll) == 3 * size_of::<C64>());
 };
 
-/// The first NULL among `ptrs` as a 1-based argument position (`fallback` if none).
-fn first_null(ptrs: &[(bool, u32)], fallback: u32) -> u32 {
-    ptrs.iter()
-        .find(|(null, _)| *null)
-        .map_or(fallback, |(_, a)| *a)
-}
-
 /// The caller's bulk output buffer as a slice of the core's own type `T` (layouts asserted
-/// above): NULL `out` or `out_len` refused (argument `arg_out`, and `out_len` at
-/// `arg_out + 2`), `*out_len = needed`, and a `capacity` (argument `arg_out + 1`) below
-/// `needed` refused as `SSMLP_STATUS_BUFFER_TOO_SMALL`.
+/// above): NULL `out` or `out_len` refused, `*out_len = needed`, and a `capacity` below
+/// `needed` refused as `SSMLP_STATUS_BUFFER_TOO_SMALL`; `at` = the positions of `out`,
+/// `capacity` and `out_len`.
 ///
 /// # Safety
-/// `out` NULL or valid for `capacity` writes of `T` and overlapping no input; `out_len`,
-/// `diag` NULL or writable.
+/// `out` NULL or valid for `capacity` writes of `T` and overlapping no input; `out_len` NULL
+/// or writable.
 unsafe fn bulk_output<'a, T>(
     out: *mut T,
     capacity: usize,
     out_len: *mut usize,
     needed: usize,
-    arg_out: u32,
-    diag: *mut SsmlpDiagnostics,
+    at: [u32; 3],
+    diag: Diag,
 ) -> Result<&'a mut [T], SsmlpStatus> {
+    let [at_out, at_capacity, at_out_len] = at;
     if out.is_null() || out_len.is_null() {
-        let arg = if out.is_null() { arg_out } else { arg_out + 2 };
-        // SAFETY: `diag` NULL or writable.
-        return Err(unsafe { null_arg(arg, diag) });
+        return Err(diag.null(if out.is_null() { at_out } else { at_out_len }));
     }
     // SAFETY: `out_len` non-NULL and writable.
     unsafe { out_len.write(needed) };
     if capacity < needed {
-        // SAFETY: `diag` NULL or writable.
-        return Err(unsafe {
-            refuse(
-                SsmlpStatus::BufferTooSmall,
-                arg_out + 1,
-                needed as f64,
-                diag,
-            )
-        });
+        return Err(diag.refuse(SsmlpStatus::BufferTooSmall, at_capacity, needed as f64));
     }
     // SAFETY: valid for `needed` ≤ `capacity` writes, no overlap (the contract).
     Ok(unsafe { core::slice::from_raw_parts_mut(out, needed) })
 }
 
-/// A caller's record buffer (no length output): NULL refused (argument `arg`), a `capacity`
-/// (argument `arg + 1`) below `needed` refused as `SSMLP_STATUS_BUFFER_TOO_SMALL`.
+/// A caller's record buffer (no length output): NULL refused, a `capacity` below `needed`
+/// refused as `SSMLP_STATUS_BUFFER_TOO_SMALL`; `at` = the positions of the buffer and its
+/// capacity.
 ///
 /// # Safety
-/// `buf` NULL or valid for `capacity` writes of `T` and overlapping no input; `diag` NULL or
-/// writable.
+/// `buf` NULL or valid for `capacity` writes of `T` and overlapping no input.
 unsafe fn record_output<'a, T>(
     buf: *mut T,
     capacity: usize,
     needed: usize,
-    arg: u32,
-    diag: *mut SsmlpDiagnostics,
+    at: [u32; 2],
+    diag: Diag,
 ) -> Result<&'a mut [T], SsmlpStatus> {
+    let [at_buf, at_capacity] = at;
     if buf.is_null() {
-        // SAFETY: `diag` NULL or writable.
-        return Err(unsafe { null_arg(arg, diag) });
+        return Err(diag.null(at_buf));
     }
     if capacity < needed {
-        // SAFETY: `diag` NULL or writable.
-        return Err(unsafe { refuse(SsmlpStatus::BufferTooSmall, arg + 1, needed as f64, diag) });
+        return Err(diag.refuse(SsmlpStatus::BufferTooSmall, at_capacity, needed as f64));
     }
     // SAFETY: valid for `needed` ≤ `capacity` writes, no overlap (the contract).
     Ok(unsafe { core::slice::from_raw_parts_mut(buf, needed) })
@@ -874,29 +911,37 @@ pub unsafe extern "C" fn ssmlp_wave_record_lengths(
     n_headings: usize,
     strips_len: *mut usize,
     forces_len: *mut usize,
+    diag: *mut SsmlpDiagnostics,
 ) -> SsmlpStatus {
-    // SAFETY: addresses are only compared; `diag` is written only when aligned.
-    if let Err(s) = unsafe {
-        ptr::aligned(
-            core::ptr::null_mut(),
-            &[ptr::arg(strips_len, 4), ptr::arg(forces_len, 5)],
-        )
-    } {
-        return s;
-    }
-    if strips_len.is_null() || forces_len.is_null() {
-        return SsmlpStatus::NullArgument;
+    positions!(n_stations, n_omegas, n_headings, strips_len, forces_len, diag);
+    let args = [arg!(strips_len), arg!(forces_len), arg!(diag)];
+    // SAFETY: addresses are only compared; `diag` is NULL or writable per the contract.
+    let diag = match unsafe { ptr::enter(diag, &args) } {
+        Ok(d) => d,
+        Err(s) => return s,
+    };
+    if let Some(k) = null!(strips_len, forces_len) {
+        return diag.null(k);
     }
     let (ls, lf) = SweepRecord::lengths(n_stations, n_omegas, n_headings);
-    if n_stations > MAX_STATIONS || lf == usize::MAX {
-        return SsmlpStatus::InvalidArgument;
+    if n_stations > MAX_STATIONS {
+        return diag.refuse(SsmlpStatus::InvalidCount, at::n_stations, n_stations as f64);
+    }
+    if lf == usize::MAX {
+        // The grid's product overflows: the last count is the one that does it.
+        let k = if n_headings > 1 {
+            at::n_headings
+        } else {
+            at::n_omegas
+        };
+        return diag.refuse(SsmlpStatus::InvalidCount, k, lf as f64);
     }
     // SAFETY: both non-NULL and writable (the contract).
     unsafe {
         strips_len.write(ls);
         forces_len.write(lf);
     }
-    SsmlpStatus::Ok
+    diag.succeed()
 }
 
 /// Hydrodynamics of the condition for every frequency and heading:
@@ -923,35 +968,46 @@ pub unsafe extern "C" fn ssmlp_wave_hydrodynamics(
     out_len: *mut usize,
     diag: *mut SsmlpDiagnostics,
 ) -> SsmlpStatus {
-    // SAFETY: addresses are only compared; `diag` is written only when aligned.
-    if let Err(s) = unsafe {
-        ptr::aligned(
+    positions!(
+        hull,
+        cond,
+        omegas_rad_s,
+        n_omegas,
+        headings_rad,
+        n_headings,
+        ws,
+        out,
+        capacity,
+        out_len,
+        diag
+    );
+    // SAFETY: addresses are only compared; `diag` is NULL or writable per the contract.
+    let diag = match unsafe {
+        ptr::enter(
             diag,
             &[
-                ptr::arg(hull, 1),
-                ptr::arg(cond, 2),
-                ptr::arg(omegas_rad_s, 3),
-                ptr::arg(headings_rad, 5),
-                ptr::arg(ws, 7),
-                ptr::arg(out, 8),
-                ptr::arg(out_len, 10),
-                ptr::arg(diag, 11),
+                arg!(hull),
+                arg!(cond),
+                arg!(omegas_rad_s),
+                arg!(headings_rad),
+                arg!(ws),
+                arg!(out),
+                arg!(out_len),
+                arg!(diag),
             ],
         )
     } {
-        return s;
-    }
-    // SAFETY: `diag` NULL or writable.
-    if let Err(s) = unsafe {
-        ptr::counts(
-            diag,
-            &[
-                ptr::count::<f64>(n_omegas, 0..=usize::MAX, 4),
-                ptr::count::<f64>(n_headings, 0..=usize::MAX, 6),
-                ptr::count::<SsmlpHydrodynamics>(capacity, 0..=usize::MAX, 9),
-            ],
-        )
-    } {
+        Ok(d) => d,
+        Err(s) => return s,
+    };
+    if let Err(s) = ptr::counts(
+        diag,
+        &[
+            count!(f64, n_omegas, 0..=usize::MAX),
+            count!(f64, n_headings, 0..=usize::MAX),
+            count!(SsmlpHydrodynamics, capacity, 0..=usize::MAX),
+        ],
+    ) {
         return s;
     }
     // SAFETY: forwarded contract.
@@ -968,17 +1024,19 @@ pub unsafe extern "C" fn ssmlp_wave_hydrodynamics(
             capacity,
             out_len,
             None,
+            sweep_at!(),
             diag,
         )
     }
 }
 
-/// The record buffers of [`ssmlp_wave_hydro_recorded`] as passed.
+/// The record buffers of [`ssmlp_wave_hydro_recorded`] as passed, with their positions.
 struct RecordArgs {
     strips: *mut SsmlpStripRecord,
     strips_capacity: usize,
     forces: *mut SsmlpStationForce,
     forces_capacity: usize,
+    at: [u32; 4],
 }
 
 /// [`ssmlp_wave_hydrodynamics`], and with `record` also the per-station record.
@@ -998,7 +1056,8 @@ unsafe fn hydrodynamics_into(
     capacity: usize,
     out_len: *mut usize,
     record: Option<RecordArgs>,
-    diag: *mut SsmlpDiagnostics,
+    at: SweepAt,
+    diag: Diag,
 ) -> SsmlpStatus {
     // SAFETY: forwarded contract.
     let (h, c, om, mu) = unsafe {
@@ -1010,26 +1069,20 @@ unsafe fn hydrodynamics_into(
         )
     };
     let (Some(h), Some(c), Some(om), Some(mu)) = (h, c, om, mu) else {
-        let arg = first_null(
-            &[
-                (hull.is_null(), 1),
-                (cond.is_null(), 2),
-                (omegas_rad_s.is_null(), 3),
-            ],
-            5,
-        );
-        // SAFETY: `diag` NULL or writable.
-        return unsafe { null_arg(arg, diag) };
+        let k = ptr::first_null(&[
+            (hull.is_null(), at.hull),
+            (cond.is_null(), at.cond),
+            (omegas_rad_s.is_null(), at.omegas_rad_s),
+        ]);
+        return diag.null(k.unwrap_or(at.headings_rad));
     };
     // SAFETY: forwarded contract.
     let ws = match unsafe { workspace(ws) } {
         Ok(w) => w,
-        // SAFETY: `diag` NULL or writable.
-        Err(st) => return unsafe { refuse(st, 7, f64::NAN, diag) },
+        Err(st) => return diag.refuse(st, at.ws, f64::NAN),
     };
     let Some(needed) = n_omegas.checked_mul(n_headings) else {
-        // SAFETY: `diag` NULL or writable.
-        return unsafe { fail(Error::invalid(Field::Count, n_omegas as f64), |_| 4, diag) };
+        return diag.refuse(SsmlpStatus::InvalidCount, at.n_headings, n_headings as f64);
     };
     // SAFETY: forwarded contract; `SsmlpHydrodynamics` has the layout of `Hydrodynamics`.
     let out = match unsafe {
@@ -1038,7 +1091,7 @@ unsafe fn hydrodynamics_into(
             capacity,
             out_len,
             needed,
-            8,
+            at.out,
             diag,
         )
     } {
@@ -1051,18 +1104,25 @@ unsafe fn hydrodynamics_into(
     let rec = match record {
         None => None,
         Some(a) => {
+            let [at_strips, at_strips_capacity, at_forces, at_forces_capacity] = a.at;
             // SAFETY: forwarded contract; the layouts are the core's (asserted above).
             let parts = unsafe {
                 record_output(
                     a.strips.cast::<StripRecord>(),
                     a.strips_capacity,
                     ls,
-                    11,
+                    [at_strips, at_strips_capacity],
                     diag,
                 )
                 .and_then(|st| {
-                    record_output(a.forces.cast::<[C64; 4]>(), a.forces_capacity, lf, 13, diag)
-                        .map(|f| (st, f))
+                    record_output(
+                        a.forces.cast::<[C64; 4]>(),
+                        a.forces_capacity,
+                        lf,
+                        [at_forces, at_forces_capacity],
+                        diag,
+                    )
+                    .map(|f| (st, f))
                 })
             };
             match parts {
@@ -1076,9 +1136,9 @@ unsafe fn hydrodynamics_into(
     };
     let mut buf = [PLACEHOLDER; MAX_CONTACTS];
     let arg = |f: Field| match f {
-        Field::Frequency => 3,
-        Field::Heading => 5,
-        f => condition_arg(f),
+        Field::Frequency => at.omegas_rad_s,
+        Field::Heading => at.headings_rad,
+        f => condition_field(f, at.hull, at.cond),
     };
     let r = condition(hull, c, &mut buf).and_then(|cond| match rec {
         None => dynamics::hydrodynamics_sweep(&cond, om, mu, ws, out),
@@ -1093,12 +1153,10 @@ unsafe fn hydrodynamics_into(
         }
     });
     match r {
-        // SAFETY: `diag` NULL or writable.
-        Ok(()) => unsafe { succeed(diag) },
+        Ok(()) => diag.succeed(),
         Err(e) => {
             out.fill(Hydrodynamics::ZERO);
-            // SAFETY: as above.
-            unsafe { fail(e, arg, diag) }
+            diag.fail(e, arg)
         }
     }
 }
@@ -1130,39 +1188,54 @@ pub unsafe extern "C" fn ssmlp_wave_hydro_recorded(
     forces_capacity: usize,
     diag: *mut SsmlpDiagnostics,
 ) -> SsmlpStatus {
-    // SAFETY: addresses are only compared; `diag` is written only when aligned.
-    if let Err(s) = unsafe {
-        ptr::aligned(
+    positions!(
+        hull,
+        cond,
+        omegas_rad_s,
+        n_omegas,
+        headings_rad,
+        n_headings,
+        ws,
+        out,
+        capacity,
+        out_len,
+        strips,
+        strips_capacity,
+        forces,
+        forces_capacity,
+        diag
+    );
+    // SAFETY: addresses are only compared; `diag` is NULL or writable per the contract.
+    let diag = match unsafe {
+        ptr::enter(
             diag,
             &[
-                ptr::arg(hull, 1),
-                ptr::arg(cond, 2),
-                ptr::arg(omegas_rad_s, 3),
-                ptr::arg(headings_rad, 5),
-                ptr::arg(ws, 7),
-                ptr::arg(out, 8),
-                ptr::arg(out_len, 10),
-                ptr::arg(strips, 11),
-                ptr::arg(forces, 13),
-                ptr::arg(diag, 15),
+                arg!(hull),
+                arg!(cond),
+                arg!(omegas_rad_s),
+                arg!(headings_rad),
+                arg!(ws),
+                arg!(out),
+                arg!(out_len),
+                arg!(strips),
+                arg!(forces),
+                arg!(diag),
             ],
         )
     } {
-        return s;
-    }
-    // SAFETY: `diag` NULL or writable.
-    if let Err(s) = unsafe {
-        ptr::counts(
-            diag,
-            &[
-                ptr::count::<f64>(n_omegas, 0..=usize::MAX, 4),
-                ptr::count::<f64>(n_headings, 0..=usize::MAX, 6),
-                ptr::count::<SsmlpHydrodynamics>(capacity, 0..=usize::MAX, 9),
-                ptr::count::<SsmlpStripRecord>(strips_capacity, 0..=usize::MAX, 12),
-                ptr::count::<SsmlpStationForce>(forces_capacity, 0..=usize::MAX, 14),
-            ],
-        )
-    } {
+        Ok(d) => d,
+        Err(s) => return s,
+    };
+    if let Err(s) = ptr::counts(
+        diag,
+        &[
+            count!(f64, n_omegas, 0..=usize::MAX),
+            count!(f64, n_headings, 0..=usize::MAX),
+            count!(SsmlpHydrodynamics, capacity, 0..=usize::MAX),
+            count!(SsmlpStripRecord, strips_capacity, 0..=usize::MAX),
+            count!(SsmlpStationForce, forces_capacity, 0..=usize::MAX),
+        ],
+    ) {
         return s;
     }
     let record = RecordArgs {
@@ -1170,6 +1243,12 @@ pub unsafe extern "C" fn ssmlp_wave_hydro_recorded(
         strips_capacity,
         forces,
         forces_capacity,
+        at: [
+            at::strips,
+            at::strips_capacity,
+            at::forces,
+            at::forces_capacity,
+        ],
     };
     // SAFETY: forwarded contract.
     unsafe {
@@ -1185,6 +1264,7 @@ pub unsafe extern "C" fn ssmlp_wave_hydro_recorded(
             capacity,
             out_len,
             Some(record),
+            sweep_at!(),
             diag,
         )
     }
@@ -1213,39 +1293,49 @@ pub unsafe extern "C" fn ssmlp_wave_responses(
     out_len: *mut usize,
     diag: *mut SsmlpDiagnostics,
 ) -> SsmlpStatus {
-    // SAFETY: addresses are only compared; `diag` is written only when aligned.
-    if let Err(s) = unsafe {
-        ptr::aligned(
+    positions!(
+        hull,
+        cond,
+        omegas_rad_s,
+        n_omegas,
+        n_headings,
+        hydro,
+        out,
+        capacity,
+        out_len,
+        diag
+    );
+    // SAFETY: addresses are only compared; `diag` is NULL or writable per the contract.
+    let diag = match unsafe {
+        ptr::enter(
             diag,
             &[
-                ptr::arg(hull, 1),
-                ptr::arg(cond, 2),
-                ptr::arg(omegas_rad_s, 3),
-                ptr::arg(hydro, 6),
-                ptr::arg(out, 7),
-                ptr::arg(out_len, 9),
-                ptr::arg(diag, 10),
+                arg!(hull),
+                arg!(cond),
+                arg!(omegas_rad_s),
+                arg!(hydro),
+                arg!(out),
+                arg!(out_len),
+                arg!(diag),
             ],
         )
     } {
+        Ok(d) => d,
+        Err(s) => return s,
+    };
+    if let Err(s) = ptr::counts(
+        diag,
+        &[
+            count!(f64, n_omegas, 0..=usize::MAX),
+            count!(SsmlpHydrodynamics, n_headings, 0..=usize::MAX),
+            count!(SsmlpResponse, capacity, 0..=usize::MAX),
+        ],
+    ) {
         return s;
     }
-    // SAFETY: `diag` NULL or writable.
-    if let Err(s) = unsafe {
-        ptr::counts(
-            diag,
-            &[
-                ptr::count::<f64>(n_omegas, 0..=usize::MAX, 4),
-                ptr::count::<SsmlpHydrodynamics>(n_headings, 0..=usize::MAX, 5),
-                ptr::count::<SsmlpResponse>(capacity, 0..=usize::MAX, 8),
-            ],
-        )
-    } {
-        return s;
-    }
-    let Some(needed) = n_omegas.checked_mul(n_headings) else {
-        // SAFETY: `diag` NULL or writable.
-        return unsafe { fail(Error::invalid(Field::Count, n_omegas as f64), |_| 5, diag) };
+    let needed = n_omegas.checked_mul(n_headings);
+    let Some(needed) = needed.filter(|&n| ptr::fits::<SsmlpHydrodynamics>(n)) else {
+        return diag.refuse(SsmlpStatus::InvalidCount, at::n_headings, n_headings as f64);
     };
     // SAFETY: forwarded contract; `SsmlpHydrodynamics` has the layout of `Hydrodynamics`.
     let (h, c, om, hy) = unsafe {
@@ -1257,29 +1347,29 @@ pub unsafe extern "C" fn ssmlp_wave_responses(
         )
     };
     let (Some(h), Some(c), Some(om), Some(hy)) = (h, c, om, hy) else {
-        let arg = first_null(
-            &[
-                (hull.is_null(), 1),
-                (cond.is_null(), 2),
-                (omegas_rad_s.is_null(), 3),
-            ],
-            6,
-        );
-        // SAFETY: `diag` NULL or writable.
-        return unsafe { null_arg(arg, diag) };
+        return diag.null(null!(hull, cond, omegas_rad_s, hydro).unwrap_or(0));
     };
+    let at_out = [at::out, at::capacity, at::out_len];
     // SAFETY: forwarded contract; `SsmlpResponse` has the layout of `Response`.
-    let out =
-        match unsafe { bulk_output(out.cast::<Response>(), capacity, out_len, needed, 7, diag) } {
-            Ok(o) => o,
-            Err(st) => return st,
-        };
+    let out = match unsafe {
+        bulk_output(
+            out.cast::<Response>(),
+            capacity,
+            out_len,
+            needed,
+            at_out,
+            diag,
+        )
+    } {
+        Ok(o) => o,
+        Err(st) => return st,
+    };
     let hull = core_hull(h);
     let mut buf = [PLACEHOLDER; MAX_CONTACTS];
     let arg = |f: Field| match f {
-        Field::Frequency => 3,
-        Field::MatrixEntry | Field::RightHandSide => 6,
-        f => condition_arg(f),
+        Field::Frequency => at::omegas_rad_s,
+        Field::MatrixEntry | Field::RightHandSide => at::hydro,
+        f => condition_field(f, at::hull, at::cond),
     };
     let r = condition(hull, c, &mut buf).and_then(|cond| {
         // One factored system per frequency for its headings; on an error, the frequency's
@@ -1296,12 +1386,10 @@ pub unsafe extern "C" fn ssmlp_wave_responses(
         Ok(())
     });
     match r {
-        // SAFETY: `diag` NULL or writable.
-        Ok(()) => unsafe { succeed(diag) },
+        Ok(()) => diag.succeed(),
         Err(e) => {
             out.fill(ZERO_RESPONSE);
-            // SAFETY: as above.
-            unsafe { fail(e, arg, diag) }
+            diag.fail(e, arg)
         }
     }
 }
@@ -1338,8 +1426,9 @@ fn response_check(r: &Response) -> ssmlp_core::Result<()> {
 /// response `resp` of `cond` (e.g. the centre of gravity): 6 complex amplitudes to `out`.
 ///
 /// # Safety
-/// Inputs NULL or readable; `out` NULL or valid for 6 writes.
+/// Inputs NULL or readable; `out` NULL or valid for 6 writes; `diag` NULL or writable.
 #[no_mangle]
+#[allow(clippy::too_many_arguments)]
 pub unsafe extern "C" fn ssmlp_wave_motion_at(
     hull: *const SsmlpHull,
     cond: *const SsmlpCondition,
@@ -1348,59 +1437,61 @@ pub unsafe extern "C" fn ssmlp_wave_motion_at(
     y_m: f64,
     z_m: f64,
     out: *mut SsmlpComplex,
+    diag: *mut SsmlpDiagnostics,
 ) -> SsmlpStatus {
-    // SAFETY: addresses are only compared; `diag` is written only when aligned.
-    if let Err(s) = unsafe {
-        ptr::aligned(
-            core::ptr::null_mut(),
-            &[
-                ptr::arg(hull, 1),
-                ptr::arg(cond, 2),
-                ptr::arg(resp, 3),
-                ptr::arg(out, 7),
-            ],
-        )
-    } {
-        return s;
-    }
+    positions!(hull, cond, resp, x_m, y_m, z_m, out, diag);
+    let args = [arg!(hull), arg!(cond), arg!(resp), arg!(out), arg!(diag)];
+    // SAFETY: addresses are only compared; `diag` is NULL or writable per the contract.
+    let diag = match unsafe { ptr::enter(diag, &args) } {
+        Ok(d) => d,
+        Err(s) => return s,
+    };
     // SAFETY: forwarded contract.
     let (Some(h), Some(c), Some(r)) = (unsafe { (hull.as_ref(), cond.as_ref(), resp.as_ref()) })
     else {
-        return SsmlpStatus::NullArgument;
+        return diag.null(null!(hull, cond, resp).unwrap_or(0));
     };
     if out.is_null() {
-        return SsmlpStatus::NullArgument;
+        return diag.null(at::out);
     }
     let hull = core_hull(h);
     let mut buf = [PLACEHOLDER; MAX_CONTACTS];
     let cond = condition(hull, c, &mut buf);
     let response = Response::from(r);
     let point = |v: f64| ssmlp_core::error::finite(Field::MotionPoint, v).map(drop);
-    if let Some((_, err)) = first_invalid([
-        (1, hull.validate()),
-        (2, cond.and_then(|c| dynamics::validate(&c))),
-        (3, response_check(&response)),
-        (4, point(x_m)),
-        (5, point(y_m)),
-        (6, point(z_m)),
+    if let Some((k, err)) = first_invalid([
+        (at::hull, hull.validate()),
+        (at::cond, cond.and_then(|c| dynamics::validate(&c))),
+        (at::resp, response_check(&response)),
+        (at::x_m, point(x_m)),
+        (at::y_m, point(y_m)),
+        (at::z_m, point(z_m)),
     ]) {
-        return status_of(err);
+        return diag.fail_at(err, k);
     }
     match cond {
         Ok(cond) => {
             let m = response.motion_at(&cond, x_m, y_m, z_m);
             if !m.iter().all(|z| z.re.is_finite() && z.im.is_finite()) {
                 // A point so far away that its lever arm overflows the motion.
-                return SsmlpStatus::InvalidMotionPoint;
+                let far = [(x_m, at::x_m), (y_m, at::y_m), (z_m, at::z_m)]
+                    .into_iter()
+                    .fold((0.0f64, at::x_m), |a, (v, k)| {
+                        if v.abs() > a.0 {
+                            (v.abs(), k)
+                        } else {
+                            a
+                        }
+                    });
+                return diag.refuse(SsmlpStatus::InvalidMotionPoint, far.1, far.0);
             }
             for (i, v) in m.iter().enumerate() {
                 // SAFETY: valid for 6 writes.
                 unsafe { out.add(i).write((*v).into()) };
             }
-            SsmlpStatus::Ok
+            diag.succeed()
         }
-        // SAFETY: no diagnostics.
-        Err(e) => unsafe { fail(e, condition_arg, core::ptr::null_mut()) },
+        Err(e) => diag.fail(e, |f| condition_field(f, at::hull, at::cond)),
     }
 }
 
@@ -1432,38 +1523,53 @@ pub unsafe extern "C" fn ssmlp_wave_loads(
     out_len: *mut usize,
     diag: *mut SsmlpDiagnostics,
 ) -> SsmlpStatus {
-    // SAFETY: addresses are only compared; `diag` is written only when aligned.
-    if let Err(s) = unsafe {
-        ptr::aligned(
+    positions!(
+        hull,
+        loading,
+        cond,
+        omegas_rad_s,
+        n_omegas,
+        headings_rad,
+        n_headings,
+        hydro,
+        responses,
+        axis_z_m,
+        ws,
+        out,
+        capacity,
+        out_len,
+        diag
+    );
+    // SAFETY: addresses are only compared; `diag` is NULL or writable per the contract.
+    let diag = match unsafe {
+        ptr::enter(
             diag,
             &[
-                ptr::arg(hull, 1),
-                ptr::arg(loading, 2),
-                ptr::arg(cond, 3),
-                ptr::arg(omegas_rad_s, 4),
-                ptr::arg(headings_rad, 6),
-                ptr::arg(hydro, 8),
-                ptr::arg(responses, 9),
-                ptr::arg(ws, 11),
-                ptr::arg(out, 12),
-                ptr::arg(out_len, 14),
-                ptr::arg(diag, 15),
+                arg!(hull),
+                arg!(loading),
+                arg!(cond),
+                arg!(omegas_rad_s),
+                arg!(headings_rad),
+                arg!(hydro),
+                arg!(responses),
+                arg!(ws),
+                arg!(out),
+                arg!(out_len),
+                arg!(diag),
             ],
         )
     } {
-        return s;
-    }
-    // SAFETY: `diag` NULL or writable.
-    if let Err(s) = unsafe {
-        ptr::counts(
-            diag,
-            &[
-                ptr::count::<f64>(n_omegas, 0..=usize::MAX, 5),
-                ptr::count::<f64>(n_headings, 0..=usize::MAX, 7),
-                ptr::count::<SsmlpSectionalLoads>(capacity, 0..=usize::MAX, 13),
-            ],
-        )
-    } {
+        Ok(d) => d,
+        Err(s) => return s,
+    };
+    if let Err(s) = ptr::counts(
+        diag,
+        &[
+            count!(f64, n_omegas, 0..=usize::MAX),
+            count!(f64, n_headings, 0..=usize::MAX),
+            count!(SsmlpSectionalLoads, capacity, 0..=usize::MAX),
+        ],
+    ) {
         return s;
     }
     // SAFETY: forwarded contract.
@@ -1479,10 +1585,11 @@ pub unsafe extern "C" fn ssmlp_wave_loads(
             hydro,
             responses,
             axis_z_m,
-            LoadSource::Solve(ws),
+            LoadSource::Solve(ws, at::ws),
             out,
             capacity,
             out_len,
+            loads_at!(),
             diag,
         )
     }
@@ -1519,41 +1626,59 @@ pub unsafe extern "C" fn ssmlp_wave_loads_recorded(
     out_len: *mut usize,
     diag: *mut SsmlpDiagnostics,
 ) -> SsmlpStatus {
-    // SAFETY: addresses are only compared; `diag` is written only when aligned.
-    if let Err(s) = unsafe {
-        ptr::aligned(
+    positions!(
+        hull,
+        loading,
+        cond,
+        omegas_rad_s,
+        n_omegas,
+        headings_rad,
+        n_headings,
+        hydro,
+        responses,
+        strips,
+        n_strips,
+        forces,
+        n_forces,
+        axis_z_m,
+        out,
+        capacity,
+        out_len,
+        diag
+    );
+    // SAFETY: addresses are only compared; `diag` is NULL or writable per the contract.
+    let diag = match unsafe {
+        ptr::enter(
             diag,
             &[
-                ptr::arg(hull, 1),
-                ptr::arg(loading, 2),
-                ptr::arg(cond, 3),
-                ptr::arg(omegas_rad_s, 4),
-                ptr::arg(headings_rad, 6),
-                ptr::arg(hydro, 8),
-                ptr::arg(responses, 9),
-                ptr::arg(strips, 10),
-                ptr::arg(forces, 12),
-                ptr::arg(out, 15),
-                ptr::arg(out_len, 17),
-                ptr::arg(diag, 18),
+                arg!(hull),
+                arg!(loading),
+                arg!(cond),
+                arg!(omegas_rad_s),
+                arg!(headings_rad),
+                arg!(hydro),
+                arg!(responses),
+                arg!(strips),
+                arg!(forces),
+                arg!(out),
+                arg!(out_len),
+                arg!(diag),
             ],
         )
     } {
-        return s;
-    }
-    // SAFETY: `diag` NULL or writable.
-    if let Err(s) = unsafe {
-        ptr::counts(
-            diag,
-            &[
-                ptr::count::<f64>(n_omegas, 0..=usize::MAX, 5),
-                ptr::count::<f64>(n_headings, 0..=usize::MAX, 7),
-                ptr::count::<SsmlpStripRecord>(n_strips, 0..=usize::MAX, 11),
-                ptr::count::<SsmlpStationForce>(n_forces, 0..=usize::MAX, 13),
-                ptr::count::<SsmlpSectionalLoads>(capacity, 0..=usize::MAX, 16),
-            ],
-        )
-    } {
+        Ok(d) => d,
+        Err(s) => return s,
+    };
+    if let Err(s) = ptr::counts(
+        diag,
+        &[
+            count!(f64, n_omegas, 0..=usize::MAX),
+            count!(f64, n_headings, 0..=usize::MAX),
+            count!(SsmlpStripRecord, n_strips, 0..=usize::MAX),
+            count!(SsmlpStationForce, n_forces, 0..=usize::MAX),
+            count!(SsmlpSectionalLoads, capacity, 0..=usize::MAX),
+        ],
+    ) {
         return s;
     }
     let source = LoadSource::Record {
@@ -1561,6 +1686,7 @@ pub unsafe extern "C" fn ssmlp_wave_loads_recorded(
         n_strips,
         forces,
         n_forces,
+        at: [at::strips, at::n_strips, at::forces, at::n_forces],
     };
     // SAFETY: forwarded contract.
     unsafe {
@@ -1579,28 +1705,32 @@ pub unsafe extern "C" fn ssmlp_wave_loads_recorded(
             out,
             capacity,
             out_len,
+            loads_at!(),
             diag,
         )
     }
 }
 
-/// Where the sectional loads' strips come from: solved again in the workspace, or a record.
+/// Where the sectional loads' strips come from, with the positions of the arguments that
+/// hold it: solved again in the workspace, or a record.
 enum LoadSource {
-    /// Prepare and solve every section again (argument 11 the workspace).
-    Solve(*mut SsmlpWaveWorkspace),
-    /// A recorded sweep's strips and forces (arguments 10–13).
+    /// Prepare and solve every section again in the workspace.
+    Solve(*mut SsmlpWaveWorkspace, u32),
+    /// A recorded sweep's strips and forces.
     Record {
         strips: *const SsmlpStripRecord,
         n_strips: usize,
         forces: *const SsmlpStationForce,
         n_forces: usize,
+        at: [u32; 4],
     },
 }
 
 /// The checked form of a [`LoadSource`].
 enum Engine<'a> {
     Solve(&'a mut Workspace),
-    Record(&'a [StripRecord], &'a [[C64; 4]]),
+    /// The record's strips and forces, and the positions of their lengths.
+    Record(&'a [StripRecord], &'a [[C64; 4]], [u32; 2]),
 }
 
 /// The engine of [`ssmlp_wave_loads`] and [`ssmlp_wave_loads_recorded`], which share their
@@ -1625,12 +1755,12 @@ unsafe fn loads_into(
     out: *mut SsmlpSectionalLoads,
     capacity: usize,
     out_len: *mut usize,
-    diag: *mut SsmlpDiagnostics,
+    at: LoadsAt,
+    diag: Diag,
 ) -> SsmlpStatus {
-    let recorded = matches!(source, LoadSource::Record { .. });
-    let Some(needed) = n_omegas.checked_mul(n_headings) else {
-        // SAFETY: `diag` NULL or writable.
-        return unsafe { fail(Error::invalid(Field::Count, n_omegas as f64), |_| 5, diag) };
+    let needed = n_omegas.checked_mul(n_headings);
+    let Some(needed) = needed.filter(|&n| ptr::fits::<SsmlpHydrodynamics>(n)) else {
+        return diag.refuse(SsmlpStatus::InvalidCount, at.n_headings, n_headings as f64);
     };
     // SAFETY: forwarded contract; layouts asserted above.
     let parts = unsafe {
@@ -1644,52 +1774,44 @@ unsafe fn loads_into(
             ptr::slice(responses.cast::<Response>(), needed),
         )
     };
-    // The record's slices (always present for the solving path).
-    let (record, strips_null) = match source {
-        LoadSource::Solve(_) => (Some(None), false),
+    let (Some(h), Some(l), Some(c), Some(om), Some(mu), Some(hy), Some(rs)) = parts else {
+        let k = ptr::first_null(&[
+            (hull.is_null(), at.hull),
+            (loading.is_null(), at.loading),
+            (cond.is_null(), at.cond),
+            (omegas_rad_s.is_null(), at.omegas_rad_s),
+            (headings_rad.is_null(), at.headings_rad),
+            (hydro.is_null(), at.hydro),
+        ]);
+        return diag.null(k.unwrap_or(at.responses));
+    };
+    // Where the strips come from, checked (a record's slices are present or NULL).
+    let engine = match source {
+        // SAFETY: forwarded contract.
+        LoadSource::Solve(ws, at_ws) => match unsafe { workspace(ws) } {
+            Ok(w) => Engine::Solve(w),
+            Err(st) => return diag.refuse(st, at_ws, f64::NAN),
+        },
         LoadSource::Record {
             strips,
             n_strips,
             forces,
             n_forces,
+            at: [at_strips, at_n_strips, at_forces, at_n_forces],
         } => {
             // SAFETY: forwarded contract; layouts asserted above.
             let r = unsafe {
-                ptr::slice(strips.cast::<StripRecord>(), n_strips)
-                    .zip(ptr::slice(forces.cast::<[C64; 4]>(), n_forces))
+                (
+                    ptr::slice(strips.cast::<StripRecord>(), n_strips),
+                    ptr::slice(forces.cast::<[C64; 4]>(), n_forces),
+                )
             };
-            (r.map(Some), strips.is_null())
+            match r {
+                (Some(st), Some(fo)) => Engine::Record(st, fo, [at_n_strips, at_n_forces]),
+                (None, _) => return diag.null(at_strips),
+                (_, None) => return diag.null(at_forces),
+            }
         }
-    };
-    let (Some(h), Some(l), Some(c), Some(om), Some(mu), Some(hy), Some(rs), Some(record)) = (
-        parts.0, parts.1, parts.2, parts.3, parts.4, parts.5, parts.6, record,
-    ) else {
-        let arg = first_null(
-            &[
-                (hull.is_null(), 1),
-                (loading.is_null(), 2),
-                (cond.is_null(), 3),
-                (omegas_rad_s.is_null(), 4),
-                (headings_rad.is_null(), 6),
-                (hydro.is_null(), 8),
-                (responses.is_null(), 9),
-                (strips_null, 10),
-            ],
-            if recorded { 12 } else { 9 },
-        );
-        // SAFETY: `diag` NULL or writable.
-        return unsafe { null_arg(arg, diag) };
-    };
-    let engine = match (source, record) {
-        // SAFETY: forwarded contract.
-        (LoadSource::Solve(ws), _) => match unsafe { workspace(ws) } {
-            Ok(w) => Engine::Solve(w),
-            // SAFETY: `diag` NULL or writable.
-            Err(st) => return unsafe { refuse(st, 11, f64::NAN, diag) },
-        },
-        (LoadSource::Record { .. }, Some((st, fo))) => Engine::Record(st, fo),
-        // SAFETY: `diag` NULL or writable (a record's slices are always present, see above).
-        (LoadSource::Record { .. }, None) => return unsafe { null_arg(12, diag) },
     };
     // SAFETY: forwarded contract; `SsmlpSectionalLoads` has the layout of `SectionalLoads`.
     let out = match unsafe {
@@ -1698,7 +1820,7 @@ unsafe fn loads_into(
             capacity,
             out_len,
             needed,
-            if recorded { 15 } else { 12 },
+            at.out,
             diag,
         )
     } {
@@ -1725,15 +1847,18 @@ unsafe fn loads_into(
         .enumerate()
         .try_for_each(|(i, r)| response_check(r).map_err(|e| e.at_index(i)));
     if let Some((k, err)) = first_invalid([
-        (1, hull.validate()),
-        (2, loading.validate(hull)),
-        (3, checked_cond),
-        (8, hydro_ok),
-        (9, responses_ok),
+        (at.hull, hull.validate()),
+        (at.loading, loading.validate(hull)),
+        (at.cond, checked_cond),
+        (at.hydro, hydro_ok),
+        (at.responses, responses_ok),
+        (
+            at.axis_z_m,
+            ssmlp_core::error::finite(Field::LoadAxis, axis_z_m).map(drop),
+        ),
     ]) {
         out.fill(SectionalLoads::ZERO);
-        // SAFETY: `diag` NULL or writable.
-        return unsafe { fail(err, |_| k, diag) };
+        return diag.fail_at(err, k);
     }
     let r = match engine {
         Engine::Solve(ws) => condition(hull, c, &mut buf)
@@ -1742,15 +1867,21 @@ unsafe fn loads_into(
                     &cond, &loading, om, mu, hy, rs, axis_z_m, ws, out,
                 )
             })
-            .map_err(|e| (e, 0)),
-        Engine::Record(st, fo) => {
-            // The record's lengths are checked first: a record of another grid is argument 11
-            // or 13.
+            .map_err(|e| (e, None)),
+        Engine::Record(st, fo, [at_n_strips, at_n_forces]) => {
+            // The record's lengths are checked first: a record of another grid is the
+            // record's error.
             let (ls, lf) = SweepRecord::lengths(hull.stations().len(), n_omegas, n_headings);
             if st.len() != ls {
-                Err((Error::invalid(Field::Count, st.len() as f64), 11))
+                Err((
+                    Error::invalid(Field::Count, st.len() as f64),
+                    Some(at_n_strips),
+                ))
             } else if fo.len() != lf {
-                Err((Error::invalid(Field::Count, fo.len() as f64), 13))
+                Err((
+                    Error::invalid(Field::Count, fo.len() as f64),
+                    Some(at_n_forces),
+                ))
             } else {
                 condition(hull, c, &mut buf)
                     .and_then(|cond| {
@@ -1758,28 +1889,27 @@ unsafe fn loads_into(
                             &cond, &loading, om, mu, hy, rs, st, fo, axis_z_m, out,
                         )
                     })
-                    .map_err(|e| (e, 0))
+                    .map_err(|e| (e, None))
             }
         }
     };
     let arg = |f: Field| match f {
-        Field::Mass | Field::CentreOfGravity => 2,
-        Field::Frequency => 4,
-        Field::Heading => 6,
-        Field::Count => 8,
-        Field::ReferencePoint => 3,
-        // axis_z_m: the 10th argument of ssmlp_wave_loads, the 14th of the recorded variant.
-        Field::LoadAxis if recorded => 14,
-        Field::LoadAxis => 10,
-        f => condition_arg(f) + 1,
+        Field::Mass | Field::CentreOfGravity => at.loading,
+        Field::Frequency => at.omegas_rad_s,
+        Field::Heading => at.headings_rad,
+        Field::Count => at.n_omegas,
+        Field::ReferencePoint => at.cond,
+        Field::LoadAxis => at.axis_z_m,
+        f => condition_field(f, at.hull, at.cond),
     };
     match r {
-        // SAFETY: `diag` NULL or writable.
-        Ok(()) => unsafe { succeed(diag) },
-        Err((e, at)) => {
+        Ok(()) => diag.succeed(),
+        Err((e, k)) => {
             out.fill(SectionalLoads::ZERO);
-            // SAFETY: as above.
-            unsafe { fail(e, |f| if at > 0 { at } else { arg(f) }, diag) }
+            match k {
+                Some(k) => diag.fail_at(e, k),
+                None => diag.fail(e, arg),
+            }
         }
     }
 }
@@ -1836,9 +1966,10 @@ fn statistic(code: i32) -> ssmlp_core::Result<Statistic> {
 /// otherwise).
 ///
 /// # Safety
-/// `spectrum` NULL or readable; tables NULL or valid for `table_len` reads; `out` NULL or
-/// writable.
+/// `spectrum` NULL or readable; tables NULL or valid for `table_len` reads; `out`, `diag`
+/// NULL or writable.
 #[no_mangle]
+#[allow(clippy::too_many_arguments)]
 pub unsafe extern "C" fn ssmlp_spectrum_density(
     spectrum_in: *const SsmlpSpectrum,
     table_omega: *const f64,
@@ -1847,28 +1978,31 @@ pub unsafe extern "C" fn ssmlp_spectrum_density(
     omega_rad_s: f64,
     gravity_m_s2: f64,
     out: *mut f64,
+    diag: *mut SsmlpDiagnostics,
 ) -> SsmlpStatus {
-    // SAFETY: addresses are only compared; `diag` is written only when aligned.
-    if let Err(s) = unsafe {
-        ptr::aligned(
-            core::ptr::null_mut(),
-            &[
-                ptr::arg(spectrum_in, 1),
-                ptr::arg(table_omega, 2),
-                ptr::arg(table_density, 3),
-                ptr::arg(out, 7),
-            ],
-        )
-    } {
-        return s;
-    }
-    // SAFETY: `diag` NULL or writable.
-    if let Err(s) = unsafe {
-        ptr::counts(
-            core::ptr::null_mut(),
-            &[ptr::count::<f64>(table_len, 0..=usize::MAX, 4)],
-        )
-    } {
+    positions!(
+        spectrum_in,
+        table_omega,
+        table_density,
+        table_len,
+        omega_rad_s,
+        gravity_m_s2,
+        out,
+        diag
+    );
+    let args = [
+        arg!(spectrum_in),
+        arg!(table_omega),
+        arg!(table_density),
+        arg!(out),
+        arg!(diag),
+    ];
+    // SAFETY: addresses are only compared; `diag` is NULL or writable per the contract.
+    let diag = match unsafe { ptr::enter(diag, &args) } {
+        Ok(d) => d,
+        Err(s) => return s,
+    };
+    if let Err(s) = ptr::counts(diag, &[count!(f64, table_len, 0..=usize::MAX)]) {
         return s;
     }
     // SAFETY: forwarded contract.
@@ -1880,17 +2014,41 @@ pub unsafe extern "C" fn ssmlp_spectrum_density(
         )
     };
     let (Some(s), Some(tw), Some(td)) = parts else {
-        return SsmlpStatus::NullArgument;
+        return diag.null(null!(spectrum_in, table_omega, table_density).unwrap_or(0));
     };
     if out.is_null() {
-        return SsmlpStatus::NullArgument;
+        return diag.null(at::out);
     }
-    let r = spectrum(s, tw, td).and_then(|sp| {
-        ssmlp_core::error::finite(Field::Frequency, omega_rad_s)?;
-        ssmlp_core::error::positive(Field::Gravity, gravity_m_s2)?;
-        sp.checked_density(omega_rad_s, gravity_m_s2)
-    });
-    finish(r, out, core::ptr::null_mut(), |_| 1)
+    let sp = spectrum(s, tw, td);
+    if let Some((k, e)) = first_invalid([
+        (at::spectrum_in, sp.as_ref().map(drop).map_err(|e| *e)),
+        (
+            at::omega_rad_s,
+            ssmlp_core::error::finite(Field::Frequency, omega_rad_s).map(drop),
+        ),
+        (
+            at::gravity_m_s2,
+            ssmlp_core::error::positive(Field::Gravity, gravity_m_s2).map(drop),
+        ),
+    ]) {
+        let k = match e {
+            Error::Invalid {
+                field: Field::SpectrumTable,
+                ..
+            } => at::table_omega,
+            _ => k,
+        };
+        return diag.fail_at(e, k);
+    }
+    let r = sp.and_then(|sp| sp.checked_density(omega_rad_s, gravity_m_s2));
+    let arg = |f: Field| match f {
+        Field::Frequency => at::omega_rad_s,
+        Field::Gravity => at::gravity_m_s2,
+        Field::SpectrumTable => at::table_omega,
+        _ => at::spectrum_in,
+    };
+    // SAFETY: `out` non-NULL.
+    unsafe { finish(r, out, diag, arg) }
 }
 
 /// Short-term statistics of a response with amplitude operator `rao_amplitude[i]` at
@@ -1901,6 +2059,7 @@ pub unsafe extern "C" fn ssmlp_spectrum_density(
 /// Arrays NULL or valid for their counts; `spectrum` NULL or readable; `out`, `diag` NULL or
 /// writable.
 #[no_mangle]
+#[allow(clippy::too_many_arguments)]
 pub unsafe extern "C" fn ssmlp_response_statistics(
     omegas_rad_s: *const f64,
     rao_amplitude: *const f64,
@@ -1914,33 +2073,38 @@ pub unsafe extern "C" fn ssmlp_response_statistics(
     out: *mut SsmlpStatistics,
     diag: *mut SsmlpDiagnostics,
 ) -> SsmlpStatus {
-    // SAFETY: addresses are only compared; `diag` is written only when aligned.
-    if let Err(s) = unsafe {
-        ptr::aligned(
-            diag,
-            &[
-                ptr::arg(omegas_rad_s, 1),
-                ptr::arg(rao_amplitude, 2),
-                ptr::arg(spectrum_in, 4),
-                ptr::arg(table_omega, 5),
-                ptr::arg(table_density, 6),
-                ptr::arg(out, 10),
-                ptr::arg(diag, 11),
-            ],
-        )
-    } {
-        return s;
-    }
-    // SAFETY: `diag` NULL or writable.
-    if let Err(s) = unsafe {
-        ptr::counts(
-            diag,
-            &[
-                ptr::count::<f64>(n, 0..=usize::MAX, 3),
-                ptr::count::<f64>(table_len, 0..=usize::MAX, 7),
-            ],
-        )
-    } {
+    positions!(
+        omegas_rad_s,
+        rao_amplitude,
+        n,
+        spectrum_in,
+        table_omega,
+        table_density,
+        table_len,
+        gravity_m_s2,
+        duration_s,
+        out,
+        diag
+    );
+    let args = [
+        arg!(omegas_rad_s),
+        arg!(rao_amplitude),
+        arg!(spectrum_in),
+        arg!(table_omega),
+        arg!(table_density),
+        arg!(out),
+        arg!(diag),
+    ];
+    // SAFETY: addresses are only compared; `diag` is NULL or writable per the contract.
+    let diag = match unsafe { ptr::enter(diag, &args) } {
+        Ok(d) => d,
+        Err(s) => return s,
+    };
+    let counts = [
+        count!(f64, n, 0..=usize::MAX),
+        count!(f64, table_len, 0..=usize::MAX),
+    ];
+    if let Err(s) = ptr::counts(diag, &counts) {
         return s;
     }
     // SAFETY: forwarded contract.
@@ -1954,34 +2118,31 @@ pub unsafe extern "C" fn ssmlp_response_statistics(
         )
     };
     let (Some(om), Some(ra), Some(s), Some(tw), Some(td)) = parts else {
-        let arg = first_null(
-            &[
-                (omegas_rad_s.is_null(), 1),
-                (rao_amplitude.is_null(), 2),
-                (spectrum_in.is_null(), 4),
-                (table_omega.is_null(), 5),
-            ],
-            6,
+        let k = null!(
+            omegas_rad_s,
+            rao_amplitude,
+            spectrum_in,
+            table_omega,
+            table_density
         );
-        // SAFETY: `diag` NULL or writable.
-        return unsafe { null_arg(arg, diag) };
+        return diag.null(k.unwrap_or(0));
     };
     if out.is_null() {
-        // SAFETY: `diag` NULL or writable.
-        return unsafe { null_arg(10, diag) };
+        return diag.null(at::out);
     }
     let r = spectrum(s, tw, td).and_then(|sp| {
         spectra::response_statistics(om, ra, &sp, gravity_m_s2, duration_s).map(Into::into)
     });
     let arg = |f: Field| match f {
-        Field::Frequency | Field::Count => 1,
-        Field::ResponseAmplitude => 2,
-        Field::Gravity => 8,
-        Field::Duration => 9,
-        Field::SpectrumTable => 5,
-        _ => 4,
+        Field::Frequency | Field::Count => at::omegas_rad_s,
+        Field::ResponseAmplitude => at::rao_amplitude,
+        Field::Gravity => at::gravity_m_s2,
+        Field::Duration => at::duration_s,
+        Field::SpectrumTable => at::table_omega,
+        _ => at::spectrum_in,
     };
-    finish(r, out, diag, arg)
+    // SAFETY: `out` non-NULL.
+    unsafe { finish(r, out, diag, arg) }
 }
 
 /// The significant wave height (m) at which the total `still_water ± statistic` of a
@@ -1994,6 +2155,7 @@ pub unsafe extern "C" fn ssmlp_response_statistics(
 /// Arrays NULL or valid for `n` reads; `spectrum` NULL or readable; `hs_m`, `found`, `diag`
 /// NULL or writable.
 #[no_mangle]
+#[allow(clippy::too_many_arguments)]
 pub unsafe extern "C" fn ssmlp_hs_at_design(
     omegas_rad_s: *const f64,
     rao_amplitude: *const f64,
@@ -2009,24 +2171,35 @@ pub unsafe extern "C" fn ssmlp_hs_at_design(
     found: *mut u32,
     diag: *mut SsmlpDiagnostics,
 ) -> SsmlpStatus {
-    // SAFETY: addresses are only compared; `diag` is written only when aligned.
-    if let Err(s) = unsafe {
-        ptr::aligned(
-            diag,
-            &[
-                ptr::arg(omegas_rad_s, 1),
-                ptr::arg(rao_amplitude, 2),
-                ptr::arg(spectrum_in, 4),
-                ptr::arg(hs_m, 11),
-                ptr::arg(found, 12),
-                ptr::arg(diag, 13),
-            ],
-        )
-    } {
-        return s;
-    }
-    // SAFETY: `diag` NULL or writable.
-    if let Err(s) = unsafe { ptr::counts(diag, &[ptr::count::<f64>(n, 0..=usize::MAX, 3)]) } {
+    positions!(
+        omegas_rad_s,
+        rao_amplitude,
+        n,
+        spectrum_in,
+        gravity_m_s2,
+        duration_s,
+        statistic_kind,
+        still_water,
+        design,
+        hs_max_m,
+        hs_m,
+        found,
+        diag
+    );
+    let args = [
+        arg!(omegas_rad_s),
+        arg!(rao_amplitude),
+        arg!(spectrum_in),
+        arg!(hs_m),
+        arg!(found),
+        arg!(diag),
+    ];
+    // SAFETY: addresses are only compared; `diag` is NULL or writable per the contract.
+    let diag = match unsafe { ptr::enter(diag, &args) } {
+        Ok(d) => d,
+        Err(s) => return s,
+    };
+    if let Err(s) = ptr::counts(diag, &[count!(f64, n, 0..=usize::MAX)]) {
         return s;
     }
     // SAFETY: forwarded contract.
@@ -2038,22 +2211,15 @@ pub unsafe extern "C" fn ssmlp_hs_at_design(
         )
     };
     let (Some(om), Some(ra), Some(s)) = parts else {
-        let arg = first_null(
-            &[(omegas_rad_s.is_null(), 1), (rao_amplitude.is_null(), 2)],
-            4,
-        );
-        // SAFETY: `diag` NULL or writable.
-        return unsafe { null_arg(arg, diag) };
+        return diag.null(null!(omegas_rad_s, rao_amplitude, spectrum_in).unwrap_or(0));
     };
-    if hs_m.is_null() || found.is_null() {
-        // SAFETY: `diag` NULL or writable.
-        return unsafe { null_arg(if hs_m.is_null() { 11 } else { 12 }, diag) };
+    if let Some(k) = null!(hs_m, found) {
+        return diag.null(k);
     }
-    // The spectrum's own fields (its Hs among them) are argument 4.
+    // The spectrum's own fields (its Hs among them) are its argument's.
     let sp = match spectrum(s, &[], &[]) {
         Ok(sp) => sp,
-        // SAFETY: `diag` NULL or writable.
-        Err(e) => return unsafe { fail(e, |_| 4, diag) },
+        Err(e) => return diag.fail_at(e, at::spectrum_in),
     };
     let r = statistic(statistic_kind).and_then(|which| {
         spectra::hs_at_design(
@@ -2068,6 +2234,18 @@ pub unsafe extern "C" fn ssmlp_hs_at_design(
             hs_max_m,
         )
     });
+    let arg = |f: Field| match f {
+        Field::Frequency => at::omegas_rad_s,
+        Field::ResponseAmplitude => at::rao_amplitude,
+        Field::Count => at::n,
+        Field::Gravity => at::gravity_m_s2,
+        Field::Duration => at::duration_s,
+        Field::StatisticKind => at::statistic_kind,
+        Field::StillWaterValue => at::still_water,
+        Field::DesignValue => at::design,
+        Field::WaveHeight => at::hs_max_m,
+        _ => at::spectrum_in,
+    };
     match r {
         Ok(v) => {
             // SAFETY: non-NULL, writable.
@@ -2076,27 +2254,9 @@ pub unsafe extern "C" fn ssmlp_hs_at_design(
                 if let Some(h) = v {
                     hs_m.write(h);
                 }
-                succeed(diag)
             }
+            diag.succeed()
         }
-        // SAFETY: `diag` NULL or writable.
-        Err(e) => unsafe {
-            fail(
-                e,
-                |f| match f {
-                    Field::Frequency => 1,
-                    Field::ResponseAmplitude => 2,
-                    Field::Count => 3,
-                    Field::Gravity => 5,
-                    Field::Duration => 6,
-                    Field::StatisticKind => 7,
-                    Field::StillWaterValue => 8,
-                    Field::DesignValue => 9,
-                    Field::WaveHeight => 10,
-                    _ => 4,
-                },
-                diag,
-            )
-        },
+        Err(e) => diag.fail(e, arg),
     }
 }

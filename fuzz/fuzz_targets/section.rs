@@ -12,7 +12,7 @@ fuzz_target!(|data: &[u8]| {
         gravity_m_s2: 0.0,
         water_depth_m: 0.0,
     };
-    unsafe { ssmlp_environment_default(&mut env) };
+    unsafe { ssmlp_environment_default(&mut env, std::ptr::null_mut()) };
     if i.u8() > 230 {
         env = SsmlpEnvironment {
             water_density_kg_m3: i.f64(),
@@ -27,11 +27,11 @@ fuzz_target!(|data: &[u8]| {
         area_m2: i.value(0.0, 1.2) * b * t,
     };
     let omega = i.value(0.0, 8.0);
-    let n = i.count(70) as u32;
+    let n = i.count(70);
     let mut c: SsmlpSectionCoefficients = unsafe { std::mem::zeroed() };
     let mut checks: SsmlpSectionChecks = unsafe { std::mem::zeroed() };
     let mut d = SsmlpDiagnostics::default();
-    if unsafe { ssmlp_section_coefficients_ex(&env, &shape, omega, n, &mut c, &mut checks, &mut d) }
+    if unsafe { ssmlp_section_coefficients(&env, &shape, omega, n, &mut c, &mut checks, &mut d) }
         == SsmlpStatus::Ok
     {
         assert!(finite(&[
@@ -46,8 +46,9 @@ fuzz_target!(|data: &[u8]| {
             c.energy_residual
         ]));
         let mut moved = c;
-        if unsafe { ssmlp_section_transfer_roll(&c, i.value(-30.0, 30.0), &mut moved) }
-            == SsmlpStatus::Ok
+        if unsafe {
+            ssmlp_section_transfer_roll(&c, i.value(-30.0, 30.0), &mut moved, std::ptr::null_mut())
+        } == SsmlpStatus::Ok
         {
             assert!(finite(&[moved.a24, moved.a44, moved.b24, moved.b44]));
         }
@@ -59,6 +60,7 @@ fuzz_target!(|data: &[u8]| {
             i.value(0.0, 1e6),
             i.value(0.0, 400.0),
             &mut a11,
+            std::ptr::null_mut(),
         )
     } == SsmlpStatus::Ok
     {

@@ -17,7 +17,7 @@ fuzz_target!(|data: &[u8]| {
         density_kg_m3: 0.0,
         hysteretic_damping: 0.0,
     };
-    if unsafe { ssmlp_soil_preset(i.code(3), &mut soil) } != SsmlpStatus::Ok {
+    if unsafe { ssmlp_soil_preset(i.code(3), &mut soil, std::ptr::null_mut()) } != SsmlpStatus::Ok {
         soil = SsmlpSoil {
             shear_modulus_pa: i.value(1e5, 1e10),
             poisson_ratio: i.value(-0.9, 0.49),
@@ -38,13 +38,23 @@ fuzz_target!(|data: &[u8]| {
     let mut kb = SsmlpMat6::default();
     let mut flags = 0u32;
     let mut d = SsmlpDiagnostics::default();
-    if unsafe { ssmlp_soil_impedance_ex(&soil, &patch, omega, &mut k, &mut kb, &mut flags, &mut d) }
+    if unsafe { ssmlp_soil_impedance(&soil, &patch, omega, &mut k, &mut kb, &mut flags, &mut d) }
         == SsmlpStatus::Ok
     {
         assert!(finite(&mat(&k)) && finite(&mat(&kb)));
     }
     let before = mat(&k);
-    let st = unsafe { ssmlp_soil_impedance(&soil, &patch, omega, &mut k) };
+    let st = unsafe {
+        ssmlp_soil_impedance(
+            &soil,
+            &patch,
+            omega,
+            &mut k,
+            std::ptr::null_mut(),
+            std::ptr::null_mut(),
+            std::ptr::null_mut(),
+        )
+    };
     ssmlp_fuzz::ok_finite_or_untouched("soil_impedance", st, &before, &mat(&k));
     // A random matrix and right-hand sides.
     let mut a = SsmlpMat6::default();
@@ -65,7 +75,7 @@ fuzz_target!(|data: &[u8]| {
         .collect();
     let mut x = vec![SsmlpComplex::default(); 6 * n_rhs.max(1)];
     let mut rcond = -1.0;
-    if unsafe { ssmlp_lu6_solve_many(&a, b.as_ptr(), n_rhs, x.as_mut_ptr(), &mut rcond, &mut d) }
+    if unsafe { ssmlp_lu6_solve(&a, b.as_ptr(), n_rhs, x.as_mut_ptr(), &mut rcond, &mut d) }
         == SsmlpStatus::Ok
     {
         assert!(rcond.is_finite() && x.iter().all(|z| z.re.is_finite() && z.im.is_finite()));
@@ -73,13 +83,21 @@ fuzz_target!(|data: &[u8]| {
     if n_rhs > 0 {
         let flat = |x: &[SsmlpComplex]| x.iter().flat_map(|z| [z.re, z.im]).collect::<Vec<_>>();
         let before = flat(&x[..6]);
-        let st = unsafe { ssmlp_lu6_solve(&a, b.as_ptr(), x.as_mut_ptr()) };
+        let st = unsafe {
+            ssmlp_lu6_solve(
+                &a,
+                b.as_ptr(),
+                1,
+                x.as_mut_ptr(),
+                std::ptr::null_mut(),
+                std::ptr::null_mut(),
+            )
+        };
         ssmlp_fuzz::ok_finite_or_untouched("lu6_solve", st, &before, &flat(&x[..6]));
     }
     // No output to write to: refused when there are right-hand sides (with none, the call
     // only factors and reports).
-    let st =
-        unsafe { ssmlp_lu6_solve_many(&a, b.as_ptr(), n_rhs, null_mut(), null_mut(), null_mut()) };
+    let st = unsafe { ssmlp_lu6_solve(&a, b.as_ptr(), n_rhs, null_mut(), null_mut(), null_mut()) };
     if n_rhs > 0 {
         assert_eq!(st, SsmlpStatus::NullArgument);
     }

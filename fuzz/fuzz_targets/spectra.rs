@@ -74,6 +74,7 @@ fuzz_target!(|data: &[u8]| {
             i.value(0.0, 6.0),
             g,
             &mut dens,
+            std::ptr::null_mut(),
         )
     } == SsmlpStatus::Ok
     {

@@ -13,11 +13,11 @@ fuzz_target!(|data: &[u8]| {
         gravity_m_s2: 0.0,
         water_depth_m: 0.0,
     };
-    unsafe { ssmlp_environment_default(&mut env) };
+    unsafe { ssmlp_environment_default(&mut env, std::ptr::null_mut()) };
     let mut hull: Box<SsmlpHull> = Box::new(unsafe { std::mem::zeroed() });
     let (l, b, d) = (i.value(1.0, 300.0), i.value(1.0, 50.0), i.value(1.0, 30.0));
     let ok = match i.u8() % 3 {
-        0 => unsafe { ssmlp_hull_box(l, b, d, i.count(70) as u32, &mut *hull) },
+        0 => unsafe { ssmlp_hull_box(l, b, d, i.count(70), &mut *hull, std::ptr::null_mut()) },
         1 => unsafe {
             ssmlp_hull_ship_form(
                 l,
@@ -27,8 +27,9 @@ fuzz_target!(|data: &[u8]| {
                 i.value(0.4, 1.0),
                 i.value(0.5, 1.0),
                 i.value(0.8, 1.0),
-                i.count(70) as u32,
+                i.count(70),
                 &mut *hull,
+                std::ptr::null_mut(),
             )
         },
         _ => {
@@ -40,8 +41,8 @@ fuzz_target!(|data: &[u8]| {
                     x0
                 })
                 .collect();
-            let np: Vec<u32> = (0..n).map(|_| 1 + i.count(4) as u32).collect();
-            let total: usize = np.iter().map(|&v| v as usize).sum();
+            let np: Vec<usize> = (0..n).map(|_| 1 + i.count(4)).collect();
+            let total: usize = np.iter().sum();
             let z: Vec<f64> = (0..total)
                 .map(|k| d * (k % 5) as f64 / 4.0 + i.value(-0.1, 0.1))
                 .collect();
@@ -71,12 +72,22 @@ fuzz_target!(|data: &[u8]| {
         draft_m: 0.0,
         area_m2: 0.0,
     };
-    if unsafe { ssmlp_hull_section(&*hull, i.count(70) as u32, t, &mut shape) } == SsmlpStatus::Ok {
+    if unsafe { ssmlp_hull_section(&*hull, i.count(70), t, &mut shape, std::ptr::null_mut()) }
+        == SsmlpStatus::Ok
+    {
         assert!(finite(&[shape.beam_m, shape.draft_m, shape.area_m2]));
     }
     let mut hs: SsmlpHydrostatics = Default::default();
-    if unsafe { ssmlp_hydrostatics(&*hull, &env, t, i.value(0.0, 1.0) * d, &mut hs) }
-        == SsmlpStatus::Ok
+    if unsafe {
+        ssmlp_hydrostatics(
+            &*hull,
+            &env,
+            t,
+            i.value(0.0, 1.0) * d,
+            &mut hs,
+            std::ptr::null_mut(),
+        )
+    } == SsmlpStatus::Ok
     {
         assert!(
             finite(&[hs.volume_m3, hs.lcb_m, hs.vcb_m, hs.i_l_m4, hs.km_t_m])
@@ -96,6 +107,7 @@ fuzz_target!(|data: &[u8]| {
                 i.value(0.0, d),
                 gyr.as_ptr(),
                 &mut *loading,
+                std::ptr::null_mut(),
             )
         },
         _ => unsafe {
@@ -105,6 +117,7 @@ fuzz_target!(|data: &[u8]| {
                 i.value(0.0, d),
                 gyr.as_ptr(),
                 &mut *loading,
+                std::ptr::null_mut(),
             )
         },
     };
@@ -120,16 +133,31 @@ fuzz_target!(|data: &[u8]| {
             i.value(-l, l),
             i.value(-l, l),
             &mut *loading,
+            std::ptr::null_mut(),
         )
     };
     let numbers = |l: &SsmlpLoading| {
         let mut v = l.mass_per_length_kg_m.to_vec();
-        v.extend([l.kg_m, l.gyradius_roll_m, l.gyradius_pitch_m, l.gyradius_yaw_m]);
+        v.extend([
+            l.kg_m,
+            l.gyradius_roll_m,
+            l.gyradius_pitch_m,
+            l.gyradius_yaw_m,
+        ]);
         v
     };
     ok_finite_or_untouched("loading_add_item", st, &numbers(&copy), &numbers(&loading));
     let (mut ta, mut tf) = (0.0, 0.0);
-    if unsafe { ssmlp_free_floating(&*hull, &*loading, &env, &mut ta, &mut tf) } == SsmlpStatus::Ok
+    if unsafe {
+        ssmlp_free_floating(
+            &*hull,
+            &*loading,
+            &env,
+            &mut ta,
+            &mut tf,
+            std::ptr::null_mut(),
+        )
+    } == SsmlpStatus::Ok
     {
         assert!(finite(&[ta, tf]));
     }
@@ -156,6 +184,7 @@ fuzz_target!(|data: &[u8]| {
             g.draft_fwd_m,
             &mut r,
             &mut x,
+            std::ptr::null_mut(),
         )
     };
     ok_finite_or_untouched("lost_buoyancy", st, &[-7.0, -7.0], &[r, x]);
@@ -185,13 +214,15 @@ fuzz_target!(|data: &[u8]| {
                 cap,
                 &mut n,
                 closure.as_mut_ptr(),
+                std::ptr::null_mut(),
             )
         } == SsmlpStatus::Ok
         {
             assert!(finite(&sh[..n]) && finite(&mo[..n]));
         }
         let mut s = SsmlpStabilityAground::default();
-        let st = unsafe { ssmlp_stability_aground(&eq, i.value(0.0, d), &mut s) };
+        let st =
+            unsafe { ssmlp_stability_aground(&eq, i.value(0.0, d), &mut s, std::ptr::null_mut()) };
         ok_finite_or_untouched(
             "stability_aground",
             st,
@@ -233,6 +264,7 @@ fuzz_target!(|data: &[u8]| {
                 i.value(-l, l),
                 &mut dr,
                 &mut nx,
+                std::ptr::null_mut(),
             )
         };
         if st == SsmlpStatus::NoNeutralPoint {
@@ -251,13 +283,14 @@ fuzz_target!(|data: &[u8]| {
             i.value(0.0, 1e5),
             i.value(0.0, 1e4),
             &mut ff,
+            std::ptr::null_mut(),
         )
     } == SsmlpStatus::Ok
     {
         assert!(finite(&[ff.total_n, ff.total_lt]));
     }
     let mut rb: SsmlpRuleBending = unsafe { std::mem::zeroed() };
-    let st = unsafe { ssmlp_rule_bending(l, b, i.value(0.3, 1.1), &mut rb) };
+    let st = unsafe { ssmlp_rule_bending(l, b, i.value(0.3, 1.1), &mut rb, std::ptr::null_mut()) };
     ok_finite_or_untouched(
         "rule_bending",
         st,
@@ -280,11 +313,15 @@ fuzz_target!(|data: &[u8]| {
             cap,
             &mut n,
             &mut rr,
+            std::ptr::null_mut(),
         )
     };
     if st == SsmlpStatus::Ok {
         assert!(n <= cap && finite(&m[..n]) && rr.is_finite());
     } else {
-        assert!(rr == -7.0 && m.iter().all(|v| *v == -7.0), "paik_pedersen: {st:?}");
+        assert!(
+            rr == -7.0 && m.iter().all(|v| *v == -7.0),
+            "paik_pedersen: {st:?}"
+        );
     }
 });

@@ -25,6 +25,7 @@ fuzz_target!(|data: &[u8]| {
                 SSMLP_ABI_VERSION_MAJOR,
                 std::mem::size_of::<SsmlpWaveWorkspace>(),
                 &mut *w,
+                std::ptr::null_mut(),
             )
         };
         assert_eq!(st, SsmlpStatus::Ok);
@@ -35,12 +36,12 @@ fuzz_target!(|data: &[u8]| {
         gravity_m_s2: 0.0,
         water_depth_m: 0.0,
     };
-    unsafe { ssmlp_environment_default(&mut env) };
+    unsafe { ssmlp_environment_default(&mut env, std::ptr::null_mut()) };
     let mut hull: Box<SsmlpHull> = Box::new(unsafe { std::mem::zeroed() });
     let (l, b, d) = (i.value(2.0, 200.0), i.value(1.0, 40.0), i.value(1.0, 25.0));
-    let n_st = 2 + i.count(7) as u32;
+    let n_st = 2 + i.count(7);
     let st = if i.u8() % 2 == 0 {
-        unsafe { ssmlp_hull_box(l, b, d, n_st, &mut *hull) }
+        unsafe { ssmlp_hull_box(l, b, d, n_st, &mut *hull, std::ptr::null_mut()) }
     } else {
         unsafe {
             ssmlp_hull_ship_form(
@@ -53,6 +54,7 @@ fuzz_target!(|data: &[u8]| {
                 i.value(0.85, 0.999),
                 n_st,
                 &mut *hull,
+                std::ptr::null_mut(),
             )
         }
     };
@@ -72,6 +74,7 @@ fuzz_target!(|data: &[u8]| {
             i.value(0.0, d),
             gyr.as_ptr(),
             &mut *loading,
+            std::ptr::null_mut(),
         )
     } != SsmlpStatus::Ok
     {
@@ -86,7 +89,9 @@ fuzz_target!(|data: &[u8]| {
     }
     cond.n_contacts = i.count(3) as u32;
     for c in cond.contacts.iter_mut() {
-        if unsafe { ssmlp_soil_preset(i.code(3), &mut c.soil) } != SsmlpStatus::Ok {
+        if unsafe { ssmlp_soil_preset(i.code(3), &mut c.soil, std::ptr::null_mut()) }
+            != SsmlpStatus::Ok
+        {
             c.soil = SsmlpSoil {
                 shear_modulus_pa: i.value(1e4, 1e10),
                 poisson_ratio: i.value(-0.5, 0.49),
@@ -180,6 +185,7 @@ fuzz_target!(|data: &[u8]| {
             i.value(-b, b),
             i.value(0.0, d),
             g.as_mut_ptr(),
+            std::ptr::null_mut(),
         )
     } == SsmlpStatus::Ok
     {
@@ -221,8 +227,16 @@ fuzz_target!(|data: &[u8]| {
     // The recorded path: the sweep with its record (sometimes too short), then the loads
     // from the record (sometimes of the wrong length): a status or finite loads.
     let (mut ls, mut lf) = (0, 0);
-    if unsafe { ssmlp_wave_record_lengths(hull.n_stations as usize, nw, nh, &mut ls, &mut lf) }
-        == SsmlpStatus::Ok
+    if unsafe {
+        ssmlp_wave_record_lengths(
+            hull.n_stations as usize,
+            nw,
+            nh,
+            &mut ls,
+            &mut lf,
+            std::ptr::null_mut(),
+        )
+    } == SsmlpStatus::Ok
     {
         let mut strips = vec![SsmlpStripRecord::default(); ls];
         let mut forces = vec![SsmlpStationForce::default(); lf];

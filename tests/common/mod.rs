@@ -215,22 +215,30 @@ pub fn abi_env() -> ssmlp_ffi::SsmlpEnvironment {
         water_depth_m: 0.0,
     };
     // SAFETY: `e` is a live local.
-    let st = unsafe { ssmlp_ffi::ssmlp_environment_default(&mut e) };
+    let st = unsafe { ssmlp_ffi::ssmlp_environment_default(&mut e, std::ptr::null_mut()) };
     assert_eq!(st, ssmlp_ffi::SsmlpStatus::Ok);
     e
 }
 
 /// The paper's box barge through the C ABI (177.15 × 59.06 × 13.153 ft, `n_stations`
 /// stations) with a uniform loading of its displacement at 8.98 ft, KG 6.58 ft.
-pub fn abi_barge(n_stations: u32) -> (Box<ssmlp_ffi::SsmlpHull>, Box<ssmlp_ffi::SsmlpLoading>) {
+pub fn abi_barge(n_stations: usize) -> (Box<ssmlp_ffi::SsmlpHull>, Box<ssmlp_ffi::SsmlpLoading>) {
     use ssmlp_ffi::*;
     const FT: f64 = 0.3048;
     let e = abi_env();
     // SAFETY: all-zero bytes are valid for these plain-number structs.
     let mut hull: Box<SsmlpHull> = Box::new(unsafe { std::mem::zeroed() });
     // SAFETY: `hull` is live and writable.
-    let st =
-        unsafe { ssmlp_hull_box(177.15 * FT, 59.06 * FT, 13.153 * FT, n_stations, &mut *hull) };
+    let st = unsafe {
+        ssmlp_hull_box(
+            177.15 * FT,
+            59.06 * FT,
+            13.153 * FT,
+            n_stations,
+            &mut *hull,
+            std::ptr::null_mut(),
+        )
+    };
     assert_eq!(st, SsmlpStatus::Ok);
     // SAFETY: as above.
     let mut loading: Box<SsmlpLoading> = Box::new(unsafe { std::mem::zeroed() });
@@ -238,7 +246,17 @@ pub fn abi_barge(n_stations: u32) -> (Box<ssmlp_ffi::SsmlpHull>, Box<ssmlp_ffi::
     let t = 8.98 * FT;
     // SAFETY: live locals of the right sizes.
     let st = unsafe {
-        ssmlp_loading_displacement(&*hull, &e, t, t, 1, 6.58 * FT, gyr.as_ptr(), &mut *loading)
+        ssmlp_loading_displacement(
+            &*hull,
+            &e,
+            t,
+            t,
+            1,
+            6.58 * FT,
+            gyr.as_ptr(),
+            &mut *loading,
+            std::ptr::null_mut(),
+        )
     };
     assert_eq!(st, SsmlpStatus::Ok);
     (hull, loading)
