@@ -566,6 +566,23 @@ pub struct StripRecord {
     pub reserved: u32,
 }
 
+impl StripRecord {
+    /// Every coefficient finite (a record handed back in by a caller).
+    pub fn validate(&self) -> Result<()> {
+        let v = [
+            self.a22, self.b22, self.a24, self.b24, self.a44, self.b44, self.a33, self.b33,
+        ];
+        match v.iter().position(|x| !x.is_finite()) {
+            None => Ok(()),
+            Some(i) => Err(Error::Invalid {
+                field: Field::SectionCoefficient,
+                index: i as u32,
+                value: v[i],
+            }),
+        }
+    }
+}
+
 impl From<&crate::section::SectionCoefficients> for StripRecord {
     fn from(c: &crate::section::SectionCoefficients) -> StripRecord {
         StripRecord {

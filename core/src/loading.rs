@@ -108,6 +108,11 @@ impl Loading {
                 *w += q * overlap / (x1 - x0);
             }
         }
+        // Only the hull's intervals carry mass; the slots beyond them are cleared.
+        let n = hull.intervals().count();
+        for w in next.iter_mut().skip(n) {
+            *w = 0.0;
+        }
         crate::error::all_finite(next.iter().copied(), Field::Mass, mass)?;
         self.mass_per_length = next;
         Ok(())

@@ -480,6 +480,9 @@ pub unsafe extern "C" fn ssmlp_surge_excitation(
         Field::Heading => at::heading_rad,
         _ => at::shapes,
     };
+    if let Err(e) = ssmlp_core::error::finite(Field::Heading, heading_rad) {
+        return diag.fail_at(e, at::heading_rad);
+    }
     match ssmlp_core::surge::surge_exciting_force(&e.into(), &st, omega_rad_s, heading_rad) {
         Ok(x) => {
             // SAFETY: non-NULL, writable.

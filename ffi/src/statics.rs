@@ -983,7 +983,7 @@ pub unsafe extern "C" fn ssmlp_loading_add_item(
         .add_item(hull, mass_kg, x_start_m, x_end_m)
         .map(|_| loading);
     let arg_of = |f: Field| match f {
-        Field::StationPosition => at::x_start_m,
+        Field::StationPosition | Field::ContactPosition => at::x_start_m,
         _ => at::mass_kg,
     };
     // SAFETY: `out` non-NULL; the input was copied before this write.

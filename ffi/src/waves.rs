@@ -1099,6 +1099,10 @@ unsafe fn hydrodynamics_into(
         Err(st) => return st,
     };
     let hull = core_hull(h);
+    if let Err(e) = hull.validate() {
+        out.fill(Hydrodynamics::ZERO);
+        return diag.fail_at(e, at.hull);
+    }
     // The record: strips[i_station · n_omegas + i_omega], forces[… · n_headings + i_heading].
     let (ls, lf) = SweepRecord::lengths(hull.stations().len(), n_omegas, n_headings);
     let rec = match record {
@@ -1365,6 +1369,10 @@ pub unsafe extern "C" fn ssmlp_wave_responses(
         Err(st) => return st,
     };
     let hull = core_hull(h);
+    if let Err(e) = hull.validate() {
+        out.fill(ZERO_RESPONSE);
+        return diag.fail_at(e, at::hull);
+    }
     let mut buf = [PLACEHOLDER; MAX_CONTACTS];
     let arg = |f: Field| match f {
         Field::Frequency => at::omegas_rad_s,
@@ -1806,8 +1814,23 @@ unsafe fn loads_into(
                     ptr::slice(forces.cast::<[C64; 4]>(), n_forces),
                 )
             };
+            let forces_ok = |fo: &[[C64; 4]]| {
+                let values = fo.iter().flatten().flat_map(|z| [z.re, z.im]);
+                ssmlp_core::error::all_finite(values, Field::SectionCoefficient, f64::NAN)
+            };
             match r {
-                (Some(st), Some(fo)) => Engine::Record(st, fo, [at_n_strips, at_n_forces]),
+                (Some(st), Some(fo)) => {
+                    let strips_ok = st
+                        .iter()
+                        .enumerate()
+                        .try_for_each(|(i, s)| s.validate().map_err(|e| e.at_index(i)));
+                    if let Some((k, e)) =
+                        first_invalid([(at_strips, strips_ok), (at_forces, forces_ok(fo))])
+                    {
+                        return diag.fail_at(e, k);
+                    }
+                    Engine::Record(st, fo, [at_n_strips, at_n_forces])
+                }
                 (None, _) => return diag.null(at_strips),
                 (_, None) => return diag.null(at_forces),
             }
