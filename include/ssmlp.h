@@ -166,7 +166,7 @@
 #define SSMLP_BOTTOM_ROCK 4
 
 /*
- The most water-level changes one [`ssmlp_tide_reaction`] call takes.
+ The most water-level changes one `ssmlp_tide_reaction` call takes.
  */
 #define SSMLP_MAX_TIDE_LEVELS 256
 
@@ -229,7 +229,7 @@
 #define SSMLP_WAVE_WORKSPACE_WORDS 56628
 
 /*
- Stations of [`SsmlpSectionalLoads`] (= `SSMLP_MAX_STATIONS`).
+ Stations of `SsmlpSectionalLoads` (= `SSMLP_MAX_STATIONS`).
  */
 #define SSMLP_MAX_STATIONS_LOADS 64
 
@@ -590,7 +590,7 @@ typedef int32_t SsmlpStatus;
  The water: density, gravity, depth (0 = deep water, the only depth the hydrodynamics
  support).
  */
-typedef struct {
+typedef struct SsmlpEnvironment {
     /*
      Water density, kg/m³ (sea water 1025).
      */
@@ -609,7 +609,7 @@ typedef struct {
  Details of a failure, written (when the pointer is not NULL) by functions that take one.
  No global "last error": the caller owns this.
  */
-typedef struct {
+typedef struct SsmlpDiagnostics {
     /*
      The status the call returned.
      */
@@ -635,7 +635,7 @@ typedef struct {
 /*
  A grounded section as the strip theory sees it.
  */
-typedef struct {
+typedef struct SsmlpSectionShape {
     /*
      Waterline beam, m.
      */
@@ -654,7 +654,7 @@ typedef struct {
  2-D added mass and damping per unit length, SI, ship axes (y to port, z up), roll about
  the waterline point on the centre line.
  */
-typedef struct {
+typedef struct SsmlpSectionCoefficients {
     /*
      Sway added mass, kg/m.
      */
@@ -708,7 +708,7 @@ typedef struct {
 /*
  The built-in checks of one solve (hydro.md §2.5), for callers who want them.
  */
-typedef struct {
+typedef struct SsmlpSectionChecks {
     /*
      Heave energy residual b/(ρω|c0|²) − 1.
      */
@@ -755,7 +755,7 @@ typedef struct {
  A complex double, `{ re, im }`: the layout of C99 `double _Complex` and Fortran
  `complex(c_double_complex)`. Only ever passed behind a pointer.
  */
-typedef struct {
+typedef struct SsmlpComplex {
     /*
      Real part.
      */
@@ -770,7 +770,7 @@ typedef struct {
  A homogeneous elastic half-space (SI). `hysteretic_damping` is β_s, 0 for the paper's
  elastic soil.
  */
-typedef struct {
+typedef struct SsmlpSoil {
     /*
      Shear modulus G, Pa.
      */
@@ -792,7 +792,7 @@ typedef struct {
 /*
  A rectangular contact patch of the hull with the ground.
  */
-typedef struct {
+typedef struct SsmlpContactPatch {
     /*
      Contact length along the ship (x), m.
      */
@@ -823,11 +823,11 @@ typedef struct {
  A complex 6×6 matrix in ship axes, row-major: `m[j][k]` is force j per unit displacement
  k (DOF order surge, sway, heave, roll, pitch, yaw; SI units).
  */
-typedef struct {
+typedef struct SsmlpMat6 {
     /*
      The entries.
      */
-    SsmlpComplex m[6][6];
+    struct SsmlpComplex m[6][6];
 } SsmlpMat6;
 
 /*
@@ -835,7 +835,7 @@ typedef struct {
  perpendiculars and depth, SI. Plain data; fill it or use `ssmlp_hull_box` /
  `ssmlp_hull_from_arrays`.
  */
-typedef struct {
+typedef struct SsmlpHull {
     /*
      Stations used (2 ..= SSMLP_MAX_STATIONS).
      */
@@ -878,7 +878,7 @@ typedef struct {
  Hydrostatic particulars at a straight waterline (SI, plus TPI and MT1 in the salvor's
  units as their names say).
  */
-typedef struct {
+typedef struct SsmlpHydrostatics {
     /*
      Draft at the aft perpendicular, m.
      */
@@ -940,7 +940,7 @@ typedef struct {
 /*
  Mass along the hull per interval between stations, KG and radii of gyration.
  */
-typedef struct {
+typedef struct SsmlpLoading {
     /*
      Mass per unit length in interval i (stations i to i+1), kg/m.
      */
@@ -966,7 +966,7 @@ typedef struct {
 /*
  A grounding: scenario, observation, contact geometry.
  */
-typedef struct {
+typedef struct SsmlpGrounding {
     /*
      `SSMLP_GROUNDING_*`.
      */
@@ -1016,11 +1016,11 @@ typedef struct {
 /*
  The grounded equilibrium.
  */
-typedef struct {
+typedef struct SsmlpEquilibrium {
     /*
      Hydrostatics at the grounded waterline.
      */
-    SsmlpHydrostatics hydro;
+    struct SsmlpHydrostatics hydro;
     /*
      Weight, N.
      */
@@ -1098,7 +1098,7 @@ typedef struct {
 /*
  IACS UR S11 / ABS rule bending moments, N·m (hogging positive).
  */
-typedef struct {
+typedef struct SsmlpRuleBending {
     /*
      Wave coefficient C1.
      */
@@ -1148,7 +1148,7 @@ typedef struct {
 /*
  Stability aground.
  */
-typedef struct {
+typedef struct SsmlpStabilityAground {
     /*
      Virtual KG, m.
      */
@@ -1170,7 +1170,7 @@ typedef struct {
 /*
  Freeing force.
  */
-typedef struct {
+typedef struct SsmlpFreeingForce {
     /*
      Friction coefficient used.
      */
@@ -1207,11 +1207,11 @@ typedef struct {
 
 /*
  Caller-owned scratch of the wave stage (about 400 kB). Initialise once with
- [`ssmlp_wave_workspace_init`]; one per thread; never shared between concurrent calls.
+ `ssmlp_wave_workspace_init`; one per thread; never shared between concurrent calls.
  */
-typedef struct {
+typedef struct SsmlpWaveWorkspace {
     /*
-     Set by [`ssmlp_wave_workspace_init`].
+     Set by `ssmlp_wave_workspace_init`.
      */
     uint64_t tag;
     /*
@@ -1224,7 +1224,7 @@ typedef struct {
  The ship's rigid body: mass, centre of gravity (x in the hull's datum, KG above the
  baseline) and radii of gyration about G.
  */
-typedef struct {
+typedef struct SsmlpRigidBody {
     /*
      Mass, kg.
      */
@@ -1255,11 +1255,11 @@ typedef struct {
  One contact with the ground: soil, patch (centre of its base in hull coordinates: x in
  the hull's datum, y to port, z above the baseline) and the static reaction it carries.
  */
-typedef struct {
+typedef struct SsmlpContact {
     /*
      The soil.
      */
-    SsmlpSoil soil;
+    struct SsmlpSoil soil;
     /*
      Contact length along the ship, m.
      */
@@ -1299,11 +1299,11 @@ typedef struct {
 /*
  One loading condition in waves (with the hull passed alongside).
  */
-typedef struct {
+typedef struct SsmlpCondition {
     /*
      The water.
      */
-    SsmlpEnvironment env;
+    struct SsmlpEnvironment env;
     /*
      Draft at the aft perpendicular, m.
      */
@@ -1315,7 +1315,7 @@ typedef struct {
     /*
      Mass and inertia.
      */
-    SsmlpRigidBody body;
+    struct SsmlpRigidBody body;
     /*
      Contacts used (0: free floating).
      */
@@ -1327,7 +1327,7 @@ typedef struct {
     /*
      The contacts.
      */
-    SsmlpContact contacts[SSMLP_MAX_CONTACTS];
+    struct SsmlpContact contacts[SSMLP_MAX_CONTACTS];
     /*
      x of the reference point R (hull datum), m; R is on the waterline there...
      */
@@ -1346,7 +1346,7 @@ typedef struct {
  Added mass, damping (about R, SI, row-major `[j][k]`) and the wave exciting force and
  moment per unit wave amplitude at one frequency and heading.
  */
-typedef struct {
+typedef struct SsmlpHydrodynamics {
     /*
      Added mass.
      */
@@ -1358,15 +1358,15 @@ typedef struct {
     /*
      Exciting force and moment, N/m and N·m/m.
      */
-    SsmlpComplex exciting[6];
+    struct SsmlpComplex exciting[6];
 } SsmlpHydrodynamics;
 
 /*
  One station's strip coefficients at one frequency (roll about the level of R), as a
- recorded sweep keeps them for the sectional loads ([`ssmlp_wave_hydro_recorded`]).
+ recorded sweep keeps them for the sectional loads (`ssmlp_wave_hydro_recorded`).
  Layout of the core's `StripRecord`.
  */
-typedef struct {
+typedef struct SsmlpStripRecord {
     /*
      Sway added mass a22, kg/m.
      */
@@ -1413,38 +1413,38 @@ typedef struct {
  One station's wave force per unit length and unit wave amplitude at one frequency and
  heading, phased to R: surge, sway, heave (N/m/m) and roll about the level of R (N·m/m/m).
  */
-typedef struct {
+typedef struct SsmlpStationForce {
     /*
      Surge.
      */
-    SsmlpComplex surge;
+    struct SsmlpComplex surge;
     /*
      Sway.
      */
-    SsmlpComplex sway;
+    struct SsmlpComplex sway;
     /*
      Heave.
      */
-    SsmlpComplex heave;
+    struct SsmlpComplex heave;
     /*
      Roll.
      */
-    SsmlpComplex roll;
+    struct SsmlpComplex roll;
 } SsmlpStationForce;
 
 /*
  Motions at R and contact forces at one frequency and heading, per unit wave amplitude.
  */
-typedef struct {
+typedef struct SsmlpResponse {
     /*
      Complex motion amplitudes at R (m/m, rad/m): surge, sway, heave, roll, pitch, yaw.
      */
-    SsmlpComplex motion[6];
+    struct SsmlpComplex motion[6];
     /*
      Dynamic force and moment of each contact on the ship about its base centre, N/m and
      N·m/m.
      */
-    SsmlpComplex contact_force[SSMLP_MAX_CONTACTS][6];
+    struct SsmlpComplex contact_force[SSMLP_MAX_CONTACTS][6];
     /*
      Contacts filled.
      */
@@ -1464,7 +1464,7 @@ typedef struct {
  (up on the aft part), vertical moment (hogging positive, as the still-water loads),
  horizontal shear (to port), horizontal moment and torsion about the cut.
  */
-typedef struct {
+typedef struct SsmlpSectionalLoads {
     /*
      Stations filled.
      */
@@ -1476,23 +1476,23 @@ typedef struct {
     /*
      Vertical shear, N/m.
      */
-    SsmlpComplex vertical_shear[SSMLP_MAX_STATIONS_LOADS];
+    struct SsmlpComplex vertical_shear[SSMLP_MAX_STATIONS_LOADS];
     /*
      Vertical bending moment, N·m/m.
      */
-    SsmlpComplex vertical_moment[SSMLP_MAX_STATIONS_LOADS];
+    struct SsmlpComplex vertical_moment[SSMLP_MAX_STATIONS_LOADS];
     /*
      Horizontal shear, N/m.
      */
-    SsmlpComplex horizontal_shear[SSMLP_MAX_STATIONS_LOADS];
+    struct SsmlpComplex horizontal_shear[SSMLP_MAX_STATIONS_LOADS];
     /*
      Horizontal bending moment, N·m/m.
      */
-    SsmlpComplex horizontal_moment[SSMLP_MAX_STATIONS_LOADS];
+    struct SsmlpComplex horizontal_moment[SSMLP_MAX_STATIONS_LOADS];
     /*
      Torsion, N·m/m.
      */
-    SsmlpComplex torsion[SSMLP_MAX_STATIONS_LOADS];
+    struct SsmlpComplex torsion[SSMLP_MAX_STATIONS_LOADS];
     /*
      Closure residuals at the bow (relative; see the Rust docs of `wave_loads`).
      */
@@ -1502,7 +1502,7 @@ typedef struct {
 /*
  A wave spectrum: kind and the parameters that kind uses (the rest ignored).
  */
-typedef struct {
+typedef struct SsmlpSpectrum {
     /*
      `SSMLP_SPECTRUM_*`.
      */
@@ -1532,7 +1532,7 @@ typedef struct {
 /*
  Short-term statistics of a response (hydro.md §9).
  */
-typedef struct {
+typedef struct SsmlpStatistics {
     /*
      m0.
      */
@@ -1586,10 +1586,10 @@ extern "C" {
 /*
  Fill `*out` with sea water (1025 kg/m³), standard gravity and deep water.
 
- # Safety
- `out` and `diag` must be NULL or valid for one write.
+ Pointers: `out` and `diag` must be NULL or valid for one write.
  */
-SsmlpStatus ssmlp_environment_default(SsmlpEnvironment *out, SsmlpDiagnostics *diag);
+SsmlpStatus ssmlp_environment_default(struct SsmlpEnvironment *out,
+                                      struct SsmlpDiagnostics *diag);
 
 /*
  Added mass and damping of one section at `omega_rad_s` (> 0), deep water, by Lewis form
@@ -1599,57 +1599,79 @@ SsmlpStatus ssmlp_environment_default(SsmlpEnvironment *out, SsmlpDiagnostics *d
  returned with `SSMLP_SECTION_FLAG_ASYMPTOTE`. Optional output (may be NULL): the
  built-in checks of the solve.
 
- # Safety
- Each pointer must be NULL or valid for one read (inputs) or write (outputs).
+ Pointers: each pointer must be NULL or valid for one read (inputs) or write (outputs).
  */
-SsmlpStatus ssmlp_section_coefficients(const SsmlpEnvironment *env, const SsmlpSectionShape *shape, double omega_rad_s, size_t n_multipoles, SsmlpSectionCoefficients *out, SsmlpSectionChecks *out_checks, SsmlpDiagnostics *diag);
+SsmlpStatus ssmlp_section_coefficients(const struct SsmlpEnvironment *env,
+                                       const struct SsmlpSectionShape *shape,
+                                       double omega_rad_s,
+                                       size_t n_multipoles,
+                                       struct SsmlpSectionCoefficients *out,
+                                       struct SsmlpSectionChecks *out_checks,
+                                       struct SsmlpDiagnostics *diag);
 
 /*
  Roll coefficients of `*input` moved to a point on the centre line `z_m` metres above the
  waterline (hydro.md §2.4, ship signs): `a24' = a24 + z a22`, `a44' = a44 + 2 z a24 + z² a22`, and the
  same for damping. `out` may equal `input`.
 
- # Safety
- `input` must be NULL or valid for one read, `out` and `diag` NULL or valid for one write.
+ Pointers: `input` must be NULL or valid for one read, `out` and `diag` NULL or valid for one write.
  */
-SsmlpStatus ssmlp_section_transfer_roll(const SsmlpSectionCoefficients *input, double z_m, SsmlpSectionCoefficients *out, SsmlpDiagnostics *diag);
+SsmlpStatus ssmlp_section_transfer_roll(const struct SsmlpSectionCoefficients *input,
+                                        double z_m,
+                                        struct SsmlpSectionCoefficients *out,
+                                        struct SsmlpDiagnostics *diag);
 
 /*
  Söding's surge added mass `2.7 ρ ∇^{5/3} / L²` (hydro.md §3), kg.
 
- # Safety
- `out_kg` and `diag` must be NULL or valid for one write.
+ Pointers: `out_kg` and `diag` must be NULL or valid for one write.
  */
-SsmlpStatus ssmlp_surge_added_mass(double water_density_kg_m3, double volume_m3, double length_m, double *out_kg, SsmlpDiagnostics *diag);
+SsmlpStatus ssmlp_surge_added_mass(double water_density_kg_m3,
+                                   double volume_m3,
+                                   double length_m,
+                                   double *out_kg,
+                                   struct SsmlpDiagnostics *diag);
 
 /*
  The Froude–Krylov surge exciting force per unit wave amplitude (N/m, complex, phase
  relative to the crest at x = 0) at heading `heading_rad` (µ: 0 following, π head seas),
  from `n_stations` stations at `x_m[i]` (strictly increasing) with sections `shapes[i]`.
 
- # Safety
- `env` NULL or readable; `x_m`, `shapes` NULL or valid for `n_stations` reads; `out` NULL
+ Pointers: `env` NULL or readable; `x_m`, `shapes` NULL or valid for `n_stations` reads; `out` NULL
  or writable; `diag` NULL or writable.
  */
-SsmlpStatus ssmlp_surge_excitation(const SsmlpEnvironment *env, const double *x_m, const SsmlpSectionShape *shapes, size_t n_stations, double omega_rad_s, double heading_rad, SsmlpComplex *out, SsmlpDiagnostics *diag);
+SsmlpStatus ssmlp_surge_excitation(const struct SsmlpEnvironment *env,
+                                   const double *x_m,
+                                   const struct SsmlpSectionShape *shapes,
+                                   size_t n_stations,
+                                   double omega_rad_s,
+                                   double heading_rad,
+                                   struct SsmlpComplex *out,
+                                   struct SsmlpDiagnostics *diag);
 
 /*
  Surge radiation damping by the Haskind relation on the Froude–Krylov surge force
- (hydro.md §3), kg/s, from the same station arrays as [`ssmlp_surge_excitation`].
+ (hydro.md §3), kg/s, from the same station arrays as `ssmlp_surge_excitation`.
 
- # Safety
- As [`ssmlp_surge_excitation`].
+ Pointers: as `ssmlp_surge_excitation`.
  */
-SsmlpStatus ssmlp_surge_damping(const SsmlpEnvironment *env, const double *x_m, const SsmlpSectionShape *shapes, size_t n_stations, double omega_rad_s, double *out_kg_s, SsmlpDiagnostics *diag);
+SsmlpStatus ssmlp_surge_damping(const struct SsmlpEnvironment *env,
+                                const double *x_m,
+                                const struct SsmlpSectionShape *shapes,
+                                size_t n_stations,
+                                double omega_rad_s,
+                                double *out_kg_s,
+                                struct SsmlpDiagnostics *diag);
 
 /*
  Fill `*out` with the Table 1 soil `soil_kind` (`SSMLP_SOIL_*`) in SI: G, ν and Vs as
  tabulated, ρ = G/Vs² (within 0.12 % of the table's ρ).
 
- # Safety
- `out` and `diag` must be NULL or valid for one write.
+ Pointers: `out` and `diag` must be NULL or valid for one write.
  */
-SsmlpStatus ssmlp_soil_preset(int32_t soil_kind, SsmlpSoil *out, SsmlpDiagnostics *diag);
+SsmlpStatus ssmlp_soil_preset(int32_t soil_kind,
+                              struct SsmlpSoil *out,
+                              struct SsmlpDiagnostics *diag);
 
 /*
  The 6×6 complex soil impedance of `patch` on `soil` at `omega_rad_s` (≥ 0; 0 is static),
@@ -1658,11 +1680,16 @@ SsmlpStatus ssmlp_soil_preset(int32_t soil_kind, SsmlpSoil *out, SsmlpDiagnostic
  (ship axes) and the validity flags (`SSMLP_SOIL_FLAG_*`; extrapolations are flagged, not
  refused).
 
- # Safety
- Each pointer must be NULL or valid for one read (inputs) or write (outputs); `out` and
+ Pointers: each pointer must be NULL or valid for one read (inputs) or write (outputs); `out` and
  `out_at_base` must not overlap.
  */
-SsmlpStatus ssmlp_soil_impedance(const SsmlpSoil *soil, const SsmlpContactPatch *patch, double omega_rad_s, SsmlpMat6 *out, SsmlpMat6 *out_at_base, uint32_t *out_flags, SsmlpDiagnostics *diag);
+SsmlpStatus ssmlp_soil_impedance(const struct SsmlpSoil *soil,
+                                 const struct SsmlpContactPatch *patch,
+                                 double omega_rad_s,
+                                 struct SsmlpMat6 *out,
+                                 struct SsmlpMat6 *out_at_base,
+                                 uint32_t *out_flags,
+                                 struct SsmlpDiagnostics *diag);
 
 /*
  Solve `a x_k = b_k` for `n_rhs` right-hand sides stored one after another (`b[6*k + i]`),
@@ -1670,20 +1697,28 @@ SsmlpStatus ssmlp_soil_impedance(const SsmlpSoil *soil, const SsmlpContactPatch 
  below 6ε times the largest entry (`diag.index` = the pivot column). Optional output (may
  be NULL): the reciprocal condition number in the 1-norm.
 
- # Safety
- `a` must be NULL or valid for one read; `b` for `6*n_rhs` reads; `x` for `6*n_rhs`
+ Pointers: `a` must be NULL or valid for one read; `b` for `6*n_rhs` reads; `x` for `6*n_rhs`
  writes (it may alias `b` exactly); `rcond` and `diag` NULL or valid for one write.
  */
-SsmlpStatus ssmlp_lu6_solve(const SsmlpMat6 *a, const SsmlpComplex *b, size_t n_rhs, SsmlpComplex *x, double *rcond, SsmlpDiagnostics *diag);
+SsmlpStatus ssmlp_lu6_solve(const struct SsmlpMat6 *a,
+                            const struct SsmlpComplex *b,
+                            size_t n_rhs,
+                            struct SsmlpComplex *x,
+                            double *rcond,
+                            struct SsmlpDiagnostics *diag);
 
 /*
  A box barge of length × breadth × depth with `n_stations` equally spaced stations from
  −L/2 (AP) to +L/2 (FP), datum midships.
 
- # Safety
- `out` and `diag` must be NULL or writable.
+ Pointers: `out` and `diag` must be NULL or writable.
  */
-SsmlpStatus ssmlp_hull_box(double length_m, double breadth_m, double depth_m, size_t n_stations, SsmlpHull *out, SsmlpDiagnostics *diag);
+SsmlpStatus ssmlp_hull_box(double length_m,
+                           double breadth_m,
+                           double depth_m,
+                           size_t n_stations,
+                           struct SsmlpHull *out,
+                           struct SsmlpDiagnostics *diag);
 
 /*
  A parametric ship form (the core's `Hull::fill_ship_form`): waterline `B/2 (1 − |ξ|^n)`
@@ -1692,54 +1727,90 @@ SsmlpStatus ssmlp_hull_box(double length_m, double breadth_m, double depth_m, si
  `n_stations` equally spaced from −L/2 to +L/2. For cases without offsets (the paper's
  Series 60 tanker).
 
- # Safety
- `out` and `diag` must be NULL or writable.
+ Pointers: `out` and `diag` must be NULL or writable.
  */
-SsmlpStatus ssmlp_hull_ship_form(double length_m, double breadth_m, double depth_m, double draft_m, double block_coefficient, double waterplane_coefficient, double midship_coefficient, size_t n_stations, SsmlpHull *out, SsmlpDiagnostics *diag);
+SsmlpStatus ssmlp_hull_ship_form(double length_m,
+                                 double breadth_m,
+                                 double depth_m,
+                                 double draft_m,
+                                 double block_coefficient,
+                                 double waterplane_coefficient,
+                                 double midship_coefficient,
+                                 size_t n_stations,
+                                 struct SsmlpHull *out,
+                                 struct SsmlpDiagnostics *diag);
 
 /*
  A hull from plain arrays: `n_stations` positions `x_m`; station i has `n_points[i]`
  offsets, stored consecutively in `z_m` and `y_m` (station 0's first). Validates.
 
- # Safety
- Arrays NULL or valid for the stated reads; `out`, `diag` NULL or writable.
+ Pointers: arrays NULL or valid for the stated reads; `out`, `diag` NULL or writable.
  */
-SsmlpStatus ssmlp_hull_from_arrays(const double *x_m, const size_t *n_points, size_t n_stations, const double *z_m, const double *y_m, double x_ap_m, double x_fp_m, double depth_m, SsmlpHull *out, SsmlpDiagnostics *diag);
+SsmlpStatus ssmlp_hull_from_arrays(const double *x_m,
+                                   const size_t *n_points,
+                                   size_t n_stations,
+                                   const double *z_m,
+                                   const double *y_m,
+                                   double x_ap_m,
+                                   double x_fp_m,
+                                   double depth_m,
+                                   struct SsmlpHull *out,
+                                   struct SsmlpDiagnostics *diag);
 
 /*
  Hydrostatics at drafts `draft_aft_m`, `draft_fwd_m` at the perpendiculars.
 
- # Safety
- Inputs NULL or readable; `out`, `diag` NULL or writable.
+ Pointers: inputs NULL or readable; `out`, `diag` NULL or writable.
  */
-SsmlpStatus ssmlp_hydrostatics(const SsmlpHull *hull, const SsmlpEnvironment *env, double draft_aft_m, double draft_fwd_m, SsmlpHydrostatics *out, SsmlpDiagnostics *diag);
+SsmlpStatus ssmlp_hydrostatics(const struct SsmlpHull *hull,
+                               const struct SsmlpEnvironment *env,
+                               double draft_aft_m,
+                               double draft_fwd_m,
+                               struct SsmlpHydrostatics *out,
+                               struct SsmlpDiagnostics *diag);
 
 /*
  A loading whose weight equals the free-floating displacement at the drafts, spread
  uniformly (`uniform` ≠ 0) or with the buoyancy; KG and radii of gyration as given.
 
- # Safety
- Inputs NULL or readable (`gyradius_m` for 3 reads); `out`, `diag` NULL or writable.
+ Pointers: inputs NULL or readable (`gyradius_m` for 3 reads); `out`, `diag` NULL or writable.
  */
-SsmlpStatus ssmlp_loading_displacement(const SsmlpHull *hull, const SsmlpEnvironment *env, double draft_aft_m, double draft_fwd_m, int32_t uniform, double kg_m, const double *gyradius_m, SsmlpLoading *out, SsmlpDiagnostics *diag);
+SsmlpStatus ssmlp_loading_displacement(const struct SsmlpHull *hull,
+                                       const struct SsmlpEnvironment *env,
+                                       double draft_aft_m,
+                                       double draft_fwd_m,
+                                       int32_t uniform,
+                                       double kg_m,
+                                       const double *gyradius_m,
+                                       struct SsmlpLoading *out,
+                                       struct SsmlpDiagnostics *diag);
 
 /*
  `mass_kg` spread uniformly from the first to the last station, KG and radii as given
  (`gyradius_m[3]`: roll, pitch, yaw).
 
- # Safety
- Inputs NULL or readable (`gyradius_m` for 3 reads); `out`, `diag` NULL or writable.
+ Pointers: inputs NULL or readable (`gyradius_m` for 3 reads); `out`, `diag` NULL or writable.
  */
-SsmlpStatus ssmlp_loading_uniform(const SsmlpHull *hull, double mass_kg, double kg_m, const double *gyradius_m, SsmlpLoading *out, SsmlpDiagnostics *diag);
+SsmlpStatus ssmlp_loading_uniform(const struct SsmlpHull *hull,
+                                  double mass_kg,
+                                  double kg_m,
+                                  const double *gyradius_m,
+                                  struct SsmlpLoading *out,
+                                  struct SsmlpDiagnostics *diag);
 
 /*
  `*out` = `*input` with `mass_kg` (negative removes) spread over [x_start_m, x_end_m];
  `out` may equal `input`.
 
- # Safety
- Inputs NULL or readable; `out`, `diag` NULL or writable.
+ Pointers: inputs NULL or readable; `out`, `diag` NULL or writable.
  */
-SsmlpStatus ssmlp_loading_add_item(const SsmlpHull *hull, const SsmlpLoading *input, double mass_kg, double x_start_m, double x_end_m, SsmlpLoading *out, SsmlpDiagnostics *diag);
+SsmlpStatus ssmlp_loading_add_item(const struct SsmlpHull *hull,
+                                   const struct SsmlpLoading *input,
+                                   double mass_kg,
+                                   double x_start_m,
+                                   double x_end_m,
+                                   struct SsmlpLoading *out,
+                                   struct SsmlpDiagnostics *diag);
 
 /*
  The grounded equilibrium: ground reaction, its centre and distribution, the grounded
@@ -1747,19 +1818,29 @@ SsmlpStatus ssmlp_loading_add_item(const SsmlpHull *hull, const SsmlpLoading *in
  observations put the centre of reaction outside the contact; `SSMLP_STATUS_NOT_AGROUND`
  when the reaction would be negative.
 
- # Safety
- Inputs NULL or readable; `out`, `diag` NULL or writable.
+ Pointers: inputs NULL or readable; `out`, `diag` NULL or writable.
  */
-SsmlpStatus ssmlp_ground_equilibrium(const SsmlpHull *hull, const SsmlpLoading *loading, const SsmlpEnvironment *env, const SsmlpGrounding *grounding, SsmlpEquilibrium *out, SsmlpDiagnostics *diag);
+SsmlpStatus ssmlp_ground_equilibrium(const struct SsmlpHull *hull,
+                                     const struct SsmlpLoading *loading,
+                                     const struct SsmlpEnvironment *env,
+                                     const struct SsmlpGrounding *grounding,
+                                     struct SsmlpEquilibrium *out,
+                                     struct SsmlpDiagnostics *diag);
 
 /*
  The lost-buoyancy reaction at observed drafts, before any contact check: `R = W − ρg∇` (N)
  and its centre by moment balance (m; NaN when R = 0). R may come out negative (afloat).
 
- # Safety
- Inputs NULL or readable; outputs NULL or writable.
+ Pointers: inputs NULL or readable; outputs NULL or writable.
  */
-SsmlpStatus ssmlp_lost_buoyancy(const SsmlpHull *hull, const SsmlpLoading *loading, const SsmlpEnvironment *env, double draft_aft_m, double draft_fwd_m, double *reaction_n, double *centre_x_m, SsmlpDiagnostics *diag);
+SsmlpStatus ssmlp_lost_buoyancy(const struct SsmlpHull *hull,
+                                const struct SsmlpLoading *loading,
+                                const struct SsmlpEnvironment *env,
+                                double draft_aft_m,
+                                double draft_fwd_m,
+                                double *reaction_n,
+                                double *centre_x_m,
+                                struct SsmlpDiagnostics *diag);
 
 /*
  Still-water shear (N) and bending moment (N·m, hogging positive) at every station of the
@@ -1767,30 +1848,50 @@ SsmlpStatus ssmlp_lost_buoyancy(const SsmlpHull *hull, const SsmlpLoading *loadi
  `SSMLP_STATUS_BUFFER_TOO_SMALL`). Optional `closure` (may be NULL) receives the shear and
  moment left at the bow relative to W and W·Lpp.
 
- # Safety
- Inputs NULL or readable; outputs NULL or valid for `capacity` writes; `out_len`,
+ Pointers: inputs NULL or readable; outputs NULL or valid for `capacity` writes; `out_len`,
  `closure` (2 doubles), `diag` NULL or writable.
  */
-SsmlpStatus ssmlp_still_water_loads(const SsmlpHull *hull, const SsmlpLoading *loading, const SsmlpEnvironment *env, const SsmlpEquilibrium *equilibrium, double *shear_n, double *moment_nm, size_t capacity, size_t *out_len, double *closure, SsmlpDiagnostics *diag);
+SsmlpStatus ssmlp_still_water_loads(const struct SsmlpHull *hull,
+                                    const struct SsmlpLoading *loading,
+                                    const struct SsmlpEnvironment *env,
+                                    const struct SsmlpEquilibrium *equilibrium,
+                                    double *shear_n,
+                                    double *moment_nm,
+                                    size_t capacity,
+                                    size_t *out_len,
+                                    double *closure,
+                                    struct SsmlpDiagnostics *diag);
 
 /*
  IACS UR S11 / ABS rule bending moments for length, breadth (m) and block coefficient.
 
- # Safety
- `out`, `diag` NULL or writable.
+ Pointers: `out`, `diag` NULL or writable.
  */
-SsmlpStatus ssmlp_rule_bending(double length_m, double breadth_m, double block_coefficient, SsmlpRuleBending *out, SsmlpDiagnostics *diag);
+SsmlpStatus ssmlp_rule_bending(double length_m,
+                               double breadth_m,
+                               double block_coefficient,
+                               struct SsmlpRuleBending *out,
+                               struct SsmlpDiagnostics *diag);
 
 /*
  Paik & Pedersen's static grounding moment at every station (N·m) for a vertical
  displacement `z_m` of the point `x_g_m`, hull at drafts (t_a, t_f); `reaction_n` may be
  NULL.
 
- # Safety
- Inputs NULL or readable; `moment_nm` NULL or valid for `capacity` writes; the rest NULL or
+ Pointers: inputs NULL or readable; `moment_nm` NULL or valid for `capacity` writes; the rest NULL or
  writable.
  */
-SsmlpStatus ssmlp_paik_pedersen(const SsmlpHull *hull, const SsmlpEnvironment *env, double draft_aft_m, double draft_fwd_m, double x_g_m, double z_m, double *moment_nm, size_t capacity, size_t *out_len, double *reaction_n, SsmlpDiagnostics *diag);
+SsmlpStatus ssmlp_paik_pedersen(const struct SsmlpHull *hull,
+                                const struct SsmlpEnvironment *env,
+                                double draft_aft_m,
+                                double draft_fwd_m,
+                                double x_g_m,
+                                double z_m,
+                                double *moment_nm,
+                                size_t capacity,
+                                size_t *out_len,
+                                double *reaction_n,
+                                struct SsmlpDiagnostics *diag);
 
 /*
  The ground reaction (N) after each water-level change `rise_m[i]` (rise positive) from the
@@ -1798,11 +1899,18 @@ SsmlpStatus ssmlp_paik_pedersen(const SsmlpHull *hull, const SsmlpEnvironment *e
  `refloat_rise_m` (may be NULL) receives the rise at which the ship floats free. At most
  `SSMLP_MAX_TIDE_LEVELS` levels.
 
- # Safety
- Inputs NULL or readable (`rise_m` for `n` reads); `reaction_n` NULL or valid for `n`
+ Pointers: inputs NULL or readable (`rise_m` for `n` reads); `reaction_n` NULL or valid for `n`
  writes; `refloat_rise_m`, `diag` NULL or writable.
  */
-SsmlpStatus ssmlp_tide_reaction(const SsmlpHull *hull, const SsmlpLoading *loading, const SsmlpEnvironment *env, const SsmlpGrounding *grounding, const double *rise_m, size_t n, double *reaction_n, double *refloat_rise_m, SsmlpDiagnostics *diag);
+SsmlpStatus ssmlp_tide_reaction(const struct SsmlpHull *hull,
+                                const struct SsmlpLoading *loading,
+                                const struct SsmlpEnvironment *env,
+                                const struct SsmlpGrounding *grounding,
+                                const double *rise_m,
+                                size_t n,
+                                double *reaction_n,
+                                double *refloat_rise_m,
+                                struct SsmlpDiagnostics *diag);
 
 /*
  Change of the ground reaction (N, positive = grows) when `mass_kg` is removed at `x_m`,
@@ -1812,18 +1920,27 @@ SsmlpStatus ssmlp_tide_reaction(const SsmlpHull *hull, const SsmlpLoading *loadi
  none (removing weight anywhere changes R by the weight); `*delta_reaction_n` is written,
  `*neutral_x_m` is not.
 
- # Safety
- Inputs NULL or readable; outputs NULL or writable.
+ Pointers: inputs NULL or readable; outputs NULL or writable.
  */
-SsmlpStatus ssmlp_lightering_change(const SsmlpHull *hull, const SsmlpLoading *loading, const SsmlpEnvironment *env, const SsmlpGrounding *grounding, double mass_kg, double x_m, double *delta_reaction_n, double *neutral_x_m, SsmlpDiagnostics *diag);
+SsmlpStatus ssmlp_lightering_change(const struct SsmlpHull *hull,
+                                    const struct SsmlpLoading *loading,
+                                    const struct SsmlpEnvironment *env,
+                                    const struct SsmlpGrounding *grounding,
+                                    double mass_kg,
+                                    double x_m,
+                                    double *delta_reaction_n,
+                                    double *neutral_x_m,
+                                    struct SsmlpDiagnostics *diag);
 
 /*
  Stability aground of an equilibrium for a KG (m).
 
- # Safety
- `equilibrium` NULL or readable; `out`, `diag` NULL or writable.
+ Pointers: `equilibrium` NULL or readable; `out`, `diag` NULL or writable.
  */
-SsmlpStatus ssmlp_stability_aground(const SsmlpEquilibrium *equilibrium, double kg_m, SsmlpStabilityAground *out, SsmlpDiagnostics *diag);
+SsmlpStatus ssmlp_stability_aground(const struct SsmlpEquilibrium *equilibrium,
+                                    double kg_m,
+                                    struct SsmlpStabilityAground *out,
+                                    struct SsmlpDiagnostics *diag);
 
 /*
  Freeing force μR + R sin β + s_u A for a reaction (N) on a bottom (`SSMLP_BOTTOM_*`); `mu`
@@ -1832,29 +1949,42 @@ SsmlpStatus ssmlp_stability_aground(const SsmlpEquilibrium *equilibrium, double 
  `bottom` bottom kind, `mu` friction, `slope_rad` bottom slope,
  `undrained_shear_strength_pa` shear strength, `contact_area_m2` contact area.
 
- # Safety
- `out`, `diag` NULL or writable.
+ Pointers: `out`, `diag` NULL or writable.
  */
-SsmlpStatus ssmlp_freeing_force(double reaction_n, int32_t bottom, double mu, double slope_rad, double undrained_shear_strength_pa, double contact_area_m2, SsmlpFreeingForce *out, SsmlpDiagnostics *diag);
+SsmlpStatus ssmlp_freeing_force(double reaction_n,
+                                int32_t bottom,
+                                double mu,
+                                double slope_rad,
+                                double undrained_shear_strength_pa,
+                                double contact_area_m2,
+                                struct SsmlpFreeingForce *out,
+                                struct SsmlpDiagnostics *diag);
 
 /*
  Station `station` of the hull cut at a waterline `waterline_m` above the baseline: beam,
  draft (to the lowest offset) and immersed area, the section the hydrodynamics take; zeros
  when it is out of the water. `station` < n_stations.
 
- # Safety
- `hull` NULL or readable; `out`, `diag` NULL or writable.
+ Pointers: `hull` NULL or readable; `out`, `diag` NULL or writable.
  */
-SsmlpStatus ssmlp_hull_section(const SsmlpHull *hull, size_t station, double waterline_m, SsmlpSectionShape *out, SsmlpDiagnostics *diag);
+SsmlpStatus ssmlp_hull_section(const struct SsmlpHull *hull,
+                               size_t station,
+                               double waterline_m,
+                               struct SsmlpSectionShape *out,
+                               struct SsmlpDiagnostics *diag);
 
 /*
  The free-floating waterline of the loaded hull (no contact): drafts at the
  perpendiculars such that the displacement equals the mass and LCB = LCG (Newton).
 
- # Safety
- Inputs NULL or readable; outputs NULL or writable.
+ Pointers: inputs NULL or readable; outputs NULL or writable.
  */
-SsmlpStatus ssmlp_free_floating(const SsmlpHull *hull, const SsmlpLoading *loading, const SsmlpEnvironment *env, double *draft_aft_m, double *draft_fwd_m, SsmlpDiagnostics *diag);
+SsmlpStatus ssmlp_free_floating(const struct SsmlpHull *hull,
+                                const struct SsmlpLoading *loading,
+                                const struct SsmlpEnvironment *env,
+                                double *draft_aft_m,
+                                double *draft_fwd_m,
+                                struct SsmlpDiagnostics *diag);
 
 /*
  A static, NUL-terminated description of `status`; never NULL; unknown codes give
@@ -1879,19 +2009,26 @@ uint32_t ssmlp_abi_version(void);
  `size` = `sizeof(SsmlpWaveWorkspace)` as compiled; a mismatch is
  `SSMLP_STATUS_VERSION_MISMATCH`.
 
- # Safety
- `ws` NULL or valid for writes of `size` bytes, 8-byte aligned.
+ Pointers: `ws` NULL or valid for writes of `size` bytes, 8-byte aligned.
  */
-SsmlpStatus ssmlp_wave_workspace_init(uint32_t abi_major, size_t size, SsmlpWaveWorkspace *ws, SsmlpDiagnostics *diag);
+SsmlpStatus ssmlp_wave_workspace_init(uint32_t abi_major,
+                                      size_t size,
+                                      struct SsmlpWaveWorkspace *ws,
+                                      struct SsmlpDiagnostics *diag);
 
 /*
  A free-floating condition of the loading at drafts `draft_aft_m`, `draft_fwd_m` (e.g. the
  free-floating equilibrium): its rigid body, no contacts, R on the waterline at the LCG.
 
- # Safety
- Inputs NULL or readable; `out`, `diag` NULL or writable.
+ Pointers: inputs NULL or readable; `out`, `diag` NULL or writable.
  */
-SsmlpStatus ssmlp_condition_floating(const SsmlpHull *hull, const SsmlpLoading *loading, const SsmlpEnvironment *env, double draft_aft_m, double draft_fwd_m, SsmlpCondition *out, SsmlpDiagnostics *diag);
+SsmlpStatus ssmlp_condition_floating(const struct SsmlpHull *hull,
+                                     const struct SsmlpLoading *loading,
+                                     const struct SsmlpEnvironment *env,
+                                     double draft_aft_m,
+                                     double draft_fwd_m,
+                                     struct SsmlpCondition *out,
+                                     struct SsmlpDiagnostics *diag);
 
 /*
  The grounded condition of an equilibrium (from `ssmlp_ground_equilibrium`) on `soil`:
@@ -1899,20 +2036,29 @@ SsmlpStatus ssmlp_condition_floating(const SsmlpHull *hull, const SsmlpLoading *
  patch carrying the reaction (two pinnacles: one square patch at each with its lever-rule
  share), R on the waterline above the centre of ground reaction (the paper's choice).
 
- # Safety
- Inputs NULL or readable; `out`, `diag` NULL or writable.
+ Pointers: inputs NULL or readable; `out`, `diag` NULL or writable.
  */
-SsmlpStatus ssmlp_condition_grounded(const SsmlpHull *hull, const SsmlpLoading *loading, const SsmlpEnvironment *env, const SsmlpEquilibrium *equilibrium, const SsmlpSoil *soil, SsmlpCondition *out, SsmlpDiagnostics *diag);
+SsmlpStatus ssmlp_condition_grounded(const struct SsmlpHull *hull,
+                                     const struct SsmlpLoading *loading,
+                                     const struct SsmlpEnvironment *env,
+                                     const struct SsmlpEquilibrium *equilibrium,
+                                     const struct SsmlpSoil *soil,
+                                     struct SsmlpCondition *out,
+                                     struct SsmlpDiagnostics *diag);
 
 /*
- The lengths of the record buffers of [`ssmlp_wave_hydro_recorded`] for a hull of
+ The lengths of the record buffers of `ssmlp_wave_hydro_recorded` for a hull of
  `n_stations` stations on a grid of `n_omegas` × `n_headings`: `*strips_len` strip
  records (`n_stations · n_omegas`) and `*forces_len` station forces (`· n_headings`).
 
- # Safety
- `strips_len`, `forces_len` NULL or writable.
+ Pointers: `strips_len`, `forces_len` NULL or writable.
  */
-SsmlpStatus ssmlp_wave_record_lengths(size_t n_stations, size_t n_omegas, size_t n_headings, size_t *strips_len, size_t *forces_len, SsmlpDiagnostics *diag);
+SsmlpStatus ssmlp_wave_record_lengths(size_t n_stations,
+                                      size_t n_omegas,
+                                      size_t n_headings,
+                                      size_t *strips_len,
+                                      size_t *forces_len,
+                                      struct SsmlpDiagnostics *diag);
 
 /*
  Hydrodynamics of the condition for every frequency and heading:
@@ -1921,48 +2067,84 @@ SsmlpStatus ssmlp_wave_record_lengths(size_t n_stations, size_t n_omegas, size_t
  Each section is prepared once for the whole grid: pass every frequency in one call. The
  bulk output is filled in place; on failure it holds zeros.
 
- # Safety
- `hull`, `cond` NULL or readable; `omegas_rad_s`, `headings_rad` NULL or valid for their
+ Pointers: `hull`, `cond` NULL or readable; `omegas_rad_s`, `headings_rad` NULL or valid for their
  counts; `ws` NULL or an initialised workspace not used concurrently; `out` NULL or valid
  for `capacity` writes and overlapping no input; `out_len`, `diag` NULL or writable.
  */
-SsmlpStatus ssmlp_wave_hydrodynamics(const SsmlpHull *hull, const SsmlpCondition *cond, const double *omegas_rad_s, size_t n_omegas, const double *headings_rad, size_t n_headings, SsmlpWaveWorkspace *ws, SsmlpHydrodynamics *out, size_t capacity, size_t *out_len, SsmlpDiagnostics *diag);
+SsmlpStatus ssmlp_wave_hydrodynamics(const struct SsmlpHull *hull,
+                                     const struct SsmlpCondition *cond,
+                                     const double *omegas_rad_s,
+                                     size_t n_omegas,
+                                     const double *headings_rad,
+                                     size_t n_headings,
+                                     struct SsmlpWaveWorkspace *ws,
+                                     struct SsmlpHydrodynamics *out,
+                                     size_t capacity,
+                                     size_t *out_len,
+                                     struct SsmlpDiagnostics *diag);
 
 /*
- [`ssmlp_wave_hydrodynamics`] that also keeps, per station, what the sectional loads need
- (`strips`, `forces`, lengths from [`ssmlp_wave_record_lengths`]), so that
- [`ssmlp_wave_loads_recorded`] computes the loads without solving any section again (the
+ `ssmlp_wave_hydrodynamics` that also keeps, per station, what the sectional loads need
+ (`strips`, `forces`, lengths from `ssmlp_wave_record_lengths`), so that
+ `ssmlp_wave_loads_recorded` computes the loads without solving any section again (the
  loads then cost about 2 % of the sweep instead of a second sweep). Filled in place; on
  failure every output holds zeros.
 
- # Safety
- As [`ssmlp_wave_hydrodynamics`]; `strips`, `forces` NULL or valid for their capacities of
+ Pointers: as `ssmlp_wave_hydrodynamics`; `strips`, `forces` NULL or valid for their capacities of
  writes and overlapping no input or output.
  */
-SsmlpStatus ssmlp_wave_hydro_recorded(const SsmlpHull *hull, const SsmlpCondition *cond, const double *omegas_rad_s, size_t n_omegas, const double *headings_rad, size_t n_headings, SsmlpWaveWorkspace *ws, SsmlpHydrodynamics *out, size_t capacity, size_t *out_len, SsmlpStripRecord *strips, size_t strips_capacity, SsmlpStationForce *forces, size_t forces_capacity, SsmlpDiagnostics *diag);
+SsmlpStatus ssmlp_wave_hydro_recorded(const struct SsmlpHull *hull,
+                                      const struct SsmlpCondition *cond,
+                                      const double *omegas_rad_s,
+                                      size_t n_omegas,
+                                      const double *headings_rad,
+                                      size_t n_headings,
+                                      struct SsmlpWaveWorkspace *ws,
+                                      struct SsmlpHydrodynamics *out,
+                                      size_t capacity,
+                                      size_t *out_len,
+                                      struct SsmlpStripRecord *strips,
+                                      size_t strips_capacity,
+                                      struct SsmlpStationForce *forces,
+                                      size_t forces_capacity,
+                                      struct SsmlpDiagnostics *diag);
 
 /*
  Responses (motions at R, contact forces) for every entry of `hydro` (from
- [`ssmlp_wave_hydrodynamics`] on the same hull, drafts and R): `out[i]` at frequency
+ `ssmlp_wave_hydrodynamics` on the same hull, drafts and R): `out[i]` at frequency
  `omegas_rad_s[i / n_headings]`. The condition's soils, embedments and reactions may differ
  from those the hydrodynamics were computed with (reuse across soils). Filled in place; on
  failure the output holds zeros.
 
- # Safety
- `hull`, `cond` NULL or readable; `omegas_rad_s` NULL or valid for `n_omegas` reads;
+ Pointers: `hull`, `cond` NULL or readable; `omegas_rad_s` NULL or valid for `n_omegas` reads;
  `hydro` NULL or valid for `n_omegas·n_headings` reads; `out` NULL or valid for `capacity`
  writes and overlapping no input; `out_len`, `diag` NULL or writable.
  */
-SsmlpStatus ssmlp_wave_responses(const SsmlpHull *hull, const SsmlpCondition *cond, const double *omegas_rad_s, size_t n_omegas, size_t n_headings, const SsmlpHydrodynamics *hydro, SsmlpResponse *out, size_t capacity, size_t *out_len, SsmlpDiagnostics *diag);
+SsmlpStatus ssmlp_wave_responses(const struct SsmlpHull *hull,
+                                 const struct SsmlpCondition *cond,
+                                 const double *omegas_rad_s,
+                                 size_t n_omegas,
+                                 size_t n_headings,
+                                 const struct SsmlpHydrodynamics *hydro,
+                                 struct SsmlpResponse *out,
+                                 size_t capacity,
+                                 size_t *out_len,
+                                 struct SsmlpDiagnostics *diag);
 
 /*
  The motion of the point (x in the hull's datum, y to port, z above the baseline) for the
  response `resp` of `cond` (e.g. the centre of gravity): 6 complex amplitudes to `out`.
 
- # Safety
- Inputs NULL or readable; `out` NULL or valid for 6 writes; `diag` NULL or writable.
+ Pointers: inputs NULL or readable; `out` NULL or valid for 6 writes; `diag` NULL or writable.
  */
-SsmlpStatus ssmlp_wave_motion_at(const SsmlpHull *hull, const SsmlpCondition *cond, const SsmlpResponse *resp, double x_m, double y_m, double z_m, SsmlpComplex *out, SsmlpDiagnostics *diag);
+SsmlpStatus ssmlp_wave_motion_at(const struct SsmlpHull *hull,
+                                 const struct SsmlpCondition *cond,
+                                 const struct SsmlpResponse *resp,
+                                 double x_m,
+                                 double y_m,
+                                 double z_m,
+                                 struct SsmlpComplex *out,
+                                 struct SsmlpDiagnostics *diag);
 
 /*
  Sectional loads for every entry of a sweep (hydrodynamics and responses of the same grid),
@@ -1970,49 +2152,93 @@ SsmlpStatus ssmlp_wave_motion_at(const SsmlpHull *hull, const SsmlpCondition *co
  i_heading]`. Each section is prepared once for the grid. Filled in place; on failure the
  output holds zeros.
 
- # Safety
- `hull`, `loading`, `cond` NULL or readable; arrays NULL or valid for their counts
+ Pointers: `hull`, `loading`, `cond` NULL or readable; arrays NULL or valid for their counts
  (`hydro`, `responses`: `n_omegas·n_headings`); `ws` an initialised workspace not used
  concurrently; `out` NULL or valid for `capacity` writes and overlapping no input;
  `out_len`, `diag` NULL or writable.
  */
-SsmlpStatus ssmlp_wave_loads(const SsmlpHull *hull, const SsmlpLoading *loading, const SsmlpCondition *cond, const double *omegas_rad_s, size_t n_omegas, const double *headings_rad, size_t n_headings, const SsmlpHydrodynamics *hydro, const SsmlpResponse *responses, double axis_z_m, SsmlpWaveWorkspace *ws, SsmlpSectionalLoads *out, size_t capacity, size_t *out_len, SsmlpDiagnostics *diag);
+SsmlpStatus ssmlp_wave_loads(const struct SsmlpHull *hull,
+                             const struct SsmlpLoading *loading,
+                             const struct SsmlpCondition *cond,
+                             const double *omegas_rad_s,
+                             size_t n_omegas,
+                             const double *headings_rad,
+                             size_t n_headings,
+                             const struct SsmlpHydrodynamics *hydro,
+                             const struct SsmlpResponse *responses,
+                             double axis_z_m,
+                             struct SsmlpWaveWorkspace *ws,
+                             struct SsmlpSectionalLoads *out,
+                             size_t capacity,
+                             size_t *out_len,
+                             struct SsmlpDiagnostics *diag);
 
 /*
- [`ssmlp_wave_loads`] from the record of [`ssmlp_wave_hydro_recorded`] on the same
+ `ssmlp_wave_loads` from the record of `ssmlp_wave_hydro_recorded` on the same
  hull, drafts, R and grid: no section is prepared or solved (no workspace needed).
- `strips` and `forces` hold exactly the lengths of [`ssmlp_wave_record_lengths`]. Filled in
+ `strips` and `forces` hold exactly the lengths of `ssmlp_wave_record_lengths`. Filled in
  place; on failure the output holds zeros.
 
- # Safety
- `hull`, `loading`, `cond` NULL or readable; arrays NULL or valid for their counts
+ Pointers: `hull`, `loading`, `cond` NULL or readable; arrays NULL or valid for their counts
  (`hydro`, `responses`: `n_omegas·n_headings`; `strips`: `n_strips`; `forces`:
  `n_forces`); `out` NULL or valid for `capacity` writes and overlapping no input;
  `out_len`, `diag` NULL or writable.
  */
-SsmlpStatus ssmlp_wave_loads_recorded(const SsmlpHull *hull, const SsmlpLoading *loading, const SsmlpCondition *cond, const double *omegas_rad_s, size_t n_omegas, const double *headings_rad, size_t n_headings, const SsmlpHydrodynamics *hydro, const SsmlpResponse *responses, const SsmlpStripRecord *strips, size_t n_strips, const SsmlpStationForce *forces, size_t n_forces, double axis_z_m, SsmlpSectionalLoads *out, size_t capacity, size_t *out_len, SsmlpDiagnostics *diag);
+SsmlpStatus ssmlp_wave_loads_recorded(const struct SsmlpHull *hull,
+                                      const struct SsmlpLoading *loading,
+                                      const struct SsmlpCondition *cond,
+                                      const double *omegas_rad_s,
+                                      size_t n_omegas,
+                                      const double *headings_rad,
+                                      size_t n_headings,
+                                      const struct SsmlpHydrodynamics *hydro,
+                                      const struct SsmlpResponse *responses,
+                                      const struct SsmlpStripRecord *strips,
+                                      size_t n_strips,
+                                      const struct SsmlpStationForce *forces,
+                                      size_t n_forces,
+                                      double axis_z_m,
+                                      struct SsmlpSectionalLoads *out,
+                                      size_t capacity,
+                                      size_t *out_len,
+                                      struct SsmlpDiagnostics *diag);
 
 /*
  Spectral density of `spectrum` at `omega_rad_s` (m²·s/rad). `table_omega`,
  `table_density` (`table_len` each) are used by `SSMLP_SPECTRUM_TABULATED` only ((NULL, 0)
  otherwise).
 
- # Safety
- `spectrum` NULL or readable; tables NULL or valid for `table_len` reads; `out`, `diag`
+ Pointers: `spectrum` NULL or readable; tables NULL or valid for `table_len` reads; `out`, `diag`
  NULL or writable.
  */
-SsmlpStatus ssmlp_spectrum_density(const SsmlpSpectrum *spectrum_in, const double *table_omega, const double *table_density, size_t table_len, double omega_rad_s, double gravity_m_s2, double *out, SsmlpDiagnostics *diag);
+SsmlpStatus ssmlp_spectrum_density(const struct SsmlpSpectrum *spectrum_in,
+                                   const double *table_omega,
+                                   const double *table_density,
+                                   size_t table_len,
+                                   double omega_rad_s,
+                                   double gravity_m_s2,
+                                   double *out,
+                                   struct SsmlpDiagnostics *diag);
 
 /*
  Short-term statistics of a response with amplitude operator `rao_amplitude[i]` at
  `omegas_rad_s[i]` (`n` each, ω strictly increasing) in the sea `spectrum` over a storm of
  `duration_s` (hydro.md §9: trapezoidal moments of |RAO|² S on the RAO's grid).
 
- # Safety
- Arrays NULL or valid for their counts; `spectrum` NULL or readable; `out`, `diag` NULL or
+ Pointers: arrays NULL or valid for their counts; `spectrum` NULL or readable; `out`, `diag` NULL or
  writable.
  */
-SsmlpStatus ssmlp_response_statistics(const double *omegas_rad_s, const double *rao_amplitude, size_t n, const SsmlpSpectrum *spectrum_in, const double *table_omega, const double *table_density, size_t table_len, double gravity_m_s2, double duration_s, SsmlpStatistics *out, SsmlpDiagnostics *diag);
+SsmlpStatus ssmlp_response_statistics(const double *omegas_rad_s,
+                                      const double *rao_amplitude,
+                                      size_t n,
+                                      const struct SsmlpSpectrum *spectrum_in,
+                                      const double *table_omega,
+                                      const double *table_density,
+                                      size_t table_len,
+                                      double gravity_m_s2,
+                                      double duration_s,
+                                      struct SsmlpStatistics *out,
+                                      struct SsmlpDiagnostics *diag);
 
 /*
  The significant wave height (m) at which the total `still_water ± statistic` of a
@@ -2021,11 +2247,22 @@ SsmlpStatus ssmlp_response_statistics(const double *omegas_rad_s, const double *
  keep theirs), searched up to `hs_max_m`. `*found` = 1 and `*hs_m` set when reached
  (0 when the still-water value alone exceeds it); `*found` = 0 when not reached.
 
- # Safety
- Arrays NULL or valid for `n` reads; `spectrum` NULL or readable; `hs_m`, `found`, `diag`
+ Pointers: arrays NULL or valid for `n` reads; `spectrum` NULL or readable; `hs_m`, `found`, `diag`
  NULL or writable.
  */
-SsmlpStatus ssmlp_hs_at_design(const double *omegas_rad_s, const double *rao_amplitude, size_t n, const SsmlpSpectrum *spectrum_in, double gravity_m_s2, double duration_s, int32_t statistic_kind, double still_water, double design, double hs_max_m, double *hs_m, uint32_t *found, SsmlpDiagnostics *diag);
+SsmlpStatus ssmlp_hs_at_design(const double *omegas_rad_s,
+                               const double *rao_amplitude,
+                               size_t n,
+                               const struct SsmlpSpectrum *spectrum_in,
+                               double gravity_m_s2,
+                               double duration_s,
+                               int32_t statistic_kind,
+                               double still_water,
+                               double design,
+                               double hs_max_m,
+                               double *hs_m,
+                               uint32_t *found,
+                               struct SsmlpDiagnostics *diag);
 
 #ifdef __cplusplus
 }  // extern "C"

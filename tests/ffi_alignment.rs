@@ -18,7 +18,18 @@ struct Prototype {
 }
 
 fn prototypes(header: &str) -> Vec<Prototype> {
-    header
+    // One argument per line in the header: join each prototype onto one line first.
+    let mut joined = String::new();
+    for line in header.lines() {
+        if joined.ends_with(',') {
+            joined.push(' ');
+            joined.push_str(line.trim_start());
+        } else {
+            joined.push('\n');
+            joined.push_str(line);
+        }
+    }
+    joined
         .lines()
         .filter_map(|l| l.strip_prefix("SsmlpStatus "))
         .filter_map(|l| {

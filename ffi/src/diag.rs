@@ -1,4 +1,4 @@
-//! The caller's optional diagnostics, wrapped once per call by [`crate::ptr::enter`]: after
+//! The caller's optional diagnostics, wrapped once per call by `crate::ptr::enter`: after
 //! that, reporting an error or a success is safe code.
 
 use crate::status::SsmlpStatus;
@@ -12,8 +12,7 @@ pub(crate) struct Diag(*mut SsmlpDiagnostics);
 impl Diag {
     /// Wrap `p`.
     ///
-    /// # Safety
-    /// `p` must be NULL or aligned and valid for writes of one `SsmlpDiagnostics` for as long
+    /// Pointers: `p` must be NULL or aligned and valid for writes of one `SsmlpDiagnostics` for as long
     /// as the wrapper is used.
     pub(crate) unsafe fn new(p: *mut SsmlpDiagnostics) -> Diag {
         Diag(p)

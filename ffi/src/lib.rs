@@ -1,9 +1,9 @@
 //! # ssmlp-ffi — the C ABI of ssmlp
 //!
 //! Conventions (spec abi.md §1): functions `ssmlp_<concept>_<verb>`, types `Ssmlp<Name>`,
-//! constants `SSMLP_<NAME>`; every fallible function returns an [`SsmlpStatus`] (`int32_t`:
+//! constants `SSMLP_<NAME>`; every fallible function returns an `SsmlpStatus` (`int32_t`:
 //! 0 success, negative caller errors, positive numerical outcomes); every pointer is checked;
-//! outputs are written only on success; an optional caller-owned [`SsmlpDiagnostics`] names
+//! outputs are written only on success; an optional caller-owned `SsmlpDiagnostics` names
 //! the offending argument, index and value. There are no globals and no heap: every call is
 //! reentrant. The header `include/ssmlp.h` is generated from this crate by cbindgen.
 //!
@@ -11,6 +11,10 @@
 //! `release-lto` profile (panic = "abort"): see the README.
 #![no_std]
 #![deny(missing_docs)]
+// The doc comments of the exported items become the C header's comments, written for C: each
+// unsafe entry point states its pointer contract in a "Pointers:" paragraph, not a rustdoc
+// "# Safety" heading.
+#![allow(clippy::missing_safety_doc)]
 
 #[macro_use]
 mod ptr;

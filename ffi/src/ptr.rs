@@ -48,8 +48,7 @@ macro_rules! count {
 
 /// Copy `*p` out, or `None` when `p` is NULL.
 ///
-/// # Safety
-/// `p` must be NULL or valid for reads of one properly aligned `T`.
+/// Pointers: `p` must be NULL or valid for reads of one properly aligned `T`.
 pub(crate) unsafe fn read<T: Copy>(p: *const T) -> Option<T> {
     // SAFETY: per this function's contract, a non-NULL `p` is valid for reads.
     unsafe { p.as_ref().copied() }
@@ -57,8 +56,7 @@ pub(crate) unsafe fn read<T: Copy>(p: *const T) -> Option<T> {
 
 /// Write `v` to `p` when `p` is not NULL (optional outputs).
 ///
-/// # Safety
-/// `p` must be NULL or valid for writes of one properly aligned `T`.
+/// Pointers: `p` must be NULL or valid for writes of one properly aligned `T`.
 pub(crate) unsafe fn write_opt<T>(p: *mut T, v: T) {
     if !p.is_null() {
         // SAFETY: non-NULL and valid for writes per the contract.
@@ -74,11 +72,10 @@ pub(crate) fn fits<T>(n: usize) -> bool {
 }
 
 /// A slice of `n` items at `p`; `(NULL, 0)` is the empty slice; `(NULL, n > 0)` and a count
-/// that does not [`fits`] are `None` (entry points refuse such counts by [`counts`] first,
+/// that does not `fits` are `None` (entry points refuse such counts by `counts` first,
 /// with their own status).
 ///
-/// # Safety
-/// A non-NULL `p` must be valid for reads of `n` properly aligned `T`s for `'a`.
+/// Pointers: A non-NULL `p` must be valid for reads of `n` properly aligned `T`s for `'a`.
 pub(crate) unsafe fn slice<'a, T>(p: *const T, n: usize) -> Option<&'a [T]> {
     if n == 0 {
         Some(&[])
@@ -112,8 +109,7 @@ pub(crate) fn arg<T>(p: *const T, position: u32) -> PtrArg {
 /// `diag` when `diag` is itself NULL or aligned; `args` lists `diag` too), then wrap `diag`
 /// for the rest of the call. Nothing after it forms a reference or a slice from a misaligned pointer.
 ///
-/// # Safety
-/// `diag` must be NULL, misaligned (then it is never written), or valid for writes of one
+/// Pointers: `diag` must be NULL, misaligned (then it is never written), or valid for writes of one
 /// `SsmlpDiagnostics` for the rest of the call.
 pub(crate) unsafe fn enter(
     diag: *mut crate::types::SsmlpDiagnostics,
@@ -138,7 +134,7 @@ pub(crate) unsafe fn enter(
     }
 }
 
-/// A count argument as [`counts`] sees it: its value, whether it is allowed (it fits the
+/// A count argument as `counts` sees it: its value, whether it is allowed (it fits the
 /// arrays it sizes, and any range the function sets), and its 1-based position.
 pub(crate) struct CountArg {
     n: usize,

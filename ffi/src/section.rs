@@ -188,8 +188,7 @@ impl From<&SsmlpSectionCoefficients> for SectionCoefficients {
 
 /// Fill `*out` with sea water (1025 kg/m³), standard gravity and deep water.
 ///
-/// # Safety
-/// `out` and `diag` must be NULL or valid for one write.
+/// Pointers: `out` and `diag` must be NULL or valid for one write.
 #[no_mangle]
 pub unsafe extern "C" fn ssmlp_environment_default(
     out: *mut SsmlpEnvironment,
@@ -216,8 +215,7 @@ pub unsafe extern "C" fn ssmlp_environment_default(
 /// returned with `SSMLP_SECTION_FLAG_ASYMPTOTE`. Optional output (may be NULL): the
 /// built-in checks of the solve.
 ///
-/// # Safety
-/// Each pointer must be NULL or valid for one read (inputs) or write (outputs).
+/// Pointers: each pointer must be NULL or valid for one read (inputs) or write (outputs).
 #[no_mangle]
 pub unsafe extern "C" fn ssmlp_section_coefficients(
     env: *const SsmlpEnvironment,
@@ -285,8 +283,7 @@ pub unsafe extern "C" fn ssmlp_section_coefficients(
 /// waterline (hydro.md §2.4, ship signs): `a24' = a24 + z a22`, `a44' = a44 + 2 z a24 + z² a22`, and the
 /// same for damping. `out` may equal `input`.
 ///
-/// # Safety
-/// `input` must be NULL or valid for one read, `out` and `diag` NULL or valid for one write.
+/// Pointers: `input` must be NULL or valid for one read, `out` and `diag` NULL or valid for one write.
 #[no_mangle]
 pub unsafe extern "C" fn ssmlp_section_transfer_roll(
     input: *const SsmlpSectionCoefficients,
@@ -353,8 +350,7 @@ impl ssmlp_core::surge::Stations for CStations<'_> {
 
 /// Read the station arrays; `None` for NULL with a non-zero count.
 ///
-/// # Safety
-/// Non-NULL pointers must be valid for `n` reads.
+/// Pointers: non-NULL pointers must be valid for `n` reads.
 unsafe fn stations<'a>(
     x_m: *const f64,
     shapes: *const SsmlpSectionShape,
@@ -367,8 +363,7 @@ unsafe fn stations<'a>(
 
 /// Söding's surge added mass `2.7 ρ ∇^{5/3} / L²` (hydro.md §3), kg.
 ///
-/// # Safety
-/// `out_kg` and `diag` must be NULL or valid for one write.
+/// Pointers: `out_kg` and `diag` must be NULL or valid for one write.
 #[no_mangle]
 pub unsafe extern "C" fn ssmlp_surge_added_mass(
     water_density_kg_m3: f64,
@@ -403,8 +398,7 @@ pub unsafe extern "C" fn ssmlp_surge_added_mass(
 
 /// The stations of a surge call, or the status that refuses them.
 ///
-/// # Safety
-/// As [`stations`].
+/// Pointers: as `stations`.
 unsafe fn surge_stations<'a>(
     diag: Diag,
     x_m: *const f64,
@@ -430,8 +424,7 @@ unsafe fn surge_stations<'a>(
 /// relative to the crest at x = 0) at heading `heading_rad` (µ: 0 following, π head seas),
 /// from `n_stations` stations at `x_m[i]` (strictly increasing) with sections `shapes[i]`.
 ///
-/// # Safety
-/// `env` NULL or readable; `x_m`, `shapes` NULL or valid for `n_stations` reads; `out` NULL
+/// Pointers: `env` NULL or readable; `x_m`, `shapes` NULL or valid for `n_stations` reads; `out` NULL
 /// or writable; `diag` NULL or writable.
 #[no_mangle]
 pub unsafe extern "C" fn ssmlp_surge_excitation(
@@ -494,10 +487,9 @@ pub unsafe extern "C" fn ssmlp_surge_excitation(
 }
 
 /// Surge radiation damping by the Haskind relation on the Froude–Krylov surge force
-/// (hydro.md §3), kg/s, from the same station arrays as [`ssmlp_surge_excitation`].
+/// (hydro.md §3), kg/s, from the same station arrays as `ssmlp_surge_excitation`.
 ///
-/// # Safety
-/// As [`ssmlp_surge_excitation`].
+/// Pointers: as `ssmlp_surge_excitation`.
 #[no_mangle]
 pub unsafe extern "C" fn ssmlp_surge_damping(
     env: *const SsmlpEnvironment,

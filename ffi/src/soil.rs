@@ -104,8 +104,7 @@ impl From<SsmlpContactPatch> for ContactPatch {
 /// Fill `*out` with the Table 1 soil `soil_kind` (`SSMLP_SOIL_*`) in SI: G, ν and Vs as
 /// tabulated, ρ = G/Vs² (within 0.12 % of the table's ρ).
 ///
-/// # Safety
-/// `out` and `diag` must be NULL or valid for one write.
+/// Pointers: `out` and `diag` must be NULL or valid for one write.
 #[no_mangle]
 pub unsafe extern "C" fn ssmlp_soil_preset(
     soil_kind: i32,
@@ -137,8 +136,7 @@ pub unsafe extern "C" fn ssmlp_soil_preset(
 /// (ship axes) and the validity flags (`SSMLP_SOIL_FLAG_*`; extrapolations are flagged, not
 /// refused).
 ///
-/// # Safety
-/// Each pointer must be NULL or valid for one read (inputs) or write (outputs); `out` and
+/// Pointers: each pointer must be NULL or valid for one read (inputs) or write (outputs); `out` and
 /// `out_at_base` must not overlap.
 #[no_mangle]
 pub unsafe extern "C" fn ssmlp_soil_impedance(

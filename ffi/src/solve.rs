@@ -11,8 +11,7 @@ use ssmlp_core::Field;
 /// below 6ε times the largest entry (`diag.index` = the pivot column). Optional output (may
 /// be NULL): the reciprocal condition number in the 1-norm.
 ///
-/// # Safety
-/// `a` must be NULL or valid for one read; `b` for `6*n_rhs` reads; `x` for `6*n_rhs`
+/// Pointers: `a` must be NULL or valid for one read; `b` for `6*n_rhs` reads; `x` for `6*n_rhs`
 /// writes (it may alias `b` exactly); `rcond` and `diag` NULL or valid for one write.
 #[no_mangle]
 pub unsafe extern "C" fn ssmlp_lu6_solve(
@@ -83,8 +82,7 @@ pub unsafe extern "C" fn ssmlp_lu6_solve(
 
 /// Right-hand side `k` of the `b` array.
 ///
-/// # Safety
-/// `b` must be valid for `6 * (k + 1)` reads.
+/// Pointers: `b` must be valid for `6 * (k + 1)` reads.
 unsafe fn read_vec6(b: *const SsmlpComplex, k: usize) -> Vec6 {
     core::array::from_fn(|i| {
         // SAFETY: per this function's contract.

@@ -292,8 +292,7 @@ pub(crate) fn core_hull(h: &SsmlpHull) -> &Hull {
 
 /// Write a core hull to a C hull pointer.
 ///
-/// # Safety
-/// `out` must be non-NULL and valid for one write of an `SsmlpHull`.
+/// Pointers: `out` must be non-NULL and valid for one write of an `SsmlpHull`.
 unsafe fn write_hull(out: *mut SsmlpHull, h: &Hull) {
     // SAFETY: identical layouts (asserted above); `out` valid per the contract.
     unsafe { out.cast::<Hull>().write(*h) }
@@ -485,15 +484,14 @@ impl StaticsAt {
     }
 }
 
-/// A scalar argument's own check, for [`first_invalid`].
+/// A scalar argument's own check, for `first_invalid`.
 fn own<T>(at: u32, r: ssmlp_core::Result<T>) -> (u32, ssmlp_core::Result<()>) {
     (at, r.map(drop))
 }
 
 /// Write `conv(v)` to `out` and succeed, or report the error.
 ///
-/// # Safety
-/// `out` must be non-NULL and writable.
+/// Pointers: `out` must be non-NULL and writable.
 unsafe fn finish<T, U>(
     r: ssmlp_core::Result<T>,
     conv: impl FnOnce(&T) -> U,
@@ -514,8 +512,7 @@ unsafe fn finish<T, U>(
 /// A box barge of length × breadth × depth with `n_stations` equally spaced stations from
 /// −L/2 (AP) to +L/2 (FP), datum midships.
 ///
-/// # Safety
-/// `out` and `diag` must be NULL or writable.
+/// Pointers: `out` and `diag` must be NULL or writable.
 #[no_mangle]
 pub unsafe extern "C" fn ssmlp_hull_box(
     length_m: f64,
@@ -568,8 +565,7 @@ pub unsafe extern "C" fn ssmlp_hull_box(
 /// `n_stations` equally spaced from −L/2 to +L/2. For cases without offsets (the paper's
 /// Series 60 tanker).
 ///
-/// # Safety
-/// `out` and `diag` must be NULL or writable.
+/// Pointers: `out` and `diag` must be NULL or writable.
 #[no_mangle]
 #[allow(clippy::too_many_arguments)]
 pub unsafe extern "C" fn ssmlp_hull_ship_form(
@@ -677,8 +673,7 @@ pub unsafe extern "C" fn ssmlp_hull_ship_form(
 /// A hull from plain arrays: `n_stations` positions `x_m`; station i has `n_points[i]`
 /// offsets, stored consecutively in `z_m` and `y_m` (station 0's first). Validates.
 ///
-/// # Safety
-/// Arrays NULL or valid for the stated reads; `out`, `diag` NULL or writable.
+/// Pointers: arrays NULL or valid for the stated reads; `out`, `diag` NULL or writable.
 #[no_mangle]
 #[allow(clippy::too_many_arguments)]
 pub unsafe extern "C" fn ssmlp_hull_from_arrays(
@@ -766,8 +761,7 @@ pub unsafe extern "C" fn ssmlp_hull_from_arrays(
 
 /// Hydrostatics at drafts `draft_aft_m`, `draft_fwd_m` at the perpendiculars.
 ///
-/// # Safety
-/// Inputs NULL or readable; `out`, `diag` NULL or writable.
+/// Pointers: inputs NULL or readable; `out`, `diag` NULL or writable.
 #[no_mangle]
 pub unsafe extern "C" fn ssmlp_hydrostatics(
     hull: *const SsmlpHull,
@@ -825,8 +819,7 @@ fn gyradii(g: &[f64]) -> ssmlp_core::Result<[f64; 3]> {
 /// A loading whose weight equals the free-floating displacement at the drafts, spread
 /// uniformly (`uniform` ≠ 0) or with the buoyancy; KG and radii of gyration as given.
 ///
-/// # Safety
-/// Inputs NULL or readable (`gyradius_m` for 3 reads); `out`, `diag` NULL or writable.
+/// Pointers: inputs NULL or readable (`gyradius_m` for 3 reads); `out`, `diag` NULL or writable.
 #[no_mangle]
 #[allow(clippy::too_many_arguments)]
 pub unsafe extern "C" fn ssmlp_loading_displacement(
@@ -897,8 +890,7 @@ pub unsafe extern "C" fn ssmlp_loading_displacement(
 /// `mass_kg` spread uniformly from the first to the last station, KG and radii as given
 /// (`gyradius_m[3]`: roll, pitch, yaw).
 ///
-/// # Safety
-/// Inputs NULL or readable (`gyradius_m` for 3 reads); `out`, `diag` NULL or writable.
+/// Pointers: inputs NULL or readable (`gyradius_m` for 3 reads); `out`, `diag` NULL or writable.
 #[no_mangle]
 pub unsafe extern "C" fn ssmlp_loading_uniform(
     hull: *const SsmlpHull,
@@ -942,8 +934,7 @@ pub unsafe extern "C" fn ssmlp_loading_uniform(
 /// `*out` = `*input` with `mass_kg` (negative removes) spread over [x_start_m, x_end_m];
 /// `out` may equal `input`.
 ///
-/// # Safety
-/// Inputs NULL or readable; `out`, `diag` NULL or writable.
+/// Pointers: inputs NULL or readable; `out`, `diag` NULL or writable.
 #[no_mangle]
 pub unsafe extern "C" fn ssmlp_loading_add_item(
     hull: *const SsmlpHull,
@@ -1001,8 +992,7 @@ struct Grounded<'a> {
 
 /// Read and check the grounded-ship arguments at positions `at`.
 ///
-/// # Safety
-/// Each pointer NULL or readable.
+/// Pointers: each pointer NULL or readable.
 unsafe fn grounded<'a>(
     diag: Diag,
     hull: *const SsmlpHull,
@@ -1056,8 +1046,7 @@ unsafe fn grounded<'a>(
 /// observations put the centre of reaction outside the contact; `SSMLP_STATUS_NOT_AGROUND`
 /// when the reaction would be negative.
 ///
-/// # Safety
-/// Inputs NULL or readable; `out`, `diag` NULL or writable.
+/// Pointers: inputs NULL or readable; `out`, `diag` NULL or writable.
 #[no_mangle]
 pub unsafe extern "C" fn ssmlp_ground_equilibrium(
     hull: *const SsmlpHull,
@@ -1103,8 +1092,7 @@ pub unsafe extern "C" fn ssmlp_ground_equilibrium(
 /// The lost-buoyancy reaction at observed drafts, before any contact check: `R = W − ρg∇` (N)
 /// and its centre by moment balance (m; NaN when R = 0). R may come out negative (afloat).
 ///
-/// # Safety
-/// Inputs NULL or readable; outputs NULL or writable.
+/// Pointers: inputs NULL or readable; outputs NULL or writable.
 #[no_mangle]
 #[allow(clippy::too_many_arguments)]
 pub unsafe extern "C" fn ssmlp_lost_buoyancy(
@@ -1178,8 +1166,7 @@ pub unsafe extern "C" fn ssmlp_lost_buoyancy(
 /// `SSMLP_STATUS_BUFFER_TOO_SMALL`). Optional `closure` (may be NULL) receives the shear and
 /// moment left at the bow relative to W and W·Lpp.
 ///
-/// # Safety
-/// Inputs NULL or readable; outputs NULL or valid for `capacity` writes; `out_len`,
+/// Pointers: inputs NULL or readable; outputs NULL or valid for `capacity` writes; `out_len`,
 /// `closure` (2 doubles), `diag` NULL or writable.
 #[no_mangle]
 #[allow(clippy::too_many_arguments)]
@@ -1282,8 +1269,7 @@ pub unsafe extern "C" fn ssmlp_still_water_loads(
 
 /// IACS UR S11 / ABS rule bending moments for length, breadth (m) and block coefficient.
 ///
-/// # Safety
-/// `out`, `diag` NULL or writable.
+/// Pointers: `out`, `diag` NULL or writable.
 #[no_mangle]
 pub unsafe extern "C" fn ssmlp_rule_bending(
     length_m: f64,
@@ -1338,8 +1324,7 @@ pub unsafe extern "C" fn ssmlp_rule_bending(
 /// displacement `z_m` of the point `x_g_m`, hull at drafts (t_a, t_f); `reaction_n` may be
 /// NULL.
 ///
-/// # Safety
-/// Inputs NULL or readable; `moment_nm` NULL or valid for `capacity` writes; the rest NULL or
+/// Pointers: inputs NULL or readable; `moment_nm` NULL or valid for `capacity` writes; the rest NULL or
 /// writable.
 #[no_mangle]
 #[allow(clippy::too_many_arguments)]
@@ -1429,7 +1414,7 @@ pub unsafe extern "C" fn ssmlp_paik_pedersen(
     }
 }
 
-/// The most water-level changes one [`ssmlp_tide_reaction`] call takes.
+/// The most water-level changes one `ssmlp_tide_reaction` call takes.
 pub const SSMLP_MAX_TIDE_LEVELS: usize = 256;
 
 /// The ground reaction (N) after each water-level change `rise_m[i]` (rise positive) from the
@@ -1437,8 +1422,7 @@ pub const SSMLP_MAX_TIDE_LEVELS: usize = 256;
 /// `refloat_rise_m` (may be NULL) receives the rise at which the ship floats free. At most
 /// `SSMLP_MAX_TIDE_LEVELS` levels.
 ///
-/// # Safety
-/// Inputs NULL or readable (`rise_m` for `n` reads); `reaction_n` NULL or valid for `n`
+/// Pointers: inputs NULL or readable (`rise_m` for `n` reads); `reaction_n` NULL or valid for `n`
 /// writes; `refloat_rise_m`, `diag` NULL or writable.
 #[no_mangle]
 #[allow(clippy::too_many_arguments)]
@@ -1541,8 +1525,7 @@ pub unsafe extern "C" fn ssmlp_tide_reaction(
 /// none (removing weight anywhere changes R by the weight); `*delta_reaction_n` is written,
 /// `*neutral_x_m` is not.
 ///
-/// # Safety
-/// Inputs NULL or readable; outputs NULL or writable.
+/// Pointers: inputs NULL or readable; outputs NULL or writable.
 #[no_mangle]
 #[allow(clippy::too_many_arguments)]
 pub unsafe extern "C" fn ssmlp_lightering_change(
@@ -1630,8 +1613,7 @@ pub unsafe extern "C" fn ssmlp_lightering_change(
 
 /// Stability aground of an equilibrium for a KG (m).
 ///
-/// # Safety
-/// `equilibrium` NULL or readable; `out`, `diag` NULL or writable.
+/// Pointers: `equilibrium` NULL or readable; `out`, `diag` NULL or writable.
 #[no_mangle]
 pub unsafe extern "C" fn ssmlp_stability_aground(
     equilibrium: *const SsmlpEquilibrium,
@@ -1682,8 +1664,7 @@ pub unsafe extern "C" fn ssmlp_stability_aground(
 /// `bottom` bottom kind, `mu` friction, `slope_rad` bottom slope,
 /// `undrained_shear_strength_pa` shear strength, `contact_area_m2` contact area.
 ///
-/// # Safety
-/// `out`, `diag` NULL or writable.
+/// Pointers: `out`, `diag` NULL or writable.
 #[no_mangle]
 #[allow(clippy::too_many_arguments)]
 pub unsafe extern "C" fn ssmlp_freeing_force(
@@ -1750,8 +1731,7 @@ pub unsafe extern "C" fn ssmlp_freeing_force(
 /// draft (to the lowest offset) and immersed area, the section the hydrodynamics take; zeros
 /// when it is out of the water. `station` < n_stations.
 ///
-/// # Safety
-/// `hull` NULL or readable; `out`, `diag` NULL or writable.
+/// Pointers: `hull` NULL or readable; `out`, `diag` NULL or writable.
 #[no_mangle]
 pub unsafe extern "C" fn ssmlp_hull_section(
     hull: *const SsmlpHull,
@@ -1801,8 +1781,7 @@ pub unsafe extern "C" fn ssmlp_hull_section(
 /// The free-floating waterline of the loaded hull (no contact): drafts at the
 /// perpendiculars such that the displacement equals the mass and LCB = LCG (Newton).
 ///
-/// # Safety
-/// Inputs NULL or readable; outputs NULL or writable.
+/// Pointers: inputs NULL or readable; outputs NULL or writable.
 #[no_mangle]
 pub unsafe extern "C" fn ssmlp_free_floating(
     hull: *const SsmlpHull,

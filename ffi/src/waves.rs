@@ -1,9 +1,9 @@
 //! The ship in waves through the C ABI (spec hydro.md §4–5, §8–9; issue 5): condition →
 //! hydrodynamics → responses → sectional loads → statistics.
 //!
-//! The strip-theory stage needs a large scratch area, [`SsmlpWaveWorkspace`], which the caller
+//! The strip-theory stage needs a large scratch area, `SsmlpWaveWorkspace`, which the caller
 //! owns (static storage or the heap; it is too large for most thread stacks) and initialises
-//! once with [`ssmlp_wave_workspace_init`]. Hydrodynamics are computed once per condition and
+//! once with `ssmlp_wave_workspace_init`. Hydrodynamics are computed once per condition and
 //! frequency × heading grid and reused by the responses (across soils and reactions) and the
 //! loads (issue 5 item 8).
 
@@ -45,10 +45,10 @@ const _: () = assert!(core::mem::align_of::<Workspace>() <= 8);
 const WORKSPACE_TAG: u64 = 0x5353_4d4c_5057_5331;
 
 /// Caller-owned scratch of the wave stage (about 400 kB). Initialise once with
-/// [`ssmlp_wave_workspace_init`]; one per thread; never shared between concurrent calls.
+/// `ssmlp_wave_workspace_init`; one per thread; never shared between concurrent calls.
 #[repr(C)]
 pub struct SsmlpWaveWorkspace {
-    /// Set by [`ssmlp_wave_workspace_init`].
+    /// Set by `ssmlp_wave_workspace_init`.
     pub tag: u64,
     /// Opaque.
     pub opaque: [u64; SSMLP_WAVE_WORKSPACE_WORDS],
@@ -181,7 +181,7 @@ pub struct SsmlpSectionalLoads {
 }
 
 /// One station's strip coefficients at one frequency (roll about the level of R), as a
-/// recorded sweep keeps them for the sectional loads ([`ssmlp_wave_hydro_recorded`]).
+/// recorded sweep keeps them for the sectional loads (`ssmlp_wave_hydro_recorded`).
 /// Layout of the core's `StripRecord`.
 #[repr(C)]
 #[derive(Debug, Clone, Copy, PartialEq, Default)]
@@ -223,7 +223,7 @@ pub struct SsmlpStationForce {
     pub roll: SsmlpComplex,
 }
 
-/// Stations of [`SsmlpSectionalLoads`] (= `SSMLP_MAX_STATIONS`).
+/// Stations of `SsmlpSectionalLoads` (= `SSMLP_MAX_STATIONS`).
 pub const SSMLP_MAX_STATIONS_LOADS: usize = 64;
 const _: () = assert!(SSMLP_MAX_STATIONS_LOADS == MAX_STATIONS);
 
@@ -499,7 +499,7 @@ struct SweepAt {
     out: [u32; 3],
 }
 
-/// The [`SweepAt`] of the calling entry point, from its `at` module.
+/// The `SweepAt` of the calling entry point, from its `at` module.
 macro_rules! sweep_at {
     () => {
         SweepAt {
@@ -530,7 +530,7 @@ struct LoadsAt {
     out: [u32; 3],
 }
 
-/// The [`LoadsAt`] of the calling entry point, from its `at` module.
+/// The `LoadsAt` of the calling entry point, from its `at` module.
 macro_rules! loads_at {
     () => {
         LoadsAt {
@@ -553,8 +553,7 @@ macro_rules! loads_at {
 /// `size` = `sizeof(SsmlpWaveWorkspace)` as compiled; a mismatch is
 /// `SSMLP_STATUS_VERSION_MISMATCH`.
 ///
-/// # Safety
-/// `ws` NULL or valid for writes of `size` bytes, 8-byte aligned.
+/// Pointers: `ws` NULL or valid for writes of `size` bytes, 8-byte aligned.
 #[no_mangle]
 pub unsafe extern "C" fn ssmlp_wave_workspace_init(
     abi_major: u32,
@@ -594,10 +593,9 @@ pub unsafe extern "C" fn ssmlp_wave_workspace_init(
 }
 
 /// The initialised workspace behind `ws`: `NULL_ARGUMENT` for NULL, `INVALID_ARGUMENT` when
-/// [`ssmlp_wave_workspace_init`] has not tagged it.
+/// `ssmlp_wave_workspace_init` has not tagged it.
 ///
-/// # Safety
-/// `ws` NULL or valid for reads and writes of one `SsmlpWaveWorkspace`, not aliased.
+/// Pointers: `ws` NULL or valid for reads and writes of one `SsmlpWaveWorkspace`, not aliased.
 unsafe fn workspace<'a>(ws: *mut SsmlpWaveWorkspace) -> Result<&'a mut Workspace, SsmlpStatus> {
     if ws.is_null() {
         return Err(SsmlpStatus::NullArgument);
@@ -615,8 +613,7 @@ unsafe fn workspace<'a>(ws: *mut SsmlpWaveWorkspace) -> Result<&'a mut Workspace
 /// A free-floating condition of the loading at drafts `draft_aft_m`, `draft_fwd_m` (e.g. the
 /// free-floating equilibrium): its rigid body, no contacts, R on the waterline at the LCG.
 ///
-/// # Safety
-/// Inputs NULL or readable; `out`, `diag` NULL or writable.
+/// Pointers: inputs NULL or readable; `out`, `diag` NULL or writable.
 #[no_mangle]
 pub unsafe extern "C" fn ssmlp_condition_floating(
     hull: *const SsmlpHull,
@@ -689,8 +686,7 @@ pub unsafe extern "C" fn ssmlp_condition_floating(
 /// patch carrying the reaction (two pinnacles: one square patch at each with its lever-rule
 /// share), R on the waterline above the centre of ground reaction (the paper's choice).
 ///
-/// # Safety
-/// Inputs NULL or readable; `out`, `diag` NULL or writable.
+/// Pointers: inputs NULL or readable; `out`, `diag` NULL or writable.
 #[no_mangle]
 pub unsafe extern "C" fn ssmlp_condition_grounded(
     hull: *const SsmlpHull,
@@ -785,8 +781,7 @@ pub unsafe extern "C" fn ssmlp_condition_grounded(
 
 /// Write `v` on success, else report.
 ///
-/// # Safety
-/// `out` must be non-NULL and writable.
+/// Pointers: `out` must be non-NULL and writable.
 unsafe fn finish<T>(
     r: ssmlp_core::Result<T>,
     out: *mut T,
@@ -850,8 +845,7 @@ const _: () = {
 /// `needed` refused as `SSMLP_STATUS_BUFFER_TOO_SMALL`; `at` = the positions of `out`,
 /// `capacity` and `out_len`.
 ///
-/// # Safety
-/// `out` NULL or valid for `capacity` writes of `T` and overlapping no input; `out_len` NULL
+/// Pointers: `out` NULL or valid for `capacity` writes of `T` and overlapping no input; `out_len` NULL
 /// or writable.
 unsafe fn bulk_output<'a, T>(
     out: *mut T,
@@ -878,8 +872,7 @@ unsafe fn bulk_output<'a, T>(
 /// refused as `SSMLP_STATUS_BUFFER_TOO_SMALL`; `at` = the positions of the buffer and its
 /// capacity.
 ///
-/// # Safety
-/// `buf` NULL or valid for `capacity` writes of `T` and overlapping no input.
+/// Pointers: `buf` NULL or valid for `capacity` writes of `T` and overlapping no input.
 unsafe fn record_output<'a, T>(
     buf: *mut T,
     capacity: usize,
@@ -898,12 +891,11 @@ unsafe fn record_output<'a, T>(
     Ok(unsafe { core::slice::from_raw_parts_mut(buf, needed) })
 }
 
-/// The lengths of the record buffers of [`ssmlp_wave_hydro_recorded`] for a hull of
+/// The lengths of the record buffers of `ssmlp_wave_hydro_recorded` for a hull of
 /// `n_stations` stations on a grid of `n_omegas` × `n_headings`: `*strips_len` strip
 /// records (`n_stations · n_omegas`) and `*forces_len` station forces (`· n_headings`).
 ///
-/// # Safety
-/// `strips_len`, `forces_len` NULL or writable.
+/// Pointers: `strips_len`, `forces_len` NULL or writable.
 #[no_mangle]
 pub unsafe extern "C" fn ssmlp_wave_record_lengths(
     n_stations: usize,
@@ -950,8 +942,7 @@ pub unsafe extern "C" fn ssmlp_wave_record_lengths(
 /// Each section is prepared once for the whole grid: pass every frequency in one call. The
 /// bulk output is filled in place; on failure it holds zeros.
 ///
-/// # Safety
-/// `hull`, `cond` NULL or readable; `omegas_rad_s`, `headings_rad` NULL or valid for their
+/// Pointers: `hull`, `cond` NULL or readable; `omegas_rad_s`, `headings_rad` NULL or valid for their
 /// counts; `ws` NULL or an initialised workspace not used concurrently; `out` NULL or valid
 /// for `capacity` writes and overlapping no input; `out_len`, `diag` NULL or writable.
 #[no_mangle]
@@ -1030,7 +1021,7 @@ pub unsafe extern "C" fn ssmlp_wave_hydrodynamics(
     }
 }
 
-/// The record buffers of [`ssmlp_wave_hydro_recorded`] as passed, with their positions.
+/// The record buffers of `ssmlp_wave_hydro_recorded` as passed, with their positions.
 struct RecordArgs {
     strips: *mut SsmlpStripRecord,
     strips_capacity: usize,
@@ -1039,10 +1030,9 @@ struct RecordArgs {
     at: [u32; 4],
 }
 
-/// [`ssmlp_wave_hydrodynamics`], and with `record` also the per-station record.
+/// `ssmlp_wave_hydrodynamics`, and with `record` also the per-station record.
 ///
-/// # Safety
-/// As [`ssmlp_wave_hydro_recorded`].
+/// Pointers: as `ssmlp_wave_hydro_recorded`.
 #[allow(clippy::too_many_arguments)]
 unsafe fn hydrodynamics_into(
     hull: *const SsmlpHull,
@@ -1165,14 +1155,13 @@ unsafe fn hydrodynamics_into(
     }
 }
 
-/// [`ssmlp_wave_hydrodynamics`] that also keeps, per station, what the sectional loads need
-/// (`strips`, `forces`, lengths from [`ssmlp_wave_record_lengths`]), so that
-/// [`ssmlp_wave_loads_recorded`] computes the loads without solving any section again (the
+/// `ssmlp_wave_hydrodynamics` that also keeps, per station, what the sectional loads need
+/// (`strips`, `forces`, lengths from `ssmlp_wave_record_lengths`), so that
+/// `ssmlp_wave_loads_recorded` computes the loads without solving any section again (the
 /// loads then cost about 2 % of the sweep instead of a second sweep). Filled in place; on
 /// failure every output holds zeros.
 ///
-/// # Safety
-/// As [`ssmlp_wave_hydrodynamics`]; `strips`, `forces` NULL or valid for their capacities of
+/// Pointers: as `ssmlp_wave_hydrodynamics`; `strips`, `forces` NULL or valid for their capacities of
 /// writes and overlapping no input or output.
 #[no_mangle]
 pub unsafe extern "C" fn ssmlp_wave_hydro_recorded(
@@ -1275,13 +1264,12 @@ pub unsafe extern "C" fn ssmlp_wave_hydro_recorded(
 }
 
 /// Responses (motions at R, contact forces) for every entry of `hydro` (from
-/// [`ssmlp_wave_hydrodynamics`] on the same hull, drafts and R): `out[i]` at frequency
+/// `ssmlp_wave_hydrodynamics` on the same hull, drafts and R): `out[i]` at frequency
 /// `omegas_rad_s[i / n_headings]`. The condition's soils, embedments and reactions may differ
 /// from those the hydrodynamics were computed with (reuse across soils). Filled in place; on
 /// failure the output holds zeros.
 ///
-/// # Safety
-/// `hull`, `cond` NULL or readable; `omegas_rad_s` NULL or valid for `n_omegas` reads;
+/// Pointers: `hull`, `cond` NULL or readable; `omegas_rad_s` NULL or valid for `n_omegas` reads;
 /// `hydro` NULL or valid for `n_omegas·n_headings` reads; `out` NULL or valid for `capacity`
 /// writes and overlapping no input; `out_len`, `diag` NULL or writable.
 #[no_mangle]
@@ -1433,8 +1421,7 @@ fn response_check(r: &Response) -> ssmlp_core::Result<()> {
 /// The motion of the point (x in the hull's datum, y to port, z above the baseline) for the
 /// response `resp` of `cond` (e.g. the centre of gravity): 6 complex amplitudes to `out`.
 ///
-/// # Safety
-/// Inputs NULL or readable; `out` NULL or valid for 6 writes; `diag` NULL or writable.
+/// Pointers: inputs NULL or readable; `out` NULL or valid for 6 writes; `diag` NULL or writable.
 #[no_mangle]
 #[allow(clippy::too_many_arguments)]
 pub unsafe extern "C" fn ssmlp_wave_motion_at(
@@ -1508,8 +1495,7 @@ pub unsafe extern "C" fn ssmlp_wave_motion_at(
 /// i_heading]`. Each section is prepared once for the grid. Filled in place; on failure the
 /// output holds zeros.
 ///
-/// # Safety
-/// `hull`, `loading`, `cond` NULL or readable; arrays NULL or valid for their counts
+/// Pointers: `hull`, `loading`, `cond` NULL or readable; arrays NULL or valid for their counts
 /// (`hydro`, `responses`: `n_omegas·n_headings`); `ws` an initialised workspace not used
 /// concurrently; `out` NULL or valid for `capacity` writes and overlapping no input;
 /// `out_len`, `diag` NULL or writable.
@@ -1603,13 +1589,12 @@ pub unsafe extern "C" fn ssmlp_wave_loads(
     }
 }
 
-/// [`ssmlp_wave_loads`] from the record of [`ssmlp_wave_hydro_recorded`] on the same
+/// `ssmlp_wave_loads` from the record of `ssmlp_wave_hydro_recorded` on the same
 /// hull, drafts, R and grid: no section is prepared or solved (no workspace needed).
-/// `strips` and `forces` hold exactly the lengths of [`ssmlp_wave_record_lengths`]. Filled in
+/// `strips` and `forces` hold exactly the lengths of `ssmlp_wave_record_lengths`. Filled in
 /// place; on failure the output holds zeros.
 ///
-/// # Safety
-/// `hull`, `loading`, `cond` NULL or readable; arrays NULL or valid for their counts
+/// Pointers: `hull`, `loading`, `cond` NULL or readable; arrays NULL or valid for their counts
 /// (`hydro`, `responses`: `n_omegas·n_headings`; `strips`: `n_strips`; `forces`:
 /// `n_forces`); `out` NULL or valid for `capacity` writes and overlapping no input;
 /// `out_len`, `diag` NULL or writable.
@@ -1734,19 +1719,18 @@ enum LoadSource {
     },
 }
 
-/// The checked form of a [`LoadSource`].
+/// The checked form of a `LoadSource`.
 enum Engine<'a> {
     Solve(&'a mut Workspace),
     /// The record's strips and forces, and the positions of their lengths.
     Record(&'a [StripRecord], &'a [[C64; 4]], [u32; 2]),
 }
 
-/// The engine of [`ssmlp_wave_loads`] and [`ssmlp_wave_loads_recorded`], which share their
+/// The engine of `ssmlp_wave_loads` and `ssmlp_wave_loads_recorded`, which share their
 /// first nine arguments and `axis_z_m`; the argument positions reported for the outputs and
 /// for `source` are each entry point's own.
 ///
-/// # Safety
-/// As [`ssmlp_wave_loads`] for the shared arguments; `source` as its entry point says.
+/// Pointers: as `ssmlp_wave_loads` for the shared arguments; `source` as its entry point says.
 #[allow(clippy::too_many_arguments)]
 unsafe fn loads_into(
     hull: *const SsmlpHull,
@@ -1988,8 +1972,7 @@ fn statistic(code: i32) -> ssmlp_core::Result<Statistic> {
 /// `table_density` (`table_len` each) are used by `SSMLP_SPECTRUM_TABULATED` only ((NULL, 0)
 /// otherwise).
 ///
-/// # Safety
-/// `spectrum` NULL or readable; tables NULL or valid for `table_len` reads; `out`, `diag`
+/// Pointers: `spectrum` NULL or readable; tables NULL or valid for `table_len` reads; `out`, `diag`
 /// NULL or writable.
 #[no_mangle]
 #[allow(clippy::too_many_arguments)]
@@ -2078,8 +2061,7 @@ pub unsafe extern "C" fn ssmlp_spectrum_density(
 /// `omegas_rad_s[i]` (`n` each, ω strictly increasing) in the sea `spectrum` over a storm of
 /// `duration_s` (hydro.md §9: trapezoidal moments of |RAO|² S on the RAO's grid).
 ///
-/// # Safety
-/// Arrays NULL or valid for their counts; `spectrum` NULL or readable; `out`, `diag` NULL or
+/// Pointers: arrays NULL or valid for their counts; `spectrum` NULL or readable; `out`, `diag` NULL or
 /// writable.
 #[no_mangle]
 #[allow(clippy::too_many_arguments)]
@@ -2174,8 +2156,7 @@ pub unsafe extern "C" fn ssmlp_response_statistics(
 /// keep theirs), searched up to `hs_max_m`. `*found` = 1 and `*hs_m` set when reached
 /// (0 when the still-water value alone exceeds it); `*found` = 0 when not reached.
 ///
-/// # Safety
-/// Arrays NULL or valid for `n` reads; `spectrum` NULL or readable; `hs_m`, `found`, `diag`
+/// Pointers: arrays NULL or valid for `n` reads; `spectrum` NULL or readable; `hs_m`, `found`, `diag`
 /// NULL or writable.
 #[no_mangle]
 #[allow(clippy::too_many_arguments)]
