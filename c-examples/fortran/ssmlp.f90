@@ -315,12 +315,12 @@ module ssmlp
       import :: c_ptr, c_int32_t
       integer(c_int32_t), value :: status
     end function
-    integer(c_int32_t, diag) function ssmlp_environment_default(out) bind(c, name="ssmlp_environment_default")
+    integer(c_int32_t) function ssmlp_environment_default(out, diag) bind(c, name="ssmlp_environment_default")
       import :: c_ptr, c_int32_t, ssmlp_environment_t
       type(ssmlp_environment_t), intent(out) :: out
       type(c_ptr), value :: diag
     end function
-    integer(c_int32_t, diag) function ssmlp_soil_preset(kind, out) bind(c, name="ssmlp_soil_preset")
+    integer(c_int32_t) function ssmlp_soil_preset(kind, out, diag) bind(c, name="ssmlp_soil_preset")
       import :: c_ptr, c_int32_t, ssmlp_soil_t
       integer(c_int32_t), value :: kind
       type(ssmlp_soil_t), intent(out) :: out
@@ -355,7 +355,7 @@ module ssmlp
       type(ssmlp_section_coefficients_t), intent(out) :: out
       type(c_ptr), value :: out_checks, diag
     end function
-    integer(c_int32_t, diag) function ssmlp_section_transfer_roll(input, z_m, out) &
+    integer(c_int32_t) function ssmlp_section_transfer_roll(input, z_m, out, diag) &
         bind(c, name="ssmlp_section_transfer_roll")
       import :: c_ptr, c_int32_t, c_double, ssmlp_section_coefficients_t
       type(ssmlp_section_coefficients_t), intent(in) :: input
@@ -363,7 +363,7 @@ module ssmlp
       type(ssmlp_section_coefficients_t), intent(out) :: out
       type(c_ptr), value :: diag
     end function
-    integer(c_int32_t, diag) function ssmlp_surge_added_mass(rho, volume_m3, length_m, out_kg) &
+    integer(c_int32_t) function ssmlp_surge_added_mass(rho, volume_m3, length_m, out_kg, diag) &
         bind(c, name="ssmlp_surge_added_mass")
       import :: c_ptr, c_int32_t, c_double
       real(c_double), value :: rho, volume_m3, length_m
@@ -393,7 +393,7 @@ module ssmlp
       real(c_double), intent(out) :: out_kg_s
       type(c_ptr), value :: diag
     end function
-    integer(c_int32_t, diag) function ssmlp_hull_box(length_m, breadth_m, depth_m, n_stations, out) &
+    integer(c_int32_t) function ssmlp_hull_box(length_m, breadth_m, depth_m, n_stations, out, diag) &
         bind(c, name="ssmlp_hull_box")
       import :: c_size_t, c_ptr, c_int32_t, c_double, ssmlp_hull_t
       real(c_double), value :: length_m, breadth_m, depth_m
@@ -412,7 +412,7 @@ module ssmlp
       type(ssmlp_hull_t), intent(out) :: out
       type(c_ptr), value :: diag
     end function
-    integer(c_int32_t, diag) function ssmlp_hull_section(hull, station, waterline_m, out) &
+    integer(c_int32_t) function ssmlp_hull_section(hull, station, waterline_m, out, diag) &
         bind(c, name="ssmlp_hull_section")
       import :: c_size_t, c_ptr, c_int32_t, c_double, ssmlp_hull_t, ssmlp_section_shape_t
       type(ssmlp_hull_t), intent(in) :: hull
@@ -421,7 +421,7 @@ module ssmlp
       type(ssmlp_section_shape_t), intent(out) :: out
       type(c_ptr), value :: diag
     end function
-    integer(c_int32_t, diag) function ssmlp_hydrostatics(hull, env, draft_aft_m, draft_fwd_m, out) &
+    integer(c_int32_t) function ssmlp_hydrostatics(hull, env, draft_aft_m, draft_fwd_m, out, diag) &
         bind(c, name="ssmlp_hydrostatics")
       import :: c_ptr, c_int32_t, c_double, ssmlp_hull_t, ssmlp_environment_t, ssmlp_hydrostatics_t
       type(ssmlp_hull_t), intent(in) :: hull
@@ -430,8 +430,8 @@ module ssmlp
       type(ssmlp_hydrostatics_t), intent(out) :: out
       type(c_ptr), value :: diag
     end function
-    integer(c_int32_t, diag) function ssmlp_loading_displacement(hull, env, draft_aft_m, draft_fwd_m, &
-        uniform, kg_m, gyradius_m, out) bind(c, name="ssmlp_loading_displacement")
+    integer(c_int32_t) function ssmlp_loading_displacement(hull, env, draft_aft_m, draft_fwd_m, &
+        uniform, kg_m, gyradius_m, out, diag) bind(c, name="ssmlp_loading_displacement")
       import :: c_ptr, c_int32_t, c_double, ssmlp_hull_t, ssmlp_environment_t, ssmlp_loading_t
       type(ssmlp_hull_t), intent(in) :: hull
       type(ssmlp_environment_t), intent(in) :: env
@@ -442,7 +442,7 @@ module ssmlp
       type(ssmlp_loading_t), intent(out) :: out
       type(c_ptr), value :: diag
     end function
-    integer(c_int32_t, diag) function ssmlp_loading_uniform(hull, mass_kg, kg_m, gyradius_m, out) &
+    integer(c_int32_t) function ssmlp_loading_uniform(hull, mass_kg, kg_m, gyradius_m, out, diag) &
         bind(c, name="ssmlp_loading_uniform")
       import :: c_ptr, c_int32_t, c_double, ssmlp_hull_t, ssmlp_loading_t
       type(ssmlp_hull_t), intent(in) :: hull
@@ -451,7 +451,7 @@ module ssmlp
       type(ssmlp_loading_t), intent(out) :: out
       type(c_ptr), value :: diag
     end function
-    integer(c_int32_t, diag) function ssmlp_loading_add_item(hull, input, mass_kg, x_start_m, x_end_m, out) &
+    integer(c_int32_t) function ssmlp_loading_add_item(hull, input, mass_kg, x_start_m, x_end_m, out, diag) &
         bind(c, name="ssmlp_loading_add_item")
       import :: c_ptr, c_int32_t, c_double, ssmlp_hull_t, ssmlp_loading_t
       type(ssmlp_hull_t), intent(in) :: hull
@@ -460,7 +460,7 @@ module ssmlp
       type(ssmlp_loading_t), intent(inout) :: out
       type(c_ptr), value :: diag
     end function
-    integer(c_int32_t, diag) function ssmlp_free_floating(hull, loading, env, draft_aft_m, draft_fwd_m) &
+    integer(c_int32_t) function ssmlp_free_floating(hull, loading, env, draft_aft_m, draft_fwd_m, diag) &
         bind(c, name="ssmlp_free_floating")
       import :: c_ptr, c_int32_t, c_double, ssmlp_hull_t, ssmlp_loading_t, ssmlp_environment_t
       type(ssmlp_hull_t), intent(in) :: hull
@@ -480,8 +480,8 @@ module ssmlp
       type(ssmlp_equilibrium_t), intent(out) :: out
       type(c_ptr), value :: diag
     end function
-    integer(c_int32_t, diag) function ssmlp_lost_buoyancy(hull, loading, env, draft_aft_m, draft_fwd_m, &
-        reaction_n, centre_x_m) bind(c, name="ssmlp_lost_buoyancy")
+    integer(c_int32_t) function ssmlp_lost_buoyancy(hull, loading, env, draft_aft_m, draft_fwd_m, &
+        reaction_n, centre_x_m, diag) bind(c, name="ssmlp_lost_buoyancy")
       import :: c_ptr, c_int32_t, c_double, ssmlp_hull_t, ssmlp_loading_t, ssmlp_environment_t
       type(ssmlp_hull_t), intent(in) :: hull
       type(ssmlp_loading_t), intent(in) :: loading
@@ -490,8 +490,8 @@ module ssmlp
       real(c_double), intent(out) :: reaction_n, centre_x_m
       type(c_ptr), value :: diag
     end function
-    integer(c_int32_t, diag) function ssmlp_still_water_loads(hull, loading, env, equilibrium, shear_n, &
-        moment_nm, capacity, out_len, closure) bind(c, name="ssmlp_still_water_loads")
+    integer(c_int32_t) function ssmlp_still_water_loads(hull, loading, env, equilibrium, shear_n, &
+        moment_nm, capacity, out_len, closure, diag) bind(c, name="ssmlp_still_water_loads")
       import :: c_int32_t, c_double, c_size_t, c_ptr, ssmlp_hull_t, ssmlp_loading_t, ssmlp_environment_t, &
           ssmlp_equilibrium_t
       type(ssmlp_hull_t), intent(in) :: hull
@@ -504,15 +504,15 @@ module ssmlp
       type(c_ptr), value :: closure
       type(c_ptr), value :: diag
     end function
-    integer(c_int32_t, diag) function ssmlp_rule_bending(length_m, breadth_m, cb, out) &
+    integer(c_int32_t) function ssmlp_rule_bending(length_m, breadth_m, cb, out, diag) &
         bind(c, name="ssmlp_rule_bending")
       import :: c_ptr, c_int32_t, c_double, ssmlp_rule_bending_t
       real(c_double), value :: length_m, breadth_m, cb
       type(ssmlp_rule_bending_t), intent(out) :: out
       type(c_ptr), value :: diag
     end function
-    integer(c_int32_t, diag) function ssmlp_paik_pedersen(hull, env, draft_aft_m, draft_fwd_m, x_g_m, z_m, &
-        moment_nm, capacity, out_len, reaction_n) bind(c, name="ssmlp_paik_pedersen")
+    integer(c_int32_t) function ssmlp_paik_pedersen(hull, env, draft_aft_m, draft_fwd_m, x_g_m, z_m, &
+        moment_nm, capacity, out_len, reaction_n, diag) bind(c, name="ssmlp_paik_pedersen")
       import :: c_int32_t, c_double, c_size_t, c_ptr, ssmlp_hull_t, ssmlp_environment_t
       type(ssmlp_hull_t), intent(in) :: hull
       type(ssmlp_environment_t), intent(in) :: env
@@ -536,8 +536,8 @@ module ssmlp
       real(c_double), intent(out) :: reaction_n(*)
       type(c_ptr), value :: refloat_rise_m, diag
     end function
-    integer(c_int32_t, diag) function ssmlp_lightering_change(hull, loading, env, grounding, mass_kg, x_m, &
-        delta_reaction_n, neutral_x_m) bind(c, name="ssmlp_lightering_change")
+    integer(c_int32_t) function ssmlp_lightering_change(hull, loading, env, grounding, mass_kg, x_m, &
+        delta_reaction_n, neutral_x_m, diag) bind(c, name="ssmlp_lightering_change")
       import :: c_int32_t, c_double, c_ptr, ssmlp_hull_t, ssmlp_loading_t, ssmlp_environment_t, &
           ssmlp_grounding_t
       type(ssmlp_hull_t), intent(in) :: hull
@@ -549,7 +549,7 @@ module ssmlp
       type(c_ptr), value :: neutral_x_m
       type(c_ptr), value :: diag
     end function
-    integer(c_int32_t, diag) function ssmlp_stability_aground(equilibrium, kg_m, out) &
+    integer(c_int32_t) function ssmlp_stability_aground(equilibrium, kg_m, out, diag) &
         bind(c, name="ssmlp_stability_aground")
       import :: c_ptr, c_int32_t, c_double, ssmlp_equilibrium_t, ssmlp_stability_aground_t
       type(ssmlp_equilibrium_t), intent(in) :: equilibrium
@@ -557,8 +557,8 @@ module ssmlp
       type(ssmlp_stability_aground_t), intent(out) :: out
       type(c_ptr), value :: diag
     end function
-    integer(c_int32_t, diag) function ssmlp_freeing_force(reaction_n, bottom, mu, slope_rad, su_pa, area_m2, &
-        out) bind(c, name="ssmlp_freeing_force")
+    integer(c_int32_t) function ssmlp_freeing_force(reaction_n, bottom, mu, slope_rad, su_pa, area_m2, &
+        out, diag) bind(c, name="ssmlp_freeing_force")
       import :: c_ptr, c_int32_t, c_double, ssmlp_freeing_force_t
       real(c_double), value :: reaction_n
       integer(c_int32_t), value :: bottom
@@ -566,15 +566,15 @@ module ssmlp
       type(ssmlp_freeing_force_t), intent(out) :: out
       type(c_ptr), value :: diag
     end function
-    integer(c_int32_t, diag) function ssmlp_hull_ship_form(length_m, breadth_m, depth_m, draft_m, cb, cw, cm, &
-        n_stations, out) bind(c, name="ssmlp_hull_ship_form")
+    integer(c_int32_t) function ssmlp_hull_ship_form(length_m, breadth_m, depth_m, draft_m, cb, cw, cm, &
+        n_stations, out, diag) bind(c, name="ssmlp_hull_ship_form")
       import :: c_size_t, c_ptr, c_int32_t, c_double, ssmlp_hull_t
       real(c_double), value :: length_m, breadth_m, depth_m, draft_m, cb, cw, cm
       integer(c_size_t), value :: n_stations
       type(ssmlp_hull_t), intent(out) :: out
       type(c_ptr), value :: diag
     end function
-    integer(c_int32_t, diag) function ssmlp_wave_workspace_init(abi_major, size, ws) &
+    integer(c_int32_t) function ssmlp_wave_workspace_init(abi_major, size, ws, diag) &
         bind(c, name="ssmlp_wave_workspace_init")
       import :: c_ptr, c_int32_t, c_size_t, ssmlp_wave_workspace_t
       integer(c_int32_t), value :: abi_major
@@ -633,7 +633,7 @@ module ssmlp
       integer(c_size_t), intent(out) :: out_len
       type(c_ptr), value :: diag
     end function
-    integer(c_int32_t, diag) function ssmlp_wave_motion_at(hull, cond, resp, x_m, y_m, z_m, out) &
+    integer(c_int32_t) function ssmlp_wave_motion_at(hull, cond, resp, x_m, y_m, z_m, out, diag) &
         bind(c, name="ssmlp_wave_motion_at")
       import :: c_ptr, c_int32_t, c_double, c_double_complex, ssmlp_hull_t, ssmlp_condition_t, ssmlp_response_t
       type(ssmlp_hull_t), intent(in) :: hull
@@ -662,8 +662,8 @@ module ssmlp
       integer(c_size_t), intent(out) :: out_len
       type(c_ptr), value :: diag
     end function
-    integer(c_int32_t, diag) function ssmlp_wave_record_lengths(n_stations, n_omegas, n_headings, &
-        strips_len, forces_len) bind(c, name="ssmlp_wave_record_lengths")
+    integer(c_int32_t) function ssmlp_wave_record_lengths(n_stations, n_omegas, n_headings, &
+        strips_len, forces_len, diag) bind(c, name="ssmlp_wave_record_lengths")
       import :: c_ptr, c_int32_t, c_size_t
       integer(c_size_t), value :: n_stations, n_omegas, n_headings
       integer(c_size_t), intent(out) :: strips_len, forces_len
@@ -711,8 +711,8 @@ module ssmlp
       integer(c_size_t), intent(out) :: out_len
       type(c_ptr), value :: diag
     end function
-    integer(c_int32_t, diag) function ssmlp_spectrum_density(spectrum, table_omega, table_density, &
-        table_len, omega, gravity, out) bind(c, name="ssmlp_spectrum_density")
+    integer(c_int32_t) function ssmlp_spectrum_density(spectrum, table_omega, table_density, &
+        table_len, omega, gravity, out, diag) bind(c, name="ssmlp_spectrum_density")
       import :: c_int32_t, c_double, c_size_t, c_ptr, ssmlp_spectrum_t
       type(ssmlp_spectrum_t), intent(in) :: spectrum
       type(c_ptr), value :: table_omega, table_density

@@ -44,6 +44,7 @@
 #![cfg_attr(test, allow(clippy::float_cmp))]
 
 pub mod conventions;
+pub mod depth;
 pub mod dynamics;
 pub mod environment;
 pub mod error;

@@ -10,6 +10,7 @@ use crate::error::{Error, Field, Result};
 use num_complex::Complex;
 
 pub mod cmath;
+pub mod dense;
 
 /// Complex double, layout-compatible with C99 `double _Complex` (`[f64; 2]`).
 pub type C64 = Complex<f64>;

@@ -6,6 +6,7 @@
 //! - [`multipole`]: the radiation problems (heave; sway and roll) by multipoles.
 //! - [`coefficients`]: the per-unit-length coefficients in ship axes, their transfer.
 
+pub mod close_fit;
 pub mod coefficients;
 pub mod excitation;
 pub mod lewis;

@@ -1,0 +1,675 @@
+//! The close-fit section solver in water of finite depth (docs/finite-depth.md §2): the
+//! hybrid method of Bai & Yeung. The fluid between the section's own contour, the free
+//! surface, the sea bed and a vertical line y = y_m beside the section is the inner region,
+//! solved by boundary elements with the plain log kernel on straight panels (integrals in
+//! closed form); outside y_m the potential is the propagating mode plus evanescent modes of
+//! the depth, whose Dirichlet-to-Neumann map closes the inner problem. No special Green
+//! function, no irregular frequencies, and the water under the keel is part of the inner
+//! region, resolved by its own panels however thin the gap.
+//!
+//! Coordinates: y to port, z up from the calm surface, the section symmetric about y = 0;
+//! one half (y ≥ 0) is solved, heave with ∂φ/∂y = 0 on the centre line below the keel, sway
+//! and roll with φ = 0 there. Roll is about the waterline point, positive starboard down
+//! (n₄ = y n_z − z n_y), e^{iωt}.
+
+use crate::depth::{evanescent_number, wave_number, Evanescent, Propagating};
+use crate::environment::Environment;
+use crate::error::{positive, Error, Field, Result};
+use crate::linalg::dense::{lu_factor, lu_solve};
+use crate::linalg::C64;
+use core::f64::consts::PI;
+
+/// Capacity: panels on the whole inner boundary.
+pub const MAX_PANELS: usize = 192;
+/// Capacity: panels on the matching line (and so evanescent modes).
+pub const MAX_MATCHING: usize = 24;
+/// Capacity: points of a section's offsets.
+pub const MAX_POINTS: usize = 32;
+
+/// The half-breadths `y[i]` of a section at heights `z[i]` above the keel, keel first,
+/// the last point on the waterline (its height is the draft).
+#[derive(Debug, Clone, Copy)]
+pub struct Offsets<'a> {
+    /// Half-breadths, m (≥ 0).
+    pub y: &'a [f64],
+    /// Heights above the keel, m (non-decreasing, the first 0).
+    pub z: &'a [f64],
+}
+
+/// How finely the boundary is cut: the number of panels on the section's half contour
+/// (the other boundaries follow from the panel size it gives and from the keel gap).
+#[derive(Debug, Clone, Copy)]
+pub struct Resolution {
+    /// Panels on the half contour, before the gap refinement.
+    pub body: usize,
+}
+
+impl Default for Resolution {
+    fn default() -> Self {
+        Resolution { body: 32 }
+    }
+}
+
+/// Which boundary a panel lies on.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+enum Part {
+    Body,
+    FreeSurface,
+    Matching,
+    Seabed,
+    CentreLine,
+}
+
+/// A straight panel: its ends, midpoint, length and the normal pointing out of the fluid.
+#[derive(Debug, Clone, Copy)]
+struct Panel {
+    a: (f64, f64),
+    b: (f64, f64),
+    mid: (f64, f64),
+    len: f64,
+    normal: (f64, f64),
+    part: Part,
+}
+
+const NO_PANEL: Panel = Panel {
+    a: (0.0, 0.0),
+    b: (0.0, 0.0),
+    mid: (0.0, 0.0),
+    len: 0.0,
+    normal: (0.0, 0.0),
+    part: Part::Body,
+};
+
+impl Panel {
+    fn new(a: (f64, f64), b: (f64, f64), part: Part) -> Panel {
+        let (dy, dz) = (b.0 - a.0, b.1 - a.1);
+        let len = libm::hypot(dy, dz);
+        // The fluid lies to the left of the direction of travel: the outward normal is the
+        // tangent turned to the right.
+        let (ty, tz) = (dy / len, dz / len);
+        Panel {
+            a,
+            b,
+            mid: (0.5 * (a.0 + b.0), 0.5 * (a.1 + b.1)),
+            len,
+            normal: (tz, -ty),
+            part,
+        }
+    }
+
+    /// The normal out of the body into the fluid (body panels).
+    fn body_normal(&self) -> (f64, f64) {
+        (-self.normal.0, -self.normal.1)
+    }
+
+    /// ∫ ln r ds and ∫ ∂(ln r)/∂n ds over this panel for the field point `p` (closed form).
+    fn influence(&self, p: (f64, f64)) -> (f64, f64) {
+        let (ty, tz) = (
+            (self.b.0 - self.a.0) / self.len,
+            (self.b.1 - self.a.1) / self.len,
+        );
+        let (dy, dz) = (p.0 - self.a.0, p.1 - self.a.1);
+        let xi = dy * ty + dz * tz;
+        let eta = dy * self.normal.0 + dz * self.normal.1;
+        let (u1, u2) = (-xi, self.len - xi);
+        let tiny = 1e-12 * self.len;
+        if eta.abs() <= tiny {
+            let f = |u: f64| {
+                if u == 0.0 {
+                    0.0
+                } else {
+                    u * libm::log(u.abs()) - u
+                }
+            };
+            (f(u2) - f(u1), 0.0)
+        } else {
+            let f = |u: f64| 0.5 * u * libm::log(u * u + eta * eta) - u + eta * libm::atan(u / eta);
+            let h = -(libm::atan(u2 / eta) - libm::atan(u1 / eta));
+            (f(u2) - f(u1), h)
+        }
+    }
+}
+
+/// The inner region's boundary: panels in order round the region, the fluid on their left.
+#[derive(Debug, Clone, Copy)]
+struct Mesh {
+    panels: [Panel; MAX_PANELS],
+    n: usize,
+    depth: f64,
+    y_m: f64,
+}
+
+/// Append panels cutting the segment a → b into `m` pieces, clustered towards both ends
+/// (cosine spacing) when `cluster`.
+fn push_segment(
+    mesh: &mut Mesh,
+    a: (f64, f64),
+    b: (f64, f64),
+    m: usize,
+    cluster: bool,
+    part: Part,
+) -> Result<()> {
+    let m = m.max(1);
+    let at = |i: usize| {
+        let t = i as f64 / m as f64;
+        let s = if cluster {
+            0.5 * (1.0 - libm::cos(PI * t))
+        } else {
+            t
+        };
+        (a.0 + s * (b.0 - a.0), a.1 + s * (b.1 - a.1))
+    };
+    for i in 0..m {
+        let Some(slot) = mesh.panels.get_mut(mesh.n) else {
+            return Err(Error::invalid(Field::Count, (mesh.n + 1) as f64));
+        };
+        *slot = Panel::new(at(i), at(i + 1), part);
+        mesh.n += 1;
+    }
+    Ok(())
+}
+
+/// Panels for a length at spacing `delta` (at least `min`).
+fn count(len: f64, delta: f64, min: usize) -> usize {
+    let n = libm::ceil(len / delta);
+    if n.is_finite() && n > 0.0 {
+        (n as usize).max(min)
+    } else {
+        min
+    }
+}
+
+/// A half contour: its points (y, z), waterline first, z from the calm surface; how many
+/// are used; the half-beam at the waterline; the draft.
+type Contour = ([(f64, f64); MAX_POINTS + 1], usize, f64, f64);
+
+/// The half contour of `o`.
+fn contour(o: &Offsets) -> Result<Contour> {
+    let n = o.y.len();
+    if n != o.z.len() || !(2..=MAX_POINTS).contains(&n) {
+        return Err(Error::invalid(Field::Count, n as f64));
+    }
+    for (i, (&y, &z)) in o.y.iter().zip(o.z).enumerate() {
+        if !(y.is_finite() && y >= 0.0) {
+            return Err(Error::invalid(Field::HalfBreadth, y).at_index(i));
+        }
+        if !z.is_finite() || (i == 0 && z != 0.0) || (i > 0 && z < o.z[i - 1]) {
+            // A height going down again is a re-entrant contour.
+            return Err(Error::invalid(Field::OffsetHeight, z).at_index(i));
+        }
+    }
+    let draft = o.z[n - 1];
+    let half_beam = o.y[n - 1];
+    positive(Field::SectionDraft, draft)?;
+    positive(Field::SectionBeam, half_beam)?;
+    if 2.0 * half_beam < 0.1 * draft {
+        // B/T below 0.1: the section is a plate the panels cannot resolve.
+        return Err(Error::invalid(Field::SectionBeam, 2.0 * half_beam));
+    }
+    let mut pts = [(0.0, 0.0); MAX_POINTS + 1];
+    let mut m = 0;
+    for i in (0..n).rev() {
+        let p = (o.y[i], o.z[i] - draft);
+        if m == 0 || libm::hypot(p.0 - pts[m - 1].0, p.1 - pts[m - 1].1) > 1e-9 * draft {
+            pts[m] = p;
+            m += 1;
+        }
+    }
+    if pts[m - 1].0 > 0.0 {
+        // A flat of keel: close the contour on the centre line.
+        pts[m] = (0.0, -draft);
+        m += 1;
+    }
+    Ok((pts, m, half_beam, draft))
+}
+
+impl Mesh {
+    /// The inner boundary of `o` in depth `h`: centre line below the keel, sea bed, matching
+    /// line, free surface, then the section from the waterline to the keel.
+    fn build(o: &Offsets, h: f64, res: Resolution) -> Result<Mesh> {
+        let (pts, m, b, t) = contour(o)?;
+        if !(h.is_finite() && h > t) {
+            return Err(Error::invalid(Field::WaterDepth, h));
+        }
+        let gap = h - t;
+        let perimeter: f64 = pts[..m]
+            .windows(2)
+            .map(|w| libm::hypot(w[1].0 - w[0].0, w[1].1 - w[0].1))
+            .sum();
+        let mut delta = perimeter / res.body.max(4) as f64;
+        // Panels no longer than twice the keel gap under the keel, so that the thin film is
+        // resolved; coarsened if the whole boundary would not fit.
+        let mut fine = delta.min(2.0 * gap);
+        loop {
+            match Mesh::try_build(&pts[..m], b, t, h, delta, fine) {
+                Ok(mesh) => return Ok(mesh),
+                Err(Error::Invalid {
+                    field: Field::Count,
+                    ..
+                }) if fine < 1e3 * perimeter => {
+                    fine *= 1.25;
+                    delta = delta.max(fine);
+                }
+                Err(e) => return Err(e),
+            }
+        }
+    }
+
+    fn try_build(
+        pts: &[(f64, f64)],
+        b: f64,
+        t: f64,
+        h: f64,
+        delta: f64,
+        fine: f64,
+    ) -> Result<Mesh> {
+        let mut mesh = Mesh {
+            panels: [NO_PANEL; MAX_PANELS],
+            n: 0,
+            depth: h,
+            y_m: b + t.max(0.5 * b),
+        };
+        let y_m = mesh.y_m;
+        let gap = h - t;
+        let keel = pts[pts.len() - 1];
+        // The boundaries away from the section carry smooth potentials: twice the body's
+        // spacing there, clustered towards the section and the keel.
+        let coarse = 2.0 * delta;
+        // Centre line from the keel down to the bed.
+        push_segment(
+            &mut mesh,
+            keel,
+            (0.0, -h),
+            count(gap, 2.0 * fine, 2),
+            true,
+            Part::CentreLine,
+        )?;
+        // Sea bed under the section (as fine as the body's bottom) and out to the matching
+        // line.
+        let under = pts.iter().fold(0.0f64, |m, p| m.max(p.0));
+        push_segment(
+            &mut mesh,
+            (0.0, -h),
+            (under, -h),
+            count(under, fine, 4),
+            true,
+            Part::Seabed,
+        )?;
+        push_segment(
+            &mut mesh,
+            (under, -h),
+            (y_m, -h),
+            count(y_m - under, coarse, 2),
+            true,
+            Part::Seabed,
+        )?;
+        let n_m = count(h, coarse, 8).min(MAX_MATCHING);
+        push_segment(&mut mesh, (y_m, -h), (y_m, 0.0), n_m, true, Part::Matching)?;
+        push_segment(
+            &mut mesh,
+            (y_m, 0.0),
+            (b, 0.0),
+            count(y_m - b, 0.75 * coarse, 4),
+            true,
+            Part::FreeSurface,
+        )?;
+        for w in pts.windows(2) {
+            let len = libm::hypot(w[1].0 - w[0].0, w[1].1 - w[0].1);
+            // Within two gaps of the keel the fine spacing applies.
+            let low = w[0].1.min(w[1].1) < -t + 2.0 * gap;
+            let d = if low { fine } else { delta };
+            let n = count(len, d, 1);
+            push_segment(&mut mesh, w[0], w[1], n, n >= 3, Part::Body)?;
+        }
+        Ok(mesh)
+    }
+
+    fn panels(&self) -> &[Panel] {
+        &self.panels[..self.n]
+    }
+}
+
+/// Symmetric (heave) or antisymmetric (sway, roll) half problem.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+enum Symmetry {
+    Even,
+    Odd,
+}
+
+/// What one frequency's solve gives: per unit length, SI, the section's whole breadth.
+#[derive(Debug, Clone, Copy, Default, PartialEq)]
+pub struct CloseFitCoefficients {
+    /// Sway added mass a22, kg/m, and damping b22, kg/(m·s).
+    pub a22: f64,
+    /// Sway damping.
+    pub b22: f64,
+    /// Heave added mass a33.
+    pub a33: f64,
+    /// Heave damping b33.
+    pub b33: f64,
+    /// Roll added inertia about the waterline point a44, kg·m²/m.
+    pub a44: f64,
+    /// Roll damping b44.
+    pub b44: f64,
+    /// Sway force per unit roll acceleration a24, kg·m/m.
+    pub a24: f64,
+    /// Sway–roll damping coupling b24.
+    pub b24: f64,
+    /// Roll moment per unit sway acceleration a42 (equals a24: reciprocity).
+    pub a42: f64,
+    /// Roll moment per unit sway velocity b42 (equals b24).
+    pub b42: f64,
+    /// The same dampings from the radiated wave's energy flux: b22, b33, b44.
+    pub far_field_damping: [f64; 3],
+    /// Exciting force per unit wave amplitude of a beam sea travelling to +y (the crest at
+    /// y = 0 at t = 0), from the diffraction solution: sway, heave, roll (N/m, N·m/m).
+    pub exciting: [C64; 3],
+    /// The same by the Haskind relation from the radiation potentials.
+    pub exciting_haskind: [C64; 3],
+    /// Propagating wave number k, rad/m.
+    pub wave_number: f64,
+    /// Panels used.
+    pub panels: usize,
+}
+
+/// The solver's caller-owned memory: the mesh and the frequency-independent influence
+/// matrices of one section (computed once by [`CloseFitWorkspace::prepare`]), the complex
+/// system of one frequency, its pivots and right-hand sides.
+pub struct CloseFitWorkspace {
+    mesh: Mesh,
+    ln_r: [f64; MAX_PANELS * MAX_PANELS],
+    dn_ln_r: [f64; MAX_PANELS * MAX_PANELS],
+    system: [C64; MAX_PANELS * MAX_PANELS],
+    pivots: [usize; MAX_PANELS],
+    rhs: [[C64; MAX_PANELS]; 3],
+    dtn: [C64; MAX_MATCHING * MAX_MATCHING],
+    prepared: bool,
+}
+
+const C0: C64 = C64::new(0.0, 0.0);
+
+impl CloseFitWorkspace {
+    /// An empty workspace (prepare a section before solving).
+    pub const EMPTY: CloseFitWorkspace = CloseFitWorkspace {
+        mesh: Mesh {
+            panels: [NO_PANEL; MAX_PANELS],
+            n: 0,
+            depth: 0.0,
+            y_m: 0.0,
+        },
+        ln_r: [0.0; MAX_PANELS * MAX_PANELS],
+        dn_ln_r: [0.0; MAX_PANELS * MAX_PANELS],
+        system: [C0; MAX_PANELS * MAX_PANELS],
+        pivots: [0; MAX_PANELS],
+        rhs: [[C0; MAX_PANELS]; 3],
+        dtn: [C0; MAX_MATCHING * MAX_MATCHING],
+        prepared: false,
+    };
+
+    /// Cut the section `o` in depth `h` (m, > the draft) into panels and compute every
+    /// influence coefficient: the work that does not depend on the frequency.
+    pub fn prepare(&mut self, o: &Offsets, h: f64, res: Resolution) -> Result<()> {
+        self.prepared = false;
+        self.mesh = Mesh::build(o, h, res)?;
+        let n = self.mesh.n;
+        for i in 0..n {
+            let p = self.mesh.panels[i].mid;
+            for j in 0..n {
+                let (g, dg) = self.mesh.panels[j].influence(p);
+                self.ln_r[i * n + j] = g;
+                self.dn_ln_r[i * n + j] = dg;
+            }
+        }
+        self.prepared = true;
+        Ok(())
+    }
+
+    /// Panels of the prepared section.
+    pub fn panel_count(&self) -> usize {
+        self.mesh.n
+    }
+
+    /// The Dirichlet-to-Neumann map of the matching line at this frequency: ∂φ/∂y on its
+    /// panels from φ on them, through the propagating mode and as many evanescent modes as
+    /// the line has panels (Galerkin projection on each mode).
+    fn matching_map(&mut self, big_k: f64, k: f64) -> Result<(usize, usize)> {
+        let panels = self.mesh.panels();
+        let first = panels
+            .iter()
+            .position(|p| p.part == Part::Matching)
+            .unwrap_or(0);
+        let nm = panels.iter().filter(|p| p.part == Part::Matching).count();
+        let h = self.mesh.depth;
+        let prop = Propagating { k, h };
+        self.dtn[..nm * nm].fill(C0);
+        for mode in 0..=nm {
+            // This mode's λ (∂/∂y = λ·), its ∫ Z over panel j, and its norm ∫ Z².
+            let kappa = if mode == 0 {
+                k
+            } else {
+                evanescent_number(big_k, h, mode)?
+            };
+            let e = Evanescent { kappa, h };
+            let (lambda, norm) = if mode == 0 {
+                (C64::new(0.0, -k), prop.norm())
+            } else {
+                (C64::new(-kappa, 0.0), e.norm())
+            };
+            let integral = |j: usize| -> f64 {
+                let p = &panels[first + j];
+                if mode == 0 {
+                    prop.integral(p.a.1, p.b.1)
+                } else {
+                    e.integral(p.a.1, p.b.1)
+                }
+            };
+            let mut ints = [0.0; MAX_MATCHING];
+            for (j, v) in ints.iter_mut().enumerate().take(nm) {
+                *v = integral(j);
+            }
+            for i in 0..nm {
+                // The panel average of the mode at row i.
+                let avg_i = ints[i] / panels[first + i].len;
+                for j in 0..nm {
+                    self.dtn[i * nm + j] += lambda * (avg_i * ints[j] / norm);
+                }
+            }
+        }
+        Ok((first, nm))
+    }
+
+    /// Assemble and factor the half problem of symmetry `sym` at K = ω²/g.
+    fn factor(&mut self, sym: Symmetry, big_k: f64, first_m: usize, nm: usize) -> Result<()> {
+        let n = self.mesh.n;
+        for i in 0..n {
+            for j in 0..n {
+                let pj = &self.mesh.panels[j];
+                let g = self.ln_r[i * n + j];
+                let dg = self.dn_ln_r[i * n + j];
+                let diag = if i == j { PI } else { 0.0 };
+                let v = match (pj.part, sym) {
+                    (Part::CentreLine, Symmetry::Odd) => g,
+                    (Part::FreeSurface, _) => diag - dg + big_k * g,
+                    _ => diag - dg,
+                };
+                self.system[i * n + j] = C64::new(v, 0.0);
+            }
+            // The matching line: q_j = Σ_l T_jl φ_l.
+            for jj in 0..nm {
+                let g = self.ln_r[i * n + first_m + jj];
+                for ll in 0..nm {
+                    self.system[i * n + first_m + ll] += g * self.dtn[jj * nm + ll];
+                }
+            }
+        }
+        lu_factor(&mut self.system, n, &mut self.pivots)
+    }
+
+    /// Right-hand side for the body flux `q(panel)` (∂φ/∂n out of the fluid) into slot `r`.
+    fn rhs_from(&mut self, r: usize, q: impl Fn(&Panel) -> C64) {
+        let n = self.mesh.n;
+        let mut b = [C0; MAX_PANELS];
+        for (j, pj) in self.mesh.panels().iter().enumerate() {
+            if pj.part == Part::Body {
+                let qj = q(pj);
+                for (i, bi) in b.iter_mut().enumerate().take(n) {
+                    *bi -= self.ln_r[i * n + j] * qj;
+                }
+            }
+        }
+        self.rhs[r] = b;
+    }
+
+    /// Solve the section at `omega` (rad/s) for the radiation and diffraction potentials and
+    /// integrate them: added mass, damping (from the pressure and from the far field) and the
+    /// exciting forces (directly and by Haskind).
+    pub fn solve(&mut self, env: &Environment, omega: f64) -> Result<CloseFitCoefficients> {
+        if !self.prepared {
+            return Err(Error::invalid(Field::Count, 0.0));
+        }
+        env.validate()?;
+        positive(Field::Frequency, omega)?;
+        let (rho, grav) = (env.water_density_kg_m3, env.gravity_m_s2);
+        let big_k = omega * omega / grav;
+        let h = self.mesh.depth;
+        let k = wave_number(big_k, h)?;
+        let prop = Propagating { k, h };
+        let (first_m, nm) = self.matching_map(big_k, k)?;
+        let n = self.mesh.n;
+
+        // Incident beam sea to +y: φ_I = (ig/ω) Z₀(z) e^{−iky}, split into its even and odd
+        // parts in y with their gradients.
+        let c = grav / omega;
+        let incident = |p: (f64, f64), sym: Symmetry| -> (C64, C64, C64) {
+            let (y, z) = p;
+            let (s, co) = (libm::sin(k * y), libm::cos(k * y));
+            let (z0, dz0) = (prop.z0(z), prop.dz0(z));
+            match sym {
+                Symmetry::Even => (
+                    C64::new(0.0, c * z0 * co),
+                    C64::new(0.0, -c * k * z0 * s),
+                    C64::new(0.0, c * dz0 * co),
+                ),
+                Symmetry::Odd => (
+                    C64::new(c * z0 * s, 0.0),
+                    C64::new(c * k * z0 * co, 0.0),
+                    C64::new(c * dz0 * s, 0.0),
+                ),
+            }
+        };
+
+        let mut out = CloseFitCoefficients {
+            wave_number: k,
+            panels: n,
+            ..CloseFitCoefficients::default()
+        };
+        let cg = prop.group_velocity(omega);
+        // Even problem: heave radiation (slot 0) and the even diffraction (slot 1).
+        self.factor(Symmetry::Even, big_k, first_m, nm)?;
+        self.rhs_from(0, |p| C64::new(-p.body_normal().1, 0.0));
+        self.rhs_from(1, |p| {
+            let (_, gy, gz) = incident(p.mid, Symmetry::Even);
+            -(gy * p.normal.0 + gz * p.normal.1)
+        });
+        for r in 0..2 {
+            lu_solve(&self.system, n, &self.pivots, &mut self.rhs[r]);
+        }
+        {
+            let (mut i33, mut fk, mut fd, mut hk) = (C0, C0, C0, C0);
+            for (j, p) in self.mesh.panels().iter().enumerate() {
+                if p.part != Part::Body {
+                    continue;
+                }
+                let nz = p.body_normal().1;
+                let (phi_i, gy, gz) = incident(p.mid, Symmetry::Even);
+                let dphi_i = gy * p.body_normal().0 + gz * nz;
+                let phi3 = self.rhs[0][j];
+                i33 += phi3 * (nz * p.len);
+                fk += phi_i * (nz * p.len);
+                fd += self.rhs[1][j] * (nz * p.len);
+                hk += (phi_i * nz - phi3 * dphi_i) * p.len;
+            }
+            out.a33 = -2.0 * rho * i33.re;
+            out.b33 = 2.0 * rho * omega * i33.im;
+            let iw = C64::new(0.0, omega * rho * 2.0);
+            out.exciting[1] = iw * (fk + fd);
+            out.exciting_haskind[1] = iw * hk;
+            let a0 = self.far_amplitude(&prop, 0, first_m, nm);
+            out.far_field_damping[1] = 2.0 * rho * omega * omega * cg * a0.norm_sqr() / grav;
+        }
+        // Odd problem: sway (slot 0), roll (slot 1), odd diffraction (slot 2).
+        self.factor(Symmetry::Odd, big_k, first_m, nm)?;
+        self.rhs_from(0, |p| C64::new(-p.body_normal().0, 0.0));
+        self.rhs_from(1, |p| {
+            let (ny, nz) = p.body_normal();
+            C64::new(-(p.mid.0 * nz - p.mid.1 * ny), 0.0)
+        });
+        self.rhs_from(2, |p| {
+            let (_, gy, gz) = incident(p.mid, Symmetry::Odd);
+            -(gy * p.normal.0 + gz * p.normal.1)
+        });
+        for r in 0..3 {
+            lu_solve(&self.system, n, &self.pivots, &mut self.rhs[r]);
+        }
+        {
+            let mut ints = [[C0; 2]; 2];
+            let (mut fk, mut fd, mut hk) = ([C0; 2], [C0; 2], [C0; 2]);
+            for (j, p) in self.mesh.panels().iter().enumerate() {
+                if p.part != Part::Body {
+                    continue;
+                }
+                let (ny, nz) = p.body_normal();
+                let n4 = p.mid.0 * nz - p.mid.1 * ny;
+                let normals = [ny, n4];
+                let (phi_i, gy, gz) = incident(p.mid, Symmetry::Odd);
+                let dphi_i = gy * ny + gz * nz;
+                for (a, na) in normals.iter().enumerate() {
+                    for (m, row) in ints[a].iter_mut().enumerate() {
+                        // ∫ φ_mode(m) n_a ds: force a per unit velocity of mode m.
+                        *row += self.rhs[m][j] * (na * p.len);
+                    }
+                    fk[a] += phi_i * (na * p.len);
+                    fd[a] += self.rhs[2][j] * (na * p.len);
+                    hk[a] += (phi_i * *na - self.rhs[a][j] * dphi_i) * p.len;
+                }
+            }
+            let am = |v: C64| -2.0 * rho * v.re;
+            let bm = |v: C64| 2.0 * rho * omega * v.im;
+            out.a22 = am(ints[0][0]);
+            out.b22 = bm(ints[0][0]);
+            out.a44 = am(ints[1][1]);
+            out.b44 = bm(ints[1][1]);
+            out.a24 = am(ints[0][1]);
+            out.b24 = bm(ints[0][1]);
+            out.a42 = am(ints[1][0]);
+            out.b42 = bm(ints[1][0]);
+            let iw = C64::new(0.0, omega * rho * 2.0);
+            out.exciting[0] = iw * (fk[0] + fd[0]);
+            out.exciting[2] = iw * (fk[1] + fd[1]);
+            out.exciting_haskind[0] = iw * hk[0];
+            out.exciting_haskind[2] = iw * hk[1];
+            for (slot, r) in [(0, 0), (2, 1)] {
+                let a0 = self.far_amplitude(&prop, r, first_m, nm);
+                out.far_field_damping[slot] = 2.0 * rho * omega * omega * cg * a0.norm_sqr() / grav;
+            }
+        }
+        let all = [
+            out.a22, out.b22, out.a33, out.b33, out.a44, out.b44, out.a24, out.b24,
+        ];
+        crate::error::all_finite(all, Field::SectionCoefficient, omega)?;
+        Ok(out)
+    }
+
+    /// The propagating mode's amplitude on the matching line for the solution in slot `r`.
+    fn far_amplitude(&self, prop: &Propagating, r: usize, first: usize, nm: usize) -> C64 {
+        let mut s = C0;
+        for j in 0..nm {
+            let p = &self.mesh.panels[first + j];
+            s += self.rhs[r][first + j] * prop.integral(p.a.1, p.b.1);
+        }
+        s / prop.norm()
+    }
+}
+
+#[cfg(test)]
+mod tests;
