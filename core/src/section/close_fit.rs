@@ -1,11 +1,14 @@
-//! The close-fit section solver in water of finite depth (docs/finite-depth.md §2): the
-//! hybrid method of Bai & Yeung. The fluid between the section's own contour, the free
-//! surface, the sea bed and a vertical line y = y_m beside the section is the inner region,
-//! solved by boundary elements with the plain log kernel on straight panels (integrals in
-//! closed form); outside y_m the potential is the propagating mode plus evanescent modes of
-//! the depth, whose Dirichlet-to-Neumann map closes the inner problem. No special Green
-//! function, no irregular frequencies, and the water under the keel is part of the inner
-//! region, resolved by its own panels however thin the gap.
+//! The close-fit section solver in water of finite depth and in deep water
+//! (docs/finite-depth.md §2): the hybrid method of Bai & Yeung. The water near the section
+//! is the inner region, bounded by the section's own contour, the free surface, the centre
+//! line below the keel and, in finite depth, the sea bed and a vertical line y = y_m beside
+//! the section, in deep water a quarter circle round the waterline centre. It is solved by
+//! boundary elements with the plain log kernel on straight panels (integrals in closed form).
+//! Outside, the potential is the depth's propagating and evanescent modes (finite depth) or
+//! Ursell's wave term and wave-free multipoles (deep water), whose Dirichlet-to-Neumann map
+//! closes the inner problem. No special Green function, no irregular frequencies, and the
+//! water under the keel is part of the inner region, resolved by its own panels however thin
+//! the gap.
 //!
 //! Coordinates: y to port, z up from the calm surface, the section symmetric about y = 0;
 //! one half (y ≥ 0) is solved, heave with ∂φ/∂y = 0 on the centre line below the keel, sway
@@ -17,12 +20,13 @@ use crate::environment::Environment;
 use crate::error::{positive, Error, Field, Result};
 use crate::linalg::dense::{lu_factor, lu_solve};
 use crate::linalg::C64;
+use crate::special::e1::exp_e1;
 use core::f64::consts::PI;
 
 /// Capacity: panels on the whole inner boundary.
-pub const MAX_PANELS: usize = 192;
+pub const MAX_PANELS: usize = 256;
 /// Capacity: panels on the matching line (and so evanescent modes).
-pub const MAX_MATCHING: usize = 24;
+pub const MAX_MATCHING: usize = 48;
 /// Capacity: points of a section's offsets.
 pub const MAX_POINTS: usize = 32;
 
@@ -139,23 +143,36 @@ struct Mesh {
     y_m: f64,
 }
 
-/// Append panels cutting the segment a → b into `m` pieces, clustered towards both ends
-/// (cosine spacing) when `cluster`.
+/// How a segment's panels are spaced.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+enum Spacing {
+    /// Equal panels.
+    Even,
+    /// Clustered towards both ends (cosine spacing).
+    Ends,
+    /// Clustered towards the first end (half-cosine).
+    Start,
+    /// Clustered towards the last end.
+    End,
+}
+
+/// Append panels cutting the segment a → b into `m` pieces.
 fn push_segment(
     mesh: &mut Mesh,
     a: (f64, f64),
     b: (f64, f64),
     m: usize,
-    cluster: bool,
+    spacing: Spacing,
     part: Part,
 ) -> Result<()> {
     let m = m.max(1);
     let at = |i: usize| {
         let t = i as f64 / m as f64;
-        let s = if cluster {
-            0.5 * (1.0 - libm::cos(PI * t))
-        } else {
-            t
+        let s = match spacing {
+            Spacing::Even => t,
+            Spacing::Ends => 0.5 * (1.0 - libm::cos(PI * t)),
+            Spacing::Start => 1.0 - libm::cos(0.5 * PI * t),
+            Spacing::End => libm::sin(0.5 * PI * t),
         };
         (a.0 + s * (b.0 - a.0), a.1 + s * (b.1 - a.1))
     };
@@ -223,19 +240,89 @@ fn contour(o: &Offsets) -> Result<Contour> {
     Ok((pts, m, half_beam, draft))
 }
 
+/// The length of a polyline.
+fn polyline_length(pts: &[(f64, f64)]) -> f64 {
+    pts.windows(2)
+        .map(|w| libm::hypot(w[1].0 - w[0].0, w[1].1 - w[0].1))
+        .sum()
+}
+
 impl Mesh {
+    /// The inner boundary in deep water: centre line below the keel down to a quarter
+    /// circle of radius R round the waterline centre, the circle, the free surface from R to
+    /// the section, the section.
+    fn try_build_deep(pts: &[(f64, f64)], b: f64, delta: f64) -> Result<Mesh> {
+        let r_max = pts.iter().fold(0.0f64, |m, p| m.max(libm::hypot(p.0, p.1)));
+        // The exterior expansion converges like (r_max/R)^n on the circle; with about half
+        // as many multipoles as the arc has panels, R = 1.25 r_max is converged (the results
+        // move by less than the panels' own error between R = 1.25 and 2 r_max).
+        let radius = 1.25 * r_max;
+        let mut mesh = Mesh {
+            panels: [NO_PANEL; MAX_PANELS],
+            n: 0,
+            depth: 0.0,
+            y_m: radius,
+        };
+        let coarse = 2.0 * delta;
+        let keel = pts[pts.len() - 1];
+        push_segment(
+            &mut mesh,
+            keel,
+            (0.0, -radius),
+            count(radius + keel.1, coarse, 2),
+            Spacing::Ends,
+            Part::CentreLine,
+        )?;
+        let n_arc = count(0.5 * PI * radius, delta, 24).min(MAX_MATCHING);
+        for i in 0..n_arc {
+            // Clustered towards the free surface, where the short waves live.
+            let th = |i: usize| 0.5 * PI * libm::sin(0.5 * PI * i as f64 / n_arc as f64);
+            let at = |a: f64| (radius * libm::sin(a), -radius * libm::cos(a));
+            let Some(slot) = mesh.panels.get_mut(mesh.n) else {
+                return Err(Error::invalid(Field::Count, (mesh.n + 1) as f64));
+            };
+            *slot = Panel::new(at(th(i)), at(th(i + 1)), Part::Matching);
+            mesh.n += 1;
+        }
+        push_segment(
+            &mut mesh,
+            (radius, 0.0),
+            (b, 0.0),
+            count(radius - b, 0.75 * coarse, 4),
+            Spacing::Ends,
+            Part::FreeSurface,
+        )?;
+        for w in pts.windows(2) {
+            let len = libm::hypot(w[1].0 - w[0].0, w[1].1 - w[0].1);
+            let n = count(len, delta, 1);
+            let spacing = if n >= 3 { Spacing::Ends } else { Spacing::Even };
+            push_segment(&mut mesh, w[0], w[1], n, spacing, Part::Body)?;
+        }
+        Ok(mesh)
+    }
+
     /// The inner boundary of `o` in depth `h`: centre line below the keel, sea bed, matching
     /// line, free surface, then the section from the waterline to the keel.
     fn build(o: &Offsets, h: f64, res: Resolution) -> Result<Mesh> {
         let (pts, m, b, t) = contour(o)?;
+        if h == 0.0 {
+            let perimeter = polyline_length(&pts[..m]);
+            let mut delta = perimeter / res.body.max(4) as f64;
+            loop {
+                match Mesh::try_build_deep(&pts[..m], b, delta) {
+                    Err(Error::Invalid {
+                        field: Field::Count,
+                        ..
+                    }) if delta < perimeter => delta *= 1.25,
+                    r => return r,
+                }
+            }
+        }
         if !(h.is_finite() && h > t) {
             return Err(Error::invalid(Field::WaterDepth, h));
         }
         let gap = h - t;
-        let perimeter: f64 = pts[..m]
-            .windows(2)
-            .map(|w| libm::hypot(w[1].0 - w[0].0, w[1].1 - w[0].1))
-            .sum();
+        let perimeter = polyline_length(&pts[..m]);
         let mut delta = perimeter / res.body.max(4) as f64;
         // Panels no longer than twice the keel gap under the keel, so that the thin film is
         // resolved; coarsened if the whole boundary would not fit.
@@ -267,6 +354,9 @@ impl Mesh {
             panels: [NO_PANEL; MAX_PANELS],
             n: 0,
             depth: h,
+            // Close beside the section: the discrete free surface's own wave error grows with
+            // its length, and the line's evanescent modes (as many as its panels) carry the
+            // near field however deep the water.
             y_m: b + t.max(0.5 * b),
         };
         let y_m = mesh.y_m;
@@ -276,12 +366,15 @@ impl Mesh {
         // spacing there, clustered towards the section and the keel.
         let coarse = 2.0 * delta;
         // Centre line from the keel down to the bed.
+        // Far boundaries carry potentials smooth on the scale of the depth: their panels are
+        // capped (cosine spacing keeps them fine where they meet the rest).
+        const FAR: usize = 48;
         push_segment(
             &mut mesh,
             keel,
             (0.0, -h),
-            count(gap, 2.0 * fine, 2),
-            true,
+            count(gap, 2.0 * fine, 2).min(FAR),
+            Spacing::Start,
             Part::CentreLine,
         )?;
         // Sea bed under the section (as fine as the body's bottom) and out to the matching
@@ -292,25 +385,32 @@ impl Mesh {
             (0.0, -h),
             (under, -h),
             count(under, fine, 4),
-            true,
+            Spacing::Ends,
             Part::Seabed,
         )?;
         push_segment(
             &mut mesh,
             (under, -h),
             (y_m, -h),
-            count(y_m - under, coarse, 2),
-            true,
+            count(y_m - under, coarse, 2).min(FAR),
+            Spacing::Ends,
             Part::Seabed,
         )?;
-        let n_m = count(h, coarse, 8).min(MAX_MATCHING);
-        push_segment(&mut mesh, (y_m, -h), (y_m, 0.0), n_m, true, Part::Matching)?;
+        let n_m = count(h, delta, 12).min(MAX_MATCHING);
+        push_segment(
+            &mut mesh,
+            (y_m, -h),
+            (y_m, 0.0),
+            n_m,
+            Spacing::End,
+            Part::Matching,
+        )?;
         push_segment(
             &mut mesh,
             (y_m, 0.0),
             (b, 0.0),
             count(y_m - b, 0.75 * coarse, 4),
-            true,
+            Spacing::Ends,
             Part::FreeSurface,
         )?;
         for w in pts.windows(2) {
@@ -319,7 +419,8 @@ impl Mesh {
             let low = w[0].1.min(w[1].1) < -t + 2.0 * gap;
             let d = if low { fine } else { delta };
             let n = count(len, d, 1);
-            push_segment(&mut mesh, w[0], w[1], n, n >= 3, Part::Body)?;
+            let spacing = if n >= 3 { Spacing::Ends } else { Spacing::Even };
+            push_segment(&mut mesh, w[0], w[1], n, spacing, Part::Body)?;
         }
         Ok(mesh)
     }
@@ -327,6 +428,105 @@ impl Mesh {
     fn panels(&self) -> &[Panel] {
         &self.panels[..self.n]
     }
+}
+
+/// The incident wave's vertical function: the depth's propagating mode, or e^{Kz} in deep
+/// water.
+#[derive(Debug, Clone, Copy)]
+enum Vertical {
+    Finite(Propagating),
+    Deep(f64),
+}
+
+impl Vertical {
+    fn k(&self) -> f64 {
+        match self {
+            Vertical::Finite(p) => p.k,
+            Vertical::Deep(k) => *k,
+        }
+    }
+    fn z0(&self, z: f64) -> f64 {
+        match self {
+            Vertical::Finite(p) => p.z0(z),
+            Vertical::Deep(k) => libm::exp(k * z),
+        }
+    }
+    fn dz0(&self, z: f64) -> f64 {
+        match self {
+            Vertical::Finite(p) => p.dz0(z),
+            Vertical::Deep(k) => k * libm::exp(k * z),
+        }
+    }
+    fn group_velocity(&self, omega: f64) -> f64 {
+        match self {
+            Vertical::Finite(p) => p.group_velocity(omega),
+            Vertical::Deep(k) => 0.5 * omega / k,
+        }
+    }
+}
+
+/// Deep water outside the circle r = R (docs/finite-depth.md §2): basis function `m` of the
+/// symmetry `sym` and its gradient (∂/∂y, ∂/∂z) at (y, z), y > 0. m = 0 is the wave term
+/// (Ursell's source for heave, its y-derivative over K for sway and roll), outgoing:
+/// S = −Re[e^u E1(u)] + iπ e^{Kz} e^{−iKy}, u = K(z + iy), and A = (1/K) ∂S/∂y; m ≥ 1 the
+/// wave-free multipoles scaled to 1 on the circle, with Z = (−z + iy)/R = (r/R) e^{iθ}:
+/// heave Re Z^{−2m} + KR/(2m−1) Re Z^{−(2m−1)}, sway and roll −Im Z^{−(2m+1)} −
+/// KR/(2m) Im Z^{−2m}.
+fn deep_basis(sym: Symmetry, m: usize, big_k: f64, radius: f64, p: (f64, f64)) -> [C64; 3] {
+    let (y, z) = p;
+    if m == 0 {
+        let u = C64::new(big_k * z, big_k * y);
+        let eue1 = exp_e1(u);
+        let inv = C64::new(1.0, 0.0) / u;
+        let f = eue1 - inv;
+        let g = f + inv * inv;
+        let ez = libm::exp(big_k * z);
+        let e = C64::new(ez * libm::cos(big_k * y), -ez * libm::sin(big_k * y));
+        let i = C64::new(0.0, 1.0);
+        let re = |c: C64| C64::new(c.re, 0.0);
+        return match sym {
+            Symmetry::Even => [
+                re(-eue1) + i * PI * e,
+                (re(-i * f) + PI * e) * big_k,
+                (re(-f) + i * PI * e) * big_k,
+            ],
+            Symmetry::Odd => [
+                re(-i * f) + PI * e,
+                (re(g) - i * PI * e) * big_k,
+                (re(-i * g) + PI * e) * big_k,
+            ],
+        };
+    }
+    // Z^{−n} and Z^{−n−1} for the two orders of this multipole.
+    let zs = C64::new(-z / radius, y / radius);
+    let inv = C64::new(1.0, 0.0) / zs;
+    let (n1, n2, c2) = match sym {
+        Symmetry::Even => (2 * m, 2 * m - 1, big_k * radius / (2 * m - 1) as f64),
+        Symmetry::Odd => (2 * m + 1, 2 * m, big_k * radius / (2 * m) as f64),
+    };
+    let pow = |n: usize| {
+        let mut v = C64::new(1.0, 0.0);
+        for _ in 0..n {
+            v *= inv;
+        }
+        v
+    };
+    // For F = Z^{−n}: U = Re F has ∂U/∂y = n Im Z^{−n−1} / R, ∂U/∂z = n Re Z^{−n−1} / R;
+    // for −Im F: ∂/∂y = n Re Z^{−n−1} / R, ∂/∂z = −n Im Z^{−n−1} / R.
+    let term = |n: usize| -> [f64; 3] {
+        let (f, f1) = (pow(n), pow(n + 1));
+        let nr = n as f64 / radius;
+        match sym {
+            Symmetry::Even => [f.re, nr * f1.im, nr * f1.re],
+            Symmetry::Odd => [-f.im, nr * f1.re, -nr * f1.im],
+        }
+    };
+    let (a, b) = (term(n1), term(n2));
+    [
+        C64::new(a[0] + c2 * b[0], 0.0),
+        C64::new(a[1] + c2 * b[1], 0.0),
+        C64::new(a[2] + c2 * b[2], 0.0),
+    ]
 }
 
 /// Symmetric (heave) or antisymmetric (sway, roll) half problem.
@@ -383,6 +583,7 @@ pub struct CloseFitWorkspace {
     pivots: [usize; MAX_PANELS],
     rhs: [[C64; MAX_PANELS]; 3],
     dtn: [C64; MAX_MATCHING * MAX_MATCHING],
+    far_row: [C64; MAX_MATCHING],
     prepared: bool,
 }
 
@@ -403,11 +604,12 @@ impl CloseFitWorkspace {
         pivots: [0; MAX_PANELS],
         rhs: [[C0; MAX_PANELS]; 3],
         dtn: [C0; MAX_MATCHING * MAX_MATCHING],
+        far_row: [C0; MAX_MATCHING],
         prepared: false,
     };
 
-    /// Cut the section `o` in depth `h` (m, > the draft) into panels and compute every
-    /// influence coefficient: the work that does not depend on the frequency.
+    /// Cut the section `o` in depth `h` (m, > the draft; 0 = deep water) into panels and
+    /// compute every influence coefficient: the work that does not depend on the frequency.
     pub fn prepare(&mut self, o: &Offsets, h: f64, res: Resolution) -> Result<()> {
         self.prepared = false;
         self.mesh = Mesh::build(o, h, res)?;
@@ -442,7 +644,7 @@ impl CloseFitWorkspace {
         let h = self.mesh.depth;
         let prop = Propagating { k, h };
         self.dtn[..nm * nm].fill(C0);
-        for mode in 0..=nm {
+        for mode in 0..=nm / 2 {
             // This mode's λ (∂/∂y = λ·), its ∫ Z over panel j, and its norm ∫ Z².
             let kappa = if mode == 0 {
                 k
@@ -473,6 +675,63 @@ impl CloseFitWorkspace {
                 for j in 0..nm {
                     self.dtn[i * nm + j] += lambda * (avg_i * ints[j] / norm);
                 }
+            }
+        }
+        Ok((first, nm))
+    }
+
+    /// The deep-water map of the circle for symmetry `sym`: φ on the arc's panels fitted in
+    /// least squares (weighted by the panel lengths) by the wave term and about half as many
+    /// wave-free multipoles as the arc has panels; ∂φ/∂n from the fit. Also keeps the fit's
+    /// wave coefficient as a row on φ (the radiated wave's amplitude).
+    fn circle_map(&mut self, sym: Symmetry, big_k: f64) -> Result<(usize, usize)> {
+        const MAX_BASIS: usize = MAX_MATCHING / 2 + 1;
+        let panels = &self.mesh.panels[..self.mesh.n];
+        let first = panels
+            .iter()
+            .position(|p| p.part == Part::Matching)
+            .unwrap_or(0);
+        let nm = panels.iter().filter(|p| p.part == Part::Matching).count();
+        let nb = (nm / 2 + 1).min(MAX_BASIS);
+        let radius = self.mesh.y_m;
+        // Basis values and normal derivatives at the arc's panel midpoints.
+        let mut psi = [[C0; MAX_BASIS]; MAX_MATCHING];
+        let mut dpsi = [[C0; MAX_BASIS]; MAX_MATCHING];
+        for j in 0..nm {
+            let p = &panels[first + j];
+            for m in 0..nb {
+                let [v, gy, gz] = deep_basis(sym, m, big_k, radius, p.mid);
+                psi[j][m] = v;
+                dpsi[j][m] = gy * p.normal.0 + gz * p.normal.1;
+            }
+        }
+        // Normal equations N c = Ψᴴ W φ: N = Ψᴴ W Ψ, and X = N⁻¹ Ψᴴ W column by column.
+        let mut normal = [C0; MAX_BASIS * MAX_BASIS];
+        for a in 0..nb {
+            for b in 0..nb {
+                let mut v = C0;
+                for (j, row) in psi.iter().enumerate().take(nm) {
+                    v += row[a].conj() * row[b] * panels[first + j].len;
+                }
+                normal[a * nb + b] = v;
+            }
+        }
+        let mut piv = [0usize; MAX_BASIS];
+        lu_factor(&mut normal, nb, &mut piv)?;
+        self.dtn[..nm * nm].fill(C0);
+        for j in 0..nm {
+            let mut col = [C0; MAX_BASIS];
+            for (m, c) in col.iter_mut().enumerate().take(nb) {
+                *c = psi[j][m].conj() * panels[first + j].len;
+            }
+            lu_solve(&normal, nb, &piv, &mut col);
+            self.far_row[j] = col[0];
+            for i in 0..nm {
+                let mut v = C0;
+                for m in 0..nb {
+                    v += dpsi[i][m] * col[m];
+                }
+                self.dtn[i * nm + j] = v;
             }
         }
         Ok((first, nm))
@@ -532,9 +791,22 @@ impl CloseFitWorkspace {
         let (rho, grav) = (env.water_density_kg_m3, env.gravity_m_s2);
         let big_k = omega * omega / grav;
         let h = self.mesh.depth;
-        let k = wave_number(big_k, h)?;
-        let prop = Propagating { k, h };
-        let (first_m, nm) = self.matching_map(big_k, k)?;
+        let deep = h == 0.0;
+        let vertical = if deep {
+            Vertical::Deep(big_k)
+        } else {
+            Vertical::Finite(Propagating {
+                k: wave_number(big_k, h)?,
+                h,
+            })
+        };
+        let k = vertical.k();
+        // The matching line's map is the same for both symmetries; the circle's is not.
+        let (first_m, nm) = if deep {
+            self.circle_map(Symmetry::Even, big_k)?
+        } else {
+            self.matching_map(big_k, k)?
+        };
         let n = self.mesh.n;
 
         // Incident beam sea to +y: φ_I = (ig/ω) Z₀(z) e^{−iky}, split into its even and odd
@@ -543,7 +815,7 @@ impl CloseFitWorkspace {
         let incident = |p: (f64, f64), sym: Symmetry| -> (C64, C64, C64) {
             let (y, z) = p;
             let (s, co) = (libm::sin(k * y), libm::cos(k * y));
-            let (z0, dz0) = (prop.z0(z), prop.dz0(z));
+            let (z0, dz0) = (vertical.z0(z), vertical.dz0(z));
             match sym {
                 Symmetry::Even => (
                     C64::new(0.0, c * z0 * co),
@@ -563,7 +835,7 @@ impl CloseFitWorkspace {
             panels: n,
             ..CloseFitCoefficients::default()
         };
-        let cg = prop.group_velocity(omega);
+        let cg = vertical.group_velocity(omega);
         // Even problem: heave radiation (slot 0) and the even diffraction (slot 1).
         self.factor(Symmetry::Even, big_k, first_m, nm)?;
         self.rhs_from(0, |p| C64::new(-p.body_normal().1, 0.0));
@@ -594,10 +866,13 @@ impl CloseFitWorkspace {
             let iw = C64::new(0.0, omega * rho * 2.0);
             out.exciting[1] = iw * (fk + fd);
             out.exciting_haskind[1] = iw * hk;
-            let a0 = self.far_amplitude(&prop, 0, first_m, nm);
+            let a0 = self.far_amplitude(&vertical, 0, first_m, nm);
             out.far_field_damping[1] = 2.0 * rho * omega * omega * cg * a0.norm_sqr() / grav;
         }
         // Odd problem: sway (slot 0), roll (slot 1), odd diffraction (slot 2).
+        if deep {
+            self.circle_map(Symmetry::Odd, big_k)?;
+        }
         self.factor(Symmetry::Odd, big_k, first_m, nm)?;
         self.rhs_from(0, |p| C64::new(-p.body_normal().0, 0.0));
         self.rhs_from(1, |p| {
@@ -649,7 +924,7 @@ impl CloseFitWorkspace {
             out.exciting_haskind[0] = iw * hk[0];
             out.exciting_haskind[2] = iw * hk[1];
             for (slot, r) in [(0, 0), (2, 1)] {
-                let a0 = self.far_amplitude(&prop, r, first_m, nm);
+                let a0 = self.far_amplitude(&vertical, r, first_m, nm);
                 out.far_field_damping[slot] = 2.0 * rho * omega * omega * cg * a0.norm_sqr() / grav;
             }
         }
@@ -660,14 +935,26 @@ impl CloseFitWorkspace {
         Ok(out)
     }
 
-    /// The propagating mode's amplitude on the matching line for the solution in slot `r`.
-    fn far_amplitude(&self, prop: &Propagating, r: usize, first: usize, nm: usize) -> C64 {
+    /// The radiated wave's amplitude (the coefficient of Z₀(z) e^{−ik|y|} far away) for the
+    /// solution in slot `r`: the projection on the propagating mode in finite depth, π times
+    /// the fit's wave coefficient in deep water.
+    fn far_amplitude(&self, vertical: &Vertical, r: usize, first: usize, nm: usize) -> C64 {
         let mut s = C0;
-        for j in 0..nm {
-            let p = &self.mesh.panels[first + j];
-            s += self.rhs[r][first + j] * prop.integral(p.a.1, p.b.1);
+        match vertical {
+            Vertical::Finite(prop) => {
+                for j in 0..nm {
+                    let p = &self.mesh.panels[first + j];
+                    s += self.rhs[r][first + j] * prop.integral(p.a.1, p.b.1);
+                }
+                s / prop.norm()
+            }
+            Vertical::Deep(_) => {
+                for j in 0..nm {
+                    s += self.rhs[r][first + j] * self.far_row[j];
+                }
+                s * PI
+            }
         }
-        s / prop.norm()
     }
 }
 

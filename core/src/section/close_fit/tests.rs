@@ -143,11 +143,11 @@ fn rectangle_in_finite_depth_matches_the_exact_solution() {
         );
     }
     std::eprintln!("worst relative errors: {worst:?}");
-    // Constant panels converge like 1/N (the convergence test): at this resolution
-    // (170–190 panels) added mass and damping are within 1.2 % of the exact solution
-    // relative to the larger of the pair, a24 within 1.5 %, and |F3| within 2 % (its worst
-    // point is the small force of short waves).
-    let tol = [0.012, 0.012, 0.012, 0.012, 0.012, 0.012, 0.015, 0.02];
+    // The panels' discretisation error (the convergence test shows it falling as panels
+    // are added): at this resolution added mass and damping are within 0.6 % of the exact
+    // solution relative to the larger of the pair, a24 within 1.5 % and |F3| within 1 %
+    // (the worst points are the small forces and couplings of the shortest waves).
+    let tol = [0.006, 0.006, 0.006, 0.006, 0.006, 0.006, 0.015, 0.01];
     for (w, t) in worst.iter().zip(tol) {
         assert!(*w < t, "{worst:?}");
     }
@@ -351,4 +351,173 @@ fn convergence_table_in_the_docs_is_current() {
         on_disk == t,
         "docs/finite-depth-convergence.md is stale: rerun with SSMLP_BLESS=1"
     );
+}
+
+/// The deep rows of the reference table: (ω, a22, b22, a33, b33, a44, b44, a24, |F3|).
+const DEEP: [[f64; 9]; 5] = [
+    [
+        0.9903, 2963.0, 216.2, 2584.0, 2560.0, 541.9, 14.56, 925.1, 1.596e4,
+    ],
+    [
+        1.566, 3404.0, 2200.0, 1816.0, 2541.0, 583.6, 162.2, 1061.0, 1.265e4,
+    ],
+    [
+        2.214, 1839.0, 6064.0, 1645.0, 1781.0, 469.6, 495.1, 638.3, 8905.0,
+    ],
+    [
+        3.132, 296.0, 5518.0, 1878.0, 640.1, 328.5, 490.8, 170.8, 4489.0,
+    ],
+    [
+        3.835, 117.2, 4251.0, 2075.0, 208.8, 305.0, 374.0, 104.3, 2316.0,
+    ],
+];
+
+/// The largest relative error of (a22, b22, a33, b33, a44, b44) against `want`, each pair
+/// relative to the larger of its added mass and damping (a damping near its zero is not
+/// over-weighted), and of a24 relative to √(a22 a44).
+fn worst_pair_error(c: &CloseFitCoefficients, want: [f64; 7]) -> f64 {
+    let got = [c.a22, c.b22, c.a33, c.b33, c.a44, c.b44];
+    let mut worst = 0.0f64;
+    for (k, (g, w)) in got.iter().zip(&want).enumerate() {
+        let pair = (want[2 * (k / 2)].abs()).max(want[2 * (k / 2) + 1].abs());
+        worst = worst.max((g - w).abs() / pair);
+    }
+    let coupling = libm::sqrt(want[0].abs() * want[4].abs());
+    worst.max((c.a24 - want[6]).abs() / coupling)
+}
+
+#[test]
+fn rectangle_in_deep_water_matches_the_exact_solution() {
+    let mut ws = workspace();
+    let e = env();
+    rectangle(&mut ws, 0.0, 64);
+    let mut worst = 0.0f64;
+    for row in DEEP {
+        let c = ws.solve(&e, row[0]).unwrap();
+        let want = [row[1], row[2], row[3], row[4], row[5], row[6], row[7]];
+        worst = worst.max(worst_pair_error(&c, want));
+        // |F3| and the identities.
+        assert!(
+            (c.exciting[1].norm() / row[8] - 1.0).abs() < 0.01,
+            "ω {}: {c:?}",
+            row[0]
+        );
+        for m in 0..3 {
+            let (d, hk) = (c.exciting[m], c.exciting_haskind[m]);
+            assert!(
+                (d - hk).norm() < 0.03 * d.norm(),
+                "ω {} mode {m}: {d} {hk}",
+                row[0]
+            );
+        }
+        let pair = c.a33.abs().max(c.b33);
+        assert!(
+            (c.far_field_damping[1] - c.b33).abs() < 0.01 * pair,
+            "{c:?}"
+        );
+    }
+    std::eprintln!("deep rectangle: worst pair error {worst:.4}");
+    // The panels' discretisation error at this resolution, as in finite depth.
+    assert!(worst < 0.006, "{worst}");
+}
+
+#[test]
+fn semicircle_matches_the_multipole_reference() {
+    // The semicircle of radius 1 of docs/reference/hydro.md, a = A/(ρA), b = B/(ρA)·√(R/g),
+    // ξ = ω²R/g; the contour is 32 offsets on the circle (the polygon's area is 0.2 % short of
+    // the circle's, the tolerance below allows for it and for the panels).
+    let n = MAX_POINTS;
+    let (mut y, mut z) = ([0.0; MAX_POINTS], [0.0; MAX_POINTS]);
+    for i in 0..n {
+        let t = 0.5 * PI * i as f64 / (n - 1) as f64;
+        y[i] = libm::sin(t);
+        z[i] = 1.0 - libm::cos(t);
+    }
+    let mut ws = workspace();
+    let e = env();
+    ws.prepare(&Offsets { y: &y, z: &z }, 0.0, Resolution { body: 64 })
+        .unwrap();
+    let area = 0.5 * PI;
+    let rho_a = e.water_density_kg_m3 * area;
+    let sq = libm::sqrt(1.0 / e.gravity_m_s2);
+    // ξ, a33, b33, a22, b22.
+    for (xi, a33, b33, a22, b22) in [
+        (0.2, 0.9875, 0.6150, 1.2822, 0.1119),
+        (0.5, 0.6446, 0.5738, 0.9933, 0.6019),
+        (1.0, 0.6050, 0.3964, 0.3818, 0.7472),
+        (1.5, 0.6649, 0.2592, 0.2257, 0.6448),
+    ] {
+        let omega = libm::sqrt(xi * e.gravity_m_s2);
+        let c = ws.solve(&e, omega).unwrap();
+        let got = [
+            c.a33 / rho_a,
+            c.b33 / rho_a * sq,
+            c.a22 / rho_a,
+            c.b22 / rho_a * sq,
+        ];
+        std::eprintln!("semicircle ξ {xi}: {got:?}");
+        for (g, w) in got.iter().zip([a33, b33, a22, b22]) {
+            assert!(
+                (g - w).abs() < 0.005 * a33.max(a22).max(b33).max(b22),
+                "ξ {xi}: {got:?}"
+            );
+        }
+        // Roll about the centre of a circle is exactly zero.
+        assert!(c.a44.abs() < 0.01 * c.a22, "ξ {xi}: a44 {}", c.a44);
+    }
+}
+
+#[test]
+fn a_lewis_form_solved_close_fit_agrees_with_the_multipoles() {
+    // The Lewis form of B 10 m, T 4 m, σ 0.9 traced by 32 offsets, against the core's
+    // Ursell–Tasai multipole solution of the same form.
+    let shape = crate::section::SectionShape {
+        beam_m: 10.0,
+        draft_m: 4.0,
+        area_m2: 36.0,
+    };
+    let form = crate::section::lewis::LewisForm::fit(&shape).unwrap();
+    let (mut y, mut z) = ([0.0; MAX_POINTS], [0.0; MAX_POINTS]);
+    for i in 0..MAX_POINTS {
+        let (x2, y2) = form.point(0.5 * PI * i as f64 / (MAX_POINTS - 1) as f64);
+        y[i] = x2;
+        z[i] = (shape.draft_m - y2).max(0.0);
+    }
+    z[0] = 0.0;
+    z[MAX_POINTS - 1] = shape.draft_m;
+    let mut ws = workspace();
+    let e = env();
+    ws.prepare(&Offsets { y: &y, z: &z }, 0.0, Resolution { body: 64 })
+        .unwrap();
+    for omega in [0.4, 0.8, 1.2, 1.8] {
+        let c = ws.solve(&e, omega).unwrap();
+        let m = crate::section::section_coefficients(&e, &shape, omega, 0).unwrap();
+        let want = [m.a22, m.b22, m.a33, m.b33, m.a44, m.b44, m.a24];
+        let err = worst_pair_error(&c, want);
+        std::eprintln!("Lewis ω {omega}: worst pair error {err:.4}");
+        // The panels' error and the polygon of 32 offsets against the smooth form.
+        assert!(err < 0.006, "ω {omega}: close-fit {c:?} multipoles {m:?}");
+    }
+}
+
+#[test]
+fn deep_finite_depth_is_deep_water() {
+    // h = 20 b against deep water, within 1 %, once the depth is more than half a wavelength
+    // (kh > π; the depth's effect then decays like 1/h²).
+    let mut ws = workspace();
+    let e = env();
+    let mut deep = [CloseFitCoefficients::default(); 3];
+    let omegas = [1.6, 2.2, 3.0];
+    rectangle(&mut ws, 0.0, 64);
+    for (d, &w) in deep.iter_mut().zip(&omegas) {
+        *d = ws.solve(&e, w).unwrap();
+    }
+    rectangle(&mut ws, 20.0, 64);
+    for (d, &w) in deep.iter().zip(&omegas) {
+        let c = ws.solve(&e, w).unwrap();
+        let want = [d.a22, d.b22, d.a33, d.b33, d.a44, d.b44, d.a24];
+        let err = worst_pair_error(&c, want);
+        std::eprintln!("h = 20 b, ω {w}: worst pair difference from deep {err:.4}");
+        assert!(err < 0.01, "ω {w}: {c:?} deep {d:?}");
+    }
 }
