@@ -35,7 +35,7 @@ export CARGO_TARGET_ARMV7_UNKNOWN_LINUX_GNUEABIHF_RUNNER="timeout 600 qemu-arm -
 cargo_deb() { /usr/bin/cargo "$@" --target-dir target/debian; }
 /usr/bin/rustc --version
 
-examples=(bits soil_impedance section_coefficients barge_aground barge_free_floating tanker_aground abi_layout)
+examples=(bits soil_impedance section_coefficients section_close_fit barge_aground barge_free_floating tanker_aground abi_layout)
 mkdir -p target/arm
 # Reference outputs on x86_64 (the same release-lto library the tests use).
 cargo rustc -p ssmlp-ffi --locked --profile release-lto --features panic-handler --crate-type staticlib -q

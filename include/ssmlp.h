@@ -56,6 +56,11 @@
 #define SSMLP_SECTION_FLAG_POOR_CONVERGENCE 32
 
 /*
+ Words of the opaque part of `SsmlpSectionWorkspace`.
+ */
+#define SSMLP_SECTION_WORKSPACE_WORDS 271271
+
+/*
  Preset code: clay of the paper's Table 1.
  */
 #define SSMLP_SOIL_CLAY 0
@@ -765,6 +770,48 @@ typedef struct SsmlpComplex {
      */
     double im;
 } SsmlpComplex;
+
+/*
+ Caller-owned memory of the close-fit section solver (about 2.2 MB: give it static or heap
+ storage, never the stack). Initialise once with `ssmlp_section_workspace_init`; one per
+ thread; it keeps the last section's frequency-independent work, so solving one section at
+ many frequencies in a row costs one preparation.
+ */
+typedef struct SsmlpSectionWorkspace {
+    /*
+     Set by `ssmlp_section_workspace_init`.
+     */
+    uint64_t tag;
+    /*
+     Opaque.
+     */
+    uint64_t opaque[SSMLP_SECTION_WORKSPACE_WORDS];
+} SsmlpSectionWorkspace;
+
+/*
+ A section by its own offsets: `n_points` half-breadths `y_m[i]` at heights `z_m[i]` above
+ the keel (keel first, heights non-decreasing, up to `SSMLP_MAX_OFFSETS`), cut at the
+ draft `draft_m` (points above it are ignored; the half-breadth on the waterline is
+ interpolated).
+ */
+typedef struct SsmlpSectionOffsets {
+    /*
+     Draft, m above the keel.
+     */
+    double draft_m;
+    /*
+     Points used.
+     */
+    size_t n_points;
+    /*
+     Half-breadths, m.
+     */
+    double y_m[SSMLP_MAX_OFFSETS];
+    /*
+     Heights above the keel, m.
+     */
+    double z_m[SSMLP_MAX_OFFSETS];
+} SsmlpSectionOffsets;
 
 /*
  A homogeneous elastic half-space (SI). `hysteretic_damping` is β_s, 0 for the paper's
@@ -1662,6 +1709,38 @@ SsmlpStatus ssmlp_surge_damping(const struct SsmlpEnvironment *env,
                                 double omega_rad_s,
                                 double *out_kg_s,
                                 struct SsmlpDiagnostics *diag);
+
+/*
+ Initialise a caller-owned section workspace. `abi_major` = `SSMLP_ABI_VERSION_MAJOR` and
+ `size` = `sizeof(SsmlpSectionWorkspace)` as compiled; a mismatch is
+ `SSMLP_STATUS_VERSION_MISMATCH`.
+
+ Pointers: `ws` NULL or valid for writes of `size` bytes, 8-byte aligned; `diag` NULL or
+ writable.
+ */
+SsmlpStatus ssmlp_section_workspace_init(uint32_t abi_major,
+                                         size_t size,
+                                         struct SsmlpSectionWorkspace *ws,
+                                         struct SsmlpDiagnostics *diag);
+
+/*
+ Added mass and damping of one section given by its own offsets, at `omega_rad_s` (> 0),
+ by the close-fit hybrid boundary-element method in water of depth `env->water_depth_m`
+ (0 = deep; otherwise more than the draft): sway, heave and roll about the waterline point
+ and the sway–roll coupling, per unit length (see docs/finite-depth.md). `out->flags` is 0;
+ `out->sigma_used` is the section's area coefficient; `out->energy_residual` the largest
+ relative difference between the damping from the pressure and from the radiated waves.
+ A section with B/T below 0.1 or a height that goes down again is refused.
+
+ Pointers: `env`, `half` NULL or readable; `ws` NULL or an initialised section workspace
+ not used concurrently; `out`, `diag` NULL or writable.
+ */
+SsmlpStatus ssmlp_section_close_fit(const struct SsmlpEnvironment *env,
+                                    const struct SsmlpSectionOffsets *half,
+                                    double omega_rad_s,
+                                    struct SsmlpSectionWorkspace *ws,
+                                    struct SsmlpSectionCoefficients *out,
+                                    struct SsmlpDiagnostics *diag);
 
 /*
  Fill `*out` with the Table 1 soil `soil_kind` (`SSMLP_SOIL_*`) in SI: G, ν and Vs as

@@ -268,3 +268,57 @@ fn bits_example_prints_the_core_values_exactly() {
     assert_eq!(parse(parts[1]).to_bits(), k[2][2].re.to_bits());
     assert_eq!(parse(parts[2]).to_bits(), k[2][2].im.to_bits());
 }
+
+#[test]
+fn section_close_fit_example_matches_the_core_in_deep_and_shallow_water() {
+    use ssmlp_core::section::close_fit::{CloseFitWorkspace, Offsets, Resolution};
+    let (b, t) = (18.0015, 2.7371);
+    // About 2 MB: built on a thread with room for an unoptimised copy on its stack.
+    let mut ws = std::thread::Builder::new()
+        .stack_size(32 << 20)
+        .spawn(|| Box::new(CloseFitWorkspace::EMPTY))
+        .unwrap()
+        .join()
+        .unwrap();
+    let mut env = ssmlp_core::environment::Environment::default();
+    for depth in [None, Some(1.2 * t)] {
+        let out = match depth {
+            None => run_c_example_checked("section_close_fit.c"),
+            Some(h) => {
+                common::run_c_example_checked_with("section_close_fit.c", &[&format!("{h}")])
+            }
+        };
+        let lines: Vec<_> = out.lines().map(fields).collect();
+        assert_eq!(lines.len(), 29, "{out}");
+        env.water_depth_m = depth.unwrap_or(0.0);
+        let y = [0.0, 0.5 * b, 0.5 * b];
+        let z = [0.0, 0.0, t];
+        ws.prepare(
+            &Offsets { y: &y, z: &z },
+            env.water_depth_m,
+            Resolution::default(),
+        )
+        .unwrap();
+        for m in &lines {
+            let omega = num(m, "omega");
+            let c = ws.solve(&env, omega).unwrap();
+            // The C ABI's values are the core's (printed to 7 digits).
+            for (k, v) in [
+                ("a22", c.a22),
+                ("b22", c.b22),
+                ("a33", c.a33),
+                ("b33", c.b33),
+                ("a44", c.a44),
+                ("b44", c.b44),
+                ("a24", c.a24),
+                ("b24", c.b24),
+            ] {
+                assert!(
+                    at_sig(num(m, k), v, 7),
+                    "depth {depth:?} ω {omega} {k}: {} vs {v}",
+                    num(m, k)
+                );
+            }
+        }
+    }
+}

@@ -317,6 +317,26 @@ fn spoil_every_input() {
     let zs = [0.0, 5.0, 0.0, 5.0, 0.0, 5.0];
     let ys = [3.0, 3.0, 4.0, 4.0, 3.0, 3.0];
 
+    let mut section_ws: Box<SsmlpSectionWorkspace> = Box::new(unsafe { std::mem::zeroed() });
+    let section_size = std::mem::size_of::<SsmlpSectionWorkspace>();
+    let st = unsafe {
+        ssmlp_section_workspace_init(
+            SSMLP_ABI_VERSION_MAJOR,
+            section_size,
+            &mut *section_ws,
+            std::ptr::null_mut(),
+        )
+    };
+    assert_eq!(st, SsmlpStatus::Ok);
+    let section_ws = std::cell::RefCell::new(section_ws);
+    let mut offsets = SsmlpSectionOffsets {
+        draft_m: 2.0,
+        n_points: 4,
+        y_m: [0.0; SSMLP_MAX_OFFSETS],
+        z_m: [0.0; SSMLP_MAX_OFFSETS],
+    };
+    offsets.y_m[..4].copy_from_slice(&[0.0, 4.0, 4.0, 4.0]);
+    offsets.z_m[..4].copy_from_slice(&[0.0, 0.0, 2.0, 3.0]);
     let mut calls: Vec<(&str, Call)> = Vec::new();
     macro_rules! call {
         ($name:literal, |$p:ident, $d:ident| $body:expr) => {
@@ -341,6 +361,31 @@ fn spoil_every_input() {
                 p.n(4, 0),
                 &mut out,
                 std::ptr::null_mut(),
+                &mut dg,
+            )
+        }
+    });
+    call!("section_workspace_init", |p, dg| {
+        let mut w: Box<SsmlpSectionWorkspace> = Box::new(unsafe { std::mem::zeroed() });
+        unsafe {
+            ssmlp_section_workspace_init(
+                p.u(1, SSMLP_ABI_VERSION_MAJOR),
+                p.n(2, section_size),
+                &mut *w,
+                &mut dg,
+            )
+        }
+    });
+    call!("section_close_fit", |p, dg| {
+        let (e, o) = (p.s(1, &env), p.s(2, &offsets));
+        let mut out = SsmlpSectionCoefficients::default();
+        unsafe {
+            ssmlp_section_close_fit(
+                &*e,
+                &*o,
+                p.f(3, 1.0),
+                &mut **section_ws.borrow_mut(),
+                &mut out,
                 &mut dg,
             )
         }

@@ -36,6 +36,7 @@ module ssmlp
   integer(c_int32_t), parameter :: SSMLP_OBSERVED_DRAFTS = 0
   integer(c_int32_t), parameter :: SSMLP_MAX_CONTACTS = 2
   integer(c_int32_t), parameter :: SSMLP_WAVE_WORKSPACE_WORDS = 56628
+  integer(c_int32_t), parameter :: SSMLP_SECTION_WORKSPACE_WORDS = 271271
   integer(c_int32_t), parameter :: SSMLP_MAX_STATIONS_LOADS = 64
   integer(c_int32_t), parameter :: SSMLP_SPECTRUM_BRETSCHNEIDER = 0
   integer(c_int32_t), parameter :: SSMLP_SPECTRUM_BRETSCHNEIDER_TZ = 1
@@ -303,7 +304,40 @@ module ssmlp
     integer(c_int64_t) :: opaque(SSMLP_WAVE_WORKSPACE_WORDS)
   end type
 
+  !> A section by its own offsets, cut at the draft (heights above the keel, keel first).
+  type, bind(c) :: ssmlp_section_offsets_t
+    real(c_double) :: draft_m
+    integer(c_size_t) :: n_points
+    real(c_double) :: y_m(SSMLP_MAX_OFFSETS), z_m(SSMLP_MAX_OFFSETS)
+  end type
+
+  !> Caller-owned memory of the close-fit section solver (about 2.2 MB): give it the save
+  !> attribute.
+  type, bind(c) :: ssmlp_section_workspace_t
+    integer(c_int64_t) :: tag
+    integer(c_int64_t) :: opaque(SSMLP_SECTION_WORKSPACE_WORDS)
+  end type
+
   interface
+    integer(c_int32_t) function ssmlp_section_workspace_init(abi_major, size, ws, diag) &
+        bind(c, name="ssmlp_section_workspace_init")
+      import :: c_int32_t, c_size_t, c_ptr, ssmlp_section_workspace_t
+      integer(c_int32_t), value :: abi_major
+      integer(c_size_t), value :: size
+      type(ssmlp_section_workspace_t), intent(inout) :: ws
+      type(c_ptr), value :: diag
+    end function
+    integer(c_int32_t) function ssmlp_section_close_fit(env, half, omega, ws, out, diag) &
+        bind(c, name="ssmlp_section_close_fit")
+      import :: c_int32_t, c_double, c_ptr, ssmlp_environment_t, ssmlp_section_offsets_t, &
+          ssmlp_section_workspace_t, ssmlp_section_coefficients_t
+      type(ssmlp_environment_t), intent(in) :: env
+      type(ssmlp_section_offsets_t), intent(in) :: half
+      real(c_double), value :: omega
+      type(ssmlp_section_workspace_t), intent(inout) :: ws
+      type(ssmlp_section_coefficients_t), intent(out) :: out
+      type(c_ptr), value :: diag
+    end function
     integer(c_int32_t) function ssmlp_abi_version() bind(c, name="ssmlp_abi_version")
       import :: c_int32_t
     end function

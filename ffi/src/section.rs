@@ -6,6 +6,7 @@ use crate::ptr;
 use crate::status::SsmlpStatus;
 use crate::types::SsmlpDiagnostics;
 use ssmlp_core::environment::Environment;
+use ssmlp_core::section::close_fit::{self, CloseFitWorkspace};
 use ssmlp_core::section::{self, SectionCoefficients, SectionShape};
 use ssmlp_core::Field;
 
@@ -536,6 +537,199 @@ pub unsafe extern "C" fn ssmlp_surge_damping(
         Ok(b) => {
             // SAFETY: non-NULL, writable.
             unsafe { out_kg_s.write(b) };
+            diag.succeed()
+        }
+        Err(err) => diag.fail(err, arg_of),
+    }
+}
+
+/// Words of the opaque part of `SsmlpSectionWorkspace`.
+pub const SSMLP_SECTION_WORKSPACE_WORDS: usize = 271271;
+const _: () =
+    assert!(SSMLP_SECTION_WORKSPACE_WORDS * 8 >= core::mem::size_of::<CloseFitWorkspace>());
+#[cfg(target_pointer_width = "64")]
+const _: () =
+    assert!(SSMLP_SECTION_WORKSPACE_WORDS * 8 == core::mem::size_of::<CloseFitWorkspace>());
+const _: () = assert!(core::mem::align_of::<CloseFitWorkspace>() <= 8);
+
+/// Tag of an initialised section workspace ("SSMLPCF1").
+const SECTION_WORKSPACE_TAG: u64 = 0x5353_4d4c_5043_4631;
+
+/// Caller-owned memory of the close-fit section solver (about 2.2 MB: give it static or heap
+/// storage, never the stack). Initialise once with `ssmlp_section_workspace_init`; one per
+/// thread; it keeps the last section's frequency-independent work, so solving one section at
+/// many frequencies in a row costs one preparation.
+#[repr(C)]
+pub struct SsmlpSectionWorkspace {
+    /// Set by `ssmlp_section_workspace_init`.
+    pub tag: u64,
+    /// Opaque.
+    pub opaque: [u64; SSMLP_SECTION_WORKSPACE_WORDS],
+}
+
+/// A section by its own offsets: `n_points` half-breadths `y_m[i]` at heights `z_m[i]` above
+/// the keel (keel first, heights non-decreasing, up to `SSMLP_MAX_OFFSETS`), cut at the
+/// draft `draft_m` (points above it are ignored; the half-breadth on the waterline is
+/// interpolated).
+#[repr(C)]
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct SsmlpSectionOffsets {
+    /// Draft, m above the keel.
+    pub draft_m: f64,
+    /// Points used.
+    pub n_points: usize,
+    /// Half-breadths, m.
+    pub y_m: [f64; crate::statics::SSMLP_MAX_OFFSETS],
+    /// Heights above the keel, m.
+    pub z_m: [f64; crate::statics::SSMLP_MAX_OFFSETS],
+}
+
+/// Initialise a caller-owned section workspace. `abi_major` = `SSMLP_ABI_VERSION_MAJOR` and
+/// `size` = `sizeof(SsmlpSectionWorkspace)` as compiled; a mismatch is
+/// `SSMLP_STATUS_VERSION_MISMATCH`.
+///
+/// Pointers: `ws` NULL or valid for writes of `size` bytes, 8-byte aligned; `diag` NULL or
+/// writable.
+#[no_mangle]
+pub unsafe extern "C" fn ssmlp_section_workspace_init(
+    abi_major: u32,
+    size: usize,
+    ws: *mut SsmlpSectionWorkspace,
+    diag: *mut SsmlpDiagnostics,
+) -> SsmlpStatus {
+    positions!(abi_major, size, ws, diag);
+    // SAFETY: addresses are only compared; `diag` is NULL or writable per the contract.
+    let diag = match unsafe { ptr::enter(diag, &[arg!(ws), arg!(diag)]) } {
+        Ok(d) => d,
+        Err(s) => return s,
+    };
+    if ws.is_null() {
+        return diag.null(at::ws);
+    }
+    if abi_major != crate::version::SSMLP_ABI_VERSION_MAJOR {
+        return diag.refuse(
+            SsmlpStatus::VersionMismatch,
+            at::abi_major,
+            abi_major as f64,
+        );
+    }
+    if size != core::mem::size_of::<SsmlpSectionWorkspace>() {
+        return diag.refuse(SsmlpStatus::VersionMismatch, at::size, size as f64);
+    }
+    // SAFETY: `ws` is valid for writes of the whole struct; `opaque` is 8-aligned and at least
+    // the size of a `CloseFitWorkspace` (asserted above). That workspace is plain numbers, a
+    // `bool` and a fieldless enum whose first variant is 0, so all-zero bytes are a valid
+    // value: an empty workspace (nothing prepared). Zeroing in place keeps 2 MB off the stack.
+    unsafe {
+        core::ptr::addr_of_mut!((*ws).opaque).write_bytes(0, 1);
+        core::ptr::addr_of_mut!((*ws).tag).write(SECTION_WORKSPACE_TAG);
+    }
+    diag.succeed()
+}
+
+/// Added mass and damping of one section given by its own offsets, at `omega_rad_s` (> 0),
+/// by the close-fit hybrid boundary-element method in water of depth `env->water_depth_m`
+/// (0 = deep; otherwise more than the draft): sway, heave and roll about the waterline point
+/// and the sway–roll coupling, per unit length (see docs/finite-depth.md). `out->flags` is 0;
+/// `out->sigma_used` is the section's area coefficient; `out->energy_residual` the largest
+/// relative difference between the damping from the pressure and from the radiated waves.
+/// A section with B/T below 0.1 or a height that goes down again is refused.
+///
+/// Pointers: `env`, `half` NULL or readable; `ws` NULL or an initialised section workspace
+/// not used concurrently; `out`, `diag` NULL or writable.
+#[no_mangle]
+pub unsafe extern "C" fn ssmlp_section_close_fit(
+    env: *const SsmlpEnvironment,
+    half: *const SsmlpSectionOffsets,
+    omega_rad_s: f64,
+    ws: *mut SsmlpSectionWorkspace,
+    out: *mut SsmlpSectionCoefficients,
+    diag: *mut SsmlpDiagnostics,
+) -> SsmlpStatus {
+    positions!(env, half, omega_rad_s, ws, out, diag);
+    let args = [arg!(env), arg!(half), arg!(ws), arg!(out), arg!(diag)];
+    // SAFETY: addresses are only compared; `diag` is NULL or writable per the contract.
+    let diag = match unsafe { ptr::enter(diag, &args) } {
+        Ok(d) => d,
+        Err(s) => return s,
+    };
+    // SAFETY: the inputs are NULL or readable per the contract.
+    let (e, o) = match unsafe { (ptr::read(env), ptr::read(half)) } {
+        (Some(e), Some(o)) => (e, o),
+        _ => return diag.null(null!(env, half).unwrap_or(0)),
+    };
+    if out.is_null() {
+        return diag.null(at::out);
+    }
+    if ws.is_null() {
+        return diag.null(at::ws);
+    }
+    // SAFETY: non-NULL and readable per the contract.
+    if unsafe { core::ptr::addr_of!((*ws).tag).read() } != SECTION_WORKSPACE_TAG {
+        return diag.refuse(SsmlpStatus::InvalidArgument, at::ws, f64::NAN);
+    }
+    // SAFETY: tagged, so `ssmlp_section_workspace_init` wrote a valid `CloseFitWorkspace`
+    // there; size and alignment asserted; exclusive per the contract.
+    let w = unsafe { &mut *core::ptr::addr_of_mut!((*ws).opaque).cast::<CloseFitWorkspace>() };
+    let env: Environment = e.into();
+    if let Err(err) = env.validate() {
+        return diag.fail_at(err, at::env);
+    }
+    if let Err(err) = ssmlp_core::error::positive(Field::Frequency, omega_rad_s) {
+        return diag.fail_at(err, at::omega_rad_s);
+    }
+    let n = o.n_points;
+    if !(2..=crate::statics::SSMLP_MAX_OFFSETS).contains(&n) {
+        return diag.refuse(SsmlpStatus::InvalidCount, at::half, n as f64);
+    }
+    let (mut y, mut z) = ([0.0; close_fit::MAX_POINTS], [0.0; close_fit::MAX_POINTS]);
+    let r = close_fit::cut_at_draft(&o.y_m[..n], &o.z_m[..n], o.draft_m, &mut y, &mut z).and_then(
+        |m| {
+            let offsets = close_fit::Offsets {
+                y: &y[..m],
+                z: &z[..m],
+            };
+            w.prepare(
+                &offsets,
+                env.water_depth_m,
+                close_fit::Resolution::default(),
+            )?;
+            let area = close_fit::half_area(&offsets) * 2.0;
+            w.solve(&env, omega_rad_s)
+                .map(|c| (c, area, 2.0 * y[m - 1], o.draft_m))
+        },
+    );
+    let arg_of = |f: Field| match f {
+        Field::WaterDensity | Field::Gravity | Field::WaterDepth => at::env,
+        Field::Frequency => at::omega_rad_s,
+        _ => at::half,
+    };
+    match r {
+        Ok((c, area, beam, draft)) => {
+            let residual = [
+                (c.b22, c.far_field_damping[0]),
+                (c.b33, c.far_field_damping[1]),
+                (c.b44, c.far_field_damping[2]),
+            ]
+            .iter()
+            .map(|(p, f)| (p - f).abs() / p.abs().max(f.abs()).max(f64::MIN_POSITIVE))
+            .fold(0.0f64, f64::max);
+            let coefficients = SsmlpSectionCoefficients {
+                a22: c.a22,
+                b22: c.b22,
+                a24: c.a24,
+                b24: c.b24,
+                a44: c.a44,
+                b44: c.b44,
+                a33: c.a33,
+                b33: c.b33,
+                sigma_used: area / (beam * draft),
+                flags: 0,
+                reserved: 0,
+                energy_residual: residual,
+            };
+            // SAFETY: `out` non-NULL and writable.
+            unsafe { out.write(coefficients) };
             diag.succeed()
         }
         Err(err) => diag.fail(err, arg_of),

@@ -143,8 +143,13 @@ pub fn run(cmd: &mut Command) -> String {
 /// Build and run a C example three ways — plain, with AddressSanitizer and UBSan, and under
 /// valgrind (`--error-exitcode=1`) — and check that all three print the same; returns it.
 pub fn run_c_example_checked(name: &str) -> String {
+    run_c_example_checked_with(name, &[])
+}
+
+/// [`run_c_example_checked`] with command-line arguments.
+pub fn run_c_example_checked_with(name: &str, args: &[&str]) -> String {
     let plain = build_c(name, "", &[]);
-    let output = run(&mut Command::new(&plain));
+    let output = run(Command::new(&plain).args(args));
     let asan = build_c(
         name,
         "-asan",
@@ -154,7 +159,9 @@ pub fn run_c_example_checked(name: &str) -> String {
             "-fno-omit-frame-pointer",
         ],
     );
-    let sanitized = run(Command::new(&asan).env("ASAN_OPTIONS", "detect_leaks=1"));
+    let sanitized = run(Command::new(&asan)
+        .args(args)
+        .env("ASAN_OPTIONS", "detect_leaks=1"));
     assert_eq!(
         output, sanitized,
         "{name}: sanitized build printed something else"
@@ -162,7 +169,8 @@ pub fn run_c_example_checked(name: &str) -> String {
     if have_tool("valgrind", &format!("{name} under valgrind")) {
         let under = run(Command::new("valgrind")
             .args(["-q", "--error-exitcode=1"])
-            .arg(&plain));
+            .arg(&plain)
+            .args(args));
         assert_eq!(output, under, "{name}: output under valgrind differs");
     }
     output

@@ -29,6 +29,17 @@ pub const MAX_PANELS: usize = 256;
 pub const MAX_MATCHING: usize = 48;
 /// Capacity: points of a section's offsets.
 pub const MAX_POINTS: usize = 32;
+/// The section shapes the panels resolve: B/T from 0.1 to 200 (no half-breadth beyond 200 T).
+pub const MIN_BEAM_TO_DRAFT: f64 = 0.1;
+/// See [`MIN_BEAM_TO_DRAFT`].
+pub const MAX_BEAM_TO_DRAFT: f64 = 200.0;
+/// The thinnest keel gap solved, relative to the draft (the wave stage keeps 5 % by default;
+/// below 0.1 % the film's panels would not fit the capacity).
+pub const MIN_GAP_TO_DRAFT: f64 = 1e-3;
+/// The largest difference between the damping from the pressure and from the radiated
+/// waves' energy flux, relative to the larger of the mode's added mass and damping, that a
+/// result may carry (resolved sections stay below 1 %: docs/finite-depth.md §4).
+pub const MAX_ENERGY_RESIDUAL: f64 = 0.05;
 
 /// The half-breadths `y[i]` of a section at heights `z[i]` above the keel, keel first,
 /// the last point on the waterline (its height is the draft).
@@ -49,13 +60,82 @@ pub struct Resolution {
 }
 
 impl Default for Resolution {
+    /// About 150 panels in all: added mass and damping within about 0.6 % of their converged
+    /// values (docs/finite-depth-convergence.md).
     fn default() -> Self {
-        Resolution { body: 32 }
+        Resolution { body: 48 }
     }
 }
 
-/// Which boundary a panel lies on.
+/// The area of the half section below the waterline, m² (the trapezoids of its offsets).
+pub fn half_area(o: &Offsets) -> f64 {
+    o.y.windows(2)
+        .zip(o.z.windows(2))
+        .map(|(y, z)| 0.5 * (y[0] + y[1]) * (z[1] - z[0]))
+        .sum()
+}
+
+/// A station's offsets cut at the draft `draft` (m above the keel): the points below it and
+/// the half-breadth interpolated on the waterline, into `y`, `z` (capacity [`MAX_POINTS`]);
+/// returns how many. `hy`, `hz`: half-breadths at heights above the keel, keel first, heights
+/// non-decreasing.
+pub fn cut_at_draft(
+    hy: &[f64],
+    hz: &[f64],
+    draft: f64,
+    y: &mut [f64; MAX_POINTS],
+    z: &mut [f64; MAX_POINTS],
+) -> Result<usize> {
+    positive(Field::SectionDraft, draft)?;
+    if hy.len() != hz.len() || hy.len() < 2 {
+        return Err(Error::invalid(Field::Count, hy.len() as f64));
+    }
+    let mut n = 0;
+    for (i, (&yi, &zi)) in hy.iter().zip(hz).enumerate() {
+        if !(zi.is_finite() && yi.is_finite()) {
+            let (field, v) = if zi.is_finite() {
+                (Field::HalfBreadth, yi)
+            } else {
+                (Field::OffsetHeight, zi)
+            };
+            return Err(Error::invalid(field, v).at_index(i));
+        }
+        if zi < draft {
+            if n >= MAX_POINTS - 1 {
+                return Err(Error::invalid(Field::Count, hy.len() as f64));
+            }
+            y[n] = yi;
+            z[n] = zi;
+            n += 1;
+            continue;
+        }
+        // The waterline: interpolate between the last point below and this one.
+        let (y0, z0) = if n > 0 {
+            (y[n - 1], z[n - 1])
+        } else {
+            (yi, zi)
+        };
+        let yw = if zi > z0 {
+            y0 + (yi - y0) * (draft - z0) / (zi - z0)
+        } else {
+            yi
+        };
+        y[n] = yw;
+        z[n] = draft;
+        return Ok(n + 1);
+    }
+    // Offsets ending below the draft: the section is wall-sided above its last point.
+    if n >= MAX_POINTS {
+        return Err(Error::invalid(Field::Count, hy.len() as f64));
+    }
+    y[n] = y[n - 1];
+    z[n] = draft;
+    Ok(n + 1)
+}
+
+/// Which boundary a panel lies on (`repr(u8)`, `Body` = 0: a zeroed workspace is valid).
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
+#[repr(u8)]
 enum Part {
     Body,
     FreeSurface,
@@ -200,6 +280,40 @@ fn count(len: f64, delta: f64, min: usize) -> usize {
 /// are used; the half-beam at the waterline; the draft.
 type Contour = ([(f64, f64); MAX_POINTS + 1], usize, f64, f64);
 
+/// The smallest angle between a contour's two segments at a point: below it the contour
+/// folds back on itself (a plate of no thickness the panels cannot resolve).
+const MIN_INTERIOR_ANGLE_RAD: f64 = 5.0 * PI / 180.0;
+
+/// Refuse a contour that folds back at a point or crosses itself (a re-entrant section).
+fn folded_or_crossing(pts: &[(f64, f64)]) -> Result<()> {
+    let sub = |a: (f64, f64), b: (f64, f64)| (a.0 - b.0, a.1 - b.1);
+    let cross = |a: (f64, f64), b: (f64, f64)| a.0 * b.1 - a.1 * b.0;
+    let dot = |a: (f64, f64), b: (f64, f64)| a.0 * b.0 + a.1 * b.1;
+    for (i, w) in pts.windows(3).enumerate() {
+        let (u, v) = (sub(w[0], w[1]), sub(w[2], w[1]));
+        let angle = libm::atan2(cross(u, v).abs(), dot(u, v));
+        if angle < MIN_INTERIOR_ANGLE_RAD {
+            return Err(Error::invalid(Field::HalfBreadth, w[1].0).at_index(i + 1));
+        }
+    }
+    // Segments i and j (not neighbours) must not meet.
+    let n = pts.len();
+    for i in 0..n.saturating_sub(1) {
+        for j in i + 2..n - 1 {
+            let (a, b, c, d) = (pts[i], pts[i + 1], pts[j], pts[j + 1]);
+            let (ab, cd) = (sub(b, a), sub(d, c));
+            let d1 = cross(ab, sub(c, a));
+            let d2 = cross(ab, sub(d, a));
+            let d3 = cross(cd, sub(a, c));
+            let d4 = cross(cd, sub(b, c));
+            if d1 * d2 < 0.0 && d3 * d4 < 0.0 {
+                return Err(Error::invalid(Field::HalfBreadth, c.0).at_index(j));
+            }
+        }
+    }
+    Ok(())
+}
+
 /// The half contour of `o`.
 fn contour(o: &Offsets) -> Result<Contour> {
     let n = o.y.len();
@@ -219,9 +333,15 @@ fn contour(o: &Offsets) -> Result<Contour> {
     let half_beam = o.y[n - 1];
     positive(Field::SectionDraft, draft)?;
     positive(Field::SectionBeam, half_beam)?;
-    if 2.0 * half_beam < 0.1 * draft {
-        // B/T below 0.1: the section is a plate the panels cannot resolve.
+    if 2.0 * half_beam < MIN_BEAM_TO_DRAFT * draft || 2.0 * half_beam > MAX_BEAM_TO_DRAFT * draft
+    {
+        // A plate, upright or lying flat, that the panels cannot resolve.
         return Err(Error::invalid(Field::SectionBeam, 2.0 * half_beam));
+    }
+    for (i, &yi) in o.y.iter().enumerate() {
+        if yi > MAX_BEAM_TO_DRAFT * draft {
+            return Err(Error::invalid(Field::HalfBreadth, yi).at_index(i));
+        }
     }
     let mut pts = [(0.0, 0.0); MAX_POINTS + 1];
     let mut m = 0;
@@ -237,6 +357,7 @@ fn contour(o: &Offsets) -> Result<Contour> {
         pts[m] = (0.0, -draft);
         m += 1;
     }
+    folded_or_crossing(&pts[..m])?;
     Ok((pts, m, half_beam, draft))
 }
 
@@ -318,7 +439,7 @@ impl Mesh {
                 }
             }
         }
-        if !(h.is_finite() && h > t) {
+        if !(h.is_finite() && h >= t * (1.0 + MIN_GAP_TO_DRAFT)) {
             return Err(Error::invalid(Field::WaterDepth, h));
         }
         let gap = h - t;
@@ -585,6 +706,8 @@ pub struct CloseFitWorkspace {
     dtn: [C64; MAX_MATCHING * MAX_MATCHING],
     far_row: [C64; MAX_MATCHING],
     prepared: bool,
+    /// What the prepared mesh was cut from (so an identical request skips the work).
+    key: ([f64; MAX_POINTS], [f64; MAX_POINTS], usize, f64, usize),
 }
 
 const C0: C64 = C64::new(0.0, 0.0);
@@ -606,11 +729,29 @@ impl CloseFitWorkspace {
         dtn: [C0; MAX_MATCHING * MAX_MATCHING],
         far_row: [C0; MAX_MATCHING],
         prepared: false,
+        key: ([0.0; MAX_POINTS], [0.0; MAX_POINTS], 0, 0.0, 0),
     };
 
     /// Cut the section `o` in depth `h` (m, > the draft; 0 = deep water) into panels and
     /// compute every influence coefficient: the work that does not depend on the frequency.
     pub fn prepare(&mut self, o: &Offsets, h: f64, res: Resolution) -> Result<()> {
+        let mut key = ([0.0; MAX_POINTS], [0.0; MAX_POINTS], o.y.len(), h, res.body);
+        for (k, v) in key.0.iter_mut().zip(o.y) {
+            *k = *v;
+        }
+        for (k, v) in key.1.iter_mut().zip(o.z) {
+            *k = *v;
+        }
+        let same = |a: &[f64], b: &[f64]| a.iter().zip(b).all(|(x, y)| x.to_bits() == y.to_bits());
+        if self.prepared
+            && key.2 == self.key.2
+            && key.3.to_bits() == self.key.3.to_bits()
+            && key.4 == self.key.4
+            && same(&key.0, &self.key.0)
+            && same(&key.1, &self.key.1)
+        {
+            return Ok(());
+        }
         self.prepared = false;
         self.mesh = Mesh::build(o, h, res)?;
         let n = self.mesh.n;
@@ -622,6 +763,7 @@ impl CloseFitWorkspace {
                 self.dn_ln_r[i * n + j] = dg;
             }
         }
+        self.key = key;
         self.prepared = true;
         Ok(())
     }
@@ -932,6 +1074,21 @@ impl CloseFitWorkspace {
             out.a22, out.b22, out.a33, out.b33, out.a44, out.b44, out.a24, out.b24,
         ];
         crate::error::all_finite(all, Field::SectionCoefficient, omega)?;
+        // A section radiates energy: its dampings are positive and equal the energy flux of
+        // its waves. A solution that breaks either is one the panels did not resolve.
+        let pairs = [
+            (out.b22, out.far_field_damping[0], out.a22),
+            (out.b33, out.far_field_damping[1], out.a33),
+            (out.b44, out.far_field_damping[2], out.a44),
+        ];
+        for (k, (b, flux, a)) in pairs.into_iter().enumerate() {
+            let scale = b.abs().max(flux.abs()).max(a.abs());
+            // Near a zero of a damping (roll of a wide section, say) both estimates scatter
+            // about 0 by the panels' error: that is relative to the mode's added mass too.
+            if b < -1e-3 * scale || (b - flux).abs() > MAX_ENERGY_RESIDUAL * scale {
+                return Err(Error::NoConvergence { index: k as u32 });
+            }
+        }
         Ok(out)
     }
 

@@ -21,7 +21,14 @@ fn env() -> Environment {
 }
 
 fn workspace() -> Box<CloseFitWorkspace> {
-    Box::new(CloseFitWorkspace::EMPTY)
+    // About 2 MB: an unoptimised build may put the constant on the stack before boxing it,
+    // so build it on a thread with room for that.
+    std::thread::Builder::new()
+        .stack_size(32 << 20)
+        .spawn(|| Box::new(CloseFitWorkspace::EMPTY))
+        .unwrap()
+        .join()
+        .unwrap()
 }
 
 fn rectangle(ws: &mut CloseFitWorkspace, h: f64, body: usize) {
@@ -290,6 +297,18 @@ fn refuses_what_it_cannot_solve() {
     assert!(bad(&[0.0, 1.0, 1.0, 1.0], &[0.0, 0.5, 0.3, 1.0], 2.0, &mut ws).is_err());
     assert!(bad(&RECT_Y, &RECT_Z, 1.0, &mut ws).is_err());
     assert!(bad(&[0.0, f64::NAN, 1.0], &RECT_Z, 2.0, &mut ws).is_err());
+    // A keel wider than the waterline that folds back on itself within half a millimetre
+    // (found by the fuzzer: the panels gave negative damping).
+    let (mut y, mut z) = ([0.0; MAX_POINTS], [0.0; MAX_POINTS]);
+    let m = cut_at_draft(
+        &[19.9997, 4.9416],
+        &[0.0, 0.000_476_8],
+        0.1832,
+        &mut y,
+        &mut z,
+    )
+    .unwrap();
+    assert!(bad(&y[..m], &z[..m], 0.0, &mut ws).is_err());
     // Solving before any section is prepared.
     assert!(ws.solve(&env(), 1.0).is_err());
 }
