@@ -571,6 +571,11 @@ enum SsmlpStatus
      */
     SSMLP_STATUS_NO_NEUTRAL_POINT = 6,
     /*
+     The section solver cannot resolve this section (a shape outside its range whose
+     solution breaks the energy balance; `diag->value`: that residual). Nothing is written.
+     */
+    SSMLP_STATUS_SECTION_UNRESOLVED = 7,
+    /*
      The matrix is singular to working precision (diagnostics: pivot column).
      */
     SSMLP_STATUS_SINGULAR = 1,

@@ -770,6 +770,9 @@ pub fn describe_in(e: &ssmlp_core::Error, u: UnitSystem) -> String {
             format!("the equations of motion are singular (column {column}): is the ship restrained?")
         }
         E::NoConvergence { index } => format!("a solution did not converge (at {index})"),
+        E::SectionUnresolved { residual } => format!(
+            "a section the solver cannot resolve (too thin or folded: energy residual {residual:.2})"
+        ),
         E::ReactionOutsideContact { x, start, end } => format!(
             "the centre of ground reaction falls at x = {:.3} {l}, outside the contact {:.3}…{:.3} {l}: the observations do not fit this scenario",
             u.len(x),

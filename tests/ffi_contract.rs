@@ -571,3 +571,35 @@ fn section_coefficients_through_the_abi() {
         SsmlpStatus::NullArgument
     );
 }
+
+#[test]
+fn a_section_the_multipoles_cannot_resolve_is_refused_not_returned() {
+    // B 0.396 m, T 6.25 m, A 1.65 m² at 0.5 rad/s: the Lewis multipoles come out with a
+    // negative sway added mass and an energy residual of 1.3. Refused with its own status,
+    // the residual in the diagnostics, the output untouched.
+    let mut env = SsmlpEnvironment {
+        water_density_kg_m3: 0.0,
+        gravity_m_s2: 0.0,
+        water_depth_m: 0.0,
+    };
+    assert_eq!(
+        unsafe { ssmlp_environment_default(&mut env, null_mut()) },
+        SsmlpStatus::Ok
+    );
+    let shape = SsmlpSectionShape {
+        beam_m: 0.396,
+        draft_m: 6.25,
+        area_m2: 1.65,
+    };
+    let sentinel = SsmlpSectionCoefficients {
+        a22: 42.0,
+        ..Default::default()
+    };
+    let mut out = sentinel;
+    let mut d = SsmlpDiagnostics::default();
+    let st =
+        unsafe { ssmlp_section_coefficients(&env, &shape, 0.5, 0, &mut out, null_mut(), &mut d) };
+    assert_eq!(st, SsmlpStatus::SectionUnresolved);
+    assert!(d.value > 0.1, "residual {}", d.value);
+    assert_eq!(out, sentinel);
+}

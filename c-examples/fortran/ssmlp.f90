@@ -133,6 +133,7 @@ module ssmlp
   integer(c_int32_t), parameter :: SSMLP_STATUS_REACTION_OUTSIDE_CONTACT = 4
   integer(c_int32_t), parameter :: SSMLP_STATUS_NOT_AGROUND = 5
   integer(c_int32_t), parameter :: SSMLP_STATUS_NO_NEUTRAL_POINT = 6
+  integer(c_int32_t), parameter :: SSMLP_STATUS_SECTION_UNRESOLVED = 7
   integer(c_int32_t), parameter :: SSMLP_STATUS_SINGULAR = 1
   integer(c_int32_t), parameter :: SSMLP_STATUS_NO_CONVERGENCE = 2
   integer(c_int32_t), parameter :: SSMLP_STATUS_OUT_OF_VALIDITY_RANGE = 3

@@ -215,6 +215,13 @@ pub enum Error {
         /// Where it failed.
         index: u32,
     },
+    /// The section solver cannot resolve this section: a shape outside its range (a Lewis
+    /// form far too thin, a contour the panels cannot follow) whose solution breaks the energy
+    /// balance. `residual`: the energy residual it came out with.
+    SectionUnresolved {
+        /// The relative energy residual of the failed solution.
+        residual: f64,
+    },
     /// The centre of ground reaction lies outside the contact (statics.md §2.1: the
     /// observations are not consistent with the scenario).
     ReactionOutsideContact {

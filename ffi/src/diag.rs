@@ -70,6 +70,9 @@ impl Diag {
                 (SsmlpStatus::ReactionOutsideContact, 0, 0, x)
             }
             Error::NotAground { reaction } => (SsmlpStatus::NotAground, 0, 0, reaction),
+            Error::SectionUnresolved { residual } => {
+                (SsmlpStatus::SectionUnresolved, 0, 0, residual)
+            }
             Error::Singular {
                 column,
                 relative_pivot,

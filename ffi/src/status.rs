@@ -5,7 +5,7 @@ use core::ffi::c_char;
 use ssmlp_core::{Error, Field};
 
 /// All statuses, for lookups and tests.
-const ALL: [SsmlpStatus; 71] = [
+const ALL: [SsmlpStatus; 72] = [
     SsmlpStatus::Ok,
     SsmlpStatus::NullArgument,
     SsmlpStatus::InvalidArgument,
@@ -77,6 +77,7 @@ const ALL: [SsmlpStatus; 71] = [
     SsmlpStatus::ReactionOutsideContact,
     SsmlpStatus::NotAground,
     SsmlpStatus::NoNeutralPoint,
+    SsmlpStatus::SectionUnresolved,
 ];
 
 /// Every status an ssmlp function returns (`typedef int32_t SsmlpStatus` in C).
@@ -221,6 +222,9 @@ pub enum SsmlpStatus {
     /// The contact is at the centre of flotation: there is no neutral loading point (the
     /// reaction change was written, the neutral point was not).
     NoNeutralPoint = 6,
+    /// The section solver cannot resolve this section (a shape outside its range whose
+    /// solution breaks the energy balance; `diag->value`: that residual). Nothing is written.
+    SectionUnresolved = 7,
     /// The matrix is singular to working precision (diagnostics: pivot column).
     Singular = 1,
     /// An iteration did not converge.
@@ -397,6 +401,9 @@ impl SsmlpStatus {
             SsmlpStatus::NoNeutralPoint => {
                 c"no neutral loading point: the contact is at the centre of flotation"
             }
+            SsmlpStatus::SectionUnresolved => {
+                c"the section solver cannot resolve this section (too thin or folded)"
+            }
             SsmlpStatus::Singular => {
                 c"matrix singular to working precision (diagnostics: pivot column)"
             }
@@ -484,6 +491,7 @@ impl SsmlpStatus {
             SsmlpStatus::ReactionOutsideContact => c"SSMLP_STATUS_REACTION_OUTSIDE_CONTACT",
             SsmlpStatus::NotAground => c"SSMLP_STATUS_NOT_AGROUND",
             SsmlpStatus::NoNeutralPoint => c"SSMLP_STATUS_NO_NEUTRAL_POINT",
+            SsmlpStatus::SectionUnresolved => c"SSMLP_STATUS_SECTION_UNRESOLVED",
         }
     }
 

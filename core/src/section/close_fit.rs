@@ -333,8 +333,7 @@ fn contour(o: &Offsets) -> Result<Contour> {
     let half_beam = o.y[n - 1];
     positive(Field::SectionDraft, draft)?;
     positive(Field::SectionBeam, half_beam)?;
-    if 2.0 * half_beam < MIN_BEAM_TO_DRAFT * draft || 2.0 * half_beam > MAX_BEAM_TO_DRAFT * draft
-    {
+    if 2.0 * half_beam < MIN_BEAM_TO_DRAFT * draft || 2.0 * half_beam > MAX_BEAM_TO_DRAFT * draft {
         // A plate, upright or lying flat, that the panels cannot resolve.
         return Err(Error::invalid(Field::SectionBeam, 2.0 * half_beam));
     }
@@ -1081,12 +1080,14 @@ impl CloseFitWorkspace {
             (out.b33, out.far_field_damping[1], out.a33),
             (out.b44, out.far_field_damping[2], out.a44),
         ];
-        for (k, (b, flux, a)) in pairs.into_iter().enumerate() {
+        for (b, flux, a) in pairs {
             let scale = b.abs().max(flux.abs()).max(a.abs());
             // Near a zero of a damping (roll of a wide section, say) both estimates scatter
             // about 0 by the panels' error: that is relative to the mode's added mass too.
             if b < -1e-3 * scale || (b - flux).abs() > MAX_ENERGY_RESIDUAL * scale {
-                return Err(Error::NoConvergence { index: k as u32 });
+                return Err(Error::SectionUnresolved {
+                    residual: (b - flux).abs() / scale.max(f64::MIN_POSITIVE),
+                });
             }
         }
         Ok(out)

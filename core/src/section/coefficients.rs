@@ -197,14 +197,31 @@ pub fn section_coefficients(
     let n = if n == 0 { default_multipoles(xi) } else { n };
     if range_parameter(xi, lewis.beam, lewis.draft) > XI_MAX {
         let r = solve_once(&lewis, n, None)?;
-        return checked(
+        return checked_resolved(
             finish(&lewis, env, omega_rad_s, &r, FLAG_ASYMPTOTE, n),
             omega_rad_s,
         );
     }
     let k = env.deep_water_wave_number(omega_rad_s);
     let r = solve_once(&lewis, n, Some(k))?;
-    checked(finish(&lewis, env, omega_rad_s, &r, 0, n), omega_rad_s)
+    checked_resolved(finish(&lewis, env, omega_rad_s, &r, 0, n), omega_rad_s)
+}
+
+/// Energy residual beyond which the multipoles have not solved the section at all (a thin
+/// section far outside the Lewis forms' range: B 0.40 m, T 6.25 m at 0.5 rad/s gives a
+/// negative sway added mass and a residual of 1.3): refused, not flagged.
+pub const UNRESOLVED_RESIDUAL: f64 = 0.1;
+
+/// [`checked`], and refuse an unresolved result: the one-shot call of a single section.
+/// (The wave stage still takes such a station flagged `FLAG_POOR_CONVERGENCE`: the thin end
+/// stations of a ship form reach it, and the close-fit sections replace them there.)
+fn checked_resolved(c: SectionCoefficients, omega: f64) -> Result<SectionCoefficients> {
+    if c.energy_residual > UNRESOLVED_RESIDUAL {
+        return Err(Error::SectionUnresolved {
+            residual: c.energy_residual,
+        });
+    }
+    checked(c, omega)
 }
 
 /// Refuse a non-finite result (extreme but finite inputs) instead of passing it on.
