@@ -297,294 +297,292 @@ enum SsmlpStatus
 #endif // defined(__cplusplus) || __STDC_VERSION__ >= 202311L
  {
     /*
-     Success.
+     ok
      */
     SSMLP_STATUS_OK = 0,
     /*
-     A required pointer argument was NULL.
+     a required pointer argument is NULL
      */
     SSMLP_STATUS_NULL_ARGUMENT = -1,
     /*
-     An argument is invalid in a way no more specific status names.
+     invalid argument
      */
     SSMLP_STATUS_INVALID_ARGUMENT = -2,
     /*
-     An output buffer is too small; the needed length was written to `*out_len`.
+     output buffer too small (needed length in *out_len)
      */
     SSMLP_STATUS_BUFFER_TOO_SMALL = -3,
     /*
-     The caller was compiled against an incompatible ABI version or struct size.
+     ABI version or struct size mismatch
      */
     SSMLP_STATUS_VERSION_MISMATCH = -4,
     /*
-     The input asks for something not implemented (e.g. finite water depth).
+     unsupported input (e.g. finite water depth: deep water only)
      */
     SSMLP_STATUS_UNSUPPORTED = -5,
     /*
-     A pointer argument is not aligned for its type (`diag->value`: the address).
+     a pointer argument is not aligned for its type (see the header's alignment)
      */
     SSMLP_STATUS_MISALIGNED_ARGUMENT = -6,
     /*
-     Soil shear modulus not finite and > 0.
+     soil.shear_modulus_pa must be finite and > 0
      */
     SSMLP_STATUS_INVALID_SHEAR_MODULUS = -10,
     /*
-     Soil Poisson ratio not in (−1, 0.5).
+     soil.poisson_ratio must be finite, > -1 and < 0.5
      */
     SSMLP_STATUS_INVALID_POISSON_RATIO = -11,
     /*
-     Soil density not finite and > 0.
+     soil.density_kg_m3 must be finite and > 0
      */
     SSMLP_STATUS_INVALID_SOIL_DENSITY = -12,
     /*
-     Soil hysteretic damping not in [0, 1).
+     soil.hysteretic_damping must be finite, >= 0 and < 1
      */
     SSMLP_STATUS_INVALID_HYSTERETIC_DAMPING = -13,
     /*
-     Unknown soil preset code.
+     soil_kind must be SSMLP_SOIL_CLAY, _SAND, _SOFT_ROCK or _HARD_ROCK
      */
     SSMLP_STATUS_INVALID_SOIL_KIND = -14,
     /*
-     Contact-patch length not finite and > 0.
+     patch.length_m must be finite and > 0
      */
     SSMLP_STATUS_INVALID_PATCH_LENGTH = -15,
     /*
-     Contact-patch breadth not finite and > 0.
+     patch.breadth_m must be finite and > 0
      */
     SSMLP_STATUS_INVALID_PATCH_BREADTH = -16,
     /*
-     Embedment depth not finite and ≥ 0.
+     patch.embedment_m must be finite and >= 0
      */
     SSMLP_STATUS_INVALID_EMBEDMENT = -17,
     /*
-     Contact-patch position not finite.
+     patch.x_m, y_m and z_m must be finite
      */
     SSMLP_STATUS_INVALID_PATCH_POSITION = -18,
     /*
-     Frequency not finite, or negative (or zero where the physics needs ω > 0).
+     omega_rad_s must be finite and >= 0 (> 0 for hydrodynamics)
      */
     SSMLP_STATUS_INVALID_FREQUENCY = -19,
     /*
-     Water density not finite and > 0.
+     env.water_density_kg_m3 must be finite and > 0
      */
     SSMLP_STATUS_INVALID_WATER_DENSITY = -20,
     /*
-     Gravity not finite and > 0.
+     env.gravity_m_s2 must be finite and > 0
      */
     SSMLP_STATUS_INVALID_GRAVITY = -21,
     /*
-     Water depth negative or not finite.
+     env.water_depth_m must be 0 (deep) or finite and > 0
      */
     SSMLP_STATUS_INVALID_WATER_DEPTH = -22,
     /*
-     Section beam negative or not finite.
+     shape.beam_m must be finite and >= 0
      */
     SSMLP_STATUS_INVALID_BEAM = -23,
     /*
-     Section draft negative or not finite.
+     shape.draft_m must be finite and >= 0
      */
     SSMLP_STATUS_INVALID_DRAFT = -24,
     /*
-     Section area negative or not finite.
+     shape.area_m2 must be finite and >= 0
      */
     SSMLP_STATUS_INVALID_AREA = -25,
     /*
-     Number of multipoles above the capacity.
+     n_multipoles must be 0 (default) or 1..SSMLP_MAX_MULTIPOLES
      */
     SSMLP_STATUS_INVALID_MULTIPOLE_COUNT = -26,
     /*
-     A matrix entry is not finite.
+     matrix entries must be finite (diagnostics: index row*6+col)
      */
     SSMLP_STATUS_INVALID_MATRIX = -27,
     /*
-     A right-hand-side entry is not finite.
+     right-hand-side entries must be finite (diagnostics: index)
      */
     SSMLP_STATUS_INVALID_RIGHT_HAND_SIDE = -28,
     /*
-     A transfer point is not finite.
+     transfer point must be finite
      */
     SSMLP_STATUS_INVALID_TRANSFER_POINT = -29,
     /*
-     A station position is not finite or not strictly increasing.
+     x_m: station positions must be finite and strictly increasing (diagnostics: index)
      */
     SSMLP_STATUS_INVALID_STATION_POSITION = -30,
     /*
-     A volume is not finite and > 0.
+     volume_m3 must be finite and > 0
      */
     SSMLP_STATUS_INVALID_VOLUME = -31,
     /*
-     A length is not finite and > 0.
+     length_m must be finite and > 0
      */
     SSMLP_STATUS_INVALID_LENGTH = -32,
     /*
-     A count or capacity is invalid (too large, or zero where items are needed).
+     count or capacity out of range
      */
     SSMLP_STATUS_INVALID_COUNT = -33,
     /*
-     An offset height is not finite or not strictly increasing within its station.
+     hull z_m: offset heights must be finite and strictly increasing per station
      */
     SSMLP_STATUS_INVALID_OFFSET_HEIGHT = -34,
     /*
-     An offset half-breadth is negative or not finite.
+     hull y_m: offset half-breadths must be finite and >= 0
      */
     SSMLP_STATUS_INVALID_HALF_BREADTH = -35,
     /*
-     The perpendiculars are not finite or the forward one is not ahead of the aft one.
+     hull x_ap_m/x_fp_m: finite, with x_fp_m > x_ap_m
      */
     SSMLP_STATUS_INVALID_PERPENDICULARS = -36,
     /*
-     A draft is not finite.
+     draft_m must be finite
      */
     SSMLP_STATUS_INVALID_DRAFT_VALUE = -37,
     /*
-     A mass is not finite and > 0.
+     mass_kg must be finite and > 0
      */
     SSMLP_STATUS_INVALID_MASS = -38,
     /*
-     A KG or radius of gyration is not finite and > 0.
+     kg_m and radii of gyration must be finite and > 0
      */
     SSMLP_STATUS_INVALID_CENTRE_OF_GRAVITY = -39,
     /*
-     Unknown grounding scenario or observation kind.
+     unknown grounding scenario or observation kind
      */
     SSMLP_STATUS_INVALID_SCENARIO = -40,
     /*
-     A contact position is not finite or lies off the hull.
+     contact x_m must be finite and on the hull
      */
     SSMLP_STATUS_INVALID_CONTACT_POSITION = -41,
     /*
-     A water depth at a contact point is not finite and > 0.
+     contact depth_m must be finite and > 0
      */
     SSMLP_STATUS_INVALID_CONTACT_DEPTH = -42,
     /*
-     A friction coefficient, slope or soil strength is invalid.
+     friction, slope and soil strength must be finite and >= 0
      */
     SSMLP_STATUS_INVALID_FRICTION = -43,
     /*
-     A wave heading is not finite.
+     heading_rad must be finite
      */
     SSMLP_STATUS_INVALID_HEADING = -44,
     /*
-     The reference point's x is not finite.
+     reference_x_m must be finite
      */
     SSMLP_STATUS_INVALID_REFERENCE_POINT = -45,
     /*
-     A static ground reaction is negative or not finite.
+     static_reaction_n must be finite and >= 0
      */
     SSMLP_STATUS_INVALID_GROUND_REACTION = -46,
     /*
-     A significant wave height, m: finite and > 0.
+     hs_m must be finite and > 0
      */
     SSMLP_STATUS_INVALID_WAVE_HEIGHT = -47,
     /*
-     A spectral period (Tp, Tz, T1), s: finite and > 0.
+     spectral period must be finite and > 0
      */
     SSMLP_STATUS_INVALID_WAVE_PERIOD = -48,
     /*
-     The JONSWAP peak enhancement γ: finite, 1 ≤ γ ≤ 20.
+     JONSWAP gamma must be finite, 1 <= gamma <= 20
      */
     SSMLP_STATUS_INVALID_PEAK_ENHANCEMENT = -49,
     /*
-     A wind speed at 19.5 m, m/s: finite and > 0.
+     wind_speed_m_s must be finite and > 0
      */
     SSMLP_STATUS_INVALID_WIND_SPEED = -50,
     /*
-     A tabulated spectrum: frequencies strictly increasing and ≥ 0, densities finite and ≥ 0.
+     tabulated spectrum: omega strictly increasing, density finite and >= 0
      */
     SSMLP_STATUS_INVALID_SPECTRUM_TABLE = -51,
     /*
-     A storm duration, s: finite and > 0.
+     duration_s must be finite and > 0
      */
     SSMLP_STATUS_INVALID_DURATION = -52,
     /*
-     A viscous roll damping (fraction of critical, 0 ≤ ζ < 1, or the Ikeda inputs): finite.
+     roll damping: fraction of critical 0 <= zeta < 1, Ikeda inputs finite and >= 0
      */
     SSMLP_STATUS_INVALID_ROLL_DAMPING = -53,
     /*
-     A response amplitude operator value: finite and ≥ 0.
+     RAO values must be finite and >= 0
      */
     SSMLP_STATUS_INVALID_RESPONSE_AMPLITUDE = -54,
     /*
-     The height of the load axis above the baseline, m: finite.
+     axis_z_m must be finite
      */
     SSMLP_STATUS_INVALID_LOAD_AXIS = -55,
     /*
-     The centre of a contact's static reaction, m: finite and within the contact's length.
+     static_reaction_x_m must be finite and within the contact's length
      */
     SSMLP_STATUS_INVALID_REACTION_CENTRE = -56,
     /*
-     A section coefficient handed in is not finite.
+     every section coefficient handed in must be finite
      */
     SSMLP_STATUS_INVALID_SECTION_COEFFICIENT = -57,
     /*
-     A bottom slope, rad: finite.
+     slope_rad must be finite
      */
     SSMLP_STATUS_INVALID_BOTTOM_SLOPE = -58,
     /*
-     An undrained shear strength of the bottom, Pa: finite and ≥ 0.
+     undrained_shear_strength_pa must be finite and >= 0
      */
     SSMLP_STATUS_INVALID_SHEAR_STRENGTH = -59,
     /*
-     A contact area, m²: finite and ≥ 0.
+     contact_area_m2 must be finite and >= 0
      */
     SSMLP_STATUS_INVALID_CONTACT_AREA = -60,
     /*
-     A bottom type code: one of `SSMLP_BOTTOM_*`.
+     bottom must be one of the SSMLP_BOTTOM_* codes
      */
     SSMLP_STATUS_INVALID_BOTTOM_KIND = -61,
     /*
-     A spectrum kind code: one of `SSMLP_SPECTRUM_*`.
+     spectrum.kind must be one of the SSMLP_SPECTRUM_* codes
      */
     SSMLP_STATUS_INVALID_SPECTRUM_KIND = -62,
     /*
-     A statistic code: one of `SSMLP_STATISTIC_*`.
+     statistic_kind must be one of the SSMLP_STATISTIC_* codes
      */
     SSMLP_STATUS_INVALID_STATISTIC_KIND = -63,
     /*
-     A still-water value of a response (a load) for a total: finite.
+     still_water must be finite
      */
     SSMLP_STATUS_INVALID_STILL_WATER_VALUE = -64,
     /*
-     A design value a total is compared with: finite and not 0.
+     design must be finite and not 0
      */
     SSMLP_STATUS_INVALID_DESIGN_VALUE = -65,
     /*
-     A motion amplitude, contact force or rcond handed in (a response): finite.
+     every motion and contact force of a response handed in must be finite
      */
     SSMLP_STATUS_INVALID_MOTION = -66,
     /*
-     A point whose motion is asked for, m: finite, near enough for its motion to be finite.
+     the point x_m, y_m, z_m must be finite and near enough for a finite motion
      */
     SSMLP_STATUS_INVALID_MOTION_POINT = -67,
     /*
-     The centre of ground reaction lies outside the contact (the observations are not
-     consistent with the scenario: the paper's rule).
+     centre of ground reaction outside the contact: observations inconsistent with the
+     scenario
      */
     SSMLP_STATUS_REACTION_OUTSIDE_CONTACT = 4,
     /*
-     The ship is not aground for these observations (the reaction would be negative).
+     not aground: the ground reaction would be negative
      */
     SSMLP_STATUS_NOT_AGROUND = 5,
     /*
-     The contact is at the centre of flotation: there is no neutral loading point (the
-     reaction change was written, the neutral point was not).
+     no neutral loading point: the contact is at the centre of flotation
      */
     SSMLP_STATUS_NO_NEUTRAL_POINT = 6,
     /*
-     The section solver cannot resolve this section (a shape outside its range whose
-     solution breaks the energy balance; `diag->value`: that residual). Nothing is written.
+     the section solver cannot resolve this section (too thin or folded)
      */
     SSMLP_STATUS_SECTION_UNRESOLVED = 7,
     /*
-     The matrix is singular to working precision (diagnostics: pivot column).
+     matrix singular to working precision (diagnostics: pivot column)
      */
     SSMLP_STATUS_SINGULAR = 1,
     /*
-     An iteration did not converge.
+     iteration did not converge
      */
     SSMLP_STATUS_NO_CONVERGENCE = 2,
     /*
-     The input is outside the validity range of the method and was refused.
+     input outside the validity range of the method
      */
     SSMLP_STATUS_OUT_OF_VALIDITY_RANGE = 3,
 };

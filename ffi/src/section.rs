@@ -683,22 +683,22 @@ pub unsafe extern "C" fn ssmlp_section_close_fit(
         return diag.refuse(SsmlpStatus::InvalidCount, at::half, n as f64);
     }
     let (mut y, mut z) = ([0.0; close_fit::MAX_POINTS], [0.0; close_fit::MAX_POINTS]);
-    let r = close_fit::cut_at_draft(&o.y_m[..n], &o.z_m[..n], o.draft_m, &mut y, &mut z).and_then(
-        |m| {
-            let offsets = close_fit::Offsets {
-                y: &y[..m],
-                z: &z[..m],
-            };
-            w.prepare(
-                &offsets,
-                env.water_depth_m,
-                close_fit::Resolution::default(),
-            )?;
-            let area = close_fit::half_area(&offsets) * 2.0;
-            w.solve(&env, omega_rad_s)
-                .map(|c| (c, area, 2.0 * y[m - 1], o.draft_m))
-        },
-    );
+    let (hy, hz) = (o.y_m.get(..n).unwrap_or(&[]), o.z_m.get(..n).unwrap_or(&[]));
+    let r = close_fit::cut_at_draft(hy, hz, o.draft_m, &mut y, &mut z).and_then(|m| {
+        let (Some(ys), Some(zs)) = (y.get(..m), z.get(..m)) else {
+            return Err(ssmlp_core::Error::invalid(Field::Count, m as f64));
+        };
+        let offsets = close_fit::Offsets { y: ys, z: zs };
+        w.prepare(
+            &offsets,
+            env.water_depth_m,
+            close_fit::Resolution::default(),
+        )?;
+        let area = close_fit::half_area(&offsets) * 2.0;
+        let beam = 2.0 * ys.last().copied().unwrap_or(0.0);
+        w.solve(&env, omega_rad_s)
+            .map(|c| (c, area, beam, o.draft_m))
+    });
     let arg_of = |f: Field| match f {
         Field::WaterDensity | Field::Gravity | Field::WaterDepth => at::env,
         Field::Frequency => at::omega_rad_s,

@@ -12,16 +12,23 @@ fn abs1(z: C64) -> f64 {
 
 /// Factor the n × n matrix `a` (row-major, `a[i * n + j]`) in place into L U with row
 /// pivots `piv` (length ≥ n). `Error::Singular` when a pivot falls below
-/// [`SINGULAR_THRESHOLD`] times the largest entry.
+/// [`SINGULAR_THRESHOLD`] times the largest entry. Written without panicking indexing:
+/// every access is checked and a short buffer is an error.
 pub fn lu_factor(a: &mut [C64], n: usize, piv: &mut [usize]) -> Result<()> {
-    let (Some(a), Some(piv)) = (a.get_mut(..n * n), piv.get_mut(..n)) else {
-        return Err(Error::invalid(crate::error::Field::Count, n as f64));
+    let short = Error::invalid(crate::error::Field::Count, n as f64);
+    let size = n.checked_mul(n).ok_or(short)?;
+    let (Some(a), Some(piv)) = (a.get_mut(..size), piv.get_mut(..n)) else {
+        return Err(short);
     };
+    if n == 0 {
+        return Ok(());
+    }
     let scale = a.iter().fold(0.0f64, |m, z| m.max(abs1(*z)));
-    for k in 0..n {
+    for (k, pk) in piv.iter_mut().enumerate() {
+        // The pivot: the largest |entry| of column k on or below the diagonal.
         let (mut p, mut best) = (k, 0.0);
-        for i in k..n {
-            let v = abs1(a[i * n + k]);
+        for (i, row) in a.chunks_exact(n).enumerate().skip(k) {
+            let v = row.get(k).map_or(0.0, |z| abs1(*z));
             if v > best {
                 (p, best) = (i, v);
             }
@@ -33,20 +40,28 @@ pub fn lu_factor(a: &mut [C64], n: usize, piv: &mut [usize]) -> Result<()> {
                 relative_pivot: if scale > 0.0 { best / scale } else { 0.0 },
             });
         }
-        piv[k] = p;
+        *pk = p;
+        // Rows k and p, then the rows below k against row k.
+        let (upper, lower) = a.split_at_mut_checked((k + 1) * n).ok_or(short)?;
+        let row_k = upper.get_mut(k * n..).ok_or(short)?;
         if p != k {
-            for j in 0..n {
-                a.swap(k * n + j, p * n + j);
-            }
+            let row_p = lower.get_mut((p - k - 1) * n..(p - k) * n).ok_or(short)?;
+            row_k.swap_with_slice(row_p);
         }
-        let inv = C64::new(1.0, 0.0) / a[k * n + k];
-        for i in k + 1..n {
-            let l = a[i * n + k] * inv;
-            a[i * n + k] = l;
+        let pivot = *row_k.get(k).ok_or(short)?;
+        let inv = C64::new(1.0, 0.0) / pivot;
+        let tail_k = row_k.get(k + 1..).ok_or(short)?;
+        for row in lower.chunks_exact_mut(n) {
+            let Some((head, tail)) = row.split_at_mut_checked(k + 1) else {
+                return Err(short);
+            };
+            let Some(l) = head.get_mut(k) else {
+                return Err(short);
+            };
+            *l *= inv;
+            let l = *l;
             if l != C64::new(0.0, 0.0) {
-                let (upper, lower) = a.split_at_mut(i * n);
-                let row_k = &upper[k * n + k + 1..k * n + n];
-                for (x, u) in lower[k + 1..n].iter_mut().zip(row_k) {
+                for (x, u) in tail.iter_mut().zip(tail_k) {
                     *x -= l * u;
                 }
             }
@@ -55,28 +70,41 @@ pub fn lu_factor(a: &mut [C64], n: usize, piv: &mut [usize]) -> Result<()> {
     Ok(())
 }
 
-/// Solve with the factors of [`lu_factor`]: `b` (length ≥ n) is overwritten by x.
+/// Solve with the factors of [`lu_factor`]: `b` (length ≥ n) is overwritten by x. Nothing is
+/// done for buffers shorter than n (which [`lu_factor`] has already refused).
 pub fn lu_solve(a: &[C64], n: usize, piv: &[usize], b: &mut [C64]) {
-    let (Some(a), Some(piv), Some(b)) = (a.get(..n * n), piv.get(..n), b.get_mut(..n)) else {
+    let Some(size) = n.checked_mul(n) else { return };
+    let (Some(a), Some(piv), Some(b)) = (a.get(..size), piv.get(..n), b.get_mut(..n)) else {
         return;
     };
-    for k in 0..n {
-        let p = piv[k].min(n - 1);
-        b.swap(k, p);
+    if n == 0 {
+        return;
     }
-    for i in 0..n {
-        let mut s = b[i];
-        for (l, x) in a[i * n..i * n + i].iter().zip(b[..i].iter()) {
-            s -= l * x;
+    for (k, &p) in piv.iter().enumerate() {
+        if p < n {
+            b.swap(k.min(n - 1), p);
         }
-        b[i] = s;
     }
-    for i in (0..n).rev() {
-        let mut s = b[i];
-        for (u, x) in a[i * n + i + 1..i * n + n].iter().zip(b[i + 1..].iter()) {
-            s -= u * x;
-        }
-        b[i] = s / a[i * n + i];
+    // Forward: L y = P b (unit diagonal).
+    for (i, row) in a.chunks_exact(n).enumerate() {
+        let Some((done, rest)) = b.split_at_mut_checked(i) else {
+            return;
+        };
+        let Some(bi) = rest.first_mut() else { return };
+        let s: C64 = row.iter().zip(done.iter()).map(|(l, x)| l * x).sum();
+        *bi -= s;
+    }
+    // Back: U x = y.
+    for (i, row) in a.chunks_exact(n).enumerate().rev() {
+        let Some((head, tail)) = b.split_at_mut_checked(i + 1) else {
+            return;
+        };
+        let (Some(bi), Some(u_row)) = (head.last_mut(), row.get(i + 1..)) else {
+            return;
+        };
+        let s: C64 = u_row.iter().zip(tail.iter()).map(|(u, x)| u * x).sum();
+        let d = row.get(i).copied().unwrap_or(C64::new(1.0, 0.0));
+        *bi = (*bi - s) / d;
     }
 }
 

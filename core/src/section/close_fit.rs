@@ -90,7 +90,10 @@ pub fn cut_at_draft(
     if hy.len() != hz.len() || hy.len() < 2 {
         return Err(Error::invalid(Field::Count, hy.len() as f64));
     }
+    let too_many = Error::invalid(Field::Count, hy.len() as f64);
     let mut n = 0;
+    // The last point kept below the waterline.
+    let mut last: Option<(f64, f64)> = None;
     for (i, (&yi, &zi)) in hy.iter().zip(hz).enumerate() {
         if !(zi.is_finite() && yi.is_finite()) {
             let (field, v) = if zi.is_finite() {
@@ -100,36 +103,30 @@ pub fn cut_at_draft(
             };
             return Err(Error::invalid(field, v).at_index(i));
         }
+        let (Some(ys), Some(zs)) = (y.get_mut(n), z.get_mut(n)) else {
+            return Err(too_many);
+        };
         if zi < draft {
-            if n >= MAX_POINTS - 1 {
-                return Err(Error::invalid(Field::Count, hy.len() as f64));
-            }
-            y[n] = yi;
-            z[n] = zi;
+            (*ys, *zs) = (yi, zi);
+            last = Some((yi, zi));
             n += 1;
             continue;
         }
         // The waterline: interpolate between the last point below and this one.
-        let (y0, z0) = if n > 0 {
-            (y[n - 1], z[n - 1])
-        } else {
-            (yi, zi)
-        };
+        let (y0, z0) = last.unwrap_or((yi, zi));
         let yw = if zi > z0 {
             y0 + (yi - y0) * (draft - z0) / (zi - z0)
         } else {
             yi
         };
-        y[n] = yw;
-        z[n] = draft;
+        (*ys, *zs) = (yw, draft);
         return Ok(n + 1);
     }
     // Offsets ending below the draft: the section is wall-sided above its last point.
-    if n >= MAX_POINTS {
-        return Err(Error::invalid(Field::Count, hy.len() as f64));
-    }
-    y[n] = y[n - 1];
-    z[n] = draft;
+    let (Some(ys), Some(zs), Some((yl, _))) = (y.get_mut(n), z.get_mut(n), last) else {
+        return Err(too_many);
+    };
+    (*ys, *zs) = (yl, draft);
     Ok(n + 1)
 }
 
@@ -290,17 +287,18 @@ fn folded_or_crossing(pts: &[(f64, f64)]) -> Result<()> {
     let cross = |a: (f64, f64), b: (f64, f64)| a.0 * b.1 - a.1 * b.0;
     let dot = |a: (f64, f64), b: (f64, f64)| a.0 * b.0 + a.1 * b.1;
     for (i, w) in pts.windows(3).enumerate() {
-        let (u, v) = (sub(w[0], w[1]), sub(w[2], w[1]));
+        let &[a, b, c] = w else { continue };
+        let (u, v) = (sub(a, b), sub(c, b));
         let angle = libm::atan2(cross(u, v).abs(), dot(u, v));
         if angle < MIN_INTERIOR_ANGLE_RAD {
-            return Err(Error::invalid(Field::HalfBreadth, w[1].0).at_index(i + 1));
+            return Err(Error::invalid(Field::HalfBreadth, b.0).at_index(i + 1));
         }
     }
-    // Segments i and j (not neighbours) must not meet.
-    let n = pts.len();
-    for i in 0..n.saturating_sub(1) {
-        for j in i + 2..n - 1 {
-            let (a, b, c, d) = (pts[i], pts[i + 1], pts[j], pts[j + 1]);
+    // Segments that are not neighbours must not meet.
+    for (i, s1) in pts.windows(2).enumerate() {
+        let &[a, b] = s1 else { continue };
+        for (j, s2) in pts.windows(2).enumerate().skip(i + 2) {
+            let &[c, d] = s2 else { continue };
             let (ab, cd) = (sub(b, a), sub(d, c));
             let d1 = cross(ab, sub(c, a));
             let d2 = cross(ab, sub(d, a));
@@ -320,17 +318,20 @@ fn contour(o: &Offsets) -> Result<Contour> {
     if n != o.z.len() || !(2..=MAX_POINTS).contains(&n) {
         return Err(Error::invalid(Field::Count, n as f64));
     }
+    let mut below = 0.0;
     for (i, (&y, &z)) in o.y.iter().zip(o.z).enumerate() {
         if !(y.is_finite() && y >= 0.0) {
             return Err(Error::invalid(Field::HalfBreadth, y).at_index(i));
         }
-        if !z.is_finite() || (i == 0 && z != 0.0) || (i > 0 && z < o.z[i - 1]) {
+        if !z.is_finite() || (i == 0 && z != 0.0) || z < below {
             // A height going down again is a re-entrant contour.
             return Err(Error::invalid(Field::OffsetHeight, z).at_index(i));
         }
+        below = z;
     }
-    let draft = o.z[n - 1];
-    let half_beam = o.y[n - 1];
+    let (Some(&draft), Some(&half_beam)) = (o.z.last(), o.y.last()) else {
+        return Err(Error::invalid(Field::Count, n as f64));
+    };
     positive(Field::SectionDraft, draft)?;
     positive(Field::SectionBeam, half_beam)?;
     if 2.0 * half_beam < MIN_BEAM_TO_DRAFT * draft || 2.0 * half_beam > MAX_BEAM_TO_DRAFT * draft {
@@ -342,28 +343,39 @@ fn contour(o: &Offsets) -> Result<Contour> {
             return Err(Error::invalid(Field::HalfBreadth, yi).at_index(i));
         }
     }
+    // Waterline first; repeated points dropped; closed on the centre line below the keel.
     let mut pts = [(0.0, 0.0); MAX_POINTS + 1];
     let mut m = 0;
-    for i in (0..n).rev() {
-        let p = (o.y[i], o.z[i] - draft);
-        if m == 0 || libm::hypot(p.0 - pts[m - 1].0, p.1 - pts[m - 1].1) > 1e-9 * draft {
-            pts[m] = p;
+    let mut last: Option<(f64, f64)> = None;
+    for (&y, &z) in o.y.iter().zip(o.z).rev() {
+        let p = (y, z - draft);
+        let fresh = last.is_none_or(|q| libm::hypot(p.0 - q.0, p.1 - q.1) > 1e-9 * draft);
+        if fresh {
+            if let Some(slot) = pts.get_mut(m) {
+                *slot = p;
+                m += 1;
+                last = Some(p);
+            }
+        }
+    }
+    if last.is_some_and(|q| q.0 > 0.0) {
+        // A flat of keel: close the contour on the centre line.
+        if let Some(slot) = pts.get_mut(m) {
+            *slot = (0.0, -draft);
             m += 1;
         }
     }
-    if pts[m - 1].0 > 0.0 {
-        // A flat of keel: close the contour on the centre line.
-        pts[m] = (0.0, -draft);
-        m += 1;
-    }
-    folded_or_crossing(&pts[..m])?;
+    folded_or_crossing(pts.get(..m).unwrap_or(&[]))?;
     Ok((pts, m, half_beam, draft))
 }
 
 /// The length of a polyline.
 fn polyline_length(pts: &[(f64, f64)]) -> f64 {
     pts.windows(2)
-        .map(|w| libm::hypot(w[1].0 - w[0].0, w[1].1 - w[0].1))
+        .map(|w| match *w {
+            [a, b] => libm::hypot(b.0 - a.0, b.1 - a.1),
+            _ => 0.0,
+        })
         .sum()
 }
 
@@ -384,7 +396,7 @@ impl Mesh {
             y_m: radius,
         };
         let coarse = 2.0 * delta;
-        let keel = pts[pts.len() - 1];
+        let keel = pts.last().copied().unwrap_or((0.0, 0.0));
         push_segment(
             &mut mesh,
             keel,
@@ -413,10 +425,11 @@ impl Mesh {
             Part::FreeSurface,
         )?;
         for w in pts.windows(2) {
-            let len = libm::hypot(w[1].0 - w[0].0, w[1].1 - w[0].1);
+            let &[a, b] = w else { continue };
+            let len = libm::hypot(b.0 - a.0, b.1 - a.1);
             let n = count(len, delta, 1);
             let spacing = if n >= 3 { Spacing::Ends } else { Spacing::Even };
-            push_segment(&mut mesh, w[0], w[1], n, spacing, Part::Body)?;
+            push_segment(&mut mesh, a, b, n, spacing, Part::Body)?;
         }
         Ok(mesh)
     }
@@ -426,10 +439,11 @@ impl Mesh {
     fn build(o: &Offsets, h: f64, res: Resolution) -> Result<Mesh> {
         let (pts, m, b, t) = contour(o)?;
         if h == 0.0 {
-            let perimeter = polyline_length(&pts[..m]);
+            let pts = pts.get(..m).unwrap_or(&[]);
+            let perimeter = polyline_length(pts);
             let mut delta = perimeter / res.body.max(4) as f64;
             loop {
-                match Mesh::try_build_deep(&pts[..m], b, delta) {
+                match Mesh::try_build_deep(pts, b, delta) {
                     Err(Error::Invalid {
                         field: Field::Count,
                         ..
@@ -442,13 +456,14 @@ impl Mesh {
             return Err(Error::invalid(Field::WaterDepth, h));
         }
         let gap = h - t;
-        let perimeter = polyline_length(&pts[..m]);
+        let pts = pts.get(..m).unwrap_or(&[]);
+        let perimeter = polyline_length(pts);
         let mut delta = perimeter / res.body.max(4) as f64;
         // Panels no longer than twice the keel gap under the keel, so that the thin film is
         // resolved; coarsened if the whole boundary would not fit.
         let mut fine = delta.min(2.0 * gap);
         loop {
-            match Mesh::try_build(&pts[..m], b, t, h, delta, fine) {
+            match Mesh::try_build(pts, b, t, h, delta, fine) {
                 Ok(mesh) => return Ok(mesh),
                 Err(Error::Invalid {
                     field: Field::Count,
@@ -481,7 +496,7 @@ impl Mesh {
         };
         let y_m = mesh.y_m;
         let gap = h - t;
-        let keel = pts[pts.len() - 1];
+        let keel = pts.last().copied().unwrap_or((0.0, 0.0));
         // The boundaries away from the section carry smooth potentials: twice the body's
         // spacing there, clustered towards the section and the keel.
         let coarse = 2.0 * delta;
@@ -534,19 +549,34 @@ impl Mesh {
             Part::FreeSurface,
         )?;
         for w in pts.windows(2) {
-            let len = libm::hypot(w[1].0 - w[0].0, w[1].1 - w[0].1);
+            let &[a, b] = w else { continue };
+            let len = libm::hypot(b.0 - a.0, b.1 - a.1);
             // Within two gaps of the keel the fine spacing applies.
-            let low = w[0].1.min(w[1].1) < -t + 2.0 * gap;
+            let low = a.1.min(b.1) < -t + 2.0 * gap;
             let d = if low { fine } else { delta };
             let n = count(len, d, 1);
             let spacing = if n >= 3 { Spacing::Ends } else { Spacing::Even };
-            push_segment(&mut mesh, w[0], w[1], n, spacing, Part::Body)?;
+            push_segment(&mut mesh, a, b, n, spacing, Part::Body)?;
         }
         Ok(mesh)
     }
 
     fn panels(&self) -> &[Panel] {
-        &self.panels[..self.n]
+        self.panels.get(..self.n).unwrap_or(&[])
+    }
+
+    /// The matching boundary's panels (contiguous) and where they start.
+    fn matching(&self) -> Result<(usize, &[Panel])> {
+        let panels = self.panels();
+        let first = panels
+            .iter()
+            .position(|p| p.part == Part::Matching)
+            .unwrap_or(0);
+        let nm = panels.iter().filter(|p| p.part == Part::Matching).count();
+        match panels.get(first..first + nm) {
+            Some(line) if nm > 0 => Ok((first, line)),
+            _ => Err(Error::invalid(Field::Count, nm as f64)),
+        }
     }
 }
 
@@ -754,12 +784,12 @@ impl CloseFitWorkspace {
         self.prepared = false;
         self.mesh = Mesh::build(o, h, res)?;
         let n = self.mesh.n;
-        for i in 0..n {
-            let p = self.mesh.panels[i].mid;
-            for j in 0..n {
-                let (g, dg) = self.mesh.panels[j].influence(p);
-                self.ln_r[i * n + j] = g;
-                self.dn_ln_r[i * n + j] = dg;
+        let panels = self.mesh.panels.get(..n).unwrap_or(&[]);
+        let rows = self.ln_r.chunks_exact_mut(n.max(1));
+        let drows = self.dn_ln_r.chunks_exact_mut(n.max(1));
+        for ((pi, g_row), h_row) in panels.iter().zip(rows).zip(drows) {
+            for ((pj, g), h) in panels.iter().zip(g_row.iter_mut()).zip(h_row.iter_mut()) {
+                (*g, *h) = pj.influence(pi.mid);
             }
         }
         self.key = key;
@@ -776,17 +806,17 @@ impl CloseFitWorkspace {
     /// panels from φ on them, through the propagating mode and as many evanescent modes as
     /// the line has panels (Galerkin projection on each mode).
     fn matching_map(&mut self, big_k: f64, k: f64) -> Result<(usize, usize)> {
-        let panels = self.mesh.panels();
-        let first = panels
-            .iter()
-            .position(|p| p.part == Part::Matching)
-            .unwrap_or(0);
-        let nm = panels.iter().filter(|p| p.part == Part::Matching).count();
+        let (first, line) = self.mesh.matching()?;
+        let nm = line.len();
         let h = self.mesh.depth;
         let prop = Propagating { k, h };
-        self.dtn[..nm * nm].fill(C0);
+        let dtn = self
+            .dtn
+            .get_mut(..nm * nm)
+            .ok_or(Error::invalid(Field::Count, nm as f64))?;
+        dtn.fill(C0);
         for mode in 0..=nm / 2 {
-            // This mode's λ (∂/∂y = λ·), its ∫ Z over panel j, and its norm ∫ Z².
+            // This mode's λ (∂/∂y = λ·), its ∫ Z over each panel, and its norm ∫ Z².
             let kappa = if mode == 0 {
                 k
             } else {
@@ -798,23 +828,19 @@ impl CloseFitWorkspace {
             } else {
                 (C64::new(-kappa, 0.0), e.norm())
             };
-            let integral = |j: usize| -> f64 {
-                let p = &panels[first + j];
-                if mode == 0 {
+            let mut ints = [0.0; MAX_MATCHING];
+            for (v, p) in ints.iter_mut().zip(line) {
+                *v = if mode == 0 {
                     prop.integral(p.a.1, p.b.1)
                 } else {
                     e.integral(p.a.1, p.b.1)
-                }
-            };
-            let mut ints = [0.0; MAX_MATCHING];
-            for (j, v) in ints.iter_mut().enumerate().take(nm) {
-                *v = integral(j);
+                };
             }
-            for i in 0..nm {
-                // The panel average of the mode at row i.
-                let avg_i = ints[i] / panels[first + i].len;
-                for j in 0..nm {
-                    self.dtn[i * nm + j] += lambda * (avg_i * ints[j] / norm);
+            for (row, (ii, p)) in dtn.chunks_exact_mut(nm).zip(ints.iter().zip(line)) {
+                // The panel average of the mode at this row.
+                let avg = ii / p.len;
+                for (d, ij) in row.iter_mut().zip(&ints) {
+                    *d += lambda * (avg * ij / norm);
                 }
             }
         }
@@ -827,52 +853,58 @@ impl CloseFitWorkspace {
     /// wave coefficient as a row on φ (the radiated wave's amplitude).
     fn circle_map(&mut self, sym: Symmetry, big_k: f64) -> Result<(usize, usize)> {
         const MAX_BASIS: usize = MAX_MATCHING / 2 + 1;
-        let panels = &self.mesh.panels[..self.mesh.n];
-        let first = panels
-            .iter()
-            .position(|p| p.part == Part::Matching)
-            .unwrap_or(0);
-        let nm = panels.iter().filter(|p| p.part == Part::Matching).count();
+        let (first, line) = self.mesh.matching()?;
+        let nm = line.len();
         let nb = (nm / 2 + 1).min(MAX_BASIS);
         let radius = self.mesh.y_m;
         // Basis values and normal derivatives at the arc's panel midpoints.
         let mut psi = [[C0; MAX_BASIS]; MAX_MATCHING];
         let mut dpsi = [[C0; MAX_BASIS]; MAX_MATCHING];
-        for j in 0..nm {
-            let p = &panels[first + j];
-            for m in 0..nb {
-                let [v, gy, gz] = deep_basis(sym, m, big_k, radius, p.mid);
-                psi[j][m] = v;
-                dpsi[j][m] = gy * p.normal.0 + gz * p.normal.1;
+        for ((v_row, d_row), p) in psi.iter_mut().zip(dpsi.iter_mut()).zip(line) {
+            for (m, (v, d)) in v_row.iter_mut().zip(d_row.iter_mut()).take(nb).enumerate() {
+                let [value, gy, gz] = deep_basis(sym, m, big_k, radius, p.mid);
+                *v = value;
+                *d = gy * p.normal.0 + gz * p.normal.1;
             }
         }
         // Normal equations N c = Ψᴴ W φ: N = Ψᴴ W Ψ, and X = N⁻¹ Ψᴴ W column by column.
         let mut normal = [C0; MAX_BASIS * MAX_BASIS];
-        for a in 0..nb {
-            for b in 0..nb {
-                let mut v = C0;
-                for (j, row) in psi.iter().enumerate().take(nm) {
-                    v += row[a].conj() * row[b] * panels[first + j].len;
-                }
-                normal[a * nb + b] = v;
+        for (a, n_row) in normal.chunks_exact_mut(nb).take(nb).enumerate() {
+            for (b, v) in n_row.iter_mut().enumerate() {
+                *v = psi
+                    .iter()
+                    .zip(line)
+                    .map(|(row, p)| {
+                        let (ra, rb) = (row.get(a).copied(), row.get(b).copied());
+                        ra.unwrap_or(C0).conj() * rb.unwrap_or(C0) * p.len
+                    })
+                    .sum();
             }
         }
         let mut piv = [0usize; MAX_BASIS];
         lu_factor(&mut normal, nb, &mut piv)?;
-        self.dtn[..nm * nm].fill(C0);
-        for j in 0..nm {
+        let dtn = self
+            .dtn
+            .get_mut(..nm * nm)
+            .ok_or(Error::invalid(Field::Count, nm as f64))?;
+        dtn.fill(C0);
+        for (j, ((psi_j, p), far)) in psi
+            .iter()
+            .zip(line)
+            .zip(self.far_row.iter_mut())
+            .enumerate()
+        {
             let mut col = [C0; MAX_BASIS];
-            for (m, c) in col.iter_mut().enumerate().take(nb) {
-                *c = psi[j][m].conj() * panels[first + j].len;
+            for (c, v) in col.iter_mut().zip(psi_j).take(nb) {
+                *c = v.conj() * p.len;
             }
             lu_solve(&normal, nb, &piv, &mut col);
-            self.far_row[j] = col[0];
-            for i in 0..nm {
-                let mut v = C0;
-                for m in 0..nb {
-                    v += dpsi[i][m] * col[m];
+            *far = col[0];
+            for (row, d_row) in dtn.chunks_exact_mut(nm).zip(&dpsi) {
+                let v: C64 = d_row.iter().zip(&col).take(nb).map(|(d, c)| d * c).sum();
+                if let Some(t) = row.get_mut(j) {
+                    *t = v;
                 }
-                self.dtn[i * nm + j] = v;
             }
         }
         Ok((first, nm))
@@ -881,43 +913,65 @@ impl CloseFitWorkspace {
     /// Assemble and factor the half problem of symmetry `sym` at K = ω²/g.
     fn factor(&mut self, sym: Symmetry, big_k: f64, first_m: usize, nm: usize) -> Result<()> {
         let n = self.mesh.n;
-        for i in 0..n {
-            for j in 0..n {
-                let pj = &self.mesh.panels[j];
-                let g = self.ln_r[i * n + j];
-                let dg = self.dn_ln_r[i * n + j];
+        let short = Error::invalid(Field::Count, n as f64);
+        if n == 0 || nm == 0 {
+            return Err(short);
+        }
+        let panels = self.mesh.panels.get(..n).ok_or(short)?;
+        let ln = self.ln_r.get(..n * n).ok_or(short)?;
+        let dn = self.dn_ln_r.get(..n * n).ok_or(short)?;
+        let dtn = self.dtn.get(..nm * nm).ok_or(short)?;
+        let system = self.system.get_mut(..n * n).ok_or(short)?;
+        for (i, ((s_row, g_row), h_row)) in system
+            .chunks_exact_mut(n)
+            .zip(ln.chunks_exact(n))
+            .zip(dn.chunks_exact(n))
+            .enumerate()
+        {
+            for (j, ((s, (&g, &dg)), pj)) in s_row
+                .iter_mut()
+                .zip(g_row.iter().zip(h_row))
+                .zip(panels)
+                .enumerate()
+            {
                 let diag = if i == j { PI } else { 0.0 };
                 let v = match (pj.part, sym) {
                     (Part::CentreLine, Symmetry::Odd) => g,
                     (Part::FreeSurface, _) => diag - dg + big_k * g,
                     _ => diag - dg,
                 };
-                self.system[i * n + j] = C64::new(v, 0.0);
+                *s = C64::new(v, 0.0);
             }
             // The matching line: q_j = Σ_l T_jl φ_l.
-            for jj in 0..nm {
-                let g = self.ln_r[i * n + first_m + jj];
-                for ll in 0..nm {
-                    self.system[i * n + first_m + ll] += g * self.dtn[jj * nm + ll];
+            let g_m = g_row.get(first_m..first_m + nm).ok_or(short)?;
+            let s_m = s_row.get_mut(first_m..first_m + nm).ok_or(short)?;
+            for (&g, t_row) in g_m.iter().zip(dtn.chunks_exact(nm)) {
+                for (s, t) in s_m.iter_mut().zip(t_row) {
+                    *s += g * t;
                 }
             }
         }
-        lu_factor(&mut self.system, n, &mut self.pivots)
+        lu_factor(system, n, &mut self.pivots)
     }
 
     /// Right-hand side for the body flux `q(panel)` (∂φ/∂n out of the fluid) into slot `r`.
     fn rhs_from(&mut self, r: usize, q: impl Fn(&Panel) -> C64) {
         let n = self.mesh.n;
         let mut b = [C0; MAX_PANELS];
+        let ln = self.ln_r.get(..n * n).unwrap_or(&[]);
         for (j, pj) in self.mesh.panels().iter().enumerate() {
             if pj.part == Part::Body {
                 let qj = q(pj);
-                for (i, bi) in b.iter_mut().enumerate().take(n) {
-                    *bi -= self.ln_r[i * n + j] * qj;
+                for (bi, g_row) in b.iter_mut().zip(ln.chunks_exact(n.max(1))) {
+                    if let Some(g) = g_row.get(j) {
+                        *bi -= g * qj;
+                    }
                 }
             }
         }
-        self.rhs[r] = b;
+        if let Some(slot) = self.rhs.get_mut(r) {
+            *slot = b;
+        }
     }
 
     /// Solve the section at `omega` (rad/s) for the radiation and diffraction potentials and
@@ -984,22 +1038,27 @@ impl CloseFitWorkspace {
             let (_, gy, gz) = incident(p.mid, Symmetry::Even);
             -(gy * p.normal.0 + gz * p.normal.1)
         });
-        for r in 0..2 {
-            lu_solve(&self.system, n, &self.pivots, &mut self.rhs[r]);
+        for rhs in self.rhs.iter_mut().take(2) {
+            lu_solve(&self.system, n, &self.pivots, rhs);
         }
         {
             let (mut i33, mut fk, mut fd, mut hk) = (C0, C0, C0, C0);
-            for (j, p) in self.mesh.panels().iter().enumerate() {
+            let [heave, diffraction, _] = &self.rhs;
+            for (p, (&phi3, &phi_d)) in self
+                .mesh
+                .panels()
+                .iter()
+                .zip(heave.iter().zip(diffraction.iter()))
+            {
                 if p.part != Part::Body {
                     continue;
                 }
                 let nz = p.body_normal().1;
                 let (phi_i, gy, gz) = incident(p.mid, Symmetry::Even);
                 let dphi_i = gy * p.body_normal().0 + gz * nz;
-                let phi3 = self.rhs[0][j];
                 i33 += phi3 * (nz * p.len);
                 fk += phi_i * (nz * p.len);
-                fd += self.rhs[1][j] * (nz * p.len);
+                fd += phi_d * (nz * p.len);
                 hk += (phi_i * nz - phi3 * dphi_i) * p.len;
             }
             out.a33 = -2.0 * rho * i33.re;
@@ -1024,29 +1083,36 @@ impl CloseFitWorkspace {
             let (_, gy, gz) = incident(p.mid, Symmetry::Odd);
             -(gy * p.normal.0 + gz * p.normal.1)
         });
-        for r in 0..3 {
-            lu_solve(&self.system, n, &self.pivots, &mut self.rhs[r]);
+        for rhs in self.rhs.iter_mut() {
+            lu_solve(&self.system, n, &self.pivots, rhs);
         }
         {
             let mut ints = [[C0; 2]; 2];
             let (mut fk, mut fd, mut hk) = ([C0; 2], [C0; 2], [C0; 2]);
-            for (j, p) in self.mesh.panels().iter().enumerate() {
+            let [sway, roll, diffraction] = &self.rhs;
+            let potentials = sway.iter().zip(roll.iter()).zip(diffraction.iter());
+            for (p, ((&phi2, &phi4), &phi_d)) in self.mesh.panels().iter().zip(potentials) {
                 if p.part != Part::Body {
                     continue;
                 }
                 let (ny, nz) = p.body_normal();
                 let n4 = p.mid.0 * nz - p.mid.1 * ny;
-                let normals = [ny, n4];
                 let (phi_i, gy, gz) = incident(p.mid, Symmetry::Odd);
                 let dphi_i = gy * ny + gz * nz;
-                for (a, na) in normals.iter().enumerate() {
-                    for (m, row) in ints[a].iter_mut().enumerate() {
-                        // ∫ φ_mode(m) n_a ds: force a per unit velocity of mode m.
-                        *row += self.rhs[m][j] * (na * p.len);
+                let radiation = [phi2, phi4];
+                for (((na, row), (fk, fd)), (hk, phi_a)) in [ny, n4]
+                    .iter()
+                    .zip(ints.iter_mut())
+                    .zip(fk.iter_mut().zip(fd.iter_mut()))
+                    .zip(hk.iter_mut().zip(radiation))
+                {
+                    for (v, phi_m) in row.iter_mut().zip(radiation) {
+                        // ∫ φ_mode n_a ds: force a per unit velocity of the mode.
+                        *v += phi_m * (na * p.len);
                     }
-                    fk[a] += phi_i * (na * p.len);
-                    fd[a] += self.rhs[2][j] * (na * p.len);
-                    hk[a] += (phi_i * *na - self.rhs[a][j] * dphi_i) * p.len;
+                    *fk += phi_i * (na * p.len);
+                    *fd += phi_d * (na * p.len);
+                    *hk += (phi_i * *na - phi_a * dphi_i) * p.len;
                 }
             }
             let am = |v: C64| -2.0 * rho * v.re;
@@ -1097,19 +1163,23 @@ impl CloseFitWorkspace {
     /// solution in slot `r`: the projection on the propagating mode in finite depth, π times
     /// the fit's wave coefficient in deep water.
     fn far_amplitude(&self, vertical: &Vertical, r: usize, first: usize, nm: usize) -> C64 {
-        let mut s = C0;
+        let phi = self
+            .rhs
+            .get(r)
+            .and_then(|x| x.get(first..first + nm))
+            .unwrap_or(&[]);
+        let line = self.mesh.panels.get(first..first + nm).unwrap_or(&[]);
         match vertical {
             Vertical::Finite(prop) => {
-                for j in 0..nm {
-                    let p = &self.mesh.panels[first + j];
-                    s += self.rhs[r][first + j] * prop.integral(p.a.1, p.b.1);
-                }
+                let s: C64 = phi
+                    .iter()
+                    .zip(line)
+                    .map(|(f, p)| f * prop.integral(p.a.1, p.b.1))
+                    .sum();
                 s / prop.norm()
             }
             Vertical::Deep(_) => {
-                for j in 0..nm {
-                    s += self.rhs[r][first + j] * self.far_row[j];
-                }
+                let s: C64 = phi.iter().zip(&self.far_row).map(|(f, w)| f * w).sum();
                 s * PI
             }
         }
