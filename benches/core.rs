@@ -67,6 +67,7 @@ fn main() {
     println!("lu6 rcond (exact 1-norm)          {rcond:>9.1} ns");
     println!("soil impedance (6x6 + transfer)   {imp:>9.1} ns");
     sections();
+    close_fit_sections();
     motions();
     pipeline_stages();
     command_line();
@@ -299,6 +300,57 @@ fn sections() {
     let total = t0.elapsed().as_secs_f64();
     println!("barge set 40 stations x 196 frequencies, default N = {}: {:.3} s ({:.1} us per section-frequency; {} flagged; checksum {:.3e})",
         solver.multipoles(), total, total / 7840.0 * 1e6, poor, checksum);
+}
+
+/// The close-fit solver on the barge midsection as its own offsets, deep water and
+/// h/T = 1.2: the frequency-independent preparation per section and the solve per frequency
+/// at several resolutions, and the free-floating barge set (40 stations x 196 frequencies)
+/// projected from them, section by section and with the box's identical stations solved
+/// once per frequency. PDSTRIP's CPU time for the set (about 13 s, deep water) is the
+/// issue's yardstick.
+fn close_fit_sections() {
+    use ssmlp_core::environment::Environment;
+    use ssmlp_core::section::close_fit::{CloseFitWorkspace, Offsets, Resolution};
+    let env = Environment::default();
+    let (b, t) = (59.06 * 0.3048, 8.98 * 0.3048);
+    let y = [0.0, 0.5 * b, 0.5 * b];
+    let z = [0.0, 0.0, t];
+    let o = Offsets { y: &y, z: &z };
+    // A copy one part in 10^12 wider: alternating the two defeats the workspace's reuse.
+    let y2 = [0.0, 0.5 * b * (1.0 + 1e-12), 0.5 * b * (1.0 + 1e-12)];
+    let o2 = Offsets { y: &y2, z: &z };
+    let mut ws = std::thread::Builder::new()
+        .stack_size(32 << 20)
+        .spawn(|| Box::new(CloseFitWorkspace::EMPTY))
+        .unwrap()
+        .join()
+        .unwrap();
+    println!();
+    println!("close-fit sections, barge midsection B = 18.0 m, T = 2.74 m, omega = 1 rad/s");
+    for (label, h) in [("deep", 0.0), ("h/T = 1.2", 1.2 * t)] {
+        for body in [24usize, 32, 48, 64] {
+            let res = Resolution { body };
+            let prep = time_ns(5, || {
+                ws.prepare(black_box(&o2), h, res).unwrap();
+                ws.prepare(black_box(&o), h, res).unwrap();
+            }) / 2.0;
+            ws.prepare(&o, h, res).unwrap();
+            let solve = time_ns(20, || {
+                black_box(ws.solve(&env, black_box(1.0)).unwrap());
+            });
+            let set = 40.0 * 196.0 * solve * 1e-9 + 40.0 * prep * 1e-9;
+            let reused = 196.0 * solve * 1e-9 + prep * 1e-9;
+            println!(
+                "  {label:>9}, {body:>2} body panels ({:>3} in all): prepare {:>7.2} ms, solve {:>6.2} ms per frequency; barge set {:>6.1} s (PDSTRIP/ssmlp {:>5.2}), identical stations once {:>5.2} s",
+                ws.panel_count(),
+                prep * 1e-6,
+                solve * 1e-6,
+                set,
+                13.0 / set,
+                reused
+            );
+        }
+    }
 }
 
 /// The command-line program's work on the built-in case (`ssmlp run` without the file
