@@ -1,34 +1,69 @@
-//! `ssmlp`: the command-line program (issue 6). `ssmlp run CASE.toml` writes a report, CSV
+//! `ssmlp`: the command-line program. `ssmlp run CASE.toml` writes a report, CSV
 //! tables, SVG plots and WAMIT files; with no case (and with no command at all: `cargo run
 //! --release`) it runs the built-in paper box barge. `ssmlp check` validates a case, `ssmlp
 //! sweep` runs soils × embedments × headings × seas × tides in parallel, `ssmlp tide` gives
 //! the reaction over a tide table with the refloat level and lightering what-ifs, and `ssmlp
 //! paper` prints the paper's two cases in its units.
 //!
-//! Exit codes: 0 done; 1 the case is invalid (nothing written); 2 bad command line (clap);
-//! 3 the analysis failed (nothing written); 4 the output could not be written.
+//! Exit codes: [`EXIT_CODES`] (printed by `--help`).
 
 mod paper_print;
 
 use std::path::{Path, PathBuf};
 use std::process::ExitCode;
 
-use clap::{Parser, Subcommand};
+use clap::{CommandFactory, FromArgMatches, Parser, Subcommand};
 use indicatif::{ProgressBar, ProgressStyle};
 
 use ssmlp::analysis;
 use ssmlp::case::Case;
 use ssmlp::output;
 
+/// The exit codes, in the order `--help` lists them.
+const EXIT_CODES: [(u8, &str); 5] = [
+    (0, "done"),
+    (1, "the case is invalid (nothing written)"),
+    (2, "bad command line"),
+    (3, "the analysis failed (nothing written)"),
+    (4, "the output could not be written"),
+];
+const EXIT_INVALID_CASE: u8 = EXIT_CODES[1].0;
+const EXIT_ANALYSIS: u8 = EXIT_CODES[3].0;
+const EXIT_OUTPUT: u8 = EXIT_CODES[4].0;
+
+/// Examples shown by `--help`.
+const EXAMPLES: &str = "Examples:
+  ssmlp                         run the built-in case (the paper's box barge aground)
+  ssmlp run cases/barge.toml    run a case: report, tables, plots in ssmlp-out/barge
+  ssmlp check my-ship.toml      check a case file, write nothing
+  ssmlp tide my-ship.toml -q    tide table, refloat level and lightering, quietly
+  ssmlp sweep my-ship.toml      soils x embedments x headings x seas x tides";
+
 #[derive(Parser)]
 #[command(
     name = "ssmlp",
     version,
-    about = "Stranded Ship Motion and Loads Program: motions and loads of a ship aground in waves"
+    about = "Stranded Ship Motion and Loads Program: motions and loads of a ship aground in waves",
+    long_about = "Stranded Ship Motion and Loads Program: motions and loads of a ship aground in \
+                  waves. With no command, `ssmlp` runs the built-in case (the paper's box barge \
+                  aground on a shelf) as `ssmlp run` does."
 )]
 struct Cli {
     #[command(subcommand)]
     command: Option<Command>,
+    /// Print only errors: no report on the terminal, no progress, no summary lines.
+    #[arg(long, short, global = true)]
+    quiet: bool,
+}
+
+/// `--help`'s text after the options: the examples and the exit codes.
+fn after_help() -> String {
+    let mut s = String::from(EXAMPLES);
+    s.push_str("\n\nExit codes:");
+    for (code, what) in EXIT_CODES {
+        s.push_str(&format!("\n  {code}  {what}"));
+    }
+    s
 }
 
 #[derive(Subcommand)]
@@ -41,9 +76,6 @@ enum Command {
         /// holds files that are not an ssmlp run's.
         #[arg(long)]
         out: Option<PathBuf>,
-        /// Do not print the report to the terminal.
-        #[arg(long, short)]
-        quiet: bool,
     },
     /// Check a case file without running it.
     Check {
@@ -68,7 +100,7 @@ enum Command {
         #[arg(long)]
         out: Option<PathBuf>,
     },
-    /// Print the paper's two cases in its units (the statics, soil and wave tables of issues 2–5).
+    /// Print the paper's two cases in its units: the statics, soil and wave tables.
     Paper,
 }
 
@@ -79,7 +111,7 @@ fn load(case: &Option<PathBuf>) -> Result<Case, ExitCode> {
     };
     c.map_err(|e| {
         eprintln!("error: {e}");
-        ExitCode::from(1)
+        ExitCode::from(EXIT_INVALID_CASE)
     })
 }
 
@@ -98,13 +130,13 @@ fn out_dir(out: &Option<PathBuf>, case: &Option<PathBuf>, suffix: &str) -> PathB
 fn write(dir: &Path, files: &[(String, Vec<u8>)]) -> Result<(), ExitCode> {
     output::write_all(dir, files).map_err(|e| {
         eprintln!("error: {e}");
-        ExitCode::from(4)
+        ExitCode::from(EXIT_OUTPUT)
     })
 }
 
 fn failed(e: impl std::fmt::Display) -> ExitCode {
     eprintln!("error: {e}");
-    ExitCode::from(3)
+    ExitCode::from(EXIT_ANALYSIS)
 }
 
 fn run(case_path: Option<PathBuf>, out: Option<PathBuf>, quiet: bool) -> Result<(), ExitCode> {
@@ -118,12 +150,17 @@ fn run(case_path: Option<PathBuf>, out: Option<PathBuf>, quiet: bool) -> Result<
             print!("{}", String::from_utf8_lossy(report));
         }
     }
-    eprintln!("wrote {} files to {}", files.len(), dir.display());
+    if !quiet {
+        eprintln!("wrote {} files to {}", files.len(), dir.display());
+    }
     Ok(())
 }
 
-fn check(path: PathBuf) -> Result<(), ExitCode> {
+fn check(path: PathBuf, quiet: bool) -> Result<(), ExitCode> {
     let case = load(&Some(path.clone()))?;
+    if quiet {
+        return Ok(());
+    }
     println!(
         "{}: ok — \"{}\"; {}; {}; {} frequencies × {} headings, {} seas; sweep of {} conditions",
         path.display(),
@@ -142,28 +179,42 @@ fn check(path: PathBuf) -> Result<(), ExitCode> {
     Ok(())
 }
 
-fn sweep(case_path: Option<PathBuf>, out: Option<PathBuf>) -> Result<(), ExitCode> {
+fn sweep(case_path: Option<PathBuf>, out: Option<PathBuf>, quiet: bool) -> Result<(), ExitCode> {
     let case = load(&case_path)?;
     if case.seas.is_empty() {
         eprintln!(
             "error: {}: sweep: give at least one [[sea]]",
             case.file.display()
         );
-        return Err(ExitCode::from(1));
+        return Err(ExitCode::from(EXIT_INVALID_CASE));
     }
     let n = ssmlp::sweep::count(&case);
-    let bar = ProgressBar::new(ssmlp::sweep::groups(&case) as u64);
-    bar.set_style(
-        ProgressStyle::with_template(
-            "{elapsed_precise} [{bar:40}] {pos}/{len} soil × embedment × tide groups ({eta} left)",
-        )
-        .map_or_else(
+    let bar = if quiet {
+        ProgressBar::hidden()
+    } else {
+        ProgressBar::new(ssmlp::sweep::groups(&case) as u64)
+    };
+    // No time left is shown until a group has finished: before that it would be a guess.
+    let style = |template: &str| {
+        ProgressStyle::with_template(template).map_or_else(
             |_| ProgressStyle::default_bar(),
             |s| s.progress_chars("=> "),
-        ),
-    );
+        )
+    };
+    bar.set_style(style(
+        "{elapsed_precise} [{bar:40}] {pos}/{len} soil × embedment × tide groups (estimating)",
+    ));
+    let timed = std::sync::Once::new();
     let t = std::time::Instant::now();
-    let rows = ssmlp::sweep::run(&case, &|| bar.inc(1)).map_err(failed)?;
+    let rows = ssmlp::sweep::run(&case, &|| {
+        bar.inc(1);
+        timed.call_once(|| {
+            bar.set_style(style(
+                "{elapsed_precise} [{bar:40}] {pos}/{len} soil × embedment × tide groups ({eta} left)",
+            ))
+        });
+    })
+    .map_err(failed)?;
     bar.finish_and_clear();
     let csv = ssmlp::sweep::csv(&case, &rows).map_err(failed)?;
     let svg = ssmlp::sweep::summary_plot(&case, &rows).map_err(failed)?;
@@ -175,6 +226,9 @@ fn sweep(case_path: Option<PathBuf>, out: Option<PathBuf>) -> Result<(), ExitCod
             ("sweep_summary.svg".into(), svg.into_bytes()),
         ],
     )?;
+    if quiet {
+        return Ok(());
+    }
     let worst = rows
         .iter()
         .max_by(|a, b| a.design_ratio.abs().total_cmp(&b.design_ratio.abs()));
@@ -209,14 +263,14 @@ fn sweep(case_path: Option<PathBuf>, out: Option<PathBuf>) -> Result<(), ExitCod
     Ok(())
 }
 
-fn tide(case_path: Option<PathBuf>, out: Option<PathBuf>) -> Result<(), ExitCode> {
+fn tide(case_path: Option<PathBuf>, out: Option<PathBuf>, quiet: bool) -> Result<(), ExitCode> {
     let case = load(&case_path)?;
     if case.grounding.is_none() {
         eprintln!(
             "error: {}: tide: the case has no [grounding]",
             case.file.display()
         );
-        return Err(ExitCode::from(1));
+        return Err(ExitCode::from(EXIT_INVALID_CASE));
     }
     let st = analysis::statics(&case).map_err(failed)?;
     let text = ssmlp::report::tide_report(&case, &st);
@@ -231,24 +285,33 @@ fn tide(case_path: Option<PathBuf>, out: Option<PathBuf>) -> Result<(), ExitCode
             ("r_vs_tide.svg".into(), svg.into_bytes()),
         ],
     )?;
-    print!("{text}");
-    eprintln!(
-        "wrote tide.txt, r_vs_tide.csv and r_vs_tide.svg to {}",
-        dir.display()
-    );
+    if !quiet {
+        print!("{text}");
+        eprintln!(
+            "wrote tide.txt, r_vs_tide.csv and r_vs_tide.svg to {}",
+            dir.display()
+        );
+    }
     Ok(())
 }
 
 fn main() -> ExitCode {
-    let cli = Cli::parse();
+    let matches = Cli::command().after_help(after_help()).get_matches();
+    let cli = match Cli::from_arg_matches(&matches) {
+        Ok(c) => c,
+        Err(e) => e.exit(),
+    };
+    let quiet = cli.quiet;
     let r = match cli.command {
-        None => run(None, None, false),
-        Some(Command::Run { case, out, quiet }) => run(case, out, quiet),
-        Some(Command::Check { case }) => check(case),
-        Some(Command::Sweep { case, out }) => sweep(case, out),
-        Some(Command::Tide { case, out }) => tide(case, out),
+        None => run(None, None, quiet),
+        Some(Command::Run { case, out }) => run(case, out, quiet),
+        Some(Command::Check { case }) => check(case, quiet),
+        Some(Command::Sweep { case, out }) => sweep(case, out, quiet),
+        Some(Command::Tide { case, out }) => tide(case, out, quiet),
         Some(Command::Paper) => {
-            paper_print::paper_printout();
+            if !quiet {
+                paper_print::paper_printout();
+            }
             Ok(())
         }
     };

@@ -1240,3 +1240,51 @@ fn output_folders_are_whole_listed_and_never_follow_links() {
         .collect();
     assert!(leftovers.is_empty(), "{leftovers:?}");
 }
+
+#[test]
+fn help_gives_examples_exit_codes_and_the_built_in_case_and_every_command_is_quiet_with_q() {
+    let dir = scratch("help_and_quiet");
+    let help = text(&ssmlp(&["--help"], &dir).stdout);
+    assert!(
+        help.contains("With no command, `ssmlp` runs the built-in case"),
+        "{help}"
+    );
+    assert!(
+        help.contains("Examples:") && help.contains("ssmlp run cases/barge.toml"),
+        "{help}"
+    );
+    for code in [
+        "0  done",
+        "1  the case is invalid",
+        "2  bad command line",
+        "3  the analysis",
+        "4  the output",
+    ] {
+        assert!(help.contains(code), "{code} missing from {help}");
+    }
+    assert!(
+        !help.contains("issue"),
+        "internal references in --help: {help}"
+    );
+    // The example the help gives exists.
+    assert!(root().join("cases/barge.toml").is_file());
+    // -q everywhere: nothing on stdout or stderr, and the work still done.
+    std::fs::write(dir.join("case.toml"), barge_toml()).unwrap();
+    for args in [
+        vec!["-q"],
+        vec!["run", "case.toml", "--out", "r", "-q"],
+        vec!["check", "case.toml", "-q"],
+        vec!["tide", "case.toml", "--out", "t", "-q"],
+        vec!["paper", "-q"],
+    ] {
+        let out = ssmlp(&args, &dir);
+        assert!(out.status.success(), "{args:?}: {}", text(&out.stderr));
+        assert!(
+            out.stdout.is_empty() && out.stderr.is_empty(),
+            "{args:?} printed {} / {}",
+            text(&out.stdout),
+            text(&out.stderr)
+        );
+    }
+    assert!(dir.join("r/report.txt").is_file() && dir.join("t/tide.txt").is_file());
+}

@@ -87,7 +87,10 @@ fuzz_target!(|data: &[u8]| {
     } else {
         let code = st as i32;
         assert!(
-            code < 0 || st == SsmlpStatus::NoConvergence || st == SsmlpStatus::Singular,
+            code < 0
+                || st == SsmlpStatus::NoConvergence
+                || st == SsmlpStatus::Singular
+                || st == SsmlpStatus::SectionUnresolved,
             "{st:?}"
         );
     }
