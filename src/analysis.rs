@@ -1,4 +1,4 @@
-//! One case from statics to statistics (issue 6 item 1): everything the report, the tables,
+//! One case from statics to statistics: everything the report, the tables,
 //! the plots and the exports show, computed once, in SI, by the same core calls the C ABI
 //! makes. Nothing here writes a file: a case that fails anywhere produces no output at all.
 

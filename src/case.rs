@@ -1,4 +1,4 @@
-//! Case files (issue 6 item 2): a TOML description of one stranded ship — hull, loading,
+//! Case files: a TOML description of one stranded ship — hull, loading,
 //! water, grounding and its observations, soil and embedment, frequencies, headings, sea
 //! states, salvage what-ifs, sweep axes, exports — in the units its `[units]` block names.
 //!

@@ -227,7 +227,7 @@ fn heave_peaks(
 }
 
 /// The paper's two cases in waves: heave resonance per soil, bending moment versus Hs and
-/// where it crosses the rule design value (issue 5; the trends are asserted by
+/// where it crosses the rule design value (the trends are asserted by
 /// `tests/paper_cases.rs`).
 fn paper_cases() -> Result<(), ssmlp_core::Error> {
     let grid = Grid::new(0.1, 0.02, 196, &[0.0, 30.0, 60.0, 90.0]);

@@ -1,4 +1,4 @@
-//! The wave pipeline on a grid (issue 5): hydrodynamics once per condition and grid, motions
+//! The wave pipeline on a grid: hydrodynamics once per condition and grid, motions
 //! and contact forces reused across soils, sectional loads, and the bending-moment
 //! statistics against a design value (hydro.md §8–10).
 

@@ -1,4 +1,4 @@
-//! SVG plots of a run (issue 6 item 1), drawn with plotters, in the case's units: motion
+//! SVG plots of a run, drawn with plotters, in the case's units: motion
 //! RAOs, the bending-moment distribution (still water, significant, maximum, design), the
 //! bending moment against Hs with the design line, and R against the tide.
 

@@ -1,4 +1,4 @@
-//! The plain-text report of one case (issue 6 item 1): inputs echoed with their units,
+//! The plain-text report of one case: inputs echoed with their units,
 //! equilibrium, ground reaction and its distribution, still-water shear and bending, rule
 //! values, salvage figures, the RAO summary, significant and maximum values per sea state,
 //! bending moment against Hs with the design crossing, and every validity flag and warning.

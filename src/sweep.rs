@@ -1,7 +1,7 @@
-//! `ssmlp sweep` (issue 6 item 4): soils × embedments × headings × sea states × tides, in
+//! `ssmlp sweep`: soils × embedments × headings × sea states × tides, in
 //! parallel (rayon), one CSV row per condition and a summary plot. The hydrodynamics are
 //! computed once per tide level (the drafts change with the tide) and reused for every soil,
-//! embedment, heading and sea (issue 5 item 8): the paper's 364-condition barge study is the
+//! embedment, heading and sea: the paper's 364-condition barge study is the
 //! example case.
 
 use plotters::prelude::*;

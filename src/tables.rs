@@ -1,4 +1,4 @@
-//! The CSV tables of a run (issue 6 item 1), in the case's units, one header row naming each
+//! The CSV tables of a run, in the case's units, one header row naming each
 //! column with its unit: motion RAOs, sectional-load RAOs, ground-reaction RAOs, still-water
 //! loads, BM against Hs, R against the tide. Phases in degrees, e^{+iωt}, relative to the
 //! wave crest at R.

@@ -1,4 +1,4 @@
-//! The units a case file is written in and its outputs are printed in (issue 6 item 2): the
+//! The units a case file is written in and its outputs are printed in: the
 //! paper's US units (ft, LT, LT·ft) or SI (m, t, kN, MN·m). Everything inside is SI; these
 //! are the conversions at the edge, built on the one set of constants in `ssmlp_core::units`.
 

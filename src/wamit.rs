@@ -1,4 +1,4 @@
-//! WAMIT numeric output files (issue 6 item 6), so that OrcaFlex, BEMRosetta or Capytaine's
+//! WAMIT numeric output files, so that OrcaFlex, BEMRosetta or Capytaine's
 //! readers can take ssmlp's results:
 //!
 //! - `.1`  added mass and damping: `PER I J Ā B̄` with `Ā = A/(ρ L^k)`, `B̄ = B/(ρ L^k ω)`;

@@ -1,5 +1,4 @@
-//! A bounded, seeded fuzz of the C entry points (issue "Proof that it runs where it must"
-//! item 6, the CI part): random and adversarial doubles (NaN, ±inf, subnormals, huge, tiny,
+//! A bounded, seeded fuzz of the C entry points (the part of the fuzzing CI runs): random and adversarial doubles (NaN, ±inf, subnormals, huge, tiny,
 //! zero, negative) in every field, random hulls and patches, short buffers. The rules: no
 //! crash or hang; a success never carries a NaN or infinity in its outputs; a failure leaves
 //! the outputs untouched.

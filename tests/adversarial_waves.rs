@@ -1,4 +1,4 @@
-//! A bounded, seeded fuzz of the wave-stage C entry points (issue 7 item 6, CI part): random
+//! A bounded, seeded fuzz of the wave-stage C entry points: random
 //! and nasty doubles in conditions, contacts, frequencies, headings, spectra and tables;
 //! short buffers; NULLs; an uninitialised workspace. The rules: no crash or hang; a success
 //! never carries a NaN or infinity; a failure leaves struct outputs untouched and bulk

@@ -1,4 +1,4 @@
-//! The wave stage through the C ABI: the C examples of issue 5, built with cc, run plain,
+//! The wave stage through the C ABI: the wave-stage C examples, built with cc, run plain,
 //! sanitized and under valgrind, and their numbers checked against the core and the physics.
 
 mod common;

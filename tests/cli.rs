@@ -1,4 +1,4 @@
-//! The command-line program (issue 6 item 7): exit codes, the error messages of broken cases,
+//! The command-line program: exit codes, the error messages of broken cases,
 //! the report's numbers against the library's for the same case (computed here by the
 //! independent `paper` and `pipeline` path, not by the CLI's own analysis), the WAMIT exports
 //! re-read and compared, offsets from CSV and inline against the box, units at the edges, the

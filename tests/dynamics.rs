@@ -345,7 +345,7 @@ fn grounded_heave_falls_with_embedment_and_soil_stiffness() {
 
 #[test]
 fn sweep_equals_one_call_per_frequency_and_heading() {
-    // Reuse (issue 5 item 8) must not change the numbers: with a fixed multipole count the
+    // Reuse must not change the numbers: with a fixed multipole count the
     // sweep prepares each section exactly as a single call does, so the results agree to
     // round-off of the summation order (1e-12 relative).
     let b = barge();

@@ -1,4 +1,4 @@
-//! Measured claims about running where it must (issue "Proof that it runs where it must"):
+//! Measured claims about running where it must:
 //! peak stack of each C entry point by a painted stack, the whole pipeline on a 64 KiB
 //! thread, reentrancy from eight C threads, and a C++ caller.
 

@@ -1,4 +1,4 @@
-//! The paper's two cases end to end (issue 5): the trends the paper reports, asserted, and
+//! The paper's two cases end to end: the trends the paper reports, asserted, and
 //! where the bending moment crosses the rule design value, recorded (printed; run with
 //! `--nocapture`, or `cargo run --release --example paper_cases` for the full tables).
 //!
@@ -162,7 +162,7 @@ fn barge_bending_in_stern_seas_grows_near_the_ground_reaction() {
         20.0,
     )
     .unwrap();
-    // Recorded, not asserted (issue 5): the paper finds the design value crossed at 4–5 ft.
+    // Recorded, not asserted: the paper finds the design value crossed at 4–5 ft.
     let (k, hs) = crossing.expect("crossed below 20 m");
     eprintln!(
         "RECORD barge design {:.0} LT·ft crossed at Hs = {:.2} ft (x = {:.1} ft); paper: 4–5 ft",

@@ -1,4 +1,4 @@
-//! A look at the plots (issue 6 item 7): each SVG of the built-in barge run is rendered to PNG
+//! A look at the plots: each SVG of the built-in barge run is rendered to PNG
 //! by `rsvg-convert` (Debian's librsvg2-bin, installed by `.ci/run`) and the pixels are
 //! checked for what the plot should show: the dashed red design line across the chart, every
 //! heading's curve, the curves crossing the design line where the report says the design

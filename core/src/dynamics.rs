@@ -9,7 +9,7 @@
 //! Equation of motion (hydro.md §4): `[−ω²(M + A) + iω B + C + Kd] x = F`, with Kd the soil
 //! impedance of every contact patch moved to R by `Tᵀ K T` (kinematics.rs).
 //!
-//! Reuse (issue 5 item 8): [`hydrodynamics_sweep`] prepares each section once for a whole
+//! Reuse: [`hydrodynamics_sweep`] prepares each section once for a whole
 //! frequency × heading grid (and [`hydrodynamics_sweep_recorded`] keeps the per-station strips
 //! for the sectional loads), and [`solve_with`] reuses one frequency's hydrodynamics across
 //! soils, embedments and static reactions. Viscous roll damping is a fraction of critical
@@ -165,7 +165,7 @@ pub struct Condition<'a> {
     pub reference_height_m: f64,
     /// Multipoles per section (0: the default).
     pub multipoles: u32,
-    /// Linearised viscous roll damping as a fraction ζ of critical (issue 5 item 6; 0: off,
+    /// Linearised viscous roll damping as a fraction ζ of critical (0: off,
     /// the default, 0 ≤ ζ < 1): `B44_v = 2ζ √((M44 + A44(ω)) C44)` about R, with C44 the
     /// hydrostatic plus the soil's real roll stiffness at ω.
     pub roll_damping_fraction: f64,
@@ -641,8 +641,8 @@ impl SweepRecord<'_> {
 /// [`hydrodynamics`] for every frequency of `omegas` and heading of `headings` at once, into
 /// `out[i_omega * headings.len() + i_heading]` (`out` must hold exactly that many). Each
 /// section is prepared once (for the largest frequency's ξ when the multipole count is the
-/// default) and then solved per frequency; its potentials serve every heading. This is the
-/// reuse of issue 5 item 8: the per-section preparation dominates a single call.
+/// default) and then solved per frequency; its potentials serve every heading: the
+/// per-section preparation dominates a single call.
 pub fn hydrodynamics_sweep(
     cond: &Condition,
     omegas: &[f64],
@@ -1041,7 +1041,7 @@ pub fn solve_motions(
 /// The motion solve at `omega_rad_s` with hydrodynamics already computed for it (by
 /// [`hydrodynamics`] or [`hydrodynamics_sweep`]): the soils, embedments and static reactions
 /// of `cond` may differ from those the hydrodynamics were computed with, as long as the hull,
-/// drafts, reference point and frequency are the same (issue 5 item 8: reuse across soils).
+/// drafts, reference point and frequency are the same (reuse across soils).
 pub fn solve_with(cond: &Condition, omega_rad_s: f64, h: &Hydrodynamics) -> Result<Response> {
     MotionSystem::new(cond, omega_rad_s, h)?.response(cond, &h.exciting)
 }
@@ -1099,7 +1099,7 @@ impl MotionSystem {
                 ) + kd[i][j];
             }
         }
-        // Viscous roll damping (issue 5 item 6): a fraction of critical on the roll diagonal.
+        // Viscous roll damping: a fraction of critical on the roll diagonal.
         let zeta = cond.roll_damping_fraction;
         if zeta > 0.0 {
             let stiffness = c[3][3] + kd[3][3].re;

@@ -1,5 +1,4 @@
-//! The ship's loading: mass along the hull, KG and radii of gyration (spec statics.md §2;
-//! issue "The grounded ship at rest" item 3).
+//! The ship's loading: mass along the hull, KG and radii of gyration (spec statics.md §2).
 //!
 //! Mass is stored per interval between consecutive hull stations (kg/m, constant within an
 //! interval): blocks of cargo, tanks and lightweight spread over intervals exactly, and the

@@ -1,5 +1,4 @@
-//! Section hydrodynamics through the C ABI (spec hydro.md §1–3, §6; issue "Section
-//! hydrodynamics").
+//! Section hydrodynamics through the C ABI (spec hydro.md §1–3, §6).
 
 use crate::diag::Diag;
 use crate::ptr;

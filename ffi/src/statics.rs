@@ -1,5 +1,5 @@
-//! The grounded ship at rest through the C ABI (spec statics.md; issue "The grounded ship
-//! at rest"): hull, hydrostatics, loading, the four grounding scenarios, still-water loads,
+//! The grounded ship at rest through the C ABI (spec statics.md): hull, hydrostatics,
+//! loading, the four grounding scenarios, still-water loads,
 //! rule and Paik–Pedersen moments, tide, lightering, stability aground, freeing force.
 
 use crate::diag::Diag;

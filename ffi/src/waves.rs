@@ -1,11 +1,11 @@
-//! The ship in waves through the C ABI (spec hydro.md §4–5, §8–9; issue 5): condition →
+//! The ship in waves through the C ABI (spec hydro.md §4–5, §8–9): condition →
 //! hydrodynamics → responses → sectional loads → statistics.
 //!
 //! The strip-theory stage needs a large scratch area, `SsmlpWaveWorkspace`, which the caller
 //! owns (static storage or the heap; it is too large for most thread stacks) and initialises
 //! once with `ssmlp_wave_workspace_init`. Hydrodynamics are computed once per condition and
 //! frequency × heading grid and reused by the responses (across soils and reactions) and the
-//! loads (issue 5 item 8).
+//! loads.
 
 use crate::diag::Diag;
 use crate::ptr;

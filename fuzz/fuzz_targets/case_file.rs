@@ -1,4 +1,4 @@
-//! Case files (issue 6): any text is either a checked case or a `CaseError` naming a line and
+//! Case files: any text is either a checked case or a `CaseError` naming a line and
 //! a field, never a panic; a checked case's statics either run or fail with a core error.
 //! Seed with `cases/*.toml` (`mkdir -p corpus/case_file && cp ../cases/*.toml corpus/case_file`).
 #![no_main]
