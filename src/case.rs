@@ -850,7 +850,7 @@ impl Case {
                     .map(|s| field_at(src, s.start))
                     .filter(|f| !f.is_empty())
                     .unwrap_or_else(|| "(file)".into()),
-                message: e.message().trim().replace('\n', " "),
+                message: with_suggestion(&e.message().trim().replace('\n', " ")),
             }
         })?;
         let units_name = raw.units.get_ref().system.clone();
@@ -872,6 +872,46 @@ impl Case {
     }
 }
 
+/// Levenshtein distance between two short names.
+fn edit_distance(a: &str, b: &str) -> usize {
+    let b: Vec<char> = b.chars().collect();
+    let mut row: Vec<usize> = (0..=b.len()).collect();
+    for (i, ca) in a.chars().enumerate() {
+        let mut diag = row[0];
+        row[0] = i + 1;
+        for (j, &cb) in b.iter().enumerate() {
+            let up = row[j + 1];
+            row[j + 1] = (up + 1).min(row[j] + 1).min(diag + usize::from(ca != cb));
+            diag = up;
+        }
+    }
+    row[b.len()]
+}
+
+/// A parser message about an unknown field (`unknown field `x`, expected one of `a`, `b``)
+/// with "did you mean" the nearest expected name when one is close (a typing slip: at most
+/// a third of its letters off).
+fn with_suggestion(message: &str) -> String {
+    let Some(rest) = message.strip_prefix("unknown field `") else {
+        return message.to_string();
+    };
+    let Some((unknown, expected)) = rest.split_once('`') else {
+        return message.to_string();
+    };
+    let best = expected
+        .split('`')
+        .skip(1)
+        .step_by(2)
+        .map(|name| (edit_distance(unknown, name), name))
+        .min();
+    match best {
+        Some((d, name)) if d > 0 && 3 * d <= name.chars().count().max(3) => {
+            format!("{message}; did you mean `{name}`?")
+        }
+        _ => message.to_string(),
+    }
+}
+
 /// The dotted field at byte `offset` of a TOML text: the table header above it and the key
 /// of its line (for errors the parser reports by position).
 fn field_at(src: &str, offset: usize) -> String {
@@ -887,7 +927,10 @@ fn field_at(src: &str, offset: usize) -> String {
         .rev()
         .map(str::trim)
         .find(|l| l.starts_with('['))
-        .map(|l| l.trim_matches(|c| c == '[' || c == ']').to_string());
+        .map(|l| {
+            let header = l.split('#').next().unwrap_or("").trim();
+            header.trim_matches(|c| c == '[' || c == ']').to_string()
+        });
     let key = line
         .split('=')
         .next()

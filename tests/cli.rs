@@ -1288,3 +1288,33 @@ fn help_gives_examples_exit_codes_and_the_built_in_case_and_every_command_is_qui
     }
     assert!(dir.join("r/report.txt").is_file() && dir.join("t/tide.txt").is_file());
 }
+
+#[test]
+fn a_misspelt_field_is_named_in_its_table_with_a_did_you_mean() {
+    // The table header carries a comment; the error names the dotted field, not the comment,
+    // and suggests the field the typing slip was meant to be.
+    let dir = scratch("did_you_mean");
+    let case = barge_toml().replacen("[environment]", "[environment]   # the water", 1);
+    let case = case.replacen("water_density", "water_densty", 1);
+    assert!(
+        case.contains("water_densty"),
+        "the test case has no water_density to misspell"
+    );
+    std::fs::write(dir.join("case.toml"), case).unwrap();
+    let out = ssmlp(&["check", "case.toml"], &dir);
+    assert_eq!(out.status.code(), Some(1));
+    let err = text(&out.stderr);
+    assert!(
+        err.contains(": environment.water_densty: unknown field"),
+        "{err}"
+    );
+    assert!(err.contains("did you mean `water_density`?"), "{err}");
+    // A name far from every field gets no guess.
+    let far = barge_toml().replacen("water_density", "colour_of_the_sea", 1);
+    std::fs::write(dir.join("far.toml"), far).unwrap();
+    let err = text(&ssmlp(&["check", "far.toml"], &dir).stderr);
+    assert!(
+        err.contains("unknown field") && !err.contains("did you mean"),
+        "{err}"
+    );
+}
