@@ -962,7 +962,14 @@ fn build(cx: &Ctx, raw: &RawCase) -> Result<Case, CaseError> {
 
     // Soil and embedment.
     let (soil, embedment_m) = match (&raw.soil, &grounding) {
-        (None, Some(_)) => (("clay".to_string(), Soil::preset(SoilKind::Clay)), 0.0),
+        // No [soil] table aground: clay, said so wherever the soil is printed.
+        (None, Some(_)) => (
+            (
+                "clay (the default: the case has no [soil] table)".to_string(),
+                Soil::preset(SoilKind::Clay),
+            ),
+            0.0,
+        ),
         // Afloat there is no contact: the soil is a placeholder no result depends on.
         (None, None) => (("none (afloat)".to_string(), Soil::preset(SoilKind::Clay)), 0.0),
         (Some(s), Some(_)) => soil(cx, s, pa, rho_u, lm)?,

@@ -1318,3 +1318,26 @@ fn a_misspelt_field_is_named_in_its_table_with_a_did_you_mean() {
         "{err}"
     );
 }
+
+#[test]
+fn an_aground_case_without_a_soil_table_says_it_took_clay() {
+    // Without [soil] the contact stands on clay: the report says so instead of letting the
+    // default pass for a choice.
+    let dir = scratch("default_soil");
+    let case = barge_toml();
+    let start = case
+        .find("[soil]")
+        .expect("the barge case has a [soil] table");
+    let end = case[start + 1..]
+        .find("\n[")
+        .map_or(case.len(), |i| start + 1 + i);
+    let without = format!("{}{}", &case[..start], &case[end..]);
+    std::fs::write(dir.join("case.toml"), without).unwrap();
+    let out = ssmlp(&["run", "case.toml", "--out", "out", "-q"], &dir);
+    assert!(out.status.success(), "{}", text(&out.stderr));
+    let report = std::fs::read_to_string(dir.join("out/report.txt")).unwrap();
+    assert!(
+        report.contains("clay (the default: the case has no [soil] table)"),
+        "{report}"
+    );
+}
