@@ -605,15 +605,9 @@ pub unsafe extern "C" fn ssmlp_section_workspace_init(
     if ws.is_null() {
         return diag.null(at::ws);
     }
-    if abi_major != crate::version::SSMLP_ABI_VERSION_MAJOR {
-        return diag.refuse(
-            SsmlpStatus::VersionMismatch,
-            at::abi_major,
-            abi_major as f64,
-        );
-    }
-    if size != core::mem::size_of::<SsmlpSectionWorkspace>() {
-        return diag.refuse(SsmlpStatus::VersionMismatch, at::size, size as f64);
+    let layout = crate::version::check_layout::<SsmlpSectionWorkspace>;
+    if let Err(s) = layout(diag, abi_major, at::abi_major, size, at::size) {
+        return s;
     }
     // SAFETY: `ws` is valid for writes of the whole struct; `opaque` is 8-aligned and at least
     // the size of a `CloseFitWorkspace` (asserted above). That workspace is plain numbers, a

@@ -484,6 +484,19 @@ impl StaticsAt {
     }
 }
 
+/// The `StaticsAt` of an entry point taking (hull, loading, env, grounding), from its `at`
+/// module.
+macro_rules! statics_at {
+    () => {
+        StaticsAt {
+            hull: at::hull,
+            loading: at::loading,
+            env: at::env,
+            rest: at::grounding,
+        }
+    };
+}
+
 /// A scalar argument's own check, for `first_invalid`.
 fn own<T>(at: u32, r: ssmlp_core::Result<T>) -> (u32, ssmlp_core::Result<()>) {
     (at, r.map(drop))
@@ -1070,12 +1083,7 @@ pub unsafe extern "C" fn ssmlp_ground_equilibrium(
         Ok(d) => d,
         Err(s) => return s,
     };
-    let at = StaticsAt {
-        hull: at::hull,
-        loading: at::loading,
-        env: at::env,
-        rest: at::grounding,
-    };
+    let at = statics_at!();
     // SAFETY: forwarded contract.
     let g = match unsafe { grounded(diag, hull, loading, env, grounding, at) } {
         Ok(g) => g,
@@ -1466,12 +1474,7 @@ pub unsafe extern "C" fn ssmlp_tide_reaction(
     if let Err(s) = ptr::counts(diag, &[count!(f64, n, 0..=SSMLP_MAX_TIDE_LEVELS)]) {
         return s;
     }
-    let at = StaticsAt {
-        hull: at::hull,
-        loading: at::loading,
-        env: at::env,
-        rest: at::grounding,
-    };
+    let at = statics_at!();
     // SAFETY: forwarded contract.
     let g = match unsafe { grounded(diag, hull, loading, env, grounding, at) } {
         Ok(g) => g,
@@ -1564,12 +1567,7 @@ pub unsafe extern "C" fn ssmlp_lightering_change(
         Ok(d) => d,
         Err(s) => return s,
     };
-    let at = StaticsAt {
-        hull: at::hull,
-        loading: at::loading,
-        env: at::env,
-        rest: at::grounding,
-    };
+    let at = statics_at!();
     // SAFETY: forwarded contract.
     let g = match unsafe { grounded(diag, hull, loading, env, grounding, at) } {
         Ok(g) => g,

@@ -14,7 +14,6 @@ use crate::soil::SsmlpSoil;
 use crate::statics::{core_hull, equilibrium_from, SsmlpEquilibrium, SsmlpHull, SsmlpLoading};
 use crate::status::{first_invalid, SsmlpStatus};
 use crate::types::{SsmlpComplex, SsmlpDiagnostics};
-use crate::version::SSMLP_ABI_VERSION_MAJOR;
 use ssmlp_core::conventions::Vec3;
 use ssmlp_core::dynamics::{
     self, Condition, Contact, Hydrodynamics, Response, RigidBody, StripRecord, SweepRecord,
@@ -570,15 +569,9 @@ pub unsafe extern "C" fn ssmlp_wave_workspace_init(
     if ws.is_null() {
         return diag.null(at::ws);
     }
-    if abi_major != SSMLP_ABI_VERSION_MAJOR {
-        return diag.refuse(
-            SsmlpStatus::VersionMismatch,
-            at::abi_major,
-            abi_major as f64,
-        );
-    }
-    if size != core::mem::size_of::<SsmlpWaveWorkspace>() {
-        return diag.refuse(SsmlpStatus::VersionMismatch, at::size, size as f64);
+    let layout = crate::version::check_layout::<SsmlpWaveWorkspace>;
+    if let Err(s) = layout(diag, abi_major, at::abi_major, size, at::size) {
+        return s;
     }
     // SAFETY: `ws` is valid for writes of the whole struct; `opaque` is 8-aligned and at least
     // the size of a `Workspace` (asserted above), whose alignment is ≤ 8. A `Workspace` is
