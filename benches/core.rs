@@ -68,6 +68,7 @@ fn main() {
     println!("soil impedance (6x6 + transfer)   {imp:>9.1} ns");
     sections();
     close_fit_sections();
+    close_fit_barge_set();
     motions();
     pipeline_stages();
     command_line();
@@ -142,7 +143,7 @@ fn pipeline_stages() {
 fn motions() {
     use ssmlp_core::dynamics::{
         hydrodynamics_sweep, solve_headings, solve_motions, solve_with, Condition, Contact,
-        Hydrodynamics, RigidBody, Workspace,
+        Hydrodynamics, RigidBody,
     };
     use ssmlp_core::environment::Environment;
     use ssmlp_core::hull::Hull;
@@ -167,8 +168,11 @@ fn motions() {
         reference_height_m: 0.0,
         multipoles: 0,
         roll_damping_fraction: 0.0,
+        sections: ssmlp_core::dynamics::SectionMethod::Lewis,
+        seabed: ssmlp_core::dynamics::Seabed::NONE,
     };
-    let mut ws = Box::new(Workspace::EMPTY);
+    let mut scratch = ssmlp::pipeline::WaveScratch::new();
+    let mut ws = scratch.view();
     let mut omega = 0.1;
     let per_call = time_ns(20, || {
         omega = if omega > 4.0 { 0.1 } else { omega + 0.05 };
@@ -351,6 +355,93 @@ fn close_fit_sections() {
             );
         }
     }
+}
+
+/// The wave stage's sweep on the free-floating barge set with close-fit sections (41 stations
+/// x 196 frequencies x 7 headings, deep water and h/T = 1.2): the box's identical stations
+/// are solved once per frequency, as the sweep does for any run of equal sections; and the
+/// same barge trimmed 1 m by the head, every station a different section. Against Lewis
+/// sections on the same set, and PDSTRIP's CPU time for it (about 13 s, deep water).
+fn close_fit_barge_set() {
+    use ssmlp_core::dynamics::{hydrodynamics_sweep, Condition, Hydrodynamics, RigidBody};
+    use ssmlp_core::dynamics::{Seabed, SectionMethod};
+    use ssmlp_core::environment::Environment;
+    use ssmlp_core::hull::Hull;
+    use std::time::Instant;
+    let (l, b, t) = (177.15 * 0.3048, 59.06 * 0.3048, 8.98 * 0.3048);
+    let hull = Hull::box_barge(l, b, 13.153 * 0.3048, 41).unwrap();
+    let omegas: Vec<f64> = (0..196).map(|i| 0.1 + 0.02 * i as f64).collect();
+    let headings: Vec<f64> = (0..7).map(|i| (30.0 * i as f64).to_radians()).collect();
+    let mut scratch = ssmlp::pipeline::WaveScratch::new();
+    let mut out = vec![Hydrodynamics::ZERO; omegas.len() * headings.len()];
+    println!();
+    println!("barge set, 41 stations x 196 frequencies x 7 headings, single thread (PDSTRIP about 13 s deep):");
+    for (label, depth, trim, sections) in [
+        ("Lewis, deep, even keel", 0.0, 0.0, SectionMethod::Lewis),
+        (
+            "close-fit, deep, even keel",
+            0.0,
+            0.0,
+            SectionMethod::CloseFit,
+        ),
+        (
+            "close-fit, h/T = 1.2, even keel",
+            1.2 * t,
+            0.0,
+            SectionMethod::CloseFit,
+        ),
+        (
+            "close-fit, deep, 1 m trim",
+            0.0,
+            1.0,
+            SectionMethod::CloseFit,
+        ),
+        (
+            "close-fit, h/T = 1.2, 1 m trim",
+            1.2 * (t + 0.5),
+            1.0,
+            SectionMethod::CloseFit,
+        ),
+    ] {
+        let env = Environment {
+            water_depth_m: depth,
+            ..Environment::default()
+        };
+        let cond = Condition {
+            env,
+            hull: &hull,
+            draft_aft_m: t - 0.5 * trim,
+            draft_fwd_m: t + 0.5 * trim,
+            body: RigidBody {
+                mass_kg: env.water_density_kg_m3 * l * b * t,
+                cog_x_m: hull.x_ap + 0.5 * l,
+                cog_z_m: t,
+                gyradius_roll_m: 0.35 * b,
+                gyradius_pitch_m: 0.25 * l,
+                gyradius_yaw_m: 0.25 * l,
+            },
+            contacts: &[],
+            reference_x_m: hull.x_ap + 0.5 * l,
+            reference_height_m: 0.0,
+            multipoles: 0,
+            roll_damping_fraction: 0.0,
+            sections,
+            seabed: Seabed::NONE,
+        };
+        // A fresh workspace each time, so that no section is reused from the run before.
+        scratch = ssmlp::pipeline::WaveScratch::new();
+        let t0 = Instant::now();
+        hydrodynamics_sweep(&cond, &omegas, &headings, &mut scratch.view(), &mut out).unwrap();
+        let s = t0.elapsed().as_secs_f64();
+        println!(
+            "  {label:<32} {s:>7.3} s (PDSTRIP/ssmlp {:>6.1}; checksum {:.6e})",
+            13.0 / s,
+            out.iter()
+                .map(|h| h.added_mass[2][2] + h.exciting[2].norm())
+                .sum::<f64>()
+        );
+    }
+    drop(scratch);
 }
 
 /// The command-line program's work on the built-in case (`ssmlp run` without the file

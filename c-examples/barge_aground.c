@@ -59,6 +59,7 @@ static int waves(const SsmlpEnvironment *env, SsmlpGrounding g) {
     ssmlp_soil_preset(SSMLP_SOIL_CLAY, &clay, NULL);
     st = ssmlp_condition_grounded(&hull, &loading, env, &eq, &clay, &cond, &diag);
     if (st != SSMLP_STATUS_OK) { fprintf(stderr, "condition: %s\n", ssmlp_status_str(st)); return 1; }
+    cond.sections = SSMLP_SECTIONS_LEWIS; /* the paper's method, as its tables */
     st = ssmlp_wave_workspace_init(SSMLP_ABI_VERSION_MAJOR, sizeof ws, &ws, NULL);
     if (st != SSMLP_STATUS_OK) { fprintf(stderr, "workspace: %s\n", ssmlp_status_str(st)); return 1; }
     st = ssmlp_wave_hydrodynamics(&hull, &cond, omegas, N_OMEGA, &heading, 1, &ws, hydro, N_OMEGA, &n,

@@ -1,6 +1,7 @@
 /*
- * The paper's box barge (177.15 ft x 59.06 ft x 13.153 ft) free floating in deep water at
- * 8.98 ft level: mass = displaced mass, centre of gravity on the waterline at midships, radii
+ * The paper's box barge (177.15 ft x 59.06 ft x 13.153 ft) free floating at 8.98 ft level, in
+ * deep water or, with argv[1], in water that many metres deep (close-fit sections, the
+ * builders' choice): mass = displaced mass, centre of gravity on the waterline at midships, radii
  * of gyration 0.35 B in roll and 0.25 L in pitch and yaw, no viscous damping. Motion RAOs at
  * the centre of gravity for omega = 0.1 ... 4.0 rad/s in steps of 0.05 and headings 0, 30, 60,
  * 90 and 180 degrees (direction the waves travel, from the bow: 180 = head seas), per unit
@@ -12,6 +13,7 @@
  */
 #include <math.h>
 #include <stdio.h>
+#include <stdlib.h>
 #include "ssmlp.h"
 
 #define FT SSMLP_FOOT_M
@@ -26,7 +28,7 @@ static SsmlpResponse resp[N_OMEGA * N_HEADING];
 
 static double amplitude(const SsmlpComplex *z) { return hypot(z->re, z->im); }
 
-int main(void) {
+int main(int argc, char **argv) {
     static const double headings_deg[N_HEADING] = {0.0, 30.0, 60.0, 90.0, 180.0};
     const double pi = 3.14159265358979323846;
     SsmlpEnvironment env;
@@ -40,6 +42,7 @@ int main(void) {
     for (i = 0; i < N_OMEGA; i++) omegas[i] = 0.1 + 0.05 * (double)i;
     for (j = 0; j < N_HEADING; j++) headings[j] = headings_deg[j] * pi / 180.0;
     ssmlp_environment_default(&env, NULL);
+    if (argc > 1) env.water_depth_m = strtod(argv[1], NULL);
     st = ssmlp_hull_box(length, breadth, 13.153 * FT, 41, &hull, NULL);
     if (st != SSMLP_STATUS_OK) { fprintf(stderr, "hull: %s\n", ssmlp_status_str(st)); return 1; }
     gyr[0] = 0.35 * breadth;

@@ -95,6 +95,7 @@ int main(void) {
     /* Hydrodynamics once (hull, drafts and R do not change with the embedment). */
     st = ssmlp_condition_grounded(&hull, &loading, &env, &eq, &clay, &cond, &diag);
     CHECK("condition");
+    cond.sections = SSMLP_SECTIONS_LEWIS; /* the paper's method, as its tables */
     st = ssmlp_wave_hydrodynamics(&hull, &cond, omegas, N_OMEGA, headings, N_HEADING, &ws, hydro,
                                   N_OMEGA * N_HEADING, &n, &diag);
     CHECK("hydrodynamics");
@@ -104,6 +105,7 @@ int main(void) {
         eq_e.patch_embedment_m = (double)e;
         st = ssmlp_condition_grounded(&hull, &loading, &env, &eq_e, &clay, &cond, &diag);
         CHECK("condition");
+        cond.sections = SSMLP_SECTIONS_LEWIS; /* the paper's method, as its tables */
         st = ssmlp_wave_responses(&hull, &cond, omegas, N_OMEGA, N_HEADING, hydro, resp,
                                   N_OMEGA * N_HEADING, &n, &diag);
         CHECK("responses");
@@ -123,6 +125,7 @@ int main(void) {
     eq.patch_embedment_m = 1.0;
     st = ssmlp_condition_grounded(&hull, &loading, &env, &eq, &clay, &cond, &diag);
     CHECK("condition");
+    cond.sections = SSMLP_SECTIONS_LEWIS; /* the paper's method, as its tables */
     st = ssmlp_wave_responses(&hull, &cond, omegas, N_OMEGA, N_HEADING, hydro, resp, N_OMEGA * N_HEADING,
                               &n, &diag);
     CHECK("responses");

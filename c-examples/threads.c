@@ -42,6 +42,9 @@ static double waves(int id, int round) {
     ssmlp_soil_preset(id % 4, &soil, NULL);
     if (ssmlp_condition_grounded(&small, &small_loading, &env, &eq, &soil, &cond, NULL) != SSMLP_STATUS_OK)
         return -2.0;
+    /* Both section methods, each thread with its own workspace: close-fit (the builders'
+       choice) in the first round, Lewis after it (quick under valgrind). */
+    if (round > 0) cond.sections = SSMLP_SECTIONS_LEWIS;
     if (ssmlp_wave_hydrodynamics(&small, &cond, &omega, 1, &heading, 1, &ws[id], &h, 1, &n, NULL) !=
         SSMLP_STATUS_OK)
         return -3.0;

@@ -56,9 +56,14 @@
 #define SSMLP_SECTION_FLAG_POOR_CONVERGENCE 32
 
 /*
+ Flag: less water under the keel than the smallest keel gap; solved with that gap.
+ */
+#define SSMLP_SECTION_FLAG_MIN_GAP 64
+
+/*
  Words of the opaque part of `SsmlpSectionWorkspace`.
  */
-#define SSMLP_SECTION_WORKSPACE_WORDS 271271
+#define SSMLP_SECTION_WORKSPACE_WORDS 387024
 
 /*
  Preset code: clay of the paper's Table 1.
@@ -231,7 +236,18 @@
  bytes: the initialisation tag). Exactly the workspace of a 64-bit target; 32-bit targets
  (smaller `usize` fields) use a little less of it, so the C struct is the same everywhere.
  */
-#define SSMLP_WAVE_WORKSPACE_WORDS 56628
+#define SSMLP_WAVE_WORKSPACE_WORDS 443652
+
+/*
+ Sections by the close-fit hybrid method on the stations' own offsets, in each station's
+ depth (docs/finite-depth.md).
+ */
+#define SSMLP_SECTIONS_CLOSE_FIT 0
+
+/*
+ Sections by the paper's Lewis forms and multipoles: deep water only.
+ */
+#define SSMLP_SECTIONS_LEWIS 1
 
 /*
  Stations of `SsmlpSectionalLoads` (= `SSMLP_MAX_STATIONS`).
@@ -556,6 +572,15 @@ enum SsmlpStatus
      the point x_m, y_m, z_m must be finite and near enough for a finite motion
      */
     SSMLP_STATUS_INVALID_MOTION_POINT = -67,
+    /*
+     sections must be one of the SSMLP_SECTIONS_* codes; Lewis sections need deep water
+     (env.water_depth_m = 0)
+     */
+    SSMLP_STATUS_INVALID_SECTION_METHOD = -68,
+    /*
+     min_gap_m must be finite and >= 0
+     */
+    SSMLP_STATUS_INVALID_MIN_GAP = -69,
     /*
      centre of ground reaction outside the contact: observations inconsistent with the
      scenario
@@ -1371,9 +1396,18 @@ typedef struct SsmlpCondition {
      */
     uint32_t n_contacts;
     /*
-     Multipoles per section (0: the default).
+     Multipoles per section (0: the default; Lewis sections).
      */
     uint32_t n_multipoles;
+    /*
+     How the sections are solved: `SSMLP_SECTIONS_CLOSE_FIT` (the builders' choice) or
+     `SSMLP_SECTIONS_LEWIS` (deep water only).
+     */
+    uint32_t sections;
+    /*
+     Padding, written 0 (every byte of the struct is defined).
+     */
+    uint32_t reserved;
     /*
      The contacts.
      */
@@ -1390,6 +1424,22 @@ typedef struct SsmlpCondition {
      Viscous roll damping, fraction of critical (0: off).
      */
     double roll_damping_fraction;
+    /*
+     The smallest keel gap a close-fit section is solved with, m (0: 5 % of the station's
+     draft); a station with less water under its keel uses it and is flagged
+     (`SSMLP_SECTION_FLAG_MIN_GAP`).
+     */
+    double min_gap_m;
+    /*
+     Aft end of a shelf the keel rests on (hull datum), m: over the shelf the depth is the
+     keel's (so the smallest gap applies). Set both ends for a shelf or penetrable shelf
+     grounding (the scenario's contact ends); equal ends (the builders' 0, 0): no shelf.
+     */
+    double shelf_aft_x_m;
+    /*
+     Forward end of the shelf, m.
+     */
+    double shelf_fwd_x_m;
 } SsmlpCondition;
 
 /*

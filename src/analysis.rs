@@ -5,7 +5,7 @@
 use crate::case::{Case, Reference};
 use crate::paper::Grounded;
 use crate::pipeline::{self, Grid, Hydro};
-use ssmlp_core::dynamics::{Condition, Contact, Response};
+use ssmlp_core::dynamics::{Condition, Contact, Response, Seabed, SectionMethod};
 use ssmlp_core::rules::{paik_pedersen, rule_bending, RuleBending};
 use ssmlp_core::section::{FLAG_ASYMPTOTE, FLAG_POOR_CONVERGENCE};
 use ssmlp_core::soil::{self, foundation};
@@ -17,6 +17,7 @@ use ssmlp_core::statics::salvage::{
     tide_equilibrium, FreeingForce,
 };
 use ssmlp_core::statics::{equilibrium, still_water_loads, Scenario, SectionLoads};
+use ssmlp_core::strips::{station_depth, StationDepth};
 use ssmlp_core::wave_loads::SectionalLoads;
 use ssmlp_core::Error;
 
@@ -145,6 +146,8 @@ pub struct Results {
     pub crossing: Vec<Option<(usize, f64)>>,
     /// The 2-D validity flags of the section hydrodynamics.
     pub section_flags: pipeline::SectionFlags,
+    /// The water under each station as the wave stage solved it (docs/finite-depth.md §5).
+    pub station_depths: Vec<StationDepth>,
     /// Worst closure residual of the sectional loads.
     pub worst_closure: f64,
     /// Smallest reciprocal condition number of the motion solves.
@@ -155,13 +158,14 @@ pub struct Results {
 
 /// What each 2-D section flag (`ssmlp_core::section::FLAG_*`, bit by bit) means for the
 /// results, in the report's words.
-pub const SECTION_FLAG_TEXT: [&str; 6] = [
+pub const SECTION_FLAG_TEXT: [&str; pipeline::SECTION_FLAGS] = [
     "had σ outside the Lewis range, clipped (the Lewis area differs from the section's)",
     "have a concave Lewis bottom",
     "have Lewis tumblehome",
     "are above the solver's ξ range and use the infinite-frequency limit (no damping)",
     "have no draft (out of the water)",
     "converge poorly (energy residual above 1e-3: less accurate 2-D coefficients)",
+    "have less water under the keel than the smallest keel gap and are solved with that gap",
 ];
 
 /// The equilibrium of a free-floating ship in the grounded format (R = 0 at G).
@@ -222,6 +226,8 @@ pub fn grounded_parts(case: &Case, eq: Equilibrium, soil: soil::Soil, e: f64) ->
 pub fn condition<'a>(case: &'a Case, g: &'a Grounded) -> Result<Condition<'a>, AnalysisError> {
     let mut c = case.ship.condition(g).at("condition")?;
     c.roll_damping_fraction = case.roll_damping_fraction;
+    c.sections = case.sections;
+    c.seabed = seabed(case);
     if case.reference == Reference::CentreOfGravity {
         c.reference_x_m = c.body.cog_x_m;
         let wl = case
@@ -231,6 +237,20 @@ pub fn condition<'a>(case: &'a Case, g: &'a Grounded) -> Result<Condition<'a>, A
         c.reference_height_m = c.body.cog_z_m - wl;
     }
     Ok(c)
+}
+
+/// The sea bed the wave stage sees (docs/finite-depth.md §5): a shelf grounding's contact is
+/// the shelf the keel rests on; a pinnacle is a point and changes no depth.
+pub fn seabed(case: &Case) -> Seabed {
+    let (shelf_aft_x_m, shelf_fwd_x_m) = match case.grounding.map(|g| g.scenario) {
+        Some(s @ (Scenario::Shelf { .. } | Scenario::PenetrableShelf { .. })) => s.contact(),
+        _ => (0.0, 0.0),
+    };
+    Seabed {
+        shelf_aft_x_m,
+        shelf_fwd_x_m,
+        min_gap_m: case.min_gap_m,
+    }
 }
 
 /// The design values (sagging negative, hogging positive) of the case's rule.
@@ -414,6 +434,12 @@ pub fn run(case: &Case) -> Result<Results, AnalysisError> {
     let s = &case.ship;
     let g = grounded_parts(case, st.eq, case.soil.1, case.embedment_m);
     let cond = condition(case, &g)?;
+    let station_depths: Vec<StationDepth> = (0..s.hull.stations().len())
+        .map(|i| match case.sections {
+            SectionMethod::CloseFit => station_depth(&cond, i),
+            SectionMethod::Lewis => StationDepth::default(),
+        })
+        .collect();
     let grid = case.grid.clone();
     let hydro = pipeline::hydrodynamics(&cond, &grid).at("hydrodynamics")?;
     let resp = pipeline::responses(&cond, &grid, &hydro).at("motions")?;
@@ -680,6 +706,7 @@ pub fn run(case: &Case) -> Result<Results, AnalysisError> {
         bm_vs_hs,
         crossing,
         section_flags,
+        station_depths,
         worst_closure,
         min_rcond,
         warnings,

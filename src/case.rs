@@ -16,6 +16,7 @@ use toml::Spanned;
 use crate::paper::Ship;
 use crate::pipeline::Grid;
 use crate::unit_system::UnitSystem;
+use ssmlp_core::dynamics::SectionMethod;
 use ssmlp_core::environment::Environment;
 use ssmlp_core::hull::{Hull, MAX_OFFSETS, MAX_STATIONS};
 use ssmlp_core::loading::Loading;
@@ -192,6 +193,8 @@ struct RawWaves {
     moment_axis: Num,
     duration_hours: Num,
     statistic: Option<S<String>>,
+    sections: Option<S<String>>,
+    min_gap: Num,
 }
 
 #[derive(Debug, Deserialize)]
@@ -376,6 +379,10 @@ pub struct Case {
     pub reference: Reference,
     /// Viscous roll damping, fraction of critical.
     pub roll_damping_fraction: f64,
+    /// How the wave stage solves its sections.
+    pub sections: SectionMethod,
+    /// The smallest keel gap, m (0: 5 % of each station's draft).
+    pub min_gap_m: f64,
     /// Height of the bending-moment axis above the baseline, m (None: the waterline at R).
     pub moment_axis_m: Option<f64>,
     /// Storm duration, s.
@@ -489,9 +496,8 @@ impl Plausible {
             "tide_from" | "tide_to" | "tides" | "rise" => length("water level"),
             "length" | "breadth" | "depth" | "draft" | "draft_aft" | "draft_fwd" | "kg"
             | "roll_gyradius" | "pitch_gyradius" | "yaw_gyradius" | "contact_breadth"
-            | "depth_first" | "depth_second" | "water_depth" | "moment_axis" | "tide_step" => {
-                size("length")
-            }
+            | "depth_first" | "depth_second" | "water_depth" | "moment_axis" | "tide_step"
+            | "min_gap" => size("length"),
             "embedment" | "embedments" => Plausible::new("embedment", 0.0, 100.0, Length),
             "hs" | "hs_max" => Plausible::new("significant wave height", 0.0, 40.0, Length),
             "ulen" => Plausible::new("WAMIT length scale", 1e-3, MAX_LENGTH_M, Length),
@@ -984,6 +990,7 @@ fn build(cx: &Ctx, raw: &RawCase) -> Result<Case, CaseError> {
 
     // Waves.
     let (grid, reference, zeta, axis, duration_s, statistic) = waves(cx, raw)?;
+    let (sections, min_gap_m) = sections(cx, raw, &ship.env)?;
     let seas = seas(cx, &raw.sea, lm)?;
 
     // Design.
@@ -1077,6 +1084,8 @@ fn build(cx: &Ctx, raw: &RawCase) -> Result<Case, CaseError> {
         grid,
         reference,
         roll_damping_fraction: zeta,
+        sections,
+        min_gap_m,
         moment_axis_m: axis,
         duration_s,
         statistic,
@@ -1134,15 +1143,13 @@ fn environment(cx: &Ctx, raw: &RawCase) -> Result<Environment, CaseError> {
         )? {
             env.gravity_m_s2 = v;
         }
-        if let Some(s) = &r.water_depth {
-            let v = *s.get_ref();
-            if v != 0.0 {
-                return Err(cx.err(
-                    &s.span(),
-                    "environment.water_depth",
-                    format!("{v} is not supported: the hydrodynamics are for deep water only; give 0 (deep) or leave it out"),
-                ));
-            }
+        if let Some(v) = cx.opt(
+            &r.water_depth,
+            "environment.water_depth",
+            Rule::NonNegative,
+            u.length_m(),
+        )? {
+            env.water_depth_m = v;
         }
         env.validate()
             .map_err(|er| cx.core(&e.span(), "environment", er))?;
@@ -1741,6 +1748,36 @@ fn soil(
 }
 
 type WavesOut = (Grid, Reference, f64, Option<f64>, f64, Statistic);
+
+/// `[waves] sections` and `min_gap`: close-fit (the default) or the paper's Lewis forms,
+/// which are deep water only.
+fn sections(cx: &Ctx, raw: &RawCase, env: &Environment) -> Result<(SectionMethod, f64), CaseError> {
+    let Some(w) = &raw.waves else {
+        return Ok((SectionMethod::CloseFit, 0.0));
+    };
+    let r = w.get_ref();
+    let method = match &r.sections {
+        None => SectionMethod::CloseFit,
+        Some(s) => match cx.choice(s, "waves.sections", &["close-fit", "lewis"])? {
+            "lewis" => {
+                if !env.is_deep() {
+                    return Err(cx.err(
+                        &s.span(),
+                        "waves.sections",
+                        "\"lewis\" is the paper's deep-water method (Lewis forms and multipoles have no sea bed): with environment.water_depth give \"close-fit\", or drop the depth for the paper's deep-water results",
+                    ));
+                }
+                SectionMethod::Lewis
+            }
+            _ => SectionMethod::CloseFit,
+        },
+    };
+    let lm = cx.units.length_m();
+    let gap = cx
+        .opt(&r.min_gap, "waves.min_gap", Rule::Positive, lm)?
+        .unwrap_or(0.0);
+    Ok((method, gap))
+}
 
 fn waves(cx: &Ctx, raw: &RawCase) -> Result<WavesOut, CaseError> {
     let lm = cx.units.length_m();

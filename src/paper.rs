@@ -18,7 +18,7 @@
 //!   (the paper's "vertical displacement at the grounding point"); the embedment deepens the
 //!   soil patch.
 
-use ssmlp_core::dynamics::{Condition, Contact, RigidBody};
+use ssmlp_core::dynamics::{Condition, Contact, RigidBody, Seabed, SectionMethod};
 use ssmlp_core::environment::Environment;
 use ssmlp_core::hull::Hull;
 use ssmlp_core::loading::Loading;
@@ -69,6 +69,8 @@ impl Ship {
             reference_height_m: 0.0,
             multipoles: 0,
             roll_damping_fraction: 0.0,
+            sections: SectionMethod::Lewis,
+            seabed: Seabed::NONE,
         })
     }
 

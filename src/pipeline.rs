@@ -5,9 +5,10 @@
 use ssmlp_core::dynamics::{
     hydrodynamics_sweep_recorded, solve_headings, Condition, Hydrodynamics, MAX_CONTACTS,
 };
-use ssmlp_core::dynamics::{Response, StripRecord, SweepRecord, Workspace};
+use ssmlp_core::dynamics::{LewisWorkspace, Response, StripRecord, SweepRecord, Workspace};
 use ssmlp_core::linalg::C64;
 use ssmlp_core::loading::Loading;
+use ssmlp_core::section::close_fit::CloseFitWorkspace;
 use ssmlp_core::spectra::{
     hs_at_design, response_moments_tabulated, statistics, Spectrum, Statistic,
 };
@@ -65,26 +66,30 @@ impl core::ops::Deref for Hydro {
     }
 }
 
+/// The 2-D validity flags a sweep counts (`ssmlp_core::section::FLAG_*`, bits 0 to 6).
+pub const SECTION_FLAGS: usize = 7;
+
 /// How many section-frequencies of a sweep carry each 2-D validity flag.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct SectionFlags {
     /// Section-frequencies solved (wet stations × frequencies).
     pub solved: usize,
     /// Per flag bit b (`ssmlp_core::section::FLAG_*` = 1 << b): how many carry it.
-    pub count: [usize; 6],
+    pub count: [usize; SECTION_FLAGS],
     /// Per flag bit: the lowest frequency at which it appears, rad/s (∞: never).
-    pub from_omega: [f64; 6],
+    pub from_omega: [f64; SECTION_FLAGS],
 }
 
 impl Hydro {
     /// The 2-D validity flags the sweep recorded (spec hydro.md §2–3: σ clipped, concave
-    /// bottom, tumblehome, infinite-frequency asymptote, no draft, poor convergence).
+    /// bottom, tumblehome, infinite-frequency asymptote, no draft, poor convergence;
+    /// docs/finite-depth.md §5: the smallest keel gap).
     pub fn section_flags(&self, grid: &Grid) -> SectionFlags {
         let n_omegas = grid.omegas.len().max(1);
         let mut f = SectionFlags {
             solved: 0,
-            count: [0; 6],
-            from_omega: [f64::INFINITY; 6],
+            count: [0; SECTION_FLAGS],
+            from_omega: [f64::INFINITY; SECTION_FLAGS],
         };
         for (slot, st) in self.strips.iter().enumerate() {
             if st.a33 == 0.0 && st.flags == 0 {
@@ -92,7 +97,7 @@ impl Hydro {
             }
             f.solved += 1;
             let omega = grid.omegas.get(slot % n_omegas).copied().unwrap_or(0.0);
-            for b in 0..6 {
+            for b in 0..SECTION_FLAGS {
                 if st.flags & (1 << b) != 0 {
                     f.count[b] += 1;
                     f.from_omega[b] = f.from_omega[b].min(omega);
@@ -105,7 +110,8 @@ impl Hydro {
 
 /// Hydrodynamics of a condition on a grid (the expensive part, reused across soils).
 pub fn hydrodynamics(cond: &Condition, grid: &Grid) -> Result<Hydro> {
-    let mut ws = Box::new(Workspace::EMPTY);
+    let mut scratch = WaveScratch::new();
+    let mut ws = scratch.view();
     let (ls, lf) = SweepRecord::lengths(
         cond.hull.stations().len(),
         grid.omegas.len(),
@@ -351,4 +357,45 @@ pub fn argmax(v: &[f64]) -> usize {
         .enumerate()
         .fold((0, f64::MIN), |a, (i, &x)| if x > a.1 { (i, x) } else { a })
         .0
+}
+
+/// An empty close-fit section workspace on the heap, built in place: about 2.2 MB, too much
+/// for a thread's stack, which `Box::new(CloseFitWorkspace::EMPTY)` may use in an unoptimised
+/// build.
+pub fn close_fit_workspace() -> Box<CloseFitWorkspace> {
+    let mut b = Box::<CloseFitWorkspace>::new_uninit();
+    // SAFETY: the workspace is plain numbers, `bool`s and fieldless enums whose first variant
+    // is 0 (the C ABI's `ssmlp_section_workspace_init` relies on the same), so all-zero bytes
+    // are a valid value: nothing prepared, nothing solved.
+    unsafe {
+        b.as_mut_ptr().write_bytes(0, 1);
+        b.assume_init()
+    }
+}
+
+/// The wave stage's scratch on the heap, for both section methods.
+pub struct WaveScratch {
+    lewis: Box<LewisWorkspace>,
+    close_fit: Box<CloseFitWorkspace>,
+}
+
+impl WaveScratch {
+    /// Empty workspaces.
+    pub fn new() -> WaveScratch {
+        WaveScratch {
+            lewis: Box::new(LewisWorkspace::EMPTY),
+            close_fit: close_fit_workspace(),
+        }
+    }
+
+    /// The core's view of them.
+    pub fn view(&mut self) -> Workspace<'_> {
+        Workspace::new(&mut self.lewis, &mut self.close_fit)
+    }
+}
+
+impl Default for WaveScratch {
+    fn default() -> Self {
+        WaveScratch::new()
+    }
 }

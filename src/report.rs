@@ -480,6 +480,7 @@ fn write_report(o: &mut String, case: &Case, r: &Results) -> std::fmt::Result {
     }
 
     writeln!(o, "\n7. MOTION RAOs AT THE CENTRE OF GRAVITY (peaks over the grid; per unit wave amplitude)\n{rule_line}")?;
+    write_sections(o, case, r)?;
     writeln!(
         o,
         "{:>8}  {}",
@@ -659,8 +660,8 @@ fn write_report(o: &mut String, case: &Case, r: &Results) -> std::fmt::Result {
     let sf = &r.section_flags;
     writeln!(
         o,
-        "section flags ({} section-frequencies solved): σ clipped {}, concave bottom {}, tumblehome {}, asymptote {}, no draft {}, poor convergence {}",
-        sf.solved, sf.count[0], sf.count[1], sf.count[2], sf.count[3], sf.count[4], sf.count[5]
+        "section flags ({} section-frequencies solved): σ clipped {}, concave bottom {}, tumblehome {}, asymptote {}, no draft {}, poor convergence {}, smallest keel gap {}",
+        sf.solved, sf.count[0], sf.count[1], sf.count[2], sf.count[3], sf.count[4], sf.count[5], sf.count[6]
     )?;
     if r.warnings.is_empty() {
         writeln!(o, "warnings: none")?;
@@ -668,8 +669,72 @@ fn write_report(o: &mut String, case: &Case, r: &Results) -> std::fmt::Result {
     for w in &r.warnings {
         writeln!(o, "warning: {w}")?;
     }
-    writeln!(o, "linear theory: strip theory (Lewis forms), linear soil springs and dashpots; results do not hold where the ground force would pull (lift-off) or the motions are large")?;
+    let method = match case.sections {
+        ssmlp_core::dynamics::SectionMethod::CloseFit => "close-fit sections on the hull's offsets",
+        ssmlp_core::dynamics::SectionMethod::Lewis => "Lewis forms",
+    };
+    writeln!(o, "linear theory: strip theory ({method}), linear soil springs and dashpots; results do not hold where the ground force would pull (lift-off) or the motions are large")?;
     Ok(())
+}
+
+/// The wave stage's sections: their method and, for close-fit sections, the depth and the
+/// keel gap each station was solved with (docs/finite-depth.md §5).
+fn write_sections(o: &mut String, case: &Case, r: &Results) -> std::fmt::Result {
+    use ssmlp_core::dynamics::SectionMethod;
+    let u = case.units;
+    let l = u.length();
+    let env = &case.ship.env;
+    let water = if env.is_deep() {
+        "deep water".to_string()
+    } else {
+        format!("water depth {:.3} {l}", u.len(env.water_depth_m))
+    };
+    match case.sections {
+        SectionMethod::Lewis => {
+            return writeln!(o, "sections: Lewis forms (the paper's method), {water}\n");
+        }
+        SectionMethod::CloseFit => {}
+    }
+    let gap = if case.min_gap_m > 0.0 {
+        format!("{:.3} {l}", u.len(case.min_gap_m))
+    } else {
+        format!(
+            "{:.0} % of each station's draft (the default)",
+            100.0 * ssmlp_core::strips::DEFAULT_MIN_GAP
+        )
+    };
+    writeln!(
+        o,
+        "sections: close-fit on the hull's offsets, {water}; smallest keel gap {gap}"
+    )?;
+    writeln!(
+        o,
+        "{:>10} {:>12} {:>12}  water under the keel",
+        format!("x {l}"),
+        format!("depth {l}"),
+        format!("gap {l}"),
+    )?;
+    let h = &case.ship.hull;
+    for (x, d) in h.stations().iter().zip(&r.station_depths) {
+        let what = match (d.over_shelf, d.at_min_gap, d.depth_m == 0.0) {
+            (_, _, true) if env.is_deep() && !d.over_shelf => "deep",
+            (_, _, true) => "out of the water",
+            (true, true, _) => "on the shelf: the smallest gap",
+            (false, true, _) => "less than the smallest gap: that gap",
+            (true, false, _) => "over the shelf",
+            (false, false, _) => "",
+        };
+        let (depth, gap) = if d.depth_m == 0.0 {
+            ("-".to_string(), "-".to_string())
+        } else {
+            (
+                format!("{:.3}", u.len(d.depth_m)),
+                format!("{:.3}", u.len(d.gap_m)),
+            )
+        };
+        writeln!(o, "{:>10.3} {depth:>12} {gap:>12}  {what}", u.len(*x))?;
+    }
+    writeln!(o)
 }
 
 /// Which equilibrium every section of a report stands on, in words, with the observed

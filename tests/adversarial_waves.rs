@@ -7,6 +7,8 @@
 // Every unsafe block below passes pointers to live locals or boxes of the right size.
 #![allow(clippy::undocumented_unsafe_blocks)]
 
+mod common;
+
 use ssmlp_ffi::*;
 use std::ptr::{null, null_mut};
 
@@ -52,7 +54,7 @@ fn c_finite(z: &SsmlpComplex) -> bool {
 
 fn zeroed<T>() -> Box<T> {
     // SAFETY (test): the FFI structs are plain f64/u32/i32/u64 data; zero is valid.
-    unsafe { Box::new(std::mem::zeroed()) }
+    unsafe { common::heap_zeroed() }
 }
 
 #[test]

@@ -4,9 +4,7 @@
 mod common;
 use common::*;
 
-use ssmlp_core::dynamics::{
-    hydrodynamics_sweep, solve_with, Condition, Hydrodynamics, RigidBody, Workspace,
-};
+use ssmlp_core::dynamics::{hydrodynamics_sweep, solve_with, Condition, Hydrodynamics, RigidBody};
 use ssmlp_core::environment::Environment;
 use ssmlp_core::hull::Hull;
 use ssmlp_core::loading::Loading;
@@ -20,9 +18,38 @@ use ssmlp_core::units::ft_to_m;
 #[test]
 fn barge_free_floating_example_matches_the_core_and_the_limits() {
     let out = run_c_example_checked("barge_free_floating.c");
+    check_free_floating_barge(&out, 0.0);
+}
+
+/// The same in water 1.2 times the draft deep (3.2845 m): the same checks hold in finite
+/// depth (the long-wave limits are those of any depth: the ship follows the surface), and
+/// the shallow water moves the beam-sea heave peak to a lower frequency than in deep water.
+#[test]
+fn barge_free_floating_example_in_shallow_water() {
+    let depth = 1.2 * ft_to_m(8.98);
+    let shallow = run_c_example_checked_with("barge_free_floating.c", &[&format!("{depth}")]);
+    check_free_floating_barge(&shallow, depth);
+    let deep = run_c_example_checked("barge_free_floating.c");
+    let peak = |out: &str| {
+        out.lines()
+            .map(fields)
+            .filter(|m| num(m, "heading_deg") == 90.0 && num(m, "omega") >= 0.5)
+            .max_by(|a, b| num(a, "heave").total_cmp(&num(b, "heave")))
+            .map(|m| num(&m, "omega"))
+            .unwrap()
+    };
+    let (p_deep, p_shallow) = (peak(&deep), peak(&shallow));
+    eprintln!("beam-sea heave peak: deep {p_deep} rad/s, h/T 1.2 {p_shallow} rad/s");
+    assert!(p_shallow < p_deep, "deep {p_deep} shallow {p_shallow}");
+}
+
+fn check_free_floating_barge(out: &str, depth: f64) {
     let lines: Vec<_> = out.lines().map(fields).collect();
     assert_eq!(lines.len(), 79 * 5);
-    let env = Environment::default();
+    let env = Environment {
+        water_depth_m: depth,
+        ..Environment::default()
+    };
     let (l, b, t) = (ft_to_m(177.15), ft_to_m(59.06), ft_to_m(8.98));
     let hull = Hull::box_barge(l, b, ft_to_m(13.153), 41).unwrap();
     let loading =
@@ -40,11 +67,14 @@ fn barge_free_floating_example_matches_the_core_and_the_limits() {
         reference_height_m: 0.0,
         multipoles: 0,
         roll_damping_fraction: 0.0,
+        sections: ssmlp_core::dynamics::SectionMethod::CloseFit,
+        seabed: ssmlp_core::dynamics::Seabed::NONE,
     };
     let omegas: Vec<f64> = (0..79).map(|i| 0.1 + 0.05 * i as f64).collect();
     let heads = [0.0, 30.0, 60.0, 90.0, 180.0];
     let mu: Vec<f64> = heads.iter().map(|d: &f64| d.to_radians()).collect();
-    let mut ws = Box::new(Workspace::EMPTY);
+    let mut scratch = ssmlp::pipeline::WaveScratch::new();
+    let mut ws = scratch.view();
     let mut h = vec![Hydrodynamics::ZERO; omegas.len() * mu.len()];
     hydrodynamics_sweep(&cond, &omegas, &mu, &mut ws, &mut h).unwrap();
     let names = ["surge", "sway", "heave", "roll", "pitch", "yaw"];
@@ -69,11 +99,31 @@ fn barge_free_floating_example_matches_the_core_and_the_limits() {
             .unwrap();
         num(line, name)
     };
-    let k = 0.1f64 * 0.1 / env.gravity_m_s2;
-    assert!((at(0.1, 90.0, "heave") - 1.0).abs() < 0.01);
-    assert!((at(0.1, 90.0, "roll") / k - 1.0).abs() < 0.01);
-    assert!((at(0.1, 180.0, "pitch") / k - 1.0).abs() < 0.01);
-    assert!((at(0.1, 180.0, "heave") - 1.0).abs() < 0.01);
+    let k = ssmlp_core::depth::Vertical::new(0.1f64 * 0.1 / env.gravity_m_s2, depth)
+        .unwrap()
+        .k();
+    // In shallow water the added mass is several times the deep-water one and the heave and
+    // pitch resonances fall to about a third of their deep-water frequencies (0.35 rad/s here),
+    // so at 0.1 rad/s the response is still (ω/ω_n)² ≈ 8 % from the static limit: 6 % there,
+    // and closer at 0.1 than at 0.15 rad/s (the approach to the limit).
+    let tol = if depth > 0.0 { 0.06 } else { 0.01 };
+    let k15 = ssmlp_core::depth::Vertical::new(0.15f64 * 0.15 / env.gravity_m_s2, depth)
+        .unwrap()
+        .k();
+    for (heading, name, scale, scale15) in [
+        (90.0, "heave", 1.0, 1.0),
+        (90.0, "roll", k, k15),
+        (180.0, "pitch", k, k15),
+        (180.0, "heave", 1.0, 1.0),
+    ] {
+        let e10 = (at(0.1, heading, name) / scale - 1.0).abs();
+        let e15 = (at(0.15, heading, name) / scale15 - 1.0).abs();
+        assert!(e10 < tol, "{name} at {heading}: {e10}");
+        assert!(
+            e10 < e15 || e10 < 1e-3,
+            "{name} at {heading}: {e10} vs {e15} at 0.15"
+        );
+    }
     for heading in [0.0, 180.0] {
         for o in [0.5, 1.0, 2.0] {
             for name in ["sway", "roll", "yaw"] {

@@ -112,7 +112,16 @@ fn built_in_run_reports_the_library_values() {
     assert!((x_r - m_to_ft(eq.reaction_x)).abs() < 2e-3);
 
     let g = ship.grounded(eq, Soil::preset(SoilKind::Clay), ft_to_m(1.0));
-    let cond = ship.condition(&g).unwrap();
+    // The built-in case's sections: close-fit (the default), the bow's stations on the shelf.
+    let cond = ssmlp_core::dynamics::Condition {
+        sections: ssmlp_core::dynamics::SectionMethod::CloseFit,
+        seabed: ssmlp_core::dynamics::Seabed {
+            shelf_aft_x_m: ft_to_m(78.575),
+            shelf_fwd_x_m: ft_to_m(88.575),
+            min_gap_m: 0.0,
+        },
+        ..ship.condition(&g).unwrap()
+    };
     let grid = Grid::new(0.1, 0.02, 196, &[0.0]);
     let hydro = pipeline::hydrodynamics(&cond, &grid).unwrap();
     let resp = pipeline::responses(&cond, &grid, &hydro).unwrap();
@@ -144,7 +153,7 @@ fn built_in_run_reports_the_library_values() {
         "{hs_ft} vs {}",
         m_to_ft(hs)
     );
-    // The paper: 4–5 ft; the report says where ours is (5.18 ft, see the README).
+    // The paper: 4–5 ft (its Lewis forms); ours with close-fit sections, see the README.
     assert!((4.0..6.0).contains(&hs_ft));
 
     // The 5 ft sea at 0°: the largest total bending moment and its station.
@@ -170,34 +179,37 @@ fn built_in_run_reports_the_library_values() {
     // Still-water loads close at the bow (an identity, printed).
     assert!(report.contains("closure at the bow"));
 
-    // Every 2-D validity flag is counted: the sweep's poor-convergence count equals the one
-    // of one-shot section solves of every station at every frequency (no reuse at all).
-    let (mut poor, mut solved) = (0, 0);
+    // Every 2-D validity flag is counted: close-fit sections carry no Lewis flag, and the
+    // stations on the shelf (the core's own depth rule, station by station) are solved at the
+    // smallest keel gap at every frequency.
     let h = &ship.hull;
-    for i in 0..h.stations().len() {
-        let zw = h.waterline_at(h.x[i], eq.hydro.draft_aft, eq.hydro.draft_fwd);
-        let shape = h.section(i, zw).shape();
-        for &w in &grid.omegas {
-            let c = ssmlp_core::section::section_coefficients(&ship.env, &shape, w, 0).unwrap();
-            solved += 1;
-            poor += usize::from(c.flags & ssmlp_core::section::FLAG_POOR_CONVERGENCE != 0);
-        }
-    }
+    let wet = (0..h.stations().len())
+        .filter(|&i| {
+            let zw = h.waterline_at(h.x[i], eq.hydro.draft_aft, eq.hydro.draft_fwd);
+            h.section(i, zw).area > 0.0
+        })
+        .count();
+    let on_gap = (0..h.stations().len())
+        .filter(|&i| ssmlp_core::strips::station_depth(&cond, i).at_min_gap)
+        .count();
+    assert_eq!(on_gap, 3, "the stations within the 10 ft shelf");
     let line = report
         .lines()
         .find(|l| l.starts_with("section flags"))
         .unwrap();
+    let n = grid.omegas.len();
     assert_eq!(
         number_after(line, "section flags (") as usize,
-        solved,
+        wet * n,
         "{line}"
     );
+    assert_eq!(number_after(line, "poor convergence") as usize, 0, "{line}");
     assert_eq!(
-        number_after(line, "poor convergence") as usize,
-        poor,
+        number_after(line, "smallest keel gap") as usize,
+        on_gap * n,
         "{line}"
     );
-    assert!(poor > 0 && report.contains("converge poorly"));
+    assert!(report.contains("on the shelf: the smallest gap"));
 }
 
 #[test]
@@ -320,11 +332,12 @@ fn broken_cases_name_file_line_and_field_and_write_nothing() {
             "within the stations",
         ),
         (
-            "finite depth",
-            good.replace("water_depth = 0 ", "water_depth = 30 "),
-            "environment.water_depth",
+            "lewis in finite depth",
+            good.replace("water_depth = 0 ", "water_depth = 30 ")
+                .replace("[waves]\n", "[waves]\nsections = \"lewis\"\n"),
+            "waves.sections",
             0,
-            "deep water",
+            "deep-water method",
         ),
         (
             "sweep soil",
@@ -471,7 +484,17 @@ fn wamit_exports_read_back_to_the_library_values() {
         .unwrap()
         .added_mass;
     let vol = r.statics.eq.hydro.volume;
-    assert!(a33 * l.powi(3) > 0.2 * vol && a33 * l.powi(3) < 5.0 * vol);
+    // The bow's stations rest on the shelf and are solved at the smallest keel gap
+    // d = 0.05 T, whose squeeze film adds about 2ρb³/(3d) per metre over the shelf's 10 ft
+    // (docs/finite-depth.md §4): allowed on top of the open-water bound.
+    let b = 0.5 * case.ship.hull.max_breadth();
+    let d = 0.05 * r.statics.eq.hydro.draft_fwd;
+    let squeeze = 2.0 * b.powi(3) / (3.0 * d) * ssmlp_core::units::ft_to_m(10.0);
+    let a = a33 * l.powi(3);
+    assert!(
+        a > 0.2 * vol && a < 5.0 * vol + 2.0 * squeeze,
+        "{a} vs {vol}, {squeeze}"
+    );
 
     // .3 and .4: values, modulus and phase agree with the library and with each other.
     for (file, is_force) in [("ssmlp.3", true), ("ssmlp.4", false)] {

@@ -56,11 +56,13 @@ fn floating<'a>(b: &'a Barge, reference_x: f64) -> Condition<'a> {
         reference_height_m: 0.0,
         multipoles: 0,
         roll_damping_fraction: 0.0,
+        sections: ssmlp_core::dynamics::SectionMethod::Lewis,
+        seabed: ssmlp_core::dynamics::Seabed::NONE,
     }
 }
 
-fn workspace() -> Box<Workspace> {
-    Box::new(Workspace::EMPTY)
+fn workspace() -> ssmlp::pipeline::WaveScratch {
+    ssmlp::pipeline::WaveScratch::new()
 }
 
 fn abs6(x: &Vec6) -> [f64; 6] {
@@ -75,7 +77,8 @@ fn long_waves_free_floating_follow_the_surface() {
     let b = barge();
     let mid = b.hull.x_ap + 0.5 * b.length;
     let cond = floating(&b, mid);
-    let mut ws = workspace();
+    let mut scratch = workspace();
+    let mut ws = scratch.view();
     let w = 0.1;
     let k = w * w / b.env.gravity_m_s2;
     let beam = solve_motions(&cond, w, 90f64.to_radians(), &mut ws).unwrap();
@@ -146,7 +149,8 @@ fn motions_of_a_fixed_point_do_not_depend_on_the_reference_point() {
     // motion. Tolerance 1e-7 relative: round-off of the 6×6 solve (rcond ~1e-6).
     let b = barge();
     let contacts = grounded_contacts(&b, Soil::preset(SoilKind::Clay), 2.0e6);
-    let mut ws = workspace();
+    let mut scratch = workspace();
+    let mut ws = scratch.view();
     for (w, mu_deg) in [(0.6, 0.0), (0.9, 30.0), (1.2, 90.0), (0.45, 150.0)] {
         let mu = f64::to_radians(mu_deg);
         let x1 = b.hull.x_ap + 0.5 * b.length;
@@ -207,7 +211,8 @@ fn very_stiff_soil_pins_the_contact() {
     rock.shear_modulus_pa *= 1e6;
     let contacts = grounded_contacts(&b, rock, 2.0e6);
     let cond = grounded(&b, &contacts, b.hull.x_ap + 0.8 * b.length);
-    let mut ws = workspace();
+    let mut scratch = workspace();
+    let mut ws = scratch.view();
     let free = solve_motions(&floating(&b, cond.reference_x_m), 0.8, 0.0, &mut ws).unwrap();
     let r = solve_motions(&cond, 0.8, 0.0, &mut ws).unwrap();
     let p = contacts[0].patch.position;
@@ -231,7 +236,8 @@ fn vanishing_soil_is_free_floating() {
     mud.density_kg_m3 *= 1e-12;
     let contacts = grounded_contacts(&b, mud, 0.0);
     let x = b.hull.x_ap + 0.5 * b.length;
-    let mut ws = workspace();
+    let mut scratch = workspace();
+    let mut ws = scratch.view();
     for (w, mu_deg) in [(0.5, 180.0), (1.0, 60.0)] {
         let mu = f64::to_radians(mu_deg);
         let free = solve_motions(&floating(&b, x), w, mu, &mut ws).unwrap();
@@ -249,7 +255,8 @@ fn radiation_damping_is_positive_semidefinite() {
     // 200 deterministic pseudo-random v; tolerance 1e-9 of the trace scale for round-off.
     let b = barge();
     let cond = floating(&b, b.hull.x_ap + 0.3 * b.length);
-    let mut ws = workspace();
+    let mut scratch = workspace();
+    let mut ws = scratch.view();
     let mut seed = 0x2545_f491_4f6c_dd1du64;
     let mut next = || {
         seed ^= seed << 13;
@@ -282,7 +289,8 @@ fn radiation_damping_is_positive_semidefinite() {
 fn bad_input_names_the_field() {
     let b = barge();
     let mut cond = floating(&b, 0.0);
-    let mut ws = workspace();
+    let mut scratch = workspace();
+    let mut ws = scratch.view();
     cond.body.mass_kg = -1.0;
     match solve_motions(&cond, 1.0, 0.0, &mut ws) {
         Err(Error::Invalid { field, value, .. }) => {
@@ -309,7 +317,8 @@ fn grounded_heave_falls_with_embedment_and_soil_stiffness() {
     // Stern seas, the barge grounded forward (contact at 0.8 L, 2 MN static reaction), at
     // two frequencies in the wave range. Strict monotonicity, no tuned tolerance.
     let b = barge();
-    let mut ws = workspace();
+    let mut scratch = workspace();
+    let mut ws = scratch.view();
     let heave = |kind: SoilKind, e_ft: f64, w: f64, ws: &mut Workspace| {
         let mut contacts = grounded_contacts(&b, Soil::preset(kind), 2.0e6);
         contacts[0].patch.embedment_m = ft_to_m(e_ft);
@@ -353,7 +362,8 @@ fn sweep_equals_one_call_per_frequency_and_heading() {
     cond.multipoles = 30;
     let omegas = [0.3, 0.75, 1.4, 2.6];
     let headings = [0.0, 0.7, 1.9, 3.1];
-    let mut ws = workspace();
+    let mut scratch = workspace();
+    let mut ws = scratch.view();
     let mut out = vec![ssmlp_core::dynamics::Hydrodynamics::ZERO; 16];
     ssmlp_core::dynamics::hydrodynamics_sweep(&cond, &omegas, &headings, &mut ws, &mut out)
         .unwrap();
@@ -391,7 +401,8 @@ fn hydrodynamics_are_reused_across_soils() {
     // The same hydrodynamics serve every soil and embedment: solve_with on them equals the
     // full solve for each (identical arithmetic).
     let b = barge();
-    let mut ws = workspace();
+    let mut scratch = workspace();
+    let mut ws = scratch.view();
     let base = grounded_contacts(&b, Soil::preset(SoilKind::Clay), 2.0e6);
     let x = base[0].patch.position.x;
     let (w, mu) = (0.9, 0.5);
@@ -416,7 +427,8 @@ fn viscous_roll_damping_lowers_the_roll_peak_and_nothing_else() {
     let b = barge();
     let mid = b.hull.x_ap + 0.5 * b.length;
     let mut cond = floating(&b, mid);
-    let mut ws = workspace();
+    let mut scratch = workspace();
+    let mut ws = scratch.view();
     let beam = 90f64.to_radians();
     let omegas: Vec<f64> = (0..40).map(|i| 0.3 + 0.03 * i as f64).collect();
     let peak = |cond: &Condition, ws: &mut Workspace| {
@@ -456,7 +468,8 @@ fn one_factored_system_serves_every_heading() {
     // must be solve_with's per heading, bit for bit; hydrodynamics whose matrices differ
     // from the first's are solved on their own; a wrong-sized output is refused.
     let b = barge();
-    let mut ws = workspace();
+    let mut scratch = workspace();
+    let mut ws = scratch.view();
     let c = grounded_contacts(&b, Soil::preset(SoilKind::Sand), 2.0e6);
     let cond = grounded(&b, &c, c[0].patch.position.x);
     let (omegas, headings) = ([0.4, 1.1], [0.0, 0.6, 1.5, 3.0]);
@@ -492,7 +505,8 @@ fn a_contact_off_the_hull_is_refused() {
     // deeper than the hull is deep: each names the patch field it breaks.
     let b = barge();
     let base = grounded_contacts(&b, Soil::preset(SoilKind::Clay), 2.0e6);
-    let mut ws = workspace();
+    let mut scratch = workspace();
+    let mut ws = scratch.view();
     let depth = b.hull.depth;
     type Spoil = fn(&mut Contact, f64, f64);
     let cases: [(&str, Spoil, Field); 5] = [

@@ -214,7 +214,7 @@ fn spoil_every_input() {
         )
     };
     assert_eq!(st, SsmlpStatus::Ok);
-    let mut ws: Box<SsmlpWaveWorkspace> = Box::new(unsafe { std::mem::zeroed() });
+    let mut ws: Box<SsmlpWaveWorkspace> = unsafe { common::heap_zeroed() };
     let size = std::mem::size_of::<SsmlpWaveWorkspace>();
     let st = unsafe {
         ssmlp_wave_workspace_init(
@@ -758,7 +758,7 @@ fn spoil_every_input() {
         }
     });
     call!("wave_workspace_init", |p, dg| {
-        let mut w: Box<SsmlpWaveWorkspace> = Box::new(unsafe { std::mem::zeroed() });
+        let mut w: Box<SsmlpWaveWorkspace> = unsafe { common::heap_zeroed() };
         unsafe {
             ssmlp_wave_workspace_init(
                 p.u(1, SSMLP_ABI_VERSION_MAJOR),

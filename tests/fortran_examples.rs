@@ -127,7 +127,7 @@ fn fortran_program_runs_the_barge() {
 /// (Table 2 row 3, clay, stern seas), computed by the core directly.
 fn core_barge_waves(omegas: &[f64]) -> Vec<(f64, f64)> {
     use ssmlp_core::dynamics::{hydrodynamics_sweep, solve_with, Condition, Contact};
-    use ssmlp_core::dynamics::{Hydrodynamics, RigidBody, Workspace};
+    use ssmlp_core::dynamics::{Hydrodynamics, RigidBody};
     use ssmlp_core::statics::{equilibrium, Grounding, Observation, Scenario};
     use ssmlp_core::units::ft_to_m;
     let env = ssmlp_core::environment::Environment::default();
@@ -171,8 +171,11 @@ fn core_barge_waves(omegas: &[f64]) -> Vec<(f64, f64)> {
         reference_height_m: 0.0,
         multipoles: 0,
         roll_damping_fraction: 0.0,
+        sections: ssmlp_core::dynamics::SectionMethod::Lewis,
+        seabed: ssmlp_core::dynamics::Seabed::NONE,
     };
-    let mut ws = Box::new(Workspace::EMPTY);
+    let mut scratch = ssmlp::pipeline::WaveScratch::new();
+    let mut ws = scratch.view();
     let mut h = vec![Hydrodynamics::ZERO; omegas.len()];
     hydrodynamics_sweep(&cond, omegas, &[0.0], &mut ws, &mut h).unwrap();
     omegas

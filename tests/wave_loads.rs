@@ -4,7 +4,7 @@
 
 use ssmlp_core::dynamics::{
     hydrodynamics_sweep, hydrodynamics_sweep_recorded, solve_with, Condition, Contact,
-    Hydrodynamics, Response, RigidBody, StripRecord, SweepRecord, Workspace,
+    Hydrodynamics, Response, RigidBody, StripRecord, SweepRecord,
 };
 use ssmlp_core::environment::Environment;
 use ssmlp_core::hull::Hull;
@@ -49,6 +49,8 @@ fn floating(b: &Barge, reference_x: f64, reference_height: f64) -> Condition<'_>
         reference_height_m: reference_height,
         multipoles: 0,
         roll_damping_fraction: 0.0,
+        sections: ssmlp_core::dynamics::SectionMethod::Lewis,
+        seabed: ssmlp_core::dynamics::Seabed::NONE,
     }
 }
 
@@ -80,6 +82,8 @@ fn grounded<'a>(b: &'a Barge, eq: &Equilibrium, contacts: &'a [Contact], rx: f64
         reference_height_m: 0.0,
         multipoles: 0,
         roll_damping_fraction: 0.0,
+        sections: ssmlp_core::dynamics::SectionMethod::Lewis,
+        seabed: ssmlp_core::dynamics::Seabed::NONE,
     }
 }
 
@@ -92,7 +96,8 @@ fn run(
     headings_deg: &[f64],
     axis_z: f64,
 ) -> (Vec<Response>, Vec<SectionalLoads>) {
-    let mut ws = Box::new(Workspace::EMPTY);
+    let mut scratch = ssmlp::pipeline::WaveScratch::new();
+    let mut ws = scratch.view();
     let mu: Vec<f64> = headings_deg.iter().map(|d| d.to_radians()).collect();
     let n = omegas.len() * mu.len();
     let mut h = vec![Hydrodynamics::ZERO; n];
@@ -234,7 +239,8 @@ fn recorded_sweep_gives_the_same_loads_without_solving_again() {
         [0.4, 0.9, 1.6],
         [0.0f64, 60f64.to_radians(), 180f64.to_radians()],
     );
-    let mut ws = Box::new(Workspace::EMPTY);
+    let mut scratch = ssmlp::pipeline::WaveScratch::new();
+    let mut ws = scratch.view();
     let cases = omegas.len() * mu.len();
     let mut h = vec![Hydrodynamics::ZERO; cases];
     let (ls, lf) = SweepRecord::lengths(b.hull.stations().len(), omegas.len(), mu.len());
@@ -347,6 +353,8 @@ fn box_floating(b: &Barge, t: f64) -> Condition<'_> {
         reference_height_m: 0.0,
         multipoles: 0,
         roll_damping_fraction: 0.0,
+        sections: ssmlp_core::dynamics::SectionMethod::Lewis,
+        seabed: ssmlp_core::dynamics::Seabed::NONE,
     }
 }
 
@@ -428,7 +436,8 @@ fn a_denormal_water_density_gives_finite_loads_or_an_error() {
     let mut b = barge(None);
     let mu = [150f64.to_radians()];
     let cond0 = floating(&b, 0.0, 0.0);
-    let mut ws = Box::new(Workspace::EMPTY);
+    let mut scratch = ssmlp::pipeline::WaveScratch::new();
+    let mut ws = scratch.view();
     let mut h = vec![Hydrodynamics::ZERO; 1];
     hydrodynamics_sweep(&cond0, &[0.7], &mu, &mut ws, &mut h).unwrap();
     let resp = vec![solve_with(&cond0, 0.7, &h[0]).unwrap()];

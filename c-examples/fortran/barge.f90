@@ -72,6 +72,7 @@ program barge
   ! and the vertical bending moment at midships per unit wave amplitude.
   st = ssmlp_condition_grounded(hull, loading, env, eq, clay, cond, c_loc(diag))
   call check(st, "condition")
+  cond%sections = SSMLP_SECTIONS_LEWIS  ! the paper's method, as its tables
   st = ssmlp_wave_workspace_init(SSMLP_ABI_VERSION_MAJOR, int(c_sizeof(ws), c_size_t), ws, &
       c_null_ptr)
   call check(st, "workspace")

@@ -18,6 +18,7 @@ module ssmlp
   integer(c_int32_t), parameter :: SSMLP_SECTION_FLAG_ASYMPTOTE = 8
   integer(c_int32_t), parameter :: SSMLP_SECTION_FLAG_NO_DRAFT = 16
   integer(c_int32_t), parameter :: SSMLP_SECTION_FLAG_POOR_CONVERGENCE = 32
+  integer(c_int32_t), parameter :: SSMLP_SECTION_FLAG_MIN_GAP = 64
   integer(c_int32_t), parameter :: SSMLP_SOIL_CLAY = 0
   integer(c_int32_t), parameter :: SSMLP_SOIL_SAND = 1
   integer(c_int32_t), parameter :: SSMLP_SOIL_SOFT_ROCK = 2
@@ -35,8 +36,10 @@ module ssmlp
   integer(c_int32_t), parameter :: SSMLP_GROUNDING_PENETRABLE = 3
   integer(c_int32_t), parameter :: SSMLP_OBSERVED_DRAFTS = 0
   integer(c_int32_t), parameter :: SSMLP_MAX_CONTACTS = 2
-  integer(c_int32_t), parameter :: SSMLP_WAVE_WORKSPACE_WORDS = 56628
-  integer(c_int32_t), parameter :: SSMLP_SECTION_WORKSPACE_WORDS = 271271
+  integer(c_int32_t), parameter :: SSMLP_SECTIONS_CLOSE_FIT = 0
+  integer(c_int32_t), parameter :: SSMLP_SECTIONS_LEWIS = 1
+  integer(c_int32_t), parameter :: SSMLP_WAVE_WORKSPACE_WORDS = 443652
+  integer(c_int32_t), parameter :: SSMLP_SECTION_WORKSPACE_WORDS = 387024
   integer(c_int32_t), parameter :: SSMLP_MAX_STATIONS_LOADS = 64
   integer(c_int32_t), parameter :: SSMLP_SPECTRUM_BRETSCHNEIDER = 0
   integer(c_int32_t), parameter :: SSMLP_SPECTRUM_BRETSCHNEIDER_TZ = 1
@@ -130,6 +133,8 @@ module ssmlp
   integer(c_int32_t), parameter :: SSMLP_STATUS_INVALID_DESIGN_VALUE = -65
   integer(c_int32_t), parameter :: SSMLP_STATUS_INVALID_MOTION = -66
   integer(c_int32_t), parameter :: SSMLP_STATUS_INVALID_MOTION_POINT = -67
+  integer(c_int32_t), parameter :: SSMLP_STATUS_INVALID_SECTION_METHOD = -68
+  integer(c_int32_t), parameter :: SSMLP_STATUS_INVALID_MIN_GAP = -69
   integer(c_int32_t), parameter :: SSMLP_STATUS_REACTION_OUTSIDE_CONTACT = 4
   integer(c_int32_t), parameter :: SSMLP_STATUS_NOT_AGROUND = 5
   integer(c_int32_t), parameter :: SSMLP_STATUS_NO_NEUTRAL_POINT = 6
@@ -247,9 +252,10 @@ module ssmlp
     type(ssmlp_environment_t) :: env
     real(c_double) :: draft_aft_m, draft_fwd_m
     type(ssmlp_rigid_body_t) :: body
-    integer(c_int32_t) :: n_contacts, n_multipoles
+    integer(c_int32_t) :: n_contacts, n_multipoles, sections, reserved
     type(ssmlp_contact_t) :: contacts(SSMLP_MAX_CONTACTS)
     real(c_double) :: reference_x_m, reference_height_m, roll_damping_fraction
+    real(c_double) :: min_gap_m, shelf_aft_x_m, shelf_fwd_x_m
   end type
 
   type, bind(c) :: ssmlp_hydrodynamics_t

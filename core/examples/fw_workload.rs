@@ -14,7 +14,7 @@ impl core::fmt::Write for Stdout {
 }
 
 fn main() {
-    let mut ws = Box::new(ssmlp_core::dynamics::Workspace::EMPTY);
+    let mut ws = Box::new(ssmlp_core::dynamics::LewisWorkspace::EMPTY);
     if let Err(e) = workload::run(&mut Stdout, &mut ws) {
         eprintln!("workload failed: {e:?}");
         std::process::exit(1);

@@ -149,6 +149,73 @@ impl Evanescent {
     }
 }
 
+/// The incident wave's vertical function at one frequency: the depth's propagating mode,
+/// or e^{Kz} in deep water (K = ω²/g).
+#[derive(Debug, Clone, Copy)]
+pub enum Vertical {
+    /// Water of finite depth.
+    Finite(Propagating),
+    /// Deep water, with K.
+    Deep(f64),
+}
+
+impl Vertical {
+    /// The vertical function for `big_k` = ω²/g in depth `h` (m; 0 = deep water).
+    pub fn new(big_k: f64, h: f64) -> Result<Vertical> {
+        positive(Field::Frequency, big_k)?;
+        if h == 0.0 {
+            Ok(Vertical::Deep(big_k))
+        } else {
+            Ok(Vertical::Finite(Propagating {
+                k: wave_number(big_k, h)?,
+                h,
+            }))
+        }
+    }
+
+    /// The wave number k, rad/m.
+    pub fn k(&self) -> f64 {
+        match self {
+            Vertical::Finite(p) => p.k,
+            Vertical::Deep(k) => *k,
+        }
+    }
+
+    /// Z₀(z): cosh k(z + h)/cosh kh, or e^{Kz}.
+    pub fn z0(&self, z: f64) -> f64 {
+        match self {
+            Vertical::Finite(p) => p.z0(z),
+            Vertical::Deep(k) => libm::exp(k * z),
+        }
+    }
+
+    /// Z₀'(z).
+    pub fn dz0(&self, z: f64) -> f64 {
+        match self {
+            Vertical::Finite(p) => p.dz0(z),
+            Vertical::Deep(k) => k * libm::exp(k * z),
+        }
+    }
+
+    /// ∫ Z₀ dz from `−depth` to 0 (`depth` ≥ 0 below the calm surface): (1 − e^{−K·depth})/K
+    /// in deep water (→ `depth` as K → 0, by expm1).
+    pub fn integral_to_surface(&self, depth: f64) -> f64 {
+        match self {
+            Vertical::Finite(p) => p.integral(-depth, 0.0),
+            Vertical::Deep(k) if *k > 0.0 => -libm::expm1(-k * depth) / k,
+            Vertical::Deep(_) => depth,
+        }
+    }
+
+    /// The group velocity, m/s.
+    pub fn group_velocity(&self, omega: f64) -> f64 {
+        match self {
+            Vertical::Finite(p) => p.group_velocity(omega),
+            Vertical::Deep(k) => 0.5 * omega / k,
+        }
+    }
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;

@@ -22,13 +22,11 @@ use crate::error::{all_finite, finite, positive, Error, Field, Result};
 use crate::hull::Hull;
 use crate::kinematics::{impedance_about, point_motion};
 use crate::linalg::{check_solution, mat6_mul_vec, Lu6, Mat6, Vec6, C64, MAT6_ZERO, VEC6_ZERO};
-use crate::section::excitation::exciting_force_at_sine;
-use crate::section::multipole::{Potentials, SectionSolver};
 use crate::section::transfer_roll;
 use crate::soil::{impedance, ContactPatch, Soil};
-use crate::surge::{
-    soding_added_mass, FittedStations, PressureNodes, PressureRule, Station, Stations,
-};
+use crate::strips::Strip;
+pub use crate::strips::{LewisWorkspace, Seabed, SectionMethod, Workspace};
+use crate::surge::{soding_added_mass, FittedStations, PressureRule, Station, Stations};
 
 /// Most contact patches of one grounding (two pinnacles).
 pub const MAX_CONTACTS: usize = 2;
@@ -169,21 +167,10 @@ pub struct Condition<'a> {
     /// the default, 0 ≤ ζ < 1): `B44_v = 2ζ √((M44 + A44(ω)) C44)` about R, with C44 the
     /// hydrostatic plus the soil's real roll stiffness at ω.
     pub roll_damping_fraction: f64,
-}
-
-/// Caller-owned scratch of [`solve_motions`]: the section solver and its potentials (about
-/// 120 kB; keep one per thread, in static or heap memory).
-pub struct Workspace {
-    pub(crate) solver: SectionSolver,
-    pub(crate) potentials: Potentials,
-}
-
-impl Workspace {
-    /// An empty workspace.
-    pub const EMPTY: Workspace = Workspace {
-        solver: SectionSolver::EMPTY,
-        potentials: Potentials::EMPTY,
-    };
+    /// How the 2-D sections are solved.
+    pub sections: SectionMethod,
+    /// The sea bed under the ship beyond `env.water_depth_m`: a shelf, the smallest keel gap.
+    pub seabed: Seabed,
 }
 
 /// Frequency-dependent hydrodynamic matrices and exciting force about R, per unit wave
@@ -258,6 +245,11 @@ pub fn validate(cond: &Condition) -> Result<()> {
     let z = cond.roll_damping_fraction;
     if !(z.is_finite() && (0.0..1.0).contains(&z)) {
         return Err(Error::invalid(Field::RollDamping, z));
+    }
+    cond.seabed.validate()?;
+    // The Lewis forms and their multipoles are a deep-water solution (hydro.md §2).
+    if cond.sections == SectionMethod::Lewis && !cond.env.is_deep() {
+        return Err(Error::invalid(Field::SectionMethod, cond.env.water_depth_m));
     }
     if cond.contacts.len() > MAX_CONTACTS {
         return Err(Error::invalid(Field::Count, cond.contacts.len() as f64));
@@ -731,25 +723,23 @@ fn add_sections(
         // sectional forces, so they are computed once per run and frequency. Each station
         // still adds its own strip in station order, so the sums are the ones a station-by-
         // station loop makes, bit for bit.
+        let depth = crate::strips::station_depth(cond, i);
         let mut end = i + 1;
-        while end < n && station(cond, end).2 == cut {
+        while end < n
+            && station(cond, end).2 == cut
+            && crate::strips::station_depth(cond, end) == depth
+        {
             end += 1;
         }
-        ws.solver
-            .prepare_shape(&cut.shape(), cond.multipoles, xi_max)
-            .map_err(|e| e.at_index(i))?;
-        let nodes = PressureNodes::new(rule, ws.solver.lewis());
+        let mut strip = Strip::prepare(cond, ws, i, xi_max, rule).map_err(|e| e.at_index(i))?;
         let n_omegas = omegas.len();
         for (io, (&omega, outs)) in omegas
             .iter()
             .zip(out.chunks_exact_mut(nh.max(1)))
             .enumerate()
         {
-            let raw = ws
-                .solver
-                .coefficients(env, omega, Some(&mut ws.potentials))
-                .map_err(|e| e.at_index(i))?;
-            let mut cache = ExcitationCache::new(&nodes, env.deep_water_wave_number(omega));
+            let raw = strip.coefficients(ws, omega).map_err(|e| e.at_index(i))?;
+            let mut cache = strip.cache(omega);
             for j in i..end {
                 let (x, zw, cut_j) = station(cond, j);
                 let w = trapezoid_weight(cond.hull, j);
@@ -763,7 +753,7 @@ fn add_sections(
                 }
                 for (ih, (&mu, h)) in headings.iter().zip(outs.iter_mut()).enumerate() {
                     add_strip(h, w, x, &c);
-                    let s = cache.force(ws, env, &nodes, omega, mu, x, zw);
+                    let s = cache.force(ws, &strip, env, omega, mu, x, zw);
                     if let Some(r) = record.as_deref_mut() {
                         if let Some(f) = r.forces.get_mut(slot * nh + ih) {
                             *f = [s.surge, s.sway, s.heave, s.roll];
@@ -846,141 +836,6 @@ fn add_surge(
         }
     }
     Ok(())
-}
-
-/// The strip coefficients of the section prepared in `ws` at `omega_rad_s`, with roll about
-/// the point level with R (that point is `−zw` above this section's waterline); fills the
-/// workspace's potentials for [`ExcitationCache::force`].
-pub(crate) fn station_coefficients(
-    ws: &mut Workspace,
-    env: &Environment,
-    omega_rad_s: f64,
-    zw: f64,
-) -> Result<crate::section::SectionCoefficients> {
-    let c = ws
-        .solver
-        .coefficients(env, omega_rad_s, Some(&mut ws.potentials))?;
-    transfer_roll(&c, -zw)
-}
-
-/// Wave force per unit length and unit wave amplitude on one station, with its phase
-/// `e^{−ikx cos µ}` (x from R): surge Froude–Krylov acting at the section's centroid height,
-/// sway and heave FK + diffraction, roll moment about the point level with R.
-#[derive(Debug, Clone, Copy, Default)]
-pub(crate) struct StationForce {
-    pub surge: C64,
-    pub sway: C64,
-    pub heave: C64,
-    pub roll: C64,
-}
-
-/// The heading-independent part of one station's wave force at one frequency: the
-/// sectional forces and the surge pressure integral depend on the heading only through
-/// sin µ (the transverse wavenumber), so headings µ and π − µ share them. Kept per station
-/// and frequency for up to [`ExcitationCache::SLOTS`] distinct sin µ.
-pub(crate) struct ExcitationCache {
-    n: usize,
-    key: [u64; ExcitationCache::SLOTS],
-    force: [(crate::section::excitation::SectionalForce, f64); ExcitationCache::SLOTS],
-    /// The surge pressure weights of this station at this frequency.
-    pressure: [f64; crate::surge::PRESSURE_NODES],
-}
-
-impl ExcitationCache {
-    /// Distinct sin µ remembered (7 headings 0–180° have 4).
-    pub const SLOTS: usize = 8;
-
-    /// Empty, for the station whose pressure nodes are `nodes` at wavenumber `k`: make a
-    /// new one at each station and frequency.
-    pub fn new(nodes: &PressureNodes, k: f64) -> ExcitationCache {
-        ExcitationCache {
-            n: 0,
-            key: [0; Self::SLOTS],
-            force: [(Default::default(), 0.0); Self::SLOTS],
-            pressure: nodes.weights(k),
-        }
-    }
-
-    /// [`StationForce`] at heading `mu_rad` of the section whose coefficients
-    /// [`station_coefficients`] just computed (hydro.md §5.1–5.3), at `x` from R with its
-    /// waterline `zw` above R.
-    #[allow(clippy::too_many_arguments)]
-    pub fn force(
-        &mut self,
-        ws: &Workspace,
-        env: &Environment,
-        nodes: &PressureNodes,
-        omega_rad_s: f64,
-        mu_rad: f64,
-        x: f64,
-        zw: f64,
-    ) -> StationForce {
-        let sin_mu = transverse_sine(mu_rad);
-        let key = sin_mu.to_bits();
-        let hit = self
-            .key
-            .iter()
-            .zip(self.force.iter())
-            .take(self.n)
-            .find(|(k, _)| **k == key)
-            .map(|(_, f)| *f);
-        let (sectional, pressure) = match hit {
-            Some(f) => f,
-            None => {
-                let f = sectional_parts(ws, env, omega_rad_s, sin_mu);
-                let k = env.deep_water_wave_number(omega_rad_s);
-                let f = (f, nodes.integral(&self.pressure, k * sin_mu));
-                if let (Some(k), Some(v)) = (self.key.get_mut(self.n), self.force.get_mut(self.n)) {
-                    *k = key;
-                    *v = f;
-                    self.n += 1;
-                }
-                f
-            }
-        };
-        let rho_g = env.water_density_kg_m3 * env.gravity_m_s2;
-        let k = env.deep_water_wave_number(omega_rad_s);
-        let kc = k * libm::cos(mu_rad);
-        let phase = crate::linalg::cmath::polar(1.0, -kc * x);
-        let s = sectional;
-        // Sectional surge FK force (hydro.md §5.3), acting at the section's centroid height:
-        // its moment z_c f1 completes the pitch moment (without it the ω → 0 pitch RAO is off
-        // by ∇z_B/I_L, the end-face pressures that C55's ∇z_B term stands for). Roll moment
-        // moved to the level of R (M_P = M_O + z_P f2 with z_P = −zw).
-        StationForce {
-            surge: C64::new(0.0, kc * rho_g * pressure) * phase,
-            sway: s.f2 * phase,
-            heave: s.f3 * phase,
-            roll: (s.f4 - s.f2 * zw) * phase,
-        }
-    }
-}
-
-/// sin µ rounded to a multiple of 2⁻⁴⁰. The sectional forces depend on the heading only
-/// through sin µ (hydro.md §5.1), so headings µ and π − µ share one computation; in floating
-/// point their sines can differ in the last bit (sin 120° ≠ sin 60°), and sin 180° is
-/// 1.2e−16, not 0. Rounded, they are equal, and head and following seas carry exactly no
-/// transverse phase. The change in k sin µ, below 1e−12 of k, is far inside the method's
-/// accuracy.
-pub(crate) fn transverse_sine(mu_rad: f64) -> f64 {
-    const SCALE: f64 = (1u64 << 40) as f64;
-    libm::round(libm::sin(mu_rad) * SCALE) / SCALE
-}
-
-/// hydro.md §5: sectional FK + diffraction (zero when the section is beyond the solver's
-/// range and has no potentials: very short waves, negligible force).
-fn sectional_parts(
-    ws: &Workspace,
-    env: &Environment,
-    omega_rad_s: f64,
-    sin_mu: f64,
-) -> crate::section::excitation::SectionalForce {
-    let (fk, fd) = if ws.potentials.len > 0 {
-        exciting_force_at_sine(&ws.potentials, env, omega_rad_s, sin_mu)
-    } else {
-        Default::default()
-    };
-    fk + fd
 }
 
 /// hydro.md §4 strip integrals of one station (weight `w`, at `x` from R), upper triangle;

@@ -121,6 +121,11 @@ pub enum Field {
     Motion,
     /// A point whose motion is asked for, m: finite, near enough for its motion to be finite.
     MotionPoint,
+    /// The section method of the wave stage: one of `SSMLP_SECTIONS_*`, Lewis only in deep
+    /// water, close-fit only with its workspace.
+    SectionMethod,
+    /// The smallest keel gap of the wave stage, m: finite and ≥ 0.
+    MinGap,
 }
 
 impl Field {
@@ -185,6 +190,8 @@ impl Field {
             Field::DesignValue => "design",
             Field::Motion => "resp (motions and contact forces)",
             Field::MotionPoint => "x_m/y_m/z_m (point)",
+            Field::SectionMethod => "sections",
+            Field::MinGap => "min_gap_m",
         }
     }
 }

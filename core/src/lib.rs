@@ -58,6 +58,7 @@ pub mod soil;
 pub mod special;
 pub mod spectra;
 pub mod statics;
+pub mod strips;
 pub mod surge;
 pub mod units;
 pub mod wave_loads;

@@ -3,14 +3,16 @@
 //! (hydro.md §3, §12 item 1), so ssmlp uses the public, standard pair the spec recommends:
 //!
 //! - added mass, Söding (1982): `A11 = 2.7 ρ ∇^{5/3} / L²`, frequency independent;
-//! - damping, the deep-water Haskind relation on the Froude–Krylov surge force:
-//!   `B11(ω) = ω³/(4πρg³) ∫_0^{2π} |X1(µ)|² dµ` (Newman 1962 with c_g = g/2ω), consistent
-//!   with the excitation, and → 0 as ω → 0 and ω → ∞;
-//! - excitation `X1 = ik cos µ ∫_L ∫∫_{A(x)} p0 dA dx`, `p0 = ρgζa e^{kz} e^{−ik(x cos µ + y sin µ)}`
-//!   (hydro.md §5.3, Froude–Krylov only).
+//! - damping, the Haskind relation on the Froude–Krylov surge force:
+//!   `B11(ω) = k/(8πρg c_g) ∫_0^{2π} |X1(µ)|² dµ` (Newman 1962; ω³/(4πρg³) in deep water),
+//!   consistent with the excitation, and → 0 as ω → 0 and ω → ∞;
+//! - excitation `X1 = ik cos µ ∫_L ∫∫_{A(x)} p0 dA dx`, `p0 = ρgζa Z₀(z) e^{−ik(x cos µ + y sin µ)}`
+//!   (hydro.md §5.3, Froude–Krylov only), Z₀ = e^{kz} in deep water and
+//!   cosh k(z + h)/cosh kh in the environment's depth h (docs/finite-depth.md §3).
 //!
 //! For a grounded ship the soil dominates surge; these terms must only be positive and sane.
 
+use crate::depth::Vertical;
 use crate::environment::Environment;
 use crate::error::{positive, Error, Field, Result};
 use crate::hull::MAX_STATIONS;
@@ -119,9 +121,15 @@ impl PressureNodes {
         p
     }
 
-    /// The node weights w·(1 − e^{−k y₂})/k·x₂' at wavenumber `k` (→ w·y₂·x₂' as k → 0):
-    /// everything of the integral but the heading.
+    /// The node weights w·(1 − e^{−k y₂})/k·x₂' at wavenumber `k` in deep water (→ w·y₂·x₂'
+    /// as k → 0): everything of the integral but the heading.
     pub fn weights(&self, k: f64) -> [f64; NODES] {
+        self.weights_in(&Vertical::Deep(k))
+    }
+
+    /// [`PressureNodes::weights`] for the wave whose vertical function is `v` (finite
+    /// depth: w·∫₋y₂⁰ Z₀ dz·x₂', docs/finite-depth.md §3).
+    pub fn weights_in(&self, v: &Vertical) -> [f64; NODES] {
         let mut out = [0.0; NODES];
         for ((o, &y), &wdx) in out
             .iter_mut()
@@ -129,8 +137,7 @@ impl PressureNodes {
             .zip(self.wdx.iter())
             .take(self.n)
         {
-            let depth = if k > 0.0 { -libm::expm1(-k * y) / k } else { y };
-            *o = wdx * depth;
+            *o = wdx * v.integral_to_surface(y);
         }
         out
     }
@@ -262,17 +269,18 @@ fn force_over(
     omega_rad_s: f64,
     mu_rad: f64,
 ) -> Result<C64> {
-    let k = env.deep_water_wave_number(omega_rad_s);
+    let v = env_vertical(env, omega_rad_s)?;
+    let k = v.k();
     let (kc, ks) = (k * libm::cos(mu_rad), k * libm::sin(mu_rad));
     let mut total = C64::new(0.0, 0.0);
     let mut prev: Option<(f64, C64)> = None;
     for i in 0..n {
         let (x, lewis) = station(i)?;
         let f = match lewis {
-            Some(l) => crate::linalg::cmath::polar(
-                section_pressure_integral_with(rule, &l, k, ks),
-                -kc * x,
-            ),
+            Some(l) => {
+                let nodes = PressureNodes::new(rule, &l);
+                crate::linalg::cmath::polar(nodes.integral(&nodes.weights_in(&v), ks), -kc * x)
+            }
             None => C64::new(0.0, 0.0),
         };
         if let Some((x0, f0)) = prev {
@@ -359,7 +367,8 @@ impl FittedStations {
         env.validate()?;
         positive(Field::Frequency, omega_rad_s)?;
         const H: usize = MAX_HEADINGS / 2 + 1;
-        let k = env.deep_water_wave_number(omega_rad_s);
+        let v = env_vertical(env, omega_rad_s)?;
+        let k = v.k();
         let (length, beam) = self.extent();
         let m = haskind_headings(k, length, beam);
         let nh = m / 2 + 1;
@@ -378,7 +387,7 @@ impl FittedStations {
             if let Some(l) = lewis {
                 // The section's nodes and weights w·(1 − e^{−k y₂})/k·x₂', once per frequency.
                 let nodes = PressureNodes::new(rule, &l);
-                let weights = nodes.weights(k);
+                let weights = nodes.weights_in(&v);
                 // The pressure integral depends on the heading through sin µ only, and
                 // sin µ = sin(π − µ): compute it for 0 ≤ µ ≤ π/2 and mirror.
                 let mut p = [0.0; H];
@@ -455,12 +464,14 @@ fn haskind_headings(k: f64, length: f64, beam: f64) -> usize {
 }
 
 /// Surge radiation damping by the Haskind relation, kg/s:
-/// `B11 = ω³/(4πρg³) ∫_0^{2π} |X1(µ)|² dµ`.
+/// `B11 = k/(8πρg c_g) ∫_0^{2π} |X1(µ)|² dµ` in the environment's depth.
 pub fn haskind_surge_damping<S: Stations + ?Sized>(
     env: &Environment,
     stations: &S,
     omega_rad_s: f64,
 ) -> Result<f64> {
+    env.validate()?;
+    positive(Field::Frequency, omega_rad_s)?;
     let rule = PressureRule::new();
     check_stations(stations)?;
     let n = stations.len();
@@ -470,7 +481,7 @@ pub fn haskind_surge_damping<S: Stations + ?Sized>(
         0.0
     };
     let beam = (0..n).fold(0.0, |b: f64, i| b.max(stations.station(i).shape.beam_m));
-    let m = haskind_headings(env.deep_water_wave_number(omega_rad_s), length, beam);
+    let m = haskind_headings(env_vertical(env, omega_rad_s)?.k(), length, beam);
     haskind_sum(env, omega_rad_s, m, |_, mu| {
         surge_exciting_force_with(&rule, env, stations, omega_rad_s, mu)
     })
@@ -498,8 +509,19 @@ fn haskind_sum(
     }
     let integral = sum * 2.0 * PI / m as f64;
     let (rho, g) = (env.water_density_kg_m3, env.gravity_m_s2);
-    let b11 = omega_rad_s * omega_rad_s * omega_rad_s / (4.0 * PI * rho * g * g * g) * integral;
+    // Newman's relation B = k/(8πρg c_g) ∫|X|² dµ (docs/finite-depth.md §3); in deep water
+    // k = ω²/g, c_g = g/2ω give ω³/(4πρg³).
+    let v = env_vertical(env, omega_rad_s)?;
+    let b11 = v.k() / (8.0 * PI * rho * g * v.group_velocity(omega_rad_s)) * integral;
     crate::error::finite(Field::SectionBeam, b11)
+}
+
+/// The incident wave's vertical function in `env`'s depth at `omega_rad_s`.
+fn env_vertical(env: &Environment, omega_rad_s: f64) -> Result<Vertical> {
+    Vertical::new(
+        omega_rad_s * omega_rad_s / env.gravity_m_s2,
+        env.water_depth_m,
+    )
 }
 
 #[cfg(test)]

@@ -39,16 +39,17 @@
 
 use crate::conventions::Vec3;
 use crate::dynamics::{
-    hull_integrals, reference_z, relative_to_r, station, station_coefficients, validate, xi_max,
-    Condition, ExcitationCache, Hydrodynamics, Response, StationForce, StripRecord, SweepRecord,
-    Workspace,
+    hull_integrals, reference_z, relative_to_r, station, validate, xi_max, Condition,
+    Hydrodynamics, Response, StripRecord, SweepRecord, Workspace,
 };
 use crate::error::{all_finite, finite, Error, Field, Result};
 use crate::hull::MAX_STATIONS;
 use crate::kinematics::point_motion;
 use crate::linalg::{Vec6, C64};
 use crate::loading::Loading;
-use crate::surge::{soding_added_mass, PressureNodes, PressureRule};
+use crate::section::transfer_roll;
+use crate::strips::{StationForce, Strip};
+use crate::surge::{soding_added_mass, PressureRule};
 
 /// Sectional loads at every station for one frequency and heading, per unit wave amplitude
 /// (N/m and N·m/m), complex amplitudes (e^{iωt}). `repr(C)`: the C ABI passes arrays of
@@ -259,30 +260,32 @@ pub fn sectional_loads_sweep(
     // Each station's section is prepared once per chunk of cases.
     ctx.in_chunks(cond, out.len(), |st, cases, res| {
         let i = st.i;
-        if st.has_section {
-            ws.solver
-                .prepare_shape(&st.cut.shape(), cond.multipoles, xi_max)
-                .map_err(|e| e.at_index(i))?;
-        }
-        let nodes = PressureNodes::new(&rule, ws.solver.lewis());
+        let mut strip = if st.has_section {
+            Some(Strip::prepare(cond, ws, i, xi_max, &rule).map_err(|e| e.at_index(i))?)
+        } else {
+            None
+        };
         let mut last_omega = None;
-        let mut cache = ExcitationCache::new(&nodes, 0.0);
+        let mut cache = None;
         let mut coeffs = crate::section::SectionCoefficients::default();
         for (case, r) in cases.zip(res.iter_mut()) {
             let (io, ih) = (case / nh.max(1), case % nh.max(1));
             let (Some(&omega), Some(&mu)) = (omegas.get(io), headings.get(ih)) else {
                 continue;
             };
-            let force = if st.has_section {
-                if last_omega != Some(io) {
-                    coeffs =
-                        station_coefficients(ws, env, omega, st.zw).map_err(|e| e.at_index(i))?;
-                    last_omega = Some(io);
-                    cache = ExcitationCache::new(&nodes, env.deep_water_wave_number(omega));
+            let force = match strip.as_mut() {
+                Some(sp) => {
+                    if last_omega != Some(io) {
+                        let raw = sp.coefficients(ws, omega).map_err(|e| e.at_index(i))?;
+                        coeffs = transfer_roll(&raw, -st.zw).map_err(|e| e.at_index(i))?;
+                        last_omega = Some(io);
+                        cache = Some(sp.cache(omega));
+                    }
+                    cache
+                        .as_mut()
+                        .map(|c| c.force(ws, sp, env, omega, mu, st.x, st.zw))
                 }
-                Some(cache.force(ws, env, &nodes, omega, mu, st.x, st.zw))
-            } else {
-                None
+                None => None,
             };
             let strip = force.map(|f| (coeffs, f));
             ctx.step(cond, loading, st, case, omega, strip, r, out);
@@ -643,7 +646,7 @@ fn half_weights(xs: &[f64], i: usize) -> (f64, f64) {
 /// What [`station_loads`] needs of one station.
 struct StationInput<'a> {
     coeffs: &'a crate::section::SectionCoefficients,
-    force: crate::dynamics::StationForce,
+    force: crate::strips::StationForce,
     omega: f64,
     rho_g: f64,
     beam: f64,

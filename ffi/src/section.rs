@@ -111,12 +111,15 @@ pub const SSMLP_SECTION_FLAG_ASYMPTOTE: u32 = 8;
 pub const SSMLP_SECTION_FLAG_NO_DRAFT: u32 = 16;
 /// Flag: energy residual above 1e-3 (more multipoles would help).
 pub const SSMLP_SECTION_FLAG_POOR_CONVERGENCE: u32 = 32;
+/// Flag: less water under the keel than the smallest keel gap; solved with that gap.
+pub const SSMLP_SECTION_FLAG_MIN_GAP: u32 = 64;
 const _: () = assert!(SSMLP_SECTION_FLAG_SIGMA_CLIPPED == section::FLAG_SIGMA_CLIPPED);
 const _: () = assert!(SSMLP_SECTION_FLAG_CONCAVE_BOTTOM == section::FLAG_CONCAVE_BOTTOM);
 const _: () = assert!(SSMLP_SECTION_FLAG_TUMBLEHOME == section::FLAG_TUMBLEHOME);
 const _: () = assert!(SSMLP_SECTION_FLAG_ASYMPTOTE == section::FLAG_ASYMPTOTE);
 const _: () = assert!(SSMLP_SECTION_FLAG_NO_DRAFT == section::FLAG_NO_DRAFT);
 const _: () = assert!(SSMLP_SECTION_FLAG_POOR_CONVERGENCE == section::FLAG_POOR_CONVERGENCE);
+const _: () = assert!(SSMLP_SECTION_FLAG_MIN_GAP == section::FLAG_MIN_GAP);
 
 impl From<SsmlpEnvironment> for Environment {
     fn from(e: SsmlpEnvironment) -> Self {
@@ -543,7 +546,7 @@ pub unsafe extern "C" fn ssmlp_surge_damping(
 }
 
 /// Words of the opaque part of `SsmlpSectionWorkspace`.
-pub const SSMLP_SECTION_WORKSPACE_WORDS: usize = 271271;
+pub const SSMLP_SECTION_WORKSPACE_WORDS: usize = 387024;
 const _: () =
     assert!(SSMLP_SECTION_WORKSPACE_WORDS * 8 >= core::mem::size_of::<CloseFitWorkspace>());
 #[cfg(target_pointer_width = "64")]
@@ -699,28 +702,9 @@ pub unsafe extern "C" fn ssmlp_section_close_fit(
     };
     match r {
         Ok((c, area, beam, draft)) => {
-            let residual = [
-                (c.b22, c.far_field_damping[0]),
-                (c.b33, c.far_field_damping[1]),
-                (c.b44, c.far_field_damping[2]),
-            ]
-            .iter()
-            .map(|(p, f)| (p - f).abs() / p.abs().max(f.abs()).max(f64::MIN_POSITIVE))
-            .fold(0.0f64, f64::max);
-            let coefficients = SsmlpSectionCoefficients {
-                a22: c.a22,
-                b22: c.b22,
-                a24: c.a24,
-                b24: c.b24,
-                a44: c.a44,
-                b44: c.b44,
-                a33: c.a33,
-                b33: c.b33,
-                sigma_used: area / (beam * draft),
-                flags: 0,
-                reserved: 0,
-                energy_residual: residual,
-            };
+            let mut core = SectionCoefficients::from(&c);
+            core.sigma_used = area / (beam * draft);
+            let coefficients = SsmlpSectionCoefficients::from(&core);
             // SAFETY: `out` non-NULL and writable.
             unsafe { out.write(coefficients) };
             diag.succeed()

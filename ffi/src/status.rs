@@ -143,6 +143,11 @@ pub enum SsmlpStatus {
     InvalidMotion = -66,
     /// the point x_m, y_m, z_m must be finite and near enough for a finite motion
     InvalidMotionPoint = -67,
+    /// sections must be one of the SSMLP_SECTIONS_* codes; Lewis sections need deep water
+    /// (env.water_depth_m = 0)
+    InvalidSectionMethod = -68,
+    /// min_gap_m must be finite and >= 0
+    InvalidMinGap = -69,
     /// centre of ground reaction outside the contact: observations inconsistent with the
     /// scenario
     ReactionOutsideContact = 4,
@@ -222,6 +227,8 @@ impl SsmlpStatus {
             Field::DesignValue => SsmlpStatus::InvalidDesignValue,
             Field::Motion => SsmlpStatus::InvalidMotion,
             Field::MotionPoint => SsmlpStatus::InvalidMotionPoint,
+            Field::SectionMethod => SsmlpStatus::InvalidSectionMethod,
+            Field::MinGap => SsmlpStatus::InvalidMinGap,
         }
     }
 

@@ -16,14 +16,16 @@ use crate::status::{first_invalid, SsmlpStatus};
 use crate::types::{SsmlpComplex, SsmlpDiagnostics};
 use ssmlp_core::conventions::Vec3;
 use ssmlp_core::dynamics::{
-    self, Condition, Contact, Hydrodynamics, Response, RigidBody, StripRecord, SweepRecord,
-    Workspace, MAX_CONTACTS,
+    self, Condition, Contact, Hydrodynamics, Response, RigidBody, Seabed, SectionMethod,
+    StripRecord, SweepRecord, Workspace, MAX_CONTACTS,
 };
 use ssmlp_core::hull::{Hull, MAX_STATIONS};
 use ssmlp_core::linalg::{Vec6, C64};
 use ssmlp_core::loading::Loading;
+use ssmlp_core::section::close_fit::CloseFitWorkspace;
 use ssmlp_core::soil::{ContactPatch, Soil};
 use ssmlp_core::spectra::{self, Spectrum, Statistic};
+use ssmlp_core::strips::LewisWorkspace;
 use ssmlp_core::wave_loads::{self, SectionalLoads};
 use ssmlp_core::{Error, Field};
 
@@ -34,11 +36,24 @@ const _: () = assert!(SSMLP_MAX_CONTACTS == MAX_CONTACTS);
 /// Size of the wave workspace in 64-bit words (`sizeof(SsmlpWaveWorkspace)` is 8 more
 /// bytes: the initialisation tag). Exactly the workspace of a 64-bit target; 32-bit targets
 /// (smaller `usize` fields) use a little less of it, so the C struct is the same everywhere.
-pub const SSMLP_WAVE_WORKSPACE_WORDS: usize = 56628;
-const _: () = assert!(SSMLP_WAVE_WORKSPACE_WORDS * 8 >= core::mem::size_of::<Workspace>());
+pub const SSMLP_WAVE_WORKSPACE_WORDS: usize = 443652;
+const _: () = assert!(SSMLP_WAVE_WORKSPACE_WORDS * 8 >= core::mem::size_of::<WaveScratch>());
 #[cfg(target_pointer_width = "64")]
-const _: () = assert!(SSMLP_WAVE_WORKSPACE_WORDS * 8 == core::mem::size_of::<Workspace>());
-const _: () = assert!(core::mem::align_of::<Workspace>() <= 8);
+const _: () = assert!(SSMLP_WAVE_WORKSPACE_WORDS * 8 == core::mem::size_of::<WaveScratch>());
+const _: () = assert!(core::mem::align_of::<WaveScratch>() <= 8);
+
+/// What an `SsmlpWaveWorkspace` holds: the scratch of both section methods.
+pub(crate) struct WaveScratch {
+    lewis: LewisWorkspace,
+    close_fit: CloseFitWorkspace,
+}
+
+impl WaveScratch {
+    /// The core's view of it.
+    fn view(&mut self) -> Workspace<'_> {
+        Workspace::new(&mut self.lewis, &mut self.close_fit)
+    }
+}
 
 /// Tag of an initialised workspace ("SSMLPWS1").
 const WORKSPACE_TAG: u64 = 0x5353_4d4c_5057_5331;
@@ -113,8 +128,13 @@ pub struct SsmlpCondition {
     pub body: SsmlpRigidBody,
     /// Contacts used (0: free floating).
     pub n_contacts: u32,
-    /// Multipoles per section (0: the default).
+    /// Multipoles per section (0: the default; Lewis sections).
     pub n_multipoles: u32,
+    /// How the sections are solved: `SSMLP_SECTIONS_CLOSE_FIT` (the builders' choice) or
+    /// `SSMLP_SECTIONS_LEWIS` (deep water only).
+    pub sections: u32,
+    /// Padding, written 0 (every byte of the struct is defined).
+    pub reserved: u32,
     /// The contacts.
     pub contacts: [SsmlpContact; SSMLP_MAX_CONTACTS],
     /// x of the reference point R (hull datum), m; R is on the waterline there...
@@ -123,6 +143,33 @@ pub struct SsmlpCondition {
     pub reference_height_m: f64,
     /// Viscous roll damping, fraction of critical (0: off).
     pub roll_damping_fraction: f64,
+    /// The smallest keel gap a close-fit section is solved with, m (0: 5 % of the station's
+    /// draft); a station with less water under its keel uses it and is flagged
+    /// (`SSMLP_SECTION_FLAG_MIN_GAP`).
+    pub min_gap_m: f64,
+    /// Aft end of a shelf the keel rests on (hull datum), m: over the shelf the depth is the
+    /// keel's (so the smallest gap applies). Set both ends for a shelf or penetrable shelf
+    /// grounding (the scenario's contact ends); equal ends (the builders' 0, 0): no shelf.
+    pub shelf_aft_x_m: f64,
+    /// Forward end of the shelf, m.
+    pub shelf_fwd_x_m: f64,
+}
+
+/// Sections by the close-fit hybrid method on the stations' own offsets, in each station's
+/// depth (docs/finite-depth.md).
+pub const SSMLP_SECTIONS_CLOSE_FIT: u32 = 0;
+/// Sections by the paper's Lewis forms and multipoles: deep water only.
+pub const SSMLP_SECTIONS_LEWIS: u32 = 1;
+const _: () = assert!(SSMLP_SECTIONS_CLOSE_FIT == SectionMethod::CloseFit as u32);
+const _: () = assert!(SSMLP_SECTIONS_LEWIS == SectionMethod::Lewis as u32);
+
+/// The section method of a C code.
+fn section_method(code: u32) -> ssmlp_core::Result<SectionMethod> {
+    match code {
+        SSMLP_SECTIONS_CLOSE_FIT => Ok(SectionMethod::CloseFit),
+        SSMLP_SECTIONS_LEWIS => Ok(SectionMethod::Lewis),
+        _ => Err(Error::invalid(Field::SectionMethod, code as f64)),
+    }
 }
 
 /// Added mass, damping (about R, SI, row-major `[j][k]`) and the wave exciting force and
@@ -438,6 +485,12 @@ fn condition<'a>(
         reference_height_m: c.reference_height_m,
         multipoles: c.n_multipoles,
         roll_damping_fraction: c.roll_damping_fraction,
+        sections: section_method(c.sections)?,
+        seabed: Seabed {
+            shelf_aft_x_m: c.shelf_aft_x_m,
+            shelf_fwd_x_m: c.shelf_fwd_x_m,
+            min_gap_m: c.min_gap_m,
+        },
     })
 }
 
@@ -466,10 +519,15 @@ fn empty_condition(env: SsmlpEnvironment) -> SsmlpCondition {
         body: SsmlpRigidBody::default(),
         n_contacts: 0,
         n_multipoles: 0,
+        sections: SSMLP_SECTIONS_CLOSE_FIT,
+        reserved: 0,
         contacts: [contact; SSMLP_MAX_CONTACTS],
         reference_x_m: 0.0,
         reference_height_m: 0.0,
         roll_damping_fraction: 0.0,
+        min_gap_m: 0.0,
+        shelf_aft_x_m: 0.0,
+        shelf_fwd_x_m: 0.0,
     }
 }
 
@@ -574,10 +632,11 @@ pub unsafe extern "C" fn ssmlp_wave_workspace_init(
         return s;
     }
     // SAFETY: `ws` is valid for writes of the whole struct; `opaque` is 8-aligned and at least
-    // the size of a `Workspace` (asserted above), whose alignment is ≤ 8. A `Workspace` is
-    // plain numbers (f64, usize, u32 in arrays and structs), so all-zero bytes are a valid
-    // value, and they are `Workspace::EMPTY` (the test `workspace_init_is_empty` checks it).
-    // Zeroing in place, not writing the 400 kB constant, keeps it off the stack.
+    // the size of a `WaveScratch` (asserted above), whose alignment is ≤ 8. Both its parts are
+    // plain numbers (f64, usize, u32 in arrays and structs), `bool`s and fieldless enums whose
+    // first variant is 0, so all-zero bytes are a valid value: `LewisWorkspace::EMPTY` (the
+    // test `workspace_init_is_empty` checks it) and an empty close-fit workspace. Zeroing in
+    // place, not writing the 2.7 MB constant, keeps it off the stack.
     unsafe {
         core::ptr::addr_of_mut!((*ws).opaque).write_bytes(0, 1);
         core::ptr::addr_of_mut!((*ws).tag).write(WORKSPACE_TAG);
@@ -589,7 +648,7 @@ pub unsafe extern "C" fn ssmlp_wave_workspace_init(
 /// `ssmlp_wave_workspace_init` has not tagged it.
 ///
 /// Pointers: `ws` NULL or valid for reads and writes of one `SsmlpWaveWorkspace`, not aliased.
-unsafe fn workspace<'a>(ws: *mut SsmlpWaveWorkspace) -> Result<&'a mut Workspace, SsmlpStatus> {
+unsafe fn workspace<'a>(ws: *mut SsmlpWaveWorkspace) -> Result<&'a mut WaveScratch, SsmlpStatus> {
     if ws.is_null() {
         return Err(SsmlpStatus::NullArgument);
     }
@@ -598,9 +657,9 @@ unsafe fn workspace<'a>(ws: *mut SsmlpWaveWorkspace) -> Result<&'a mut Workspace
     if tag != WORKSPACE_TAG {
         return Err(SsmlpStatus::InvalidArgument);
     }
-    // SAFETY: tagged, so `ssmlp_wave_workspace_init` wrote a valid `Workspace` there; size
+    // SAFETY: tagged, so `ssmlp_wave_workspace_init` wrote a valid `WaveScratch` there; size
     // and alignment asserted; exclusive per the contract.
-    Ok(unsafe { &mut *core::ptr::addr_of_mut!((*ws).opaque).cast::<Workspace>() })
+    Ok(unsafe { &mut *core::ptr::addr_of_mut!((*ws).opaque).cast::<WaveScratch>() })
 }
 
 /// A free-floating condition of the loading at drafts `draft_aft_m`, `draft_fwd_m` (e.g. the
@@ -1128,10 +1187,17 @@ unsafe fn hydrodynamics_into(
         f => condition_field(f, at.hull, at.cond),
     };
     let r = condition(hull, c, &mut buf).and_then(|cond| match rec {
-        None => dynamics::hydrodynamics_sweep(&cond, om, mu, ws, out),
+        None => dynamics::hydrodynamics_sweep(&cond, om, mu, &mut ws.view(), out),
         Some((strips, forces)) => {
             let mut record = SweepRecord { strips, forces };
-            let r = dynamics::hydrodynamics_sweep_recorded(&cond, om, mu, ws, out, &mut record);
+            let r = dynamics::hydrodynamics_sweep_recorded(
+                &cond,
+                om,
+                mu,
+                &mut ws.view(),
+                out,
+                &mut record,
+            );
             if r.is_err() {
                 record.strips.fill(StripRecord::default());
                 record.forces.fill([C64::new(0.0, 0.0); 4]);
@@ -1714,7 +1780,7 @@ enum LoadSource {
 
 /// The checked form of a `LoadSource`.
 enum Engine<'a> {
-    Solve(&'a mut Workspace),
+    Solve(&'a mut WaveScratch),
     /// The record's strips and forces, and the positions of their lengths.
     Record(&'a [StripRecord], &'a [[C64; 4]], [u32; 2]),
 }
@@ -1864,7 +1930,15 @@ unsafe fn loads_into(
         Engine::Solve(ws) => condition(hull, c, &mut buf)
             .and_then(|cond| {
                 wave_loads::sectional_loads_sweep(
-                    &cond, &loading, om, mu, hy, rs, axis_z_m, ws, out,
+                    &cond,
+                    &loading,
+                    om,
+                    mu,
+                    hy,
+                    rs,
+                    axis_z_m,
+                    &mut ws.view(),
+                    out,
                 )
             })
             .map_err(|e| (e, None)),

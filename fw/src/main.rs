@@ -24,7 +24,7 @@ extern "C" {
 const PAINT: u8 = 0xA5;
 
 /// The wave stage's scratch: all zero, so it lives in .bss, not in the image.
-static mut WS: ssmlp_core::dynamics::Workspace = ssmlp_core::dynamics::Workspace::EMPTY;
+static mut WS: ssmlp_core::dynamics::LewisWorkspace = ssmlp_core::dynamics::LewisWorkspace::EMPTY;
 
 #[entry]
 fn main() -> ! {

@@ -8,7 +8,7 @@
 use core::fmt::Write;
 use ssmlp_core::conventions::Vec3;
 use ssmlp_core::dynamics::{hydrodynamics_sweep, solve_with, Condition, Contact, Hydrodynamics};
-use ssmlp_core::dynamics::{RigidBody, Workspace};
+use ssmlp_core::dynamics::{LewisWorkspace, RigidBody, Seabed, SectionMethod, Workspace};
 use ssmlp_core::environment::Environment;
 use ssmlp_core::hull::Hull;
 use ssmlp_core::linalg::cmath::abs;
@@ -18,9 +18,11 @@ use ssmlp_core::soil::{impedance, ContactPatch, Soil, SoilKind};
 use ssmlp_core::statics::{equilibrium, still_water_loads, Grounding, Observation, Scenario};
 use ssmlp_core::units::ft_to_m;
 
-/// Run everything, writing one line per result; Err on any failure. `ws`: the wave stage's
-/// scratch (about 420 kB: static on the target, boxed on the host).
-pub fn run(out: &mut impl Write, ws: &mut Workspace) -> Result<(), ssmlp_core::Error> {
+/// Run everything, writing one line per result; Err on any failure. `lewis`: the wave
+/// stage's scratch for Lewis sections (about 450 kB: static on the target, boxed on the
+/// host; the close-fit solver's 2.2 MB do not fit the board, so its sections are Lewis).
+pub fn run(out: &mut impl Write, lewis: &mut LewisWorkspace) -> Result<(), ssmlp_core::Error> {
+    let ws = &mut Workspace::lewis(lewis);
     let env = Environment::default();
     let patch = ContactPatch {
         length_m: ft_to_m(10.0),
@@ -92,6 +94,8 @@ pub fn run(out: &mut impl Write, ws: &mut Workspace) -> Result<(), ssmlp_core::E
         reference_height_m: 0.0,
         multipoles: 0,
         roll_damping_fraction: 0.0,
+        sections: SectionMethod::Lewis,
+        seabed: Seabed::NONE,
     };
     let omegas = [0.5, 1.0, 1.5];
     let headings = [0.0, core::f64::consts::FRAC_PI_2];

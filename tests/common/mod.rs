@@ -269,3 +269,21 @@ pub fn abi_barge(n_stations: usize) -> (Box<ssmlp_ffi::SsmlpHull>, Box<ssmlp_ffi
     assert_eq!(st, SsmlpStatus::Ok);
     (hull, loading)
 }
+
+/// A zeroed `T` built on the heap, never on the stack (the C ABI's workspaces are several
+/// megabytes; a test thread has 2 MB).
+///
+/// # Safety
+/// `T` must be valid as all-zero bytes (the C ABI's plain structs are).
+pub unsafe fn heap_zeroed<T>() -> Box<T> {
+    let layout = std::alloc::Layout::new::<T>();
+    assert!(layout.size() > 0);
+    // SAFETY: the layout has a non-zero size; the caller vouches that zero bytes are a T.
+    unsafe {
+        let p = std::alloc::alloc_zeroed(layout).cast::<T>();
+        if p.is_null() {
+            std::alloc::handle_alloc_error(layout);
+        }
+        Box::from_raw(p)
+    }
+}

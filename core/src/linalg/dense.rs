@@ -1,20 +1,52 @@
-//! A dense complex LU with partial pivoting for an n × n system stored row-major in a slice
-//! the caller owns (the close-fit section solver's matrices): factor once, solve for several
-//! right-hand sides. No allocation.
+//! A dense LU with partial pivoting, real or complex, for an n × n system stored row-major in
+//! a slice the caller owns (the close-fit section solver's matrices): factor once, solve for
+//! several right-hand sides. No allocation.
 
 use super::{C64, SINGULAR_THRESHOLD};
 use crate::error::{Error, Result};
+use core::ops::{Div, Mul, MulAssign, Sub, SubAssign};
 
-/// |z|₁ = |re| + |im|, the pivot measure (as LINPACK's `cgefa`): no square roots.
-fn abs1(z: C64) -> f64 {
-    z.re.abs() + z.im.abs()
+/// An entry of a dense matrix: f64 or C64.
+pub trait Entry:
+    Copy
+    + PartialEq
+    + Mul<Output = Self>
+    + Div<Output = Self>
+    + Sub<Output = Self>
+    + SubAssign
+    + MulAssign
+    + core::iter::Sum
+{
+    /// 0.
+    const ZERO: Self;
+    /// 1.
+    const ONE: Self;
+    /// The pivot measure: |x|, or |re| + |im| for a complex number (as LINPACK's `cgefa`:
+    /// no square roots).
+    fn abs1(self) -> f64;
+}
+
+impl Entry for f64 {
+    const ZERO: f64 = 0.0;
+    const ONE: f64 = 1.0;
+    fn abs1(self) -> f64 {
+        self.abs()
+    }
+}
+
+impl Entry for C64 {
+    const ZERO: C64 = C64::new(0.0, 0.0);
+    const ONE: C64 = C64::new(1.0, 0.0);
+    fn abs1(self) -> f64 {
+        self.re.abs() + self.im.abs()
+    }
 }
 
 /// Factor the n × n matrix `a` (row-major, `a[i * n + j]`) in place into L U with row
 /// pivots `piv` (length ≥ n). `Error::Singular` when a pivot falls below
 /// [`SINGULAR_THRESHOLD`] times the largest entry. Written without panicking indexing:
 /// every access is checked and a short buffer is an error.
-pub fn lu_factor(a: &mut [C64], n: usize, piv: &mut [usize]) -> Result<()> {
+pub fn lu_factor<T: Entry>(a: &mut [T], n: usize, piv: &mut [usize]) -> Result<()> {
     let short = Error::invalid(crate::error::Field::Count, n as f64);
     let size = n.checked_mul(n).ok_or(short)?;
     let (Some(a), Some(piv)) = (a.get_mut(..size), piv.get_mut(..n)) else {
@@ -23,12 +55,12 @@ pub fn lu_factor(a: &mut [C64], n: usize, piv: &mut [usize]) -> Result<()> {
     if n == 0 {
         return Ok(());
     }
-    let scale = a.iter().fold(0.0f64, |m, z| m.max(abs1(*z)));
+    let scale = a.iter().fold(0.0f64, |m, z| m.max(z.abs1()));
     for (k, pk) in piv.iter_mut().enumerate() {
         // The pivot: the largest |entry| of column k on or below the diagonal.
         let (mut p, mut best) = (k, 0.0);
         for (i, row) in a.chunks_exact(n).enumerate().skip(k) {
-            let v = row.get(k).map_or(0.0, |z| abs1(*z));
+            let v = row.get(k).map_or(0.0, |z| z.abs1());
             if v > best {
                 (p, best) = (i, v);
             }
@@ -49,7 +81,7 @@ pub fn lu_factor(a: &mut [C64], n: usize, piv: &mut [usize]) -> Result<()> {
             row_k.swap_with_slice(row_p);
         }
         let pivot = *row_k.get(k).ok_or(short)?;
-        let inv = C64::new(1.0, 0.0) / pivot;
+        let inv = T::ONE / pivot;
         let tail_k = row_k.get(k + 1..).ok_or(short)?;
         for row in lower.chunks_exact_mut(n) {
             let Some((head, tail)) = row.split_at_mut_checked(k + 1) else {
@@ -60,9 +92,9 @@ pub fn lu_factor(a: &mut [C64], n: usize, piv: &mut [usize]) -> Result<()> {
             };
             *l *= inv;
             let l = *l;
-            if l != C64::new(0.0, 0.0) {
+            if l != T::ZERO {
                 for (x, u) in tail.iter_mut().zip(tail_k) {
-                    *x -= l * u;
+                    *x -= l * *u;
                 }
             }
         }
@@ -72,7 +104,7 @@ pub fn lu_factor(a: &mut [C64], n: usize, piv: &mut [usize]) -> Result<()> {
 
 /// Solve with the factors of [`lu_factor`]: `b` (length ≥ n) is overwritten by x. Nothing is
 /// done for buffers shorter than n (which [`lu_factor`] has already refused).
-pub fn lu_solve(a: &[C64], n: usize, piv: &[usize], b: &mut [C64]) {
+pub fn lu_solve<T: Entry>(a: &[T], n: usize, piv: &[usize], b: &mut [T]) {
     let Some(size) = n.checked_mul(n) else { return };
     let (Some(a), Some(piv), Some(b)) = (a.get(..size), piv.get(..n), b.get_mut(..n)) else {
         return;
@@ -91,7 +123,7 @@ pub fn lu_solve(a: &[C64], n: usize, piv: &[usize], b: &mut [C64]) {
             return;
         };
         let Some(bi) = rest.first_mut() else { return };
-        let s: C64 = row.iter().zip(done.iter()).map(|(l, x)| l * x).sum();
+        let s: T = row.iter().zip(done.iter()).map(|(l, x)| *l * *x).sum();
         *bi -= s;
     }
     // Back: U x = y.
@@ -102,8 +134,8 @@ pub fn lu_solve(a: &[C64], n: usize, piv: &[usize], b: &mut [C64]) {
         let (Some(bi), Some(u_row)) = (head.last_mut(), row.get(i + 1..)) else {
             return;
         };
-        let s: C64 = u_row.iter().zip(tail.iter()).map(|(u, x)| u * x).sum();
-        let d = row.get(i).copied().unwrap_or(C64::new(1.0, 0.0));
+        let s: T = u_row.iter().zip(tail.iter()).map(|(u, x)| *u * *x).sum();
+        let d = row.get(i).copied().unwrap_or(T::ONE);
         *bi = (*bi - s) / d;
     }
 }

@@ -15,7 +15,8 @@
 //! and roll with φ = 0 there. Roll is about the waterline point, positive starboard down
 //! (n₄ = y n_z − z n_y), e^{iωt}.
 
-use crate::depth::{evanescent_number, wave_number, Evanescent, Propagating};
+use super::excitation::SectionalForce;
+use crate::depth::{evanescent_number, Evanescent, Propagating, Vertical};
 use crate::environment::Environment;
 use crate::error::{positive, Error, Field, Result};
 use crate::linalg::dense::{lu_factor, lu_solve};
@@ -383,29 +384,24 @@ impl Mesh {
     /// The inner boundary in deep water: centre line below the keel down to a quarter
     /// circle of radius R round the waterline centre, the circle, the free surface from R to
     /// the section, the section.
-    fn try_build_deep(pts: &[(f64, f64)], b: f64, delta: f64) -> Result<Mesh> {
+    fn try_build_deep(mesh: &mut Mesh, pts: &[(f64, f64)], b: f64, delta: f64) -> Result<()> {
         let r_max = pts.iter().fold(0.0f64, |m, p| m.max(libm::hypot(p.0, p.1)));
         // The exterior expansion converges like (r_max/R)^n on the circle; with about half
         // as many multipoles as the arc has panels, R = 1.25 r_max is converged (the results
         // move by less than the panels' own error between R = 1.25 and 2 r_max).
         let radius = 1.25 * r_max;
-        let mut mesh = Mesh {
-            panels: [NO_PANEL; MAX_PANELS],
-            n: 0,
-            depth: 0.0,
-            y_m: radius,
-        };
+        (mesh.n, mesh.depth, mesh.y_m) = (0, 0.0, radius);
         let coarse = 2.0 * delta;
         let keel = pts.last().copied().unwrap_or((0.0, 0.0));
         push_segment(
-            &mut mesh,
+            mesh,
             keel,
             (0.0, -radius),
             count(radius + keel.1, coarse, 2),
             Spacing::Ends,
             Part::CentreLine,
         )?;
-        let n_arc = count(0.5 * PI * radius, delta, 24).min(MAX_MATCHING);
+        let n_arc = count(0.5 * PI * radius, 1.5 * delta, 16).min(32);
         for i in 0..n_arc {
             // Clustered towards the free surface, where the short waves live.
             let th = |i: usize| 0.5 * PI * libm::sin(0.5 * PI * i as f64 / n_arc as f64);
@@ -417,7 +413,7 @@ impl Mesh {
             mesh.n += 1;
         }
         push_segment(
-            &mut mesh,
+            mesh,
             (radius, 0.0),
             (b, 0.0),
             count(radius - b, 0.75 * coarse, 4),
@@ -429,21 +425,21 @@ impl Mesh {
             let len = libm::hypot(b.0 - a.0, b.1 - a.1);
             let n = count(len, delta, 1);
             let spacing = if n >= 3 { Spacing::Ends } else { Spacing::Even };
-            push_segment(&mut mesh, a, b, n, spacing, Part::Body)?;
+            push_segment(mesh, a, b, n, spacing, Part::Body)?;
         }
-        Ok(mesh)
+        Ok(())
     }
 
     /// The inner boundary of `o` in depth `h`: centre line below the keel, sea bed, matching
     /// line, free surface, then the section from the waterline to the keel.
-    fn build(o: &Offsets, h: f64, res: Resolution) -> Result<Mesh> {
+    fn build(mesh: &mut Mesh, o: &Offsets, h: f64, res: Resolution) -> Result<()> {
         let (pts, m, b, t) = contour(o)?;
         if h == 0.0 {
             let pts = pts.get(..m).unwrap_or(&[]);
             let perimeter = polyline_length(pts);
             let mut delta = perimeter / res.body.max(4) as f64;
             loop {
-                match Mesh::try_build_deep(pts, b, delta) {
+                match Mesh::try_build_deep(mesh, pts, b, delta) {
                     Err(Error::Invalid {
                         field: Field::Count,
                         ..
@@ -463,8 +459,8 @@ impl Mesh {
         // resolved; coarsened if the whole boundary would not fit.
         let mut fine = delta.min(2.0 * gap);
         loop {
-            match Mesh::try_build(pts, b, t, h, delta, fine) {
-                Ok(mesh) => return Ok(mesh),
+            match Mesh::try_build(mesh, pts, b, t, h, delta, fine) {
+                Ok(()) => return Ok(()),
                 Err(Error::Invalid {
                     field: Field::Count,
                     ..
@@ -477,23 +473,20 @@ impl Mesh {
         }
     }
 
+    #[allow(clippy::too_many_arguments)]
     fn try_build(
+        mesh: &mut Mesh,
         pts: &[(f64, f64)],
         b: f64,
         t: f64,
         h: f64,
         delta: f64,
         fine: f64,
-    ) -> Result<Mesh> {
-        let mut mesh = Mesh {
-            panels: [NO_PANEL; MAX_PANELS],
-            n: 0,
-            depth: h,
-            // Close beside the section: the discrete free surface's own wave error grows with
-            // its length, and the line's evanescent modes (as many as its panels) carry the
-            // near field however deep the water.
-            y_m: b + t.max(0.5 * b),
-        };
+    ) -> Result<()> {
+        // The matching line close beside the section: the discrete free surface's own wave
+        // error grows with its length, and the line's evanescent modes (as many as its panels)
+        // carry the near field however deep the water.
+        (mesh.n, mesh.depth, mesh.y_m) = (0, h, b + t.max(0.5 * b));
         let y_m = mesh.y_m;
         let gap = h - t;
         let keel = pts.last().copied().unwrap_or((0.0, 0.0));
@@ -505,7 +498,7 @@ impl Mesh {
         // capped (cosine spacing keeps them fine where they meet the rest).
         const FAR: usize = 48;
         push_segment(
-            &mut mesh,
+            mesh,
             keel,
             (0.0, -h),
             count(gap, 2.0 * fine, 2).min(FAR),
@@ -516,7 +509,7 @@ impl Mesh {
         // line.
         let under = pts.iter().fold(0.0f64, |m, p| m.max(p.0));
         push_segment(
-            &mut mesh,
+            mesh,
             (0.0, -h),
             (under, -h),
             count(under, fine, 4),
@@ -524,7 +517,7 @@ impl Mesh {
             Part::Seabed,
         )?;
         push_segment(
-            &mut mesh,
+            mesh,
             (under, -h),
             (y_m, -h),
             count(y_m - under, coarse, 2).min(FAR),
@@ -533,7 +526,7 @@ impl Mesh {
         )?;
         let n_m = count(h, delta, 12).min(MAX_MATCHING);
         push_segment(
-            &mut mesh,
+            mesh,
             (y_m, -h),
             (y_m, 0.0),
             n_m,
@@ -541,7 +534,7 @@ impl Mesh {
             Part::Matching,
         )?;
         push_segment(
-            &mut mesh,
+            mesh,
             (y_m, 0.0),
             (b, 0.0),
             count(y_m - b, 0.75 * coarse, 4),
@@ -556,9 +549,9 @@ impl Mesh {
             let d = if low { fine } else { delta };
             let n = count(len, d, 1);
             let spacing = if n >= 3 { Spacing::Ends } else { Spacing::Even };
-            push_segment(&mut mesh, a, b, n, spacing, Part::Body)?;
+            push_segment(mesh, a, b, n, spacing, Part::Body)?;
         }
-        Ok(mesh)
+        Ok(())
     }
 
     fn panels(&self) -> &[Panel] {
@@ -576,41 +569,6 @@ impl Mesh {
         match panels.get(first..first + nm) {
             Some(line) if nm > 0 => Ok((first, line)),
             _ => Err(Error::invalid(Field::Count, nm as f64)),
-        }
-    }
-}
-
-/// The incident wave's vertical function: the depth's propagating mode, or e^{Kz} in deep
-/// water.
-#[derive(Debug, Clone, Copy)]
-enum Vertical {
-    Finite(Propagating),
-    Deep(f64),
-}
-
-impl Vertical {
-    fn k(&self) -> f64 {
-        match self {
-            Vertical::Finite(p) => p.k,
-            Vertical::Deep(k) => *k,
-        }
-    }
-    fn z0(&self, z: f64) -> f64 {
-        match self {
-            Vertical::Finite(p) => p.z0(z),
-            Vertical::Deep(k) => libm::exp(k * z),
-        }
-    }
-    fn dz0(&self, z: f64) -> f64 {
-        match self {
-            Vertical::Finite(p) => p.dz0(z),
-            Vertical::Deep(k) => k * libm::exp(k * z),
-        }
-    }
-    fn group_velocity(&self, omega: f64) -> f64 {
-        match self {
-            Vertical::Finite(p) => p.group_velocity(omega),
-            Vertical::Deep(k) => 0.5 * omega / k,
         }
     }
 }
@@ -647,12 +605,35 @@ fn deep_basis(sym: Symmetry, m: usize, big_k: f64, radius: f64, p: (f64, f64)) -
             ],
         };
     }
+    let [a, b] = multipole_terms(sym, m, radius, p);
+    let c2 = multipole_weight(sym, m, big_k, radius);
+    [
+        C64::new(a[0] + c2 * b[0], 0.0),
+        C64::new(a[1] + c2 * b[1], 0.0),
+        C64::new(a[2] + c2 * b[2], 0.0),
+    ]
+}
+
+/// The weight KR/(2m − 1) (heave) or KR/(2m) (sway, roll) of the second term of the
+/// wave-free multipole m ≥ 1 of [`deep_basis`]: its only dependence on the frequency.
+fn multipole_weight(sym: Symmetry, m: usize, big_k: f64, radius: f64) -> f64 {
+    match sym {
+        Symmetry::Even => big_k * radius / (2 * m).saturating_sub(1).max(1) as f64,
+        Symmetry::Odd => big_k * radius / (2 * m).max(1) as f64,
+    }
+}
+
+/// The two frequency-independent terms (value, ∂/∂y, ∂/∂z) of the wave-free multipole
+/// m ≥ 1 of [`deep_basis`] at (y, z): heave Re Z^{−2m} and Re Z^{−(2m−1)}, sway and roll
+/// −Im Z^{−(2m+1)} and −Im Z^{−2m}.
+fn multipole_terms(sym: Symmetry, m: usize, radius: f64, p: (f64, f64)) -> [[f64; 3]; 2] {
+    let (y, z) = p;
     // Z^{−n} and Z^{−n−1} for the two orders of this multipole.
     let zs = C64::new(-z / radius, y / radius);
     let inv = C64::new(1.0, 0.0) / zs;
-    let (n1, n2, c2) = match sym {
-        Symmetry::Even => (2 * m, 2 * m - 1, big_k * radius / (2 * m - 1) as f64),
-        Symmetry::Odd => (2 * m + 1, 2 * m, big_k * radius / (2 * m) as f64),
+    let (n1, n2) = match sym {
+        Symmetry::Even => (2 * m, (2 * m).saturating_sub(1)),
+        Symmetry::Odd => (2 * m + 1, 2 * m),
     };
     let pow = |n: usize| {
         let mut v = C64::new(1.0, 0.0);
@@ -671,14 +652,8 @@ fn deep_basis(sym: Symmetry, m: usize, big_k: f64, radius: f64, p: (f64, f64)) -
             Symmetry::Odd => [-f.im, nr * f1.re, -nr * f1.im],
         }
     };
-    let (a, b) = (term(n1), term(n2));
-    [
-        C64::new(a[0] + c2 * b[0], 0.0),
-        C64::new(a[1] + c2 * b[1], 0.0),
-        C64::new(a[2] + c2 * b[2], 0.0),
-    ]
+    [term(n1), term(n2)]
 }
-
 /// Symmetric (heave) or antisymmetric (sway, roll) half problem.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 enum Symmetry {
@@ -722,18 +697,113 @@ pub struct CloseFitCoefficients {
     pub panels: usize,
 }
 
-/// The solver's caller-owned memory: the mesh and the frequency-independent influence
-/// matrices of one section (computed once by [`CloseFitWorkspace::prepare`]), the complex
-/// system of one frequency, its pivots and right-hand sides.
+impl CloseFitCoefficients {
+    /// The largest relative difference between a damping from the pressure and from the
+    /// radiated waves' energy flux (sway, heave, roll).
+    pub fn energy_residual(&self) -> f64 {
+        [
+            (self.b22, self.far_field_damping[0]),
+            (self.b33, self.far_field_damping[1]),
+            (self.b44, self.far_field_damping[2]),
+        ]
+        .iter()
+        .map(|(p, f)| (p - f).abs() / p.abs().max(f.abs()).max(f64::MIN_POSITIVE))
+        .fold(0.0f64, f64::max)
+    }
+}
+
+impl From<&CloseFitCoefficients> for super::SectionCoefficients {
+    /// The close-fit results in the shape the wave stage and the C ABI share: the
+    /// coefficients, the energy residual (largest of the three modes, each also given) and
+    /// the reciprocity residual of a24 and a42; no flags, no Lewis-only figures.
+    fn from(c: &CloseFitCoefficients) -> Self {
+        let rel = |p: f64, f: f64| (p - f).abs() / p.abs().max(f.abs()).max(f64::MIN_POSITIVE);
+        super::SectionCoefficients {
+            a22: c.a22,
+            b22: c.b22,
+            a24: c.a24,
+            b24: c.b24,
+            a44: c.a44,
+            b44: c.b44,
+            a33: c.a33,
+            b33: c.b33,
+            energy_residual: c.energy_residual(),
+            residual_sway: rel(c.b22, c.far_field_damping[0]),
+            residual_heave: rel(c.b33, c.far_field_damping[1]),
+            residual_roll: rel(c.b44, c.far_field_damping[2]),
+            reciprocity_residual: rel(c.a24, c.a42),
+            ..Default::default()
+        }
+    }
+}
+
+/// A body panel's normal velocity in one mode of motion.
+type NormalVelocity = fn(&Panel) -> f64;
+
+/// The radiation modes: their symmetry and the body's normal velocity per unit velocity
+/// (∂φ/∂n out of the fluid, −n of the body's outward normal component): heave −n_z, sway
+/// −n_y, roll −(y n_z − z n_y).
+const RADIATION: [(Symmetry, NormalVelocity); 3] = [
+    (Symmetry::Even, |p| -p.body_normal().1),
+    (Symmetry::Odd, |p| -p.body_normal().0),
+    (Symmetry::Odd, |p| {
+        let (ny, nz) = p.body_normal();
+        -(p.mid.0 * nz - p.mid.1 * ny)
+    }),
+];
+
+/// Capacity: the deep-water map's basis functions (the wave term and the multipoles).
+const MAX_BASIS: usize = MAX_MATCHING / 2 + 1;
+
+/// Capacity: the columns of the system that change with the frequency (the free surface's
+/// and the matching line's panels).
+pub const MAX_COUPLED: usize = 128;
+
+/// The solver's caller-owned memory: the mesh, the frequency-independent influence matrices
+/// of one section and, for each symmetry, the factored frequency-independent base system and
+/// its solutions for the frequency-dependent columns (computed once by
+/// [`CloseFitWorkspace::prepare`]); the small capacitance system of one frequency and the
+/// right-hand sides (docs/finite-depth.md §4).
 pub struct CloseFitWorkspace {
     mesh: Mesh,
     ln_r: [f64; MAX_PANELS * MAX_PANELS],
     dn_ln_r: [f64; MAX_PANELS * MAX_PANELS],
-    system: [C64; MAX_PANELS * MAX_PANELS],
-    pivots: [usize; MAX_PANELS],
+    /// The base matrix B of each symmetry (even, odd), LU-factored in place.
+    base: [f64; 2 * MAX_PANELS * MAX_PANELS],
+    base_pivots: [[usize; MAX_PANELS]; 2],
+    /// The frequency-dependent columns: the free surface's (`n_surface` of them), then the
+    /// matching line's.
+    coupled: [usize; MAX_COUPLED],
+    n_coupled: usize,
+    n_surface: usize,
+    /// B⁻¹ G[:, coupled] of each symmetry, row-major n × `n_coupled`.
+    solved_columns: [f64; 2 * MAX_PANELS * MAX_COUPLED],
+    /// B⁻¹b of the radiation modes of [`RADIATION`] (their right-hand sides do not change
+    /// with the frequency).
+    radiation_base: [[f64; MAX_PANELS]; 3],
+    /// The free-surface constant the base matrix carries, rad/m (< 0: no sloshing mode).
+    k_base: f64,
+    /// Deep water: the multipoles' two terms on the arc's panels of each symmetry, value and
+    /// normal derivative of each ([`multipole_terms`]).
+    arc_terms: [[[[f64; 4]; MAX_BASIS]; MAX_MATCHING]; 2],
+    /// The circle map's scratch: basis values and normal derivatives on the arc, and the
+    /// least-squares normal matrix.
+    fit_values: [[C64; MAX_BASIS]; MAX_MATCHING],
+    fit_normals: [[C64; MAX_BASIS]; MAX_MATCHING],
+    fit_normal_matrix: [C64; MAX_BASIS * MAX_BASIS],
+    /// The capacitance matrix I + Pᵀ B⁻¹ G D(K) of the current frequency and symmetry,
+    /// factored, and the current symmetry's index.
+    capacitance: [C64; MAX_COUPLED * MAX_COUPLED],
+    capacitance_pivots: [usize; MAX_COUPLED],
     rhs: [[C64; MAX_PANELS]; 3],
     dtn: [C64; MAX_MATCHING * MAX_MATCHING],
     far_row: [C64; MAX_MATCHING],
+    /// The heave potential of the last solve (the odd problem reuses the right-hand sides).
+    heave: [C64; MAX_PANELS],
+    /// The last solve's frequency and vertical function (valid when `solved`).
+    omega: f64,
+    vertical: Vertical,
+    solved: bool,
     prepared: bool,
     /// What the prepared mesh was cut from (so an identical request skips the work).
     key: ([f64; MAX_POINTS], [f64; MAX_POINTS], usize, f64, usize),
@@ -752,11 +822,27 @@ impl CloseFitWorkspace {
         },
         ln_r: [0.0; MAX_PANELS * MAX_PANELS],
         dn_ln_r: [0.0; MAX_PANELS * MAX_PANELS],
-        system: [C0; MAX_PANELS * MAX_PANELS],
-        pivots: [0; MAX_PANELS],
+        base: [0.0; 2 * MAX_PANELS * MAX_PANELS],
+        base_pivots: [[0; MAX_PANELS]; 2],
+        coupled: [0; MAX_COUPLED],
+        n_coupled: 0,
+        n_surface: 0,
+        solved_columns: [0.0; 2 * MAX_PANELS * MAX_COUPLED],
+        radiation_base: [[0.0; MAX_PANELS]; 3],
+        k_base: 0.0,
+        arc_terms: [[[[0.0; 4]; MAX_BASIS]; MAX_MATCHING]; 2],
+        fit_values: [[C0; MAX_BASIS]; MAX_MATCHING],
+        fit_normals: [[C0; MAX_BASIS]; MAX_MATCHING],
+        fit_normal_matrix: [C0; MAX_BASIS * MAX_BASIS],
+        capacitance: [C0; MAX_COUPLED * MAX_COUPLED],
+        capacitance_pivots: [0; MAX_COUPLED],
         rhs: [[C0; MAX_PANELS]; 3],
         dtn: [C0; MAX_MATCHING * MAX_MATCHING],
         far_row: [C0; MAX_MATCHING],
+        heave: [C0; MAX_PANELS],
+        omega: 0.0,
+        vertical: Vertical::Deep(0.0),
+        solved: false,
         prepared: false,
         key: ([0.0; MAX_POINTS], [0.0; MAX_POINTS], 0, 0.0, 0),
     };
@@ -782,7 +868,8 @@ impl CloseFitWorkspace {
             return Ok(());
         }
         self.prepared = false;
-        self.mesh = Mesh::build(o, h, res)?;
+        self.solved = false;
+        Mesh::build(&mut self.mesh, o, h, res)?;
         let n = self.mesh.n;
         let panels = self.mesh.panels.get(..n).unwrap_or(&[]);
         let rows = self.ln_r.chunks_exact_mut(n.max(1));
@@ -792,8 +879,122 @@ impl CloseFitWorkspace {
                 (*g, *h) = pj.influence(pi.mid);
             }
         }
+        self.prepare_base()?;
         self.key = key;
         self.prepared = true;
+        Ok(())
+    }
+
+    /// The frequency-independent part of the system (docs/finite-depth.md §4). The system
+    /// A(K) of a frequency differs from a base B only in the free surface's columns (by
+    /// (K − K_b) G) and the matching line's (by G T(K), T the Dirichlet-to-Neumann map):
+    /// A = B + U D(K) Pᵀ with U = G[:, J], J those columns. B takes the free-surface
+    /// condition with K_b < 0, which has no sloshing mode (Green's identity gives
+    /// ∫|∇φ|² = K_b ∫ φ² ≤ 0 on a closed tank), so it is regular for both symmetries; it is
+    /// factored here once, with B⁻¹U, and each frequency solves only the small capacitance
+    /// system I + Pᵀ B⁻¹ U D (Woodbury).
+    fn prepare_base(&mut self) -> Result<()> {
+        let n = self.mesh.n;
+        let short = Error::invalid(Field::Count, n as f64);
+        let (first_m, line) = self.mesh.matching()?;
+        let nm = line.len();
+        let panels = self.mesh.panels.get(..n).ok_or(short)?;
+        let mut m = 0;
+        for (j, p) in panels.iter().enumerate() {
+            if p.part == Part::FreeSurface {
+                *self
+                    .coupled
+                    .get_mut(m)
+                    .ok_or(Error::invalid(Field::Count, (m + 1) as f64))? = j;
+                m += 1;
+            }
+        }
+        self.n_surface = m;
+        for j in first_m..first_m + nm {
+            *self
+                .coupled
+                .get_mut(m)
+                .ok_or(Error::invalid(Field::Count, (m + 1) as f64))? = j;
+            m += 1;
+        }
+        self.n_coupled = m;
+        self.k_base = -1.0 / self.mesh.y_m.max(f64::MIN_POSITIVE);
+        if self.mesh.depth == 0.0 {
+            let radius = self.mesh.y_m;
+            for (sym, terms) in [Symmetry::Even, Symmetry::Odd]
+                .into_iter()
+                .zip(self.arc_terms.iter_mut())
+            {
+                for (p, t_row) in line.iter().zip(terms.iter_mut()) {
+                    for (mode, t) in t_row.iter_mut().enumerate().skip(1) {
+                        let [a, b] = multipole_terms(sym, mode, radius, p.mid);
+                        let dn = |v: [f64; 3]| v[1] * p.normal.0 + v[2] * p.normal.1;
+                        *t = [a[0], dn(a), b[0], dn(b)];
+                    }
+                }
+            }
+        }
+        let ln = self.ln_r.get(..n * n).ok_or(short)?;
+        let dn = self.dn_ln_r.get(..n * n).ok_or(short)?;
+        let (b_even, b_odd) = self.base.split_at_mut(MAX_PANELS * MAX_PANELS);
+        let (y_even, y_odd) = self.solved_columns.split_at_mut(MAX_PANELS * MAX_COUPLED);
+        let [piv_even, piv_odd] = &mut self.base_pivots;
+        for (sym, b, y, piv) in [
+            (Symmetry::Even, b_even, y_even, piv_even),
+            (Symmetry::Odd, b_odd, y_odd, piv_odd),
+        ] {
+            let b = b.get_mut(..n * n).ok_or(short)?;
+            for (i, ((b_row, g_row), h_row)) in b
+                .chunks_exact_mut(n)
+                .zip(ln.chunks_exact(n))
+                .zip(dn.chunks_exact(n))
+                .enumerate()
+            {
+                for (j, ((v, (&g, &dg)), pj)) in b_row
+                    .iter_mut()
+                    .zip(g_row.iter().zip(h_row))
+                    .zip(panels)
+                    .enumerate()
+                {
+                    let diag = if i == j { PI } else { 0.0 };
+                    *v = match (pj.part, sym) {
+                        (Part::CentreLine, Symmetry::Odd) => g,
+                        (Part::FreeSurface, _) => diag - dg + self.k_base * g,
+                        _ => diag - dg,
+                    };
+                }
+            }
+            lu_factor(b, n, piv)?;
+            for (mode, x0) in RADIATION.iter().zip(self.radiation_base.iter_mut()) {
+                if mode.0 != sym {
+                    continue;
+                }
+                // b = −Σ_body G q with the mode's normal velocity q.
+                x0.fill(0.0);
+                for (j, pj) in panels.iter().enumerate() {
+                    if pj.part == Part::Body {
+                        let q = (mode.1)(pj);
+                        for (v, g_row) in x0.iter_mut().zip(ln.chunks_exact(n)) {
+                            *v -= g_row.get(j).copied().unwrap_or(0.0) * q;
+                        }
+                    }
+                }
+                lu_solve(b, n, piv, x0);
+            }
+            let y = y.get_mut(..n * m).ok_or(short)?;
+            for (c, &j) in self.coupled.iter().take(m).enumerate() {
+                let mut col = [0.0; MAX_PANELS];
+                for (v, g_row) in col.iter_mut().zip(ln.chunks_exact(n)) {
+                    *v = g_row.get(j).copied().unwrap_or(0.0);
+                }
+                lu_solve(b, n, piv, &mut col);
+                for (row, v) in y.chunks_exact_mut(m).zip(col) {
+                    if let Some(t) = row.get_mut(c) {
+                        *t = v;
+                    }
+                }
+            }
+        }
         Ok(())
     }
 
@@ -852,23 +1053,44 @@ impl CloseFitWorkspace {
     /// wave-free multipoles as the arc has panels; ∂φ/∂n from the fit. Also keeps the fit's
     /// wave coefficient as a row on φ (the radiated wave's amplitude).
     fn circle_map(&mut self, sym: Symmetry, big_k: f64) -> Result<(usize, usize)> {
-        const MAX_BASIS: usize = MAX_MATCHING / 2 + 1;
-        let (first, line) = self.mesh.matching()?;
+        let CloseFitWorkspace {
+            mesh,
+            arc_terms,
+            fit_values: psi,
+            fit_normals: dpsi,
+            fit_normal_matrix: normal,
+            dtn,
+            far_row,
+            ..
+        } = self;
+        let (first, line) = mesh.matching()?;
         let nm = line.len();
         let nb = (nm / 2 + 1).min(MAX_BASIS);
-        let radius = self.mesh.y_m;
+        let radius = mesh.y_m;
         // Basis values and normal derivatives at the arc's panel midpoints.
-        let mut psi = [[C0; MAX_BASIS]; MAX_MATCHING];
-        let mut dpsi = [[C0; MAX_BASIS]; MAX_MATCHING];
-        for ((v_row, d_row), p) in psi.iter_mut().zip(dpsi.iter_mut()).zip(line) {
-            for (m, (v, d)) in v_row.iter_mut().zip(d_row.iter_mut()).take(nb).enumerate() {
-                let [value, gy, gz] = deep_basis(sym, m, big_k, radius, p.mid);
-                *v = value;
-                *d = gy * p.normal.0 + gz * p.normal.1;
+        let terms = arc_terms
+            .get(sym as usize)
+            .ok_or(Error::invalid(Field::Count, 0.0))?;
+        for (((v_row, d_row), p), t_row) in psi.iter_mut().zip(dpsi.iter_mut()).zip(line).zip(terms)
+        {
+            // The wave term depends on K throughout; a multipole only through its weight.
+            let [value, gy, gz] = deep_basis(sym, 0, big_k, radius, p.mid);
+            v_row[0] = value;
+            d_row[0] = gy * p.normal.0 + gz * p.normal.1;
+            for (m, ((v, d), t)) in v_row
+                .iter_mut()
+                .zip(d_row.iter_mut())
+                .zip(t_row)
+                .enumerate()
+                .take(nb)
+                .skip(1)
+            {
+                let c2 = multipole_weight(sym, m, big_k, radius);
+                *v = C64::new(t[0] + c2 * t[2], 0.0);
+                *d = C64::new(t[1] + c2 * t[3], 0.0);
             }
         }
         // Normal equations N c = Ψᴴ W φ: N = Ψᴴ W Ψ, and X = N⁻¹ Ψᴴ W column by column.
-        let mut normal = [C0; MAX_BASIS * MAX_BASIS];
         for (a, n_row) in normal.chunks_exact_mut(nb).take(nb).enumerate() {
             for (b, v) in n_row.iter_mut().enumerate() {
                 *v = psi
@@ -882,25 +1104,19 @@ impl CloseFitWorkspace {
             }
         }
         let mut piv = [0usize; MAX_BASIS];
-        lu_factor(&mut normal, nb, &mut piv)?;
-        let dtn = self
-            .dtn
+        lu_factor(&mut normal[..], nb, &mut piv)?;
+        let dtn = dtn
             .get_mut(..nm * nm)
             .ok_or(Error::invalid(Field::Count, nm as f64))?;
         dtn.fill(C0);
-        for (j, ((psi_j, p), far)) in psi
-            .iter()
-            .zip(line)
-            .zip(self.far_row.iter_mut())
-            .enumerate()
-        {
+        for (j, ((psi_j, p), far)) in psi.iter().zip(line).zip(far_row.iter_mut()).enumerate() {
             let mut col = [C0; MAX_BASIS];
             for (c, v) in col.iter_mut().zip(psi_j).take(nb) {
                 *c = v.conj() * p.len;
             }
-            lu_solve(&normal, nb, &piv, &mut col);
+            lu_solve(&normal[..], nb, &piv, &mut col);
             *far = col[0];
-            for (row, d_row) in dtn.chunks_exact_mut(nm).zip(&dpsi) {
+            for (row, d_row) in dtn.chunks_exact_mut(nm).zip(dpsi.iter()) {
                 let v: C64 = d_row.iter().zip(&col).take(nb).map(|(d, c)| d * c).sum();
                 if let Some(t) = row.get_mut(j) {
                     *t = v;
@@ -910,48 +1126,138 @@ impl CloseFitWorkspace {
         Ok((first, nm))
     }
 
-    /// Assemble and factor the half problem of symmetry `sym` at K = ω²/g.
-    fn factor(&mut self, sym: Symmetry, big_k: f64, first_m: usize, nm: usize) -> Result<()> {
-        let n = self.mesh.n;
-        let short = Error::invalid(Field::Count, n as f64);
-        if n == 0 || nm == 0 {
+    /// The base system's parts of symmetry `sym`: its LU factors, pivots and B⁻¹U.
+    fn base_of(&self, sym: Symmetry) -> (&[f64], &[usize], &[f64]) {
+        let s = match sym {
+            Symmetry::Even => 0,
+            Symmetry::Odd => 1,
+        };
+        let (n, m) = (self.mesh.n, self.n_coupled);
+        let b = self
+            .base
+            .get(s * MAX_PANELS * MAX_PANELS..)
+            .and_then(|b| b.get(..n * n))
+            .unwrap_or(&[]);
+        let y = self
+            .solved_columns
+            .get(s * MAX_PANELS * MAX_COUPLED..)
+            .and_then(|y| y.get(..n * m))
+            .unwrap_or(&[]);
+        let piv = self.base_pivots.get(s).map_or(&[][..], |p| &p[..]);
+        (b, piv, y)
+    }
+
+    /// D(K) applied to a vector of the coupled columns: (K − K_b) on the free surface's,
+    /// the map T (`nm` × `nm`, row-major) on the matching line's.
+    fn apply_d(&self, big_k: f64, v: &[C64; MAX_COUPLED], out: &mut [C64; MAX_COUPLED]) {
+        let (m, nfs) = (self.n_coupled, self.n_surface);
+        let nm = m - nfs.min(m);
+        let dk = big_k - self.k_base;
+        for (o, x) in out.iter_mut().zip(v).take(nfs) {
+            *o = *x * dk;
+        }
+        let tail = v.get(nfs..m).unwrap_or(&[]);
+        let rows = self.dtn.chunks_exact(nm.max(1)).take(nm);
+        for (o, t_row) in out.iter_mut().skip(nfs).zip(rows) {
+            *o = t_row.iter().zip(tail).map(|(t, x)| t * x).sum();
+        }
+    }
+
+    /// Factor the capacitance system I + Pᵀ B⁻¹ U D(K) of symmetry `sym` at K = ω²/g, with
+    /// the map of the matching line already in `dtn` (docs/finite-depth.md §4).
+    fn factor(&mut self, sym: Symmetry, big_k: f64, nm: usize) -> Result<()> {
+        let (m, nfs) = (self.n_coupled, self.n_surface);
+        let short = Error::invalid(Field::Count, m as f64);
+        if nm + nfs != m || m == 0 {
             return Err(short);
         }
-        let panels = self.mesh.panels.get(..n).ok_or(short)?;
-        let ln = self.ln_r.get(..n * n).ok_or(short)?;
-        let dn = self.dn_ln_r.get(..n * n).ok_or(short)?;
+        let sym_index = match sym {
+            Symmetry::Even => 0,
+            Symmetry::Odd => 1,
+        };
+        let n = self.mesh.n;
+        let y = self
+            .solved_columns
+            .get(sym_index * MAX_PANELS * MAX_COUPLED..)
+            .and_then(|y| y.get(..n * m))
+            .ok_or(short)?;
+        let dk = big_k - self.k_base;
         let dtn = self.dtn.get(..nm * nm).ok_or(short)?;
-        let system = self.system.get_mut(..n * n).ok_or(short)?;
-        for (i, ((s_row, g_row), h_row)) in system
-            .chunks_exact_mut(n)
-            .zip(ln.chunks_exact(n))
-            .zip(dn.chunks_exact(n))
-            .enumerate()
-        {
-            for (j, ((s, (&g, &dg)), pj)) in s_row
-                .iter_mut()
-                .zip(g_row.iter().zip(h_row))
-                .zip(panels)
-                .enumerate()
-            {
-                let diag = if i == j { PI } else { 0.0 };
-                let v = match (pj.part, sym) {
-                    (Part::CentreLine, Symmetry::Odd) => g,
-                    (Part::FreeSurface, _) => diag - dg + big_k * g,
-                    _ => diag - dg,
-                };
-                *s = C64::new(v, 0.0);
+        let cap = self.capacitance.get_mut(..m * m).ok_or(short)?;
+        for (a, row) in cap.chunks_exact_mut(m).enumerate() {
+            // Z[a][·] = (B⁻¹U)[J_a][·].
+            let j = self.coupled.get(a).copied().ok_or(short)?;
+            let z = y.get(j * m..(j + 1) * m).ok_or(short)?;
+            let (z_fs, z_m) = z.split_at(nfs);
+            let (row_fs, row_m) = row.split_at_mut(nfs);
+            for (c, zv) in row_fs.iter_mut().zip(z_fs) {
+                *c = C64::new(zv * dk, 0.0);
             }
-            // The matching line: q_j = Σ_l T_jl φ_l.
-            let g_m = g_row.get(first_m..first_m + nm).ok_or(short)?;
-            let s_m = s_row.get_mut(first_m..first_m + nm).ok_or(short)?;
-            for (&g, t_row) in g_m.iter().zip(dtn.chunks_exact(nm)) {
-                for (s, t) in s_m.iter_mut().zip(t_row) {
-                    *s += g * t;
+            row_m.fill(C0);
+            for (zl, t_row) in z_m.iter().zip(dtn.chunks_exact(nm)) {
+                for (c, t) in row_m.iter_mut().zip(t_row) {
+                    *c += t * *zl;
                 }
             }
+            if let Some(d) = row.get_mut(a) {
+                *d += C64::new(1.0, 0.0);
+            }
         }
-        lu_factor(system, n, &mut self.pivots)
+        lu_factor(cap, m, &mut self.capacitance_pivots)
+    }
+
+    /// Solve the system of symmetry `sym` at K for right-hand side slot `r`, in place, with
+    /// the capacitance system [`CloseFitWorkspace::factor`] left: x₀ = B⁻¹b, then
+    /// x = x₀ − B⁻¹U D C⁻¹ Pᵀx₀.
+    /// `radiation`: the slot is that radiation mode of [`RADIATION`], whose x₀ (real, the
+    /// same at every frequency) [`CloseFitWorkspace::prepare`] kept; else x₀ is solved from
+    /// the slot's right-hand side.
+    fn apply(&mut self, sym: Symmetry, big_k: f64, r: usize, radiation: Option<usize>) {
+        let (n, m) = (self.mesh.n, self.n_coupled);
+        let (b, piv, y) = self.base_of(sym);
+        let (mut re, mut im) = ([0.0; MAX_PANELS], [0.0; MAX_PANELS]);
+        match radiation.and_then(|i| self.radiation_base.get(i)) {
+            Some(x0) => re = *x0,
+            None => {
+                let Some(rhs) = self.rhs.get(r) else {
+                    return;
+                };
+                for ((x, a), c) in rhs.iter().zip(re.iter_mut()).zip(im.iter_mut()).take(n) {
+                    (*a, *c) = (x.re, x.im);
+                }
+                lu_solve(b, n, piv, &mut re);
+                lu_solve(b, n, piv, &mut im);
+            }
+        }
+        let mut w = [C0; MAX_COUPLED];
+        for (v, &j) in w.iter_mut().zip(&self.coupled).take(m) {
+            *v = C64::new(
+                re.get(j).copied().unwrap_or(0.0),
+                im.get(j).copied().unwrap_or(0.0),
+            );
+        }
+        lu_solve(
+            self.capacitance.get(..m * m).unwrap_or(&[]),
+            m,
+            &self.capacitance_pivots,
+            &mut w,
+        );
+        let mut dw = [C0; MAX_COUPLED];
+        self.apply_d(big_k, &w, &mut dw);
+        let mut x = [C0; MAX_PANELS];
+        for (((xi, &a), &c), y_row) in x
+            .iter_mut()
+            .zip(&re)
+            .zip(&im)
+            .zip(y.chunks_exact(m.max(1)))
+            .take(n)
+        {
+            let s: C64 = y_row.iter().zip(&dw).map(|(yv, d)| d * *yv).sum();
+            *xi = C64::new(a, c) - s;
+        }
+        if let Some(slot) = self.rhs.get_mut(r) {
+            *slot = x;
+        }
     }
 
     /// Right-hand side for the body flux `q(panel)` (∂φ/∂n out of the fluid) into slot `r`.
@@ -981,20 +1287,14 @@ impl CloseFitWorkspace {
         if !self.prepared {
             return Err(Error::invalid(Field::Count, 0.0));
         }
+        self.solved = false;
         env.validate()?;
         positive(Field::Frequency, omega)?;
         let (rho, grav) = (env.water_density_kg_m3, env.gravity_m_s2);
         let big_k = omega * omega / grav;
         let h = self.mesh.depth;
         let deep = h == 0.0;
-        let vertical = if deep {
-            Vertical::Deep(big_k)
-        } else {
-            Vertical::Finite(Propagating {
-                k: wave_number(big_k, h)?,
-                h,
-            })
-        };
+        let vertical = Vertical::new(big_k, h)?;
         let k = vertical.k();
         // The matching line's map is the same for both symmetries; the circle's is not.
         let (first_m, nm) = if deep {
@@ -1032,15 +1332,14 @@ impl CloseFitWorkspace {
         };
         let cg = vertical.group_velocity(omega);
         // Even problem: heave radiation (slot 0) and the even diffraction (slot 1).
-        self.factor(Symmetry::Even, big_k, first_m, nm)?;
-        self.rhs_from(0, |p| C64::new(-p.body_normal().1, 0.0));
+        self.factor(Symmetry::Even, big_k, nm)?;
         self.rhs_from(1, |p| {
             let (_, gy, gz) = incident(p.mid, Symmetry::Even);
             -(gy * p.normal.0 + gz * p.normal.1)
         });
-        for rhs in self.rhs.iter_mut().take(2) {
-            lu_solve(&self.system, n, &self.pivots, rhs);
-        }
+        self.apply(Symmetry::Even, big_k, 0, Some(0));
+        self.apply(Symmetry::Even, big_k, 1, None);
+        self.heave = self.rhs[0];
         {
             let (mut i33, mut fk, mut fd, mut hk) = (C0, C0, C0, C0);
             let [heave, diffraction, _] = &self.rhs;
@@ -1073,19 +1372,14 @@ impl CloseFitWorkspace {
         if deep {
             self.circle_map(Symmetry::Odd, big_k)?;
         }
-        self.factor(Symmetry::Odd, big_k, first_m, nm)?;
-        self.rhs_from(0, |p| C64::new(-p.body_normal().0, 0.0));
-        self.rhs_from(1, |p| {
-            let (ny, nz) = p.body_normal();
-            C64::new(-(p.mid.0 * nz - p.mid.1 * ny), 0.0)
-        });
+        self.factor(Symmetry::Odd, big_k, nm)?;
         self.rhs_from(2, |p| {
             let (_, gy, gz) = incident(p.mid, Symmetry::Odd);
             -(gy * p.normal.0 + gz * p.normal.1)
         });
-        for rhs in self.rhs.iter_mut() {
-            lu_solve(&self.system, n, &self.pivots, rhs);
-        }
+        self.apply(Symmetry::Odd, big_k, 0, Some(1));
+        self.apply(Symmetry::Odd, big_k, 1, Some(2));
+        self.apply(Symmetry::Odd, big_k, 2, None);
         {
             let mut ints = [[C0; 2]; 2];
             let (mut fk, mut fd, mut hk) = ([C0; 2], [C0; 2], [C0; 2]);
@@ -1156,7 +1450,81 @@ impl CloseFitWorkspace {
                 });
             }
         }
+        (self.omega, self.vertical, self.solved) = (omega, vertical, true);
         Ok(out)
+    }
+
+    /// The exciting force of a wave of unit amplitude at heading µ (its sine `sin_mu`) on the
+    /// section of the last [`CloseFitWorkspace::solve`], at that frequency, per unit length,
+    /// ship axes, roll about the waterline point (docs/finite-depth.md §3): the incident wave
+    /// φ_I = (ig/ω) Z₀(z) e^{−iky sin µ} of the section's depth, and the 2-D Haskind form of
+    /// strip theory, F_j = iωρ ∮ (φ_I n_j − φ_j ∂φ_I/∂n) ds with the radiation potentials φ_j.
+    /// At sin µ = 1 it is the beam-sea force of the solve's `exciting_haskind`; zero before a
+    /// solve.
+    pub fn exciting_at_sine(&self, env: &Environment, sin_mu: f64) -> SectionalForce {
+        if !self.solved {
+            return SectionalForce::default();
+        }
+        let (omega, v) = (self.omega, self.vertical);
+        let c = env.gravity_m_s2 / omega;
+        let ks = v.k() * sin_mu;
+        // Sums over the right half of the two halves' integrands (heave even, sway and roll
+        // odd; the incident wave's transverse phase mirrors): heave 2ic[Z₀n_z cos −
+        // φ3(Z₀'n_z cos − ks Z₀ n_y sin)], sway and roll 2c[Z₀ n_j sin − φ_j(ks Z₀ n_y cos +
+        // Z₀' n_z sin)], with cos, sin of ks·y.
+        let (mut f3, mut f2, mut f4) = (C0, C0, C0);
+        let [sway, roll, _] = &self.rhs;
+        for (p, ((&phi3, &phi2), &phi4)) in self
+            .mesh
+            .panels()
+            .iter()
+            .zip(self.heave.iter().zip(sway.iter()).zip(roll.iter()))
+        {
+            if p.part != Part::Body {
+                continue;
+            }
+            let (ny, nz) = p.body_normal();
+            let (y, z) = p.mid;
+            let n4 = y * nz - z * ny;
+            let (z0, dz0) = (v.z0(z), v.dz0(z));
+            let (sn, cs) = (libm::sin(ks * y), libm::cos(ks * y));
+            let even = C64::new(0.0, z0 * nz * cs)
+                - phi3 * C64::new(0.0, dz0 * nz * cs - ks * z0 * ny * sn);
+            let odd_normal = ks * z0 * ny * cs + dz0 * nz * sn;
+            f3 += even * p.len;
+            f2 += (C64::new(z0 * ny * sn, 0.0) - phi2 * odd_normal) * p.len;
+            f4 += (C64::new(z0 * n4 * sn, 0.0) - phi4 * odd_normal) * p.len;
+        }
+        let iw = C64::new(0.0, 2.0 * omega * env.water_density_kg_m3 * c);
+        SectionalForce {
+            f2: iw * f2,
+            f3: iw * f3,
+            f4: iw * f4,
+        }
+    }
+
+    /// `∫∫_A Z₀(z) cos(q y) dA` over the whole section prepared, with the vertical function
+    /// of the last solve (the surge Froude–Krylov pressure integral, hydro.md §5.3, in the
+    /// section's depth): `2 Σ Z₀(z) sin(q y)/q Δz` over the body panels (midpoints; → y Δz as
+    /// q → 0). Zero before a solve.
+    pub fn pressure_integral(&self, q: f64) -> f64 {
+        if !self.solved {
+            return 0.0;
+        }
+        let v = self.vertical;
+        let s: f64 = self
+            .mesh
+            .panels()
+            .iter()
+            .filter(|p| p.part == Part::Body)
+            .map(|p| {
+                let (y, z) = p.mid;
+                let strip = if q == 0.0 { y } else { libm::sin(q * y) / q };
+                // Body panels run from the waterline down: Δz upward is a.z − b.z.
+                v.z0(z) * strip * (p.a.1 - p.b.1)
+            })
+            .sum();
+        2.0 * s
     }
 
     /// The radiated wave's amplitude (the coefficient of Z₀(z) e^{−ik|y|} far away) for the

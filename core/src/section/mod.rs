@@ -32,3 +32,6 @@ pub const FLAG_ASYMPTOTE: u32 = 1 << 3;
 pub const FLAG_NO_DRAFT: u32 = 1 << 4;
 /// Flag: an energy-balance residual exceeds 1e-3 (more multipoles needed).
 pub const FLAG_POOR_CONVERGENCE: u32 = 1 << 5;
+/// Flag: the water under the keel was less than the smallest keel gap; the section was
+/// solved with that gap (close-fit, finite depth).
+pub const FLAG_MIN_GAP: u32 = 1 << 6;

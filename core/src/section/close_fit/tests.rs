@@ -540,3 +540,103 @@ fn deep_finite_depth_is_deep_water() {
         assert!(err < 0.01, "ω {w}: {c:?} deep {d:?}");
     }
 }
+
+#[test]
+fn oblique_excitation_is_the_beam_sea_haskind_force_at_ninety_degrees() {
+    // At sin µ = 1 the oblique form is the solve's own Haskind force (the same integrals):
+    // to round-off; and within the panels' error of the direct diffraction force. In finite
+    // and in deep water.
+    let mut ws = workspace();
+    let e = env();
+    for h in [0.0, 1.2, 3.0] {
+        rectangle(&mut ws, h, 48);
+        for omega in [0.5, 1.0, 2.0] {
+            let c = ws.solve(&e, omega).unwrap();
+            let f = ws.exciting_at_sine(&e, 1.0);
+            let got = [f.f2, f.f3, f.f4];
+            for (j, (g, w)) in got.iter().zip(&c.exciting_haskind).enumerate() {
+                assert!(
+                    (g - w).norm() <= 1e-12 * w.norm().max(1.0),
+                    "h {h} ω {omega} mode {j}: {g} vs {w}"
+                );
+            }
+            for (j, (g, w)) in got.iter().zip(&c.exciting).enumerate().take(2) {
+                assert!(
+                    (g - w).norm() <= 0.01 * w.norm(),
+                    "h {h} ω {omega} mode {j}: {g} vs direct {w}"
+                );
+            }
+        }
+    }
+}
+
+#[test]
+fn oblique_excitation_of_a_lewis_form_agrees_with_the_multipoles() {
+    // The Lewis form traced by offsets, deep water: the close-fit sectional forces at four
+    // headings against the multipole path's (hydro.md §5.1–5.2), within 1 % of the force's
+    // scale ρgB (the panels and the 32-point polygon).
+    let shape = crate::section::SectionShape {
+        beam_m: 10.0,
+        draft_m: 4.0,
+        area_m2: 36.0,
+    };
+    let form = crate::section::lewis::LewisForm::fit(&shape).unwrap();
+    let (mut y, mut z) = ([0.0; MAX_POINTS], [0.0; MAX_POINTS]);
+    for i in 0..MAX_POINTS {
+        let (x2, y2) = form.point(0.5 * PI * i as f64 / (MAX_POINTS - 1) as f64);
+        y[i] = x2;
+        z[i] = (shape.draft_m - y2).max(0.0);
+    }
+    z[0] = 0.0;
+    z[MAX_POINTS - 1] = shape.draft_m;
+    let mut ws = workspace();
+    let e = env();
+    ws.prepare(&Offsets { y: &y, z: &z }, 0.0, Resolution { body: 64 })
+        .unwrap();
+    let mut solver = crate::section::SectionSolver::EMPTY;
+    solver.prepare_shape(&shape, 40, 10.0).unwrap();
+    let mut pot = crate::section::Potentials::EMPTY;
+    let scale = e.water_density_kg_m3 * e.gravity_m_s2 * shape.beam_m;
+    for omega in [0.4, 0.8, 1.4] {
+        ws.solve(&e, omega).unwrap();
+        solver.coefficients(&e, omega, Some(&mut pot)).unwrap();
+        for s in [0.0, 0.5, 0.866, 1.0] {
+            let f = ws.exciting_at_sine(&e, s);
+            let (fk, fd) = crate::section::exciting_force_at_sine(&pot, &e, omega, s);
+            let m = fk + fd;
+            let err = [
+                (f.f2 - m.f2).norm(),
+                (f.f3 - m.f3).norm(),
+                (f.f4 - m.f4).norm() / shape.draft_m,
+            ]
+            .into_iter()
+            .fold(0.0, f64::max)
+                / scale;
+            std::eprintln!("Lewis ω {omega} sin µ {s}: worst force difference {err:.5} ρgB");
+            assert!(err < 0.01, "ω {omega} s {s}: {f:?} vs {m:?}");
+        }
+    }
+}
+
+#[test]
+fn pressure_integral_of_the_rectangle_is_its_closed_form() {
+    // ∫∫ Z₀ cos(qy) dA over B × T: 2 sin(qb)/q · ∫₋T⁰ Z₀ dz (b the half-beam), in deep water
+    // and in depth 1.5 T; the midpoint rule on the wall's panels is second order.
+    let mut ws = workspace();
+    let e = env();
+    for h in [0.0, 1.5] {
+        rectangle(&mut ws, h, 64);
+        let omega = 1.3;
+        ws.solve(&e, omega).unwrap();
+        let v = crate::depth::Vertical::new(omega * omega / e.gravity_m_s2, h).unwrap();
+        for q in [0.0, 0.4, 1.5] {
+            let across = if q == 0.0 { 1.0 } else { libm::sin(q) / q };
+            let want = 2.0 * across * v.integral_to_surface(1.0);
+            let got = ws.pressure_integral(q);
+            assert!(
+                (got / want - 1.0).abs() < 1e-3,
+                "h {h} q {q}: {got} vs {want}"
+            );
+        }
+    }
+}
