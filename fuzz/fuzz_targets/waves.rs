@@ -19,7 +19,7 @@ fuzz_target!(|data: &[u8]| {
     let mut i = Input(data);
     let mut guard = WS.lock().unwrap_or_else(|e| e.into_inner());
     let ws = guard.get_or_insert_with(|| {
-        let mut w: Box<SsmlpWaveWorkspace> = Box::new(unsafe { std::mem::zeroed() });
+        let mut w: Box<SsmlpWaveWorkspace> = unsafe { Box::new_zeroed().assume_init() };
         let st = unsafe {
             ssmlp_wave_workspace_init(
                 SSMLP_ABI_VERSION_MAJOR,
@@ -114,6 +114,21 @@ fuzz_target!(|data: &[u8]| {
     cond.reference_height_m = i.value(-d, d);
     cond.roll_damping_fraction = if i.u8() < 60 { i.value(0.0, 1.0) } else { 0.0 };
     cond.n_multipoles = if i.u8() < 30 { i.count(70) as u32 } else { 0 };
+    // Either section method (now and then an unknown code), a depth (now and then below the
+    // draft), a smallest gap and a shelf.
+    cond.sections = match i.u8() {
+        0..=9 => u32::from(i.u8()),
+        10..=127 => SSMLP_SECTIONS_LEWIS,
+        _ => SSMLP_SECTIONS_CLOSE_FIT,
+    };
+    if i.u8() < 100 {
+        cond.env.water_depth_m = i.value(0.5, 3.0) * t;
+    }
+    cond.min_gap_m = if i.u8() < 60 { i.value(-0.1, 0.5) * t } else { 0.0 };
+    if i.u8() < 60 {
+        cond.shelf_aft_x_m = i.value(-l, l);
+        cond.shelf_fwd_x_m = cond.shelf_aft_x_m + i.value(-1.0, l);
+    }
     cond.body.mass_kg *= i.value(0.5, 2.0);
     let nw = 1 + i.count(1);
     let nh = 1 + i.count(1);
