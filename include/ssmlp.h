@@ -1788,12 +1788,12 @@ SsmlpStatus ssmlp_section_workspace_init(uint32_t abi_major,
  Pointers: `env`, `half` NULL or readable; `ws` NULL or an initialised section workspace
  not used concurrently; `out`, `diag` NULL or writable.
  */
-SsmlpStatus ssmlp_section_close_fit(const struct SsmlpEnvironment *env,
-                                    const struct SsmlpSectionOffsets *half,
-                                    double omega_rad_s,
-                                    struct SsmlpSectionWorkspace *ws,
-                                    struct SsmlpSectionCoefficients *out,
-                                    struct SsmlpDiagnostics *diag);
+SsmlpStatus ssmlp_section_offsets_coefficients(const struct SsmlpEnvironment *env,
+                                               const struct SsmlpSectionOffsets *half,
+                                               double omega_rad_s,
+                                               struct SsmlpSectionWorkspace *ws,
+                                               struct SsmlpSectionCoefficients *out,
+                                               struct SsmlpDiagnostics *diag);
 
 /*
  Fill `*out` with the Table 1 soil `soil_kind` (`SSMLP_SOIL_*`) in SI: G, ν and Vs as

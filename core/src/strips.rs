@@ -5,7 +5,7 @@
 //! coefficients at a frequency and its sectional wave forces at any heading.
 //!
 //! A run of consecutive stations with the same section and the same depth is prepared once
-//! ([`Strip::prepare`]); the strip integrals ([`crate::dynamics`]) and the sectional loads
+//! (`Strip::prepare`); the strip integrals ([`crate::dynamics`]) and the sectional loads
 //! ([`crate::wave_loads`]) share this code, so both see the same coefficients and forces.
 
 use crate::depth::Vertical;

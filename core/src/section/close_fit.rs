@@ -936,8 +936,16 @@ impl CloseFitWorkspace {
         }
         let ln = self.ln_r.get(..n * n).ok_or(short)?;
         let dn = self.dn_ln_r.get(..n * n).ok_or(short)?;
-        let (b_even, b_odd) = self.base.split_at_mut(MAX_PANELS * MAX_PANELS);
-        let (y_even, y_odd) = self.solved_columns.split_at_mut(MAX_PANELS * MAX_COUPLED);
+        let (b_even, b_odd) = self
+            .base
+            .split_at_mut_checked(MAX_PANELS * MAX_PANELS)
+            .ok_or(short)?;
+        let (y_even, y_odd) = self
+            .solved_columns
+            .split_at_mut_checked(MAX_PANELS * MAX_COUPLED)
+            .ok_or(short)?;
+        // Chunk sizes are never 0 (a chunk size of 0 is a caller error in core).
+        let (nc, mc) = (n.max(1), m.max(1));
         let [piv_even, piv_odd] = &mut self.base_pivots;
         for (sym, b, y, piv) in [
             (Symmetry::Even, b_even, y_even, piv_even),
@@ -945,9 +953,9 @@ impl CloseFitWorkspace {
         ] {
             let b = b.get_mut(..n * n).ok_or(short)?;
             for (i, ((b_row, g_row), h_row)) in b
-                .chunks_exact_mut(n)
-                .zip(ln.chunks_exact(n))
-                .zip(dn.chunks_exact(n))
+                .chunks_exact_mut(nc)
+                .zip(ln.chunks_exact(nc))
+                .zip(dn.chunks_exact(nc))
                 .enumerate()
             {
                 for (j, ((v, (&g, &dg)), pj)) in b_row
@@ -974,7 +982,7 @@ impl CloseFitWorkspace {
                 for (j, pj) in panels.iter().enumerate() {
                     if pj.part == Part::Body {
                         let q = (mode.1)(pj);
-                        for (v, g_row) in x0.iter_mut().zip(ln.chunks_exact(n)) {
+                        for (v, g_row) in x0.iter_mut().zip(ln.chunks_exact(nc)) {
                             *v -= g_row.get(j).copied().unwrap_or(0.0) * q;
                         }
                     }
@@ -984,11 +992,11 @@ impl CloseFitWorkspace {
             let y = y.get_mut(..n * m).ok_or(short)?;
             for (c, &j) in self.coupled.iter().take(m).enumerate() {
                 let mut col = [0.0; MAX_PANELS];
-                for (v, g_row) in col.iter_mut().zip(ln.chunks_exact(n)) {
+                for (v, g_row) in col.iter_mut().zip(ln.chunks_exact(nc)) {
                     *v = g_row.get(j).copied().unwrap_or(0.0);
                 }
                 lu_solve(b, n, piv, &mut col);
-                for (row, v) in y.chunks_exact_mut(m).zip(col) {
+                for (row, v) in y.chunks_exact_mut(mc).zip(col) {
                     if let Some(t) = row.get_mut(c) {
                         *t = v;
                     }
@@ -1184,17 +1192,17 @@ impl CloseFitWorkspace {
         let dk = big_k - self.k_base;
         let dtn = self.dtn.get(..nm * nm).ok_or(short)?;
         let cap = self.capacitance.get_mut(..m * m).ok_or(short)?;
-        for (a, row) in cap.chunks_exact_mut(m).enumerate() {
+        for (a, row) in cap.chunks_exact_mut(m.max(1)).enumerate() {
             // Z[a][·] = (B⁻¹U)[J_a][·].
             let j = self.coupled.get(a).copied().ok_or(short)?;
             let z = y.get(j * m..(j + 1) * m).ok_or(short)?;
-            let (z_fs, z_m) = z.split_at(nfs);
-            let (row_fs, row_m) = row.split_at_mut(nfs);
+            let (z_fs, z_m) = z.split_at_checked(nfs).ok_or(short)?;
+            let (row_fs, row_m) = row.split_at_mut_checked(nfs).ok_or(short)?;
             for (c, zv) in row_fs.iter_mut().zip(z_fs) {
                 *c = C64::new(zv * dk, 0.0);
             }
             row_m.fill(C0);
-            for (zl, t_row) in z_m.iter().zip(dtn.chunks_exact(nm)) {
+            for (zl, t_row) in z_m.iter().zip(dtn.chunks_exact(nm.max(1))) {
                 for (c, t) in row_m.iter_mut().zip(t_row) {
                     *c += t * *zl;
                 }
