@@ -586,7 +586,7 @@ pub fn run(case: &Case) -> Result<Results, AnalysisError> {
         .fold(0.0, f64::max);
     let min_rcond = resp.iter().map(|r| r.rcond).fold(f64::INFINITY, f64::min);
     let section_flags = hydro.section_flags(&grid);
-    let mut warnings = Vec::new();
+    let mut warnings: Vec<String> = case.warnings.iter().map(|w| format!("case: {w}")).collect();
     let n_omegas = grid.omegas.len().max(1);
     for (b, what) in SECTION_FLAG_TEXT.iter().enumerate() {
         let n = section_flags.count[b];

@@ -408,7 +408,12 @@ pub struct Case {
     pub wamit: bool,
     /// WAMIT's ULEN, m.
     pub ulen_m: f64,
+    /// What is possible but unusual in the case (a unit mistake, most often), at its line.
+    pub warnings: Vec<CaseWarning>,
 }
+
+/// A warning about a case: the same file, line and field as an error, but the case runs.
+pub type CaseWarning = CaseError;
 
 /// The built-in case: the paper's box barge (`cases/barge.toml`, compiled in).
 pub const BUILT_IN_BARGE: &str = include_str!("../cases/barge.toml");
@@ -991,6 +996,7 @@ fn build(cx: &Ctx, raw: &RawCase) -> Result<Case, CaseError> {
     // Waves.
     let (grid, reference, zeta, axis, duration_s, statistic) = waves(cx, raw)?;
     let (sections, min_gap_m) = sections(cx, raw, &ship.env)?;
+    let warnings = plausibility(cx, raw, &ship, &grounding);
     let seas = seas(cx, &raw.sea, lm)?;
 
     // Design.
@@ -1098,7 +1104,103 @@ fn build(cx: &Ctx, raw: &RawCase) -> Result<Case, CaseError> {
         sweep,
         wamit,
         ulen_m,
+        warnings,
     })
+}
+
+/// Values that are possible but unusual, each a likely unit mistake (feet typed as metres, a
+/// KG from the keel of another ship): the case runs, and `check`, `run` and the report say so.
+fn plausibility(
+    cx: &Ctx,
+    raw: &RawCase,
+    ship: &Ship,
+    grounding: &Option<Grounding>,
+) -> Vec<CaseWarning> {
+    let u = cx.units;
+    let l = u.length();
+    let mut out = Vec::new();
+    let kg = ship.loading.kg;
+    let deck = ship.hull.depth;
+    let kg_span = raw.loading.get_ref().kg.span();
+    if kg > deck {
+        out.push(cx.err(
+            &kg_span,
+            "loading.kg",
+            format!(
+                "{:.3} {l} is above the deck ({:.3} {l}): is it measured from the keel, in {l}?",
+                u.len(kg),
+                u.len(deck)
+            ),
+        ));
+    }
+    // GM afloat at the loading's own free-floating drafts: negative, she would capsize.
+    let w = ship.loading.total_mass(&ship.hull) * ship.env.gravity_m_s2;
+    let afloat = ssmlp_core::statics::grounding::free_floating(
+        &ship.hull,
+        &ship.env,
+        w,
+        ship.loading.lcg(&ship.hull),
+    )
+    .and_then(|(a, f, _)| ship.hull.hydrostatics(&ship.env, a, f));
+    if let Ok(h) = &afloat {
+        let gm = h.km_t - kg;
+        if gm < 0.0 {
+            out.push(cx.err(
+                &kg_span,
+                "loading.kg",
+                format!(
+                    "GM afloat is {:.3} {l} (KM {:.3} {l} at drafts {:.3}/{:.3} {l}): she would be unstable afloat; is KG right?",
+                    u.len(gm),
+                    u.len(h.km_t),
+                    u.len(h.draft_aft),
+                    u.len(h.draft_fwd)
+                ),
+            ));
+        }
+    }
+    // A water depth less than a draft the case gives.
+    let depth = ship.env.water_depth_m;
+    if depth > 0.0 {
+        // Afloat, her free-floating drafts; aground, the drafts observed (a grounded ship
+        // floats less deep than she would afloat, so those are the ones to compare).
+        let drafts: Vec<f64> = match grounding {
+            None => afloat
+                .iter()
+                .flat_map(|h| [h.draft_aft, h.draft_fwd])
+                .collect(),
+            Some(Grounding {
+                observation: Observation::Drafts { aft, fwd },
+                ..
+            }) => vec![*aft, *fwd],
+            // The keel's depth at the contact: no deeper than the sea bed around it.
+            Some(Grounding {
+                observation: Observation::Depths { first, second },
+                scenario,
+                ..
+            }) => match scenario {
+                Scenario::Pinnacle { .. } => vec![*first],
+                _ => vec![*first, *second],
+            },
+        };
+        let deepest = drafts.iter().copied().fold(0.0, f64::max);
+        if deepest > depth {
+            let span = raw
+                .environment
+                .as_ref()
+                .and_then(|e| e.get_ref().water_depth.as_ref().map(|d| d.span()))
+                .unwrap_or_default();
+            out.push(cx.err(
+                &span,
+                "environment.water_depth",
+                format!(
+                    "{:.3} {l} is less than the keel's depth {:.3} {l} the case gives (a depth in another unit?); the sections there are solved with the smallest keel gap",
+                    u.len(depth),
+                    u.len(deepest)
+                ),
+            ));
+        }
+    }
+    out
 }
 
 /// Drafts for the block coefficient: the observed drafts if given, else the loading's

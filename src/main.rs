@@ -109,10 +109,15 @@ fn load(case: &Option<PathBuf>) -> Result<Case, ExitCode> {
         Some(p) => Case::load(p),
         None => Case::built_in(),
     };
-    c.map_err(|e| {
+    let c = c.map_err(|e| {
         eprintln!("error: {e}");
         ExitCode::from(EXIT_INVALID_CASE)
-    })
+    })?;
+    // Warnings are not progress: `-q` keeps them.
+    for w in &c.warnings {
+        eprintln!("warning: {w}");
+    }
+    Ok(c)
 }
 
 /// The output folder: `--out`, or `ssmlp-out/<case name><suffix>` (each subcommand its own

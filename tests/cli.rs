@@ -1364,3 +1364,45 @@ fn an_aground_case_without_a_soil_table_says_it_took_clay() {
         "{report}"
     );
 }
+
+/// Plausibility: a KG above the deck, the negative GM it gives, and a water depth below the
+/// keel's depth are warned about at their own lines (the case still checks and runs), and the
+/// run's report carries them.
+#[test]
+fn unusual_values_are_warned_about_at_their_lines() {
+    let dir = scratch("plausible");
+    let tanker = std::fs::read_to_string(root().join("cases/tanker.toml")).unwrap();
+    let case = tanker
+        .replace("kg = 9.144 ", "kg = 19.0 ")
+        .replace("[hull]", "[environment]\nwater_depth = 9\n\n[hull]");
+    std::fs::write(dir.join("case.toml"), &case).unwrap();
+    let line_of = |key: &str| case.lines().position(|l| l.starts_with(key)).unwrap() + 1;
+    let out = ssmlp(&["check", "case.toml"], &dir);
+    assert!(out.status.success(), "{}", text(&out.stderr));
+    let err = text(&out.stderr);
+    let kg = format!("case.toml:{}: loading.kg:", line_of("kg ="));
+    let depth = format!(
+        "case.toml:{}: environment.water_depth:",
+        line_of("water_depth")
+    );
+    assert!(
+        err.contains(&format!(
+            "warning: {kg} 19.000 m is above the deck (15.240 m)"
+        )),
+        "{err}"
+    );
+    assert!(
+        err.contains(&format!("warning: {kg} GM afloat is -")),
+        "{err}"
+    );
+    assert!(
+        err.contains(&format!(
+            "warning: {depth} 9.000 m is less than the keel's depth"
+        )),
+        "{err}"
+    );
+    // The good case has none.
+    std::fs::write(dir.join("good.toml"), &tanker).unwrap();
+    let good = ssmlp(&["check", "good.toml"], &dir);
+    assert!(good.status.success() && !text(&good.stderr).contains("warning"));
+}

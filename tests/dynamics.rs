@@ -547,3 +547,60 @@ fn a_contact_off_the_hull_is_refused() {
         }
     }
 }
+
+/// Close-fit sections in the wave stage (docs/finite-depth.md §5): water 20 half-beams deep
+/// is deep water for the whole ship's added mass, damping and exciting force to 1 % once the
+/// depth is more than half a wavelength (the sway–roll coupling relative to √(A22 A44)); and
+/// the paper's Lewis forms are refused in finite depth, naming the method.
+#[test]
+fn close_fit_strips_in_deep_finite_depth_are_deep_water() {
+    use ssmlp_core::dynamics::SectionMethod;
+    let b = barge();
+    let mut scratch = workspace();
+    let mut ws = scratch.view();
+    let deep = Condition {
+        sections: SectionMethod::CloseFit,
+        ..floating(&b, b.hull.x_ap + 0.5 * b.length)
+    };
+    let far = Condition {
+        env: Environment {
+            water_depth_m: 20.0 * 0.5 * b.breadth,
+            ..b.env
+        },
+        ..deep
+    };
+    for (w, mu) in [(1.2, 90f64.to_radians()), (1.6, 135f64.to_radians())] {
+        let hd = hydrodynamics(&deep, w, mu, &mut ws).unwrap();
+        let hf = hydrodynamics(&far, w, mu, &mut ws).unwrap();
+        for (j, k) in [(1, 1), (2, 2), (3, 3), (4, 4), (1, 3)] {
+            for (a, d) in [
+                (hf.added_mass[j][k], hd.added_mass[j][k]),
+                (hf.damping[j][k], hd.damping[j][k]),
+            ] {
+                let diag = |i: usize| hd.added_mass[i][i].abs().max(hd.damping[i][i].abs());
+                let scale = (diag(j) * diag(k)).sqrt();
+                let err = (a - d).abs() / scale;
+                eprintln!("ω {w} ({j},{k}): {err:.4}");
+                assert!(err <= 0.01, "ω {w} ({j},{k}): {a} vs {d}");
+            }
+        }
+        for j in [1, 2, 3] {
+            let (f, d) = (hf.exciting[j], hd.exciting[j]);
+            assert!(
+                (f - d).norm() <= 0.01 * d.norm().max(1.0),
+                "ω {w} F{j}: {f} vs {d}"
+            );
+        }
+    }
+    let lewis_shallow = Condition {
+        sections: SectionMethod::Lewis,
+        ..far
+    };
+    match hydrodynamics(&lewis_shallow, 1.0, 0.0, &mut ws) {
+        Err(Error::Invalid {
+            field: Field::SectionMethod,
+            ..
+        }) => {}
+        other => panic!("{other:?}"),
+    }
+}
