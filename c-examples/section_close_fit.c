@@ -35,7 +35,7 @@ int main(int argc, char **argv) {
     }
     for (i = 2; i <= 30; i++) {
         double omega = 0.1 * i;
-        int32_t st = ssmlp_section_offsets_coefficients(&env, &box, omega, &ws, &c, &diag);
+        int32_t st = ssmlp_section_close_fit(&env, &box, omega, &ws, &c, &diag);
         if (st != SSMLP_STATUS_OK) {
             fprintf(stderr, "omega %.1f: %s (argument %u, value %g)\n", omega,
                     ssmlp_status_str(st), (unsigned)diag.arg_index, diag.value);

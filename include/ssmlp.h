@@ -106,6 +106,56 @@
 #define SSMLP_SOIL_FLAG_PSI_CAPPED 8
 
 /*
+ Spectrum kind: Bretschneider with Hs and the peak period Tp (`period_s`).
+ */
+#define SSMLP_SPECTRUM_BRETSCHNEIDER 0
+
+/*
+ Spectrum kind: Bretschneider with Hs and the zero-crossing period Tz.
+ */
+#define SSMLP_SPECTRUM_BRETSCHNEIDER_TZ 1
+
+/*
+ Spectrum kind: ITTC with Hs and the mean period T1.
+ */
+#define SSMLP_SPECTRUM_ITTC 2
+
+/*
+ Spectrum kind: ITTC one-parameter (Hs only; period tied to Hs).
+ */
+#define SSMLP_SPECTRUM_ONE_PARAMETER 3
+
+/*
+ Spectrum kind: Pierson–Moskowitz from the wind speed at 19.5 m.
+ */
+#define SSMLP_SPECTRUM_PIERSON_MOSKOWITZ 4
+
+/*
+ Spectrum kind: JONSWAP with Hs, Tp and γ.
+ */
+#define SSMLP_SPECTRUM_JONSWAP 5
+
+/*
+ Spectrum kind: the caller's table (passed alongside).
+ */
+#define SSMLP_SPECTRUM_TABULATED 6
+
+/*
+ Statistic: significant amplitude 2√m0.
+ */
+#define SSMLP_STATISTIC_SIGNIFICANT 0
+
+/*
+ Statistic: most probable maximum in the duration.
+ */
+#define SSMLP_STATISTIC_MOST_PROBABLE_MAX 1
+
+/*
+ Statistic: expected maximum in the duration.
+ */
+#define SSMLP_STATISTIC_EXPECTED_MAX 2
+
+/*
  Capacity: stations per hull.
  */
 #define SSMLP_MAX_STATIONS 64
@@ -253,56 +303,6 @@
  Stations of `SsmlpSectionalLoads` (= `SSMLP_MAX_STATIONS`).
  */
 #define SSMLP_MAX_STATIONS_LOADS 64
-
-/*
- Spectrum kind: Bretschneider with Hs and the peak period Tp (`period_s`).
- */
-#define SSMLP_SPECTRUM_BRETSCHNEIDER 0
-
-/*
- Spectrum kind: Bretschneider with Hs and the zero-crossing period Tz.
- */
-#define SSMLP_SPECTRUM_BRETSCHNEIDER_TZ 1
-
-/*
- Spectrum kind: ITTC with Hs and the mean period T1.
- */
-#define SSMLP_SPECTRUM_ITTC 2
-
-/*
- Spectrum kind: ITTC one-parameter (Hs only; period tied to Hs).
- */
-#define SSMLP_SPECTRUM_ONE_PARAMETER 3
-
-/*
- Spectrum kind: Pierson–Moskowitz from the wind speed at 19.5 m.
- */
-#define SSMLP_SPECTRUM_PIERSON_MOSKOWITZ 4
-
-/*
- Spectrum kind: JONSWAP with Hs, Tp and γ.
- */
-#define SSMLP_SPECTRUM_JONSWAP 5
-
-/*
- Spectrum kind: the caller's table (passed alongside).
- */
-#define SSMLP_SPECTRUM_TABULATED 6
-
-/*
- Statistic: significant amplitude 2√m0.
- */
-#define SSMLP_STATISTIC_SIGNIFICANT 0
-
-/*
- Statistic: most probable maximum in the duration.
- */
-#define SSMLP_STATISTIC_MOST_PROBABLE_MAX 1
-
-/*
- Statistic: expected maximum in the duration.
- */
-#define SSMLP_STATISTIC_EXPECTED_MAX 2
 
 /*
  Every status an ssmlp function returns (`typedef int32_t SsmlpStatus` in C).
@@ -904,6 +904,86 @@ typedef struct SsmlpMat6 {
      */
     struct SsmlpComplex m[6][6];
 } SsmlpMat6;
+
+/*
+ A wave spectrum: kind and the parameters that kind uses (the rest ignored).
+ */
+typedef struct SsmlpSpectrum {
+    /*
+     `SSMLP_SPECTRUM_*`.
+     */
+    int32_t kind;
+    /*
+     Padding, 0.
+     */
+    int32_t reserved;
+    /*
+     Significant wave height, m.
+     */
+    double hs_m;
+    /*
+     Tp, Tz or T1 as the kind says, s.
+     */
+    double period_s;
+    /*
+     JONSWAP γ.
+     */
+    double gamma;
+    /*
+     Wind speed at 19.5 m, m/s (Pierson–Moskowitz).
+     */
+    double wind_speed_m_s;
+} SsmlpSpectrum;
+
+/*
+ Short-term statistics of a response (hydro.md §9).
+ */
+typedef struct SsmlpStatistics {
+    /*
+     m0.
+     */
+    double m0;
+    /*
+     m2.
+     */
+    double m2;
+    /*
+     m4.
+     */
+    double m4;
+    /*
+     √m0.
+     */
+    double rms;
+    /*
+     2√m0.
+     */
+    double significant_amplitude;
+    /*
+     4√m0 (H1/3).
+     */
+    double significant_double_amplitude;
+    /*
+     2π√(m0/m2), s.
+     */
+    double zero_crossing_period_s;
+    /*
+     Cycles in the duration.
+     */
+    double cycles;
+    /*
+     √(2 m0 ln N).
+     */
+    double most_probable_maximum;
+    /*
+     √(2 m0 ln N)(1 + 0.2886/ln N).
+     */
+    double expected_maximum;
+    /*
+     Ochi's ε.
+     */
+    double bandwidth;
+} SsmlpStatistics;
 
 /*
  A hull: stations with offsets (half-breadth `y_m` against height `z_m` above the baseline),
@@ -1599,86 +1679,6 @@ typedef struct SsmlpSectionalLoads {
     double closure[5];
 } SsmlpSectionalLoads;
 
-/*
- A wave spectrum: kind and the parameters that kind uses (the rest ignored).
- */
-typedef struct SsmlpSpectrum {
-    /*
-     `SSMLP_SPECTRUM_*`.
-     */
-    int32_t kind;
-    /*
-     Padding, 0.
-     */
-    int32_t reserved;
-    /*
-     Significant wave height, m.
-     */
-    double hs_m;
-    /*
-     Tp, Tz or T1 as the kind says, s.
-     */
-    double period_s;
-    /*
-     JONSWAP γ.
-     */
-    double gamma;
-    /*
-     Wind speed at 19.5 m, m/s (Pierson–Moskowitz).
-     */
-    double wind_speed_m_s;
-} SsmlpSpectrum;
-
-/*
- Short-term statistics of a response (hydro.md §9).
- */
-typedef struct SsmlpStatistics {
-    /*
-     m0.
-     */
-    double m0;
-    /*
-     m2.
-     */
-    double m2;
-    /*
-     m4.
-     */
-    double m4;
-    /*
-     √m0.
-     */
-    double rms;
-    /*
-     2√m0.
-     */
-    double significant_amplitude;
-    /*
-     4√m0 (H1/3).
-     */
-    double significant_double_amplitude;
-    /*
-     2π√(m0/m2), s.
-     */
-    double zero_crossing_period_s;
-    /*
-     Cycles in the duration.
-     */
-    double cycles;
-    /*
-     √(2 m0 ln N).
-     */
-    double most_probable_maximum;
-    /*
-     √(2 m0 ln N)(1 + 0.2886/ln N).
-     */
-    double expected_maximum;
-    /*
-     Ochi's ε.
-     */
-    double bandwidth;
-} SsmlpStatistics;
-
 #ifdef __cplusplus
 extern "C" {
 #endif // __cplusplus
@@ -1788,12 +1788,12 @@ SsmlpStatus ssmlp_section_workspace_init(uint32_t abi_major,
  Pointers: `env`, `half` NULL or readable; `ws` NULL or an initialised section workspace
  not used concurrently; `out`, `diag` NULL or writable.
  */
-SsmlpStatus ssmlp_section_offsets_coefficients(const struct SsmlpEnvironment *env,
-                                               const struct SsmlpSectionOffsets *half,
-                                               double omega_rad_s,
-                                               struct SsmlpSectionWorkspace *ws,
-                                               struct SsmlpSectionCoefficients *out,
-                                               struct SsmlpDiagnostics *diag);
+SsmlpStatus ssmlp_section_close_fit(const struct SsmlpEnvironment *env,
+                                    const struct SsmlpSectionOffsets *half,
+                                    double omega_rad_s,
+                                    struct SsmlpSectionWorkspace *ws,
+                                    struct SsmlpSectionCoefficients *out,
+                                    struct SsmlpDiagnostics *diag);
 
 /*
  Fill `*out` with the Table 1 soil `soil_kind` (`SSMLP_SOIL_*`) in SI: G, ν and Vs as
@@ -1838,6 +1838,67 @@ SsmlpStatus ssmlp_lu6_solve(const struct SsmlpMat6 *a,
                             struct SsmlpComplex *x,
                             double *rcond,
                             struct SsmlpDiagnostics *diag);
+
+/*
+ Spectral density of `spectrum` at `omega_rad_s` (m²·s/rad). `table_omega`,
+ `table_density` (`table_len` each) are used by `SSMLP_SPECTRUM_TABULATED` only ((NULL, 0)
+ otherwise).
+
+ Pointers: `spectrum` NULL or readable; tables NULL or valid for `table_len` reads; `out`, `diag`
+ NULL or writable.
+ */
+SsmlpStatus ssmlp_spectrum_density(const struct SsmlpSpectrum *spectrum_in,
+                                   const double *table_omega,
+                                   const double *table_density,
+                                   size_t table_len,
+                                   double omega_rad_s,
+                                   double gravity_m_s2,
+                                   double *out,
+                                   struct SsmlpDiagnostics *diag);
+
+/*
+ Short-term statistics of a response with amplitude operator `rao_amplitude[i]` at
+ `omegas_rad_s[i]` (`n` each, ω strictly increasing) in the sea `spectrum` over a storm of
+ `duration_s` (hydro.md §9: trapezoidal moments of |RAO|² S on the RAO's grid).
+
+ Pointers: arrays NULL or valid for their counts; `spectrum` NULL or readable; `out`, `diag` NULL or
+ writable.
+ */
+SsmlpStatus ssmlp_response_statistics(const double *omegas_rad_s,
+                                      const double *rao_amplitude,
+                                      size_t n,
+                                      const struct SsmlpSpectrum *spectrum_in,
+                                      const double *table_omega,
+                                      const double *table_density,
+                                      size_t table_len,
+                                      double gravity_m_s2,
+                                      double duration_s,
+                                      struct SsmlpStatistics *out,
+                                      struct SsmlpDiagnostics *diag);
+
+/*
+ The significant wave height (m) at which the total `still_water ± statistic` of a
+ response first reaches `design` (its sign says sagging or hogging), for the sea family of
+ `spectrum` scaled in Hs (the one-parameter spectrum moves its period with Hs; the others
+ keep theirs), searched up to `hs_max_m`. `*found` = 1 and `*hs_m` set when reached
+ (0 when the still-water value alone exceeds it); `*found` = 0 when not reached.
+
+ Pointers: arrays NULL or valid for `n` reads; `spectrum` NULL or readable; `hs_m`, `found`, `diag`
+ NULL or writable.
+ */
+SsmlpStatus ssmlp_hs_at_design(const double *omegas_rad_s,
+                               const double *rao_amplitude,
+                               size_t n,
+                               const struct SsmlpSpectrum *spectrum_in,
+                               double gravity_m_s2,
+                               double duration_s,
+                               int32_t statistic_kind,
+                               double still_water,
+                               double design,
+                               double hs_max_m,
+                               double *hs_m,
+                               uint32_t *found,
+                               struct SsmlpDiagnostics *diag);
 
 /*
  A box barge of length × breadth × depth with `n_stations` equally spaced stations from
@@ -2334,67 +2395,6 @@ SsmlpStatus ssmlp_wave_loads_recorded(const struct SsmlpHull *hull,
                                       size_t capacity,
                                       size_t *out_len,
                                       struct SsmlpDiagnostics *diag);
-
-/*
- Spectral density of `spectrum` at `omega_rad_s` (m²·s/rad). `table_omega`,
- `table_density` (`table_len` each) are used by `SSMLP_SPECTRUM_TABULATED` only ((NULL, 0)
- otherwise).
-
- Pointers: `spectrum` NULL or readable; tables NULL or valid for `table_len` reads; `out`, `diag`
- NULL or writable.
- */
-SsmlpStatus ssmlp_spectrum_density(const struct SsmlpSpectrum *spectrum_in,
-                                   const double *table_omega,
-                                   const double *table_density,
-                                   size_t table_len,
-                                   double omega_rad_s,
-                                   double gravity_m_s2,
-                                   double *out,
-                                   struct SsmlpDiagnostics *diag);
-
-/*
- Short-term statistics of a response with amplitude operator `rao_amplitude[i]` at
- `omegas_rad_s[i]` (`n` each, ω strictly increasing) in the sea `spectrum` over a storm of
- `duration_s` (hydro.md §9: trapezoidal moments of |RAO|² S on the RAO's grid).
-
- Pointers: arrays NULL or valid for their counts; `spectrum` NULL or readable; `out`, `diag` NULL or
- writable.
- */
-SsmlpStatus ssmlp_response_statistics(const double *omegas_rad_s,
-                                      const double *rao_amplitude,
-                                      size_t n,
-                                      const struct SsmlpSpectrum *spectrum_in,
-                                      const double *table_omega,
-                                      const double *table_density,
-                                      size_t table_len,
-                                      double gravity_m_s2,
-                                      double duration_s,
-                                      struct SsmlpStatistics *out,
-                                      struct SsmlpDiagnostics *diag);
-
-/*
- The significant wave height (m) at which the total `still_water ± statistic` of a
- response first reaches `design` (its sign says sagging or hogging), for the sea family of
- `spectrum` scaled in Hs (the one-parameter spectrum moves its period with Hs; the others
- keep theirs), searched up to `hs_max_m`. `*found` = 1 and `*hs_m` set when reached
- (0 when the still-water value alone exceeds it); `*found` = 0 when not reached.
-
- Pointers: arrays NULL or valid for `n` reads; `spectrum` NULL or readable; `hs_m`, `found`, `diag`
- NULL or writable.
- */
-SsmlpStatus ssmlp_hs_at_design(const double *omegas_rad_s,
-                               const double *rao_amplitude,
-                               size_t n,
-                               const struct SsmlpSpectrum *spectrum_in,
-                               double gravity_m_s2,
-                               double duration_s,
-                               int32_t statistic_kind,
-                               double still_water,
-                               double design,
-                               double hs_max_m,
-                               double *hs_m,
-                               uint32_t *found,
-                               struct SsmlpDiagnostics *diag);
 
 #ifdef __cplusplus
 }  // extern "C"

@@ -376,11 +376,11 @@ fn spoil_every_input() {
             )
         }
     });
-    call!("section_offsets_coefficients", |p, dg| {
+    call!("section_close_fit", |p, dg| {
         let (e, o) = (p.s(1, &env), p.s(2, &offsets));
         let mut out = SsmlpSectionCoefficients::default();
         unsafe {
-            ssmlp_section_offsets_coefficients(
+            ssmlp_section_close_fit(
                 &*e,
                 &*o,
                 p.f(3, 1.0),

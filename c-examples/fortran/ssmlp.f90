@@ -334,8 +334,8 @@ module ssmlp
       type(ssmlp_section_workspace_t), intent(inout) :: ws
       type(c_ptr), value :: diag
     end function
-    integer(c_int32_t) function ssmlp_section_offsets_coefficients(env, half, omega, ws, out, diag) &
-        bind(c, name="ssmlp_section_offsets_coefficients")
+    integer(c_int32_t) function ssmlp_section_close_fit(env, half, omega, ws, out, diag) &
+        bind(c, name="ssmlp_section_close_fit")
       import :: c_int32_t, c_double, c_ptr, ssmlp_environment_t, ssmlp_section_offsets_t, &
           ssmlp_section_workspace_t, ssmlp_section_coefficients_t
       type(ssmlp_environment_t), intent(in) :: env

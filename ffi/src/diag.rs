@@ -91,3 +91,22 @@ impl Diag {
         self.fail(err, |_| arg)
     }
 }
+
+/// Write `v` on success, else report.
+///
+/// Pointers: `out` must be non-NULL and writable.
+pub(crate) unsafe fn finish<T>(
+    r: ssmlp_core::Result<T>,
+    out: *mut T,
+    diag: Diag,
+    arg: impl Fn(ssmlp_core::Field) -> u32,
+) -> SsmlpStatus {
+    match r {
+        Ok(v) => {
+            // SAFETY: forwarded contract.
+            unsafe { out.write(v) };
+            diag.succeed()
+        }
+        Err(e) => diag.fail(e, arg),
+    }
+}

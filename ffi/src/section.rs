@@ -634,7 +634,7 @@ pub unsafe extern "C" fn ssmlp_section_workspace_init(
 /// Pointers: `env`, `half` NULL or readable; `ws` NULL or an initialised section workspace
 /// not used concurrently; `out`, `diag` NULL or writable.
 #[no_mangle]
-pub unsafe extern "C" fn ssmlp_section_offsets_coefficients(
+pub unsafe extern "C" fn ssmlp_section_close_fit(
     env: *const SsmlpEnvironment,
     half: *const SsmlpSectionOffsets,
     omega_rad_s: f64,

@@ -57,7 +57,7 @@ fuzz_target!(|data: &[u8]| {
     let mut c = before;
     let mut d = SsmlpDiagnostics::default();
     let st = WS.with(|w| unsafe {
-        ssmlp_section_offsets_coefficients(&env, &half, omega, &mut **w.borrow_mut(), &mut c, &mut d)
+        ssmlp_section_close_fit(&env, &half, omega, &mut **w.borrow_mut(), &mut c, &mut d)
     });
     let values = |c: &SsmlpSectionCoefficients| {
         [
