@@ -317,7 +317,7 @@ fn spoil_every_input() {
     let zs = [0.0, 5.0, 0.0, 5.0, 0.0, 5.0];
     let ys = [3.0, 3.0, 4.0, 4.0, 3.0, 3.0];
 
-    let mut section_ws: Box<SsmlpSectionWorkspace> = Box::new(unsafe { std::mem::zeroed() });
+    let mut section_ws: Box<SsmlpSectionWorkspace> = unsafe { common::heap_zeroed() };
     let section_size = std::mem::size_of::<SsmlpSectionWorkspace>();
     let st = unsafe {
         ssmlp_section_workspace_init(
@@ -366,7 +366,7 @@ fn spoil_every_input() {
         }
     });
     call!("section_workspace_init", |p, dg| {
-        let mut w: Box<SsmlpSectionWorkspace> = Box::new(unsafe { std::mem::zeroed() });
+        let mut w: Box<SsmlpSectionWorkspace> = unsafe { common::heap_zeroed() };
         unsafe {
             ssmlp_section_workspace_init(
                 p.u(1, SSMLP_ABI_VERSION_MAJOR),

@@ -452,7 +452,13 @@ fn the_wave_stage_allocates_nothing() {
     let mut loading: Box<SsmlpLoading> = Box::new(unsafe { std::mem::zeroed() });
     let _ = workload(&mut hull, &mut loading); // fills the hull and loading
     let mut b = WaveBuffers {
-        ws: Box::new(unsafe { std::mem::zeroed() }),
+        // Zeroed on the heap: the workspace (3.5 MB) is larger than a test thread's stack.
+        ws: unsafe {
+            let layout = std::alloc::Layout::new::<SsmlpWaveWorkspace>();
+            let p = std::alloc::alloc_zeroed(layout).cast::<SsmlpWaveWorkspace>();
+            assert!(!p.is_null());
+            Box::from_raw(p)
+        },
         hydro: vec![unsafe { std::mem::zeroed() }; 4],
         resp: vec![unsafe { std::mem::zeroed() }; 4],
         loads: vec![unsafe { std::mem::zeroed() }; 4],
