@@ -189,7 +189,7 @@ pub(crate) struct Strip {
         usize,
     ),
     resolution: usize,
-    nodes: PressureNodes,
+    nodes: Option<PressureNodes>,
     /// Flags every frequency's coefficients carry (the smallest gap).
     flags: u32,
 }
@@ -224,7 +224,7 @@ impl Strip {
                 0,
             ),
             resolution: CLOSE_FIT_RESOLUTIONS[0],
-            nodes: PressureNodes::new(rule, ws.lewis.solver.lewis()),
+            nodes: None,
             flags,
         };
         match cond.sections {
@@ -232,7 +232,7 @@ impl Strip {
                 ws.lewis
                     .solver
                     .prepare_shape(&cut.shape(), cond.multipoles, xi_max)?;
-                strip.nodes = PressureNodes::new(rule, ws.lewis.solver.lewis());
+                strip.nodes = Some(PressureNodes::new(rule, ws.lewis.solver.lewis()));
             }
             SectionMethod::CloseFit => {
                 let cf = ws
@@ -340,7 +340,11 @@ impl Strip {
                     SectionalForce::default()
                 };
                 let k = self.env.deep_water_wave_number(omega_rad_s);
-                (f, self.nodes.integral(weights, k * sin_mu))
+                let p = self
+                    .nodes
+                    .as_ref()
+                    .map_or(0.0, |n| n.integral(weights, k * sin_mu));
+                (f, p)
             }
         }
     }
@@ -354,12 +358,11 @@ impl Strip {
     /// An empty per-frequency cache of the sectional forces, after
     /// [`Strip::coefficients`] at `omega_rad_s`.
     pub fn cache(&self, omega_rad_s: f64) -> ExcitationCache {
-        let weights = match self.method {
-            SectionMethod::Lewis => self
-                .nodes
-                .weights(self.env.deep_water_wave_number(omega_rad_s)),
-            SectionMethod::CloseFit => [0.0; PRESSURE_NODES],
-        };
+        let k = self.env.deep_water_wave_number(omega_rad_s);
+        let weights = self
+            .nodes
+            .as_ref()
+            .map_or([0.0; PRESSURE_NODES], |n| n.weights(k));
         ExcitationCache {
             n: 0,
             key: [0; ExcitationCache::SLOTS],
