@@ -142,35 +142,14 @@ fn pipeline_stages() {
 /// 13 embedments 0–6 ft × the 7 headings) reusing the hydrodynamics across soils.
 fn motions() {
     use ssmlp_core::dynamics::{
-        hydrodynamics_sweep, solve_headings, solve_motions, solve_with, Condition, Contact,
-        Hydrodynamics, RigidBody,
+        hydrodynamics_sweep, solve_headings, solve_motions, solve_with, Contact, Hydrodynamics,
     };
     use ssmlp_core::environment::Environment;
     use ssmlp_core::hull::Hull;
     let (l, b, t) = (177.15 * 0.3048, 59.06 * 0.3048, 8.98 * 0.3048);
     let hull = Hull::box_barge(l, b, 13.153 * 0.3048, 41).unwrap();
     let env = Environment::default();
-    let floating = Condition {
-        env,
-        hull: &hull,
-        draft_aft_m: t,
-        draft_fwd_m: t,
-        body: RigidBody {
-            mass_kg: env.water_density_kg_m3 * l * b * t,
-            cog_x_m: hull.x_ap + 0.5 * l,
-            cog_z_m: t,
-            gyradius_roll_m: 0.35 * b,
-            gyradius_pitch_m: 0.25 * l,
-            gyradius_yaw_m: 0.25 * l,
-        },
-        contacts: &[],
-        reference_x_m: hull.x_ap + 0.5 * l,
-        reference_height_m: 0.0,
-        multipoles: 0,
-        roll_damping_fraction: 0.0,
-        sections: ssmlp_core::dynamics::SectionMethod::Lewis,
-        seabed: ssmlp_core::dynamics::Seabed::NONE,
-    };
+    let floating = floating_barge(&hull, env, t);
     let mut scratch = ssmlp::pipeline::WaveScratch::new();
     let mut ws = scratch.view();
     let mut omega = 0.1;
@@ -357,14 +336,45 @@ fn close_fit_sections() {
     }
 }
 
+/// The paper's box barge `hull` free floating at draft `t` in `env`: the displaced mass, G on
+/// the waterline at midships, radii of gyration 0.35 B and 0.25 L, R at G, Lewis sections.
+fn floating_barge(
+    hull: &ssmlp_core::hull::Hull,
+    env: ssmlp_core::environment::Environment,
+    t: f64,
+) -> ssmlp_core::dynamics::Condition<'_> {
+    use ssmlp_core::dynamics::{Condition, RigidBody, Seabed, SectionMethod};
+    let (l, b) = (hull.lpp(), hull.max_breadth());
+    Condition {
+        env,
+        hull,
+        draft_aft_m: t,
+        draft_fwd_m: t,
+        body: RigidBody {
+            mass_kg: env.water_density_kg_m3 * l * b * t,
+            cog_x_m: hull.x_ap + 0.5 * l,
+            cog_z_m: t,
+            gyradius_roll_m: 0.35 * b,
+            gyradius_pitch_m: 0.25 * l,
+            gyradius_yaw_m: 0.25 * l,
+        },
+        contacts: &[],
+        reference_x_m: hull.x_ap + 0.5 * l,
+        reference_height_m: 0.0,
+        multipoles: 0,
+        roll_damping_fraction: 0.0,
+        sections: SectionMethod::Lewis,
+        seabed: Seabed::NONE,
+    }
+}
+
 /// The wave stage's sweep on the free-floating barge set with close-fit sections (41 stations
 /// x 196 frequencies x 7 headings, deep water and h/T = 1.2): the box's identical stations
 /// are solved once per frequency, as the sweep does for any run of equal sections; and the
 /// same barge trimmed 1 m by the head, every station a different section. Against Lewis
 /// sections on the same set, and PDSTRIP's CPU time for it (about 13 s, deep water).
 fn close_fit_barge_set() {
-    use ssmlp_core::dynamics::{hydrodynamics_sweep, Condition, Hydrodynamics, RigidBody};
-    use ssmlp_core::dynamics::{Seabed, SectionMethod};
+    use ssmlp_core::dynamics::{hydrodynamics_sweep, Condition, Hydrodynamics, SectionMethod};
     use ssmlp_core::environment::Environment;
     use ssmlp_core::hull::Hull;
     use std::time::Instant;
@@ -372,7 +382,6 @@ fn close_fit_barge_set() {
     let hull = Hull::box_barge(l, b, 13.153 * 0.3048, 41).unwrap();
     let omegas: Vec<f64> = (0..196).map(|i| 0.1 + 0.02 * i as f64).collect();
     let headings: Vec<f64> = (0..7).map(|i| (30.0 * i as f64).to_radians()).collect();
-    let mut scratch = ssmlp::pipeline::WaveScratch::new();
     let mut out = vec![Hydrodynamics::ZERO; omegas.len() * headings.len()];
     println!();
     println!("barge set, 41 stations x 196 frequencies x 7 headings, single thread (PDSTRIP about 13 s deep):");
@@ -408,28 +417,13 @@ fn close_fit_barge_set() {
             ..Environment::default()
         };
         let cond = Condition {
-            env,
-            hull: &hull,
             draft_aft_m: t - 0.5 * trim,
             draft_fwd_m: t + 0.5 * trim,
-            body: RigidBody {
-                mass_kg: env.water_density_kg_m3 * l * b * t,
-                cog_x_m: hull.x_ap + 0.5 * l,
-                cog_z_m: t,
-                gyradius_roll_m: 0.35 * b,
-                gyradius_pitch_m: 0.25 * l,
-                gyradius_yaw_m: 0.25 * l,
-            },
-            contacts: &[],
-            reference_x_m: hull.x_ap + 0.5 * l,
-            reference_height_m: 0.0,
-            multipoles: 0,
-            roll_damping_fraction: 0.0,
             sections,
-            seabed: Seabed::NONE,
+            ..floating_barge(&hull, env, t)
         };
         // A fresh workspace each time, so that no section is reused from the run before.
-        scratch = ssmlp::pipeline::WaveScratch::new();
+        let mut scratch = ssmlp::pipeline::WaveScratch::new();
         let t0 = Instant::now();
         hydrodynamics_sweep(&cond, &omegas, &headings, &mut scratch.view(), &mut out).unwrap();
         let s = t0.elapsed().as_secs_f64();
@@ -441,7 +435,6 @@ fn close_fit_barge_set() {
                 .sum::<f64>()
         );
     }
-    drop(scratch);
 }
 
 /// The command-line program's work on the built-in case (`ssmlp run` without the file

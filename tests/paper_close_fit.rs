@@ -31,6 +31,21 @@ struct Figures {
     total_nm: f64,
 }
 
+impl Figures {
+    /// The table row of method `label`, Hs and moments in the table's units.
+    fn row(&self, label: &str, hs: impl Fn(f64) -> f64, moment: impl Fn(f64) -> f64) -> String {
+        let crossing = self
+            .design_hs_m
+            .map_or("not reached".into(), |h| format!("{:.2}", hs(h)));
+        format!(
+            "| {label} | {:.2} | {:.3} | {crossing} | {:.0} |\n",
+            self.heave_at,
+            self.heave_peak,
+            moment(self.total_nm)
+        )
+    }
+}
+
 #[allow(clippy::too_many_arguments)]
 fn figures(
     ship: &Ship,
@@ -162,16 +177,7 @@ fn paper_cases_with_close_fit_sections_are_documented() {
             design,
             ft_to_m(4.0),
         );
-        writeln!(
-            doc,
-            "| {label} | {:.2} | {:.3} | {} | {:.0} |",
-            f.heave_at,
-            f.heave_peak,
-            f.design_hs_m
-                .map_or("not reached".into(), |h| format!("{:.2}", m_to_ft(h))),
-            nm_to_long_ton_ft(f.total_nm)
-        )
-        .unwrap();
+        doc.push_str(&f.row(label, m_to_ft, nm_to_long_ton_ft));
     }
 
     // The tanker, 1 m rise on the pinnacle, 1 m embedment, following seas; the IACS total sag.
@@ -211,16 +217,7 @@ fn paper_cases_with_close_fit_sections_are_documented() {
             design,
             3.0,
         );
-        writeln!(
-            doc,
-            "| {label} | {:.2} | {:.3} | {} | {:.0} |",
-            f.heave_at,
-            f.heave_peak,
-            f.design_hs_m
-                .map_or("not reached".into(), |h| format!("{h:.2}")),
-            f.total_nm / 1e6
-        )
-        .unwrap();
+        doc.push_str(&f.row(label, |h| h, |m| m / 1e6));
     }
     let path =
         std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("docs/paper-cases-close-fit.md");

@@ -173,6 +173,15 @@ impl Vertical {
         }
     }
 
+    /// The vertical function of a wave of `omega_rad_s` in `env`'s water (its depth; 0 is
+    /// deep water).
+    pub fn in_water(env: &crate::environment::Environment, omega_rad_s: f64) -> Result<Vertical> {
+        Vertical::new(
+            omega_rad_s * omega_rad_s / env.gravity_m_s2,
+            env.water_depth_m,
+        )
+    }
+
     /// The wave number k, rad/m.
     pub fn k(&self) -> f64 {
         match self {

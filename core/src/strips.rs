@@ -323,7 +323,7 @@ impl Strip {
     ) -> (SectionalForce, f64) {
         match (self.method, ws.close_fit.as_deref()) {
             (SectionMethod::CloseFit, Some(cf)) => {
-                let k = cf_wave_number(&self.env, omega_rad_s);
+                let k = wave_number_in(&self.env, omega_rad_s);
                 (
                     cf.exciting_at_sine(&self.env, sin_mu),
                     cf.pressure_integral(k * sin_mu),
@@ -352,7 +352,7 @@ impl Strip {
     /// The station's wave number at `omega_rad_s` (its depth's; 0 if that fails, which a
     /// solved section rules out).
     pub fn wave_number(&self, omega_rad_s: f64) -> f64 {
-        cf_wave_number(&self.env, omega_rad_s)
+        wave_number_in(&self.env, omega_rad_s)
     }
 
     /// An empty per-frequency cache of the sectional forces, after
@@ -374,8 +374,8 @@ impl Strip {
 
 /// The wave number of `env`'s depth at `omega` (deep: ω²/g); 0 if the dispersion relation
 /// has no root (a non-positive frequency, refused before this).
-fn cf_wave_number(env: &Environment, omega: f64) -> f64 {
-    Vertical::new(omega * omega / env.gravity_m_s2, env.water_depth_m).map_or(0.0, |v| v.k())
+fn wave_number_in(env: &Environment, omega: f64) -> f64 {
+    Vertical::in_water(env, omega).map_or(0.0, |v| v.k())
 }
 
 /// Wave force per unit length and unit wave amplitude on one station, with its phase
@@ -445,7 +445,7 @@ impl ExcitationCache {
         let rho_g = env.water_density_kg_m3 * env.gravity_m_s2;
         let cos_mu = libm::cos(mu_rad);
         let phase =
-            crate::linalg::cmath::polar(1.0, -cf_wave_number(env, omega_rad_s) * cos_mu * x);
+            crate::linalg::cmath::polar(1.0, -wave_number_in(env, omega_rad_s) * cos_mu * x);
         // The surge force is the x-gradient of the station's own wave's pressure.
         let kc = strip.wave_number(omega_rad_s) * cos_mu;
         let s = sectional;

@@ -269,7 +269,7 @@ fn force_over(
     omega_rad_s: f64,
     mu_rad: f64,
 ) -> Result<C64> {
-    let v = env_vertical(env, omega_rad_s)?;
+    let v = Vertical::in_water(env, omega_rad_s)?;
     let k = v.k();
     let (kc, ks) = (k * libm::cos(mu_rad), k * libm::sin(mu_rad));
     let mut total = C64::new(0.0, 0.0);
@@ -367,7 +367,7 @@ impl FittedStations {
         env.validate()?;
         positive(Field::Frequency, omega_rad_s)?;
         const H: usize = MAX_HEADINGS / 2 + 1;
-        let v = env_vertical(env, omega_rad_s)?;
+        let v = Vertical::in_water(env, omega_rad_s)?;
         let k = v.k();
         let (length, beam) = self.extent();
         let m = haskind_headings(k, length, beam);
@@ -481,7 +481,7 @@ pub fn haskind_surge_damping<S: Stations + ?Sized>(
         0.0
     };
     let beam = (0..n).fold(0.0, |b: f64, i| b.max(stations.station(i).shape.beam_m));
-    let m = haskind_headings(env_vertical(env, omega_rad_s)?.k(), length, beam);
+    let m = haskind_headings(Vertical::in_water(env, omega_rad_s)?.k(), length, beam);
     haskind_sum(env, omega_rad_s, m, |_, mu| {
         surge_exciting_force_with(&rule, env, stations, omega_rad_s, mu)
     })
@@ -511,17 +511,9 @@ fn haskind_sum(
     let (rho, g) = (env.water_density_kg_m3, env.gravity_m_s2);
     // Newman's relation B = k/(8πρg c_g) ∫|X|² dµ (docs/finite-depth.md §3); in deep water
     // k = ω²/g, c_g = g/2ω give ω³/(4πρg³).
-    let v = env_vertical(env, omega_rad_s)?;
+    let v = Vertical::in_water(env, omega_rad_s)?;
     let b11 = v.k() / (8.0 * PI * rho * g * v.group_velocity(omega_rad_s)) * integral;
     crate::error::finite(Field::SectionBeam, b11)
-}
-
-/// The incident wave's vertical function in `env`'s depth at `omega_rad_s`.
-fn env_vertical(env: &Environment, omega_rad_s: f64) -> Result<Vertical> {
-    Vertical::new(
-        omega_rad_s * omega_rad_s / env.gravity_m_s2,
-        env.water_depth_m,
-    )
 }
 
 #[cfg(test)]

@@ -697,18 +697,25 @@ pub struct CloseFitCoefficients {
     pub panels: usize,
 }
 
+/// |p − f| relative to the larger of the two.
+fn relative_difference(p: f64, f: f64) -> f64 {
+    (p - f).abs() / p.abs().max(f.abs()).max(f64::MIN_POSITIVE)
+}
+
 impl CloseFitCoefficients {
-    /// The largest relative difference between a damping from the pressure and from the
-    /// radiated waves' energy flux (sway, heave, roll).
-    pub fn energy_residual(&self) -> f64 {
+    /// Per mode (sway, heave, roll), the relative difference between the damping from the
+    /// pressure and from the radiated waves' energy flux.
+    pub fn energy_residuals(&self) -> [f64; 3] {
         [
-            (self.b22, self.far_field_damping[0]),
-            (self.b33, self.far_field_damping[1]),
-            (self.b44, self.far_field_damping[2]),
+            relative_difference(self.b22, self.far_field_damping[0]),
+            relative_difference(self.b33, self.far_field_damping[1]),
+            relative_difference(self.b44, self.far_field_damping[2]),
         ]
-        .iter()
-        .map(|(p, f)| (p - f).abs() / p.abs().max(f.abs()).max(f64::MIN_POSITIVE))
-        .fold(0.0f64, f64::max)
+    }
+
+    /// The largest of [`CloseFitCoefficients::energy_residuals`].
+    pub fn energy_residual(&self) -> f64 {
+        self.energy_residuals().into_iter().fold(0.0f64, f64::max)
     }
 }
 
@@ -717,7 +724,7 @@ impl From<&CloseFitCoefficients> for super::SectionCoefficients {
     /// coefficients, the energy residual (largest of the three modes, each also given) and
     /// the reciprocity residual of a24 and a42; no flags, no Lewis-only figures.
     fn from(c: &CloseFitCoefficients) -> Self {
-        let rel = |p: f64, f: f64| (p - f).abs() / p.abs().max(f.abs()).max(f64::MIN_POSITIVE);
+        let [sway, heave, roll] = c.energy_residuals();
         super::SectionCoefficients {
             a22: c.a22,
             b22: c.b22,
@@ -728,10 +735,10 @@ impl From<&CloseFitCoefficients> for super::SectionCoefficients {
             a33: c.a33,
             b33: c.b33,
             energy_residual: c.energy_residual(),
-            residual_sway: rel(c.b22, c.far_field_damping[0]),
-            residual_heave: rel(c.b33, c.far_field_damping[1]),
-            residual_roll: rel(c.b44, c.far_field_damping[2]),
-            reciprocity_residual: rel(c.a24, c.a42),
+            residual_sway: sway,
+            residual_heave: heave,
+            residual_roll: roll,
+            reciprocity_residual: relative_difference(c.a24, c.a42),
             ..Default::default()
         }
     }

@@ -486,6 +486,20 @@ fn semicircle_matches_the_multipole_reference() {
     }
 }
 
+/// The Lewis form of `shape` traced by [`MAX_POINTS`] offsets, keel to waterline.
+fn lewis_offsets(shape: &crate::section::SectionShape) -> ([f64; MAX_POINTS], [f64; MAX_POINTS]) {
+    let form = crate::section::lewis::LewisForm::fit(shape).unwrap();
+    let (mut y, mut z) = ([0.0; MAX_POINTS], [0.0; MAX_POINTS]);
+    for i in 0..MAX_POINTS {
+        let (x2, y2) = form.point(0.5 * PI * i as f64 / (MAX_POINTS - 1) as f64);
+        y[i] = x2;
+        z[i] = (shape.draft_m - y2).max(0.0);
+    }
+    z[0] = 0.0;
+    z[MAX_POINTS - 1] = shape.draft_m;
+    (y, z)
+}
+
 #[test]
 fn a_lewis_form_solved_close_fit_agrees_with_the_multipoles() {
     // The Lewis form of B 10 m, T 4 m, σ 0.9 traced by 32 offsets, against the core's
@@ -495,15 +509,7 @@ fn a_lewis_form_solved_close_fit_agrees_with_the_multipoles() {
         draft_m: 4.0,
         area_m2: 36.0,
     };
-    let form = crate::section::lewis::LewisForm::fit(&shape).unwrap();
-    let (mut y, mut z) = ([0.0; MAX_POINTS], [0.0; MAX_POINTS]);
-    for i in 0..MAX_POINTS {
-        let (x2, y2) = form.point(0.5 * PI * i as f64 / (MAX_POINTS - 1) as f64);
-        y[i] = x2;
-        z[i] = (shape.draft_m - y2).max(0.0);
-    }
-    z[0] = 0.0;
-    z[MAX_POINTS - 1] = shape.draft_m;
+    let (y, z) = lewis_offsets(&shape);
     let mut ws = workspace();
     let e = env();
     ws.prepare(&Offsets { y: &y, z: &z }, 0.0, Resolution { body: 64 })
@@ -580,15 +586,7 @@ fn oblique_excitation_of_a_lewis_form_agrees_with_the_multipoles() {
         draft_m: 4.0,
         area_m2: 36.0,
     };
-    let form = crate::section::lewis::LewisForm::fit(&shape).unwrap();
-    let (mut y, mut z) = ([0.0; MAX_POINTS], [0.0; MAX_POINTS]);
-    for i in 0..MAX_POINTS {
-        let (x2, y2) = form.point(0.5 * PI * i as f64 / (MAX_POINTS - 1) as f64);
-        y[i] = x2;
-        z[i] = (shape.draft_m - y2).max(0.0);
-    }
-    z[0] = 0.0;
-    z[MAX_POINTS - 1] = shape.draft_m;
+    let (y, z) = lewis_offsets(&shape);
     let mut ws = workspace();
     let e = env();
     ws.prepare(&Offsets { y: &y, z: &z }, 0.0, Resolution { body: 64 })
