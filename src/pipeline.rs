@@ -373,6 +373,28 @@ pub fn close_fit_workspace() -> Box<CloseFitWorkspace> {
     }
 }
 
+/// An empty time-domain model on the heap, built in place (about 1 MB).
+pub fn time_domain_model() -> Box<ssmlp_core::time_domain::model::Model> {
+    let mut b = Box::<ssmlp_core::time_domain::model::Model>::new_uninit();
+    // SAFETY: the model is plain numbers, `usize`s, `bool`s and arrays of them (no
+    // references, no enums), so all-zero bytes are a valid value: an empty model.
+    unsafe {
+        b.as_mut_ptr().write_bytes(0, 1);
+        b.assume_init()
+    }
+}
+
+/// An empty time-domain building scratch on the heap, built in place (about 1.5 MB).
+pub fn time_domain_scratch() -> Box<ssmlp_core::time_domain::model::BuildWorkspace> {
+    let mut b = Box::<ssmlp_core::time_domain::model::BuildWorkspace>::new_uninit();
+    // SAFETY: the scratch is plain numbers, `u32`/`usize` counts and arrays of them, so
+    // all-zero bytes are a valid value.
+    unsafe {
+        b.as_mut_ptr().write_bytes(0, 1);
+        b.assume_init()
+    }
+}
+
 /// The wave stage's scratch on the heap, for both section methods.
 pub struct WaveScratch {
     lewis: Box<LewisWorkspace>,

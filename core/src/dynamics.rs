@@ -530,6 +530,71 @@ impl Hydrodynamics {
     };
 }
 
+/// The infinite-frequency added mass about R (docs/time-domain.md §2): the strip integrals
+/// of hydro.md §4 over each station's infinite-frequency section (close-fit, φ = 0 on the
+/// free surface) and Söding's surge added mass at z̄, as [`hydrodynamics_sweep`] assembles
+/// them at a frequency. `strips`: filled per station with the coefficients it used (roll
+/// about the level of R, damping zero; stations without a section zero), for the sectional
+/// loads; its length must be the number of stations.
+pub fn infinite_frequency_added_mass(
+    cond: &Condition,
+    ws: &mut Workspace,
+    strips: &mut [StripRecord],
+) -> Result<[[f64; 6]; 6]> {
+    validate(cond)?;
+    let n = cond.hull.stations().len();
+    if strips.len() != n {
+        return Err(Error::invalid(Field::Count, strips.len() as f64));
+    }
+    let rule = PressureRule::new();
+    let mut h = Hydrodynamics::ZERO;
+    let mut i = 0;
+    while i < n {
+        let (_, _, cut) = station(cond, i);
+        if let Some(s) = strips.get_mut(i) {
+            *s = StripRecord::default();
+        }
+        if cut.area <= 0.0 || cut.beam <= 0.0 {
+            i += 1;
+            continue;
+        }
+        let depth = crate::strips::station_depth(cond, i);
+        let mut end = i + 1;
+        while end < n
+            && station(cond, end).2 == cut
+            && crate::strips::station_depth(cond, end) == depth
+        {
+            end += 1;
+        }
+        let mut strip = Strip::prepare(cond, ws, i, 0.0, &rule).map_err(|e| e.at_index(i))?;
+        let raw = strip.infinite_frequency(ws).map_err(|e| e.at_index(i))?;
+        for j in i..end {
+            let (x, zw, _) = station(cond, j);
+            let c = transfer_roll(&raw, -zw).map_err(|e| e.at_index(j))?;
+            if let Some(s) = strips.get_mut(j) {
+                *s = StripRecord::from(&c);
+            }
+            add_strip(&mut h, trapezoid_weight(cond.hull, j), x, &c);
+        }
+        i = end;
+    }
+    let hi = hull_integrals(cond);
+    let a11 = soding_added_mass(cond.env.water_density_kg_m3, hi.volume, cond.hull.lpp())?;
+    let z_b = hi.z_bar();
+    let m = &mut h.added_mass;
+    for r in 0..6 {
+        for c in 0..r {
+            m[r][c] = m[c][r];
+        }
+    }
+    m[0][0] = a11;
+    m[0][4] = a11 * z_b;
+    m[4][0] = a11 * z_b;
+    m[4][4] += a11 * z_b * z_b;
+    all_finite(m.iter().flatten().copied(), Field::Frequency, f64::INFINITY)?;
+    Ok(h.added_mass)
+}
+
 /// The strip coefficients of one station at one frequency (roll about the level of R), as
 /// a sweep records them for the sectional loads.
 #[repr(C)]

@@ -20,6 +20,7 @@
 //! - [`dynamics`]: the strip-theory assembly and the motion solve in waves.
 //! - [`spectra`]: wave spectra, response moments and short-term statistics, design crossings.
 //! - [`wave_loads`]: sectional shear, bending and torsion in waves, with their closure.
+//! - [`time_domain`]: Cummins' equation with a contact that can lift off, in irregular waves.
 //!
 //! ```
 //! use ssmlp_core::soil::{impedance, ContactPatch, Soil, SoilKind};
@@ -60,6 +61,7 @@ pub mod spectra;
 pub mod statics;
 pub mod strips;
 pub mod surge;
+pub mod time_domain;
 pub mod units;
 pub mod wave_loads;
 

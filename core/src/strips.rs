@@ -310,6 +310,29 @@ impl Strip {
         Ok(c)
     }
 
+    /// The section's added masses at the infinite frequency (damping zero), roll about its
+    /// waterline point: the close-fit solve with φ = 0 on the free surface
+    /// (docs/time-domain.md §2). The Lewis method has no such solve here: refused.
+    pub fn infinite_frequency(&mut self, ws: &mut Workspace) -> Result<SectionCoefficients> {
+        let cf = match self.method {
+            SectionMethod::CloseFit => ws.close_fit.as_deref_mut(),
+            SectionMethod::Lewis => None,
+        }
+        .ok_or(Error::invalid(
+            Field::SectionMethod,
+            self.method as u32 as f64,
+        ))?;
+        let a = cf.solve_infinite_frequency(&self.env)?;
+        Ok(SectionCoefficients {
+            a22: a.a22,
+            a24: a.a24,
+            a44: a.a44,
+            a33: a.a33,
+            flags: self.flags,
+            ..Default::default()
+        })
+    }
+
     /// The sectional Froude–Krylov plus diffraction force at the heading whose (rounded)
     /// sine is `sin_mu`, at the frequency of the last [`Strip::coefficients`], and the
     /// section's surge pressure integral `∫∫ Z₀ cos(k y sin µ) dA` (hydro.md §5.1–5.3), both

@@ -697,6 +697,26 @@ pub struct CloseFitCoefficients {
     pub panels: usize,
 }
 
+/// K y_m (y_m the inner region's half-width) of the free-surface constant that stands for
+/// the infinite frequency in [`CloseFitWorkspace::solve_infinite_frequency`].
+pub const INFINITE_K_Y_M: f64 = 1e9;
+
+/// The added masses of a section at the infinite frequency, per unit length, the whole
+/// breadth, roll about the waterline point (kg/m, kg·m/m, kg·m²/m).
+#[derive(Debug, Clone, Copy, Default, PartialEq)]
+pub struct InfiniteFrequency {
+    /// Sway a22(∞).
+    pub a22: f64,
+    /// Heave a33(∞).
+    pub a33: f64,
+    /// Roll a44(∞).
+    pub a44: f64,
+    /// Sway force per unit roll acceleration a24(∞).
+    pub a24: f64,
+    /// Roll moment per unit sway acceleration a42(∞) (equals a24: reciprocity).
+    pub a42: f64,
+}
+
 /// |p − f| relative to the larger of the two.
 fn relative_difference(p: f64, f: f64) -> f64 {
     (p - f).abs() / p.abs().max(f.abs()).max(f64::MIN_POSITIVE)
@@ -1063,11 +1083,43 @@ impl CloseFitWorkspace {
         Ok((first, nm))
     }
 
+    /// The matching line's map at the infinite frequency: φ = 0 on the free surface leaves
+    /// no propagating mode, only the modes Z_n = cos κ_n(z + h) with κ_n h = (n − ½)π
+    /// (docs/time-domain.md §2), as many as the line has panels over two, plus one.
+    fn infinite_matching_map(&mut self) -> Result<(usize, usize)> {
+        let (first, line) = self.mesh.matching()?;
+        let nm = line.len();
+        let h = self.mesh.depth;
+        let dtn = self
+            .dtn
+            .get_mut(..nm * nm)
+            .ok_or(Error::invalid(Field::Count, nm as f64))?;
+        dtn.fill(C0);
+        for mode in 1..=nm / 2 + 1 {
+            let kappa = (mode as f64 - 0.5) * PI / h;
+            let e = Evanescent { kappa, h };
+            let norm = e.norm();
+            let mut ints = [0.0; MAX_MATCHING];
+            for (v, p) in ints.iter_mut().zip(line) {
+                *v = e.integral(p.a.1, p.b.1);
+            }
+            for (row, (ii, p)) in dtn.chunks_exact_mut(nm.max(1)).zip(ints.iter().zip(line)) {
+                let avg = ii / p.len;
+                for (d, ij) in row.iter_mut().zip(&ints) {
+                    *d += C64::new(-kappa * avg * ij / norm, 0.0);
+                }
+            }
+        }
+        Ok((first, nm))
+    }
+
     /// The deep-water map of the circle for symmetry `sym`: φ on the arc's panels fitted in
     /// least squares (weighted by the panel lengths) by the wave term and about half as many
     /// wave-free multipoles as the arc has panels; ∂φ/∂n from the fit. Also keeps the fit's
     /// wave coefficient as a row on φ (the radiated wave's amplitude).
-    fn circle_map(&mut self, sym: Symmetry, big_k: f64) -> Result<(usize, usize)> {
+    /// `big_k` None: the infinite frequency, whose basis is the multipoles' second terms
+    /// alone (Re Z^{−(2m−1)}, −Im Z^{−2m}: zero on the free surface), with no wave term.
+    fn circle_map(&mut self, sym: Symmetry, big_k: Option<f64>) -> Result<(usize, usize)> {
         let CloseFitWorkspace {
             mesh,
             arc_terms,
@@ -1086,6 +1138,19 @@ impl CloseFitWorkspace {
         let terms = arc_terms
             .get(sym as usize)
             .ok_or(Error::invalid(Field::Count, 0.0))?;
+        let Some(big_k) = big_k else {
+            let nb = nb.saturating_sub(1).max(1);
+            for ((v_row, d_row), t_row) in psi.iter_mut().zip(dpsi.iter_mut()).zip(terms).take(nm) {
+                for ((v, d), t) in v_row
+                    .iter_mut()
+                    .zip(d_row.iter_mut())
+                    .zip(t_row.iter().skip(1))
+                {
+                    (*v, *d) = (C64::new(t[2], 0.0), C64::new(t[3], 0.0));
+                }
+            }
+            return Self::fit_map(psi, dpsi, normal, dtn, far_row, line, first, nb);
+        };
         for (((v_row, d_row), p), t_row) in psi.iter_mut().zip(dpsi.iter_mut()).zip(line).zip(terms)
         {
             // The wave term depends on K throughout; a multipole only through its weight.
@@ -1105,8 +1170,25 @@ impl CloseFitWorkspace {
                 *d = C64::new(t[1] + c2 * t[3], 0.0);
             }
         }
+        Self::fit_map(psi, dpsi, normal, dtn, far_row, line, first, nb)
+    }
+
+    /// The least-squares map of the arc from the basis values `psi` and normal derivatives
+    /// `dpsi` of its first `nb` functions on the arc's panels `line` (the first at `first`).
+    #[allow(clippy::too_many_arguments)]
+    fn fit_map(
+        psi: &[[C64; MAX_BASIS]; MAX_MATCHING],
+        dpsi: &[[C64; MAX_BASIS]; MAX_MATCHING],
+        normal: &mut [C64; MAX_BASIS * MAX_BASIS],
+        dtn: &mut [C64; MAX_MATCHING * MAX_MATCHING],
+        far_row: &mut [C64; MAX_MATCHING],
+        line: &[Panel],
+        first: usize,
+        nb: usize,
+    ) -> Result<(usize, usize)> {
+        let nm = line.len();
         // Normal equations N c = Ψᴴ W φ: N = Ψᴴ W Ψ, and X = N⁻¹ Ψᴴ W column by column.
-        for (a, n_row) in normal.chunks_exact_mut(nb).take(nb).enumerate() {
+        for (a, n_row) in normal.chunks_exact_mut(nb.max(1)).take(nb).enumerate() {
             for (b, v) in n_row.iter_mut().enumerate() {
                 *v = psi
                     .iter()
@@ -1313,7 +1395,7 @@ impl CloseFitWorkspace {
         let k = vertical.k();
         // The matching line's map is the same for both symmetries; the circle's is not.
         let (first_m, nm) = if deep {
-            self.circle_map(Symmetry::Even, big_k)?
+            self.circle_map(Symmetry::Even, Some(big_k))?
         } else {
             self.matching_map(big_k, k)?
         };
@@ -1385,7 +1467,7 @@ impl CloseFitWorkspace {
         }
         // Odd problem: sway (slot 0), roll (slot 1), odd diffraction (slot 2).
         if deep {
-            self.circle_map(Symmetry::Odd, big_k)?;
+            self.circle_map(Symmetry::Odd, Some(big_k))?;
         }
         self.factor(Symmetry::Odd, big_k, nm)?;
         self.rhs_from(2, |p| {
@@ -1466,6 +1548,68 @@ impl CloseFitWorkspace {
             }
         }
         (self.omega, self.vertical, self.solved) = (omega, vertical, true);
+        Ok(out)
+    }
+
+    /// The added masses of the prepared section at the infinite frequency, where the free
+    /// surface is a node of the potential (φ = 0 on z = 0, the limit K → ∞ of
+    /// φ_z = Kφ: docs/time-domain.md §2). The free surface's condition is taken with
+    /// K = [`INFINITE_K_Y_M`]/y_m in the same Woodbury solve as a frequency, whose
+    /// difference from φ = 0 is of order 1/(K y_m); the outer region's map is that of φ = 0
+    /// on the surface (the modes of [`Self::infinite_matching_map`], or in deep water the
+    /// multipoles' second terms alone). The damping is zero. Leaves no potentials for
+    /// [`CloseFitWorkspace::exciting_at_sine`].
+    pub fn solve_infinite_frequency(&mut self, env: &Environment) -> Result<InfiniteFrequency> {
+        if !self.prepared {
+            return Err(Error::invalid(Field::Count, 0.0));
+        }
+        self.solved = false;
+        env.validate()?;
+        let rho = env.water_density_kg_m3;
+        let big_k = INFINITE_K_Y_M / self.mesh.y_m.max(f64::MIN_POSITIVE);
+        let deep = self.mesh.depth == 0.0;
+        let (_, nm) = if deep {
+            self.circle_map(Symmetry::Even, None)?
+        } else {
+            self.infinite_matching_map()?
+        };
+        self.factor(Symmetry::Even, big_k, nm)?;
+        self.apply(Symmetry::Even, big_k, 0, Some(0));
+        if deep {
+            self.circle_map(Symmetry::Odd, None)?;
+        }
+        self.factor(Symmetry::Odd, big_k, nm)?;
+        self.apply(Symmetry::Odd, big_k, 1, Some(1));
+        self.apply(Symmetry::Odd, big_k, 2, Some(2));
+        let (mut i33, mut ints) = (0.0, [[0.0; 2]; 2]);
+        let [heave, sway, roll] = &self.rhs;
+        for (p, ((h3, s2), r4)) in self
+            .mesh
+            .panels()
+            .iter()
+            .zip(heave.iter().zip(sway).zip(roll))
+        {
+            if p.part != Part::Body {
+                continue;
+            }
+            let (ny, nz) = p.body_normal();
+            let n4 = p.mid.0 * nz - p.mid.1 * ny;
+            i33 += h3.re * nz * p.len;
+            for (row, na) in ints.iter_mut().zip([ny, n4]) {
+                for (v, phi) in row.iter_mut().zip([s2.re, r4.re]) {
+                    *v += phi * na * p.len;
+                }
+            }
+        }
+        let out = InfiniteFrequency {
+            a22: -2.0 * rho * ints[0][0],
+            a33: -2.0 * rho * i33,
+            a44: -2.0 * rho * ints[1][1],
+            a24: -2.0 * rho * ints[0][1],
+            a42: -2.0 * rho * ints[1][0],
+        };
+        let all = [out.a22, out.a33, out.a44, out.a24, out.a42];
+        crate::error::all_finite(all, Field::SectionCoefficient, f64::INFINITY)?;
         Ok(out)
     }
 

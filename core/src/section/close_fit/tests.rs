@@ -638,3 +638,80 @@ fn pressure_integral_of_the_rectangle_is_its_closed_form() {
         }
     }
 }
+
+#[test]
+fn infinite_frequency_heave_is_the_lewis_limit() {
+    // hydro.md's references: A33(∞)/(ρA) = 1 for the semicircle (the half of a circle's
+    // added mass ρπR², its image flow odd about the surface) and 1.03287 for the Lewis form
+    // B/T = 2, σ = 0.9 (Landweber & de Macagno's closed form). The 32-offset polygon of the
+    // circle is 0.2 % short of its area, so 0.5 % covers it and the panels.
+    let e = env();
+    let mut ws = workspace();
+    let n = MAX_POINTS;
+    let (mut y, mut z) = ([0.0; MAX_POINTS], [0.0; MAX_POINTS]);
+    for i in 0..n {
+        let t = 0.5 * PI * i as f64 / (n - 1) as f64;
+        y[i] = libm::sin(t);
+        z[i] = 1.0 - libm::cos(t);
+    }
+    ws.prepare(&Offsets { y: &y, z: &z }, 0.0, Resolution { body: 64 })
+        .unwrap();
+    let c = ws.solve_infinite_frequency(&e).unwrap();
+    let semicircle = c.a33 / (e.water_density_kg_m3 * 0.5 * PI);
+    let shape = crate::section::SectionShape {
+        beam_m: 2.0,
+        draft_m: 1.0,
+        area_m2: 0.9 * 2.0,
+    };
+    let (y, z) = lewis_offsets(&shape);
+    ws.prepare(&Offsets { y: &y, z: &z }, 0.0, Resolution { body: 64 })
+        .unwrap();
+    let c = ws.solve_infinite_frequency(&e).unwrap();
+    let lewis = c.a33 / (e.water_density_kg_m3 * shape.area_m2);
+    std::eprintln!("a33(∞)/ρA: semicircle {semicircle:.5} (1), Lewis {lewis:.5} (1.03287)");
+    assert!((semicircle - 1.0).abs() < 5e-3, "{semicircle}");
+    assert!((lewis - 1.03287).abs() < 5e-3, "{lewis}");
+    assert!((c.a24 - c.a42).abs() < 1e-3 * c.a22, "{c:?}");
+}
+
+#[test]
+fn high_frequencies_approach_the_infinite_frequency() {
+    // The rectangle in deep water and in h/T = 1.2, 3: as ξ grows the added masses tend to
+    // their infinite-frequency values, the difference like 1/K (halving as ξ doubles; at
+    // ξ = 40 within 6 %), and a depth of 20 b at the infinite frequency is deep water.
+    let e = env();
+    let mut ws = workspace();
+    let mut deep = InfiniteFrequency::default();
+    for h in [0.0, 1.2, 3.0, 20.0] {
+        rectangle(&mut ws, h, 64);
+        let inf = ws.solve_infinite_frequency(&e).unwrap();
+        if h == 0.0 {
+            deep = inf;
+        }
+        let mut last = f64::INFINITY;
+        for xi in [5.0, 10.0, 20.0, 40.0] {
+            let omega = libm::sqrt(xi * e.gravity_m_s2);
+            let c = ws.solve(&e, omega).unwrap();
+            let d = [
+                (c.a22 - inf.a22) / inf.a22,
+                (c.a33 - inf.a33) / inf.a33,
+                (c.a44 - inf.a44) / inf.a44,
+            ];
+            let worst = d.iter().fold(0.0f64, |m, v| m.max(v.abs()));
+            std::eprintln!("h {h} ξ {xi}: (a − a∞)/a∞ {d:.4?}");
+            assert!(worst < 0.6 * last + 1e-3, "h {h} ξ {xi}: {d:?}");
+            last = worst;
+        }
+        assert!(last < 0.06, "h {h}: {last}");
+        assert!((inf.a24 - inf.a42).abs() < 1e-3 * inf.a22.abs(), "{inf:?}");
+        if h == 20.0 {
+            for (a, b) in [
+                (inf.a22, deep.a22),
+                (inf.a33, deep.a33),
+                (inf.a44, deep.a44),
+            ] {
+                assert!((a - b).abs() < 0.01 * b, "h = 20 b: {inf:?} deep {deep:?}");
+            }
+        }
+    }
+}

@@ -1,0 +1,917 @@
+//! Stepping Cummins' equation (docs/time-domain.md §7):
+//! (M + A∞) ẍ + ∫₀ᵗ K(t − τ) ẋ(τ) dτ + D ẋ + C x = F_wave(t) + F_contact(x, ẋ), by the
+//! average-acceleration Newmark scheme (β = ¼, γ = ½: unconditionally stable, no numerical
+//! damping), the memory by its exact state update for a velocity linear over the step (the
+//! part that depends on the new velocity taken implicitly), the unilateral contact by
+//! Newton's method on its piecewise-linear law (converged when the set of closed springs no
+//! longer changes). Plain arithmetic and libm: the same record on every platform.
+
+use super::contact::{base_horizontal, generalised, ContactRow, MAX_SPRINGS};
+use super::memory::{StepFactors, MAX_POLES};
+use super::model::{Model, MAX_CUTS};
+use super::sea::MAX_COMPONENTS;
+use crate::dynamics::MAX_CONTACTS;
+use crate::error::{positive, Error, Field, Result};
+use crate::linalg::dense::{lu_factor, lu_solve};
+use crate::linalg::C64;
+
+/// Newton iterations of one step before the step is reported as not converged.
+pub const MAX_ITERATIONS: usize = 40;
+/// Wave evaluations between exact re-evaluations of the components' phasors (in between,
+/// each turns by its rotation over one evaluation interval).
+const PHASOR_REFRESH: u64 = 256;
+/// Steps per evaluation of the wave sums: between evaluations the sums are interpolated by
+/// Catmull–Rom cubics (docs/time-domain.md §4; a wave of the sea's shortest period has at
+/// least ten evaluations per period, where the cubic is within 10⁻⁴ of the sum).
+pub const WAVE_SUBSTEPS: u64 = 4;
+/// Wave channels: the six forces at R, the elevation, each cut's shear and moment.
+const WAVE_CHANNELS: usize = 7 + 2 * MAX_CUTS;
+
+/// How the contact behaves.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct ContactLaw {
+    /// Springs may open (lift-off). False: every spring is linear and pulls as it pushes
+    /// (the frequency domain's contact).
+    pub lift_off: bool,
+}
+
+/// One instant of a record.
+#[derive(Debug, Clone, Copy, PartialEq, Default)]
+pub struct Sample {
+    /// Time, s.
+    pub time_s: f64,
+    /// Wave elevation at R, m.
+    pub elevation_m: f64,
+    /// Motions at R (m, rad).
+    pub motion: [f64; 6],
+    /// Each contact's total vertical force on the ship (static plus dynamic), N.
+    pub contact_force_n: [f64; MAX_CONTACTS],
+    /// Each contact's horizontal force on the ship, magnitude, N.
+    pub contact_horizontal_n: [f64; MAX_CONTACTS],
+    /// Each contact's open springs.
+    pub open_springs: [u32; MAX_CONTACTS],
+    /// Each cut's dynamic vertical shear (N) and bending moment (N·m).
+    pub cut_loads: [[f64; 2]; MAX_CUTS],
+}
+
+/// What one contact did over a record.
+#[derive(Debug, Clone, Copy, PartialEq, Default)]
+pub struct ContactEvents {
+    /// Lift-offs: times a closed patch had a spring open.
+    pub lift_offs: u32,
+    /// Total time with a spring open, s.
+    pub open_time_s: f64,
+    /// The longest such interval, s.
+    pub longest_open_s: f64,
+    /// Time with every spring open (the patch clear of the ground), s.
+    pub clear_time_s: f64,
+    /// Impacts: a spring closing again.
+    pub impacts: u32,
+    /// The largest force of one spring during an impact (from its closing until its force,
+    /// having risen above its preload, falls back to it), N.
+    pub peak_impact_force_n: f64,
+    /// The largest impulse above the preload, ∫ (f − p) dt, of one spring over an impact,
+    /// N·s.
+    pub peak_impact_impulse_n_s: f64,
+    /// The largest total vertical force of the patch, N.
+    pub peak_force_n: f64,
+    /// The smallest total vertical force of the patch, N.
+    pub least_force_n: f64,
+}
+
+/// Running statistics of one channel.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Running {
+    /// Samples.
+    pub n: u64,
+    /// Σ x.
+    pub sum: f64,
+    /// Σ x².
+    pub sum_sq: f64,
+    /// Largest.
+    pub max: f64,
+    /// Smallest.
+    pub min: f64,
+}
+
+impl Running {
+    /// Nothing yet.
+    pub const EMPTY: Running = Running {
+        n: 0,
+        sum: 0.0,
+        sum_sq: 0.0,
+        max: f64::NEG_INFINITY,
+        min: f64::INFINITY,
+    };
+
+    fn add(&mut self, x: f64) {
+        self.n += 1;
+        self.sum += x;
+        self.sum_sq += x * x;
+        self.max = self.max.max(x);
+        self.min = self.min.min(x);
+    }
+
+    /// The mean.
+    pub fn mean(&self) -> f64 {
+        if self.n == 0 {
+            0.0
+        } else {
+            self.sum / self.n as f64
+        }
+    }
+
+    /// The standard deviation about the mean.
+    pub fn std_dev(&self) -> f64 {
+        if self.n == 0 {
+            return 0.0;
+        }
+        let m = self.mean();
+        libm::sqrt((self.sum_sq / self.n as f64 - m * m).max(0.0))
+    }
+}
+
+/// The running statistics of a record (after the ramp).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct RecordStatistics {
+    /// Elevation.
+    pub elevation: Running,
+    /// Motions.
+    pub motion: [Running; 6],
+    /// Contact vertical forces.
+    pub contact_force: [Running; MAX_CONTACTS],
+    /// Cut loads.
+    pub cut_loads: [[Running; 2]; MAX_CUTS],
+    /// Contact events (over the whole record after the ramp).
+    pub events: [ContactEvents; MAX_CONTACTS],
+    /// Steps whose Newton iteration did not converge within [`MAX_ITERATIONS`].
+    pub unconverged_steps: u64,
+    /// The most Newton iterations a step took.
+    pub most_iterations: u32,
+}
+
+/// The state of a simulation: time, motions, memory states, wave phasors and contacts.
+pub struct Simulation {
+    step_s: f64,
+    ramp_s: f64,
+    law: ContactLaw,
+    factors: StepFactors,
+    /// Σ_k Re(c_ijk φ₂_k): the memory's dependence on the new velocity.
+    memory_gain: [[f64; 6]; 6],
+    steps: u64,
+    x: [f64; 6],
+    v: [f64; 6],
+    a: [f64; 6],
+    z: [[C64; MAX_POLES]; 6],
+    forcing: Forcing,
+    slip: [[f64; 2]; MAX_CONTACTS],
+    closed: [[bool; MAX_SPRINGS]; MAX_CONTACTS],
+    impact: [[Impact; MAX_SPRINGS]; MAX_CONTACTS],
+    open_since: [Option<f64>; MAX_CONTACTS],
+    /// The damping forces at the last step, and the work they have done.
+    last_damping_force: [f64; 6],
+    dissipated: f64,
+    /// Whether the dissipated work is tracked (costs a few per cent of a step).
+    pub track_energy: bool,
+    /// The factored Newton matrix and the contact state it belongs to.
+    #[allow(clippy::type_complexity)]
+    factored: Option<(
+        ([[bool; MAX_SPRINGS]; MAX_CONTACTS], bool),
+        [f64; 36],
+        [usize; 6],
+    )>,
+    /// The statistics so far.
+    pub stats: RecordStatistics,
+}
+
+impl Simulation {
+    /// A simulation of `model` from rest at the static equilibrium, with the step `step_s`,
+    /// the waves ramped up over `ramp_s` (statistics start after it), and the contact law.
+    pub fn new(model: &Model, step_s: f64, ramp_s: f64, law: ContactLaw) -> Result<Simulation> {
+        positive(Field::Duration, step_s)?;
+        crate::error::non_negative(Field::Duration, ramp_s)?;
+        let factors = model.step_factors(step_s);
+        let mut gain = [[0.0; 6]; 6];
+        for (i, row) in gain.iter_mut().enumerate() {
+            for (j, g) in row.iter_mut().enumerate() {
+                *g = model.memory[i][j]
+                    .iter()
+                    .zip(&factors.phi2)
+                    .take(model.poles.n)
+                    .map(|(c, p)| (c * p).re)
+                    .sum();
+            }
+        }
+        let sim = Simulation {
+            step_s,
+            ramp_s,
+            law,
+            factors,
+            memory_gain: gain,
+            steps: 0,
+            x: [0.0; 6],
+            v: [0.0; 6],
+            a: [0.0; 6],
+            z: [[C64::new(0.0, 0.0); MAX_POLES]; 6],
+            forcing: Forcing::new(model, step_s),
+            slip: [[0.0; 2]; MAX_CONTACTS],
+            closed: [[true; MAX_SPRINGS]; MAX_CONTACTS],
+            impact: [[Impact::default(); MAX_SPRINGS]; MAX_CONTACTS],
+            open_since: [None; MAX_CONTACTS],
+            factored: None,
+            last_damping_force: [0.0; 6],
+            dissipated: 0.0,
+            track_energy: false,
+            stats: RecordStatistics {
+                elevation: Running::EMPTY,
+                motion: [Running::EMPTY; 6],
+                contact_force: [Running::EMPTY; MAX_CONTACTS],
+                cut_loads: [[Running::EMPTY; 2]; MAX_CUTS],
+                events: [ContactEvents {
+                    least_force_n: f64::INFINITY,
+                    ..ContactEvents::default()
+                }; MAX_CONTACTS],
+                unconverged_steps: 0,
+                most_iterations: 0,
+            },
+        };
+        Ok(sim)
+    }
+
+    /// The time reached, s.
+    pub fn time_s(&self) -> f64 {
+        self.steps as f64 * self.step_s
+    }
+
+    /// The step, s.
+    pub fn step_s(&self) -> f64 {
+        self.step_s
+    }
+
+    /// The motions at R now.
+    pub fn motion(&self) -> [f64; 6] {
+        self.x
+    }
+
+    /// The velocities at R now.
+    pub fn velocity(&self) -> [f64; 6] {
+        self.v
+    }
+
+    /// Start from the motion `x` and velocity `v` at R instead of rest (a free-decay test,
+    /// a restart); the acceleration follows from the equation of motion at t = 0 with no
+    /// memory yet.
+    pub fn set_state(&mut self, model: &Model, x: [f64; 6], v: [f64; 6]) -> Result<()> {
+        let cs = self.contact_forces(model, &x, &v, None);
+        let mut rhs = [0.0; 6];
+        let mut m = [0.0; 36];
+        for i in 0..6 {
+            rhs[i] = cs.force[i];
+            for j in 0..6 {
+                rhs[i] -= model.damping[i][j] * v[j] + model.stiffness[i][j] * x[j];
+                m[6 * i + j] = model.mass[i][j];
+            }
+        }
+        let mut piv = [0usize; 6];
+        lu_factor(&mut m, 6, &mut piv)?;
+        lu_solve(&m, 6, &piv, &mut rhs);
+        (self.x, self.v, self.a) = (x, v, rhs);
+        self.last_damping_force = self.damping_force(model, &cs, &v);
+        Ok(())
+    }
+
+    /// The mechanical energy about the static state: ½ vᵀ(M + A∞)v + ½ xᵀ(C + K_rows)x with
+    /// every spring linear (the energy a linear contact stores), J.
+    pub fn energy(&self, model: &Model) -> f64 {
+        let k = model.row_stiffness();
+        let mut e = 0.0;
+        for i in 0..6 {
+            for j in 0..6 {
+                e += 0.5 * self.v[i] * model.mass[i][j] * self.v[j];
+                e += 0.5 * self.x[i] * (model.stiffness[i][j] + k[i][j]) * self.x[j];
+            }
+        }
+        e
+    }
+
+    /// The work done so far by the damping forces (viscous, radiation memory, contact
+    /// dashpots), J: the energy the record lost through damping.
+    pub fn dissipated(&self) -> f64 {
+        self.dissipated
+    }
+
+    /// The damping forces on the ship now: the viscous and memory forces and the contact
+    /// dashpots' part of the contact forces (about R).
+    fn damping_force(&self, model: &Model, _cs: &ContactState, v: &[f64; 6]) -> [f64; 6] {
+        let mut f = [0.0; 6];
+        for i in 0..6 {
+            for j in 0..6 {
+                f[i] += model.damping[i][j] * v[j];
+                if model.memory_used[i][j] {
+                    f[i] += model.memory[i][j]
+                        .iter()
+                        .zip(&self.z[j])
+                        .take(model.poles.n)
+                        .map(|(c, z)| c.re * z.re - c.im * z.im)
+                        .sum::<f64>();
+                }
+            }
+        }
+        // The closed springs' dashpots (all of them, with a linear contact).
+        let (_, d) = self.contact_tangent(model, &self.x, v);
+        for i in 0..6 {
+            for j in 0..6 {
+                f[i] += d[i][j] * v[j];
+            }
+        }
+        f
+    }
+
+    /// The contact's tangent stiffness and damping about R at the motion (`x`, `v`).
+    fn contact_tangent(
+        &self,
+        model: &Model,
+        x: &[f64; 6],
+        v: &[f64; 6],
+    ) -> ([[f64; 6]; 6], [[f64; 6]; 6]) {
+        let mut k = [[0.0; 6]; 6];
+        let mut d = [[0.0; 6]; 6];
+        self.contact_forces(model, x, v, Some((&mut k, &mut d)));
+        (k, d)
+    }
+
+    /// The wave ramp at time t: ½(1 − cos πt/T) up to T, then 1.
+    fn ramp(&self, t: f64) -> f64 {
+        if self.ramp_s > 0.0 && t < self.ramp_s {
+            0.5 * (1.0 - libm::cos(core::f64::consts::PI * t / self.ramp_s))
+        } else {
+            1.0
+        }
+    }
+
+    /// The wave elevation at R now.
+    pub fn elevation(&mut self, model: &Model) -> f64 {
+        let r = self.ramp(self.time_s());
+        r * self.forcing.at(model, self.steps)[6]
+    }
+
+    /// The contact forces on the ship about R for the motion (`x`, `v`) with the slips
+    /// `slip`, and their tangent stiffness and damping (about R) — the dynamic part only
+    /// (the preloads balance the static state). Also each contact's dynamic force and
+    /// moment at its base and total vertical force.
+    fn contact_forces(
+        &self,
+        model: &Model,
+        x: &[f64; 6],
+        v: &[f64; 6],
+        tangent: Option<Tangent>,
+    ) -> ContactState {
+        let mut out = ContactState::default();
+        let mut tan = tangent;
+        for (c, row) in model.contacts.iter().enumerate().take(model.n_contacts) {
+            let mut at_base = [0.0; 6];
+            let mut total = 0.0;
+            for (i, s) in row.springs.iter().enumerate() {
+                let trial = s.preload - s.stiffness * s.lift(x) - s.dashpot * s.lift(v);
+                let closed = trial > 0.0 || !self.law.lift_off;
+                let f = if closed { trial } else { 0.0 };
+                if let Some(cl) = out.closed.get_mut(c).and_then(|r| r.get_mut(i)) {
+                    *cl = closed;
+                }
+                total += f;
+                let df = f - s.preload;
+                let g = generalised(row.base, [0.0; 3], df, (s.x_m, s.y_m));
+                for (o, gi) in out.force.iter_mut().zip(g) {
+                    *o += gi;
+                }
+                let (dx, dy) = (s.x_m - row.base.x, s.y_m - row.base.y);
+                at_base[2] += df;
+                at_base[3] += dy * df;
+                at_base[4] -= dx * df;
+                if closed {
+                    if let Some((k, d)) = tan.as_mut() {
+                        let gv = [(2, 1.0), (3, s.y_m), (4, -s.x_m)];
+                        for &(a, ga) in &gv {
+                            for &(b, gb) in &gv {
+                                k[a][b] += s.stiffness * ga * gb;
+                                d[a][b] += s.dashpot * ga * gb;
+                            }
+                        }
+                    }
+                }
+            }
+            let h = self.horizontal(row, c, x, v, total);
+            let g = generalised(row.base, h.force, 0.0, (0.0, 0.0));
+            for (o, gi) in out.force.iter_mut().zip(g) {
+                *o += gi;
+            }
+            at_base[0] = h.force[0];
+            at_base[1] = h.force[1];
+            at_base[5] = h.force[2];
+            if let Some((k, d)) = tan.as_mut() {
+                add_horizontal_tangent(row, &h, k, d);
+            }
+            out.at_base[c] = at_base;
+            out.total[c] = total;
+            out.slip[c] = h.slip;
+            out.sliding[c] = h.sliding;
+        }
+        out
+    }
+
+    /// Which springs are closed at the motion (`x`, `v`).
+    fn closed_set(
+        &self,
+        model: &Model,
+        x: &[f64; 6],
+        v: &[f64; 6],
+    ) -> [[bool; MAX_SPRINGS]; MAX_CONTACTS] {
+        let mut out = [[false; MAX_SPRINGS]; MAX_CONTACTS];
+        for (o, row) in out.iter_mut().zip(&model.contacts).take(model.n_contacts) {
+            for (c, s) in o.iter_mut().zip(&row.springs) {
+                let trial = s.preload - s.stiffness * s.lift(x) - s.dashpot * s.lift(v);
+                *c = trial > 0.0 || !self.law.lift_off;
+            }
+        }
+        out
+    }
+
+    /// The horizontal force of contact `c` (sticking, or sliding at μN).
+    fn horizontal(
+        &self,
+        row: &ContactRow,
+        c: usize,
+        x: &[f64; 6],
+        v: &[f64; 6],
+        normal: f64,
+    ) -> Horizontal {
+        let u = base_horizontal(row.base, x);
+        let ud = base_horizontal(row.base, v);
+        let slip = self.slip.get(c).copied().unwrap_or([0.0; 2]);
+        let [kx, ky, kt] = row.horizontal_stiffness;
+        let [cx, cy, ct] = row.horizontal_dashpot;
+        let fx = -kx * (u[0] - slip[0]) - cx * ud[0];
+        let fy = -ky * (u[1] - slip[1]) - cy * ud[1];
+        let mz = -kt * u[2] - ct * ud[2];
+        let mut h = Horizontal {
+            force: [fx, fy, mz],
+            sliding: false,
+            slip,
+        };
+        if row.friction > 0.0 {
+            let limit = row.friction * normal.max(0.0);
+            let mag = libm::hypot(fx, fy);
+            if mag > limit {
+                // Sliding: the force at the friction limit along the trial force; the slip
+                // moves so that the spring carries it.
+                let s = if mag > 0.0 { limit / mag } else { 0.0 };
+                h.force[0] = fx * s;
+                h.force[1] = fy * s;
+                h.sliding = true;
+                if kx > 0.0 {
+                    h.slip[0] = u[0] + (h.force[0] + cx * ud[0]) / kx;
+                }
+                if ky > 0.0 {
+                    h.slip[1] = u[1] + (h.force[1] + cy * ud[1]) / ky;
+                }
+            }
+        }
+        h
+    }
+
+    /// Advance one step. Returns the Newton iterations it took.
+    pub fn step(&mut self, model: &Model) -> Result<u32> {
+        let h = self.step_s;
+        self.steps += 1;
+        let t = self.time_s();
+        let r = self.ramp(t);
+        let waves = self.forcing.at(model, self.steps);
+        let f_wave: [f64; 6] = core::array::from_fn(|i| r * waves[i]);
+        // The memory's known part at the new time.
+        let np = model.poles.n;
+        let mut mu_known = [0.0; 6];
+        let v_old = self.v;
+        for (j, zj) in self.z.iter_mut().enumerate() {
+            for k in 0..np.min(MAX_POLES) {
+                zj[k] = self.factors.decay[k] * zj[k]
+                    + (self.factors.phi1[k] - self.factors.phi2[k]) * v_old[j];
+            }
+        }
+        for (i, m) in mu_known.iter_mut().enumerate() {
+            for (j, zj) in self.z.iter().enumerate() {
+                if !model.memory_used[i][j] {
+                    continue;
+                }
+                *m += model.memory[i][j]
+                    .iter()
+                    .zip(zj)
+                    .take(np)
+                    .map(|(c, z)| c.re * z.re - c.im * z.im)
+                    .sum::<f64>();
+            }
+        }
+        let x_pred: [f64; 6] =
+            core::array::from_fn(|i| self.x[i] + h * self.v[i] + 0.25 * h * h * self.a[i]);
+        let v_pred: [f64; 6] = core::array::from_fn(|i| self.v[i] + 0.5 * h * self.a[i]);
+        let mut a = self.a;
+        let mut iterations = 0;
+        let mut converged = false;
+        let at = |a: &[f64; 6]| -> ([f64; 6], [f64; 6]) {
+            (
+                core::array::from_fn(|i| x_pred[i] + 0.25 * h * h * a[i]),
+                core::array::from_fn(|i| v_pred[i] + 0.5 * h * a[i]),
+            )
+        };
+        while iterations < MAX_ITERATIONS {
+            iterations += 1;
+            let (x, v) = at(&a);
+            let mut kt = [[0.0; 6]; 6];
+            let mut dt = [[0.0; 6]; 6];
+            let cs = self.contact_forces(model, &x, &v, Some((&mut kt, &mut dt)));
+            let mut res = [0.0; 6];
+            let mut jac = [0.0; 36];
+            let mut size = 0.0f64;
+            for i in 0..6 {
+                let mut r_i = mu_known[i] - f_wave[i] - cs.force[i];
+                size = size.max(mu_known[i].abs() + f_wave[i].abs() + cs.force[i].abs());
+                for j in 0..6 {
+                    let d = model.damping[i][j] + self.memory_gain[i][j];
+                    let terms = [
+                        model.mass[i][j] * a[j],
+                        d * v[j],
+                        model.stiffness[i][j] * x[j],
+                    ];
+                    size = size.max(terms.iter().map(|t| t.abs()).sum());
+                    r_i += terms[0] + terms[1] + terms[2];
+                    jac[6 * i + j] = model.mass[i][j]
+                        + 0.5 * h * (d + dt[i][j])
+                        + 0.25 * h * h * (model.stiffness[i][j] + kt[i][j]);
+                }
+                res[i] = -r_i;
+            }
+            if res.iter().all(|r| r.abs() <= 1e-10 * size) {
+                converged = true;
+                break;
+            }
+            let sliding = cs.any_sliding(model);
+            // The Jacobian depends only on the set of closed springs (and sliding): its
+            // factors are kept while that set stays the same.
+            let key = (cs.closed, sliding);
+            if sliding || self.factored.map(|f| f.0) != Some(key) {
+                let mut piv = [0usize; 6];
+                lu_factor(&mut jac, 6, &mut piv)?;
+                self.factored = if sliding { None } else { Some((key, jac, piv)) };
+                lu_solve(&jac, 6, &piv, &mut res);
+            } else if let Some((_, lu, piv)) = &self.factored {
+                lu_solve(lu, 6, piv, &mut res);
+            }
+            for (ai, d) in a.iter_mut().zip(res) {
+                *ai += d;
+            }
+            // The law is linear while the set of closed springs holds: if the new state has
+            // the set the step was solved with, the solution is exact.
+            let (x, v) = at(&a);
+            if !sliding && self.closed_set(model, &x, &v) == cs.closed {
+                converged = true;
+                break;
+            }
+        }
+        if !converged {
+            self.stats.unconverged_steps += 1;
+        }
+        self.stats.most_iterations = self.stats.most_iterations.max(iterations as u32);
+        let x_new: [f64; 6] = core::array::from_fn(|i| x_pred[i] + 0.25 * h * h * a[i]);
+        let v_new: [f64; 6] = core::array::from_fn(|i| v_pred[i] + 0.5 * h * a[i]);
+        for (j, zj) in self.z.iter_mut().enumerate() {
+            for k in 0..np.min(MAX_POLES) {
+                zj[k] += self.factors.phi2[k] * v_new[j];
+            }
+        }
+        if !(x_new.iter().chain(&v_new).chain(&a).all(|v| v.is_finite())) {
+            return Err(Error::invalid(Field::Motion, t));
+        }
+        let dx: [f64; 6] = core::array::from_fn(|i| x_new[i] - self.x[i]);
+        (self.x, self.v, self.a) = (x_new, v_new, a);
+        let cs = self.contact_forces(model, &x_new, &v_new, None);
+        if self.track_energy {
+            let fd = self.damping_force(model, &cs, &v_new);
+            self.dissipated += (0..6)
+                .map(|i| dx[i] * 0.5 * (fd[i] + self.last_damping_force[i]))
+                .sum::<f64>();
+            self.last_damping_force = fd;
+        }
+        self.slip = cs.slip;
+        self.record_events(model, &cs, t);
+        Ok(iterations as u32)
+    }
+
+    /// Lift-offs and impacts of the step just taken.
+    fn record_events(&mut self, model: &Model, cs: &ContactState, t: f64) {
+        let counting = t > self.ramp_s;
+        let h = self.step_s;
+        for c in 0..model.n_contacts.min(MAX_CONTACTS) {
+            let row = &model.contacts[c];
+            let ev = &mut self.stats.events[c];
+            let was_all_closed = self.closed[c].iter().all(|&b| b);
+            let now_all_closed = cs.closed[c].iter().all(|&b| b);
+            let now_all_open = cs.closed[c].iter().all(|&b| !b);
+            if counting {
+                ev.peak_force_n = ev.peak_force_n.max(cs.total[c]);
+                ev.least_force_n = ev.least_force_n.min(cs.total[c]);
+                if was_all_closed && !now_all_closed {
+                    ev.lift_offs += 1;
+                    self.open_since[c] = Some(t);
+                }
+                if !now_all_closed {
+                    ev.open_time_s += h;
+                }
+                if now_all_open {
+                    ev.clear_time_s += h;
+                }
+                if now_all_closed {
+                    if let Some(t0) = self.open_since[c].take() {
+                        ev.longest_open_s = ev.longest_open_s.max(t - t0);
+                    }
+                }
+            }
+            for (i, s) in row.springs.iter().enumerate() {
+                let closed = cs.closed[c][i];
+                let f = s.force(&self.x, &self.v);
+                let imp = &mut self.impact[c][i];
+                if closed && !self.closed[c][i] && counting {
+                    ev.impacts += 1;
+                    *imp = Impact {
+                        active: true,
+                        ..Impact::default()
+                    };
+                }
+                if imp.active {
+                    // The impact lasts until the spring's force, having risen above its
+                    // preload, falls back to it (or the spring opens again).
+                    let excess = f - s.preload;
+                    if closed && (excess > 0.0 || !imp.risen) {
+                        imp.risen |= excess > 0.0;
+                        imp.peak = imp.peak.max(f);
+                        imp.impulse += excess.max(0.0) * h;
+                        ev.peak_impact_force_n = ev.peak_impact_force_n.max(imp.peak);
+                        ev.peak_impact_impulse_n_s = ev.peak_impact_impulse_n_s.max(imp.impulse);
+                    } else {
+                        imp.active = false;
+                    }
+                }
+                self.closed[c][i] = closed;
+            }
+        }
+    }
+
+    /// The record's sample now (and the statistics, after the ramp).
+    pub fn sample(&mut self, model: &Model) -> Sample {
+        let t = self.time_s();
+        let cs = self.contact_forces(model, &self.x, &self.v, None);
+        let mut s = Sample {
+            time_s: t,
+            elevation_m: self.elevation(model),
+            motion: self.x,
+            ..Sample::default()
+        };
+        for c in 0..model.n_contacts.min(MAX_CONTACTS) {
+            s.contact_force_n[c] = cs.total[c];
+            s.contact_horizontal_n[c] = libm::hypot(cs.at_base[c][0], cs.at_base[c][1]);
+            s.open_springs[c] = cs.closed[c].iter().filter(|&&b| !b).count() as u32;
+        }
+        let r = self.ramp(t);
+        let waves = self.forcing.at(model, self.steps);
+        for (ci, (q_out, cut)) in s
+            .cut_loads
+            .iter_mut()
+            .zip(&model.cuts)
+            .enumerate()
+            .take(model.n_cuts)
+        {
+            for (q, o) in q_out.iter_mut().enumerate() {
+                let mut l = r * waves[7 + 2 * ci + q];
+                for j in 0..6 {
+                    l += cut.stiffness[q][j] * self.x[j] + cut.inertia[q][j] * self.a[j];
+                    l += cut.memory[q][j]
+                        .iter()
+                        .zip(&self.z[j])
+                        .take(model.poles.n)
+                        .map(|(c, z)| c.re * z.re - c.im * z.im)
+                        .sum::<f64>();
+                }
+                for (c, f) in cs.at_base.iter().enumerate().take(model.n_contacts) {
+                    for (d, fd) in f.iter().enumerate() {
+                        l += cut.contact[q][c][d] * fd;
+                    }
+                }
+                *o = l;
+            }
+        }
+        if t > self.ramp_s {
+            let st = &mut self.stats;
+            st.elevation.add(s.elevation_m);
+            for (r, x) in st.motion.iter_mut().zip(s.motion) {
+                r.add(x);
+            }
+            for (r, f) in st
+                .contact_force
+                .iter_mut()
+                .zip(s.contact_force_n)
+                .take(model.n_contacts)
+            {
+                r.add(f);
+            }
+            for (r, l) in st.cut_loads.iter_mut().zip(s.cut_loads).take(model.n_cuts) {
+                r[0].add(l[0]);
+                r[1].add(l[1]);
+            }
+        }
+        s
+    }
+}
+
+/// The contact's tangent stiffness and damping about R, being summed.
+type Tangent<'t> = (&'t mut [[f64; 6]; 6], &'t mut [[f64; 6]; 6]);
+
+/// One spring's impact in progress.
+#[derive(Debug, Clone, Copy, Default)]
+struct Impact {
+    active: bool,
+    risen: bool,
+    peak: f64,
+    impulse: f64,
+}
+
+/// The contacts at one motion.
+#[derive(Debug, Clone, Copy, Default)]
+struct ContactState {
+    force: [f64; 6],
+    at_base: [[f64; 6]; MAX_CONTACTS],
+    total: [f64; MAX_CONTACTS],
+    closed: [[bool; MAX_SPRINGS]; MAX_CONTACTS],
+    slip: [[f64; 2]; MAX_CONTACTS],
+    sliding: [bool; MAX_CONTACTS],
+}
+
+impl ContactState {
+    fn any_sliding(&self, model: &Model) -> bool {
+        self.sliding.iter().take(model.n_contacts).any(|&s| s)
+    }
+}
+
+/// One contact's horizontal force at its base.
+struct Horizontal {
+    force: [f64; 3],
+    sliding: bool,
+    slip: [f64; 2],
+}
+
+/// The horizontal springs' tangent about R (sticking: their stiffness and dashpots; sliding:
+/// the dashpots' part only, the force held at the limit).
+fn add_horizontal_tangent(
+    row: &ContactRow,
+    h: &Horizontal,
+    k: &mut [[f64; 6]; 6],
+    d: &mut [[f64; 6]; 6],
+) {
+    let b = row.base;
+    // Rows of the base's horizontal motion in the motion at R: u, v, yaw.
+    let t = [
+        [1.0, 0.0, 0.0, 0.0, b.z, -b.y],
+        [0.0, 1.0, 0.0, -b.z, 0.0, b.x],
+        [0.0, 0.0, 0.0, 0.0, 0.0, 1.0],
+    ];
+    // The generalised force of a unit base force in each direction.
+    let g = [
+        generalised(b, [1.0, 0.0, 0.0], 0.0, (0.0, 0.0)),
+        generalised(b, [0.0, 1.0, 0.0], 0.0, (0.0, 0.0)),
+        generalised(b, [0.0, 0.0, 1.0], 0.0, (0.0, 0.0)),
+    ];
+    for m in 0..3 {
+        let sliding = h.sliding && m < 2;
+        let (ks, cs) = (
+            if sliding {
+                0.0
+            } else {
+                row.horizontal_stiffness[m]
+            },
+            if sliding {
+                0.0
+            } else {
+                row.horizontal_dashpot[m]
+            },
+        );
+        for i in 0..6 {
+            for j in 0..6 {
+                k[i][j] += ks * g[m][i] * t[m][j];
+                d[i][j] += cs * g[m][i] * t[m][j];
+            }
+        }
+    }
+}
+
+/// The wave sums, evaluated every [`WAVE_SUBSTEPS`] steps and interpolated between.
+struct Forcing {
+    /// The components' phasors e^{iω_n T} at the newest evaluation time T.
+    phasor: [C64; MAX_COMPONENTS],
+    /// Their turn over one evaluation interval.
+    turn: [C64; MAX_COMPONENTS],
+    /// The evaluation interval, s.
+    interval: f64,
+    /// The newest evaluation's index k (time (k − 1) H: the ring starts one interval
+    /// before t = 0).
+    newest: u64,
+    /// The sums at evaluations newest − 3 … newest.
+    ring: [[f64; WAVE_CHANNELS]; 4],
+}
+
+impl Forcing {
+    fn new(model: &Model, step_s: f64) -> Forcing {
+        let interval = step_s * WAVE_SUBSTEPS as f64;
+        let mut f = Forcing {
+            phasor: [C64::new(1.0, 0.0); MAX_COMPONENTS],
+            turn: [C64::new(1.0, 0.0); MAX_COMPONENTS],
+            interval,
+            newest: 0,
+            ring: [[0.0; WAVE_CHANNELS]; 4],
+        };
+        for (t, w) in f.turn.iter_mut().zip(&model.sea.omega).take(model.sea.n) {
+            *t = C64::new(libm::cos(w * interval), libm::sin(w * interval));
+        }
+        // Evaluations at t = −H, 0, H, 2H (indices 0 … 3).
+        for k in 0..4 {
+            f.newest = k;
+            f.set_phasors(model);
+            f.push(model);
+        }
+        f
+    }
+
+    fn set_phasors(&mut self, model: &Model) {
+        let t = (self.newest as f64 - 1.0) * self.interval;
+        for (p, w) in self
+            .phasor
+            .iter_mut()
+            .zip(&model.sea.omega)
+            .take(model.sea.n)
+        {
+            *p = C64::new(libm::cos(w * t), libm::sin(w * t));
+        }
+    }
+
+    /// Evaluate the sums at the newest time into the ring.
+    fn push(&mut self, model: &Model) {
+        let mut v = [0.0; WAVE_CHANNELS];
+        let n = model.sea.n;
+        for (i, p) in self.phasor.iter().enumerate().take(n) {
+            let re = |c: C64| c.re * p.re - c.im * p.im;
+            let x = &model.excitation[i % MAX_COMPONENTS];
+            for (o, c) in v.iter_mut().zip(x) {
+                *o += re(*c);
+            }
+            v[6] += re(model.elevation[i % MAX_COMPONENTS]);
+        }
+        for (ci, cut) in model.cuts.iter().enumerate().take(model.n_cuts) {
+            for q in 0..2 {
+                if let Some(o) = v.get_mut(7 + 2 * ci + q) {
+                    *o = self
+                        .phasor
+                        .iter()
+                        .zip(&cut.wave[q])
+                        .take(n)
+                        .map(|(p, c)| c.re * p.re - c.im * p.im)
+                        .sum();
+                }
+            }
+        }
+        self.ring.rotate_left(1);
+        self.ring[3] = v;
+    }
+
+    /// The sums at step `n` (steps never go back).
+    fn at(&mut self, model: &Model, n: u64) -> [f64; WAVE_CHANNELS] {
+        let k = n / WAVE_SUBSTEPS;
+        // Step n lies in [k H, (k + 1) H]: evaluations k − 1 … k + 2 are indices k … k + 3.
+        while self.newest < k + 3 {
+            self.newest += 1;
+            if self.newest % PHASOR_REFRESH == 0 {
+                self.set_phasors(model);
+            } else {
+                for (p, t) in self.phasor.iter_mut().zip(&self.turn).take(model.sea.n) {
+                    *p *= *t;
+                }
+            }
+            self.push(model);
+        }
+        let u = (n % WAVE_SUBSTEPS) as f64 / WAVE_SUBSTEPS as f64;
+        let [p0, p1, p2, p3] = &self.ring;
+        core::array::from_fn(|c| {
+            let (a, b, cc, d) = (p0[c], p1[c], p2[c], p3[c]);
+            // Catmull–Rom between b (u = 0) and cc (u = 1).
+            0.5 * (2.0 * b
+                + (cc - a) * u
+                + (2.0 * a - 5.0 * b + 4.0 * cc - d) * u * u
+                + (3.0 * b - a - 3.0 * cc + d) * u * u * u)
+        })
+    }
+}
