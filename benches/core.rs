@@ -72,6 +72,51 @@ fn main() {
     motions();
     pipeline_stages();
     command_line();
+    time_domain();
+}
+
+/// The time domain on the built-in barge (the bow on its shelf, clay, Hs 5 ft one-parameter
+/// sea from the beam, 200 components): building the model (both sweeps, the fit, the
+/// operators) and a 3-hour record at the default step, with the contact free to lift off and
+/// linear, sampling the statistics every fourth step as `ssmlp simulate` does.
+fn time_domain() {
+    use ssmlp::case::Case;
+    use ssmlp::simulate::{model, Request, STATISTICS_EVERY};
+    use ssmlp_core::time_domain::simulation::{ContactLaw, Simulation};
+    let case = Case::built_in().unwrap();
+    let req = Request {
+        sea: 0,
+        heading_rad: 90f64.to_radians(),
+        duration_s: 3.0 * 3600.0,
+        seed: 1,
+        lift_off: true,
+    };
+    let t0 = Instant::now();
+    let (m, _) = model(&case, &req).unwrap();
+    let t_model = t0.elapsed().as_secs_f64();
+    let h = m.default_step_s();
+    let n = ((3.0 * 3600.0 + case.simulation.ramp_s) / h) as usize;
+    println!();
+    println!("ssmlp simulate, built-in barge, beam seas, Hs 5 ft, 200 components, single thread:");
+    println!("  model (sweeps, memory fit, operators)  {t_model:.2} s");
+    for lift_off in [true, false] {
+        let mut sim =
+            Simulation::new(&m, h, case.simulation.ramp_s, ContactLaw { lift_off }).unwrap();
+        let t = Instant::now();
+        for i in 0..n {
+            sim.step(&m).unwrap();
+            if i % STATISTICS_EVERY == 0 {
+                black_box(sim.sample(&m));
+            }
+        }
+        let secs = t.elapsed().as_secs_f64();
+        println!(
+            "  3-hour record, {}  {secs:.2} s ({n} steps of {h:.4} s, {:.2} µs a step; {} lift-offs)",
+            if lift_off { "lift-off allowed" } else { "linear contact  " },
+            1e6 * secs / n as f64,
+            sim.stats.events[0].lift_offs
+        );
+    }
 }
 
 /// The whole wave stage of one grounded condition, per stage: the paper's barge (Table 2 row

@@ -78,6 +78,7 @@ pub struct RawCase {
     salvage: Option<S<RawSalvage>>,
     sweep: Option<S<RawSweep>>,
     export: Option<S<RawExport>>,
+    simulation: Option<S<RawSimulation>>,
 }
 
 #[derive(Debug, Deserialize)]
@@ -253,6 +254,18 @@ struct RawSweep {
 
 #[derive(Debug, Deserialize)]
 #[serde(deny_unknown_fields)]
+struct RawSimulation {
+    cuts: Option<S<Vec<f64>>>,
+    components: Option<S<i64>>,
+    friction: Num,
+    lift_off: Option<S<bool>>,
+    seed: Option<S<i64>>,
+    ramp: Num,
+    hours: Num,
+}
+
+#[derive(Debug, Deserialize)]
+#[serde(deny_unknown_fields)]
 struct RawExport {
     wamit: Option<S<bool>>,
     ulen: Num,
@@ -408,9 +421,36 @@ pub struct Case {
     pub wamit: bool,
     /// WAMIT's ULEN, m.
     pub ulen_m: f64,
+    /// The time-domain simulation's settings (`ssmlp simulate`).
+    pub simulation: Simulation,
     /// What is possible but unusual in the case (a unit mistake, most often), at its line.
     pub warnings: Vec<CaseWarning>,
 }
+
+/// The `[simulation]` table: what `ssmlp simulate` runs (docs/time-domain.md).
+#[derive(Debug, Clone, PartialEq)]
+pub struct Simulation {
+    /// The stations (hull indices) whose vertical shear and bending moment are followed:
+    /// those nearest the case's `cuts` (default: the station nearest midships).
+    pub cuts: Vec<usize>,
+    /// Components of the irregular sea.
+    pub components: usize,
+    /// Coulomb friction coefficient of the contact bases (0: no sliding).
+    pub friction: f64,
+    /// Springs may lift off (false: the contact stays linear, as in the frequency domain).
+    pub lift_off: bool,
+    /// The sea's seed.
+    pub seed: u64,
+    /// The waves' ramp, s (statistics start after it).
+    pub ramp_s: f64,
+    /// The record's length after the ramp, s.
+    pub duration_s: f64,
+}
+
+/// The default number of sea components of a simulation.
+pub const DEFAULT_COMPONENTS: usize = 200;
+/// The default ramp of a simulation, s.
+pub const DEFAULT_RAMP_S: f64 = 120.0;
 
 /// A warning about a case: the same file, line and field as an error, but the case runs.
 pub type CaseWarning = CaseError;
@@ -1065,6 +1105,7 @@ fn build(cx: &Ctx, raw: &RawCase) -> Result<Case, CaseError> {
     }
     let salvage = salvage(cx, raw, lm, km, pa)?;
     let sweep = sweep_axes(cx, raw, &soil, embedment_m, &grid, &seas, lm)?;
+    let simulation = simulation(cx, raw, &ship, lm, duration_s)?;
     let (wamit, ulen_m) = match &raw.export {
         None => (true, 1.0),
         Some(e) => (
@@ -1104,8 +1145,94 @@ fn build(cx: &Ctx, raw: &RawCase) -> Result<Case, CaseError> {
         sweep,
         wamit,
         ulen_m,
+        simulation,
         warnings,
     })
+}
+
+/// The `[simulation]` table, checked (defaults where it is silent).
+fn simulation(
+    cx: &Ctx,
+    raw: &RawCase,
+    ship: &Ship,
+    lm: f64,
+    storm_s: f64,
+) -> Result<Simulation, CaseError> {
+    let xs = ship.hull.stations();
+    let nearest = |x: f64| -> usize {
+        (0..xs.len())
+            .min_by(|&a, &b| (xs[a] - x).abs().total_cmp(&(xs[b] - x).abs()))
+            .unwrap_or(0)
+    };
+    let midships = 0.5 * (ship.hull.x_ap + ship.hull.x_fp);
+    let mut sim = Simulation {
+        cuts: vec![nearest(midships)],
+        components: DEFAULT_COMPONENTS,
+        friction: 0.0,
+        lift_off: true,
+        seed: 1,
+        ramp_s: DEFAULT_RAMP_S,
+        duration_s: storm_s,
+    };
+    let Some(t) = &raw.simulation else {
+        return Ok(sim);
+    };
+    let t = t.get_ref();
+    if let Some(c) = &t.cuts {
+        let (lo, hi) = (ship.hull.x_ap, ship.hull.x_fp);
+        let max = ssmlp_core::time_domain::model::MAX_CUTS;
+        let ok = !c.get_ref().is_empty()
+            && c.get_ref().len() <= max
+            && c.get_ref()
+                .iter()
+                .all(|x| x.is_finite() && x * lm >= lo && x * lm <= hi);
+        if !ok {
+            return Err(cx.err(
+                &c.span(),
+                "simulation.cuts",
+                format!(
+                    "give 1 to {max} positions along the ship, between the perpendiculars ({} … {} {})",
+                    short(cx.units.len(lo)),
+                    short(cx.units.len(hi)),
+                    cx.units.length()
+                ),
+            ));
+        }
+        sim.cuts = c.get_ref().iter().map(|x| nearest(x * lm)).collect();
+    }
+    if let Some(n) = &t.components {
+        let max = ssmlp_core::time_domain::sea::MAX_COMPONENTS as i64;
+        if !(1..=max).contains(n.get_ref()) {
+            return Err(cx.err(
+                &n.span(),
+                "simulation.components",
+                format!(
+                    "{} is not allowed: give a whole number from 1 to {max}",
+                    n.get_ref()
+                ),
+            ));
+        }
+        sim.components = *n.get_ref() as usize;
+    }
+    if let Some(f) = cx.opt(&t.friction, "simulation.friction", Rule::NonNegative, 1.0)? {
+        sim.friction = f;
+    }
+    if let Some(l) = &t.lift_off {
+        sim.lift_off = *l.get_ref();
+    }
+    if let Some(sd) = &t.seed {
+        if *sd.get_ref() < 0 {
+            return Err(cx.err(&sd.span(), "simulation.seed", "give a whole number ≥ 0"));
+        }
+        sim.seed = *sd.get_ref() as u64;
+    }
+    if let Some(r) = cx.opt(&t.ramp, "simulation.ramp", Rule::NonNegative, 1.0)? {
+        sim.ramp_s = r;
+    }
+    if let Some(h) = cx.opt(&t.hours, "simulation.hours", Rule::Positive, 3600.0)? {
+        sim.duration_s = h;
+    }
+    Ok(sim)
 }
 
 /// Values that are possible but unusual, each a likely unit mistake (feet typed as metres, a

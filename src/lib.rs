@@ -5,7 +5,7 @@
 //! with its statistics ([`pipeline`]), and the command-line program's parts: case files
 //! ([`case`]), the analysis of one case ([`analysis`]), its report, tables and plots
 //! ([`report`], [`tables`], [`plots`]), WAMIT exports ([`wamit`]), the files of a run ([`output`])
-//! and sweeps ([`sweep`]). The physics lives in `ssmlp-core` (no_std, no heap); this crate
+//! sweeps ([`sweep`]) and the time-domain simulation ([`simulate`]). The physics lives in `ssmlp-core` (no_std, no heap); this crate
 //! only owns the buffers, files and strings around it.
 
 pub mod analysis;
@@ -16,6 +16,7 @@ pub mod paper;
 pub mod pipeline;
 pub mod plots;
 pub mod report;
+pub mod simulate;
 pub mod sweep;
 pub mod tables;
 pub mod unit_system;

@@ -2,7 +2,8 @@
 //! tables, SVG plots and WAMIT files; with no case (and with no command at all: `cargo run
 //! --release`) it runs the built-in paper box barge. `ssmlp check` validates a case, `ssmlp
 //! sweep` runs soils × embedments × headings × seas × tides in parallel, `ssmlp tide` gives
-//! the reaction over a tide table with the refloat level and lightering what-ifs, and `ssmlp
+//! the reaction over a tide table with the refloat level and lightering what-ifs, `ssmlp
+//! simulate` runs one sea in the time domain with a contact that can lift off, and `ssmlp
 //! paper` prints the paper's two cases in its units.
 //!
 //! Exit codes: [`EXIT_CODES`] (printed by `--help`).
@@ -37,7 +38,9 @@ const EXAMPLES: &str = "Examples:
   ssmlp run cases/barge.toml    run a case: report, tables, plots in ssmlp-out/barge
   ssmlp check my-ship.toml      check a case file, write nothing
   ssmlp tide my-ship.toml -q    tide table, refloat level and lightering, quietly
-  ssmlp sweep my-ship.toml      soils x embedments x headings x seas x tides";
+  ssmlp sweep my-ship.toml      soils x embedments x headings x seas x tides
+  ssmlp simulate cases/barge.toml --heading 90 --hours 3
+                                time domain: lift-off and pounding in the first sea";
 
 #[derive(Parser)]
 #[command(
@@ -96,6 +99,31 @@ enum Command {
         /// The case file (TOML); leave out for the built-in paper box barge.
         case: Option<PathBuf>,
         /// Output folder (default: ssmlp-out/<case name>-tide), replaced whole; refused if
+        /// it holds files that are not an ssmlp run's.
+        #[arg(long)]
+        out: Option<PathBuf>,
+    },
+    /// The time domain: one sea from one heading, with a contact that can lift off and pound.
+    Simulate {
+        /// The case file (TOML); leave out for the built-in paper box barge.
+        case: Option<PathBuf>,
+        /// The sea, by its name in the case (default: the first [[sea]]).
+        #[arg(long)]
+        sea: Option<String>,
+        /// Heading, degrees (90 beam, 180 head; default: the case's first heading).
+        #[arg(long)]
+        heading: Option<f64>,
+        /// Length of the record after the ramp, hours (default: [simulation] hours, or the
+        /// case's storm duration).
+        #[arg(long)]
+        hours: Option<f64>,
+        /// The sea's seed (default: [simulation] seed, or 1).
+        #[arg(long)]
+        seed: Option<u64>,
+        /// Keep every spring closed: the linear contact of the frequency domain.
+        #[arg(long)]
+        no_lift_off: bool,
+        /// Output folder (default: ssmlp-out/<case name>-simulate), replaced whole; refused if
         /// it holds files that are not an ssmlp run's.
         #[arg(long)]
         out: Option<PathBuf>,
@@ -300,6 +328,93 @@ fn tide(case_path: Option<PathBuf>, out: Option<PathBuf>, quiet: bool) -> Result
     Ok(())
 }
 
+/// `ssmlp simulate`'s options.
+struct SimulateArgs {
+    sea: Option<String>,
+    heading: Option<f64>,
+    hours: Option<f64>,
+    seed: Option<u64>,
+    no_lift_off: bool,
+}
+
+fn simulate(
+    case_path: Option<PathBuf>,
+    args: SimulateArgs,
+    out: Option<PathBuf>,
+    quiet: bool,
+) -> Result<(), ExitCode> {
+    let case = load(&case_path)?;
+    let invalid = |what: String| {
+        eprintln!("error: {}: simulate: {what}", case.file.display());
+        ExitCode::from(EXIT_INVALID_CASE)
+    };
+    let sea = match &args.sea {
+        None if case.seas.is_empty() => return Err(invalid("give at least one [[sea]]".into())),
+        None => 0,
+        Some(name) => case
+            .seas
+            .iter()
+            .position(|s| &s.name == name)
+            .ok_or_else(|| {
+                let names: Vec<_> = case
+                    .seas
+                    .iter()
+                    .map(|s| format!("\"{}\"", s.name))
+                    .collect();
+                invalid(format!(
+                    "no sea named \"{name}\": the case has {}",
+                    names.join(", ")
+                ))
+            })?,
+    };
+    let heading_rad = match args.heading {
+        Some(h) if h.is_finite() => h.to_radians(),
+        Some(h) => return Err(invalid(format!("--heading {h}: give degrees"))),
+        None => case.grid.headings.first().copied().unwrap_or(0.0),
+    };
+    let duration_s = match args.hours {
+        Some(h) if h.is_finite() && h > 0.0 && h <= 1000.0 => h * 3600.0,
+        Some(h) => {
+            return Err(invalid(format!(
+                "--hours {h}: give a number of hours > 0, at most 1000"
+            )))
+        }
+        None => case.simulation.duration_s,
+    };
+    let req = ssmlp::simulate::Request {
+        sea,
+        heading_rad,
+        duration_s,
+        seed: args.seed.unwrap_or(case.simulation.seed),
+        lift_off: case.simulation.lift_off && !args.no_lift_off,
+    };
+    let bar = if quiet {
+        ProgressBar::hidden()
+    } else {
+        ProgressBar::new(1000)
+    };
+    bar.set_style(
+        ProgressStyle::with_template("{elapsed_precise} [{bar:40}] simulating ({eta} left)")
+            .map_or_else(
+                |_| ProgressStyle::default_bar(),
+                |s| s.progress_chars("=> "),
+            ),
+    );
+    let run = ssmlp::simulate::run(&case, &req, &|f| bar.set_position((1000.0 * f) as u64))
+        .map_err(failed)?;
+    bar.finish_and_clear();
+    let files = ssmlp::simulate::files(&case, &run).map_err(failed)?;
+    let dir = out_dir(&out, &case_path, "-simulate");
+    write(&dir, &files)?;
+    if !quiet {
+        if let Some((_, text)) = files.iter().find(|(n, _)| n == ssmlp::simulate::FILES[0]) {
+            print!("{}", String::from_utf8_lossy(text));
+        }
+        eprintln!("wrote {} files to {}", files.len(), dir.display());
+    }
+    Ok(())
+}
+
 fn main() -> ExitCode {
     let matches = Cli::command().after_help(after_help()).get_matches();
     let cli = match Cli::from_arg_matches(&matches) {
@@ -313,6 +428,26 @@ fn main() -> ExitCode {
         Some(Command::Check { case }) => check(case, quiet),
         Some(Command::Sweep { case, out }) => sweep(case, out, quiet),
         Some(Command::Tide { case, out }) => tide(case, out, quiet),
+        Some(Command::Simulate {
+            case,
+            sea,
+            heading,
+            hours,
+            seed,
+            no_lift_off,
+            out,
+        }) => simulate(
+            case,
+            SimulateArgs {
+                sea,
+                heading,
+                hours,
+                seed,
+                no_lift_off,
+            },
+            out,
+            quiet,
+        ),
         Some(Command::Paper) => {
             if !quiet {
                 paper_print::paper_printout();

@@ -1406,3 +1406,92 @@ fn unusual_values_are_warned_about_at_their_lines() {
     let good = ssmlp(&["check", "good.toml"], &dir);
     assert!(good.status.success() && !text(&good.stderr).contains("warning"));
 }
+
+#[test]
+fn simulate_writes_the_record_its_statistics_and_plots() {
+    // The barge on 11 stations, a short record: the files, the report's sections, a CSV
+    // row per 0.2 s with units in its header, lift-offs counted, none with --no-lift-off,
+    // and a sea the case does not have refused with the names it has.
+    let dir = scratch("simulate");
+    let toml = barge_toml().replace("stations = 41 ", "stations = 11 ")
+        + "\n[simulation]\ncomponents = 48\nhours = 0.05\nramp = 30\ncuts = [0, 40]\nseed = 9\n";
+    std::fs::write(dir.join("case.toml"), &toml).unwrap();
+    let out = ssmlp(
+        &[
+            "simulate",
+            "case.toml",
+            "--heading",
+            "90",
+            "--out",
+            "out",
+            "-q",
+        ],
+        &dir,
+    );
+    assert!(out.status.success(), "{}", text(&out.stderr));
+    for f in ssmlp::simulate::FILES {
+        assert!(dir.join("out").join(f).exists(), "{f} missing");
+    }
+    let report = std::fs::read_to_string(dir.join("out/simulation.txt")).unwrap();
+    for part in [
+        "THE RUN",
+        "THE MODEL",
+        "Ogilvie",
+        "STATISTICS",
+        "LIFT-OFF AND POUNDING",
+        "step halving",
+    ] {
+        assert!(report.contains(part), "{part} not in:\n{report}");
+    }
+    let csv = std::fs::read_to_string(dir.join("out/timeseries.csv")).unwrap();
+    let mut lines = csv.lines();
+    let head = lines.next().unwrap();
+    assert!(head.starts_with("time s,elevation ft,surge ft"), "{head}");
+    assert!(
+        head.contains("contact 1 force LT") && head.contains("moment at 35.430"),
+        "{head}"
+    );
+    let rows = lines.count() as f64;
+    let want = (0.05 * 3600.0 + 30.0) / 0.2;
+    assert!(
+        (rows / want - 1.0).abs() < 0.02,
+        "{rows} rows, want about {want}"
+    );
+    let pounding = &report[report.find("LIFT-OFF AND POUNDING").unwrap()..];
+    let lift_offs = number_after(pounding, "contact 1:");
+    eprintln!("{lift_offs} lift-offs in {} s", 0.05 * 3600.0);
+    // Hs 5 ft from the beam lifts the barge's bow off its shelf (the linear report says so).
+    assert!(lift_offs > 0.0, "{report}");
+    let out = ssmlp(
+        &[
+            "simulate",
+            "case.toml",
+            "--heading",
+            "90",
+            "--no-lift-off",
+            "--out",
+            "linear",
+            "-q",
+        ],
+        &dir,
+    );
+    assert!(out.status.success(), "{}", text(&out.stderr));
+    let linear = std::fs::read_to_string(dir.join("linear/simulation.txt")).unwrap();
+    assert!(linear.contains("contact 1: 0 lift-offs"), "{linear}");
+    let out = ssmlp(&["simulate", "case.toml", "--sea", "calm"], &dir);
+    assert_eq!(out.status.code(), Some(1));
+    let err = text(&out.stderr);
+    assert!(
+        err.contains("no sea named \"calm\"") && err.contains("\"one-parameter Hs 5 ft\""),
+        "{err}"
+    );
+    let bad = toml.replace("components = 48", "components = 0");
+    std::fs::write(dir.join("bad.toml"), bad).unwrap();
+    let out = ssmlp(&["check", "bad.toml"], &dir);
+    assert_eq!(out.status.code(), Some(1));
+    assert!(
+        text(&out.stderr).contains("simulation.components"),
+        "{}",
+        text(&out.stderr)
+    );
+}

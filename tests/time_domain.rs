@@ -67,7 +67,7 @@ fn condition(b: &Barge) -> Condition<'_> {
         contacts: &b.contacts,
         reference_x_m: b.hull.x_ap + 0.5 * b.hull.lpp(),
         reference_height_m: 0.0,
-        multipoles: 20,
+        multipoles: 0,
         roll_damping_fraction: 0.0,
         sections: SectionMethod::CloseFit,
         seabed: Seabed::NONE,
@@ -89,7 +89,7 @@ fn model_with(b: &Barge, sea: &Sea, heading_deg: f64, friction: f64) -> Box<Mode
         cuts: &cuts,
         axis_z_m: 0.0,
         grid: KernelGrid::new(4.0, 160).unwrap(),
-        poles: 20,
+        poles: ssmlp::simulate::POLES,
         friction,
         omega_design: 0.0,
     };

@@ -1556,7 +1556,7 @@ impl CloseFitWorkspace {
     /// φ_z = Kφ: docs/time-domain.md §2). The free surface's condition is taken with
     /// K = [`INFINITE_K_Y_M`]/y_m in the same Woodbury solve as a frequency, whose
     /// difference from φ = 0 is of order 1/(K y_m); the outer region's map is that of φ = 0
-    /// on the surface (the modes of [`Self::infinite_matching_map`], or in deep water the
+    /// on the surface (the modes Z_n = cos κ_n(z + h), κ_n h = (n − ½)π, or in deep water the
     /// multipoles' second terms alone). The damping is zero. Leaves no potentials for
     /// [`CloseFitWorkspace::exciting_at_sine`].
     pub fn solve_infinite_frequency(&mut self, env: &Environment) -> Result<InfiniteFrequency> {

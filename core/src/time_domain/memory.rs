@@ -15,7 +15,7 @@ use crate::linalg::dense::{lu_factor, lu_solve};
 use crate::linalg::C64;
 
 /// Capacity: poles of the memory model.
-pub const MAX_POLES: usize = 24;
+pub const MAX_POLES: usize = 16;
 /// Capacity: frequencies of the kernel grid.
 pub const MAX_KERNEL_FREQUENCIES: usize = 160;
 /// Rows of the fit beyond the grid's top, from ω_N to [`TAIL_SPAN`] ω_N (geometric), where

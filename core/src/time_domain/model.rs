@@ -24,8 +24,13 @@ use core::f64::consts::PI;
 
 /// Capacity: the stations whose vertical shear and bending moment are followed.
 pub const MAX_CUTS: usize = 8;
-/// Frequencies swept at a time while building.
-const CHUNK: usize = 4;
+/// Frequencies swept at a time while building: a whole grid or sea in one sweep, so each
+/// section is prepared once per sweep.
+const CHUNK: usize = if MAX_KERNEL_FREQUENCIES > MAX_COMPONENTS {
+    MAX_KERNEL_FREQUENCIES
+} else {
+    MAX_COMPONENTS
+};
 /// Load cases per frequency of the operator sweeps: six unit motions, then a unit force in
 /// each of the six directions of each contact.
 const CASES: usize = 6 + 6 * MAX_CONTACTS;
@@ -128,10 +133,10 @@ pub struct FitReport {
     /// The dashpot added on each diagonal so that the fitted damping is nowhere negative
     /// (N·s/m, N·m·s): the largest negative B_ii of the model from 10⁻³ to 10³ rad/s.
     pub passivity_dashpot: [f64; 6],
-    /// Surge: Söding's constant A11 and the Haskind B11(ω) are not a causal pair, so A∞11 is
-    /// set for the model's A11(ω) to equal Söding's at the design frequency; this is the
-    /// largest |A11_model − A11| / A11 over the band that leaves.
-    pub surge_added_mass: f64,
+    /// Surge: Söding's constant A11 and the Haskind B11(ω) are not a causal pair (a constant
+    /// added mass has no damping), so surge keeps Söding's A11 and takes B11 at the design
+    /// frequency as a dashpot, N·s/m (docs/time-domain.md §3).
+    pub surge_dashpot: f64,
 }
 
 /// The time-domain model of one condition in one sea. Caller-owned (about 1 MB): build it
@@ -186,7 +191,8 @@ pub struct LiftOffPrediction {
     pub spring: usize,
     /// Its RMS dynamic force over its preload (a regular wave: amplitude/√2 over preload).
     pub rms_over_preload: f64,
-    /// Rice's expected number of openings over the duration, summed over the springs.
+    /// Rice's expected number of openings of that spring over the duration (the patch
+    /// lifts off at least as often).
     pub expected_lift_offs: f64,
 }
 
@@ -461,8 +467,8 @@ impl Model {
                 }
             }
         }
+        self.surge_dashpot(setup, s, &mut fit);
         self.passivity(&mut fit);
-        self.surge_infinite(setup, &mut fit);
         self.ogilvie(setup, s, &mut fit);
         self.fit = fit;
         Ok(())
@@ -483,26 +489,28 @@ impl Model {
         }
     }
 
-    /// A∞11 so that the model's A11(ω) is Söding's at the design frequency (see
-    /// [`FitReport::surge_added_mass`]), and the error that leaves over the band.
-    fn surge_infinite(&mut self, setup: &Setup, fit: &mut FitReport) {
-        let a11 = self.added_mass_infinite[0][0];
-        let w_d = design_frequency(setup);
-        let shift = transform(&self.poles, &self.memory[0][0], w_d).im / w_d;
-        self.added_mass_infinite[0][0] = a11 - shift;
-        self.mass[0][0] -= shift;
-        let (lo, hi) = check_band(setup);
+    /// Surge as a constant added mass and dashpot: Söding's A11 (hydro.md §3) and the
+    /// Haskind B11 at the design frequency (see [`FitReport::surge_dashpot`]).
+    fn surge_dashpot(&mut self, setup: &Setup, s: &BuildWorkspace, fit: &mut FitReport) {
         let grid = setup.grid;
-        fit.surge_added_mass = 0.0;
-        for k in 0..grid.n {
-            let w = grid.omega(k);
-            if w < lo || w > hi || a11 <= 0.0 {
-                continue;
-            }
-            let a = self.added_mass_infinite[0][0]
-                + transform(&self.poles, &self.memory[0][0], w).im / w;
-            fit.surge_added_mass = fit.surge_added_mass.max((a - a11).abs() / a11);
-        }
+        let w_d = design_frequency(setup);
+        // B11 on the grid, linear between its frequencies.
+        let b = s
+            .channels
+            .first()
+            .map_or(&[][..], |c| &c[..grid.n.min(c.len())]);
+        let x = w_d / grid.step_rad_s - 1.0;
+        let i = (x.max(0.0) as usize).min(b.len().saturating_sub(2));
+        let t = (x - i as f64).clamp(0.0, 1.0);
+        let b11 = match (b.get(i), b.get(i + 1)) {
+            (Some(lo), Some(hi)) => lo + t * (hi - lo),
+            (Some(lo), None) => *lo,
+            _ => 0.0,
+        };
+        self.memory[0][0] = [C64::new(0.0, 0.0); MAX_POLES];
+        self.memory_used[0][0] = false;
+        self.damping[0][0] += b11.max(0.0);
+        fit.surge_dashpot = b11.max(0.0);
     }
 
     /// Ogilvie's relations on the fitted 6×6 memory against the computed A(ω), B(ω).
@@ -713,9 +721,8 @@ impl Model {
 
     /// The linear prediction of lift-off for contact `c` over `duration_s` (docs/time-domain.md
     /// §5): per spring, the RMS σ and mean up-crossing rate ν₀ = σ'/(2πσ) of its dynamic
-    /// force; the spring most likely to open; and Rice's expected number of times a spring's
-    /// dynamic force falls below −p (its preload), T ν₀ exp(−p²/2σ²), summed over the
-    /// patch's springs as an upper bound of the patch's lift-offs.
+    /// force; the spring most likely to open (the largest σ/p); and Rice's expected number of
+    /// times its dynamic force falls below −p (its preload), T ν₀ exp(−p²/2σ²).
     pub fn lift_off_prediction(&self, c: usize, duration_s: f64) -> LiftOffPrediction {
         let mut out = LiftOffPrediction::default();
         let Some(row) = self.contacts.get(c) else {
@@ -735,11 +742,10 @@ impl Model {
             let sigma = libm::sqrt(m0);
             let ratio = sigma / s.preload.max(f64::MIN_POSITIVE);
             let rate = libm::sqrt(m2 / m0) / (2.0 * PI);
-            let expected = duration_s * rate * libm::exp(-0.5 / (ratio * ratio));
-            out.expected_lift_offs += expected;
             if ratio > out.rms_over_preload {
                 out.rms_over_preload = ratio;
                 out.spring = i;
+                out.expected_lift_offs = duration_s * rate * libm::exp(-0.5 / (ratio * ratio));
             }
         }
         out

@@ -7,7 +7,7 @@
 //! longer changes). Plain arithmetic and libm: the same record on every platform.
 
 use super::contact::{base_horizontal, generalised, ContactRow, MAX_SPRINGS};
-use super::memory::{StepFactors, MAX_POLES};
+use super::memory::MAX_POLES;
 use super::model::{Model, MAX_CUTS};
 use super::sea::MAX_COMPONENTS;
 use crate::dynamics::MAX_CONTACTS;
@@ -20,10 +20,10 @@ pub const MAX_ITERATIONS: usize = 40;
 /// Wave evaluations between exact re-evaluations of the components' phasors (in between,
 /// each turns by its rotation over one evaluation interval).
 const PHASOR_REFRESH: u64 = 256;
-/// Steps per evaluation of the wave sums: between evaluations the sums are interpolated by
-/// Catmull–Rom cubics (docs/time-domain.md §4; a wave of the sea's shortest period has at
-/// least ten evaluations per period, where the cubic is within 10⁻⁴ of the sum).
-pub const WAVE_SUBSTEPS: u64 = 4;
+/// Evaluations of the wave sums per period of the sea's shortest wave, at least: between
+/// evaluations the sums are interpolated by Catmull–Rom cubics (docs/time-domain.md §4; at
+/// sixteen per period the cubic is within 10⁻⁴ of a sinusoid).
+pub const WAVE_EVALUATIONS_PER_PERIOD: f64 = 16.0;
 /// Wave channels: the six forces at R, the elevation, each cut's shear and moment.
 const WAVE_CHANNELS: usize = 7 + 2 * MAX_CUTS;
 
@@ -155,14 +155,20 @@ pub struct Simulation {
     step_s: f64,
     ramp_s: f64,
     law: ContactLaw,
-    factors: StepFactors,
     /// Σ_k Re(c_ijk φ₂_k): the memory's dependence on the new velocity.
     memory_gain: [[f64; 6]; 6],
     steps: u64,
     x: [f64; 6],
     v: [f64; 6],
     a: [f64; 6],
-    z: [[C64; MAX_POLES]; 6],
+    /// The memory states z_k of each velocity, real and imaginary parts apart (the step's
+    /// loops run over fixed-length rows).
+    z: Planes,
+    /// The memory's residues, the decays e^{sh}, φ₁ − φ₂ and φ₂, in the same layout.
+    residue: [[Planes1; 6]; 6],
+    decay: Planes1,
+    lead: Planes1,
+    phi2: Planes1,
     forcing: Forcing,
     slip: [[f64; 2]; MAX_CONTACTS],
     closed: [[bool; MAX_SPRINGS]; MAX_CONTACTS],
@@ -206,13 +212,22 @@ impl Simulation {
             step_s,
             ramp_s,
             law,
-            factors,
             memory_gain: gain,
             steps: 0,
             x: [0.0; 6],
             v: [0.0; 6],
             a: [0.0; 6],
-            z: [[C64::new(0.0, 0.0); MAX_POLES]; 6],
+            z: Planes::ZERO,
+            residue: core::array::from_fn(|i| {
+                core::array::from_fn(|j| Planes1::of(&model.memory[i][j], model.poles.n))
+            }),
+            decay: Planes1::of(&factors.decay, model.poles.n),
+            lead: {
+                let d: [C64; MAX_POLES] =
+                    core::array::from_fn(|k| factors.phi1[k] - factors.phi2[k]);
+                Planes1::of(&d, model.poles.n)
+            },
+            phi2: Planes1::of(&factors.phi2, model.poles.n),
             forcing: Forcing::new(model, step_s),
             slip: [[0.0; 2]; MAX_CONTACTS],
             closed: [[true; MAX_SPRINGS]; MAX_CONTACTS],
@@ -308,12 +323,7 @@ impl Simulation {
             for j in 0..6 {
                 f[i] += model.damping[i][j] * v[j];
                 if model.memory_used[i][j] {
-                    f[i] += model.memory[i][j]
-                        .iter()
-                        .zip(&self.z[j])
-                        .take(model.poles.n)
-                        .map(|(c, z)| c.re * z.re - c.im * z.im)
-                        .sum::<f64>();
+                    f[i] += self.residue[i][j].dot(&self.z, j);
                 }
             }
         }
@@ -377,6 +387,9 @@ impl Simulation {
                 let f = if closed { trial } else { 0.0 };
                 if let Some(cl) = out.closed.get_mut(c).and_then(|r| r.get_mut(i)) {
                     *cl = closed;
+                }
+                if let Some(sf) = out.spring.get_mut(c).and_then(|r| r.get_mut(i)) {
+                    *sf = f;
                 }
                 total += f;
                 let df = f - s.preload;
@@ -488,26 +501,22 @@ impl Simulation {
         let waves = self.forcing.at(model, self.steps);
         let f_wave: [f64; 6] = core::array::from_fn(|i| r * waves[i]);
         // The memory's known part at the new time.
-        let np = model.poles.n;
         let mut mu_known = [0.0; 6];
         let v_old = self.v;
-        for (j, zj) in self.z.iter_mut().enumerate() {
-            for k in 0..np.min(MAX_POLES) {
-                zj[k] = self.factors.decay[k] * zj[k]
-                    + (self.factors.phi1[k] - self.factors.phi2[k]) * v_old[j];
+        let (d, p) = (&self.decay, &self.lead);
+        for j in 0..6 {
+            let (zr, zi) = (&mut self.z.re[j], &mut self.z.im[j]);
+            for k in 0..MAX_POLES {
+                let (a, b) = (zr[k], zi[k]);
+                zr[k] = d.re[k] * a - d.im[k] * b + p.re[k] * v_old[j];
+                zi[k] = d.re[k] * b + d.im[k] * a + p.im[k] * v_old[j];
             }
         }
         for (i, m) in mu_known.iter_mut().enumerate() {
-            for (j, zj) in self.z.iter().enumerate() {
-                if !model.memory_used[i][j] {
-                    continue;
+            for j in 0..6 {
+                if model.memory_used[i][j] {
+                    *m += self.residue[i][j].dot(&self.z, j);
                 }
-                *m += model.memory[i][j]
-                    .iter()
-                    .zip(zj)
-                    .take(np)
-                    .map(|(c, z)| c.re * z.re - c.im * z.im)
-                    .sum::<f64>();
             }
         }
         let x_pred: [f64; 6] =
@@ -525,11 +534,8 @@ impl Simulation {
         while iterations < MAX_ITERATIONS {
             iterations += 1;
             let (x, v) = at(&a);
-            let mut kt = [[0.0; 6]; 6];
-            let mut dt = [[0.0; 6]; 6];
-            let cs = self.contact_forces(model, &x, &v, Some((&mut kt, &mut dt)));
+            let cs = self.contact_forces(model, &x, &v, None);
             let mut res = [0.0; 6];
-            let mut jac = [0.0; 36];
             let mut size = 0.0f64;
             for i in 0..6 {
                 let mut r_i = mu_known[i] - f_wave[i] - cs.force[i];
@@ -543,9 +549,6 @@ impl Simulation {
                     ];
                     size = size.max(terms.iter().map(|t| t.abs()).sum());
                     r_i += terms[0] + terms[1] + terms[2];
-                    jac[6 * i + j] = model.mass[i][j]
-                        + 0.5 * h * (d + dt[i][j])
-                        + 0.25 * h * h * (model.stiffness[i][j] + kt[i][j]);
                 }
                 res[i] = -r_i;
             }
@@ -557,13 +560,24 @@ impl Simulation {
             // The Jacobian depends only on the set of closed springs (and sliding): its
             // factors are kept while that set stays the same.
             let key = (cs.closed, sliding);
-            if sliding || self.factored.map(|f| f.0) != Some(key) {
-                let mut piv = [0usize; 6];
-                lu_factor(&mut jac, 6, &mut piv)?;
-                self.factored = if sliding { None } else { Some((key, jac, piv)) };
-                lu_solve(&jac, 6, &piv, &mut res);
-            } else if let Some((_, lu, piv)) = &self.factored {
-                lu_solve(lu, 6, piv, &mut res);
+            match &self.factored {
+                Some((k, lu, piv)) if !sliding && *k == key => lu_solve(lu, 6, piv, &mut res),
+                _ => {
+                    let (kt, dt) = self.contact_tangent(model, &x, &v);
+                    let mut jac = [0.0; 36];
+                    for i in 0..6 {
+                        for j in 0..6 {
+                            let d = model.damping[i][j] + self.memory_gain[i][j];
+                            jac[6 * i + j] = model.mass[i][j]
+                                + 0.5 * h * (d + dt[i][j])
+                                + 0.25 * h * h * (model.stiffness[i][j] + kt[i][j]);
+                        }
+                    }
+                    let mut piv = [0usize; 6];
+                    lu_factor(&mut jac, 6, &mut piv)?;
+                    lu_solve(&jac, 6, &piv, &mut res);
+                    self.factored = if sliding { None } else { Some((key, jac, piv)) };
+                }
             }
             for (ai, d) in a.iter_mut().zip(res) {
                 *ai += d;
@@ -582,9 +596,10 @@ impl Simulation {
         self.stats.most_iterations = self.stats.most_iterations.max(iterations as u32);
         let x_new: [f64; 6] = core::array::from_fn(|i| x_pred[i] + 0.25 * h * h * a[i]);
         let v_new: [f64; 6] = core::array::from_fn(|i| v_pred[i] + 0.5 * h * a[i]);
-        for (j, zj) in self.z.iter_mut().enumerate() {
-            for k in 0..np.min(MAX_POLES) {
-                zj[k] += self.factors.phi2[k] * v_new[j];
+        for j in 0..6 {
+            for k in 0..MAX_POLES {
+                self.z.re[j][k] += self.phi2.re[k] * v_new[j];
+                self.z.im[j][k] += self.phi2.im[k] * v_new[j];
             }
         }
         if !(x_new.iter().chain(&v_new).chain(&a).all(|v| v.is_finite())) {
@@ -636,7 +651,7 @@ impl Simulation {
             }
             for (i, s) in row.springs.iter().enumerate() {
                 let closed = cs.closed[c][i];
-                let f = s.force(&self.x, &self.v);
+                let f = cs.spring[c][i];
                 let imp = &mut self.impact[c][i];
                 if closed && !self.closed[c][i] && counting {
                     ev.impacts += 1;
@@ -692,12 +707,7 @@ impl Simulation {
                 let mut l = r * waves[7 + 2 * ci + q];
                 for j in 0..6 {
                     l += cut.stiffness[q][j] * self.x[j] + cut.inertia[q][j] * self.a[j];
-                    l += cut.memory[q][j]
-                        .iter()
-                        .zip(&self.z[j])
-                        .take(model.poles.n)
-                        .map(|(c, z)| c.re * z.re - c.im * z.im)
-                        .sum::<f64>();
+                    l += Planes1::of(&cut.memory[q][j], model.poles.n).dot(&self.z, j);
                 }
                 for (c, f) in cs.at_base.iter().enumerate().take(model.n_contacts) {
                     for (d, fd) in f.iter().enumerate() {
@@ -730,6 +740,52 @@ impl Simulation {
     }
 }
 
+/// Per velocity, the memory's states: real and imaginary parts of z_k in fixed-length rows
+/// (poles beyond the model's are zero and stay zero).
+#[derive(Debug, Clone, Copy)]
+struct Planes {
+    re: [[f64; MAX_POLES]; 6],
+    im: [[f64; MAX_POLES]; 6],
+}
+
+impl Planes {
+    const ZERO: Planes = Planes {
+        re: [[0.0; MAX_POLES]; 6],
+        im: [[0.0; MAX_POLES]; 6],
+    };
+}
+
+/// One complex number per pole, real and imaginary parts apart (zero beyond `n`).
+#[derive(Debug, Clone, Copy)]
+struct Planes1 {
+    re: [f64; MAX_POLES],
+    im: [f64; MAX_POLES],
+}
+
+impl Planes1 {
+    fn of(c: &[C64; MAX_POLES], n: usize) -> Planes1 {
+        let mut p = Planes1 {
+            re: [0.0; MAX_POLES],
+            im: [0.0; MAX_POLES],
+        };
+        for (k, v) in c.iter().enumerate().take(n) {
+            p.re[k] = v.re;
+            p.im[k] = v.im;
+        }
+        p
+    }
+
+    /// Σ_k Re(c_k z_k) with the states of velocity `j`.
+    fn dot(&self, z: &Planes, j: usize) -> f64 {
+        let (zr, zi) = (&z.re[j % 6], &z.im[j % 6]);
+        let mut s = 0.0;
+        for k in 0..MAX_POLES {
+            s += self.re[k] * zr[k] - self.im[k] * zi[k];
+        }
+        s
+    }
+}
+
 /// The contact's tangent stiffness and damping about R, being summed.
 type Tangent<'t> = (&'t mut [[f64; 6]; 6], &'t mut [[f64; 6]; 6]);
 
@@ -749,6 +805,7 @@ struct ContactState {
     at_base: [[f64; 6]; MAX_CONTACTS],
     total: [f64; MAX_CONTACTS],
     closed: [[bool; MAX_SPRINGS]; MAX_CONTACTS],
+    spring: [[f64; MAX_SPRINGS]; MAX_CONTACTS],
     slip: [[f64; 2]; MAX_CONTACTS],
     sliding: [bool; MAX_CONTACTS],
 }
@@ -810,14 +867,16 @@ fn add_horizontal_tangent(
     }
 }
 
-/// The wave sums, evaluated every [`WAVE_SUBSTEPS`] steps and interpolated between.
+/// The wave sums, evaluated every `substeps` steps ([`WAVE_EVALUATIONS_PER_PERIOD`]) and
+/// interpolated between.
 struct Forcing {
     /// The components' phasors e^{iω_n T} at the newest evaluation time T.
     phasor: [C64; MAX_COMPONENTS],
     /// Their turn over one evaluation interval.
     turn: [C64; MAX_COMPONENTS],
-    /// The evaluation interval, s.
+    /// The evaluation interval, s, and in steps.
     interval: f64,
+    substeps: u64,
     /// The newest evaluation's index k (time (k − 1) H: the ring starts one interval
     /// before t = 0).
     newest: u64,
@@ -827,11 +886,24 @@ struct Forcing {
 
 impl Forcing {
     fn new(model: &Model, step_s: f64) -> Forcing {
-        let interval = step_s * WAVE_SUBSTEPS as f64;
+        let top = model
+            .sea
+            .omega
+            .iter()
+            .take(model.sea.n)
+            .fold(0.0f64, |m, w| m.max(*w));
+        let per_wave = if top > 0.0 {
+            2.0 * core::f64::consts::PI / top / WAVE_EVALUATIONS_PER_PERIOD / step_s
+        } else {
+            1.0
+        };
+        let substeps = if per_wave >= 1.0 { per_wave as u64 } else { 1 };
+        let interval = step_s * substeps as f64;
         let mut f = Forcing {
             phasor: [C64::new(1.0, 0.0); MAX_COMPONENTS],
             turn: [C64::new(1.0, 0.0); MAX_COMPONENTS],
             interval,
+            substeps,
             newest: 0,
             ring: [[0.0; WAVE_CHANNELS]; 4],
         };
@@ -890,7 +962,7 @@ impl Forcing {
 
     /// The sums at step `n` (steps never go back).
     fn at(&mut self, model: &Model, n: u64) -> [f64; WAVE_CHANNELS] {
-        let k = n / WAVE_SUBSTEPS;
+        let k = n / self.substeps;
         // Step n lies in [k H, (k + 1) H]: evaluations k − 1 … k + 2 are indices k … k + 3.
         while self.newest < k + 3 {
             self.newest += 1;
@@ -903,7 +975,7 @@ impl Forcing {
             }
             self.push(model);
         }
-        let u = (n % WAVE_SUBSTEPS) as f64 / WAVE_SUBSTEPS as f64;
+        let u = (n % self.substeps) as f64 / self.substeps as f64;
         let [p0, p1, p2, p3] = &self.ring;
         core::array::from_fn(|c| {
             let (a, b, cc, d) = (p0[c], p1[c], p2[c], p3[c]);
