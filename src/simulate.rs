@@ -587,8 +587,8 @@ pub fn report(case: &Case, r: &Run) -> String {
         );
         let _ = writeln!(
             s,
-            "    the most loaded spring's dynamic force RMS is {:.2} × its preload in the linear prediction",
-            p.rms_over_preload
+            "    linear prediction: the most loaded spring's dynamic force RMS is {:.2} × its preload; the patch's is {:.2} × the static reaction, which it loses {:.1} times (Rice)",
+            p.rms_over_preload, p.patch_rms_over_reaction, p.patch_expected
         );
     }
     for (k, c) in r.cuts.iter().enumerate() {

@@ -79,10 +79,13 @@ fn model(b: &Barge, sea: &Sea, heading_deg: f64) -> Box<Model> {
 }
 
 fn model_with(b: &Barge, sea: &Sea, heading_deg: f64, friction: f64) -> Box<Model> {
-    let cond = condition(b);
+    model_of(&condition(b), b, sea, heading_deg, friction)
+}
+
+fn model_of(cond: &Condition, b: &Barge, sea: &Sea, heading_deg: f64, friction: f64) -> Box<Model> {
     let cuts = [10usize];
     let setup = Setup {
-        cond: &cond,
+        cond,
         loading: &b.loading,
         heading_rad: heading_deg.to_radians(),
         sea,
@@ -462,4 +465,92 @@ fn the_contact_rows_carry_the_patch_s_stiffness_and_reaction() {
         "row against Pais & Kausel over {band:?} rad/s: {:.3?}",
         row.mismatch
     );
+}
+
+#[test]
+fn the_cut_s_linear_load_is_the_frequency_domain_cut_sum() {
+    // The linear prediction of the midship shear and moment against the frequency domain's
+    // own sectional loads (`wave_loads::sectional_loads_recorded`) for the same motions and
+    // contact forces: the operators taken apart from unit cases must add up to the sum, to
+    // round-off. With the regular-wave test (time domain = this prediction) it makes the time
+    // domain's cut load the frequency domain's.
+    use ssmlp_core::dynamics::{hydrodynamics_sweep_recorded, Response, StripRecord, SweepRecord};
+    use ssmlp_core::wave_loads::{sectional_loads_recorded, SectionalLoads};
+    let b = barge();
+    let cond = condition(&b);
+    let omega = 0.9;
+    for heading in [90.0f64, 150.0] {
+        let sea = Sea::regular(1.0, omega).unwrap();
+        let m = model(&b, &sea, heading);
+        let mu = heading.to_radians();
+        let n = b.hull.stations().len();
+        let mut strips = vec![StripRecord::default(); n];
+        let mut forces = vec![[num_complex::Complex64::new(0.0, 0.0); 4]; n];
+        let mut hydro = [ssmlp_core::dynamics::Hydrodynamics::ZERO];
+        let mut ws = WaveScratch::new();
+        hydrodynamics_sweep_recorded(
+            &cond,
+            &[omega],
+            &[mu],
+            &mut ws.view(),
+            &mut hydro,
+            &mut SweepRecord {
+                strips: &mut strips,
+                forces: &mut forces,
+            },
+        )
+        .unwrap();
+        let resp = Response {
+            motion: m.linear_motion[0],
+            contact_force: m.linear_contact[0],
+            n_contacts: 1,
+            reserved: 0,
+            rcond: 1.0,
+        };
+        let mut out = vec![SectionalLoads::ZERO];
+        sectional_loads_recorded(
+            &cond,
+            &b.loading,
+            &[omega],
+            &[mu],
+            &hydro,
+            &[resp],
+            &strips,
+            &forces,
+            0.0,
+            &mut out,
+        )
+        .unwrap();
+        let st = m.cuts[0].station;
+        for (q, fd) in [
+            (0, out[0].vertical_shear[st]),
+            (1, out[0].vertical_moment[st]),
+        ] {
+            let ours = m.cuts[0].linear[q][0];
+            let scale = fd.norm().max(1e-6 * out[0].vertical_moment[st].norm());
+            eprintln!("heading {heading} q{q}: operators {ours:.6e}, cut sum {fd:.6e}");
+            assert!((ours - fd).norm() < 1e-9 * scale.max(1.0), "{ours} vs {fd}");
+        }
+    }
+}
+
+#[test]
+fn lewis_sections_give_a_model_that_passes_ogilvie() {
+    // The paper's Lewis sections (deep water): A∞ from each station's Lewis form traced by
+    // offsets, and the same Ogilvie check as the close-fit sections. Two solvers meet here
+    // (the multipoles at every frequency, the close-fit solve at infinity on the traced
+    // form), so their own difference adds to the fit's: within 3 % (the worst is roll, where
+    // the barge's Lewis form has its tightest bilge), the close-fit sections' 2 % otherwise.
+    let b = barge();
+    let mut cond = condition(&b);
+    cond.sections = SectionMethod::Lewis;
+    let spectrum = ssmlp_core::spectra::Spectrum::OneParameter { hs_m: ft_to_m(5.0) };
+    let sea = Sea::new(&spectrum, b.env.gravity_m_s2, 64, 1).unwrap();
+    let m = model_of(&cond, &b, &sea, 90.0, 0.0);
+    let f = m.fit;
+    eprintln!(
+        "Lewis: A error {:.4}, B error {:.4}",
+        f.added_mass_error, f.damping_error
+    );
+    assert!(f.added_mass_error < 0.03 && f.damping_error < 0.02, "{f:?}");
 }

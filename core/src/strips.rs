@@ -312,16 +312,29 @@ impl Strip {
 
     /// The section's added masses at the infinite frequency (damping zero), roll about its
     /// waterline point: the close-fit solve with φ = 0 on the free surface
-    /// (docs/time-domain.md §2). The Lewis method has no such solve here: refused.
+    /// (docs/time-domain.md §2), on the station's offsets, or for the Lewis method on its
+    /// Lewis form traced by [`close_fit::MAX_POINTS`] offsets (in deep water, the Lewis
+    /// method's only water). Needs the close-fit workspace either way.
     pub fn infinite_frequency(&mut self, ws: &mut Workspace) -> Result<SectionCoefficients> {
-        let cf = match self.method {
-            SectionMethod::CloseFit => ws.close_fit.as_deref_mut(),
-            SectionMethod::Lewis => None,
+        if self.method == SectionMethod::Lewis {
+            let form = *ws.lewis.solver.lewis();
+            let (y, z, n) = &mut self.offsets;
+            let draft = form.point(0.0).1;
+            trace_lewis(&form, y, z);
+            for zi in z.iter_mut() {
+                *zi = (draft - *zi).max(0.0);
+            }
+            z[0] = 0.0;
+            z[close_fit::MAX_POINTS - 1] = draft;
+            *n = close_fit::MAX_POINTS;
         }
-        .ok_or(Error::invalid(
+        let cf = ws.close_fit.as_deref_mut().ok_or(Error::invalid(
             Field::SectionMethod,
             self.method as u32 as f64,
         ))?;
+        if self.method == SectionMethod::Lewis {
+            self.prepare_close_fit(cf)?;
+        }
         let a = cf.solve_infinite_frequency(&self.env)?;
         Ok(SectionCoefficients {
             a22: a.a22,
@@ -392,6 +405,37 @@ impl Strip {
             force: [(SectionalForce::default(), 0.0); ExcitationCache::SLOTS],
             pressure: weights,
         }
+    }
+}
+
+/// The Lewis form's half contour, keel to waterline, as [`close_fit::MAX_POINTS`] points
+/// equally spaced along its arc (found on a fine grid of the map's angle): `y` the
+/// half-breadths, `z` the map's depths below the waterline.
+fn trace_lewis(
+    form: &crate::section::lewis::LewisForm,
+    y: &mut [f64; close_fit::MAX_POINTS],
+    z: &mut [f64; close_fit::MAX_POINTS],
+) {
+    const FINE: usize = 512;
+    let at = |k: usize| form.point(0.5 * core::f64::consts::PI * k as f64 / FINE as f64);
+    let mut total = 0.0;
+    let mut prev = at(0);
+    for k in 1..=FINE {
+        let p = at(k);
+        total += libm::hypot(p.0 - prev.0, p.1 - prev.1);
+        prev = p;
+    }
+    let last = (close_fit::MAX_POINTS - 1) as f64;
+    let (mut k, mut run, mut prev) = (0, 0.0, at(0));
+    for (i, (yi, zi)) in y.iter_mut().zip(z.iter_mut()).enumerate() {
+        let target = total * i as f64 / last;
+        while k < FINE && run < target {
+            k += 1;
+            let p = at(k);
+            run += libm::hypot(p.0 - prev.0, p.1 - prev.1);
+            prev = p;
+        }
+        (*yi, *zi) = at(k);
     }
 }
 

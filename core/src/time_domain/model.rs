@@ -194,6 +194,11 @@ pub struct LiftOffPrediction {
     /// Rice's expected number of openings of that spring over the duration (the patch
     /// lifts off at least as often).
     pub expected_lift_offs: f64,
+    /// The patch's dynamic vertical force, RMS over the static reaction.
+    pub patch_rms_over_reaction: f64,
+    /// Rice's expected number of times the patch's dynamic force falls below −R (the whole
+    /// reaction lost: the ship would be clear of the ground if the contact were linear).
+    pub patch_expected: f64,
 }
 
 /// The model's building scratch. Caller-owned (about 1.5 MB).
@@ -728,6 +733,19 @@ impl Model {
         let Some(row) = self.contacts.get(c) else {
             return out;
         };
+        // The whole patch: its dynamic vertical force against the static reaction.
+        let (mut m0, mut m2) = (0.0, 0.0);
+        for n in 0..self.sea.n.min(MAX_COMPONENTS) {
+            let e = 0.5 * self.linear_contact[n][c % MAX_CONTACTS][2].norm_sqr();
+            m0 += e;
+            m2 += e * self.sea.omega[n] * self.sea.omega[n];
+        }
+        if m0 > 0.0 && row.static_reaction_n > 0.0 {
+            let ratio = libm::sqrt(m0) / row.static_reaction_n;
+            let rate = libm::sqrt(m2 / m0) / (2.0 * PI);
+            out.patch_rms_over_reaction = ratio;
+            out.patch_expected = duration_s * rate * libm::exp(-0.5 / (ratio * ratio));
+        }
         for (i, s) in row.springs.iter().enumerate() {
             let (mut m0, mut m2) = (0.0, 0.0);
             for n in 0..self.sea.n.min(MAX_COMPONENTS) {
