@@ -554,3 +554,162 @@ fn lewis_sections_give_a_model_that_passes_ogilvie() {
     );
     assert!(f.added_mass_error < 0.03 && f.damping_error < 0.02, "{f:?}");
 }
+
+#[test]
+fn spoiled_inputs_are_refused_naming_the_field() {
+    // Each spoiled input of the time domain is an error that names its field, never a panic
+    // or a model that runs on a NaN.
+    use ssmlp_core::Field;
+    let b = barge();
+    let sea = Sea::regular(0.5, 0.8).unwrap();
+    let far = [100usize];
+    let too_many = [0usize; 9];
+    let mut nan_sea = sea;
+    nan_sea.amplitude[0] = f64::NAN;
+    let cond = condition(&b);
+    let cuts = [10usize];
+    let base = Setup {
+        cond: &cond,
+        loading: &b.loading,
+        heading_rad: 1.0,
+        sea: &sea,
+        cuts: &cuts,
+        axis_z_m: 0.0,
+        grid: KernelGrid::new(4.0, 160).unwrap(),
+        poles: ssmlp::simulate::POLES,
+        friction: 0.0,
+        omega_design: 0.0,
+    };
+    let build = |setup: Setup| {
+        let mut m = ssmlp::pipeline::time_domain_model();
+        let mut scratch = ssmlp::pipeline::time_domain_scratch();
+        let mut ws = WaveScratch::new();
+        m.build(&setup, &mut ws.view(), &mut scratch).map(|_| ())
+    };
+    let field = |r: ssmlp_core::Result<()>| match r {
+        Err(ssmlp_core::Error::Invalid { field, .. }) => Some(field),
+        _ => None,
+    };
+    for (what, got, want) in [
+        (
+            "heading",
+            field(build(Setup {
+                heading_rad: f64::NAN,
+                ..base
+            })),
+            Field::Heading,
+        ),
+        (
+            "friction",
+            field(build(Setup {
+                friction: -0.1,
+                ..base
+            })),
+            Field::Friction,
+        ),
+        (
+            "axis",
+            field(build(Setup {
+                axis_z_m: f64::INFINITY,
+                ..base
+            })),
+            Field::LoadAxis,
+        ),
+        (
+            "design frequency",
+            field(build(Setup {
+                omega_design: f64::NAN,
+                ..base
+            })),
+            Field::Frequency,
+        ),
+        (
+            "cut",
+            field(build(Setup { cuts: &far, ..base })),
+            Field::StationPosition,
+        ),
+        (
+            "cuts",
+            field(build(Setup {
+                cuts: &too_many,
+                ..base
+            })),
+            Field::Count,
+        ),
+        (
+            "poles",
+            field(build(Setup { poles: 99, ..base })),
+            Field::Count,
+        ),
+        (
+            "sea",
+            field(build(Setup {
+                sea: &nan_sea,
+                ..base
+            })),
+            Field::WaveHeight,
+        ),
+    ] {
+        assert_eq!(got, Some(want), "{what}");
+    }
+    assert!(KernelGrid::new(f64::NAN, 100).is_err());
+    assert!(KernelGrid::new(4.0, 100_000).is_err());
+    assert!(Sea::regular(f64::NAN, 0.8).is_err());
+    assert!(Sea::regular(1.0, -1.0).is_err());
+    let spectrum = ssmlp_core::spectra::Spectrum::OneParameter { hs_m: 1.0 };
+    assert!(Sea::new(&spectrum, 9.81, 0, 1).is_err());
+    assert!(Sea::new(&spectrum, 9.81, 100_000, 1).is_err());
+    let m = model(&b, &sea, 90.0);
+    for h in [0.0, -1.0, f64::NAN, f64::INFINITY] {
+        assert!(
+            Simulation::new(&m, h, 10.0, ContactLaw { lift_off: true }).is_err(),
+            "step {h}"
+        );
+    }
+    assert!(Simulation::new(&m, 0.01, f64::NAN, ContactLaw { lift_off: true }).is_err());
+}
+
+#[test]
+fn seeded_seas_and_contacts_give_finite_records() {
+    // Twenty seeded draws of sea (Hs up to 8 m, any spectrum peak), heading, friction and
+    // contact law: every step succeeds or fails with an error, and a success is finite.
+    let b = barge();
+    let mut g = ssmlp_core::time_domain::sea::SplitMix64::new(2026);
+    for _ in 0..20 {
+        let hs = 8.0 * g.next_f64() + 0.01;
+        let tp = 3.0 + 15.0 * g.next_f64();
+        let spectrum = ssmlp_core::spectra::Spectrum::Bretschneider { hs_m: hs, tp_s: tp };
+        let sea = Sea::new(&spectrum, b.env.gravity_m_s2, 16, g.next_u64()).unwrap();
+        let heading = 360.0 * g.next_f64();
+        let friction = if g.next_f64() < 0.5 {
+            0.0
+        } else {
+            g.next_f64()
+        };
+        let m = model_with(&b, &sea, heading, friction);
+        let law = ContactLaw {
+            lift_off: g.next_f64() < 0.7,
+        };
+        let mut sim = Simulation::new(&m, m.default_step_s(), 5.0, law).unwrap();
+        for _ in 0..(30.0 / m.default_step_s()) as usize {
+            match sim.step(&m) {
+                Ok(_) => {
+                    let s = sim.sample(&m);
+                    assert!(
+                        s.motion.iter().all(|v| v.is_finite()),
+                        "Hs {hs} Tp {tp}: {s:?}"
+                    );
+                    assert!(s
+                        .contact_force_n
+                        .iter()
+                        .all(|v| v.is_finite() && *v >= 0.0 || !law.lift_off));
+                    assert!(s.cut_loads.iter().flatten().all(|v| v.is_finite()));
+                }
+                Err(e) => {
+                    eprintln!("Hs {hs} Tp {tp}: stopped with {e:?}");
+                    break;
+                }
+            }
+        }
+    }
+}
