@@ -107,22 +107,8 @@ enum Command {
     Simulate {
         /// The case file (TOML); leave out for the built-in paper box barge.
         case: Option<PathBuf>,
-        /// The sea, by its name in the case (default: the first [[sea]]).
-        #[arg(long)]
-        sea: Option<String>,
-        /// Heading, degrees (90 beam, 180 head; default: the case's first heading).
-        #[arg(long)]
-        heading: Option<f64>,
-        /// Length of the record after the ramp, hours (default: [simulation] hours, or the
-        /// case's storm duration).
-        #[arg(long)]
-        hours: Option<f64>,
-        /// The sea's seed (default: [simulation] seed, or 1).
-        #[arg(long)]
-        seed: Option<u64>,
-        /// Keep every spring closed: the linear contact of the frequency domain.
-        #[arg(long)]
-        no_lift_off: bool,
+        #[command(flatten)]
+        args: SimulateArgs,
         /// Output folder (default: ssmlp-out/<case name>-simulate), replaced whole; refused if
         /// it holds files that are not an ssmlp run's.
         #[arg(long)]
@@ -329,11 +315,23 @@ fn tide(case_path: Option<PathBuf>, out: Option<PathBuf>, quiet: bool) -> Result
 }
 
 /// `ssmlp simulate`'s options.
+#[derive(clap::Args)]
 struct SimulateArgs {
+    /// The sea, by its name in the case (default: the first [[sea]]).
+    #[arg(long)]
     sea: Option<String>,
+    /// Heading, degrees (90 beam, 180 head; default: the case's first heading).
+    #[arg(long)]
     heading: Option<f64>,
+    /// Length of the record after the ramp, hours (default: [simulation] hours, or the
+    /// case's storm duration).
+    #[arg(long)]
     hours: Option<f64>,
+    /// The sea's seed (default: [simulation] seed, or 1).
+    #[arg(long)]
     seed: Option<u64>,
+    /// Keep every spring closed: the linear contact of the frequency domain.
+    #[arg(long)]
     no_lift_off: bool,
 }
 
@@ -428,26 +426,7 @@ fn main() -> ExitCode {
         Some(Command::Check { case }) => check(case, quiet),
         Some(Command::Sweep { case, out }) => sweep(case, out, quiet),
         Some(Command::Tide { case, out }) => tide(case, out, quiet),
-        Some(Command::Simulate {
-            case,
-            sea,
-            heading,
-            hours,
-            seed,
-            no_lift_off,
-            out,
-        }) => simulate(
-            case,
-            SimulateArgs {
-                sea,
-                heading,
-                hours,
-                seed,
-                no_lift_off,
-            },
-            out,
-            quiet,
-        ),
+        Some(Command::Simulate { case, args, out }) => simulate(case, args, out, quiet),
         Some(Command::Paper) => {
             if !quiet {
                 paper_print::paper_printout();

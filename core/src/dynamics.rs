@@ -370,6 +370,20 @@ pub(crate) fn station(cond: &Condition, i: usize) -> (f64, f64, crate::hull::Sec
     (x - cond.reference_x_m, zw - reference_z(cond), cut)
 }
 
+/// The end (exclusive) of the run of consecutive stations from `i` with the same section in
+/// the same depth as station `i`: they share their 2-D coefficients, potentials and forces.
+fn run_end(cond: &Condition, i: usize) -> usize {
+    let n = cond.hull.stations().len();
+    let cut = station(cond, i).2;
+    let depth = crate::strips::station_depth(cond, i);
+    let mut end = i + 1;
+    while end < n && station(cond, end).2 == cut && crate::strips::station_depth(cond, end) == depth
+    {
+        end += 1;
+    }
+    end
+}
+
 /// Trapezoidal weights of the stations: `∫ f dx ≈ Σ w_i f_i`.
 pub(crate) fn trapezoid_weight(hull: &Hull, i: usize) -> f64 {
     let x = hull.stations();
@@ -558,14 +572,7 @@ pub fn infinite_frequency_added_mass(
             i += 1;
             continue;
         }
-        let depth = crate::strips::station_depth(cond, i);
-        let mut end = i + 1;
-        while end < n
-            && station(cond, end).2 == cut
-            && crate::strips::station_depth(cond, end) == depth
-        {
-            end += 1;
-        }
+        let end = run_end(cond, i);
         let mut strip = Strip::prepare(cond, ws, i, 0.0, &rule).map_err(|e| e.at_index(i))?;
         let raw = strip.infinite_frequency(ws).map_err(|e| e.at_index(i))?;
         for j in i..end {
@@ -788,14 +795,7 @@ fn add_sections(
         // sectional forces, so they are computed once per run and frequency. Each station
         // still adds its own strip in station order, so the sums are the ones a station-by-
         // station loop makes, bit for bit.
-        let depth = crate::strips::station_depth(cond, i);
-        let mut end = i + 1;
-        while end < n
-            && station(cond, end).2 == cut
-            && crate::strips::station_depth(cond, end) == depth
-        {
-            end += 1;
-        }
+        let end = run_end(cond, i);
         let mut strip = Strip::prepare(cond, ws, i, xi_max, rule).map_err(|e| e.at_index(i))?;
         let n_omegas = omegas.len();
         for (io, (&omega, outs)) in omegas

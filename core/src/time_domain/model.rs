@@ -695,12 +695,7 @@ impl Model {
     /// period of the restrained modes (the stiffest contact), and at most a fortieth of the
     /// sea's shortest period.
     pub fn default_step_s(&self) -> f64 {
-        let top = self
-            .sea
-            .omega
-            .iter()
-            .take(self.sea.n)
-            .fold(0.0f64, |m, w| m.max(*w));
+        let top = self.sea.top_frequency();
         let wave = if top > 0.0 {
             2.0 * PI / top / STEPS_PER_WAVE
         } else {

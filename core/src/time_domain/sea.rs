@@ -134,6 +134,14 @@ impl Sea {
         Ok((lo, hi.max(lo + dw)))
     }
 
+    /// The highest component frequency, rad/s (0 with no components).
+    pub fn top_frequency(&self) -> f64 {
+        self.omega
+            .iter()
+            .take(self.n)
+            .fold(0.0f64, |m, w| m.max(*w))
+    }
+
     /// The variance of the elevation, Σ a_n²/2 (m²).
     pub fn variance(&self) -> f64 {
         self.amplitude

@@ -886,12 +886,7 @@ struct Forcing {
 
 impl Forcing {
     fn new(model: &Model, step_s: f64) -> Forcing {
-        let top = model
-            .sea
-            .omega
-            .iter()
-            .take(model.sea.n)
-            .fold(0.0f64, |m, w| m.max(*w));
+        let top = model.sea.top_frequency();
         let per_wave = if top > 0.0 {
             2.0 * core::f64::consts::PI / top / WAVE_EVALUATIONS_PER_PERIOD / step_s
         } else {

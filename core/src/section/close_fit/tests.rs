@@ -445,13 +445,7 @@ fn semicircle_matches_the_multipole_reference() {
     // The semicircle of radius 1 of docs/reference/hydro.md, a = A/(ρA), b = B/(ρA)·√(R/g),
     // ξ = ω²R/g; the contour is 32 offsets on the circle (the polygon's area is 0.2 % short of
     // the circle's, the tolerance below allows for it and for the panels).
-    let n = MAX_POINTS;
-    let (mut y, mut z) = ([0.0; MAX_POINTS], [0.0; MAX_POINTS]);
-    for i in 0..n {
-        let t = 0.5 * PI * i as f64 / (n - 1) as f64;
-        y[i] = libm::sin(t);
-        z[i] = 1.0 - libm::cos(t);
-    }
+    let (y, z) = semicircle_offsets();
     let mut ws = workspace();
     let e = env();
     ws.prepare(&Offsets { y: &y, z: &z }, 0.0, Resolution { body: 64 })
@@ -484,6 +478,19 @@ fn semicircle_matches_the_multipole_reference() {
         // Roll about the centre of a circle is exactly zero.
         assert!(c.a44.abs() < 0.01 * c.a22, "ξ {xi}: a44 {}", c.a44);
     }
+}
+
+/// The semicircle of radius 1 as [`MAX_POINTS`] offsets equally spaced in angle, keel to
+/// waterline.
+fn semicircle_offsets() -> ([f64; MAX_POINTS], [f64; MAX_POINTS]) {
+    let n = MAX_POINTS;
+    let (mut y, mut z) = ([0.0; MAX_POINTS], [0.0; MAX_POINTS]);
+    for i in 0..n {
+        let t = 0.5 * PI * i as f64 / (n - 1) as f64;
+        y[i] = libm::sin(t);
+        z[i] = 1.0 - libm::cos(t);
+    }
+    (y, z)
 }
 
 /// The Lewis form of `shape` traced by [`MAX_POINTS`] offsets, keel to waterline.
@@ -647,13 +654,7 @@ fn infinite_frequency_heave_is_the_lewis_limit() {
     // circle is 0.2 % short of its area, so 0.5 % covers it and the panels.
     let e = env();
     let mut ws = workspace();
-    let n = MAX_POINTS;
-    let (mut y, mut z) = ([0.0; MAX_POINTS], [0.0; MAX_POINTS]);
-    for i in 0..n {
-        let t = 0.5 * PI * i as f64 / (n - 1) as f64;
-        y[i] = libm::sin(t);
-        z[i] = 1.0 - libm::cos(t);
-    }
+    let (y, z) = semicircle_offsets();
     ws.prepare(&Offsets { y: &y, z: &z }, 0.0, Resolution { body: 64 })
         .unwrap();
     let c = ws.solve_infinite_frequency(&e).unwrap();
