@@ -46,10 +46,11 @@ impl Spring {
         x[2] + self.y_m * x[3] - self.x_m * x[4]
     }
 
-    /// The force on the ship for the motion `x` and velocity `v` (never a pull).
-    pub fn force(&self, x: &[f64; 6], v: &[f64; 6]) -> f64 {
-        let f = self.preload - self.stiffness * self.lift(x) - self.dashpot * self.lift(v);
-        f.max(0.0)
+    /// The law's force on the ship for the motion `x` and velocity `v` before the contact's
+    /// condition: p + kδ + cδ̇, δ the compression. The spring is closed while it is positive
+    /// (and carries it); it never pulls, so an open spring carries nothing.
+    pub fn trial_force(&self, x: &[f64; 6], v: &[f64; 6]) -> f64 {
+        self.preload - self.stiffness * self.lift(x) - self.dashpot * self.lift(v)
     }
 }
 
@@ -200,16 +201,6 @@ impl ContactRow {
             k[m][m] += C64::new(*ks, omega * cs);
         }
         k
-    }
-
-    /// The total vertical force of the springs on the ship, N.
-    pub fn vertical_force(&self, x: &[f64; 6], v: &[f64; 6]) -> f64 {
-        self.springs.iter().map(|s| s.force(x, v)).sum()
-    }
-
-    /// Springs open (carrying nothing) at the motion `x`, `v`.
-    pub fn open_springs(&self, x: &[f64; 6], v: &[f64; 6]) -> usize {
-        self.springs.iter().filter(|s| s.force(x, v) <= 0.0).count()
     }
 }
 

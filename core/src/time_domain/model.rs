@@ -24,9 +24,9 @@ use core::f64::consts::PI;
 
 /// Capacity: the stations whose vertical shear and bending moment are followed.
 pub const MAX_CUTS: usize = 8;
-/// Frequencies swept at a time while building: a whole grid or sea in one sweep, so each
-/// section is prepared once per sweep.
-const CHUNK: usize = if MAX_KERNEL_FREQUENCIES > MAX_COMPONENTS {
+/// Most frequencies of one building sweep: a whole grid or a whole sea, so each section is
+/// prepared once per sweep.
+const MAX_SWEPT: usize = if MAX_KERNEL_FREQUENCIES > MAX_COMPONENTS {
     MAX_KERNEL_FREQUENCIES
 } else {
     MAX_COMPONENTS
@@ -211,11 +211,11 @@ pub struct BuildWorkspace {
     fit: FitWorkspace,
 }
 
-/// A recorded sweep of up to [`CHUNK`] frequencies, station-major.
+/// A recorded sweep of up to [`MAX_SWEPT`] frequencies, station-major.
 struct Record {
-    strips: [StripRecord; MAX_STATIONS * CHUNK],
-    forces: [[C64; 4]; MAX_STATIONS * CHUNK],
-    hydro: [Hydrodynamics; CHUNK],
+    strips: [StripRecord; MAX_STATIONS * MAX_SWEPT],
+    forces: [[C64; 4]; MAX_STATIONS * MAX_SWEPT],
+    hydro: [Hydrodynamics; MAX_SWEPT],
 }
 
 /// The unit load cases of up to two frequencies.
@@ -371,57 +371,47 @@ impl Model {
         s: &mut BuildWorkspace,
     ) -> Result<()> {
         let grid = setup.grid;
-        let mut start = 0;
-        while start < grid.n {
-            let end = (start + CHUNK).min(grid.n);
-            let mut omegas = [0.0; CHUNK];
-            for (k, w) in omegas.iter_mut().enumerate().take(end - start) {
-                *w = grid.omega(start + k);
+        let n = grid.n.min(MAX_SWEPT);
+        let mut omegas = [0.0; MAX_SWEPT];
+        for (k, w) in omegas.iter_mut().enumerate().take(n) {
+            *w = grid.omega(k);
+        }
+        let omegas = omegas.get(..n).unwrap_or(&[]);
+        sweep(setup, omegas, ws, &mut s.record)?;
+        for (k, &w) in omegas.iter().enumerate() {
+            let h = s
+                .record
+                .hydro
+                .get(k)
+                .copied()
+                .unwrap_or(Hydrodynamics::ZERO);
+            for i in 0..6 {
+                for j in 0..6 {
+                    if let Some(v) = s.channels.get_mut(6 * i + j).and_then(|c| c.get_mut(k)) {
+                        *v = h.damping[i][j];
+                    }
+                    if let Some(a) = s.added.get_mut(k) {
+                        a[i][j] = h.added_mass[i][j];
+                    }
+                }
             }
-            let omegas = omegas.get(..end - start).unwrap_or(&[]);
-            sweep(setup, omegas, ws, &mut s.record)?;
-            for (k, &w) in omegas.iter().enumerate() {
-                let h = s
-                    .record
-                    .hydro
-                    .get(k)
-                    .copied()
-                    .unwrap_or(Hydrodynamics::ZERO);
-                for i in 0..6 {
+            if self.n_cuts == 0 {
+                continue;
+            }
+            s.ops
+                .take_strips(&s.record, omegas.len(), k, n_stations(setup));
+            let loads = unit_loads(setup, &[w], &h, None, &mut s.ops)?;
+            for (ci, cut) in self.cuts.iter().enumerate().take(self.n_cuts) {
+                for q in 0..2 {
                     for j in 0..6 {
-                        if let Some(v) = s
-                            .channels
-                            .get_mut(6 * i + j)
-                            .and_then(|c| c.get_mut(start + k))
-                        {
-                            *v = h.damping[i][j];
-                        }
-                        if let Some(a) = s.added.get_mut(start + k) {
-                            a[i][j] = h.added_mass[i][j];
-                        }
-                    }
-                }
-                if self.n_cuts == 0 {
-                    continue;
-                }
-                s.ops
-                    .take_strips(&s.record, omegas.len(), k, n_stations(setup));
-                let loads = unit_loads(setup, &[w], &h, None, &mut s.ops)?;
-                for (ci, cut) in self.cuts.iter().enumerate().take(self.n_cuts) {
-                    for q in 0..2 {
-                        for j in 0..6 {
-                            let l = load_of(loads, CASES, 0, j, q, cut.station);
-                            let ch = 36 + 12 * ci + 6 * q + j;
-                            if let Some(v) =
-                                s.channels.get_mut(ch).and_then(|c| c.get_mut(start + k))
-                            {
-                                *v = l.im / w;
-                            }
+                        let l = load_of(loads, CASES, 0, j, q, cut.station);
+                        let ch = 36 + 12 * ci + 6 * q + j;
+                        if let Some(v) = s.channels.get_mut(ch).and_then(|c| c.get_mut(k)) {
+                            *v = l.im / w;
                         }
                     }
                 }
             }
-            start = end;
         }
         Ok(())
     }
@@ -587,62 +577,57 @@ impl Model {
         s: &mut BuildWorkspace,
     ) -> Result<()> {
         let sea = self.sea;
-        let mut start = 0;
-        while start < sea.n {
-            let end = (start + CHUNK).min(sea.n);
-            let omegas = sea.omega.get(start..end).unwrap_or(&[]);
-            sweep(setup, omegas, ws, &mut s.record)?;
-            let n_st = n_stations(setup);
-            for (k, &w) in omegas.iter().enumerate() {
-                let n = (start + k) % MAX_COMPONENTS;
-                let h = s
+        let omegas = sea.omega.get(..sea.n).unwrap_or(&[]);
+        sweep(setup, omegas, ws, &mut s.record)?;
+        let n_st = n_stations(setup);
+        for (k, &w) in omegas.iter().enumerate() {
+            let n = k % MAX_COMPONENTS;
+            let h = s
+                .record
+                .hydro
+                .get(k)
+                .copied()
+                .unwrap_or(Hydrodynamics::ZERO);
+            let (a, e) = (sea.amplitude[n], sea.phase[n]);
+            let amp = C64::new(a * libm::cos(e), a * libm::sin(e));
+            let x = self.linear_solve(w, &h)?;
+            let f_c = self.linear_contact_forces(w, &x);
+            self.elevation[n] = amp;
+            self.excitation[n] = core::array::from_fn(|i| h.exciting[i] * amp);
+            self.linear_motion[n] = core::array::from_fn(|i| x[i] * amp);
+            self.linear_contact[n] =
+                core::array::from_fn(|c| core::array::from_fn(|d| f_c[c][d] * amp));
+            if self.n_cuts == 0 {
+                continue;
+            }
+            s.ops.take_strips(&s.record, omegas.len(), k, n_st);
+            let mut wave = [[C64::new(0.0, 0.0); 4]; MAX_STATIONS];
+            for (i, f) in wave.iter_mut().enumerate().take(n_st) {
+                *f = s
                     .record
-                    .hydro
-                    .get(k)
+                    .forces
+                    .get(i * omegas.len() + k)
                     .copied()
-                    .unwrap_or(Hydrodynamics::ZERO);
-                let (a, e) = (sea.amplitude[n], sea.phase[n]);
-                let amp = C64::new(a * libm::cos(e), a * libm::sin(e));
-                let x = self.linear_solve(w, &h)?;
-                let f_c = self.linear_contact_forces(w, &x);
-                self.elevation[n] = amp;
-                self.excitation[n] = core::array::from_fn(|i| h.exciting[i] * amp);
-                self.linear_motion[n] = core::array::from_fn(|i| x[i] * amp);
-                self.linear_contact[n] =
-                    core::array::from_fn(|c| core::array::from_fn(|d| f_c[c][d] * amp));
-                if self.n_cuts == 0 {
-                    continue;
-                }
-                s.ops.take_strips(&s.record, omegas.len(), k, n_st);
-                let mut wave = [[C64::new(0.0, 0.0); 4]; MAX_STATIONS];
-                for (i, f) in wave.iter_mut().enumerate().take(n_st) {
-                    *f = s
-                        .record
-                        .forces
-                        .get(i * omegas.len() + k)
-                        .copied()
-                        .unwrap_or_default();
-                }
-                let loads = unit_loads(setup, &[w], &h, Some(&wave), &mut s.ops)?;
-                let cases = CASES + 1;
-                for cut in self.cuts.iter_mut().take(self.n_cuts) {
-                    for q in 0..2 {
-                        let wave = load_of(loads, cases, 0, CASES, q, cut.station);
-                        let mut lin = wave;
-                        for (j, xj) in x.iter().enumerate() {
-                            lin += load_of(loads, cases, 0, j, q, cut.station) * *xj;
-                        }
-                        for (c, f) in f_c.iter().enumerate().take(self.n_contacts) {
-                            for (d, fd) in f.iter().enumerate() {
-                                lin += *fd * cut.contact[q][c][d];
-                            }
-                        }
-                        cut.wave[q][n] = wave * amp;
-                        cut.linear[q][n] = lin * amp;
+                    .unwrap_or_default();
+            }
+            let loads = unit_loads(setup, &[w], &h, Some(&wave), &mut s.ops)?;
+            let cases = CASES + 1;
+            for cut in self.cuts.iter_mut().take(self.n_cuts) {
+                for q in 0..2 {
+                    let wave = load_of(loads, cases, 0, CASES, q, cut.station);
+                    let mut lin = wave;
+                    for (j, xj) in x.iter().enumerate() {
+                        lin += load_of(loads, cases, 0, j, q, cut.station) * *xj;
                     }
+                    for (c, f) in f_c.iter().enumerate().take(self.n_contacts) {
+                        for (d, fd) in f.iter().enumerate() {
+                            lin += *fd * cut.contact[q][c][d];
+                        }
+                    }
+                    cut.wave[q][n] = wave * amp;
+                    cut.linear[q][n] = lin * amp;
                 }
             }
-            start = end;
         }
         Ok(())
     }

@@ -291,7 +291,7 @@ impl Simulation {
         lu_factor(&mut m, 6, &mut piv)?;
         lu_solve(&m, 6, &piv, &mut rhs);
         (self.x, self.v, self.a) = (x, v, rhs);
-        self.last_damping_force = self.damping_force(model, &cs, &v);
+        self.last_damping_force = self.damping_force(model, &v);
         Ok(())
     }
 
@@ -317,7 +317,7 @@ impl Simulation {
 
     /// The damping forces on the ship now: the viscous and memory forces and the contact
     /// dashpots' part of the contact forces (about R).
-    fn damping_force(&self, model: &Model, _cs: &ContactState, v: &[f64; 6]) -> [f64; 6] {
+    fn damping_force(&self, model: &Model, v: &[f64; 6]) -> [f64; 6] {
         let mut f = [0.0; 6];
         for i in 0..6 {
             for j in 0..6 {
@@ -382,7 +382,7 @@ impl Simulation {
             let mut at_base = [0.0; 6];
             let mut total = 0.0;
             for (i, s) in row.springs.iter().enumerate() {
-                let trial = s.preload - s.stiffness * s.lift(x) - s.dashpot * s.lift(v);
+                let trial = s.trial_force(x, v);
                 let closed = trial > 0.0 || !self.law.lift_off;
                 let f = if closed { trial } else { 0.0 };
                 if let Some(cl) = out.closed.get_mut(c).and_then(|r| r.get_mut(i)) {
@@ -442,7 +442,7 @@ impl Simulation {
         let mut out = [[false; MAX_SPRINGS]; MAX_CONTACTS];
         for (o, row) in out.iter_mut().zip(&model.contacts).take(model.n_contacts) {
             for (c, s) in o.iter_mut().zip(&row.springs) {
-                let trial = s.preload - s.stiffness * s.lift(x) - s.dashpot * s.lift(v);
+                let trial = s.trial_force(x, v);
                 *c = trial > 0.0 || !self.law.lift_off;
             }
         }
@@ -609,7 +609,7 @@ impl Simulation {
         (self.x, self.v, self.a) = (x_new, v_new, a);
         let cs = self.contact_forces(model, &x_new, &v_new, None);
         if self.track_energy {
-            let fd = self.damping_force(model, &cs, &v_new);
+            let fd = self.damping_force(model, &v_new);
             self.dissipated += (0..6)
                 .map(|i| dx[i] * 0.5 * (fd[i] + self.last_damping_force[i]))
                 .sum::<f64>();
