@@ -1,41 +1,14 @@
 #!/usr/bin/env bash
-# ARM Linux proof (spec embedded.md, recipe A): cross-build the static library for aarch64 and
-# armv7hf with Debian's rustc-web, run the core's tests under qemu-user, link the C examples
-# with the cross gcc, run them under qemu and compare their output with the x86_64 run.
+# ARM Linux proof (docs/embedded.md, recipe A): cross-build the static library for aarch64 and
+# armv7hf with Debian's rustc-web (scripts/cross.sh), run the core's tests under qemu-user,
+# link the C examples with the cross gcc, run them under qemu and compare their output with
+# the x86_64 run; then the panic-never build, and the library as scripts/install-c-library.sh
+# installs it for the triple, linked with pkg-config only.
 set -euo pipefail
 cd "$(dirname "$0")/.."
-export DEBIAN_FRONTEND=noninteractive
-pkgs=(rustc-web cargo-web gcc-aarch64-linux-gnu libc6-dev-arm64-cross gcc-arm-linux-gnueabihf
-      libc6-dev-armhf-cross qemu-user)
-missing=()
-for p in "${pkgs[@]}"; do dpkg -s "$p" >/dev/null 2>&1 || missing+=("$p"); done
-if [ "${#missing[@]}" -gt 0 ]; then
-  apt-get update -qq
-  apt-get install -y -qq --no-install-recommends "${missing[@]}"
-fi
-TOOLS=$PWD/target/cross-tools
-SR=$TOOLS/xsysroot/usr
-V=$(dpkg-query -W -f='${Version}' rustc-web)
-if [ ! -f "$TOOLS/xsysroot/.version" ] || [ "$(cat "$TOOLS/xsysroot/.version")" != "$V" ]; then
-  foreign=$(dpkg --print-foreign-architectures)
-  grep -qx arm64 <<<"$foreign" || dpkg --add-architecture arm64
-  grep -qx armhf <<<"$foreign" || dpkg --add-architecture armhf
-  apt-get update -qq
-  # Only this script's own tools: the firmware's qemu shares target/cross-tools and may be
-  # running beside it.
-  rm -rf "$TOOLS/xsysroot" "$TOOLS/arm-debs" && mkdir -p "$TOOLS/arm-debs"
-  (cd "$TOOLS/arm-debs" && apt-get download -qq "libstd-rust-web-dev:arm64=$V" "libstd-rust-web-dev:armhf=$V")
-  for f in "$TOOLS"/arm-debs/libstd-rust-web-dev_*.deb; do dpkg-deb -x "$f" "$TOOLS/xsysroot"; done
-  echo "$V" > "$TOOLS/xsysroot/.version"
-fi
-export RUSTC=/usr/bin/rustc RUSTDOC=/usr/bin/rustdoc RUSTDOCFLAGS="--sysroot=$SR"
-export CARGO_TARGET_AARCH64_UNKNOWN_LINUX_GNU_RUSTFLAGS="--sysroot=$SR"
-export CARGO_TARGET_AARCH64_UNKNOWN_LINUX_GNU_LINKER=aarch64-linux-gnu-gcc
-export CARGO_TARGET_AARCH64_UNKNOWN_LINUX_GNU_RUNNER="timeout 600 qemu-aarch64 -L /usr/aarch64-linux-gnu"
-export CARGO_TARGET_ARMV7_UNKNOWN_LINUX_GNUEABIHF_RUSTFLAGS="--sysroot=$SR"
-export CARGO_TARGET_ARMV7_UNKNOWN_LINUX_GNUEABIHF_LINKER=arm-linux-gnueabihf-gcc
-export CARGO_TARGET_ARMV7_UNKNOWN_LINUX_GNUEABIHF_RUNNER="timeout 600 qemu-arm -L /usr/arm-linux-gnueabihf"
-cargo_deb() { /usr/bin/cargo "$@" --target-dir target/debian; }
+# shellcheck source=../scripts/cross.sh
+. scripts/cross.sh
+cross_prepare aarch64-unknown-linux-gnu armv7-unknown-linux-gnueabihf
 /usr/bin/rustc --version
 
 examples=(bits soil_impedance section_coefficients section_close_fit barge_aground barge_free_floating tanker_aground abi_layout)
@@ -53,12 +26,13 @@ for pair in "aarch64-unknown-linux-gnu aarch64-linux-gnu qemu-aarch64" \
             "armv7-unknown-linux-gnueabihf arm-linux-gnueabihf qemu-arm"; do
   set -- $pair
   triple=$1; prefix=$2; qemu=$3
+  cross_env "$triple"
   echo "=== $triple: core tests under $qemu"
   t0=$(date +%s)
-  cargo_deb test -p ssmlp-core --locked --target "$triple" --no-run -q
+  cross_cargo test -p ssmlp-core --locked --target "$triple" --no-run -q
   t1=$(date +%s)
   set +e
-  cargo_deb test -p ssmlp-core --locked --target "$triple" -q > "target/arm/test-$triple.log" 2>&1
+  cross_cargo test -p ssmlp-core --locked --target "$triple" -q > "target/arm/test-$triple.log" 2>&1
   rc=$?
   set -e
   echo "built in $((t1 - t0)) s, ran in $(($(date +%s) - t1)) s"
@@ -66,7 +40,7 @@ for pair in "aarch64-unknown-linux-gnu aarch64-linux-gnu qemu-aarch64" \
   [ "$rc" -eq 0 ] || { tail -40 "target/arm/test-$triple.log"; echo "FAIL: core tests on $triple" >&2; exit 1; }
   echo "=== $triple: static library and C examples"
   t0=$(date +%s)
-  cargo_deb rustc -p ssmlp-ffi --locked --profile release-lto --features panic-handler \
+  cross_cargo rustc -p ssmlp-ffi --locked --profile release-lto --features panic-handler \
       --crate-type staticlib --target "$triple" -q
   echo "library built in $(($(date +%s) - t0)) s"
   lib=target/debian/$triple/release-lto/libssmlp_ffi.a
@@ -91,5 +65,45 @@ for pair in "aarch64-unknown-linux-gnu aarch64-linux-gnu qemu-aarch64" \
       fi
     fi
   done
+  echo "=== $triple: no panic path in the library"
+  CROSS_TARGET_DIR=target/debian-panic-never cross_cargo rustc -p ssmlp-ffi --locked \
+      --profile release-lto --features panic-never --crate-type staticlib --target "$triple" -q
+  symbols=$(readelf -sW "target/debian-panic-never/$triple/release-lto/libssmlp_ffi.a")
+  if grep -q ssmlp_ffi_panic_path_reachable <<<"$symbols"; then
+    echo "FAIL: a panic path is reachable on $triple" >&2
+    exit 1
+  fi
+  echo "no reference to ssmlp_ffi_panic_path_reachable"
+  echo "=== $triple: installed as a C library, an example built with pkg-config only"
+  xprefix=$(mktemp -d)
+  bash scripts/install-c-library.sh --target "$triple" --prefix "$xprefix" | tail -1
+  pc="PKG_CONFIG_PATH=$xprefix/lib/pkgconfig pkg-config"
+  # shellcheck disable=SC2046
+  "$prefix-gcc" -std=c99 -O2 -ffp-contract=off -Wall -Wextra -Werror c-examples/barge_aground.c \
+      $(env $pc --cflags --libs ssmlp) -lm -o "target/arm/installed-$triple"
+  # shellcheck disable=SC2046
+  "$prefix-gcc" -std=c99 -O2 -ffp-contract=off -Wall -Wextra -Werror c-examples/barge_aground.c \
+      $(env $pc --cflags ssmlp) -lm "$xprefix/lib/libssmlp.a" -lm -o "target/arm/installed-static-$triple"
+  "$qemu" -L "/usr/$prefix" -E "LD_LIBRARY_PATH=$xprefix/lib" "target/arm/installed-$triple" \
+      > "target/arm/installed-$triple.txt"
+  "$qemu" -L "/usr/$prefix" "target/arm/installed-static-$triple" > "target/arm/installed-static-$triple.txt"
+  for kind in installed installed-static; do
+    cmp -s "target/arm/barge_aground-x86_64.txt" "target/arm/$kind-$triple.txt" || \
+      { echo "FAIL: $kind barge_aground on $triple differs from x86_64" >&2; exit 1; }
+  done
+  needs=$("$prefix-readelf" -d "target/arm/installed-$triple")
+  grep -q 'NEEDED.*libssmlp.so.1' <<<"$needs" || { echo "FAIL: not linked to libssmlp.so" >&2; exit 1; }
+  # On 32-bit ARM the unwind index of the precompiled compiler_builtins names the EHABI
+  # personality routines; nothing ever unwinds (panic = abort, and no panic path), and
+  # libgcc, which gcc links into every program, defines them.
+  for sym in $(nm -D --undefined-only "$xprefix/lib/libssmlp.so" | awk '$1 == "U" {print $2}'); do
+    case "$sym" in
+      memcpy|memmove|memset|memcmp|bcmp) ;;
+      __aeabi_unwind_cpp_pr[012]) [ "$triple" = armv7-unknown-linux-gnueabihf ] || { echo "FAIL: libssmlp.so on $triple needs $sym" >&2; exit 1; } ;;
+      *) echo "FAIL: libssmlp.so on $triple needs $sym" >&2; exit 1 ;;
+    esac
+  done
+  echo "installed library: shared and static builds print what x86_64 prints; the .so needs only mem* (and on armv7 libgcc's EHABI personality names)"
+  rm -rf "$xprefix"
 done
 echo "arm: all examples identical"

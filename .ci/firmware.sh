@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
-# Bare-metal proof (spec embedded.md, recipe B): the Cortex-M4F firmware in fw/ runs the
+# Bare-metal proof (docs/embedded.md, recipe B): the Cortex-M4F firmware in fw/ runs the
 # paper barge's analysis under qemu-system-arm (mps2-an386, semihosting); its output must equal,
-# bit for bit, the same workload run on x86_64; code size and measured stack are printed.
+# bit for bit, the same workload run on x86_64; code size and measured stack are printed. Then
+# the C library for the same target: panic-never build, installed, link probe.
 # `firmware.sh prepare` only installs the tools (apt: never beside another apt), `firmware.sh
 # run` only builds and runs (CI runs it in the background, beside the ARM step); no argument
 # does both.
@@ -9,13 +10,9 @@ set -euo pipefail
 cd "$(dirname "$0")/.."
 phase=${1:-all}
 export DEBIAN_FRONTEND=noninteractive
-pkgs=(rustc-web cargo-web rust-web-src lld-22)
-missing=()
-for p in "${pkgs[@]}"; do dpkg -s "$p" >/dev/null 2>&1 || missing+=("$p"); done
-if [ "${#missing[@]}" -gt 0 ]; then
-  apt-get update -qq
-  apt-get install -y -qq --no-install-recommends "${missing[@]}"
-fi
+# shellcheck source=../scripts/cross.sh
+. scripts/cross.sh
+cross_prepare thumbv7em-none-eabihf
 TOOLS=$PWD/target/cross-tools
 QEMU=$TOOLS/qemu/usr/bin/qemu-system-arm
 if [ ! -x "$QEMU" ]; then
@@ -30,8 +27,7 @@ if [ ! -x "$QEMU" ]; then
   dpkg-deb -x "$TOOLS"/debs/qemu-system-arm_*.deb "$TOOLS/qemu"
 fi
 [ "$phase" != prepare ] || exit 0
-export RUSTC=/usr/bin/rustc RUSTDOC=/usr/bin/rustdoc RUSTC_BOOTSTRAP=1
-export CARGO_TARGET_THUMBV7EM_NONE_EABIHF_LINKER=ld.lld-22
+cross_env thumbv7em-none-eabihf
 (cd fw && /usr/bin/cargo build --release --locked -Z build-std=core --target-dir ../target/debian -q)
 elf=target/debian/thumbv7em-none-eabihf/release/ssmlp-fw
 set +e
@@ -58,3 +54,32 @@ while read -r name size; do
   esac
 done < <(readelf -SW "$elf" | awk '{ sub(/^ *\[ *[0-9]+\] */, ""); print $1, $5 }')
 echo "firmware size: text=$text data=$data bss=$bss bytes"
+
+# The C library for the same target, as scripts/install-c-library.sh installs it: no panic
+# path (the panic-never build), and linked with every header function kept it needs nothing
+# at all from outside (core's mem* come with it on bare metal).
+CROSS_TARGET_DIR=target/debian-panic-never cross_cargo rustc -p ssmlp-ffi --locked \
+    --profile release-lto --features panic-never --crate-type staticlib \
+    --target thumbv7em-none-eabihf -Z build-std=core -q
+symbols=$(readelf -sW target/debian-panic-never/thumbv7em-none-eabihf/release-lto/libssmlp_ffi.a)
+if grep -q ssmlp_ffi_panic_path_reachable <<<"$symbols"; then
+  echo "FAIL: a panic path is reachable on thumbv7em-none-eabihf" >&2
+  exit 1
+fi
+echo "bare-metal library: no reference to ssmlp_ffi_panic_path_reachable"
+xprefix=$(mktemp -d)
+bash scripts/install-c-library.sh --target thumbv7em-none-eabihf --prefix "$xprefix" | tail -1
+attrs=$(readelf -A "$xprefix/lib/libssmlp.a")
+grep -q 'Tag_CPU_arch: v7E-M' <<<"$attrs" && grep -q 'Tag_FP_arch: VFPv4-D16' <<<"$attrs" || \
+  { echo "FAIL: the installed library is not for a Cortex-M4F" >&2; exit 1; }
+exports=$(grep -oE '\bssmlp_[a-z0-9_]+\(' include/ssmlp.h | tr -d '(' | sort -u)
+uflags=$(for s in $exports; do printf -- '-u %s ' "$s"; done)
+# shellcheck disable=SC2086
+probe=$(ld.lld-22 --gc-sections --error-limit=0 $uflags "$xprefix/lib/libssmlp.a" \
+          -o target/bare-link-probe 2>&1) || true
+undef=$(grep -oE 'undefined symbol: [A-Za-z0-9_]+' <<<"$probe" | sort -u || true)
+[ -z "$undef" ] || { echo "FAIL: the bare-metal library needs: $undef" >&2; exit 1; }
+defined=$(nm --defined-only target/bare-link-probe)
+for f in $exports; do grep -q " T $f\$" <<<"$defined" || { echo "FAIL: $f not linked" >&2; exit 1; }; done
+echo "bare-metal library: installed for v7E-M with VFPv4-D16, every header function links, needs nothing"
+rm -rf "$xprefix"

@@ -506,7 +506,7 @@ fn command_line() {
     );
     let dir = std::env::temp_dir().join(format!("ssmlp-bench-{}", std::process::id()));
     let t3 = Instant::now();
-    output::write_all(&dir, &files).unwrap();
+    output::write_all(&dir, &files, &output::RunId::new("run", None), true).unwrap();
     let t_write = t3.elapsed().as_secs_f64();
     let _ = std::fs::remove_dir_all(&dir);
     println!("  writing the folder (synced)      {t_write:.3} s");

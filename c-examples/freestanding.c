@@ -1,5 +1,5 @@
 /*
- * Freestanding proof (abi.md section 2 item 5): no libc at all. Built with
+ * Freestanding proof (c-abi.md section 2 item 5): no libc at all. Built with
  *   -ffreestanding -fno-builtin -nostdlib -static -Wl,--gc-sections
  * it supplies its own mem* routines, abort and _start (raw Linux syscalls), links the ssmlp
  * static library, runs the soil impedance, a 6x6 complex solve and the full analysis of a

@@ -1,6 +1,6 @@
 /*
  * The paper's box barge grounded in clay: soil impedance of the 10 ft x 59.06 ft contact
- * patch with 1 ft embedment (spec soil.md section 11), at the centre of the contact base and
+ * patch with 1 ft embedment (soil.md section 11), at the centre of the contact base and
  * at the centre of gravity, in the paper's units (kip, ft, rad) and in SI.
  *
  * The centre of gravity is taken at midships, KG = 6.58 ft (half the 13.153 ft depth, an

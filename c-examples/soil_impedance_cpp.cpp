@@ -1,5 +1,5 @@
 // C++ caller: the header as shipped, through its extern "C" block (cpp_compat), with the
-// barge's clay impedance at the base (spec soil.md section 11: K33 = 2.2740e5 kip/ft).
+// barge's clay impedance at the base (soil.md section 11: K33 = 2.2740e5 kip/ft).
 #include <cstdio>
 #include <array>
 #include "ssmlp.h"

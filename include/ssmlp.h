@@ -782,7 +782,7 @@ typedef struct SsmlpSectionCoefficients {
 } SsmlpSectionCoefficients;
 
 /*
- The built-in checks of one solve (hydro.md §2.5), for callers who want them.
+ The built-in checks of one solve (hydrodynamics.md §2.5), for callers who want them.
  */
 typedef struct SsmlpSectionChecks {
     /*
@@ -1645,7 +1645,7 @@ typedef struct SsmlpMat6 {
 } SsmlpMat6;
 
 /*
- Short-term statistics of a response (hydro.md §9).
+ Short-term statistics of a response (hydrodynamics.md §9).
  */
 typedef struct SsmlpStatistics {
     /*
@@ -2117,7 +2117,7 @@ typedef struct SsmlpResponse {
 } SsmlpResponse;
 
 /*
- Sectional loads at every station, per unit wave amplitude (hydro.md §8): vertical shear
+ Sectional loads at every station, per unit wave amplitude (hydrodynamics.md §8): vertical shear
  (up on the aft part), vertical moment (hogging positive, as the still-water loads),
  horizontal shear (to port), horizontal moment and torsion about the cut.
  */
@@ -2188,7 +2188,7 @@ SsmlpStatus ssmlp_section_coefficients(const struct SsmlpEnvironment *env,
 
 /*
  Roll coefficients of `*input` moved to a point on the centre line `z_m` metres above the
- waterline (hydro.md §2.4, ship signs): `a24' = a24 + z a22`, `a44' = a44 + 2 z a24 + z² a22`, and the
+ waterline (hydrodynamics.md §2.4, ship signs): `a24' = a24 + z a22`, `a44' = a44 + 2 z a24 + z² a22`, and the
  same for damping. `out` may equal `input`.
 
  Pointers: `input` must be NULL or valid for one read, `out` and `diag` NULL or valid for one write.
@@ -2199,7 +2199,7 @@ SsmlpStatus ssmlp_section_transfer_roll(const struct SsmlpSectionCoefficients *i
                                         struct SsmlpDiagnostics *diag);
 
 /*
- Söding's surge added mass `2.7 ρ ∇^{5/3} / L²` (hydro.md §3), kg.
+ Söding's surge added mass `2.7 ρ ∇^{5/3} / L²` (hydrodynamics.md §3), kg.
 
  Pointers: `out_kg` and `diag` must be NULL or valid for one write.
  */
@@ -2228,7 +2228,7 @@ SsmlpStatus ssmlp_surge_excitation(const struct SsmlpEnvironment *env,
 
 /*
  Surge radiation damping by the Haskind relation on the Froude–Krylov surge force
- (hydro.md §3), kg/s, from the same station arrays as `ssmlp_surge_excitation`.
+ (hydrodynamics.md §3), kg/s, from the same station arrays as `ssmlp_surge_excitation`.
 
  Pointers: as `ssmlp_surge_excitation`.
  */
@@ -2434,7 +2434,7 @@ SsmlpStatus ssmlp_spectrum_density(const struct SsmlpSpectrum *spectrum_in,
 /*
  Short-term statistics of a response with amplitude operator `rao_amplitude[i]` at
  `omegas_rad_s[i]` (`n` each, ω strictly increasing) in the sea `spectrum` over a storm of
- `duration_s` (hydro.md §9: trapezoidal moments of |RAO|² S on the RAO's grid).
+ `duration_s` (hydrodynamics.md §9: trapezoidal moments of |RAO|² S on the RAO's grid).
 
  Pointers: arrays NULL or valid for their counts; `spectrum` NULL or readable; `out`, `diag` NULL or
  writable.

@@ -635,7 +635,7 @@ pub fn run(case: &Case) -> Result<Results, AnalysisError> {
     let still: Vec<f64> = st.still.moment[..n].to_vec();
     let design = design_values(case, &st.rule);
     let gacc = s.env.gravity_m_s2;
-    // The bending moment along the ship in one sea at one heading (hydro.md §9).
+    // The bending moment along the ship in one sea at one heading (hydrodynamics.md §9).
     let in_sea = |ih: usize, spec: &ssmlp_core::spectra::Spectrum, which: Statistic| {
         pipeline::moment_in_sea(
             &grid,

@@ -69,16 +69,29 @@ fn after_help() -> String {
     s
 }
 
+/// Where a command writes its folder, and whether it may replace another run's.
+#[derive(clap::Args)]
+struct OutArgs {
+    /// Output folder (default: ssmlp-out/<case name>, with -sweep, -tide or -simulate for
+    /// those commands). It is replaced whole when it is empty or holds this same command's
+    /// output for this same case file; a folder of files that are not an ssmlp run's is
+    /// always refused.
+    #[arg(long)]
+    out: Option<PathBuf>,
+    /// Replace the folder even when it holds another ssmlp run's output (another case, or
+    /// another command).
+    #[arg(long)]
+    force: bool,
+}
+
 #[derive(Subcommand)]
 enum Command {
     /// Run a case: report, CSV tables, SVG plots, WAMIT exports (no case: the built-in paper barge).
     Run {
         /// The case file (TOML); leave out for the built-in paper box barge.
         case: Option<PathBuf>,
-        /// Output folder (default: ssmlp-out/<case name>), replaced whole; refused if it
-        /// holds files that are not an ssmlp run's.
-        #[arg(long)]
-        out: Option<PathBuf>,
+        #[command(flatten)]
+        out: OutArgs,
     },
     /// Check a case file without running it.
     Check {
@@ -89,19 +102,15 @@ enum Command {
     Sweep {
         /// The case file (TOML); leave out for the built-in paper box barge.
         case: Option<PathBuf>,
-        /// Output folder (default: ssmlp-out/<case name>-sweep), replaced whole; refused if
-        /// it holds files that are not an ssmlp run's.
-        #[arg(long)]
-        out: Option<PathBuf>,
+        #[command(flatten)]
+        out: OutArgs,
     },
     /// The ground reaction over the tide table, the refloat level and lightering what-ifs.
     Tide {
         /// The case file (TOML); leave out for the built-in paper box barge.
         case: Option<PathBuf>,
-        /// Output folder (default: ssmlp-out/<case name>-tide), replaced whole; refused if
-        /// it holds files that are not an ssmlp run's.
-        #[arg(long)]
-        out: Option<PathBuf>,
+        #[command(flatten)]
+        out: OutArgs,
     },
     /// The time domain: one sea from one heading, with a contact that can lift off and pound.
     Simulate {
@@ -109,10 +118,8 @@ enum Command {
         case: Option<PathBuf>,
         #[command(flatten)]
         args: SimulateArgs,
-        /// Output folder (default: ssmlp-out/<case name>-simulate), replaced whole; refused if
-        /// it holds files that are not an ssmlp run's.
-        #[arg(long)]
-        out: Option<PathBuf>,
+        #[command(flatten)]
+        out: OutArgs,
     },
     /// Print the paper's two cases in its units: the statics, soil and wave tables.
     Paper,
@@ -134,23 +141,38 @@ fn load(case: &Option<PathBuf>) -> Result<Case, ExitCode> {
     Ok(c)
 }
 
-/// The output folder: `--out`, or `ssmlp-out/<case name><suffix>` (each subcommand its own
-/// folder, since a folder is replaced whole by the next run that writes it).
-fn out_dir(out: &Option<PathBuf>, case: &Option<PathBuf>, suffix: &str) -> PathBuf {
-    out.clone().unwrap_or_else(|| {
+/// The output folder: `--out`, or `ssmlp-out/<case name>` with `-<command>` after it for
+/// every command but `run` (each its own folder, since a folder is replaced whole by the
+/// next run that writes it).
+fn out_dir(out: &OutArgs, case: &Option<PathBuf>, command: &str) -> PathBuf {
+    out.out.clone().unwrap_or_else(|| {
         let stem = case
             .as_ref()
             .and_then(|p| p.file_stem())
             .map_or("barge".into(), |s| s.to_string_lossy().into_owned());
+        let suffix = if command == "run" {
+            String::new()
+        } else {
+            format!("-{command}")
+        };
         Path::new("ssmlp-out").join(format!("{stem}{suffix}"))
     })
 }
 
-fn write(dir: &Path, files: &[(String, Vec<u8>)]) -> Result<(), ExitCode> {
-    output::write_all(dir, files).map_err(|e| {
+/// Write the files of `command`'s run on `case` to its folder (docs/outputs.md); the folder.
+fn write(
+    out: &OutArgs,
+    case: &Option<PathBuf>,
+    command: &str,
+    files: &[(String, Vec<u8>)],
+) -> Result<PathBuf, ExitCode> {
+    let dir = out_dir(out, case, command);
+    let run = output::RunId::new(command, case.as_deref());
+    output::write_all(&dir, files, &run, out.force).map_err(|e| {
         eprintln!("error: {e}");
         ExitCode::from(EXIT_OUTPUT)
-    })
+    })?;
+    Ok(dir)
 }
 
 fn failed(e: impl std::fmt::Display) -> ExitCode {
@@ -158,12 +180,11 @@ fn failed(e: impl std::fmt::Display) -> ExitCode {
     ExitCode::from(EXIT_ANALYSIS)
 }
 
-fn run(case_path: Option<PathBuf>, out: Option<PathBuf>, quiet: bool) -> Result<(), ExitCode> {
+fn run(case_path: Option<PathBuf>, out: OutArgs, quiet: bool) -> Result<(), ExitCode> {
     let case = load(&case_path)?;
     let results = analysis::run(&case).map_err(failed)?;
     let files = output::run_files(&case, &results).map_err(failed)?;
-    let dir = out_dir(&out, &case_path, "");
-    write(&dir, &files)?;
+    let dir = write(&out, &case_path, "run", &files)?;
     if !quiet {
         if let Some((_, report)) = files.iter().find(|(n, _)| n == output::REPORT) {
             print!("{}", String::from_utf8_lossy(report));
@@ -198,7 +219,7 @@ fn check(path: PathBuf, quiet: bool) -> Result<(), ExitCode> {
     Ok(())
 }
 
-fn sweep(case_path: Option<PathBuf>, out: Option<PathBuf>, quiet: bool) -> Result<(), ExitCode> {
+fn sweep(case_path: Option<PathBuf>, out: OutArgs, quiet: bool) -> Result<(), ExitCode> {
     let case = load(&case_path)?;
     if case.seas.is_empty() {
         eprintln!(
@@ -237,9 +258,10 @@ fn sweep(case_path: Option<PathBuf>, out: Option<PathBuf>, quiet: bool) -> Resul
     bar.finish_and_clear();
     let csv = ssmlp::sweep::csv(&case, &rows).map_err(failed)?;
     let svg = ssmlp::sweep::summary_plot(&case, &rows).map_err(failed)?;
-    let dir = out_dir(&out, &case_path, "-sweep");
-    write(
-        &dir,
+    let dir = write(
+        &out,
+        &case_path,
+        "sweep",
         &[
             ("sweep.csv".into(), csv),
             ("sweep_summary.svg".into(), svg.into_bytes()),
@@ -282,7 +304,7 @@ fn sweep(case_path: Option<PathBuf>, out: Option<PathBuf>, quiet: bool) -> Resul
     Ok(())
 }
 
-fn tide(case_path: Option<PathBuf>, out: Option<PathBuf>, quiet: bool) -> Result<(), ExitCode> {
+fn tide(case_path: Option<PathBuf>, out: OutArgs, quiet: bool) -> Result<(), ExitCode> {
     let case = load(&case_path)?;
     if case.grounding.is_none() {
         eprintln!(
@@ -295,9 +317,10 @@ fn tide(case_path: Option<PathBuf>, out: Option<PathBuf>, quiet: bool) -> Result
     let text = ssmlp::report::tide_report(&case, &st);
     let csv = ssmlp::tables::tide_table(&case, &st.tide).map_err(failed)?;
     let svg = ssmlp::plots::r_vs_tide(&case, &st).map_err(failed)?;
-    let dir = out_dir(&out, &case_path, "-tide");
-    write(
-        &dir,
+    let dir = write(
+        &out,
+        &case_path,
+        "tide",
         &[
             ("tide.txt".into(), text.clone().into_bytes()),
             csv,
@@ -338,7 +361,7 @@ struct SimulateArgs {
 fn simulate(
     case_path: Option<PathBuf>,
     args: SimulateArgs,
-    out: Option<PathBuf>,
+    out: OutArgs,
     quiet: bool,
 ) -> Result<(), ExitCode> {
     let case = load(&case_path)?;
@@ -402,8 +425,7 @@ fn simulate(
         .map_err(failed)?;
     bar.finish_and_clear();
     let files = ssmlp::simulate::files(&case, &run).map_err(failed)?;
-    let dir = out_dir(&out, &case_path, "-simulate");
-    write(&dir, &files)?;
+    let dir = write(&out, &case_path, "simulate", &files)?;
     if !quiet {
         if let Some((_, text)) = files.iter().find(|(n, _)| n == ssmlp::simulate::FILES[0]) {
             print!("{}", String::from_utf8_lossy(text));
@@ -421,7 +443,14 @@ fn main() -> ExitCode {
     };
     let quiet = cli.quiet;
     let r = match cli.command {
-        None => run(None, None, quiet),
+        None => run(
+            None,
+            OutArgs {
+                out: None,
+                force: false,
+            },
+            quiet,
+        ),
         Some(Command::Run { case, out }) => run(case, out, quiet),
         Some(Command::Check { case }) => check(case, quiet),
         Some(Command::Sweep { case, out }) => sweep(case, out, quiet),

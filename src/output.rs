@@ -92,17 +92,56 @@ pub fn run_files(case: &Case, r: &Results) -> Result<Vec<(String, Vec<u8>)>, Str
 /// complete run.
 pub const MANIFEST: &str = "MANIFEST.txt";
 
+/// Which run wrote an output folder: the subcommand and the case file it read (its
+/// canonical path, or the built-in case). The manifest records it, so a later run can tell
+/// its own folder from another run's.
+#[derive(Clone, Debug, PartialEq, Eq)]
+pub struct RunId {
+    line: String,
+}
+
+impl RunId {
+    /// The run of `command` (`run`, `sweep`, `tide`, `simulate`) on `case` (None: the
+    /// built-in case). A case file that cannot be resolved keeps the path as given.
+    pub fn new(command: &str, case: Option<&Path>) -> Self {
+        let case = match case {
+            None => "built-in case".to_string(),
+            Some(p) => {
+                let p = std::fs::canonicalize(p).unwrap_or_else(|_| p.to_path_buf());
+                format!("{:?}", p.to_string_lossy())
+            }
+        };
+        RunId {
+            line: format!("{RUN_LINE}ssmlp {command} {case}"),
+        }
+    }
+
+    /// What the manifest says of the run, as a person reads it.
+    fn what(line: &str) -> &str {
+        line.strip_prefix(RUN_LINE).unwrap_or(line)
+    }
+}
+
+/// The manifest's line that names the run.
+const RUN_LINE: &str = "# run: ";
+
 /// Write `files` as the folder `dir`, whole or not at all (docs/outputs.md):
 ///
 /// - everything is written into a new sibling folder first, the manifest last, each file
 ///   synced, and that folder is then renamed to `dir`: a run killed or out of disk leaves
 ///   the previous folder (or none), never a complete-looking mix;
-/// - an existing `dir` is replaced only when it is an ssmlp output folder (it has a
-///   manifest) or empty, so a re-run leaves no stale file behind and nobody else's files
-///   are deleted; a `dir` that is a symbolic link, a file, or a folder of other files is
-///   refused;
+/// - an existing `dir` is replaced when it is empty or holds the output of the same run
+///   (`run`: same subcommand, same case file), so a re-run leaves no stale file behind;
+///   another run's output folder is replaced only with `force`; a folder of files that are
+///   not an ssmlp run's, a symbolic link or a file are refused, `force` or not, so nobody
+///   else's files are ever deleted;
 /// - nothing inside the new folder existed before, so no symbolic link is ever followed.
-pub fn write_all(dir: &Path, files: &[(String, Vec<u8>)]) -> Result<(), String> {
+pub fn write_all(
+    dir: &Path,
+    files: &[(String, Vec<u8>)],
+    run: &RunId,
+    force: bool,
+) -> Result<(), String> {
     for (name, _) in files {
         let plain = !name.is_empty()
             && !name.contains(['/', '\\'])
@@ -113,7 +152,7 @@ pub fn write_all(dir: &Path, files: &[(String, Vec<u8>)]) -> Result<(), String> 
             return Err(format!("internal: bad output file name {name:?}"));
         }
     }
-    let replace = existing(dir)?;
+    let replace = existing(dir, run, force)?;
     let parent = match dir.parent() {
         Some(p) if !p.as_os_str().is_empty() => p.to_path_buf(),
         _ => std::path::PathBuf::from("."),
@@ -122,7 +161,7 @@ pub fn write_all(dir: &Path, files: &[(String, Vec<u8>)]) -> Result<(), String> 
         .map_err(|e| format!("cannot create {}: {e}", parent.display()))?;
     let tmp = sibling(dir, &parent, "new");
     std::fs::create_dir(&tmp).map_err(|e| format!("cannot create {}: {e}", tmp.display()))?;
-    let built = fill(&tmp, files);
+    let built = fill(&tmp, files, run);
     let swapped = built.and_then(|()| swap(dir, &tmp, &parent, replace));
     if swapped.is_err() {
         let _ = std::fs::remove_dir_all(&tmp);
@@ -130,8 +169,8 @@ pub fn write_all(dir: &Path, files: &[(String, Vec<u8>)]) -> Result<(), String> 
     swapped
 }
 
-/// Whether `dir` exists and may be replaced; refuses what must not be.
-fn existing(dir: &Path) -> Result<bool, String> {
+/// Whether `dir` exists and may be replaced by `run`; refuses what must not be.
+fn existing(dir: &Path, run: &RunId, force: bool) -> Result<bool, String> {
     let meta = match std::fs::symlink_metadata(dir) {
         Ok(m) => m,
         Err(e) if e.kind() == std::io::ErrorKind::NotFound => return Ok(false),
@@ -146,20 +185,37 @@ fn existing(dir: &Path) -> Result<bool, String> {
     if !meta.is_dir() {
         return Err(format!("{} exists and is not a folder", dir.display()));
     }
-    let ours = dir.join(MANIFEST).is_file();
     let empty = std::fs::read_dir(dir)
         .map_err(|e| format!("cannot read {}: {e}", dir.display()))?
         .next()
         .is_none();
-    if ours || empty {
-        Ok(true)
-    } else {
-        Err(format!(
-            "{} holds files that are not an ssmlp run's (no {MANIFEST}): give another --out, \
-             or empty it",
-            dir.display()
-        ))
+    if empty {
+        return Ok(true);
     }
+    let manifest = dir.join(MANIFEST);
+    if !manifest.is_file() {
+        return Err(format!(
+            "{} holds files that are not an ssmlp run's (no {MANIFEST}): give another --out, \
+             or empty it (--force replaces only an ssmlp run's folder)",
+            dir.display()
+        ));
+    }
+    let text = std::fs::read_to_string(&manifest)
+        .map_err(|e| format!("cannot read {}: {e}", manifest.display()))?;
+    let theirs = text.lines().find(|l| l.starts_with(RUN_LINE));
+    if theirs == Some(run.line.as_str()) || force {
+        return Ok(true);
+    }
+    let whose = theirs.map_or_else(
+        || "an ssmlp run that did not record its command and case".to_string(),
+        |l| format!("`{}`", RunId::what(l)),
+    );
+    Err(format!(
+        "{} holds the output of {whose} (its {MANIFEST}), not of `{}`: give another --out, \
+         or --force to replace it",
+        dir.display(),
+        RunId::what(&run.line)
+    ))
 }
 
 /// A fresh name beside `dir` for its `what` (new or old) copy.
@@ -174,7 +230,7 @@ fn sibling(dir: &Path, parent: &Path, what: &str) -> std::path::PathBuf {
 }
 
 /// Write every file into the new folder `tmp`, then the manifest; each synced to disk.
-fn fill(tmp: &Path, files: &[(String, Vec<u8>)]) -> Result<(), String> {
+fn fill(tmp: &Path, files: &[(String, Vec<u8>)], run: &RunId) -> Result<(), String> {
     use std::io::Write;
     let put = |name: &str, bytes: &[u8]| -> Result<(), String> {
         let p = tmp.join(name);
@@ -185,10 +241,11 @@ fn fill(tmp: &Path, files: &[(String, Vec<u8>)]) -> Result<(), String> {
             .map_err(|e| format!("cannot write {}: {e}", p.display()))
     };
     let mut manifest = format!(
-        "# ssmlp {} output: every file of this run, its size in bytes and its SHA-256
-",
+        "# ssmlp {} output: every file of this run, its size in bytes and its SHA-256\n",
         env!("CARGO_PKG_VERSION")
     );
+    manifest.push_str(&run.line);
+    manifest.push('\n');
     for (name, bytes) in files {
         put(name, bytes)?;
         let hash = crate::input::sha256_hex(bytes);

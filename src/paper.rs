@@ -1,4 +1,4 @@
-//! The paper's two cases (spec overview.md §5): the box barge of Figure 3 / Table 2 and the
+//! The paper's two cases (conventions.md §5): the box barge of Figure 3 / Table 2 and the
 //! Series 60 tanker of Table 3, as grounded conditions ready for the wave pipeline.
 //!
 //! Choices the paper leaves open, stated once here:

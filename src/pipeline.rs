@@ -1,6 +1,6 @@
 //! The wave pipeline on a grid: hydrodynamics once per condition and grid, motions
 //! and contact forces reused across soils, sectional loads, and the bending-moment
-//! statistics against a design value (hydro.md §8–10).
+//! statistics against a design value (hydrodynamics.md §8–10).
 
 use ssmlp_core::dynamics::{
     hydrodynamics_sweep_recorded, solve_headings, Condition, Hydrodynamics, MAX_CONTACTS,
@@ -83,7 +83,7 @@ pub struct SectionFlags {
 }
 
 impl Hydro {
-    /// The 2-D validity flags the sweep recorded (spec hydro.md §2–3: σ clipped, concave
+    /// The 2-D validity flags the sweep recorded (hydrodynamics.md §2–3: σ clipped, concave
     /// bottom, tumblehome, infinite-frequency asymptote, no draft, poor convergence;
     /// docs/finite-depth.md §5: the smallest keel gap).
     pub fn section_flags(&self, grid: &Grid) -> SectionFlags {

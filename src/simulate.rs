@@ -285,7 +285,7 @@ pub fn run(case: &Case, req: &Request, progress: &dyn Fn(f64)) -> Result<Run, An
 }
 
 /// The linear prediction's short-term statistics of a channel whose complex amplitude in
-/// component n is `linear(n)` (spec hydro.md §9: m0, m2, m4 of the components).
+/// component n is `linear(n)` (hydrodynamics.md §9: m0, m2, m4 of the components).
 fn linear_statistics(
     m: &Model,
     linear: &dyn Fn(usize) -> num_complex::Complex64,

@@ -1,5 +1,5 @@
 //! Sizes, offsets and versions agree between Rust, the C compiler and Cargo.toml
-//! (abi.md §1 "Types" and "Versioning").
+//! (c-abi.md §1 "Types" and "Versioning").
 
 mod common;
 use common::*;

@@ -1,12 +1,12 @@
 //! The C examples, compiled with cc against `include/ssmlp.h` and the static library, run
 //! plain, sanitized and under valgrind, and their printed numbers checked against the
-//! references (abi.md §2 item 7).
+//! references (c-abi.md §2 item 7).
 
 mod common;
 use common::*;
 
 /// `c-examples/soil_impedance.c`: the paper barge's clay impedance (10 ft × 59.06 ft, E = 1 ft)
-/// against spec soil.md §11, printed to 7 significant figures by the example and compared at
+/// against soil.md §11, printed to 7 significant figures by the example and compared at
 /// the reference's printed precision.
 #[test]
 fn soil_impedance_example_matches_the_reference() {
@@ -91,7 +91,7 @@ fn soil_impedance_example_matches_the_reference() {
 
 /// `c-examples/section_coefficients.c`: the barge midsection over 0.2–4 rad/s. The C values
 /// equal the core's (printed to 10 figures, compared at 1e-9), the physics holds (b ≥ 0,
-/// a33 approaching the Lewis limit 3.0053 ρA of hydro.md §7.2 from below at high ξ, concave
+/// a33 approaching the Lewis limit 3.0053 ρA of hydrodynamics.md §7.2 from below at high ξ, concave
 /// bottom flagged), and bad input gets its own status.
 #[test]
 fn section_coefficients_example_matches_the_core() {

@@ -1533,8 +1533,9 @@ fn inputs_are_bounded_regular_files() {
 }
 
 /// An output folder is put in place whole: every file listed with its size and SHA-256 in
-/// the manifest (and by name in the report), a re-run leaves no stale file, and a symbolic
-/// link or a folder of somebody else's files is refused without touching what it holds.
+/// the manifest (and by name in the report), a re-run leaves no stale file, another run's
+/// folder is replaced only with --force, and a symbolic link or a folder of somebody else's
+/// files is refused without touching what it holds.
 #[test]
 fn output_folders_are_whole_listed_and_never_follow_links() {
     use sha2::{Digest, Sha256};
@@ -1566,12 +1567,51 @@ fn output_folders_are_whole_listed_and_never_follow_links() {
     let out = ssmlp(&["run", "c.toml", "--out", "out", "-q"], &dir);
     assert!(out.status.success(), "{}", text(&out.stderr));
     assert!(!dir.join("out/ssmlp.9").exists());
-    // Somebody else's folder, and a link, are refused (exit 4) and left as they were.
+    assert!(
+        manifest.contains(&format!(
+            "# run: ssmlp run {:?}",
+            std::fs::canonicalize(dir.join("c.toml"))
+                .unwrap()
+                .to_string_lossy()
+        )),
+        "{manifest}"
+    );
+    // Another run's folder (another case file, or another command on the same case) is
+    // refused without --force and left as it was; --force replaces it.
+    std::fs::create_dir_all(dir.join("other")).unwrap();
+    std::fs::write(dir.join("other/c.toml"), coarse_barge()).unwrap();
+    let before = std::fs::read(dir.join("out/MANIFEST.txt")).unwrap();
+    for args in [
+        &["run", "other/c.toml", "--out", "out", "-q"][..],
+        &["tide", "c.toml", "--out", "out", "-q"][..],
+    ] {
+        let out = ssmlp(args, &dir);
+        assert_eq!(
+            out.status.code(),
+            Some(4),
+            "{args:?}: {}",
+            text(&out.stderr)
+        );
+        let err = text(&out.stderr);
+        assert!(
+            err.contains("holds the output of `ssmlp run") && err.contains("--force"),
+            "{err}"
+        );
+        assert_eq!(std::fs::read(dir.join("out/MANIFEST.txt")).unwrap(), before);
+    }
+    let out = ssmlp(&["tide", "c.toml", "--out", "out", "--force", "-q"], &dir);
+    assert!(out.status.success(), "{}", text(&out.stderr));
+    assert!(dir.join("out/tide.txt").exists() && !dir.join("out/report.txt").exists());
+    // Somebody else's folder, and a link, are refused (exit 4), --force or not, and left as
+    // they were.
     std::fs::create_dir_all(dir.join("theirs")).unwrap();
     std::fs::write(dir.join("theirs/notes.txt"), "mine").unwrap();
-    let out = ssmlp(&["run", "c.toml", "--out", "theirs", "-q"], &dir);
-    assert_eq!(out.status.code(), Some(4), "{}", text(&out.stderr));
-    assert!(text(&out.stderr).contains("not an ssmlp run's"));
+    for force in [&[][..], &["--force"][..]] {
+        let args = [&["run", "c.toml", "--out", "theirs", "-q"][..], force].concat();
+        let out = ssmlp(&args, &dir);
+        assert_eq!(out.status.code(), Some(4), "{}", text(&out.stderr));
+        assert!(text(&out.stderr).contains("not an ssmlp run's"));
+    }
     assert_eq!(
         std::fs::read_to_string(dir.join("theirs/notes.txt")).unwrap(),
         "mine"

@@ -1,5 +1,5 @@
 //! The C ABI's contract, exercised from Rust: NULL checks, distinct statuses naming the field,
-//! outputs written only on success, diagnostics, status strings (abi.md §1).
+//! outputs written only on success, diagnostics, status strings (c-abi.md §1).
 
 // Every unsafe block below passes pointers to live locals of the right size, or NULL on purpose.
 #![allow(clippy::undocumented_unsafe_blocks)]

@@ -1,6 +1,6 @@
 //! Fortran callers: `c-examples/fortran/ssmlp.f90` (ISO_C_BINDING interfaces to the whole C
 //! ABI) and a program running the paper's barge, built with `gfortran -std=f2008 -Wall -Werror`
-//! (abi.md §2 item 7); and the module's constants checked one by one against the header.
+//! (c-abi.md §2 item 7); and the module's constants checked one by one against the header.
 
 mod common;
 use common::*;

@@ -1,5 +1,5 @@
 //! The static library needs nothing from libc: a program with no libc, its own mem*
-//! routines and `_start`, links it and runs the soil impedance and the LU solve (abi.md §2
+//! routines and `_start`, links it and runs the soil impedance and the LU solve (c-abi.md §2
 //! item 5). Linux x86_64, aarch64 and armv7 only (raw syscalls).
 
 mod common;

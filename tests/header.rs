@@ -1,5 +1,5 @@
 //! The checked-in header `include/ssmlp.h` is exactly what cbindgen (pinned) generates from
-//! `ffi/` (abi.md §2 item 7, rustls-ffi's `ensure-header-updated`). Set `SSMLP_BLESS=1` to
+//! `ffi/` (c-abi.md §2 item 7, rustls-ffi's `ensure-header-updated`). Set `SSMLP_BLESS=1` to
 //! rewrite it.
 
 // The status-name test calls the C function with valid codes only.
@@ -32,7 +32,7 @@ fn header_is_up_to_date() {
 
 #[test]
 fn exported_names_fit_fortran_identifiers() {
-    // abi.md §1: exported names within 31 characters (Fortran 90/95 limit).
+    // c-abi.md §1: exported names within 31 characters (Fortran 90/95 limit).
     let header = std::fs::read_to_string(
         Path::new(env!("CARGO_MANIFEST_DIR"))
             .join("include")

@@ -1,7 +1,7 @@
 //! No heap: a counting global allocator around the whole pipeline (soil, LU, section
 //! coefficients, surge, hull, grounding, still-water loads, tide, rules, and the wave stage:
 //! conditions, hydrodynamics, responses, motions, sectional loads, spectra and statistics)
-//! called through the C ABI (abi.md §2 item 7).
+//! called through the C ABI (c-abi.md §2 item 7).
 
 // Every unsafe block below passes pointers to live locals of the right size.
 #![allow(clippy::undocumented_unsafe_blocks)]

@@ -5,7 +5,7 @@
 //! Trends (paper pp. 8–10): heave falls with embedment; the resonance moves up from clay to
 //! sand to rock and rock leaves very little heave; the maximum bending moment lies close to
 //! the centre of ground reaction; the grounded moment in irregular seas grows faster than Hs
-//! (one-parameter seas, spec statics.md §5.3).
+//! (one-parameter seas, statics.md §5.3).
 
 use ssmlp::paper::{self, Ship};
 use ssmlp::pipeline::{self, Grid};
@@ -99,7 +99,7 @@ fn barge_bending_in_stern_seas_grows_near_the_ground_reaction() {
     let resp = pipeline::responses(&cond, &grid, &hydro).unwrap();
     let (l, _, _, t) = paper::barge_dimensions();
     let loads = pipeline::loads(&cond, &barge.loading, &grid, &hydro, &resp, t).unwrap();
-    // The loads close (hydro.md §8): the loading is the rigid body.
+    // The loads close (hydrodynamics.md §8): the loading is the rigid body.
     for x in &loads {
         assert!(x.worst_closure() < 1e-9, "{:?}", x.closure);
     }

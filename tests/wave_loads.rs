@@ -1,4 +1,4 @@
-//! Sectional loads in waves (hydro.md §8) on the paper's box barge: closure at the forward
+//! Sectional loads in waves (hydrodynamics.md §8) on the paper's box barge: closure at the forward
 //! end, independence of the reference point, the long-wave limit, and the diagnostic when
 //! the rigid body and the loading disagree.
 
@@ -120,7 +120,7 @@ const HEADINGS: [f64; 4] = [180.0, 135.0, 90.0, 30.0];
 
 #[test]
 fn free_floating_loads_close_at_the_bow() {
-    // hydro.md §8 closure: with the rigid body of the loading itself, the loads at the
+    // hydrodynamics.md §8 closure: with the rigid body of the loading itself, the loads at the
     // forward end are the residual of the equations of motion, round-off only (1e-10 of
     // ρ g A_wp and ρ g A_wp L; the 6×6 solve's rcond is ~1e-6, its residual ~1e-15).
     let b = barge(None);

@@ -1,5 +1,5 @@
 //! Axes, degrees of freedom, time factor and heading: the one source every module uses
-//! (spec overview.md §2).
+//! (conventions.md §2).
 //!
 //! - Ship frame: x forward, y to port, z up (right-handed).
 //! - DOF order: surge, sway, heave, roll, pitch, yaw; rotations by the right-hand rule

@@ -1,12 +1,12 @@
 //! The ship in regular waves: zero-speed strip-theory assembly about a reference point R,
-//! wave excitation at any heading, and the 6×6 complex motion solve (spec hydro.md §4–5).
+//! wave excitation at any heading, and the 6×6 complex motion solve (hydrodynamics.md §4–5).
 //!
-//! Axes (hydro.md §0): x forward, y to port, z up, origin at R on the still waterline above
+//! Axes (hydrodynamics.md §0): x forward, y to port, z up, origin at R on the still waterline above
 //! `reference_x_m`. Every integral along the hull uses the one rule the statics use, the
 //! trapezoidal rule over the hull's stations, so the restoring matrix and the static
 //! equilibrium it linearises are consistent.
 //!
-//! Equation of motion (hydro.md §4): `[−ω²(M + A) + iω B + C + Kd] x = F`, with Kd the soil
+//! Equation of motion (hydrodynamics.md §4): `[−ω²(M + A) + iω B + C + Kd] x = F`, with Kd the soil
 //! impedance of every contact patch moved to R by `Tᵀ K T` (kinematics.rs).
 //!
 //! Reuse: [`hydrodynamics_sweep`] prepares each section once for a whole
@@ -247,7 +247,7 @@ pub fn validate(cond: &Condition) -> Result<()> {
         return Err(Error::invalid(Field::RollDamping, z));
     }
     cond.seabed.validate()?;
-    // The Lewis forms and their multipoles are a deep-water solution (hydro.md §2).
+    // The Lewis forms and their multipoles are a deep-water solution (hydrodynamics.md §2).
     if cond.sections == SectionMethod::Lewis && !cond.env.is_deep() {
         return Err(Error::invalid(Field::SectionMethod, cond.env.water_depth_m));
     }
@@ -332,7 +332,7 @@ fn station_extent(hull: &Hull, i: usize) -> (f64, f64) {
     (half, keel)
 }
 
-/// Rigid-body mass matrix about R (hydro.md §4, "Mass matrix").
+/// Rigid-body mass matrix about R (hydrodynamics.md §4, "Mass matrix").
 pub fn mass_matrix(cond: &Condition) -> [[f64; 6]; 6] {
     let b = &cond.body;
     let m = b.mass_kg;
@@ -457,7 +457,7 @@ pub(crate) fn xi_max(cond: &Condition, omegas: &[f64]) -> f64 {
     omega_max * omega_max * max_beam(cond) / (2.0 * cond.env.gravity_m_s2)
 }
 
-/// Hydrostatic and gravity restoring about R (hydro.md §4), including the static ground
+/// Hydrostatic and gravity restoring about R (hydrodynamics.md §4), including the static ground
 /// reactions (the R_g z_g lost-buoyancy terms).
 pub fn restoring(cond: &Condition) -> Result<[[f64; 6]; 6]> {
     validate(cond)?;
@@ -521,7 +521,7 @@ impl Stations for SurgeStations<'_, '_> {
 }
 
 /// Strip integrals of added mass and damping and the exciting force about R at `omega_rad_s`
-/// and heading `heading_rad` (hydro.md §4, §5; surge §3 fallback and §5.3). The same code
+/// and heading `heading_rad` (hydrodynamics.md §4, §5; surge §3 fallback and §5.3). The same code
 /// path as [`hydrodynamics_sweep`] with one frequency and one heading.
 pub fn hydrodynamics(
     cond: &Condition,
@@ -545,7 +545,7 @@ impl Hydrodynamics {
 }
 
 /// The infinite-frequency added mass about R (docs/time-domain.md §2): the strip integrals
-/// of hydro.md §4 over each station's infinite-frequency section (close-fit, φ = 0 on the
+/// of hydrodynamics.md §4 over each station's infinite-frequency section (close-fit, φ = 0 on the
 /// free surface) and Söding's surge added mass at z̄, as [`hydrodynamics_sweep`] assembles
 /// them at a frequency. `strips`: filled per station with the coefficients it used (roll
 /// about the level of R, damping zero; stations without a section zero), for the sectional
@@ -825,7 +825,7 @@ fn add_sections(
                         }
                     }
                     let f = &mut h.exciting;
-                    f[0] += s.surge * w; // F1^FK = ∫ f1 dx (hydro.md §5.3)
+                    f[0] += s.surge * w; // F1^FK = ∫ f1 dx (hydrodynamics.md §5.3)
                     f[1] += s.sway * w;
                     f[2] += s.heave * w;
                     f[3] += s.roll * w;
@@ -839,7 +839,7 @@ fn add_sections(
     Ok(())
 }
 
-/// Surge (hydro.md §3 fallback, §5.3) and the symmetric halves of the matrices, after the
+/// Surge (hydrodynamics.md §3 fallback, §5.3) and the symmetric halves of the matrices, after the
 /// station loop of [`hydrodynamics_sweep`].
 #[inline(never)]
 fn add_surge(
@@ -857,7 +857,7 @@ fn add_surge(
     let z_b = hi.z_bar();
     for (&omega, outs) in omegas.iter().zip(out.chunks_exact_mut(nh.max(1))) {
         // Surge: Söding added mass, Haskind damping (once per frequency) and the
-        // Froude–Krylov force plus the Morison-type diffraction term A11·u̇* of hydro.md
+        // Froude–Krylov force plus the Morison-type diffraction term A11·u̇* of hydrodynamics.md
         // §5.3, with u̇* the hull-averaged particle acceleration F1^FK/(ρ∇) (so a long wave
         // carries the free body with the water: x1 → the orbital displacement).
         let b11 = stations.haskind_damping(rule, env, omega)?;
@@ -869,7 +869,7 @@ fn add_surge(
                     }
                 }
             }
-            // Surge about R (hydro.md §4, A15 ≈ A11·z̄): the surge force acts at the height
+            // Surge about R (hydrodynamics.md §4, A15 ≈ A11·z̄): the surge force acts at the height
             // z̄ of the centre of buoyancy, so A15 = A11 z̄ and A55 gains A11 z̄² (same
             // for B). Needed for results independent of the height of R.
             for (m, v) in [(&mut h.added_mass, a11), (&mut h.damping, b11)] {
@@ -903,7 +903,7 @@ fn add_surge(
     Ok(())
 }
 
-/// hydro.md §4 strip integrals of one station (weight `w`, at `x` from R), upper triangle;
+/// hydrodynamics.md §4 strip integrals of one station (weight `w`, at `x` from R), upper triangle;
 /// the same with b for damping.
 fn add_strip(h: &mut Hydrodynamics, w: f64, x: f64, c: &crate::section::SectionCoefficients) {
     for (m, s) in [
@@ -946,7 +946,7 @@ fn soil_impedances(cond: &Condition, omega_rad_s: f64) -> Result<(Mat6, [Mat6; M
     Ok((total, each))
 }
 
-/// Motion RAOs at R and the contact forces at `omega_rad_s` and `heading_rad` (hydro.md §4:
+/// Motion RAOs at R and the contact forces at `omega_rad_s` and `heading_rad` (hydrodynamics.md §4:
 /// `[−ω²(M + A) + iωB + C + Kd] x = F`, solved by the 6×6 complex LU).
 pub fn solve_motions(
     cond: &Condition,
@@ -967,7 +967,7 @@ pub fn solve_with(cond: &Condition, omega_rad_s: f64, h: &Hydrodynamics) -> Resu
 }
 
 /// [`solve_with`] for the headings of one frequency: `hydro` holds their hydrodynamics, which
-/// share the added mass and damping (they do not depend on the heading, hydro.md §4), so the
+/// share the added mass and damping (they do not depend on the heading, hydrodynamics.md §4), so the
 /// 6×6 system, the soil impedances and the LU factors are made once and solved for each
 /// heading's exciting force; the results are those of [`solve_with`] per heading, bit for
 /// bit. Hydrodynamics whose matrices differ from the first's are solved on their own.
@@ -995,7 +995,7 @@ pub fn solve_headings(
     Ok(())
 }
 
-/// The factored motion system of one frequency: `[−ω²(M + A) + iωB + C + Kd]` (hydro.md §4)
+/// The factored motion system of one frequency: `[−ω²(M + A) + iωB + C + Kd]` (hydrodynamics.md §4)
 /// with its LU factors, and each contact's impedance for the contact forces.
 struct MotionSystem {
     lu: Lu6,

@@ -1,9 +1,9 @@
-//! The water: density, gravity and depth (spec overview.md §2; defaults: sea water).
+//! The water: density, gravity and depth (conventions.md §2; defaults: sea water).
 
 use crate::error::{finite, positive, Error, Field, Result};
 use crate::units::STANDARD_GRAVITY_M_S2;
 
-/// Default sea-water density, kg/m³ (overview.md §2).
+/// Default sea-water density, kg/m³ (conventions.md §2).
 pub const SEA_WATER_DENSITY_KG_M3: f64 = 1025.0;
 
 /// The fluid the ship floats in.
@@ -44,7 +44,7 @@ impl Environment {
         self.water_depth_m == 0.0
     }
 
-    /// Wave number k for frequency ω, deep water: k = ω²/g (overview.md §2).
+    /// Wave number k for frequency ω, deep water: k = ω²/g (conventions.md §2).
     pub fn deep_water_wave_number(&self, omega_rad_s: f64) -> f64 {
         omega_rad_s * omega_rad_s / self.gravity_m_s2
     }

@@ -1,5 +1,5 @@
 //! Errors: every bad input names its field, the index (station, patch, frequency…) and the
-//! offending value (spec overview.md §4). Nothing panics; callers get one of these instead.
+//! offending value (conventions.md §4). Nothing panics; callers get one of these instead.
 
 /// The input field an [`Error::Invalid`] refers to. The C ABI gives each one its own status.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]

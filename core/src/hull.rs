@@ -1,5 +1,5 @@
-//! Hull geometry and exact rigid-body hydrostatics by integrating the offsets (spec
-//! statics.md "exact method first"; overview.md §2 "Hull data").
+//! Hull geometry and exact rigid-body hydrostatics by integrating the offsets
+//! (statics.md §1; conventions.md §2 "Hull data").
 //!
 //! Stations at x (m, forward, from a datum the user names) carry offsets: half-breadth y
 //! against height z above the baseline (keel), both piecewise linear between points. The
@@ -7,7 +7,7 @@
 //! hull level, by drafts at the aft and forward perpendiculars (straight waterline). Along x,
 //! every sectional quantity is taken as linear between stations and its moments are
 //! integrated exactly (the trapezoidal rule for the plain integrals): the one rule the strip
-//! theory and the still-water loads use too, so that loads close (hydro.md §6.10).
+//! theory and the still-water loads use too, so that loads close (hydrodynamics.md §6.10).
 
 use crate::environment::Environment;
 use crate::error::{Error, Field, Result};
@@ -186,7 +186,7 @@ impl Hull {
         h.validate()
     }
 
-    /// A parametric single-screw ship form for cases without offsets (overview.md §5: "a
+    /// A parametric single-screw ship form for cases without offsets (conventions.md §5: "a
     /// documented Series-60-like hull with the same principal particulars"): `n_stations`
     /// equally spaced stations from x = −L/2 (AP) to +L/2 (FP), datum midships, wall-sided
     /// from the design draft `draft` up to the depth.

@@ -1,6 +1,5 @@
 //! Rigid-body kinematics: moving a 6×6 impedance, a force or a motion between points
-//! (spec soil.md §6; hydro.md §4 "If the contact point is not at R, transform with the usual
-//! rigid-body lever arms").
+//! (soil.md §6; hydrodynamics.md §4, "Soil").
 //!
 //! With `r` the position of point P relative to the reference point R (ship axes), a rigid
 //! motion `(u_R, θ)` moves P by `u_P = u_R + θ × r = u_R − S(r) θ`, where `S(r) v = r × v`.

@@ -27,7 +27,7 @@
 //! use ssmlp_core::conventions::Vec3;
 //! use ssmlp_core::units::ft_to_m;
 //!
-//! // The paper's barge in clay, 10 ft × 59.06 ft, 1 ft embedment (spec soil.md §11).
+//! // The paper's barge in clay, 10 ft × 59.06 ft, 1 ft embedment (soil.md §11).
 //! let patch = ContactPatch {
 //!     length_m: ft_to_m(10.0),
 //!     breadth_m: ft_to_m(59.06),

@@ -1,6 +1,6 @@
 //! Hand-written 6×6 complex linear algebra: LU with partial pivoting and a scaled
 //! singularity threshold, solves for one or more right-hand sides, and the reciprocal
-//! condition number (design card; spec overview.md §1 "dynamics").
+//! condition number (design card; conventions.md §1 "dynamics").
 //!
 //! The equations of motion are `[−ω²(M + A) + iωB + C + K_soil(ω)] x = F`, a dense,
 //! complex symmetric (not Hermitian) 6×6 system per frequency. Six unknowns make the

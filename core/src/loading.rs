@@ -171,7 +171,7 @@ impl Loading {
     /// Radius of gyration about the longitudinal centre of gravity of the mass distribution
     /// itself, m: `sqrt(Σ m_j [h³/12 + h (x_j − x_G)²] / M)` over the intervals (exact for
     /// mass constant per interval). A pitch or yaw radius consistent with this loading, so
-    /// that the rigid-body inertia and the sectional-load inertia agree (hydro.md §8 closure).
+    /// that the rigid-body inertia and the sectional-load inertia agree (hydrodynamics.md §8 closure).
     pub fn longitudinal_gyradius(&self, hull: &Hull) -> f64 {
         let m = self.total_mass(hull);
         if m <= 0.0 {

@@ -1,4 +1,4 @@
-//! Irregular waves (spec hydro.md §9): wave spectra, response moments and the short-term
+//! Irregular waves (hydrodynamics.md §9): wave spectra, response moments and the short-term
 //! statistics of a linear response, the still-water + wave totals, and the significant wave
 //! height at which a total reaches a design value.
 //!
@@ -24,7 +24,7 @@ pub const THREE_HOURS_S: f64 = 3.0 * 3600.0;
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub enum Spectrum<'a> {
     /// Bretschneider / ITTC two-parameter with the peak period:
-    /// `S = (5/16) Hs² ω_p⁴ ω⁻⁵ exp[−(5/4)(ω_p/ω)⁴]`, ω_p = 2π/Tp (hydro.md §9).
+    /// `S = (5/16) Hs² ω_p⁴ ω⁻⁵ exp[−(5/4)(ω_p/ω)⁴]`, ω_p = 2π/Tp (hydrodynamics.md §9).
     Bretschneider {
         /// Significant wave height, m.
         hs_m: f64,
@@ -261,7 +261,7 @@ pub struct Moments {
 }
 
 /// Moments of the response `S_R = |RAO|² S(ω)` on the RAO's own frequency grid (trapezoidal
-/// rule; `rao_amplitude[i]` at `omegas[i]`, strictly increasing), hydro.md §9.
+/// rule; `rao_amplitude[i]` at `omegas[i]`, strictly increasing), hydrodynamics.md §9.
 pub fn response_moments(
     omegas: &[f64],
     rao_amplitude: &[f64],
@@ -313,7 +313,7 @@ pub fn response_moments_tabulated(
     Ok(moments_of(omegas, rao_amplitude, density.iter().copied()))
 }
 
-/// m0, m2, m4 by the trapezoidal rule (hydro.md §9) in one pass, with the wave spectrum's
+/// m0, m2, m4 by the trapezoidal rule (hydrodynamics.md §9) in one pass, with the wave spectrum's
 /// `density` at each of `omegas` in order (each evaluated once: it costs an exp and a
 /// power): each moment is Σ ½(ω_{i+1} − ω_i)(f_i + f_{i+1}) with f = ωⁿ |RAO|² S.
 fn moments_of(omegas: &[f64], rao: &[f64], density: impl Iterator<Item = f64>) -> Moments {
@@ -350,7 +350,7 @@ pub fn captured_energy(omegas: &[f64], spectrum: &Spectrum, gravity_m_s2: f64) -
     Ok(m0 / (hs * hs / 16.0))
 }
 
-/// Short-term statistics of a narrow-band linear response (hydro.md §9).
+/// Short-term statistics of a narrow-band linear response (hydrodynamics.md §9).
 #[derive(Debug, Clone, Copy, PartialEq, Default)]
 pub struct Statistics {
     /// The moments they come from.
@@ -452,7 +452,7 @@ impl Statistics {
     }
 }
 
-/// Total = still water + wave (hydro.md §8): the hogging and sagging extremes
+/// Total = still water + wave (hydrodynamics.md §8): the hogging and sagging extremes
 /// `(still + amplitude, still − amplitude)` of a response oscillating about its still-water
 /// value with the wave `amplitude` (≥ 0).
 pub fn totals(still_water: f64, amplitude: f64) -> (f64, f64) {
@@ -534,7 +534,7 @@ mod tests {
 
     #[test]
     fn every_family_integrates_to_its_significant_height() {
-        // Hs = 4√m0 (hydro.md §9). Exact for the Bretschneider forms (1e-4: grid and tail);
+        // Hs = 4√m0 (hydrodynamics.md §9). Exact for the Bretschneider forms (1e-4: grid and tail);
         // JONSWAP's A_γ normalisation is good to ~1 % (DNV-RP-C205), so 2 %.
         let hs = 3.0;
         for (s, tol) in [
@@ -593,7 +593,7 @@ mod tests {
 
     #[test]
     fn period_relations_of_the_bretschneider_shape() {
-        // hydro.md §9: Tp = 1.408 Tz and T1 = 1.086 Tz — the three forms are one spectrum.
+        // hydrodynamics.md §9: Tp = 1.408 Tz and T1 = 1.086 Tz — the three forms are one spectrum.
         let (hs, tz) = (2.0, 6.0);
         let a = Spectrum::BretschneiderTz { hs_m: hs, tz_s: tz };
         let b = Spectrum::Bretschneider {

@@ -1,4 +1,4 @@
-//! The strips of a condition: each station's 2-D section in its own water (spec hydro.md §4,
+//! The strips of a condition: each station's 2-D section in its own water (hydrodynamics.md §4,
 //! docs/finite-depth.md §5). Which method solves it (close-fit on the station's own offsets,
 //! or the paper's Lewis form with multipoles), the depth under it (the water depth, or over
 //! a shelf the shelf's top, with the smallest keel gap the solver is given), its
@@ -27,7 +27,7 @@ pub enum SectionMethod {
     /// (docs/finite-depth.md §2): the default.
     #[default]
     CloseFit = 0,
-    /// The paper's Lewis forms with the Ursell–Tasai multipoles (hydro.md §1–2): deep water
+    /// The paper's Lewis forms with the Ursell–Tasai multipoles (hydrodynamics.md §1–2): deep water
     /// only.
     Lewis = 1,
 }
@@ -348,7 +348,7 @@ impl Strip {
 
     /// The sectional Froude–Krylov plus diffraction force at the heading whose (rounded)
     /// sine is `sin_mu`, at the frequency of the last [`Strip::coefficients`], and the
-    /// section's surge pressure integral `∫∫ Z₀ cos(k y sin µ) dA` (hydro.md §5.1–5.3), both
+    /// section's surge pressure integral `∫∫ Z₀ cos(k y sin µ) dA` (hydrodynamics.md §5.1–5.3), both
     /// in the station's depth.
     fn sectional(
         &self,
@@ -474,7 +474,7 @@ impl ExcitationCache {
     pub const SLOTS: usize = 8;
 
     /// [`StationForce`] at heading `mu_rad` of the strip whose coefficients were just
-    /// computed (hydro.md §5.1–5.3), at `x` from R with its waterline `zw` above R. The
+    /// computed (hydrodynamics.md §5.1–5.3), at `x` from R with its waterline `zw` above R. The
     /// phase along the hull uses the environment's wave number: the wave arrives from the
     /// open water (docs/finite-depth.md §5).
     #[allow(clippy::too_many_arguments)]
@@ -516,7 +516,7 @@ impl ExcitationCache {
         // The surge force is the x-gradient of the station's own wave's pressure.
         let kc = strip.wave_number(omega_rad_s) * cos_mu;
         let s = sectional;
-        // Sectional surge FK force (hydro.md §5.3), acting at the section's centroid height:
+        // Sectional surge FK force (hydrodynamics.md §5.3), acting at the section's centroid height:
         // its moment z_c f1 completes the pitch moment (without it the ω → 0 pitch RAO is off
         // by ∇z_B/I_L, the end-face pressures that C55's ∇z_B term stands for). Roll moment
         // moved to the level of R (M_P = M_O + z_P f2 with z_P = −zw).
@@ -530,7 +530,7 @@ impl ExcitationCache {
 }
 
 /// sin µ rounded to a multiple of 2⁻⁴⁰. The sectional forces depend on the heading only
-/// through sin µ (hydro.md §5.1), so headings µ and π − µ share one computation; in floating
+/// through sin µ (hydrodynamics.md §5.1), so headings µ and π − µ share one computation; in floating
 /// point their sines can differ in the last bit (sin 120° ≠ sin 60°), and sin 180° is
 /// 1.2e−16, not 0. Rounded, they are equal, and head and following seas carry exactly no
 /// transverse phase. The change in k sin µ, below 1e−12 of k, is far inside the method's

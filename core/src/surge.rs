@@ -1,13 +1,13 @@
-//! Surge hydrodynamics of the whole hull (spec hydro.md §3, §5.3). The paper takes surge from
+//! Surge hydrodynamics of the whole hull (hydrodynamics.md §3, §5.3). The paper takes surge from
 //! Journée's empirical "equivalent longitudinal section"; its factors could not be confirmed
-//! (hydro.md §3, §12 item 1), so ssmlp uses the public, standard pair the spec recommends:
+//! (hydrodynamics.md §3), so ssmlp uses a public, standard pair:
 //!
 //! - added mass, Söding (1982): `A11 = 2.7 ρ ∇^{5/3} / L²`, frequency independent;
 //! - damping, the Haskind relation on the Froude–Krylov surge force:
 //!   `B11(ω) = k/(8πρg c_g) ∫_0^{2π} |X1(µ)|² dµ` (Newman 1962; ω³/(4πρg³) in deep water),
 //!   consistent with the excitation, and → 0 as ω → 0 and ω → ∞;
 //! - excitation `X1 = ik cos µ ∫_L ∫∫_{A(x)} p0 dA dx`, `p0 = ρgζa Z₀(z) e^{−ik(x cos µ + y sin µ)}`
-//!   (hydro.md §5.3, Froude–Krylov only), Z₀ = e^{kz} in deep water and
+//!   (hydrodynamics.md §5.3, Froude–Krylov only), Z₀ = e^{kz} in deep water and
 //!   cosh k(z + h)/cosh kh in the environment's depth h (docs/finite-depth.md §3).
 //!
 //! For a grounded ship the soil dominates surge; these terms must only be positive and sane.
@@ -142,7 +142,7 @@ impl PressureNodes {
         out
     }
 
-    /// The section pressure integral (hydro.md §5.3) from `weights` (of
+    /// The section pressure integral (hydrodynamics.md §5.3) from `weights` (of
     /// [`PressureNodes::weights`]) at transverse wavenumber `q`: `2 Σ weight · cos(q x₂)`
     /// (no trigonometry when q = 0).
     pub fn integral(&self, weights: &[f64; NODES], q: f64) -> f64 {
@@ -231,7 +231,7 @@ fn check_stations<S: Stations + ?Sized>(stations: &S) -> Result<()> {
 }
 
 /// The Froude–Krylov surge exciting force per unit wave amplitude, N/m, at heading `mu_rad`
-/// (hydro.md §5.3), phase relative to the crest at x = 0; trapezoidal rule over the
+/// (hydrodynamics.md §5.3), phase relative to the crest at x = 0; trapezoidal rule over the
 /// stations (the strip theory's rule). Stations strictly increasing in x.
 pub fn surge_exciting_force<S: Stations + ?Sized>(
     env: &Environment,

@@ -1,4 +1,4 @@
-//! Unit conversions at the edges (spec overview.md §2). Everything inside ssmlp is SI:
+//! Unit conversions at the edges (conventions.md §2). Everything inside ssmlp is SI:
 //! m, kg, s, N, rad, Pa. Each constant is the exact (or defining) value of one unit in SI.
 
 /// International foot, m (exact, 1959 agreement).
@@ -118,7 +118,7 @@ mod tests {
     use super::*;
     use approx::assert_relative_eq;
 
-    // The spec's printed conversion values (overview.md §2), at their printed precision.
+    // The printed conversion values (conventions.md §2), at their printed precision.
     #[test]
     fn printed_values_of_the_spec() {
         assert_relative_eq!(LONG_TON_MASS_KG, 1_016.046_908_8, max_relative = 1e-12);

@@ -1,4 +1,4 @@
-//! Sectional loads in waves (spec hydro.md §8): vertical and horizontal shear and bending
+//! Sectional loads in waves (hydrodynamics.md §8): vertical and horizontal shear and bending
 //! moment and torsion at every station, per unit wave amplitude, with the closure residual at
 //! the forward end.
 //!
@@ -16,10 +16,10 @@
 //!   for the linear motion): inertia `ω² m u` of its points at KG, and the roll inertia
 //!   `ω² m k_roll² ξ4`;
 //! - each contact's dynamic force and moment (`Response::contact_force`) spread uniformly
-//!   over its length, as the static reaction is (hydro.md §8);
+//!   over its length, as the static reaction is (hydrodynamics.md §8);
 //! - the lever changes of the static vertical forces (buoyancy at the centroid, weight at KG,
 //!   static reactions at the contact base) under the rotation, relative to the cut: the
-//!   terms that make C44, C55 and C46 (hydro.md §4) and that give, e.g., torsion = yaw ×
+//!   terms that make C44, C55 and C46 (hydrodynamics.md §4) and that give, e.g., torsion = yaw ×
 //!   still-water moment.
 //!
 //! Signs: vertical shear = upward force on the aft part, vertical moment hogging positive
@@ -659,7 +659,7 @@ struct StationInput<'a> {
 
 /// Loads per unit length of one station, as three loads: at the station point level with R
 /// (sway, heave, roll), at its centroid (surge FK) and at z̄ (surge radiation and
-/// diffraction). hydro.md §8 `q(x)`, extended to all modes as the assembly of §4 has them.
+/// diffraction). hydrodynamics.md §8 `q(x)`, extended to all modes as the assembly of §4 has them.
 fn station_loads(s: &StationInput, h: &Hydrodynamics, motion: &Vec6, x: f64) -> [Vec6; 3] {
     let c = s.coeffs;
     let w = s.omega;
@@ -675,7 +675,7 @@ fn station_loads(s: &StationInput, h: &Hydrodynamics, motion: &Vec6, x: f64) -> 
         - r * (s.rho_g * s.beam * s.beam * s.beam / 12.0);
     let mut at_centroid = VEC_ZERO;
     at_centroid[0] = s.force.surge;
-    // Surge radiation and diffraction (hydro.md §3 fallback, §5.3), spread by area at z̄:
+    // Surge radiation and diffraction (hydrodynamics.md §3 fallback, §5.3), spread by area at z̄:
     // the diffraction is F1 − F1_FK = F1 · a/(1 + a), a = A11/(ρ∇).
     let u = motion[0] + motion[4] * s.z_bar;
     let diffraction = h.exciting[0] * (s.a11_over_mass / (1.0 + s.a11_over_mass));
@@ -686,7 +686,7 @@ fn station_loads(s: &StationInput, h: &Hydrodynamics, motion: &Vec6, x: f64) -> 
 }
 
 /// Inertia and weight of the loading's interval `j` (two Gauss points, exact for a constant
-/// mass and a linear motion; hydro.md §8 `−m(x)(−ω²) w(x)`).
+/// mass and a linear motion; hydrodynamics.md §8 `−m(x)(−ω²) w(x)`).
 fn add_interval_mass(
     r: &mut Resultant,
     cond: &Condition,

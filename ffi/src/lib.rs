@@ -1,6 +1,6 @@
 //! # ssmlp-ffi — the C ABI of ssmlp
 //!
-//! Conventions (spec abi.md §1): functions `ssmlp_<concept>_<verb>`, types `Ssmlp<Name>`,
+//! Conventions (c-abi.md §1): functions `ssmlp_<concept>_<verb>`, types `Ssmlp<Name>`,
 //! constants `SSMLP_<NAME>`; every fallible function returns an `SsmlpStatus` (`int32_t`:
 //! 0 success, negative caller errors, positive numerical outcomes); every pointer is checked;
 //! outputs are written only on success; an optional caller-owned `SsmlpDiagnostics` names
@@ -48,7 +48,7 @@ compile_error!(
     "the panic-handler feature needs panic = \"abort\": unwinding into C is undefined behaviour"
 );
 
-/// The panic handler of the static library. CI proves it unreachable (abi.md §2 item 4): with
+/// The panic handler of the static library. CI proves it unreachable (c-abi.md §2 item 4): with
 /// `panic-never`, it calls a symbol that does not exist, so any surviving panic path fails the
 /// link check.
 #[cfg(feature = "panic-handler")]

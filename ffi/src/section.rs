@@ -1,4 +1,4 @@
-//! Section hydrodynamics through the C ABI (spec hydro.md §1–3, §6).
+//! Section hydrodynamics through the C ABI (hydrodynamics.md §1–3, §6).
 
 use crate::diag::Diag;
 use crate::ptr;
@@ -65,7 +65,7 @@ pub struct SsmlpSectionCoefficients {
     pub energy_residual: f64,
 }
 
-/// The built-in checks of one solve (hydro.md §2.5), for callers who want them.
+/// The built-in checks of one solve (hydrodynamics.md §2.5), for callers who want them.
 #[repr(C)]
 #[derive(Debug, Clone, Copy, PartialEq, Default)]
 pub struct SsmlpSectionChecks {
@@ -283,7 +283,7 @@ pub unsafe extern "C" fn ssmlp_section_coefficients(
 }
 
 /// Roll coefficients of `*input` moved to a point on the centre line `z_m` metres above the
-/// waterline (hydro.md §2.4, ship signs): `a24' = a24 + z a22`, `a44' = a44 + 2 z a24 + z² a22`, and the
+/// waterline (hydrodynamics.md §2.4, ship signs): `a24' = a24 + z a22`, `a44' = a44 + 2 z a24 + z² a22`, and the
 /// same for damping. `out` may equal `input`.
 ///
 /// Pointers: `input` must be NULL or valid for one read, `out` and `diag` NULL or valid for one write.
@@ -364,7 +364,7 @@ unsafe fn stations<'a>(
     Some(CStations { x, shapes: s })
 }
 
-/// Söding's surge added mass `2.7 ρ ∇^{5/3} / L²` (hydro.md §3), kg.
+/// Söding's surge added mass `2.7 ρ ∇^{5/3} / L²` (hydrodynamics.md §3), kg.
 ///
 /// Pointers: `out_kg` and `diag` must be NULL or valid for one write.
 #[no_mangle]
@@ -490,7 +490,7 @@ pub unsafe extern "C" fn ssmlp_surge_excitation(
 }
 
 /// Surge radiation damping by the Haskind relation on the Froude–Krylov surge force
-/// (hydro.md §3), kg/s, from the same station arrays as `ssmlp_surge_excitation`.
+/// (hydrodynamics.md §3), kg/s, from the same station arrays as `ssmlp_surge_excitation`.
 ///
 /// Pointers: as `ssmlp_surge_excitation`.
 #[no_mangle]

@@ -1,4 +1,4 @@
-//! Soil impedance through the C ABI (spec soil.md).
+//! Soil impedance through the C ABI (soil.md).
 
 use crate::ptr;
 use crate::status::SsmlpStatus;

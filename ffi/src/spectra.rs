@@ -1,4 +1,4 @@
-//! Wave spectra and short-term statistics through the C ABI (spec hydro.md §9): spectral
+//! Wave spectra and short-term statistics through the C ABI (hydrodynamics.md §9): spectral
 //! densities, the statistics of a response in a sea state, and the Hs at which a response
 //! reaches a design value.
 
@@ -49,7 +49,7 @@ pub const SSMLP_STATISTIC_MOST_PROBABLE_MAX: i32 = 1;
 /// Statistic: expected maximum in the duration.
 pub const SSMLP_STATISTIC_EXPECTED_MAX: i32 = 2;
 
-/// Short-term statistics of a response (hydro.md §9).
+/// Short-term statistics of a response (hydrodynamics.md §9).
 #[repr(C)]
 #[derive(Debug, Clone, Copy, PartialEq, Default)]
 pub struct SsmlpStatistics {
@@ -233,7 +233,7 @@ pub unsafe extern "C" fn ssmlp_spectrum_density(
 
 /// Short-term statistics of a response with amplitude operator `rao_amplitude[i]` at
 /// `omegas_rad_s[i]` (`n` each, ω strictly increasing) in the sea `spectrum` over a storm of
-/// `duration_s` (hydro.md §9: trapezoidal moments of |RAO|² S on the RAO's grid).
+/// `duration_s` (hydrodynamics.md §9: trapezoidal moments of |RAO|² S on the RAO's grid).
 ///
 /// Pointers: arrays NULL or valid for their counts; `spectrum` NULL or readable; `out`, `diag` NULL or
 /// writable.

@@ -1,4 +1,4 @@
-//! Unit conversions for C callers (spec overview.md §2): the same values as
+//! Unit conversions for C callers (conventions.md §2): the same values as
 //! `ssmlp_core::units`, checked equal at compile time, so the header has one source.
 
 use ssmlp_core::units;

@@ -1,4 +1,4 @@
-//! ABI version (abi.md §1 "Versioning"): the header's macros and the loaded library's value.
+//! ABI version (c-abi.md §1 "Versioning"): the header's macros and the loaded library's value.
 
 /// Major ABI version: changes when a signature or struct layout changes incompatibly (while
 /// it is 0, as semver has it, the minor version changes instead).

@@ -1,4 +1,4 @@
-//! The ship in waves through the C ABI (spec hydro.md §4–5, §8–9): condition →
+//! The ship in waves through the C ABI (hydrodynamics.md §4–5, §8–9): condition →
 //! hydrodynamics → responses → sectional loads → statistics.
 //!
 //! The strip-theory stage needs a large scratch area, `SsmlpWaveWorkspace`, which the caller
@@ -201,7 +201,7 @@ pub struct SsmlpResponse {
     pub rcond: f64,
 }
 
-/// Sectional loads at every station, per unit wave amplitude (hydro.md §8): vertical shear
+/// Sectional loads at every station, per unit wave amplitude (hydrodynamics.md §8): vertical shear
 /// (up on the aft part), vertical moment (hogging positive, as the still-water loads),
 /// horizontal shear (to port), horizontal moment and torsion about the cut.
 #[repr(C)]

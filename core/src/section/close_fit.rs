@@ -274,9 +274,16 @@ fn count(len: f64, delta: f64, min: usize) -> usize {
     }
 }
 
-/// A half contour: its points (y, z), waterline first, z from the calm surface; how many
-/// are used; the half-beam at the waterline; the draft.
-type Contour = ([(f64, f64); MAX_POINTS + 1], usize, f64, f64);
+/// A half contour as the mesh is cut from it.
+struct Contour {
+    /// Its points (y, z), waterline first, z from the calm surface, closed on the centre line
+    /// below the keel (hence one more than the offsets may have).
+    points: heapless::Vec<(f64, f64), { MAX_POINTS + 1 }>,
+    /// The half-beam at the waterline, m.
+    half_beam: f64,
+    /// The draft, m.
+    draft: f64,
+}
 
 /// The smallest angle between a contour's two segments at a point: below it the contour
 /// folds back on itself (a plate of no thickness the panels cannot resolve).
@@ -345,29 +352,29 @@ fn contour(o: &Offsets) -> Result<Contour> {
         }
     }
     // Waterline first; repeated points dropped; closed on the centre line below the keel.
-    let mut pts = [(0.0, 0.0); MAX_POINTS + 1];
-    let mut m = 0;
-    let mut last: Option<(f64, f64)> = None;
+    // At most MAX_POINTS offsets and one closing point: the pushes cannot overflow, and would
+    // be refused naming the count if they did.
+    let full = || Error::invalid(Field::Count, n as f64);
+    let mut points = heapless::Vec::new();
     for (&y, &z) in o.y.iter().zip(o.z).rev() {
         let p = (y, z - draft);
-        let fresh = last.is_none_or(|q| libm::hypot(p.0 - q.0, p.1 - q.1) > 1e-9 * draft);
+        let fresh = points
+            .last()
+            .is_none_or(|q: &(f64, f64)| libm::hypot(p.0 - q.0, p.1 - q.1) > 1e-9 * draft);
         if fresh {
-            if let Some(slot) = pts.get_mut(m) {
-                *slot = p;
-                m += 1;
-                last = Some(p);
-            }
+            points.push(p).map_err(|_| full())?;
         }
     }
-    if last.is_some_and(|q| q.0 > 0.0) {
+    if points.last().is_some_and(|q| q.0 > 0.0) {
         // A flat of keel: close the contour on the centre line.
-        if let Some(slot) = pts.get_mut(m) {
-            *slot = (0.0, -draft);
-            m += 1;
-        }
+        points.push((0.0, -draft)).map_err(|_| full())?;
     }
-    folded_or_crossing(pts.get(..m).unwrap_or(&[]))?;
-    Ok((pts, m, half_beam, draft))
+    folded_or_crossing(&points)?;
+    Ok(Contour {
+        points,
+        half_beam,
+        draft,
+    })
 }
 
 /// The length of a polyline.
@@ -433,9 +440,9 @@ impl Mesh {
     /// The inner boundary of `o` in depth `h`: centre line below the keel, sea bed, matching
     /// line, free surface, then the section from the waterline to the keel.
     fn build(mesh: &mut Mesh, o: &Offsets, h: f64, res: Resolution) -> Result<()> {
-        let (pts, m, b, t) = contour(o)?;
+        let c = contour(o)?;
+        let (pts, b, t) = (c.points.as_slice(), c.half_beam, c.draft);
         if h == 0.0 {
-            let pts = pts.get(..m).unwrap_or(&[]);
             let perimeter = polyline_length(pts);
             let mut delta = perimeter / res.body.max(4) as f64;
             loop {
@@ -452,7 +459,6 @@ impl Mesh {
             return Err(Error::invalid(Field::WaterDepth, h));
         }
         let gap = h - t;
-        let pts = pts.get(..m).unwrap_or(&[]);
         let perimeter = polyline_length(pts);
         let mut delta = perimeter / res.body.max(4) as f64;
         // Panels no longer than twice the keel gap under the keel, so that the thin film is
@@ -1663,7 +1669,7 @@ impl CloseFitWorkspace {
     }
 
     /// `∫∫_A Z₀(z) cos(q y) dA` over the whole section prepared, with the vertical function
-    /// of the last solve (the surge Froude–Krylov pressure integral, hydro.md §5.3, in the
+    /// of the last solve (the surge Froude–Krylov pressure integral, hydrodynamics.md §5.3, in the
     /// section's depth): `2 Σ Z₀(z) sin(q y)/q Δz` over the body panels (midpoints; → y Δz as
     /// q → 0). Zero before a solve.
     pub fn pressure_integral(&self, q: f64) -> f64 {

@@ -1,4 +1,4 @@
-//! Sectional added mass and damping per unit length in ship axes (spec hydro.md §0, §2.4–2.6),
+//! Sectional added mass and damping per unit length in ship axes (hydrodynamics.md §0, §2.4–2.6),
 //! with the built-in checks of §2.5 reported as residuals.
 //!
 //! Ship axes: y to port (= x₂), z up (= −y₂); ship roll is opposite to the 2-D roll sense,
@@ -13,7 +13,7 @@ use crate::error::{Error, Field, Result};
 
 /// Above this ν = K·max(B/2, T) (ξ for sections no deeper than half their beam) the
 /// infinite-frequency limit is used (b = 0): the multipole series needs ever more terms there
-/// and the damping is negligible (hydro.md §6.2).
+/// and the damping is negligible (hydrodynamics.md §6.2).
 pub const XI_MAX: f64 = 25.0;
 
 /// The solver-range parameter ν = K·max(B/2, T) = ξ·max(1, 2T/B).
@@ -21,10 +21,10 @@ pub fn range_parameter(xi: f64, beam: f64, draft: f64) -> f64 {
     xi * f64::max(1.0, 2.0 * draft / beam)
 }
 
-/// Energy residual above which `FLAG_POOR_CONVERGENCE` is set (hydro.md §2.6).
+/// Energy residual above which `FLAG_POOR_CONVERGENCE` is set (hydrodynamics.md §2.6).
 pub const ENERGY_RESIDUAL_LIMIT: f64 = 1e-3;
 
-/// Default number of multipoles (hydro.md §2.6). Measured here: with 30, added mass is within
+/// Default number of multipoles (hydrodynamics.md §2.6). Measured here: with 30, added mass is within
 /// 1e-3 of the 60-term value over the whole solver range (ξ ≤ 25) for sections from B/T = 0.5
 /// to 10, and the energy residual is below 1e-3 for ξ ≤ 3 on ship-like sections; damping at
 /// high ξ converges more slowly (the residual, reported, grows to ~5e-3 at ξ = 12 for the
@@ -82,7 +82,7 @@ pub struct SectionCoefficients {
     pub multipoles: u32,
 }
 
-/// Energy residual `Im I / |c0|² − 1` (hydro.md §2.5 item 1), 0 when both are negligible
+/// Energy residual `Im I / |c0|² − 1` (hydrodynamics.md §2.5 item 1), 0 when both are negligible
 /// next to `scale` (a mode that radiates nothing, e.g. roll of a semicircle about O).
 fn energy_residual(im_i: f64, c0: num_complex::Complex<f64>, scale: f64) -> f64 {
     let c2 = c0.norm_sqr();
@@ -327,7 +327,7 @@ impl SectionSolver {
 }
 
 /// Roll coefficients about another point on the centre line, `z_point` metres above the
-/// waterline (ship axes, z up): hydro.md §2.4 with y_G = −z_point in the 2-D frame and
+/// waterline (ship axes, z up): hydrodynamics.md §2.4 with y_G = −z_point in the 2-D frame and
 /// a24(ship) = −a24(2-D), so in ship signs `a24(P) = a24(O) + z a22`,
 /// `a44(P) = a44(O) + 2 z a24(O) + z² a22` (same for b): a roll φ about P is a roll φ about O
 /// plus a sway z·φ of O (O lies z below P).

@@ -1,4 +1,4 @@
-//! Sectional wave exciting forces at zero speed, any heading (spec hydro.md §5.1–5.2), per
+//! Sectional wave exciting forces at zero speed, any heading (hydrodynamics.md §5.1–5.2), per
 //! unit length and unit wave amplitude, ship axes, at the section's own x (the strip theory
 //! multiplies by `e^{−ikx cos µ}`).
 //!
@@ -65,7 +65,7 @@ pub fn exciting_force_at_sine(
     // On the right half (y = x₂) the incident factor is R = e^{−k y₂} e^{−ik x₂ s}; on the
     // left half (y = −x₂) its conjugate. So p_R + p_L = 2 Re R, p_R − p_L = 2i Im R, and
     // the diffraction kernels (n_z − i s n_y) of the two halves are conjugates too: each
-    // force is a real sum over the right half times a constant (hydro.md §5.1–5.2).
+    // force is a real sum over the right half times a constant (hydrodynamics.md §5.1–5.2).
     let (mut fk3, mut fk2, mut fk4) = (0.0, 0.0, 0.0);
     let zero = C64::new(0.0, 0.0);
     let (mut d3, mut d2, mut d4) = (zero, zero, zero);
@@ -164,7 +164,7 @@ mod tests {
 
     #[test]
     fn haskind_relation_holds_for_lewis_sections() {
-        // 2-D Haskind (hydro.md §5.2): |f_j| = sqrt(ρ g² b_jj / ω), j = 2, 3, for any symmetric
+        // 2-D Haskind (hydrodynamics.md §5.2): |f_j| = sqrt(ρ g² b_jj / ω), j = 2, 3, for any symmetric
         // section in beam seas; within the energy residual of the damping.
         let env = Environment::default();
         for shape in [
@@ -209,7 +209,7 @@ mod tests {
 
     #[test]
     fn long_waves_give_the_hydrostatic_heave_force() {
-        // ω → 0: f3 → ρ g B (hydro.md §5.2 check), any heading.
+        // ω → 0: f3 → ρ g B (hydrodynamics.md §5.2 check), any heading.
         let env = Environment::default();
         let shape = SectionShape {
             beam_m: 18.0,

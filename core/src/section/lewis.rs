@@ -1,4 +1,4 @@
-//! Lewis forms (spec hydro.md §1): `z₂ = M (ζ + a1 ζ⁻¹ + a3 ζ⁻³)` with ζ = i e^{−iθ} on the
+//! Lewis forms (hydrodynamics.md §1): `z₂ = M (ζ + a1 ζ⁻¹ + a3 ζ⁻³)` with ζ = i e^{−iθ} on the
 //! unit circle (θ = 0 keel, θ = π/2 waterline), in the 2-D section frame (x₂ across, y₂
 //! down). Half-beam `B/2 = M(1 + a1 + a3)`, draft `T = M(1 − a1 + a3)`,
 //! area `A = (π/2) M² (1 − a1² − 3a3²)`.
@@ -9,12 +9,12 @@ use crate::Field;
 use core::f64::consts::PI;
 use libm::{cos, sin, sqrt};
 
-/// How far inside the admissible σ range a clipped σ is put (absolute; hydro.md §1.3 and
+/// How far inside the admissible σ range a clipped σ is put (absolute; hydrodynamics.md §1.3 and
 /// reference/hydro.md: B/T = 2, σ = 0.2 → 0.29552 with the lower limit 0.29452).
 pub const SIGMA_CLIP_MARGIN: f64 = 1e-3;
 
 /// Draft below which (relative to the beam) a section counts as out of the water
-/// (hydro.md §1.3 "use a guard such as T > 1e-3·B").
+/// (hydrodynamics.md §1.3).
 pub const MIN_DRAFT_TO_BEAM: f64 = 1e-3;
 
 /// A grounded section as the strip theory sees it: waterline beam, draft and area.
@@ -60,7 +60,7 @@ pub struct LewisForm {
     pub sigma_requested: f64,
     /// Area coefficient actually fitted (σ clipped into the admissible range if needed).
     pub sigma_used: f64,
-    /// Lower and upper admissible σ for this B/T (hydro.md §1.3).
+    /// Lower and upper admissible σ for this B/T (hydrodynamics.md §1.3).
     pub sigma_range: (f64, f64),
     /// Area error of the fitted form, m² (fitted − requested; 0 unless clipped).
     pub area_error: f64,
@@ -68,7 +68,7 @@ pub struct LewisForm {
     pub flags: u32,
 }
 
-/// Admissible σ range for H0 = B/(2T) (hydro.md §1.3; Journée & Massie 2001), open interval.
+/// Admissible σ range for H0 = B/(2T) (hydrodynamics.md §1.3; Journée & Massie 2001), open interval.
 pub fn sigma_range(h0: f64) -> (f64, f64) {
     let lower = if h0 >= 1.0 {
         3.0 * PI / 32.0 * (2.0 - 1.0 / h0)
@@ -79,7 +79,7 @@ pub fn sigma_range(h0: f64) -> (f64, f64) {
     (lower, upper)
 }
 
-/// Lewis coefficients (a1, a3, M) from B, T and σ (hydro.md §1.2, von Kerczek & Tuck 1969).
+/// Lewis coefficients (a1, a3, M) from B, T and σ (hydrodynamics.md §1.2, von Kerczek & Tuck 1969).
 pub fn coefficients(beam: f64, draft: f64, sigma: f64) -> (f64, f64, f64) {
     let h0 = beam / (2.0 * draft);
     let r = (h0 - 1.0) / (h0 + 1.0);
@@ -201,20 +201,20 @@ impl LewisForm {
         }
     }
 
-    /// Exact infinite-frequency heave added mass per unit length / ρ (Lewis 1929, hydro.md
+    /// Exact infinite-frequency heave added mass per unit length / ρ (Lewis 1929, hydrodynamics.md
     /// §1.4): (π/2) M² [(1 + a1)² + 3 a3²].
     pub fn heave_added_mass_infinite(&self) -> f64 {
         0.5 * PI * self.m * self.m * ((1.0 + self.a1) * (1.0 + self.a1) + 3.0 * self.a3 * self.a3)
     }
 
-    /// Exact zero-frequency (rigid-lid) sway added mass per unit length / ρ (hydro.md §1.4):
+    /// Exact zero-frequency (rigid-lid) sway added mass per unit length / ρ (hydrodynamics.md §1.4):
     /// (π/2) M² [(1 − a1)² + 3 a3²].
     pub fn sway_added_mass_zero(&self) -> f64 {
         0.5 * PI * self.m * self.m * ((1.0 - self.a1) * (1.0 - self.a1) + 3.0 * self.a3 * self.a3)
     }
 
     /// Concave bottom (deepest point off the centre line) and tumblehome (widest point below
-    /// the waterline), by sampling the contour (hydro.md §6.5).
+    /// the waterline), by sampling the contour (hydrodynamics.md §6.5).
     fn shape_flags(&self) -> u32 {
         let mut flags = 0;
         let n = 64;
@@ -322,7 +322,7 @@ mod tests {
     fn reference_barge_midsection() {
         // B = 59.06 ft, T = 8.98 ft, σ = 1: range 0.4995..1.3344, a1 = 0.48085,
         // a3 = −0.09891, M = 21.3685 ft; critical |ζ| = 0.738; concave bottom, reaching
-        // 1.073 T off the centre line (hydro.md §1.3); a33(∞)/(ρA) = 3.0053, a22(0)/(ρA) = 0.4042.
+        // 1.073 T off the centre line (hydrodynamics.md §1.3); a33(∞)/(ρA) = 3.0053, a22(0)/(ρA) = 0.4042.
         let (b, t) = (59.06, 8.98);
         let f = LewisForm::fit(&SectionShape {
             beam_m: b,

@@ -1,4 +1,4 @@
-//! Two-dimensional section hydrodynamics (spec hydro.md §1–2, §6): the Lewis form of a
+//! Two-dimensional section hydrodynamics (hydrodynamics.md §1–2, §6): the Lewis form of a
 //! grounded section from its beam, draft and area, and the Ursell–Tasai multipole solution
 //! for its added mass, damping and radiation potentials in deep water.
 //!

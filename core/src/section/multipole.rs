@@ -1,19 +1,19 @@
 //! Ursell–Tasai multipole solution of the 2-D radiation problems of a Lewis form in deep
-//! water (spec hydro.md §2), in the 2-D section frame: x₂ across, y₂ down, fluid y₂ > 0, roll
+//! water (hydrodynamics.md §2), in the 2-D section frame: x₂ across, y₂ down, fluid y₂ > 0, roll
 //! positive from +x₂ towards +y₂, heave positive down.
 //!
 //! For each problem (symmetric: heave; antisymmetric: sway and roll about the waterline
 //! centre O) the stream function on the right half contour is fitted in weighted least
 //! squares at Gauss–Legendre nodes 0 < θ < π/2 (θ = 0 keel), with unknowns: the complex
 //! wave amplitude c0, N complex multipole coefficients p_m and, for the antisymmetric
-//! problem, a complex constant (hydro.md §2.3):
+//! problem, a complex constant (hydrodynamics.md §2.3):
 //!
 //! ```text
 //! ψ(θ) = c0 Ψ0(θ) + Σ_m p_m ψ_m(θ) [+ C] = ψ_body(θ)
 //! heave ψ_body = −x₂,  sway ψ_body = y₂,  roll ψ_body = −(x₂² + y₂²)/2
 //! ```
 //!
-//! The multipoles are linear in K = ω²/g, ψ_m = Im P_m + K Im Q_m (hydro.md §2.1), so the
+//! The multipoles are linear in K = ω²/g, ψ_m = Im P_m + K Im Q_m (hydrodynamics.md §2.1), so the
 //! Gram matrix of the least squares is `G0 + K G1 + K² G2` with frequency-independent
 //! parts: [`SectionSolver`] computes them once per section, and each frequency then costs
 //! one pass over the nodes for the wave terms (E1) plus an N×N Cholesky. The wave term is
@@ -86,7 +86,7 @@ fn node(lewis: &LewisForm, theta: f64, w: f64) -> Node {
     }
 }
 
-/// Body stream functions per unit velocity (hydro.md §2.3): heave, sway, roll.
+/// Body stream functions per unit velocity (hydrodynamics.md §2.3): heave, sway, roll.
 fn body_psi(z: C64) -> [f64; 3] {
     [-z.re, z.im, -0.5 * z.norm_sqr()]
 }
@@ -203,22 +203,31 @@ fn trig_row(n: usize, zeta_inv: C64) -> TrigRow {
     let mut t = TRIG_ZERO;
     let kmax = (2 * n + 4).min(MAX_POWER);
     let mut p = C64::new(1.0, 0.0);
-    t.ce[0] = 1.0;
-    for k in 1..=kmax {
-        p *= zeta_inv;
-        let j = k / 2;
-        if k % 2 == 0 {
-            t.ce[j] = p.re;
-            t.se[j] = -p.im;
+    // Power k = 2j goes to the even tables, 2j + 1 to the odd ones, in the order k rises (the
+    // rows are walked, not indexed, so no bound check is left to prove on any target).
+    let rows = t.ce.iter_mut().zip(t.se.iter_mut());
+    let rows = rows.zip(t.co.iter_mut().zip(t.so.iter_mut()));
+    for (j, ((ce, se), (co, so))) in rows.enumerate() {
+        if j == 0 {
+            *ce = 1.0;
+        } else if 2 * j <= kmax {
+            p *= zeta_inv;
+            *ce = p.re;
+            *se = -p.im;
         } else {
-            t.co[j] = p.re;
-            t.so[j] = -p.im;
+            break;
         }
+        if 2 * j + 1 > kmax {
+            break;
+        }
+        p *= zeta_inv;
+        *co = p.re;
+        *so = -p.im;
     }
     t
 }
 
-/// Tasai's multipoles (hydro.md §2.1) from a node's trigonometric row:
+/// Tasai's multipoles (hydrodynamics.md §2.1) from a node's trigonometric row:
 /// heave `W_m = ζ^{−2m} + iKM Σ_n (2n−1)/(2m+2n−1) a_{2n−1} ζ^{−(2m+2n−1)}`,
 /// sway/roll `W_m = ζ^{−(2m+1)} + iKM Σ_n (2n−1)/(2m+2n) a_{2n−1} ζ^{−(2m+2n)}`,
 /// a_{−1} = 1, n = 0, 1, 2. With ζ^{−k} = cos kα − i sin kα: Im P = −sin, Re P = cos,
@@ -269,7 +278,7 @@ fn basis_rows(lewis: &LewisForm, n: usize, zeta_inv: C64, sym: &mut Rows, anti: 
     rows_from_trig(lewis, n, &trig_row(n, zeta_inv), sym, anti);
 }
 
-/// The outgoing wave terms at a node (hydro.md §2.2), time-complex (e^{iωt}), far field
+/// The outgoing wave terms at a node (hydrodynamics.md §2.2), time-complex (e^{iωt}), far field
 /// `e^{−Ky} e^{−iK|x|}`: potential and stream function of the heave source and the sway
 /// dipole. `u = iKz`, `W_s = −e^u E1(u) − iπ e^u`, `W_r = e^u`,
 /// `W_d = −iK e^u E1(u) + 1/z + πK e^u`, `W_ra = −i e^u`.
@@ -511,7 +520,7 @@ impl SpdMatrix {
 }
 
 /// The 2-D radiation integrals of one frequency, 2-D frame, per unit velocity:
-/// `I_jk = 2 ∫_0^{π/2} φ^(k) N_j dθ` (hydro.md §2.4), and the far-field amplitudes c0.
+/// `I_jk = 2 ∫_0^{π/2} φ^(k) N_j dθ` (hydrodynamics.md §2.4), and the far-field amplitudes c0.
 #[derive(Debug, Clone, Copy, PartialEq, Default)]
 pub struct Radiation2d {
     /// Heave force from heave motion.
@@ -533,7 +542,7 @@ pub struct Radiation2d {
 }
 
 /// The radiation potentials at the contour nodes (right half, 2-D frame, per unit velocity),
-/// for the diffraction forces (hydro.md §5.2).
+/// for the diffraction forces (hydrodynamics.md §5.2).
 #[derive(Debug, Clone, Copy)]
 pub struct Potentials {
     /// Number of nodes filled.
@@ -656,7 +665,7 @@ struct Solved {
     p: [[C64; MAX_COLS]; 2],
 }
 
-/// Eliminate the wave column and solve (hydro.md §2.3 least squares, normal equations with
+/// Eliminate the wave column and solve (hydrodynamics.md §2.3 least squares, normal equations with
 /// the Schur complement of the wave unknown). `l` is the Cholesky factor of G(K); `r` the
 /// K-combined rhs projections; `f` the K-combined force projections.
 fn solve_problem(
@@ -800,11 +809,11 @@ impl SectionSolver {
     };
 
     /// The number of nodes used with `n` multipoles: 2n − 2, at least [`MIN_NODES`], at
-    /// most [`MAX_NODES`]. The spec suggests max(4n, 96) (hydro.md §2.3); measured here, the
+    /// most [`MAX_NODES`] (hydrodynamics.md §2.3). Against the generous max(4n, 96), the
     /// coefficients agree with those of 4n nodes (or the capacity) to 2.4e-9 relative at the
     /// default N = 30 and 6e-10 or better elsewhere (test
     /// `quadrature_oversampling_does_not_change_the_answer`, six shapes, ξ = 0.01–20, N =
-    /// 10–60), five orders below the truncation error of N = 30 (hydro.md §2.6): 58 nodes at
+    /// 10–60), five orders below the truncation error of N = 30 (hydrodynamics.md §2.6): 58 nodes at
     /// N = 30, under half the cost of 4n.
     pub fn node_count(n: usize) -> usize {
         (2 * n).saturating_sub(2).clamp(MIN_NODES, MAX_NODES)

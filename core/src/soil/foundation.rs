@@ -1,4 +1,4 @@
-//! Pais & Kausel (1988) impedances in the foundation frame (spec soil.md §2–3).
+//! Pais & Kausel (1988) impedances in the foundation frame (soil.md §2–3).
 //!
 //! Frame F: X along the long side, Y along the short side, Z up, origin at the centre of the
 //! contact base. `L` half-length, `B` half-width, `L ≥ B`; `E` embedment depth.
@@ -132,8 +132,8 @@ pub fn wall_dashpot_brackets(s: Shape, psi: f64) -> [f64; 2] {
     [4.0 * dlt * (psi + lam), 4.0 * dlt * (1.0 + psi * lam)]
 }
 
-/// The horizontal–rocking coupling about the base centre (docs/soil.md "Side-wall
-/// coupling"): the stiffness part of the horizontal impedance (static times k(a0), with its
+/// The horizontal–rocking coupling about the base centre (soil.md §3.3): the stiffness
+/// part of the horizontal impedance (static times k(a0), with its
 /// hysteretic damping) at a height E/3, as NIST prints it, and the side walls' radiation
 /// `wall` (its imaginary part ω C_walls, uniform over the depth 0 … E) at its own centroid
 /// E/2. The rocking dashpots' embedment term `(4/3)(…)δ³` is the second moment `∫ z²` of
@@ -156,7 +156,7 @@ pub struct FoundationImpedance {
     pub dashpot: [f64; 6],
     /// K[X, RY] = K[RY, X]: +(E/3) times the stiffness (and hysteretic) part of K_X, plus
     /// the first moment of the side walls' radiation, `iω (E/2) C_X,walls`
-    /// ([`wall_coupling`], docs/soil.md "Side-wall coupling").
+    /// ([`wall_coupling`], soil.md §3.3).
     pub coupling_x_ry: C64,
     /// K[Y, RX] = K[RX, Y]: the same for Y, with the sign of the right-hand rule (−).
     pub coupling_y_rx: C64,

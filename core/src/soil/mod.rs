@@ -1,5 +1,5 @@
 //! Ground (soil) reaction: Pais & Kausel (1988) impedance of a rigid rectangular contact
-//! patch on or embedded in an elastic half-space, as cleaned up in spec soil.md (the paper's
+//! patch on or embedded in an elastic half-space, as cleaned up in soil.md (the paper's
 //! Eqs. 1–24 and Table 1 with their corrections).
 //!
 //! - [`foundation`]: the formulas in the foundation frame (half-dimensions L ≥ B, X along L).

@@ -1,4 +1,4 @@
-//! Soil impedance against `../shared/reference/soil.md` and spec soil.md §11, plus identities.
+//! Soil impedance against `docs/reference/soil.md` and soil.md §11, plus identities.
 //!
 //! Tolerances: the reference values are printed to 4–6 significant figures by an independent
 //! implementation of the same formulas, so each comparison is "equal at the printed

@@ -1,7 +1,7 @@
 //! The complex exponential integral E1(u), principal branch (cut along the negative real
-//! axis), for the free-surface source of the multipole method (spec hydro.md §2.2).
+//! axis), for the free-surface source of the multipole method (hydrodynamics.md §2.2).
 //!
-//! Two algorithms, switched on `|u| + Re u` as the spec says, so that the series is used near
+//! Two algorithms, switched on `|u| + Re u` (hydrodynamics.md §2.2), so that the series is used near
 //! the negative real axis (where the continued fraction converges slowly or fails) and the
 //! continued fraction everywhere else:
 //! - series (A&S 5.1.11): `E1(u) = −γ − ln u − Σ_{n≥1} (−u)ⁿ / (n·n!)`;

@@ -1,4 +1,4 @@
-//! Still-water shear and bending along the hull (hydro.md §8, statics.md §2.6):
+//! Still-water shear and bending along the hull (hydrodynamics.md §8, statics.md §2.6):
 //! `q(x) = ρ g A(x) − g m(x) + r(x)` (positive up), `V(x0) = ∫_{x_a}^{x0} q dx` and
 //! `M(x0) = ∫_{x_a}^{x0} (x − x0) q dx`: hogging positive, sagging negative (the rule
 //! convention of statics.md §4). Every piece is integrated exactly: buoyancy linear between

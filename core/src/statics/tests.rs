@@ -236,7 +236,7 @@ fn lightering_and_the_neutral_loading_point() {
     let g = pinnacle_at_83_5_ft(x);
     let eq = equilibrium(&hull, &loading, &env, &g).unwrap();
     let navy = neutral_loading_point_navy(&eq, x, ft_to_m(8.0));
-    // 0.1 ft: the spec's 31.0 ft is a hand value from the level 8.98 ft hydrostatics; here
+    // 0.1 ft: statics.md's 31.0 ft is a hand value from the level 8.98 ft hydrostatics; here
     // the grounded waterline's are used.
     assert!((m_to_ft(navy) + 31.0).abs() < 0.1, "{} ft", m_to_ft(navy));
     let ten = crate::units::long_tons_to_kg(10.0);

@@ -54,7 +54,7 @@ pub struct Setup<'a> {
     pub cond: &'a Condition<'a>,
     /// The loading whose mass the sectional loads carry.
     pub loading: &'a Loading,
-    /// Wave heading, rad (hydro.md §0: π = head seas).
+    /// Wave heading, rad (hydrodynamics.md §0: π = head seas).
     pub heading_rad: f64,
     /// The sea (irregular or one regular wave).
     pub sea: &'a Sea,
@@ -146,7 +146,7 @@ pub struct Model {
     pub mass: [[f64; 6]; 6],
     /// The infinite-frequency added mass A∞.
     pub added_mass_infinite: [[f64; 6]; 6],
-    /// Hydrostatic and gravity restoring C about R (hydro.md §4).
+    /// Hydrostatic and gravity restoring C about R (hydrodynamics.md §4).
     pub stiffness: [[f64; 6]; 6],
     /// Constant viscous damping (roll: ζ of critical with A44∞ and the rows' roll stiffness).
     pub damping: [[f64; 6]; 6],
@@ -496,7 +496,7 @@ impl Model {
         }
     }
 
-    /// Surge as a constant added mass and dashpot: Söding's A11 (hydro.md §3) and the
+    /// Surge as a constant added mass and dashpot: Söding's A11 (hydrodynamics.md §3) and the
     /// Haskind B11 at the design frequency (see [`FitReport::surge_dashpot`]).
     fn surge_dashpot(&mut self, setup: &Setup, s: &BuildWorkspace, fit: &mut FitReport) {
         let grid = setup.grid;
@@ -644,7 +644,7 @@ impl Model {
     }
 
     /// The linear motion per unit amplitude at ω: [−ω²(M + A) + iω(B + D) + C + K_rows] x = X
-    /// (hydro.md §4 with the rows for the soil).
+    /// (hydrodynamics.md §4 with the rows for the soil).
     fn linear_solve(&self, w: f64, h: &Hydrodynamics) -> Result<Vec6> {
         let m = {
             let mut m = self.mass;

@@ -586,7 +586,7 @@ fn oblique_excitation_is_the_beam_sea_haskind_force_at_ninety_degrees() {
 #[test]
 fn oblique_excitation_of_a_lewis_form_agrees_with_the_multipoles() {
     // The Lewis form traced by offsets, deep water: the close-fit sectional forces at four
-    // headings against the multipole path's (hydro.md §5.1–5.2), within 1 % of the force's
+    // headings against the multipole path's (hydrodynamics.md §5.1–5.2), within 1 % of the force's
     // scale ρgB (the panels and the 32-point polygon).
     let shape = crate::section::SectionShape {
         beam_m: 10.0,
@@ -648,7 +648,7 @@ fn pressure_integral_of_the_rectangle_is_its_closed_form() {
 
 #[test]
 fn infinite_frequency_heave_is_the_lewis_limit() {
-    // hydro.md's references: A33(∞)/(ρA) = 1 for the semicircle (the half of a circle's
+    // reference/hydro.md: A33(∞)/(ρA) = 1 for the semicircle (the half of a circle's
     // added mass ρπR², its image flow odd about the surface) and 1.03287 for the Lewis form
     // B/T = 2, σ = 0.9 (Landweber & de Macagno's closed form). The 32-offset polygon of the
     // circle is 0.2 % short of its area, so 0.5 % covers it and the panels.

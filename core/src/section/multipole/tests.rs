@@ -1,4 +1,4 @@
-//! Section hydrodynamics against `../shared/reference/hydro.md` (an independent
+//! Section hydrodynamics against `docs/reference/hydro.md` (an independent
 //! implementation of the same Ursell–Tasai method, cross-checked there against a panel
 //! method) and against identities that cannot be tuned: energy balance, reciprocity, Lewis
 //! limits, the low-frequency damping limit, scaling, b ≥ 0.
@@ -369,7 +369,7 @@ fn lewis_b_over_t_2_sigma_0_9_rows() {
 
 #[test]
 fn lewis_limits_are_approached() {
-    // hydro.md §1.4: a33(ω → ∞) and a22(ω → 0) of the Lewis map, ≤ 1 % at ξ = 60 and 0.002.
+    // hydrodynamics.md §1.4: a33(ω → ∞) and a22(ω → 0) of the Lewis map, ≤ 1 % at ξ = 60 and 0.002.
     for shape in [
         semicircle(1.0),
         SectionShape {
@@ -411,7 +411,7 @@ fn lewis_limits_are_approached() {
 
 #[test]
 fn low_frequency_heave_damping_tends_to_rho_b2_omega() {
-    // hydro.md §6.3: at ξ = 0.001, b33/(ρB²ω) = 0.990 for the semicircle and the barge.
+    // hydrodynamics.md §6.3: at ξ = 0.001, b33/(ρB²ω) = 0.990 for the semicircle and the barge.
     for shape in [
         semicircle(1.0),
         SectionShape {
@@ -435,7 +435,7 @@ fn low_frequency_heave_damping_tends_to_rho_b2_omega() {
 
 #[test]
 fn coefficients_scale_with_beam_at_fixed_xi() {
-    // hydro.md §2.5 item 5: a ∝ B², b ∝ B² sqrt(g/B) (roll: extra B² ).
+    // hydrodynamics.md §2.5 item 5: a ∝ B², b ∝ B² sqrt(g/B) (roll: extra B² ).
     let base = SectionShape {
         beam_m: 2.0,
         draft_m: 1.0,
@@ -465,7 +465,7 @@ fn coefficients_scale_with_beam_at_fixed_xi() {
 fn damping_is_never_negative_and_energy_balances() {
     // b ≥ 0 over shapes (deep to flat, thin to full) and frequencies; the energy identity to
     // 1e-3 with the default 30 multipoles for ξ ≤ 2 on ship-like sections (B/T ≥ 2; deep
-    // sections and high ξ converge more slowly, hydro.md §2.6) and with 60 for ξ ≤ 3; the
+    // sections and high ξ converge more slowly, hydrodynamics.md §2.6) and with 60 for ξ ≤ 3; the
     // flag set exactly when it fails.
     for (bt, sigma) in [
         (0.5, 0.75),
@@ -522,7 +522,7 @@ fn damping_is_never_negative_and_energy_balances() {
 
 #[test]
 fn deep_section_rolled_about_the_waterline_has_positive_ship_a24() {
-    // hydro.md §6.8: the keel moves to port for positive roll, so a24(ship) > 0.
+    // hydrodynamics.md §6.8: the keel moves to port for positive roll, so a24(ship) > 0.
     let shape = SectionShape {
         beam_m: 1.0,
         draft_m: 1.0,
@@ -774,7 +774,7 @@ fn potentials_are_returned_on_request() {
 #[test]
 fn quadrature_oversampling_does_not_change_the_answer() {
     // The least squares are discretised at Gauss nodes; the answer must not depend on how
-    // many (hydro.md §2.3 suggests 4N): default nodes vs 4N, over shapes and frequencies.
+    // many (hydrodynamics.md §2.3 suggests 4N): default nodes vs 4N, over shapes and frequencies.
     let mut worst = 0.0f64;
     for (bt, sigma) in [
         (0.5, 0.75),
