@@ -16,187 +16,50 @@
 #include <stdint.h>
 
 /*
- Capacity: the largest number of multipoles per problem.
+ Major ABI version: changes when a signature or struct layout changes incompatibly (while
+ it is 0, as semver has it, the minor version changes instead).
  */
-#define SSMLP_MAX_MULTIPOLES 60
+#define SSMLP_ABI_VERSION_MAJOR 1
 
 /*
- Default number of multipoles (used for `n_multipoles = 0`).
+ Minor ABI version: additions only (at major 0: any change, breaking ones included).
  */
-#define SSMLP_DEFAULT_MULTIPOLES 30
+#define SSMLP_ABI_VERSION_MINOR 1
 
 /*
- Flag: σ outside the Lewis range, clipped to just inside it.
+ International foot, m.
  */
-#define SSMLP_SECTION_FLAG_SIGMA_CLIPPED 1
+#define SSMLP_FOOT_M 0.3048
 
 /*
- Flag: concave bottom (deepest point off the centre line).
+ Kip (1000 lbf), N.
  */
-#define SSMLP_SECTION_FLAG_CONCAVE_BOTTOM 2
+#define SSMLP_KIP_N 4448.2216152605
 
 /*
- Flag: tumblehome (widest point below the waterline).
+ Long ton force (2240 lbf), N.
  */
-#define SSMLP_SECTION_FLAG_TUMBLEHOME 4
+#define SSMLP_LONG_TON_FORCE_N 9964.01641818352
 
 /*
- Flag: above the solver's range; infinite-frequency limit used (damping 0).
+ Long ton mass (2240 lb), kg.
  */
-#define SSMLP_SECTION_FLAG_ASYMPTOTE 8
+#define SSMLP_LONG_TON_MASS_KG 1016.0469088
 
 /*
- Flag: no draft or no beam: all coefficients zero.
+ Short ton force (2000 lbf), N.
  */
-#define SSMLP_SECTION_FLAG_NO_DRAFT 16
+#define SSMLP_SHORT_TON_FORCE_N 8896.443230521
 
 /*
- Flag: energy residual above 1e-3 (more multipoles would help).
+ Long-ton-force foot, N·m.
  */
-#define SSMLP_SECTION_FLAG_POOR_CONVERGENCE 32
+#define SSMLP_LONG_TON_FOOT_NM 3037.0322042623375
 
 /*
- Flag: less water under the keel than the smallest keel gap; solved with that gap.
+ Standard gravity, m/s².
  */
-#define SSMLP_SECTION_FLAG_MIN_GAP 64
-
-/*
- Words of the opaque part of `SsmlpSectionWorkspace`.
- */
-#define SSMLP_SECTION_WORKSPACE_WORDS 387024
-
-/*
- Most stations whose vertical shear and bending moment a simulation follows.
- */
-#define SSMLP_MAX_CUTS 8
-
-/*
- Most components of a simulated sea.
- */
-#define SSMLP_MAX_SEA_COMPONENTS 256
-
-/*
- Most poles of the memory model.
- */
-#define SSMLP_MAX_POLES 16
-
-/*
- A sea of `n_components` random components of a spectrum (docs/time-domain.md §4).
- */
-#define SSMLP_SIM_SEA_IRREGULAR 0
-
-/*
- One regular wave, crest at R at t = 0.
- */
-#define SSMLP_SIM_SEA_REGULAR 1
-
-/*
- Size of the model in 64-bit words (`sizeof(SsmlpSimModel)` adds its 16-byte header).
- Exactly the model of a 64-bit target; 32-bit targets use a little less of it.
- */
-#define SSMLP_SIM_MODEL_WORDS 34984
-
-/*
- Size of the building scratch in 64-bit words (`sizeof(SsmlpSimBuildWorkspace)` adds its
- 8-byte tag).
- */
-#define SSMLP_SIM_BUILD_WORDS 385861
-
-/*
- Size of the simulation state in 64-bit words (`sizeof(SsmlpSimulation)` adds its
- 16-byte header).
- */
-#define SSMLP_SIMULATION_WORDS 2949
-
-/*
- Preset code: clay of the paper's Table 1.
- */
-#define SSMLP_SOIL_CLAY 0
-
-/*
- Preset code: sand.
- */
-#define SSMLP_SOIL_SAND 1
-
-/*
- Preset code: soft rock.
- */
-#define SSMLP_SOIL_SOFT_ROCK 2
-
-/*
- Preset code: hard rock.
- */
-#define SSMLP_SOIL_HARD_ROCK 3
-
-/*
- Validity flag: embedment ratio E/B above the fitted range (2).
- */
-#define SSMLP_SOIL_FLAG_EMBEDMENT 1
-
-/*
- Validity flag: aspect ratio L/B above the range of the data behind the fits (4).
- */
-#define SSMLP_SOIL_FLAG_ASPECT 2
-
-/*
- Validity flag: dimensionless frequency a0 above the tabulated range (2).
- */
-#define SSMLP_SOIL_FLAG_FREQUENCY 4
-
-/*
- Information: ψ = Vp/Vs capped at 2.5 (nearly incompressible soils: clay, sand).
- */
-#define SSMLP_SOIL_FLAG_PSI_CAPPED 8
-
-/*
- Spectrum kind: Bretschneider with Hs and the peak period Tp (`period_s`).
- */
-#define SSMLP_SPECTRUM_BRETSCHNEIDER 0
-
-/*
- Spectrum kind: Bretschneider with Hs and the zero-crossing period Tz.
- */
-#define SSMLP_SPECTRUM_BRETSCHNEIDER_TZ 1
-
-/*
- Spectrum kind: ITTC with Hs and the mean period T1.
- */
-#define SSMLP_SPECTRUM_ITTC 2
-
-/*
- Spectrum kind: ITTC one-parameter (Hs only; period tied to Hs).
- */
-#define SSMLP_SPECTRUM_ONE_PARAMETER 3
-
-/*
- Spectrum kind: Pierson–Moskowitz from the wind speed at 19.5 m.
- */
-#define SSMLP_SPECTRUM_PIERSON_MOSKOWITZ 4
-
-/*
- Spectrum kind: JONSWAP with Hs, Tp and γ.
- */
-#define SSMLP_SPECTRUM_JONSWAP 5
-
-/*
- Spectrum kind: the caller's table (passed alongside).
- */
-#define SSMLP_SPECTRUM_TABULATED 6
-
-/*
- Statistic: significant amplitude 2√m0.
- */
-#define SSMLP_STATISTIC_SIGNIFICANT 0
-
-/*
- Statistic: most probable maximum in the duration.
- */
-#define SSMLP_STATISTIC_MOST_PROBABLE_MAX 1
-
-/*
- Statistic: expected maximum in the duration.
- */
-#define SSMLP_STATISTIC_EXPECTED_MAX 2
+#define SSMLP_STANDARD_GRAVITY_M_S2 9.80665
 
 /*
  Capacity: stations per hull.
@@ -274,50 +137,94 @@
 #define SSMLP_MAX_TIDE_LEVELS 256
 
 /*
- International foot, m.
+ Preset code: clay of the paper's Table 1.
  */
-#define SSMLP_FOOT_M 0.3048
+#define SSMLP_SOIL_CLAY 0
 
 /*
- Kip (1000 lbf), N.
+ Preset code: sand.
  */
-#define SSMLP_KIP_N 4448.2216152605
+#define SSMLP_SOIL_SAND 1
 
 /*
- Long ton force (2240 lbf), N.
+ Preset code: soft rock.
  */
-#define SSMLP_LONG_TON_FORCE_N 9964.01641818352
+#define SSMLP_SOIL_SOFT_ROCK 2
 
 /*
- Long ton mass (2240 lb), kg.
+ Preset code: hard rock.
  */
-#define SSMLP_LONG_TON_MASS_KG 1016.0469088
+#define SSMLP_SOIL_HARD_ROCK 3
 
 /*
- Short ton force (2000 lbf), N.
+ Validity flag: embedment ratio E/B above the fitted range (2).
  */
-#define SSMLP_SHORT_TON_FORCE_N 8896.443230521
+#define SSMLP_SOIL_FLAG_EMBEDMENT 1
 
 /*
- Long-ton-force foot, N·m.
+ Validity flag: aspect ratio L/B above the range of the data behind the fits (4).
  */
-#define SSMLP_LONG_TON_FOOT_NM 3037.0322042623375
+#define SSMLP_SOIL_FLAG_ASPECT 2
 
 /*
- Standard gravity, m/s².
+ Validity flag: dimensionless frequency a0 above the tabulated range (2).
  */
-#define SSMLP_STANDARD_GRAVITY_M_S2 9.80665
+#define SSMLP_SOIL_FLAG_FREQUENCY 4
 
 /*
- Major ABI version: changes when a signature or struct layout changes incompatibly (while
- it is 0, as semver has it, the minor version changes instead).
+ Information: ψ = Vp/Vs capped at 2.5 (nearly incompressible soils: clay, sand).
  */
-#define SSMLP_ABI_VERSION_MAJOR 1
+#define SSMLP_SOIL_FLAG_PSI_CAPPED 8
 
 /*
- Minor ABI version: additions only (at major 0: any change, breaking ones included).
+ Capacity: the largest number of multipoles per problem.
  */
-#define SSMLP_ABI_VERSION_MINOR 1
+#define SSMLP_MAX_MULTIPOLES 60
+
+/*
+ Default number of multipoles (used for `n_multipoles = 0`).
+ */
+#define SSMLP_DEFAULT_MULTIPOLES 30
+
+/*
+ Flag: σ outside the Lewis range, clipped to just inside it.
+ */
+#define SSMLP_SECTION_FLAG_SIGMA_CLIPPED 1
+
+/*
+ Flag: concave bottom (deepest point off the centre line).
+ */
+#define SSMLP_SECTION_FLAG_CONCAVE_BOTTOM 2
+
+/*
+ Flag: tumblehome (widest point below the waterline).
+ */
+#define SSMLP_SECTION_FLAG_TUMBLEHOME 4
+
+/*
+ Flag: above the solver's range; infinite-frequency limit used (damping 0).
+ */
+#define SSMLP_SECTION_FLAG_ASYMPTOTE 8
+
+/*
+ Flag: no draft or no beam: all coefficients zero.
+ */
+#define SSMLP_SECTION_FLAG_NO_DRAFT 16
+
+/*
+ Flag: energy residual above 1e-3 (more multipoles would help).
+ */
+#define SSMLP_SECTION_FLAG_POOR_CONVERGENCE 32
+
+/*
+ Flag: less water under the keel than the smallest keel gap; solved with that gap.
+ */
+#define SSMLP_SECTION_FLAG_MIN_GAP 64
+
+/*
+ Words of the opaque part of `SsmlpSectionWorkspace`.
+ */
+#define SSMLP_SECTION_WORKSPACE_WORDS 387024
 
 /*
  Most contacts of a condition (two pinnacles).
@@ -346,6 +253,99 @@
  Stations of `SsmlpSectionalLoads` (= `SSMLP_MAX_STATIONS`).
  */
 #define SSMLP_MAX_STATIONS_LOADS 64
+
+/*
+ Spectrum kind: Bretschneider with Hs and the peak period Tp (`period_s`).
+ */
+#define SSMLP_SPECTRUM_BRETSCHNEIDER 0
+
+/*
+ Spectrum kind: Bretschneider with Hs and the zero-crossing period Tz.
+ */
+#define SSMLP_SPECTRUM_BRETSCHNEIDER_TZ 1
+
+/*
+ Spectrum kind: ITTC with Hs and the mean period T1.
+ */
+#define SSMLP_SPECTRUM_ITTC 2
+
+/*
+ Spectrum kind: ITTC one-parameter (Hs only; period tied to Hs).
+ */
+#define SSMLP_SPECTRUM_ONE_PARAMETER 3
+
+/*
+ Spectrum kind: Pierson–Moskowitz from the wind speed at 19.5 m.
+ */
+#define SSMLP_SPECTRUM_PIERSON_MOSKOWITZ 4
+
+/*
+ Spectrum kind: JONSWAP with Hs, Tp and γ.
+ */
+#define SSMLP_SPECTRUM_JONSWAP 5
+
+/*
+ Spectrum kind: the caller's table (passed alongside).
+ */
+#define SSMLP_SPECTRUM_TABULATED 6
+
+/*
+ Statistic: significant amplitude 2√m0.
+ */
+#define SSMLP_STATISTIC_SIGNIFICANT 0
+
+/*
+ Statistic: most probable maximum in the duration.
+ */
+#define SSMLP_STATISTIC_MOST_PROBABLE_MAX 1
+
+/*
+ Statistic: expected maximum in the duration.
+ */
+#define SSMLP_STATISTIC_EXPECTED_MAX 2
+
+/*
+ Most stations whose vertical shear and bending moment a simulation follows.
+ */
+#define SSMLP_MAX_CUTS 8
+
+/*
+ Most components of a simulated sea.
+ */
+#define SSMLP_MAX_SEA_COMPONENTS 256
+
+/*
+ Most poles of the memory model.
+ */
+#define SSMLP_MAX_POLES 16
+
+/*
+ A sea of `n_components` random components of a spectrum (docs/time-domain.md §4).
+ */
+#define SSMLP_SIM_SEA_IRREGULAR 0
+
+/*
+ One regular wave, crest at R at t = 0.
+ */
+#define SSMLP_SIM_SEA_REGULAR 1
+
+/*
+ Size of the model in 64-bit words (`sizeof(SsmlpSimModel)` adds its 16-byte header).
+ Exactly the model of a 64-bit target; 32-bit targets use a little less of it.
+ */
+#define SSMLP_SIM_MODEL_WORDS 34984
+
+/*
+ Size of the building scratch in 64-bit words (`sizeof(SsmlpSimBuildWorkspace)` adds its
+ 8-byte tag).
+ */
+#define SSMLP_SIM_BUILD_WORDS 385861
+
+/*
+ Size of the simulation state in 64-bit words (`sizeof(SsmlpSimulation)` adds its
+ 16-byte header).
+ */
+#define SSMLP_SIMULATION_WORDS 2949
 
 /*
  Every status an ssmlp function returns (`typedef int32_t SsmlpStatus` in C).
@@ -663,23 +663,48 @@ typedef int32_t SsmlpStatus;
 #endif // __cplusplus
 
 /*
- The water: density, gravity, depth (0 = deep water, the only depth the hydrodynamics
- support).
+ A hull: stations with offsets (half-breadth `y_m` against height `z_m` above the baseline),
+ perpendiculars and depth, SI. Plain data; fill it or use `ssmlp_hull_box` /
+ `ssmlp_hull_from_arrays`.
  */
-typedef struct SsmlpEnvironment {
+typedef struct SsmlpHull {
     /*
-     Water density, kg/m³ (sea water 1025).
+     Stations used (2 ..= SSMLP_MAX_STATIONS).
      */
-    double water_density_kg_m3;
+    uint32_t n_stations;
     /*
-     Gravitational acceleration, m/s² (9.80665).
+     Padding, written 0 (every byte of the struct is defined).
      */
-    double gravity_m_s2;
+    uint32_t reserved;
     /*
-     Water depth, m; 0 means deep water.
+     Offset points used at each station (2 ..= SSMLP_MAX_OFFSETS).
      */
-    double water_depth_m;
-} SsmlpEnvironment;
+    uint32_t n_points[SSMLP_MAX_STATIONS];
+    /*
+     Station positions, m, strictly increasing.
+     */
+    double x_m[SSMLP_MAX_STATIONS];
+    /*
+     Heights above the baseline, m, strictly increasing per station.
+     */
+    double z_m[SSMLP_MAX_STATIONS][SSMLP_MAX_OFFSETS];
+    /*
+     Half-breadths, m.
+     */
+    double y_m[SSMLP_MAX_STATIONS][SSMLP_MAX_OFFSETS];
+    /*
+     Aft perpendicular, m.
+     */
+    double x_ap_m;
+    /*
+     Forward perpendicular, m.
+     */
+    double x_fp_m;
+    /*
+     Depth, m.
+     */
+    double depth_m;
+} SsmlpHull;
 
 /*
  Details of a failure, written (when the pointer is not NULL) by functions that take one.
@@ -709,6 +734,88 @@ typedef struct SsmlpDiagnostics {
 } SsmlpDiagnostics;
 
 /*
+ The water: density, gravity, depth (0 = deep water, the only depth the hydrodynamics
+ support).
+ */
+typedef struct SsmlpEnvironment {
+    /*
+     Water density, kg/m³ (sea water 1025).
+     */
+    double water_density_kg_m3;
+    /*
+     Gravitational acceleration, m/s² (9.80665).
+     */
+    double gravity_m_s2;
+    /*
+     Water depth, m; 0 means deep water.
+     */
+    double water_depth_m;
+} SsmlpEnvironment;
+
+/*
+ Hydrostatic particulars at a straight waterline (SI, plus TPI and MT1 in the salvor's
+ units as their names say).
+ */
+typedef struct SsmlpHydrostatics {
+    /*
+     Draft at the aft perpendicular, m.
+     */
+    double draft_aft_m;
+    /*
+     Draft at the forward perpendicular, m.
+     */
+    double draft_fwd_m;
+    /*
+     Displaced volume, m³.
+     */
+    double volume_m3;
+    /*
+     Displacement (mass), kg.
+     */
+    double displacement_kg;
+    /*
+     LCB, m.
+     */
+    double lcb_m;
+    /*
+     VCB above the baseline, m.
+     */
+    double vcb_m;
+    /*
+     Waterplane area, m².
+     */
+    double waterplane_area_m2;
+    /*
+     LCF, m.
+     */
+    double lcf_m;
+    /*
+     Transverse waterplane inertia, m⁴.
+     */
+    double i_t_m4;
+    /*
+     Longitudinal waterplane inertia about the LCF, m⁴.
+     */
+    double i_l_m4;
+    /*
+     KM transverse, m.
+     */
+    double km_t_m;
+    /*
+     KM longitudinal, m.
+     */
+    double km_l_m;
+    /*
+     Tons per inch, LT/in.
+     */
+    double tpi_lt_per_in;
+    /*
+     Moment to trim one inch from BM_L, LT·ft/in.
+     */
+    double mt1_lt_ft_per_in;
+} SsmlpHydrostatics;
+
+/*
  A grounded section as the strip theory sees it.
  */
 typedef struct SsmlpSectionShape {
@@ -725,6 +832,353 @@ typedef struct SsmlpSectionShape {
      */
     double area_m2;
 } SsmlpSectionShape;
+
+/*
+ Mass along the hull per interval between stations, KG and radii of gyration.
+ */
+typedef struct SsmlpLoading {
+    /*
+     Mass per unit length in interval i (stations i to i+1), kg/m.
+     */
+    double mass_per_length_kg_m[SSMLP_MAX_STATIONS];
+    /*
+     KG above the baseline, m.
+     */
+    double kg_m;
+    /*
+     Radius of gyration in roll, m.
+     */
+    double gyradius_roll_m;
+    /*
+     Radius of gyration in pitch, m.
+     */
+    double gyradius_pitch_m;
+    /*
+     Radius of gyration in yaw, m.
+     */
+    double gyradius_yaw_m;
+} SsmlpLoading;
+
+/*
+ A grounding: scenario, observation, contact geometry.
+ */
+typedef struct SsmlpGrounding {
+    /*
+     `SSMLP_GROUNDING_*`.
+     */
+    int32_t scenario;
+    /*
+     `SSMLP_OBSERVED_*`.
+     */
+    int32_t observation;
+    /*
+     Pinnacle position, or the aft pinnacle / aft end of the shelf, m.
+     */
+    double x1_m;
+    /*
+     Forward pinnacle / forward end of the shelf, m (unused for one pinnacle).
+     */
+    double x2_m;
+    /*
+     Contact length along the ship of a pinnacle, m.
+     */
+    double contact_length_m;
+    /*
+     Contact breadth for the soil patch, m (0: the hull's bottom breadth).
+     */
+    double contact_breadth_m;
+    /*
+     Embedment of a penetrable shelf, m.
+     */
+    double embedment_m;
+    /*
+     Observed draft at the aft perpendicular, m (drafts).
+     */
+    double draft_aft_m;
+    /*
+     Observed draft at the forward perpendicular, m (drafts).
+     */
+    double draft_fwd_m;
+    /*
+     Water depth at the first contact point, m (depths).
+     */
+    double depth1_m;
+    /*
+     Water depth at the second contact point, m (depths).
+     */
+    double depth2_m;
+} SsmlpGrounding;
+
+/*
+ The grounded equilibrium.
+ */
+typedef struct SsmlpEquilibrium {
+    /*
+     Hydrostatics at the grounded waterline.
+     */
+    struct SsmlpHydrostatics hydro;
+    /*
+     Weight, N.
+     */
+    double weight_n;
+    /*
+     LCG, m.
+     */
+    double lcg_m;
+    /*
+     Ground reaction, N.
+     */
+    double reaction_n;
+    /*
+     Centre of the reaction, m.
+     */
+    double reaction_x_m;
+    /*
+     Point loads of the distribution: positions, m.
+     */
+    double point_x_m[2];
+    /*
+     Point loads of the distribution: forces, N (two pinnacles: the lever rule).
+     */
+    double point_n[2];
+    /*
+     Line load of the distribution: from, to (m), and values there (N/m).
+     */
+    double line_x0_m;
+    /*
+     End of the line load, m.
+     */
+    double line_x1_m;
+    /*
+     Line load at its start, N/m.
+     */
+    double line_q0_n_m;
+    /*
+     Line load at its end, N/m.
+     */
+    double line_q1_n_m;
+    /*
+     Contact patch for the soil model: length along the ship, m.
+     */
+    double patch_length_m;
+    /*
+     Contact breadth, m.
+     */
+    double patch_breadth_m;
+    /*
+     Embedment, m.
+     */
+    double patch_embedment_m;
+    /*
+     Patch base centre, x, m.
+     */
+    double patch_x_m;
+    /*
+     Patch base height above the baseline, m.
+     */
+    double patch_z_m;
+    /*
+     Newton iterations (0 when the waterline was given).
+     */
+    uint32_t iterations;
+    /*
+     Padding, written 0 (every byte of the struct is defined).
+     */
+    uint32_t reserved;
+    /*
+     Final moment residual relative to W·Lpp.
+     */
+    double residual;
+} SsmlpEquilibrium;
+
+/*
+ IACS UR S11 / ABS rule bending moments, N·m (hogging positive).
+ */
+typedef struct SsmlpRuleBending {
+    /*
+     Wave coefficient C1.
+     */
+    double c1;
+    /*
+     Wave hogging moment, N·m.
+     */
+    double wave_hog_nm;
+    /*
+     Wave sagging moment, N·m.
+     */
+    double wave_sag_nm;
+    /*
+     Design still-water hogging moment, N·m.
+     */
+    double still_water_hog_nm;
+    /*
+     Design still-water sagging moment, N·m.
+     */
+    double still_water_sag_nm;
+    /*
+     Wave hogging moment, LT·ft.
+     */
+    double wave_hog_lt_ft;
+    /*
+     Wave sagging moment, LT·ft.
+     */
+    double wave_sag_lt_ft;
+    /*
+     Design still-water hogging moment, LT·ft.
+     */
+    double still_water_hog_lt_ft;
+    /*
+     Design still-water sagging moment, LT·ft.
+     */
+    double still_water_sag_lt_ft;
+    /*
+     `SSMLP_RULE_FLAG_LENGTH_OUT_OF_RANGE` when L is outside 90–500 m.
+     */
+    uint32_t flags;
+    /*
+     Padding, written 0 (every byte of the struct is defined).
+     */
+    uint32_t reserved;
+} SsmlpRuleBending;
+
+/*
+ Stability aground.
+ */
+typedef struct SsmlpStabilityAground {
+    /*
+     Virtual KG, m.
+     */
+    double kg_virtual_m;
+    /*
+     Virtual GM (R as weight removed at the keel), m.
+     */
+    double gm_virtual_m;
+    /*
+     Virtual GM (loss of KM), m.
+     */
+    double gm_virtual_km_m;
+    /*
+     Righting moment per radian, N·m.
+     */
+    double righting_per_rad_nm;
+} SsmlpStabilityAground;
+
+/*
+ Freeing force.
+ */
+typedef struct SsmlpFreeingForce {
+    /*
+     Friction coefficient used.
+     */
+    double mu;
+    /*
+     Friction part, N.
+     */
+    double friction_n;
+    /*
+     Slope part, N.
+     */
+    double slope_n;
+    /*
+     Adhesion part s_u·A, N.
+     */
+    double adhesion_n;
+    /*
+     Total, N.
+     */
+    double total_n;
+    /*
+     Total, long tons force.
+     */
+    double total_lt;
+    /*
+     Total, short tons force.
+     */
+    double total_short_tons;
+    /*
+     Total, kN.
+     */
+    double total_kn;
+} SsmlpFreeingForce;
+
+/*
+ A homogeneous elastic half-space (SI). `hysteretic_damping` is β_s, 0 for the paper's
+ elastic soil.
+ */
+typedef struct SsmlpSoil {
+    /*
+     Shear modulus G, Pa.
+     */
+    double shear_modulus_pa;
+    /*
+     Poisson ratio ν, −1 < ν < 0.5.
+     */
+    double poisson_ratio;
+    /*
+     Density ρ, kg/m³ (Vs = sqrt(G/ρ)).
+     */
+    double density_kg_m3;
+    /*
+     Hysteretic damping ratio β_s, 0 ≤ β_s < 1.
+     */
+    double hysteretic_damping;
+} SsmlpSoil;
+
+/*
+ A rectangular contact patch of the hull with the ground.
+ */
+typedef struct SsmlpContactPatch {
+    /*
+     Contact length along the ship (x), m.
+     */
+    double length_m;
+    /*
+     Contact breadth across the ship (y), m.
+     */
+    double breadth_m;
+    /*
+     Depth of embedment E, m.
+     */
+    double embedment_m;
+    /*
+     Centre of the contact base relative to the reference point, ship axes (x fwd), m.
+     */
+    double x_m;
+    /*
+     Centre of the contact base relative to the reference point (y to port), m.
+     */
+    double y_m;
+    /*
+     Centre of the contact base relative to the reference point (z up), m.
+     */
+    double z_m;
+} SsmlpContactPatch;
+
+/*
+ A complex double, `{ re, im }`: the layout of C99 `double _Complex` and Fortran
+ `complex(c_double_complex)`. Only ever passed behind a pointer.
+ */
+typedef struct SsmlpComplex {
+    /*
+     Real part.
+     */
+    double re;
+    /*
+     Imaginary part.
+     */
+    double im;
+} SsmlpComplex;
+
+/*
+ A complex 6×6 matrix in ship axes, row-major: `m[j][k]` is force j per unit displacement
+ k (DOF order surge, sway, heave, roll, pitch, yaw; SI units).
+ */
+typedef struct SsmlpMat6 {
+    /*
+     The entries.
+     */
+    struct SsmlpComplex m[6][6];
+} SsmlpMat6;
 
 /*
  2-D added mass and damping per unit length, SI, ship axes (y to port, z up), roll about
@@ -828,21 +1282,6 @@ typedef struct SsmlpSectionChecks {
 } SsmlpSectionChecks;
 
 /*
- A complex double, `{ re, im }`: the layout of C99 `double _Complex` and Fortran
- `complex(c_double_complex)`. Only ever passed behind a pointer.
- */
-typedef struct SsmlpComplex {
-    /*
-     Real part.
-     */
-    double re;
-    /*
-     Imaginary part.
-     */
-    double im;
-} SsmlpComplex;
-
-/*
  Caller-owned memory of the close-fit section solver (about 2.2 MB: give it static or heap
  storage, never the stack). Initialise once with `ssmlp_section_workspace_init`; one per
  thread; it keeps the last section's frequency-independent work, so solving one section at
@@ -885,89 +1324,19 @@ typedef struct SsmlpSectionOffsets {
 } SsmlpSectionOffsets;
 
 /*
- Caller-owned scratch of `ssmlp_sim_model_build` (about 3 MB). Initialise once with
- `ssmlp_sim_build_workspace_init`; one per thread; never shared between concurrent calls.
+ Caller-owned scratch of the wave stage (about 400 kB). Initialise once with
+ `ssmlp_wave_workspace_init`; one per thread; never shared between concurrent calls.
  */
-typedef struct SsmlpSimBuildWorkspace {
+typedef struct SsmlpWaveWorkspace {
     /*
-     Set by `ssmlp_sim_build_workspace_init`.
+     Set by `ssmlp_wave_workspace_init`.
      */
     uint64_t tag;
     /*
      Opaque.
      */
-    uint64_t opaque[SSMLP_SIM_BUILD_WORDS];
-} SsmlpSimBuildWorkspace;
-
-/*
- A hull: stations with offsets (half-breadth `y_m` against height `z_m` above the baseline),
- perpendiculars and depth, SI. Plain data; fill it or use `ssmlp_hull_box` /
- `ssmlp_hull_from_arrays`.
- */
-typedef struct SsmlpHull {
-    /*
-     Stations used (2 ..= SSMLP_MAX_STATIONS).
-     */
-    uint32_t n_stations;
-    /*
-     Padding, written 0 (every byte of the struct is defined).
-     */
-    uint32_t reserved;
-    /*
-     Offset points used at each station (2 ..= SSMLP_MAX_OFFSETS).
-     */
-    uint32_t n_points[SSMLP_MAX_STATIONS];
-    /*
-     Station positions, m, strictly increasing.
-     */
-    double x_m[SSMLP_MAX_STATIONS];
-    /*
-     Heights above the baseline, m, strictly increasing per station.
-     */
-    double z_m[SSMLP_MAX_STATIONS][SSMLP_MAX_OFFSETS];
-    /*
-     Half-breadths, m.
-     */
-    double y_m[SSMLP_MAX_STATIONS][SSMLP_MAX_OFFSETS];
-    /*
-     Aft perpendicular, m.
-     */
-    double x_ap_m;
-    /*
-     Forward perpendicular, m.
-     */
-    double x_fp_m;
-    /*
-     Depth, m.
-     */
-    double depth_m;
-} SsmlpHull;
-
-/*
- Mass along the hull per interval between stations, KG and radii of gyration.
- */
-typedef struct SsmlpLoading {
-    /*
-     Mass per unit length in interval i (stations i to i+1), kg/m.
-     */
-    double mass_per_length_kg_m[SSMLP_MAX_STATIONS];
-    /*
-     KG above the baseline, m.
-     */
-    double kg_m;
-    /*
-     Radius of gyration in roll, m.
-     */
-    double gyradius_roll_m;
-    /*
-     Radius of gyration in pitch, m.
-     */
-    double gyradius_pitch_m;
-    /*
-     Radius of gyration in yaw, m.
-     */
-    double gyradius_yaw_m;
-} SsmlpLoading;
+    uint64_t opaque[SSMLP_WAVE_WORKSPACE_WORDS];
+} SsmlpWaveWorkspace;
 
 /*
  The ship's rigid body: mass, centre of gravity (x in the hull's datum, KG above the
@@ -999,29 +1368,6 @@ typedef struct SsmlpRigidBody {
      */
     double gyradius_yaw_m;
 } SsmlpRigidBody;
-
-/*
- A homogeneous elastic half-space (SI). `hysteretic_damping` is β_s, 0 for the paper's
- elastic soil.
- */
-typedef struct SsmlpSoil {
-    /*
-     Shear modulus G, Pa.
-     */
-    double shear_modulus_pa;
-    /*
-     Poisson ratio ν, −1 < ν < 0.5.
-     */
-    double poisson_ratio;
-    /*
-     Density ρ, kg/m³ (Vs = sqrt(G/ρ)).
-     */
-    double density_kg_m3;
-    /*
-     Hysteretic damping ratio β_s, 0 ≤ β_s < 1.
-     */
-    double hysteretic_damping;
-} SsmlpSoil;
 
 /*
  One contact with the ground: soil, patch (centre of its base in hull coordinates: x in
@@ -1140,6 +1486,163 @@ typedef struct SsmlpCondition {
 } SsmlpCondition;
 
 /*
+ Added mass, damping (about R, SI, row-major `[j][k]`) and the wave exciting force and
+ moment per unit wave amplitude at one frequency and heading.
+ */
+typedef struct SsmlpHydrodynamics {
+    /*
+     Added mass.
+     */
+    double added_mass[6][6];
+    /*
+     Radiation damping.
+     */
+    double damping[6][6];
+    /*
+     Exciting force and moment, N/m and N·m/m.
+     */
+    struct SsmlpComplex exciting[6];
+} SsmlpHydrodynamics;
+
+/*
+ One station's strip coefficients at one frequency (roll about the level of R), as a
+ recorded sweep keeps them for the sectional loads (`ssmlp_wave_hydro_recorded`).
+ Layout of the core's `StripRecord`.
+ */
+typedef struct SsmlpStripRecord {
+    /*
+     Sway added mass a22, kg/m.
+     */
+    double a22;
+    /*
+     Sway damping b22, kg/(m·s).
+     */
+    double b22;
+    /*
+     Sway–roll added mass a24, kg.
+     */
+    double a24;
+    /*
+     Sway–roll damping b24, kg/s.
+     */
+    double b24;
+    /*
+     Roll added inertia a44, kg·m.
+     */
+    double a44;
+    /*
+     Roll damping b44, kg·m/s.
+     */
+    double b44;
+    /*
+     Heave added mass a33, kg/m.
+     */
+    double a33;
+    /*
+     Heave damping b33, kg/(m·s).
+     */
+    double b33;
+    /*
+     The section's validity flags at this frequency (`SSMLP_SECTION_FLAG_*`).
+     */
+    uint32_t flags;
+    /*
+     Padding, written 0 (every byte of the struct is defined).
+     */
+    uint32_t reserved;
+} SsmlpStripRecord;
+
+/*
+ One station's wave force per unit length and unit wave amplitude at one frequency and
+ heading, phased to R: surge, sway, heave (N/m/m) and roll about the level of R (N·m/m/m).
+ */
+typedef struct SsmlpStationForce {
+    /*
+     Surge.
+     */
+    struct SsmlpComplex surge;
+    /*
+     Sway.
+     */
+    struct SsmlpComplex sway;
+    /*
+     Heave.
+     */
+    struct SsmlpComplex heave;
+    /*
+     Roll.
+     */
+    struct SsmlpComplex roll;
+} SsmlpStationForce;
+
+/*
+ Motions at R and contact forces at one frequency and heading, per unit wave amplitude.
+ */
+typedef struct SsmlpResponse {
+    /*
+     Complex motion amplitudes at R (m/m, rad/m): surge, sway, heave, roll, pitch, yaw.
+     */
+    struct SsmlpComplex motion[6];
+    /*
+     Dynamic force and moment of each contact on the ship about its base centre, N/m and
+     N·m/m.
+     */
+    struct SsmlpComplex contact_force[SSMLP_MAX_CONTACTS][6];
+    /*
+     Contacts filled.
+     */
+    uint32_t n_contacts;
+    /*
+     Padding, written 0 (every byte of the struct is defined).
+     */
+    uint32_t reserved;
+    /*
+     Reciprocal condition number of the 6×6 system.
+     */
+    double rcond;
+} SsmlpResponse;
+
+/*
+ Sectional loads at every station, per unit wave amplitude (hydrodynamics.md §8): vertical shear
+ (up on the aft part), vertical moment (hogging positive, as the still-water loads),
+ horizontal shear (to port), horizontal moment and torsion about the cut.
+ */
+typedef struct SsmlpSectionalLoads {
+    /*
+     Stations filled.
+     */
+    uint32_t n_stations;
+    /*
+     Padding, written 0 (every byte of the struct is defined).
+     */
+    uint32_t reserved;
+    /*
+     Vertical shear, N/m.
+     */
+    struct SsmlpComplex vertical_shear[SSMLP_MAX_STATIONS_LOADS];
+    /*
+     Vertical bending moment, N·m/m.
+     */
+    struct SsmlpComplex vertical_moment[SSMLP_MAX_STATIONS_LOADS];
+    /*
+     Horizontal shear, N/m.
+     */
+    struct SsmlpComplex horizontal_shear[SSMLP_MAX_STATIONS_LOADS];
+    /*
+     Horizontal bending moment, N·m/m.
+     */
+    struct SsmlpComplex horizontal_moment[SSMLP_MAX_STATIONS_LOADS];
+    /*
+     Torsion, N·m/m.
+     */
+    struct SsmlpComplex torsion[SSMLP_MAX_STATIONS_LOADS];
+    /*
+     Closure residuals at the bow (relative; see the Rust docs of `wave_loads`).
+     */
+    double closure[5];
+} SsmlpSectionalLoads;
+
+/*
  A wave spectrum: kind and the parameters that kind uses (the rest ignored).
  */
 typedef struct SsmlpSpectrum {
@@ -1168,6 +1671,71 @@ typedef struct SsmlpSpectrum {
      */
     double wind_speed_m_s;
 } SsmlpSpectrum;
+
+/*
+ Short-term statistics of a response (hydrodynamics.md §9).
+ */
+typedef struct SsmlpStatistics {
+    /*
+     m0.
+     */
+    double m0;
+    /*
+     m2.
+     */
+    double m2;
+    /*
+     m4.
+     */
+    double m4;
+    /*
+     √m0.
+     */
+    double rms;
+    /*
+     2√m0.
+     */
+    double significant_amplitude;
+    /*
+     4√m0 (H1/3).
+     */
+    double significant_double_amplitude;
+    /*
+     2π√(m0/m2), s.
+     */
+    double zero_crossing_period_s;
+    /*
+     Cycles in the duration.
+     */
+    double cycles;
+    /*
+     √(2 m0 ln N).
+     */
+    double most_probable_maximum;
+    /*
+     √(2 m0 ln N)(1 + 0.2886/ln N).
+     */
+    double expected_maximum;
+    /*
+     Ochi's ε.
+     */
+    double bandwidth;
+} SsmlpStatistics;
+
+/*
+ Caller-owned scratch of `ssmlp_sim_model_build` (about 3 MB). Initialise once with
+ `ssmlp_sim_build_workspace_init`; one per thread; never shared between concurrent calls.
+ */
+typedef struct SsmlpSimBuildWorkspace {
+    /*
+     Set by `ssmlp_sim_build_workspace_init`.
+     */
+    uint64_t tag;
+    /*
+     Opaque.
+     */
+    uint64_t opaque[SSMLP_SIM_BUILD_WORDS];
+} SsmlpSimBuildWorkspace;
 
 /*
  The sea of a simulation.
@@ -1248,21 +1816,6 @@ typedef struct SsmlpSimSetup {
      */
     uint32_t cuts[SSMLP_MAX_CUTS];
 } SsmlpSimSetup;
-
-/*
- Caller-owned scratch of the wave stage (about 400 kB). Initialise once with
- `ssmlp_wave_workspace_init`; one per thread; never shared between concurrent calls.
- */
-typedef struct SsmlpWaveWorkspace {
-    /*
-     Set by `ssmlp_wave_workspace_init`.
-     */
-    uint64_t tag;
-    /*
-     Opaque.
-     */
-    uint64_t opaque[SSMLP_WAVE_WORKSPACE_WORDS];
-} SsmlpWaveWorkspace;
 
 /*
  A time-domain model of one condition in one sea (about 280 kB), written by
@@ -1603,877 +2156,27 @@ typedef struct SsmlpSimResults {
     struct SsmlpContactEvents events[SSMLP_MAX_CONTACTS];
 } SsmlpSimResults;
 
-/*
- A rectangular contact patch of the hull with the ground.
- */
-typedef struct SsmlpContactPatch {
-    /*
-     Contact length along the ship (x), m.
-     */
-    double length_m;
-    /*
-     Contact breadth across the ship (y), m.
-     */
-    double breadth_m;
-    /*
-     Depth of embedment E, m.
-     */
-    double embedment_m;
-    /*
-     Centre of the contact base relative to the reference point, ship axes (x fwd), m.
-     */
-    double x_m;
-    /*
-     Centre of the contact base relative to the reference point (y to port), m.
-     */
-    double y_m;
-    /*
-     Centre of the contact base relative to the reference point (z up), m.
-     */
-    double z_m;
-} SsmlpContactPatch;
-
-/*
- A complex 6×6 matrix in ship axes, row-major: `m[j][k]` is force j per unit displacement
- k (DOF order surge, sway, heave, roll, pitch, yaw; SI units).
- */
-typedef struct SsmlpMat6 {
-    /*
-     The entries.
-     */
-    struct SsmlpComplex m[6][6];
-} SsmlpMat6;
-
-/*
- Short-term statistics of a response (hydrodynamics.md §9).
- */
-typedef struct SsmlpStatistics {
-    /*
-     m0.
-     */
-    double m0;
-    /*
-     m2.
-     */
-    double m2;
-    /*
-     m4.
-     */
-    double m4;
-    /*
-     √m0.
-     */
-    double rms;
-    /*
-     2√m0.
-     */
-    double significant_amplitude;
-    /*
-     4√m0 (H1/3).
-     */
-    double significant_double_amplitude;
-    /*
-     2π√(m0/m2), s.
-     */
-    double zero_crossing_period_s;
-    /*
-     Cycles in the duration.
-     */
-    double cycles;
-    /*
-     √(2 m0 ln N).
-     */
-    double most_probable_maximum;
-    /*
-     √(2 m0 ln N)(1 + 0.2886/ln N).
-     */
-    double expected_maximum;
-    /*
-     Ochi's ε.
-     */
-    double bandwidth;
-} SsmlpStatistics;
-
-/*
- Hydrostatic particulars at a straight waterline (SI, plus TPI and MT1 in the salvor's
- units as their names say).
- */
-typedef struct SsmlpHydrostatics {
-    /*
-     Draft at the aft perpendicular, m.
-     */
-    double draft_aft_m;
-    /*
-     Draft at the forward perpendicular, m.
-     */
-    double draft_fwd_m;
-    /*
-     Displaced volume, m³.
-     */
-    double volume_m3;
-    /*
-     Displacement (mass), kg.
-     */
-    double displacement_kg;
-    /*
-     LCB, m.
-     */
-    double lcb_m;
-    /*
-     VCB above the baseline, m.
-     */
-    double vcb_m;
-    /*
-     Waterplane area, m².
-     */
-    double waterplane_area_m2;
-    /*
-     LCF, m.
-     */
-    double lcf_m;
-    /*
-     Transverse waterplane inertia, m⁴.
-     */
-    double i_t_m4;
-    /*
-     Longitudinal waterplane inertia about the LCF, m⁴.
-     */
-    double i_l_m4;
-    /*
-     KM transverse, m.
-     */
-    double km_t_m;
-    /*
-     KM longitudinal, m.
-     */
-    double km_l_m;
-    /*
-     Tons per inch, LT/in.
-     */
-    double tpi_lt_per_in;
-    /*
-     Moment to trim one inch from BM_L, LT·ft/in.
-     */
-    double mt1_lt_ft_per_in;
-} SsmlpHydrostatics;
-
-/*
- A grounding: scenario, observation, contact geometry.
- */
-typedef struct SsmlpGrounding {
-    /*
-     `SSMLP_GROUNDING_*`.
-     */
-    int32_t scenario;
-    /*
-     `SSMLP_OBSERVED_*`.
-     */
-    int32_t observation;
-    /*
-     Pinnacle position, or the aft pinnacle / aft end of the shelf, m.
-     */
-    double x1_m;
-    /*
-     Forward pinnacle / forward end of the shelf, m (unused for one pinnacle).
-     */
-    double x2_m;
-    /*
-     Contact length along the ship of a pinnacle, m.
-     */
-    double contact_length_m;
-    /*
-     Contact breadth for the soil patch, m (0: the hull's bottom breadth).
-     */
-    double contact_breadth_m;
-    /*
-     Embedment of a penetrable shelf, m.
-     */
-    double embedment_m;
-    /*
-     Observed draft at the aft perpendicular, m (drafts).
-     */
-    double draft_aft_m;
-    /*
-     Observed draft at the forward perpendicular, m (drafts).
-     */
-    double draft_fwd_m;
-    /*
-     Water depth at the first contact point, m (depths).
-     */
-    double depth1_m;
-    /*
-     Water depth at the second contact point, m (depths).
-     */
-    double depth2_m;
-} SsmlpGrounding;
-
-/*
- The grounded equilibrium.
- */
-typedef struct SsmlpEquilibrium {
-    /*
-     Hydrostatics at the grounded waterline.
-     */
-    struct SsmlpHydrostatics hydro;
-    /*
-     Weight, N.
-     */
-    double weight_n;
-    /*
-     LCG, m.
-     */
-    double lcg_m;
-    /*
-     Ground reaction, N.
-     */
-    double reaction_n;
-    /*
-     Centre of the reaction, m.
-     */
-    double reaction_x_m;
-    /*
-     Point loads of the distribution: positions, m.
-     */
-    double point_x_m[2];
-    /*
-     Point loads of the distribution: forces, N (two pinnacles: the lever rule).
-     */
-    double point_n[2];
-    /*
-     Line load of the distribution: from, to (m), and values there (N/m).
-     */
-    double line_x0_m;
-    /*
-     End of the line load, m.
-     */
-    double line_x1_m;
-    /*
-     Line load at its start, N/m.
-     */
-    double line_q0_n_m;
-    /*
-     Line load at its end, N/m.
-     */
-    double line_q1_n_m;
-    /*
-     Contact patch for the soil model: length along the ship, m.
-     */
-    double patch_length_m;
-    /*
-     Contact breadth, m.
-     */
-    double patch_breadth_m;
-    /*
-     Embedment, m.
-     */
-    double patch_embedment_m;
-    /*
-     Patch base centre, x, m.
-     */
-    double patch_x_m;
-    /*
-     Patch base height above the baseline, m.
-     */
-    double patch_z_m;
-    /*
-     Newton iterations (0 when the waterline was given).
-     */
-    uint32_t iterations;
-    /*
-     Padding, written 0 (every byte of the struct is defined).
-     */
-    uint32_t reserved;
-    /*
-     Final moment residual relative to W·Lpp.
-     */
-    double residual;
-} SsmlpEquilibrium;
-
-/*
- IACS UR S11 / ABS rule bending moments, N·m (hogging positive).
- */
-typedef struct SsmlpRuleBending {
-    /*
-     Wave coefficient C1.
-     */
-    double c1;
-    /*
-     Wave hogging moment, N·m.
-     */
-    double wave_hog_nm;
-    /*
-     Wave sagging moment, N·m.
-     */
-    double wave_sag_nm;
-    /*
-     Design still-water hogging moment, N·m.
-     */
-    double still_water_hog_nm;
-    /*
-     Design still-water sagging moment, N·m.
-     */
-    double still_water_sag_nm;
-    /*
-     Wave hogging moment, LT·ft.
-     */
-    double wave_hog_lt_ft;
-    /*
-     Wave sagging moment, LT·ft.
-     */
-    double wave_sag_lt_ft;
-    /*
-     Design still-water hogging moment, LT·ft.
-     */
-    double still_water_hog_lt_ft;
-    /*
-     Design still-water sagging moment, LT·ft.
-     */
-    double still_water_sag_lt_ft;
-    /*
-     `SSMLP_RULE_FLAG_LENGTH_OUT_OF_RANGE` when L is outside 90–500 m.
-     */
-    uint32_t flags;
-    /*
-     Padding, written 0 (every byte of the struct is defined).
-     */
-    uint32_t reserved;
-} SsmlpRuleBending;
-
-/*
- Stability aground.
- */
-typedef struct SsmlpStabilityAground {
-    /*
-     Virtual KG, m.
-     */
-    double kg_virtual_m;
-    /*
-     Virtual GM (R as weight removed at the keel), m.
-     */
-    double gm_virtual_m;
-    /*
-     Virtual GM (loss of KM), m.
-     */
-    double gm_virtual_km_m;
-    /*
-     Righting moment per radian, N·m.
-     */
-    double righting_per_rad_nm;
-} SsmlpStabilityAground;
-
-/*
- Freeing force.
- */
-typedef struct SsmlpFreeingForce {
-    /*
-     Friction coefficient used.
-     */
-    double mu;
-    /*
-     Friction part, N.
-     */
-    double friction_n;
-    /*
-     Slope part, N.
-     */
-    double slope_n;
-    /*
-     Adhesion part s_u·A, N.
-     */
-    double adhesion_n;
-    /*
-     Total, N.
-     */
-    double total_n;
-    /*
-     Total, long tons force.
-     */
-    double total_lt;
-    /*
-     Total, short tons force.
-     */
-    double total_short_tons;
-    /*
-     Total, kN.
-     */
-    double total_kn;
-} SsmlpFreeingForce;
-
-/*
- Added mass, damping (about R, SI, row-major `[j][k]`) and the wave exciting force and
- moment per unit wave amplitude at one frequency and heading.
- */
-typedef struct SsmlpHydrodynamics {
-    /*
-     Added mass.
-     */
-    double added_mass[6][6];
-    /*
-     Radiation damping.
-     */
-    double damping[6][6];
-    /*
-     Exciting force and moment, N/m and N·m/m.
-     */
-    struct SsmlpComplex exciting[6];
-} SsmlpHydrodynamics;
-
-/*
- One station's strip coefficients at one frequency (roll about the level of R), as a
- recorded sweep keeps them for the sectional loads (`ssmlp_wave_hydro_recorded`).
- Layout of the core's `StripRecord`.
- */
-typedef struct SsmlpStripRecord {
-    /*
-     Sway added mass a22, kg/m.
-     */
-    double a22;
-    /*
-     Sway damping b22, kg/(m·s).
-     */
-    double b22;
-    /*
-     Sway–roll added mass a24, kg.
-     */
-    double a24;
-    /*
-     Sway–roll damping b24, kg/s.
-     */
-    double b24;
-    /*
-     Roll added inertia a44, kg·m.
-     */
-    double a44;
-    /*
-     Roll damping b44, kg·m/s.
-     */
-    double b44;
-    /*
-     Heave added mass a33, kg/m.
-     */
-    double a33;
-    /*
-     Heave damping b33, kg/(m·s).
-     */
-    double b33;
-    /*
-     The section's validity flags at this frequency (`SSMLP_SECTION_FLAG_*`).
-     */
-    uint32_t flags;
-    /*
-     Padding, written 0 (every byte of the struct is defined).
-     */
-    uint32_t reserved;
-} SsmlpStripRecord;
-
-/*
- One station's wave force per unit length and unit wave amplitude at one frequency and
- heading, phased to R: surge, sway, heave (N/m/m) and roll about the level of R (N·m/m/m).
- */
-typedef struct SsmlpStationForce {
-    /*
-     Surge.
-     */
-    struct SsmlpComplex surge;
-    /*
-     Sway.
-     */
-    struct SsmlpComplex sway;
-    /*
-     Heave.
-     */
-    struct SsmlpComplex heave;
-    /*
-     Roll.
-     */
-    struct SsmlpComplex roll;
-} SsmlpStationForce;
-
-/*
- Motions at R and contact forces at one frequency and heading, per unit wave amplitude.
- */
-typedef struct SsmlpResponse {
-    /*
-     Complex motion amplitudes at R (m/m, rad/m): surge, sway, heave, roll, pitch, yaw.
-     */
-    struct SsmlpComplex motion[6];
-    /*
-     Dynamic force and moment of each contact on the ship about its base centre, N/m and
-     N·m/m.
-     */
-    struct SsmlpComplex contact_force[SSMLP_MAX_CONTACTS][6];
-    /*
-     Contacts filled.
-     */
-    uint32_t n_contacts;
-    /*
-     Padding, written 0 (every byte of the struct is defined).
-     */
-    uint32_t reserved;
-    /*
-     Reciprocal condition number of the 6×6 system.
-     */
-    double rcond;
-} SsmlpResponse;
-
-/*
- Sectional loads at every station, per unit wave amplitude (hydrodynamics.md §8): vertical shear
- (up on the aft part), vertical moment (hogging positive, as the still-water loads),
- horizontal shear (to port), horizontal moment and torsion about the cut.
- */
-typedef struct SsmlpSectionalLoads {
-    /*
-     Stations filled.
-     */
-    uint32_t n_stations;
-    /*
-     Padding, written 0 (every byte of the struct is defined).
-     */
-    uint32_t reserved;
-    /*
-     Vertical shear, N/m.
-     */
-    struct SsmlpComplex vertical_shear[SSMLP_MAX_STATIONS_LOADS];
-    /*
-     Vertical bending moment, N·m/m.
-     */
-    struct SsmlpComplex vertical_moment[SSMLP_MAX_STATIONS_LOADS];
-    /*
-     Horizontal shear, N/m.
-     */
-    struct SsmlpComplex horizontal_shear[SSMLP_MAX_STATIONS_LOADS];
-    /*
-     Horizontal bending moment, N·m/m.
-     */
-    struct SsmlpComplex horizontal_moment[SSMLP_MAX_STATIONS_LOADS];
-    /*
-     Torsion, N·m/m.
-     */
-    struct SsmlpComplex torsion[SSMLP_MAX_STATIONS_LOADS];
-    /*
-     Closure residuals at the bow (relative; see the Rust docs of `wave_loads`).
-     */
-    double closure[5];
-} SsmlpSectionalLoads;
-
 #ifdef __cplusplus
 extern "C" {
 #endif // __cplusplus
 
 /*
- Fill `*out` with sea water (1025 kg/m³), standard gravity and deep water.
-
- Pointers: `out` and `diag` must be NULL or valid for one write.
+ The loaded library's ABI version, `(major << 16) | minor`: compare with
+ `SSMLP_ABI_VERSION_MAJOR` from the header you compiled against.
  */
-SsmlpStatus ssmlp_environment_default(struct SsmlpEnvironment *out,
-                                      struct SsmlpDiagnostics *diag);
+uint32_t ssmlp_abi_version(void);
 
 /*
- Added mass and damping of one section at `omega_rad_s` (> 0), deep water, by Lewis form
- and Ursell–Tasai multipoles. `n_multipoles` 0 takes `SSMLP_DEFAULT_MULTIPOLES`; at most
- `SSMLP_MAX_MULTIPOLES`. A section with no draft gives zeros and
- `SSMLP_SECTION_FLAG_NO_DRAFT`; above the solver's range the infinite-frequency limit is
- returned with `SSMLP_SECTION_FLAG_ASYMPTOTE`. Optional output (may be NULL): the
- built-in checks of the solve.
-
- Pointers: each pointer must be NULL or valid for one read (inputs) or write (outputs).
+ A static, NUL-terminated description of `status`; never NULL; unknown codes give
+ "unknown status".
  */
-SsmlpStatus ssmlp_section_coefficients(const struct SsmlpEnvironment *env,
-                                       const struct SsmlpSectionShape *shape,
-                                       double omega_rad_s,
-                                       size_t n_multipoles,
-                                       struct SsmlpSectionCoefficients *out,
-                                       struct SsmlpSectionChecks *out_checks,
-                                       struct SsmlpDiagnostics *diag);
+const char *ssmlp_status_str(int32_t status);
 
 /*
- Roll coefficients of `*input` moved to a point on the centre line `z_m` metres above the
- waterline (hydrodynamics.md §2.4, ship signs): `a24' = a24 + z a22`, `a44' = a44 + 2 z a24 + z² a22`, and the
- same for damping. `out` may equal `input`.
-
- Pointers: `input` must be NULL or valid for one read, `out` and `diag` NULL or valid for one write.
+ The C name of a status (`"SSMLP_STATUS_OK"`, …), static and never NULL; unknown codes
+ give "SSMLP_STATUS_UNKNOWN".
  */
-SsmlpStatus ssmlp_section_transfer_roll(const struct SsmlpSectionCoefficients *input,
-                                        double z_m,
-                                        struct SsmlpSectionCoefficients *out,
-                                        struct SsmlpDiagnostics *diag);
-
-/*
- Söding's surge added mass `2.7 ρ ∇^{5/3} / L²` (hydrodynamics.md §3), kg.
-
- Pointers: `out_kg` and `diag` must be NULL or valid for one write.
- */
-SsmlpStatus ssmlp_surge_added_mass(double water_density_kg_m3,
-                                   double volume_m3,
-                                   double length_m,
-                                   double *out_kg,
-                                   struct SsmlpDiagnostics *diag);
-
-/*
- The Froude–Krylov surge exciting force per unit wave amplitude (N/m, complex, phase
- relative to the crest at x = 0) at heading `heading_rad` (µ: 0 following, π head seas),
- from `n_stations` stations at `x_m[i]` (strictly increasing) with sections `shapes[i]`.
-
- Pointers: `env` NULL or readable; `x_m`, `shapes` NULL or valid for `n_stations` reads; `out` NULL
- or writable; `diag` NULL or writable.
- */
-SsmlpStatus ssmlp_surge_excitation(const struct SsmlpEnvironment *env,
-                                   const double *x_m,
-                                   const struct SsmlpSectionShape *shapes,
-                                   size_t n_stations,
-                                   double omega_rad_s,
-                                   double heading_rad,
-                                   struct SsmlpComplex *out,
-                                   struct SsmlpDiagnostics *diag);
-
-/*
- Surge radiation damping by the Haskind relation on the Froude–Krylov surge force
- (hydrodynamics.md §3), kg/s, from the same station arrays as `ssmlp_surge_excitation`.
-
- Pointers: as `ssmlp_surge_excitation`.
- */
-SsmlpStatus ssmlp_surge_damping(const struct SsmlpEnvironment *env,
-                                const double *x_m,
-                                const struct SsmlpSectionShape *shapes,
-                                size_t n_stations,
-                                double omega_rad_s,
-                                double *out_kg_s,
-                                struct SsmlpDiagnostics *diag);
-
-/*
- Initialise a caller-owned section workspace. `abi_major` = `SSMLP_ABI_VERSION_MAJOR` and
- `size` = `sizeof(SsmlpSectionWorkspace)` as compiled; a mismatch is
- `SSMLP_STATUS_VERSION_MISMATCH`.
-
- Pointers: `ws` NULL or valid for writes of `size` bytes, 8-byte aligned; `diag` NULL or
- writable.
- */
-SsmlpStatus ssmlp_section_workspace_init(uint32_t abi_major,
-                                         size_t size,
-                                         struct SsmlpSectionWorkspace *ws,
-                                         struct SsmlpDiagnostics *diag);
-
-/*
- Added mass and damping of one section given by its own offsets, at `omega_rad_s` (> 0),
- by the close-fit hybrid boundary-element method in water of depth `env->water_depth_m`
- (0 = deep; otherwise more than the draft): sway, heave and roll about the waterline point
- and the sway–roll coupling, per unit length (see docs/finite-depth.md). `out->flags` is 0;
- `out->sigma_used` is the section's area coefficient; `out->energy_residual` the largest
- relative difference between the damping from the pressure and from the radiated waves.
- A section with B/T below 0.1 or a height that goes down again is refused.
-
- Pointers: `env`, `half` NULL or readable; `ws` NULL or an initialised section workspace
- not used concurrently; `out`, `diag` NULL or writable.
- */
-SsmlpStatus ssmlp_section_close_fit(const struct SsmlpEnvironment *env,
-                                    const struct SsmlpSectionOffsets *half,
-                                    double omega_rad_s,
-                                    struct SsmlpSectionWorkspace *ws,
-                                    struct SsmlpSectionCoefficients *out,
-                                    struct SsmlpDiagnostics *diag);
-
-/*
- Initialise a caller-owned building scratch. `abi_major` = `SSMLP_ABI_VERSION_MAJOR` and
- `size` = `sizeof(SsmlpSimBuildWorkspace)` as compiled; a mismatch is
- `SSMLP_STATUS_VERSION_MISMATCH`.
-
- Pointers: `ws` NULL or valid for writes of `size` bytes, 8-byte aligned.
- */
-SsmlpStatus ssmlp_sim_build_workspace_init(uint32_t abi_major,
-                                           size_t size,
-                                           struct SsmlpSimBuildWorkspace *ws,
-                                           struct SsmlpDiagnostics *diag);
-
-/*
- Build the time-domain model of condition `cond` of `hull` and `loading` in `sea` as
- `setup` says (docs/time-domain.md): the infinite-frequency added mass, the memory fitted
- to the damping on the kernel grid, the contact rows, the sea's exciting forces, the cuts'
- load operators and the linear prediction. `abi_major` = `SSMLP_ABI_VERSION_MAJOR` and
- `size` = `sizeof(SsmlpSimModel)`. `wave_ws` is the wave stage's workspace, `build_ws` the
- building scratch (both initialised). On failure the model is left unbuilt (every later
- use of it is refused).
-
- Pointers: `hull`, `loading`, `cond`, `sea`, `setup` NULL or readable; `wave_ws`,
- `build_ws` NULL or initialised and not used concurrently; `model` NULL or valid for
- writes of `size` bytes, 8-byte aligned, overlapping no other argument; `diag` NULL or
- writable.
- */
-SsmlpStatus ssmlp_sim_model_build(uint32_t abi_major,
-                                  size_t size,
-                                  const struct SsmlpHull *hull,
-                                  const struct SsmlpLoading *loading,
-                                  const struct SsmlpCondition *cond,
-                                  const struct SsmlpSimSea *sea,
-                                  const struct SsmlpSimSetup *setup,
-                                  struct SsmlpWaveWorkspace *wave_ws,
-                                  struct SsmlpSimBuildWorkspace *build_ws,
-                                  struct SsmlpSimModel *model,
-                                  struct SsmlpDiagnostics *diag);
-
-/*
- What the built `model` is (its fit, its default step, its contacts, cuts and sea) and
- the linear prediction of its sea, lift-off included, over `duration_s` after the ramp.
-
- Pointers: `model` NULL or a model not being built concurrently; `out`, `diag` NULL or
- writable.
- */
-SsmlpStatus ssmlp_sim_model_info(const struct SsmlpSimModel *model,
-                                 double duration_s,
-                                 struct SsmlpSimModelInfo *out,
-                                 struct SsmlpDiagnostics *diag);
-
-/*
- Start a simulation of the built `model` from rest at the static equilibrium with the step
- `step_s` (0: the model's default, `SsmlpSimModelInfo.default_step_s`), the waves ramped
- up over `ramp_s` (statistics start after it), and springs that may open (`lift_off` 1) or
- pull as they push (0: the frequency domain's linear contact). `abi_major` =
- `SSMLP_ABI_VERSION_MAJOR` and `size` = `sizeof(SsmlpSimulation)`.
-
- Pointers: `model` NULL or a built model not being built concurrently; `sim` NULL or valid
- for writes of `size` bytes, 8-byte aligned; `diag` NULL or writable.
- */
-SsmlpStatus ssmlp_simulation_init(uint32_t abi_major,
-                                  size_t size,
-                                  const struct SsmlpSimModel *model,
-                                  double step_s,
-                                  double ramp_s,
-                                  uint32_t lift_off,
-                                  struct SsmlpSimulation *sim,
-                                  struct SsmlpDiagnostics *diag);
-
-/*
- Advance `sim` (initialised from `model`) by `n_steps` steps, then write its state to
- `sample` when `sample` is not NULL (`n_steps` 0: the state now). A step whose Newton
- iteration does not converge is counted in the results, not refused; a state that is no
- longer finite is `SSMLP_STATUS_INVALID_MOTION` naming `sim` with the time reached as the
- value, and leaves the simulation uninitialised (init it again to go on).
-
- Pointers: `model` NULL or the built model `sim` was initialised from; `sim` NULL or an
- initialised simulation not used concurrently; `sample`, `diag` NULL or writable.
- */
-SsmlpStatus ssmlp_simulation_step(const struct SsmlpSimModel *model,
-                                  struct SsmlpSimulation *sim,
-                                  uint32_t n_steps,
-                                  struct SsmlpSimSample *sample,
-                                  struct SsmlpDiagnostics *diag);
-
-/*
- The statistics of `sim` so far: time, steps, each channel's mean, standard deviation and
- extremes after the ramp, and each contact's lift-offs and impacts. Counts and sizes from
- `model` (the model `sim` was initialised from).
-
- Pointers: `model` NULL or the built model `sim` was initialised from; `sim` NULL or an
- initialised simulation not used concurrently; `out`, `diag` NULL or writable.
- */
-SsmlpStatus ssmlp_simulation_results(const struct SsmlpSimModel *model,
-                                     struct SsmlpSimulation *sim,
-                                     struct SsmlpSimResults *out,
-                                     struct SsmlpDiagnostics *diag);
-
-/*
- Fill `*out` with the Table 1 soil `soil_kind` (`SSMLP_SOIL_*`) in SI: G, ν and Vs as
- tabulated, ρ = G/Vs² (within 0.12 % of the table's ρ).
-
- Pointers: `out` and `diag` must be NULL or valid for one write.
- */
-SsmlpStatus ssmlp_soil_preset(int32_t soil_kind,
-                              struct SsmlpSoil *out,
-                              struct SsmlpDiagnostics *diag);
-
-/*
- The 6×6 complex soil impedance of `patch` on `soil` at `omega_rad_s` (≥ 0; 0 is static),
- about the reference point the patch position is measured from (full Tᵀ K T transfer).
- Optional outputs (each may be NULL): the impedance at the centre of the contact base
- (ship axes) and the validity flags (`SSMLP_SOIL_FLAG_*`; extrapolations are flagged, not
- refused).
-
- Pointers: each pointer must be NULL or valid for one read (inputs) or write (outputs); `out` and
- `out_at_base` must not overlap.
- */
-SsmlpStatus ssmlp_soil_impedance(const struct SsmlpSoil *soil,
-                                 const struct SsmlpContactPatch *patch,
-                                 double omega_rad_s,
-                                 struct SsmlpMat6 *out,
-                                 struct SsmlpMat6 *out_at_base,
-                                 uint32_t *out_flags,
-                                 struct SsmlpDiagnostics *diag);
-
-/*
- Solve `a x_k = b_k` for `n_rhs` right-hand sides stored one after another (`b[6*k + i]`),
- factoring once (LU with partial pivoting). `SSMLP_STATUS_SINGULAR` when a pivot falls
- below 6ε times the largest entry (`diag.index` = the pivot column). Optional output (may
- be NULL): the reciprocal condition number in the 1-norm.
-
- Pointers: `a` must be NULL or valid for one read; `b` for `6*n_rhs` reads; `x` for `6*n_rhs`
- writes (it may alias `b` exactly); `rcond` and `diag` NULL or valid for one write.
- */
-SsmlpStatus ssmlp_lu6_solve(const struct SsmlpMat6 *a,
-                            const struct SsmlpComplex *b,
-                            size_t n_rhs,
-                            struct SsmlpComplex *x,
-                            double *rcond,
-                            struct SsmlpDiagnostics *diag);
-
-/*
- Spectral density of `spectrum` at `omega_rad_s` (m²·s/rad). `table_omega`,
- `table_density` (`table_len` each) are used by `SSMLP_SPECTRUM_TABULATED` only ((NULL, 0)
- otherwise).
-
- Pointers: `spectrum` NULL or readable; tables NULL or valid for `table_len` reads; `out`, `diag`
- NULL or writable.
- */
-SsmlpStatus ssmlp_spectrum_density(const struct SsmlpSpectrum *spectrum_in,
-                                   const double *table_omega,
-                                   const double *table_density,
-                                   size_t table_len,
-                                   double omega_rad_s,
-                                   double gravity_m_s2,
-                                   double *out,
-                                   struct SsmlpDiagnostics *diag);
-
-/*
- Short-term statistics of a response with amplitude operator `rao_amplitude[i]` at
- `omegas_rad_s[i]` (`n` each, ω strictly increasing) in the sea `spectrum` over a storm of
- `duration_s` (hydrodynamics.md §9: trapezoidal moments of |RAO|² S on the RAO's grid).
-
- Pointers: arrays NULL or valid for their counts; `spectrum` NULL or readable; `out`, `diag` NULL or
- writable.
- */
-SsmlpStatus ssmlp_response_statistics(const double *omegas_rad_s,
-                                      const double *rao_amplitude,
-                                      size_t n,
-                                      const struct SsmlpSpectrum *spectrum_in,
-                                      const double *table_omega,
-                                      const double *table_density,
-                                      size_t table_len,
-                                      double gravity_m_s2,
-                                      double duration_s,
-                                      struct SsmlpStatistics *out,
-                                      struct SsmlpDiagnostics *diag);
-
-/*
- The significant wave height (m) at which the total `still_water ± statistic` of a
- response first reaches `design` (its sign says sagging or hogging), for the sea family of
- `spectrum` scaled in Hs (the one-parameter spectrum moves its period with Hs; the others
- keep theirs), searched up to `hs_max_m`. `*found` = 1 and `*hs_m` set when reached
- (0 when the still-water value alone exceeds it); `*found` = 0 when not reached.
-
- Pointers: arrays NULL or valid for `n` reads; `spectrum` NULL or readable; `hs_m`, `found`, `diag`
- NULL or writable.
- */
-SsmlpStatus ssmlp_hs_at_design(const double *omegas_rad_s,
-                               const double *rao_amplitude,
-                               size_t n,
-                               const struct SsmlpSpectrum *spectrum_in,
-                               double gravity_m_s2,
-                               double duration_s,
-                               int32_t statistic_kind,
-                               double still_water,
-                               double design,
-                               double hs_max_m,
-                               double *hs_m,
-                               uint32_t *found,
-                               struct SsmlpDiagnostics *diag);
+const char *ssmlp_status_name(int32_t status);
 
 /*
  A box barge of length × breadth × depth with `n_stations` equally spaced stations from
@@ -2536,6 +2239,32 @@ SsmlpStatus ssmlp_hydrostatics(const struct SsmlpHull *hull,
                                double draft_fwd_m,
                                struct SsmlpHydrostatics *out,
                                struct SsmlpDiagnostics *diag);
+
+/*
+ Station `station` of the hull cut at a waterline `waterline_m` above the baseline: beam,
+ draft (to the lowest offset) and immersed area, the section the hydrodynamics take; zeros
+ when it is out of the water. `station` < n_stations.
+
+ Pointers: `hull` NULL or readable; `out`, `diag` NULL or writable.
+ */
+SsmlpStatus ssmlp_hull_section(const struct SsmlpHull *hull,
+                               size_t station,
+                               double waterline_m,
+                               struct SsmlpSectionShape *out,
+                               struct SsmlpDiagnostics *diag);
+
+/*
+ The free-floating waterline of the loaded hull (no contact): drafts at the
+ perpendiculars such that the displacement equals the mass and LCB = LCG (Newton).
+
+ Pointers: inputs NULL or readable; outputs NULL or writable.
+ */
+SsmlpStatus ssmlp_free_floating(const struct SsmlpHull *hull,
+                                const struct SsmlpLoading *loading,
+                                const struct SsmlpEnvironment *env,
+                                double *draft_aft_m,
+                                double *draft_fwd_m,
+                                struct SsmlpDiagnostics *diag);
 
 /*
  A loading whose weight equals the free-floating displacement at the drafts, spread
@@ -2729,48 +2458,144 @@ SsmlpStatus ssmlp_freeing_force(double reaction_n,
                                 struct SsmlpDiagnostics *diag);
 
 /*
- Station `station` of the hull cut at a waterline `waterline_m` above the baseline: beam,
- draft (to the lowest offset) and immersed area, the section the hydrodynamics take; zeros
- when it is out of the water. `station` < n_stations.
+ Fill `*out` with the Table 1 soil `soil_kind` (`SSMLP_SOIL_*`) in SI: G, ν and Vs as
+ tabulated, ρ = G/Vs² (within 0.12 % of the table's ρ).
 
- Pointers: `hull` NULL or readable; `out`, `diag` NULL or writable.
+ Pointers: `out` and `diag` must be NULL or valid for one write.
  */
-SsmlpStatus ssmlp_hull_section(const struct SsmlpHull *hull,
-                               size_t station,
-                               double waterline_m,
-                               struct SsmlpSectionShape *out,
-                               struct SsmlpDiagnostics *diag);
+SsmlpStatus ssmlp_soil_preset(int32_t soil_kind,
+                              struct SsmlpSoil *out,
+                              struct SsmlpDiagnostics *diag);
 
 /*
- The free-floating waterline of the loaded hull (no contact): drafts at the
- perpendiculars such that the displacement equals the mass and LCB = LCG (Newton).
+ The 6×6 complex soil impedance of `patch` on `soil` at `omega_rad_s` (≥ 0; 0 is static),
+ about the reference point the patch position is measured from (full Tᵀ K T transfer).
+ Optional outputs (each may be NULL): the impedance at the centre of the contact base
+ (ship axes) and the validity flags (`SSMLP_SOIL_FLAG_*`; extrapolations are flagged, not
+ refused).
 
- Pointers: inputs NULL or readable; outputs NULL or writable.
+ Pointers: each pointer must be NULL or valid for one read (inputs) or write (outputs); `out` and
+ `out_at_base` must not overlap.
  */
-SsmlpStatus ssmlp_free_floating(const struct SsmlpHull *hull,
-                                const struct SsmlpLoading *loading,
-                                const struct SsmlpEnvironment *env,
-                                double *draft_aft_m,
-                                double *draft_fwd_m,
+SsmlpStatus ssmlp_soil_impedance(const struct SsmlpSoil *soil,
+                                 const struct SsmlpContactPatch *patch,
+                                 double omega_rad_s,
+                                 struct SsmlpMat6 *out,
+                                 struct SsmlpMat6 *out_at_base,
+                                 uint32_t *out_flags,
+                                 struct SsmlpDiagnostics *diag);
+
+/*
+ Fill `*out` with sea water (1025 kg/m³), standard gravity and deep water.
+
+ Pointers: `out` and `diag` must be NULL or valid for one write.
+ */
+SsmlpStatus ssmlp_environment_default(struct SsmlpEnvironment *out,
+                                      struct SsmlpDiagnostics *diag);
+
+/*
+ Added mass and damping of one section at `omega_rad_s` (> 0), deep water, by Lewis form
+ and Ursell–Tasai multipoles. `n_multipoles` 0 takes `SSMLP_DEFAULT_MULTIPOLES`; at most
+ `SSMLP_MAX_MULTIPOLES`. A section with no draft gives zeros and
+ `SSMLP_SECTION_FLAG_NO_DRAFT`; above the solver's range the infinite-frequency limit is
+ returned with `SSMLP_SECTION_FLAG_ASYMPTOTE`. Optional output (may be NULL): the
+ built-in checks of the solve.
+
+ Pointers: each pointer must be NULL or valid for one read (inputs) or write (outputs).
+ */
+SsmlpStatus ssmlp_section_coefficients(const struct SsmlpEnvironment *env,
+                                       const struct SsmlpSectionShape *shape,
+                                       double omega_rad_s,
+                                       size_t n_multipoles,
+                                       struct SsmlpSectionCoefficients *out,
+                                       struct SsmlpSectionChecks *out_checks,
+                                       struct SsmlpDiagnostics *diag);
+
+/*
+ Roll coefficients of `*input` moved to a point on the centre line `z_m` metres above the
+ waterline (hydrodynamics.md §2.4, ship signs): `a24' = a24 + z a22`, `a44' = a44 + 2 z a24 + z² a22`, and the
+ same for damping. `out` may equal `input`.
+
+ Pointers: `input` must be NULL or valid for one read, `out` and `diag` NULL or valid for one write.
+ */
+SsmlpStatus ssmlp_section_transfer_roll(const struct SsmlpSectionCoefficients *input,
+                                        double z_m,
+                                        struct SsmlpSectionCoefficients *out,
+                                        struct SsmlpDiagnostics *diag);
+
+/*
+ Söding's surge added mass `2.7 ρ ∇^{5/3} / L²` (hydrodynamics.md §3), kg.
+
+ Pointers: `out_kg` and `diag` must be NULL or valid for one write.
+ */
+SsmlpStatus ssmlp_surge_added_mass(double water_density_kg_m3,
+                                   double volume_m3,
+                                   double length_m,
+                                   double *out_kg,
+                                   struct SsmlpDiagnostics *diag);
+
+/*
+ The Froude–Krylov surge exciting force per unit wave amplitude (N/m, complex, phase
+ relative to the crest at x = 0) at heading `heading_rad` (µ: 0 following, π head seas),
+ from `n_stations` stations at `x_m[i]` (strictly increasing) with sections `shapes[i]`.
+
+ Pointers: `env` NULL or readable; `x_m`, `shapes` NULL or valid for `n_stations` reads; `out` NULL
+ or writable; `diag` NULL or writable.
+ */
+SsmlpStatus ssmlp_surge_excitation(const struct SsmlpEnvironment *env,
+                                   const double *x_m,
+                                   const struct SsmlpSectionShape *shapes,
+                                   size_t n_stations,
+                                   double omega_rad_s,
+                                   double heading_rad,
+                                   struct SsmlpComplex *out,
+                                   struct SsmlpDiagnostics *diag);
+
+/*
+ Surge radiation damping by the Haskind relation on the Froude–Krylov surge force
+ (hydrodynamics.md §3), kg/s, from the same station arrays as `ssmlp_surge_excitation`.
+
+ Pointers: as `ssmlp_surge_excitation`.
+ */
+SsmlpStatus ssmlp_surge_damping(const struct SsmlpEnvironment *env,
+                                const double *x_m,
+                                const struct SsmlpSectionShape *shapes,
+                                size_t n_stations,
+                                double omega_rad_s,
+                                double *out_kg_s,
                                 struct SsmlpDiagnostics *diag);
 
 /*
- A static, NUL-terminated description of `status`; never NULL; unknown codes give
- "unknown status".
+ Initialise a caller-owned section workspace. `abi_major` = `SSMLP_ABI_VERSION_MAJOR` and
+ `size` = `sizeof(SsmlpSectionWorkspace)` as compiled; a mismatch is
+ `SSMLP_STATUS_VERSION_MISMATCH`.
+
+ Pointers: `ws` NULL or valid for writes of `size` bytes, 8-byte aligned; `diag` NULL or
+ writable.
  */
-const char *ssmlp_status_str(int32_t status);
+SsmlpStatus ssmlp_section_workspace_init(uint32_t abi_major,
+                                         size_t size,
+                                         struct SsmlpSectionWorkspace *ws,
+                                         struct SsmlpDiagnostics *diag);
 
 /*
- The C name of a status (`"SSMLP_STATUS_OK"`, …), static and never NULL; unknown codes
- give "SSMLP_STATUS_UNKNOWN".
- */
-const char *ssmlp_status_name(int32_t status);
+ Added mass and damping of one section given by its own offsets, at `omega_rad_s` (> 0),
+ by the close-fit hybrid boundary-element method in water of depth `env->water_depth_m`
+ (0 = deep; otherwise more than the draft): sway, heave and roll about the waterline point
+ and the sway–roll coupling, per unit length (see docs/finite-depth.md). `out->flags` is 0;
+ `out->sigma_used` is the section's area coefficient; `out->energy_residual` the largest
+ relative difference between the damping from the pressure and from the radiated waves.
+ A section with B/T below 0.1 or a height that goes down again is refused.
 
-/*
- The loaded library's ABI version, `(major << 16) | minor`: compare with
- `SSMLP_ABI_VERSION_MAJOR` from the header you compiled against.
+ Pointers: `env`, `half` NULL or readable; `ws` NULL or an initialised section workspace
+ not used concurrently; `out`, `diag` NULL or writable.
  */
-uint32_t ssmlp_abi_version(void);
+SsmlpStatus ssmlp_section_close_fit(const struct SsmlpEnvironment *env,
+                                    const struct SsmlpSectionOffsets *half,
+                                    double omega_rad_s,
+                                    struct SsmlpSectionWorkspace *ws,
+                                    struct SsmlpSectionCoefficients *out,
+                                    struct SsmlpDiagnostics *diag);
 
 /*
  Initialise a caller-owned wave workspace. `abi_major` = `SSMLP_ABI_VERSION_MAJOR` and
@@ -2970,6 +2795,181 @@ SsmlpStatus ssmlp_wave_loads_recorded(const struct SsmlpHull *hull,
                                       size_t capacity,
                                       size_t *out_len,
                                       struct SsmlpDiagnostics *diag);
+
+/*
+ Spectral density of `spectrum` at `omega_rad_s` (m²·s/rad). `table_omega`,
+ `table_density` (`table_len` each) are used by `SSMLP_SPECTRUM_TABULATED` only ((NULL, 0)
+ otherwise).
+
+ Pointers: `spectrum` NULL or readable; tables NULL or valid for `table_len` reads; `out`, `diag`
+ NULL or writable.
+ */
+SsmlpStatus ssmlp_spectrum_density(const struct SsmlpSpectrum *spectrum_in,
+                                   const double *table_omega,
+                                   const double *table_density,
+                                   size_t table_len,
+                                   double omega_rad_s,
+                                   double gravity_m_s2,
+                                   double *out,
+                                   struct SsmlpDiagnostics *diag);
+
+/*
+ Short-term statistics of a response with amplitude operator `rao_amplitude[i]` at
+ `omegas_rad_s[i]` (`n` each, ω strictly increasing) in the sea `spectrum` over a storm of
+ `duration_s` (hydrodynamics.md §9: trapezoidal moments of |RAO|² S on the RAO's grid).
+
+ Pointers: arrays NULL or valid for their counts; `spectrum` NULL or readable; `out`, `diag` NULL or
+ writable.
+ */
+SsmlpStatus ssmlp_response_statistics(const double *omegas_rad_s,
+                                      const double *rao_amplitude,
+                                      size_t n,
+                                      const struct SsmlpSpectrum *spectrum_in,
+                                      const double *table_omega,
+                                      const double *table_density,
+                                      size_t table_len,
+                                      double gravity_m_s2,
+                                      double duration_s,
+                                      struct SsmlpStatistics *out,
+                                      struct SsmlpDiagnostics *diag);
+
+/*
+ The significant wave height (m) at which the total `still_water ± statistic` of a
+ response first reaches `design` (its sign says sagging or hogging), for the sea family of
+ `spectrum` scaled in Hs (the one-parameter spectrum moves its period with Hs; the others
+ keep theirs), searched up to `hs_max_m`. `*found` = 1 and `*hs_m` set when reached
+ (0 when the still-water value alone exceeds it); `*found` = 0 when not reached.
+
+ Pointers: arrays NULL or valid for `n` reads; `spectrum` NULL or readable; `hs_m`, `found`, `diag`
+ NULL or writable.
+ */
+SsmlpStatus ssmlp_hs_at_design(const double *omegas_rad_s,
+                               const double *rao_amplitude,
+                               size_t n,
+                               const struct SsmlpSpectrum *spectrum_in,
+                               double gravity_m_s2,
+                               double duration_s,
+                               int32_t statistic_kind,
+                               double still_water,
+                               double design,
+                               double hs_max_m,
+                               double *hs_m,
+                               uint32_t *found,
+                               struct SsmlpDiagnostics *diag);
+
+/*
+ Initialise a caller-owned building scratch. `abi_major` = `SSMLP_ABI_VERSION_MAJOR` and
+ `size` = `sizeof(SsmlpSimBuildWorkspace)` as compiled; a mismatch is
+ `SSMLP_STATUS_VERSION_MISMATCH`.
+
+ Pointers: `ws` NULL or valid for writes of `size` bytes, 8-byte aligned.
+ */
+SsmlpStatus ssmlp_sim_build_workspace_init(uint32_t abi_major,
+                                           size_t size,
+                                           struct SsmlpSimBuildWorkspace *ws,
+                                           struct SsmlpDiagnostics *diag);
+
+/*
+ Build the time-domain model of condition `cond` of `hull` and `loading` in `sea` as
+ `setup` says (docs/time-domain.md): the infinite-frequency added mass, the memory fitted
+ to the damping on the kernel grid, the contact rows, the sea's exciting forces, the cuts'
+ load operators and the linear prediction. `abi_major` = `SSMLP_ABI_VERSION_MAJOR` and
+ `size` = `sizeof(SsmlpSimModel)`. `wave_ws` is the wave stage's workspace, `build_ws` the
+ building scratch (both initialised). On failure the model is left unbuilt (every later
+ use of it is refused).
+
+ Pointers: `hull`, `loading`, `cond`, `sea`, `setup` NULL or readable; `wave_ws`,
+ `build_ws` NULL or initialised and not used concurrently; `model` NULL or valid for
+ writes of `size` bytes, 8-byte aligned, overlapping no other argument; `diag` NULL or
+ writable.
+ */
+SsmlpStatus ssmlp_sim_model_build(uint32_t abi_major,
+                                  size_t size,
+                                  const struct SsmlpHull *hull,
+                                  const struct SsmlpLoading *loading,
+                                  const struct SsmlpCondition *cond,
+                                  const struct SsmlpSimSea *sea,
+                                  const struct SsmlpSimSetup *setup,
+                                  struct SsmlpWaveWorkspace *wave_ws,
+                                  struct SsmlpSimBuildWorkspace *build_ws,
+                                  struct SsmlpSimModel *model,
+                                  struct SsmlpDiagnostics *diag);
+
+/*
+ What the built `model` is (its fit, its default step, its contacts, cuts and sea) and
+ the linear prediction of its sea, lift-off included, over `duration_s` after the ramp.
+
+ Pointers: `model` NULL or a model not being built concurrently; `out`, `diag` NULL or
+ writable.
+ */
+SsmlpStatus ssmlp_sim_model_info(const struct SsmlpSimModel *model,
+                                 double duration_s,
+                                 struct SsmlpSimModelInfo *out,
+                                 struct SsmlpDiagnostics *diag);
+
+/*
+ Start a simulation of the built `model` from rest at the static equilibrium with the step
+ `step_s` (0: the model's default, `SsmlpSimModelInfo.default_step_s`), the waves ramped
+ up over `ramp_s` (statistics start after it), and springs that may open (`lift_off` 1) or
+ pull as they push (0: the frequency domain's linear contact). `abi_major` =
+ `SSMLP_ABI_VERSION_MAJOR` and `size` = `sizeof(SsmlpSimulation)`.
+
+ Pointers: `model` NULL or a built model not being built concurrently; `sim` NULL or valid
+ for writes of `size` bytes, 8-byte aligned; `diag` NULL or writable.
+ */
+SsmlpStatus ssmlp_simulation_init(uint32_t abi_major,
+                                  size_t size,
+                                  const struct SsmlpSimModel *model,
+                                  double step_s,
+                                  double ramp_s,
+                                  uint32_t lift_off,
+                                  struct SsmlpSimulation *sim,
+                                  struct SsmlpDiagnostics *diag);
+
+/*
+ Advance `sim` (initialised from `model`) by `n_steps` steps, then write its state to
+ `sample` when `sample` is not NULL (`n_steps` 0: the state now). A step whose Newton
+ iteration does not converge is counted in the results, not refused; a state that is no
+ longer finite is `SSMLP_STATUS_INVALID_MOTION` naming `sim` with the time reached as the
+ value, and leaves the simulation uninitialised (init it again to go on).
+
+ Pointers: `model` NULL or the built model `sim` was initialised from; `sim` NULL or an
+ initialised simulation not used concurrently; `sample`, `diag` NULL or writable.
+ */
+SsmlpStatus ssmlp_simulation_step(const struct SsmlpSimModel *model,
+                                  struct SsmlpSimulation *sim,
+                                  uint32_t n_steps,
+                                  struct SsmlpSimSample *sample,
+                                  struct SsmlpDiagnostics *diag);
+
+/*
+ The statistics of `sim` so far: time, steps, each channel's mean, standard deviation and
+ extremes after the ramp, and each contact's lift-offs and impacts. Counts and sizes from
+ `model` (the model `sim` was initialised from).
+
+ Pointers: `model` NULL or the built model `sim` was initialised from; `sim` NULL or an
+ initialised simulation not used concurrently; `out`, `diag` NULL or writable.
+ */
+SsmlpStatus ssmlp_simulation_results(const struct SsmlpSimModel *model,
+                                     struct SsmlpSimulation *sim,
+                                     struct SsmlpSimResults *out,
+                                     struct SsmlpDiagnostics *diag);
+
+/*
+ Solve `a x_k = b_k` for `n_rhs` right-hand sides stored one after another (`b[6*k + i]`),
+ factoring once (LU with partial pivoting). `SSMLP_STATUS_SINGULAR` when a pivot falls
+ below 6ε times the largest entry (`diag.index` = the pivot column). Optional output (may
+ be NULL): the reciprocal condition number in the 1-norm.
+
+ Pointers: `a` must be NULL or valid for one read; `b` for `6*n_rhs` reads; `x` for `6*n_rhs`
+ writes (it may alias `b` exactly); `rcond` and `diag` NULL or valid for one write.
+ */
+SsmlpStatus ssmlp_lu6_solve(const struct SsmlpMat6 *a,
+                            const struct SsmlpComplex *b,
+                            size_t n_rhs,
+                            struct SsmlpComplex *x,
+                            double *rcond,
+                            struct SsmlpDiagnostics *diag);
 
 #ifdef __cplusplus
 }  // extern "C"

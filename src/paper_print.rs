@@ -100,7 +100,7 @@ fn statics() -> Result<(), ssmlp_core::Error> {
         nm_to_long_ton_ft(rule.wave_sag)
     );
     for (bottom, name) in [(Bottom::Sand, "sand"), (Bottom::Rock, "rock")] {
-        let f = freeing_force(eq.reaction, bottom, f64::NAN, 0.0, 0.0, 0.0)?;
+        let f = freeing_force(eq.reaction, bottom, 0.0, 0.0, 0.0, 0.0)?;
         println!(
             "freeing force on {name} (typical μ = {:.1}; override it), row 3: {:.0} LT = {:.0} short tons = {:.0} kN",
             f.mu, f.total_lt, f.total_short_tons, f.total_kn

@@ -2031,3 +2031,49 @@ fn salvage_answers_hold_their_identities(json: &serde_json::Value, report: &str)
         st["gm_virtual"].as_f64().unwrap() > 0.0 && !st["negative_somewhere"].as_bool().unwrap()
     );
 }
+
+/// `ssmlp paper` prints both of the paper's cases to the end (exit 0, no error) and its
+/// figures are the library's: the tanker's reaction for a 1 m and a 2 m rise as
+/// `ssmlp::paper` computes them, and the freeing force on sand μR with the typical μ.
+#[test]
+fn paper_prints_both_cases_with_the_library_values() {
+    let dir = scratch("paper");
+    let out = ssmlp(&["paper"], &dir);
+    let stdout = text(&out.stdout);
+    assert!(
+        out.status.success() && out.stderr.is_empty(),
+        "{}\n{stdout}",
+        text(&out.stderr)
+    );
+    for part in [
+        "paper box barge, bow on a shelf",
+        "freeing force on sand",
+        "refloat: the water must rise",
+        "stern seas (0°), clay, 1 ft",
+        "one-parameter: design reached at Hs",
+        "tanker, 1 m rise at the contact",
+        "tanker following seas",
+    ] {
+        assert!(stdout.contains(part), "no {part:?} in\n{stdout}");
+    }
+    let tanker = ssmlp::paper::tanker().unwrap();
+    for rise in [1.0, 2.0] {
+        let eq = ssmlp::paper::tanker_equilibrium(&tanker, rise).unwrap();
+        let key = format!("tanker, {rise:.0} m rise at the contact: R =");
+        let printed = number_after(&stdout, &key);
+        assert!(
+            (printed - eq.reaction / 1e3).abs() <= 0.5,
+            "{key} {printed} kN vs {} kN",
+            eq.reaction / 1e3
+        );
+    }
+    let barge = ssmlp::paper::barge().unwrap();
+    let eq = ssmlp::paper::barge_equilibrium(&barge, 3).unwrap();
+    let mu = ssmlp_core::statics::salvage::Bottom::Sand.typical_friction();
+    let printed = number_after(&stdout, "override it), row 3:");
+    assert!(
+        (printed - n_to_long_tons(mu * eq.reaction)).abs() <= 0.5,
+        "freeing force on sand {printed} LT vs μR {}",
+        n_to_long_tons(mu * eq.reaction)
+    );
+}

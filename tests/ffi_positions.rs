@@ -59,13 +59,30 @@ fn aligned_names(body: &str) -> Vec<String> {
         .collect()
 }
 
+/// Every `.rs` file under `dir`, folders included, in a stable order.
+fn sources(dir: &std::path::Path) -> Vec<std::path::PathBuf> {
+    let mut out = Vec::new();
+    let mut entries: Vec<_> = std::fs::read_dir(dir)
+        .unwrap()
+        .map(|e| e.unwrap().path())
+        .collect();
+    entries.sort();
+    for path in entries {
+        if path.is_dir() {
+            out.extend(sources(&path));
+        } else if path.extension().is_some_and(|e| e == "rs") {
+            out.push(path);
+        }
+    }
+    out
+}
+
 #[test]
 fn positions_are_the_signatures() {
     let dir = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("ffi/src");
     let mut functions_checked = 0;
     let mut problems = Vec::new();
-    for entry in std::fs::read_dir(dir).unwrap() {
-        let path = entry.unwrap().path();
+    for path in sources(&dir) {
         let src = std::fs::read_to_string(&path).unwrap();
         for (name, params, body) in functions(&src) {
             functions_checked += 1;
@@ -78,7 +95,12 @@ fn positions_are_the_signatures() {
             if params.last().map(|(n, _)| n.as_str()) != Some("diag") {
                 problems.push(format!("{name}: the last parameter is not `diag`"));
             }
-            let aligned = aligned_names(&body);
+            let mut aligned = aligned_names(&body);
+            if body.contains("init_at!()") {
+                // A workspace init: `workspace::init` checks `ws` and `diag` at the positions
+                // `init_at!` takes from `at`.
+                aligned.extend(["ws".to_string(), "diag".to_string()]);
+            }
             for (p, t) in &params {
                 if t.starts_with('*') && !aligned.contains(p) {
                     problems.push(format!("{name}: pointer `{p}` not in the alignment check"));

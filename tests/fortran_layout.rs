@@ -187,7 +187,7 @@ fn fortran_types_have_the_header_layouts() {
     }
     assert!(problems.is_empty(), "{problems:#?}");
 
-    if !have_tool("gfortran", "the Fortran module's layouts") {
+    if !have_tool("gfortran", "the layout of the Fortran module's types") {
         return;
     }
     let dir = out_dir().join("fortran-layout");

@@ -18,18 +18,33 @@
 
 #[macro_use]
 mod ptr;
+#[macro_use]
+mod workspace;
 mod diag;
-pub mod section;
-pub mod simulation;
-pub mod soil;
-pub mod solve;
-pub mod spectra;
-pub mod statics;
-pub mod status;
-pub mod types;
-pub mod units;
+// In the order of the pipeline, which is the header's order: what every call shares first,
+// then the ship at rest, the ground, the sections, the ship in waves, the sea's statistics and
+// the time domain; the 6×6 solve last.
 pub mod version;
+// Statuses and their messages.
+pub mod status;
+// Shared C types.
+pub mod types;
+// Unit conversions.
+pub mod units;
+// Hull, loading, grounding, rules, salvage.
+pub mod statics;
+// The soil under the contacts.
+pub mod soil;
+// One section's hydrodynamics.
+pub mod section;
+// Condition, strips, motions, loads.
 pub mod waves;
+// Spectra and statistics.
+pub mod spectra;
+// The time domain.
+pub mod simulation;
+// The 6×6 complex solve.
+pub mod solve;
 
 pub use section::*;
 pub use simulation::*;

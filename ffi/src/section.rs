@@ -557,6 +557,23 @@ const _: () = assert!(core::mem::align_of::<CloseFitWorkspace>() <= 8);
 /// Tag of an initialised section workspace ("SSMLPCF1").
 const SECTION_WORKSPACE_TAG: u64 = 0x5353_4d4c_5043_4631;
 
+// SAFETY: `body` is `opaque`, 8-aligned, at least the size of a `CloseFitWorkspace` whose
+// alignment is ≤ 8 (asserted above), after the tag. That workspace is plain numbers, `bool`s
+// and fieldless enums whose first variant is 0, so all-zero bytes are a valid value: an empty
+// workspace (nothing prepared).
+unsafe impl crate::workspace::Tagged for SsmlpSectionWorkspace {
+    type Inner = CloseFitWorkspace;
+    const TAG: u64 = SECTION_WORKSPACE_TAG;
+    unsafe fn tag(ws: *mut Self) -> *mut u64 {
+        // SAFETY: a place of `*ws`, not read.
+        unsafe { core::ptr::addr_of_mut!((*ws).tag) }
+    }
+    unsafe fn body(ws: *mut Self) -> *mut CloseFitWorkspace {
+        // SAFETY: a place of `*ws`, not read.
+        unsafe { core::ptr::addr_of_mut!((*ws).opaque).cast() }
+    }
+}
+
 /// Caller-owned memory of the close-fit section solver (about 2.2 MB: give it static or heap
 /// storage, never the stack). Initialise once with `ssmlp_section_workspace_init`; one per
 /// thread; it keeps the last section's frequency-independent work, so solving one section at
@@ -600,27 +617,8 @@ pub unsafe extern "C" fn ssmlp_section_workspace_init(
     diag: *mut SsmlpDiagnostics,
 ) -> SsmlpStatus {
     positions!(abi_major, size, ws, diag);
-    // SAFETY: addresses are only compared; `diag` is NULL or writable per the contract.
-    let diag = match unsafe { ptr::enter(diag, &[arg!(ws), arg!(diag)]) } {
-        Ok(d) => d,
-        Err(s) => return s,
-    };
-    if ws.is_null() {
-        return diag.null(at::ws);
-    }
-    let layout = crate::version::check_layout::<SsmlpSectionWorkspace>;
-    if let Err(s) = layout(diag, abi_major, at::abi_major, size, at::size) {
-        return s;
-    }
-    // SAFETY: `ws` is valid for writes of the whole struct; `opaque` is 8-aligned and at least
-    // the size of a `CloseFitWorkspace` (asserted above). That workspace is plain numbers, a
-    // `bool` and a fieldless enum whose first variant is 0, so all-zero bytes are a valid
-    // value: an empty workspace (nothing prepared). Zeroing in place keeps 2 MB off the stack.
-    unsafe {
-        core::ptr::addr_of_mut!((*ws).opaque).write_bytes(0, 1);
-        core::ptr::addr_of_mut!((*ws).tag).write(SECTION_WORKSPACE_TAG);
-    }
-    diag.succeed()
+    // SAFETY: the contract of this function is `init`'s.
+    unsafe { crate::workspace::init(abi_major, size, ws, diag, init_at!()) }
 }
 
 /// Added mass and damping of one section given by its own offsets, at `omega_rad_s` (> 0),
@@ -657,16 +655,12 @@ pub unsafe extern "C" fn ssmlp_section_close_fit(
     if out.is_null() {
         return diag.null(at::out);
     }
-    if ws.is_null() {
-        return diag.null(at::ws);
-    }
-    // SAFETY: non-NULL and readable per the contract.
-    if unsafe { core::ptr::addr_of!((*ws).tag).read() } != SECTION_WORKSPACE_TAG {
-        return diag.refuse(SsmlpStatus::InvalidArgument, at::ws, f64::NAN);
-    }
-    // SAFETY: tagged, so `ssmlp_section_workspace_init` wrote a valid `CloseFitWorkspace`
-    // there; size and alignment asserted; exclusive per the contract.
-    let w = unsafe { &mut *core::ptr::addr_of_mut!((*ws).opaque).cast::<CloseFitWorkspace>() };
+    // SAFETY: NULL or an initialised workspace, exclusive, per the contract.
+    let w = match unsafe { crate::workspace::get(ws) } {
+        Ok(w) => w,
+        Err(SsmlpStatus::NullArgument) => return diag.null(at::ws),
+        Err(s) => return diag.refuse(s, at::ws, f64::NAN),
+    };
     let env: Environment = e.into();
     if let Err(err) = env.validate() {
         return diag.fail_at(err, at::env);

@@ -74,7 +74,7 @@ const _: () = {
 
 /// What an `SsmlpSimBuildWorkspace` holds: the core's building scratch and the sea being
 /// built (kept off the stack).
-struct BuildScratch {
+pub(crate) struct BuildScratch {
     core: BuildWorkspace,
     sea: Sea,
 }
@@ -85,6 +85,23 @@ const BUILD_TAG: u64 = 0x5353_4d4c_5053_4231;
 const MODEL_TAG: u64 = 0x5353_4d4c_5053_4d31;
 /// Tag of an initialised simulation ("SSMLPSS1").
 const SIMULATION_TAG: u64 = 0x5353_4d4c_5053_5331;
+
+// SAFETY: `body` is `opaque`, 8-aligned, at least the size of a `BuildScratch` whose
+// alignment is ≤ 8 (asserted above), after the tag. Its parts are plain numbers, `bool`s and
+// fieldless enums whose first variant is 0, in arrays and structs: all-zero bytes are a valid
+// value.
+unsafe impl crate::workspace::Tagged for SsmlpSimBuildWorkspace {
+    type Inner = BuildScratch;
+    const TAG: u64 = BUILD_TAG;
+    unsafe fn tag(ws: *mut Self) -> *mut u64 {
+        // SAFETY: a place of `*ws`, not read.
+        unsafe { core::ptr::addr_of_mut!((*ws).tag) }
+    }
+    unsafe fn body(ws: *mut Self) -> *mut BuildScratch {
+        // SAFETY: a place of `*ws`, not read.
+        unsafe { core::ptr::addr_of_mut!((*ws).opaque).cast() }
+    }
+}
 
 /// Caller-owned scratch of `ssmlp_sim_model_build` (about 3 MB). Initialise once with
 /// `ssmlp_sim_build_workspace_init`; one per thread; never shared between concurrent calls.
@@ -484,27 +501,8 @@ pub unsafe extern "C" fn ssmlp_sim_build_workspace_init(
     diag: *mut SsmlpDiagnostics,
 ) -> SsmlpStatus {
     positions!(abi_major, size, ws, diag);
-    // SAFETY: addresses are only compared; `diag` is NULL or writable per the contract.
-    let diag = match unsafe { ptr::enter(diag, &[arg!(ws), arg!(diag)]) } {
-        Ok(d) => d,
-        Err(s) => return s,
-    };
-    if ws.is_null() {
-        return diag.null(at::ws);
-    }
-    let layout = crate::version::check_layout::<SsmlpSimBuildWorkspace>;
-    if let Err(s) = layout(diag, abi_major, at::abi_major, size, at::size) {
-        return s;
-    }
-    // SAFETY: `ws` is valid for writes of the whole struct; `opaque` is 8-aligned and at least
-    // the size of a `BuildScratch` (asserted above), whose alignment is ≤ 8 and whose parts
-    // are plain numbers, `bool`s and fieldless enums whose first variant is 0 in arrays and
-    // structs: all-zero bytes are a valid value. Zeroing in place keeps 3 MB off the stack.
-    unsafe {
-        core::ptr::addr_of_mut!((*ws).opaque).write_bytes(0, 1);
-        core::ptr::addr_of_mut!((*ws).tag).write(BUILD_TAG);
-    }
-    diag.succeed()
+    // SAFETY: the contract of this function is `init`'s.
+    unsafe { crate::workspace::init(abi_major, size, ws, diag, init_at!()) }
 }
 
 /// The initialised building scratch behind `ws`.
@@ -514,16 +512,8 @@ pub unsafe extern "C" fn ssmlp_sim_build_workspace_init(
 unsafe fn build_workspace<'a>(
     ws: *mut SsmlpSimBuildWorkspace,
 ) -> Result<&'a mut BuildScratch, SsmlpStatus> {
-    if ws.is_null() {
-        return Err(SsmlpStatus::NullArgument);
-    }
-    // SAFETY: readable per the contract.
-    if unsafe { core::ptr::addr_of!((*ws).tag).read() } != BUILD_TAG {
-        return Err(SsmlpStatus::InvalidArgument);
-    }
-    // SAFETY: tagged, so the init wrote a valid `BuildScratch` there; size and alignment
-    // asserted; exclusive per the contract.
-    Ok(unsafe { &mut *core::ptr::addr_of_mut!((*ws).opaque).cast::<BuildScratch>() })
+    // SAFETY: the contract of this function is `get`'s.
+    unsafe { crate::workspace::get(ws) }
 }
 
 /// The built model behind `model`.
