@@ -11,6 +11,7 @@ use num_complex::Complex;
 
 pub mod cmath;
 pub mod dense;
+pub(crate) mod packed;
 
 /// Complex double, layout-compatible with C99 `double _Complex` (`[f64; 2]`).
 pub type C64 = Complex<f64>;
