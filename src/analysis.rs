@@ -607,8 +607,97 @@ pub fn run(case: &Case) -> Result<Results, AnalysisError> {
         .iter()
         .map(|r| r.motion_at(&cond, b.cog_x_m, 0.0, b.cog_z_m))
         .collect();
-    let nh = grid.headings.len();
-    let peaks = (0..nh)
+    let peaks = peaks(&grid, &at_cog);
+    let n = st.still.n;
+    let still: Vec<f64> = st.still.moment[..n].to_vec();
+    let still_shear: Vec<f64> = st.still.shear[..n].to_vec();
+    let design = design_values(case, &st.rule);
+    let allowables = crate::strength::allowables(case, &st.rule, design).at("allowables")?;
+    let contacts = g.contacts[..g.n].to_vec();
+    let wave = WaveStage {
+        case,
+        grid: &grid,
+        loads: &loads,
+        resp: &resp,
+        at_cog: &at_cog,
+        contacts: &contacts,
+        still: &still,
+        still_shear: &still_shear,
+        allowables: &allowables,
+        design,
+    };
+    let seas = wave.sea_results()?;
+    let HsTables {
+        bm_vs_hs,
+        crossing,
+        lift_off_hs,
+        strength_hs,
+        ground_vs_hs,
+    } = wave.hs_tables()?;
+    let top = grid.omegas.last().copied().unwrap_or(0.0);
+    let mut soil_flags = Vec::new();
+    let mut soil_static = Vec::new();
+    for c in &contacts {
+        let hi = soil::impedance_at_base(&c.soil, &c.patch, top).at("soil")?;
+        let lo = soil::impedance_at_base(&c.soil, &c.patch, 0.0).at("soil")?;
+        soil_flags.push(hi.1.flags | lo.1.flags);
+        soil_static.push(core::array::from_fn(|i| lo.0[i][i].re));
+    }
+    let worst_closure = loads
+        .iter()
+        .map(SectionalLoads::worst_closure)
+        .fold(0.0, f64::max);
+    let min_rcond = resp.iter().map(|r| r.rcond).fold(f64::INFINITY, f64::min);
+    let section_flags = hydro.section_flags(&grid);
+    let warnings = warnings(
+        case,
+        &st,
+        &Validity {
+            section_flags: &section_flags,
+            soil_flags: &soil_flags,
+            worst_closure,
+            min_rcond,
+            seas: &seas,
+            contacts: &contacts,
+        },
+    );
+    Ok(Results {
+        grounded: case.grounding.is_some(),
+        design,
+        contacts,
+        soil_flags,
+        soil_static,
+        reference: (cond.reference_x_m, r_z),
+        axis_m,
+        grid,
+        hydro,
+        resp,
+        loads,
+        at_cog,
+        peaks,
+        seas,
+        bm_vs_hs,
+        lift_off_hs,
+        ground_vs_hs,
+        added_mass_infinite,
+        added_mass_zero,
+        restoring,
+        allowables,
+        strength_hs,
+        crossing,
+        section_flags,
+        station_depths,
+        worst_closure,
+        min_rcond,
+        warnings,
+        statics: st,
+    })
+}
+
+/// The motion RAOs' peaks at G per heading and mode: the largest |RAO| over the grid and
+/// its frequency.
+fn peaks(grid: &Grid, at_cog: &[ssmlp_core::linalg::Vec6]) -> Vec<[Peak; 6]> {
+    (0..grid.headings.len())
         .map(|ih| {
             core::array::from_fn(|m| {
                 (0..grid.omegas.len()).fold(
@@ -630,196 +719,262 @@ pub fn run(case: &Case) -> Result<Results, AnalysisError> {
                 )
             })
         })
-        .collect();
-    let n = st.still.n;
-    let still: Vec<f64> = st.still.moment[..n].to_vec();
-    let design = design_values(case, &st.rule);
-    let gacc = s.env.gravity_m_s2;
-    // The bending moment along the ship in one sea at one heading (hydrodynamics.md §9).
-    let in_sea = |ih: usize, spec: &ssmlp_core::spectra::Spectrum, which: Statistic| {
+        .collect()
+}
+
+/// What the statistics of the wave stage are taken from: the case, the grid, the sectional
+/// loads, responses and motions at G, the contacts, the still-water shear and moment, the
+/// allowables and the design moments.
+struct WaveStage<'a> {
+    case: &'a Case,
+    grid: &'a Grid,
+    loads: &'a [SectionalLoads],
+    resp: &'a [Response],
+    at_cog: &'a [ssmlp_core::linalg::Vec6],
+    contacts: &'a [Contact],
+    still: &'a [f64],
+    still_shear: &'a [f64],
+    allowables: &'a crate::strength::Allowables,
+    design: (f64, f64),
+}
+
+/// The tables over the first sea's Hs, per heading (see [`Results`]).
+struct HsTables {
+    bm_vs_hs: Vec<Vec<(f64, usize)>>,
+    crossing: Vec<Option<(usize, f64)>>,
+    lift_off_hs: Vec<Vec<Option<f64>>>,
+    strength_hs: Vec<[Option<(usize, f64)>; 2]>,
+    ground_vs_hs: Vec<Vec<Vec<f64>>>,
+}
+
+impl WaveStage<'_> {
+    /// The bending moment along the ship in one sea at one heading (hydrodynamics.md §9).
+    fn in_sea(
+        &self,
+        ih: usize,
+        spec: &ssmlp_core::spectra::Spectrum,
+        which: Statistic,
+    ) -> Result<pipeline::MomentInSea, Error> {
         pipeline::moment_in_sea(
-            &grid,
-            &loads,
+            self.grid,
+            self.loads,
             ih,
-            &still,
+            self.still,
             spec,
-            gacc,
-            case.duration_s,
+            self.case.ship.env.gravity_m_s2,
+            self.case.duration_s,
             which,
         )
-    };
-    let still_shear: Vec<f64> = st.still.shear[..n].to_vec();
-    let allowables = crate::strength::allowables(case, &st.rule, design).at("allowables")?;
-    let mut seas = Vec::new();
-    for (is, sea) in case.seas.iter().enumerate() {
-        let spec = sea.spectrum();
-        let statistic = pipeline::SeaStatistic {
-            spectrum: &spec,
-            gravity: gacc,
-            duration_s: case.duration_s,
-            which: case.statistic,
-        };
-        for ih in 0..nh {
-            let moment = in_sea(ih, &spec, case.statistic).at("statistics")?;
-            let shear = pipeline::load_in_sea(
-                &grid,
-                &loads,
-                ih,
-                &still_shear,
-                &statistic,
-                pipeline::VerticalLoad::Shear,
-            )
-            .at("statistics")?;
-            let checks = [
-                crate::strength::worst(&moment, &allowables, pipeline::VerticalLoad::Moment),
-                crate::strength::worst(&shear, &allowables, pipeline::VerticalLoad::Shear),
-            ];
-            let moment_significant = in_sea(ih, &spec, Statistic::Significant)
-                .at("statistics")?
-                .wave;
-            let stat = |rao: Vec<f64>| {
-                response_statistics(&grid.omegas, &rao, &spec, gacc, case.duration_s)
-                    .at("statistics")
-            };
-            let mode = |m: usize| -> Vec<f64> {
-                (0..grid.omegas.len())
-                    .map(|io| at_cog[grid.index(io, ih)][m].norm())
-                    .collect()
-            };
-            let motions = [stat(mode(2))?, stat(mode(3))?, stat(mode(4))?];
-            let mut ground = Vec::new();
-            for c in 0..g.n {
-                let rao = (0..grid.omegas.len())
-                    .map(|io| resp[grid.index(io, ih)].contact_force[c][2].norm())
-                    .collect();
-                ground.push(stat(rao)?);
-            }
-            seas.push(SeaResult {
-                sea: is,
-                heading: ih,
-                moment,
-                shear,
-                checks,
-                moment_significant,
-                motions,
-                ground,
-            });
-        }
     }
-    let contacts = g.contacts[..g.n].to_vec();
-    let mut bm_vs_hs = Vec::new();
-    let mut crossing = Vec::new();
-    let mut lift_off_hs = Vec::new();
-    let mut strength_hs = Vec::new();
-    let mut ground_vs_hs = Vec::new();
-    if let Some(sea) = case.seas.first() {
-        let base = sea.spectrum();
-        let statistic = pipeline::SeaStatistic {
-            spectrum: &base,
-            gravity: gacc,
-            duration_s: case.duration_s,
-            which: case.statistic,
+
+    /// Every sea at every heading: moment and shear against the allowables, the significant
+    /// moment, the motions at G and each contact's ground force.
+    fn sea_results(&self) -> Result<Vec<SeaResult>, AnalysisError> {
+        let (case, grid, loads, resp, at_cog) =
+            (self.case, self.grid, self.loads, self.resp, self.at_cog);
+        let (still_shear, allowables) = (self.still_shear, self.allowables);
+        let gacc = case.ship.env.gravity_m_s2;
+        let nh = grid.headings.len();
+        let in_sea = |ih: usize, spec: &ssmlp_core::spectra::Spectrum, which: Statistic| {
+            self.in_sea(ih, spec, which)
         };
-        for ih in 0..nh {
-            let reached = |load, still: &[f64]| {
-                crate::strength::hs_reached(
-                    &grid,
-                    &loads,
-                    ih,
-                    still,
-                    &allowables,
-                    load,
-                    &base,
-                    &statistic,
-                    case.hs_max_m,
-                )
-                .at("allowable Hs")
+        let mut seas = Vec::new();
+        for (is, sea) in case.seas.iter().enumerate() {
+            let spec = sea.spectrum();
+            let statistic = pipeline::SeaStatistic {
+                spectrum: &spec,
+                gravity: gacc,
+                duration_s: case.duration_s,
+                which: case.statistic,
             };
-            strength_hs.push([
-                reached(pipeline::VerticalLoad::Moment, &still)?,
-                reached(pipeline::VerticalLoad::Shear, &still_shear)?,
-            ]);
-            let mut row = Vec::new();
-            for &hs in &case.hs_table_m {
-                let spec = base.with_hs(hs).at("BM vs Hs")?;
-                let m = in_sea(ih, &spec, case.statistic).at("BM vs Hs")?;
-                row.push((m.max_total, m.max_station));
-            }
-            bm_vs_hs.push(row);
-            let mut best: Option<(usize, f64)> = None;
-            for d in [design.0, design.1] {
-                let c = pipeline::design_crossing(
-                    &grid,
-                    &loads,
+            for ih in 0..nh {
+                let moment = in_sea(ih, &spec, case.statistic).at("statistics")?;
+                let shear = pipeline::load_in_sea(
+                    grid,
+                    loads,
                     ih,
-                    &still,
-                    &base,
-                    gacc,
-                    case.duration_s,
-                    case.statistic,
-                    d,
-                    case.hs_max_m,
+                    still_shear,
+                    &statistic,
+                    pipeline::VerticalLoad::Shear,
                 )
-                .at("design crossing")?;
-                if let Some((k, hs)) = c {
-                    if best.is_none_or(|(_, b)| hs < b) {
-                        best = Some((k, hs));
-                    }
+                .at("statistics")?;
+                let checks = [
+                    crate::strength::worst(&moment, allowables, pipeline::VerticalLoad::Moment),
+                    crate::strength::worst(&shear, allowables, pipeline::VerticalLoad::Shear),
+                ];
+                let moment_significant = in_sea(ih, &spec, Statistic::Significant)
+                    .at("statistics")?
+                    .wave;
+                let stat = |rao: Vec<f64>| {
+                    response_statistics(&grid.omegas, &rao, &spec, gacc, case.duration_s)
+                        .at("statistics")
+                };
+                let mode = |m: usize| -> Vec<f64> {
+                    (0..grid.omegas.len())
+                        .map(|io| at_cog[grid.index(io, ih)][m].norm())
+                        .collect()
+                };
+                let motions = [stat(mode(2))?, stat(mode(3))?, stat(mode(4))?];
+                let mut ground = Vec::new();
+                for c in 0..self.contacts.len() {
+                    let rao = (0..grid.omegas.len())
+                        .map(|io| resp[grid.index(io, ih)].contact_force[c][2].norm())
+                        .collect();
+                    ground.push(stat(rao)?);
                 }
+                seas.push(SeaResult {
+                    sea: is,
+                    heading: ih,
+                    moment,
+                    shear,
+                    checks,
+                    moment_significant,
+                    motions,
+                    ground,
+                });
             }
-            crossing.push(best);
-            let mut per_contact = Vec::new();
-            let mut force_by_hs = Vec::new();
-            for (c, contact) in g.contacts[..g.n].iter().enumerate() {
-                let rao: Vec<f64> = (0..grid.omegas.len())
-                    .map(|io| resp[grid.index(io, ih)].contact_force[c][2].norm())
-                    .collect();
-                let mut by_hs = Vec::new();
+        }
+        Ok(seas)
+    }
+
+    /// Over the first sea's Hs, per heading: the largest total moment, the design crossing,
+    /// the Hs that reaches each allowable, each contact's ground force and its lift-off Hs.
+    fn hs_tables(&self) -> Result<HsTables, AnalysisError> {
+        let (case, grid, loads, resp) = (self.case, self.grid, self.loads, self.resp);
+        let (still, still_shear, allowables, design) =
+            (self.still, self.still_shear, self.allowables, self.design);
+        let gacc = case.ship.env.gravity_m_s2;
+        let nh = grid.headings.len();
+        let in_sea = |ih: usize, spec: &ssmlp_core::spectra::Spectrum, which: Statistic| {
+            self.in_sea(ih, spec, which)
+        };
+        let mut bm_vs_hs = Vec::new();
+        let mut crossing = Vec::new();
+        let mut lift_off_hs = Vec::new();
+        let mut strength_hs = Vec::new();
+        let mut ground_vs_hs = Vec::new();
+        if let Some(sea) = case.seas.first() {
+            let base = sea.spectrum();
+            let statistic = pipeline::SeaStatistic {
+                spectrum: &base,
+                gravity: gacc,
+                duration_s: case.duration_s,
+                which: case.statistic,
+            };
+            for ih in 0..nh {
+                let reached = |load, still: &[f64]| {
+                    crate::strength::hs_reached(
+                        grid,
+                        loads,
+                        ih,
+                        still,
+                        allowables,
+                        load,
+                        &base,
+                        &statistic,
+                        case.hs_max_m,
+                    )
+                    .at("allowable Hs")
+                };
+                strength_hs.push([
+                    reached(pipeline::VerticalLoad::Moment, still)?,
+                    reached(pipeline::VerticalLoad::Shear, still_shear)?,
+                ]);
+                let mut row = Vec::new();
                 for &hs in &case.hs_table_m {
-                    let spec = base.with_hs(hs).at("ground force vs Hs")?;
-                    let st = response_statistics(&grid.omegas, &rao, &spec, gacc, case.duration_s)
-                        .at("ground force vs Hs")?;
-                    by_hs.push(st.amplitude(case.statistic));
+                    let spec = base.with_hs(hs).at("BM vs Hs")?;
+                    let m = in_sea(ih, &spec, case.statistic).at("BM vs Hs")?;
+                    row.push((m.max_total, m.max_station));
                 }
-                force_by_hs.push(by_hs);
-                // A contact that carries nothing opens in any sea.
-                let hs = if contact.static_reaction_n > 0.0 {
-                    hs_at_design(
-                        &grid.omegas,
-                        &rao,
+                bm_vs_hs.push(row);
+                let mut best: Option<(usize, f64)> = None;
+                for d in [design.0, design.1] {
+                    let c = pipeline::design_crossing(
+                        grid,
+                        loads,
+                        ih,
+                        still,
                         &base,
                         gacc,
                         case.duration_s,
                         case.statistic,
-                        0.0,
-                        contact.static_reaction_n,
+                        d,
                         case.hs_max_m,
                     )
-                    .at("lift-off Hs")?
-                } else {
-                    Some(0.0)
-                };
-                per_contact.push(hs);
+                    .at("design crossing")?;
+                    if let Some((k, hs)) = c {
+                        if best.is_none_or(|(_, b)| hs < b) {
+                            best = Some((k, hs));
+                        }
+                    }
+                }
+                crossing.push(best);
+                let mut per_contact = Vec::new();
+                let mut force_by_hs = Vec::new();
+                for (c, contact) in self.contacts.iter().enumerate() {
+                    let rao: Vec<f64> = (0..grid.omegas.len())
+                        .map(|io| resp[grid.index(io, ih)].contact_force[c][2].norm())
+                        .collect();
+                    let mut by_hs = Vec::new();
+                    for &hs in &case.hs_table_m {
+                        let spec = base.with_hs(hs).at("ground force vs Hs")?;
+                        let st =
+                            response_statistics(&grid.omegas, &rao, &spec, gacc, case.duration_s)
+                                .at("ground force vs Hs")?;
+                        by_hs.push(st.amplitude(case.statistic));
+                    }
+                    force_by_hs.push(by_hs);
+                    // A contact that carries nothing opens in any sea.
+                    let hs = if contact.static_reaction_n > 0.0 {
+                        hs_at_design(
+                            &grid.omegas,
+                            &rao,
+                            &base,
+                            gacc,
+                            case.duration_s,
+                            case.statistic,
+                            0.0,
+                            contact.static_reaction_n,
+                            case.hs_max_m,
+                        )
+                        .at("lift-off Hs")?
+                    } else {
+                        Some(0.0)
+                    };
+                    per_contact.push(hs);
+                }
+                lift_off_hs.push(per_contact);
+                ground_vs_hs.push(force_by_hs);
             }
-            lift_off_hs.push(per_contact);
-            ground_vs_hs.push(force_by_hs);
         }
+        Ok(HsTables {
+            bm_vs_hs,
+            crossing,
+            lift_off_hs,
+            strength_hs,
+            ground_vs_hs,
+        })
     }
-    let top = grid.omegas.last().copied().unwrap_or(0.0);
-    let mut soil_flags = Vec::new();
-    let mut soil_static = Vec::new();
-    for c in &contacts {
-        let hi = soil::impedance_at_base(&c.soil, &c.patch, top).at("soil")?;
-        let lo = soil::impedance_at_base(&c.soil, &c.patch, 0.0).at("soil")?;
-        soil_flags.push(hi.1.flags | lo.1.flags);
-        soil_static.push(core::array::from_fn(|i| lo.0[i][i].re));
-    }
-    let worst_closure = loads
-        .iter()
-        .map(SectionalLoads::worst_closure)
-        .fold(0.0, f64::max);
-    let min_rcond = resp.iter().map(|r| r.rcond).fold(f64::INFINITY, f64::min);
-    let section_flags = hydro.section_flags(&grid);
+}
+
+/// The figures the warnings are drawn from, besides the case and the statics.
+struct Validity<'a> {
+    section_flags: &'a pipeline::SectionFlags,
+    soil_flags: &'a [u32],
+    worst_closure: f64,
+    min_rcond: f64,
+    seas: &'a [SeaResult],
+    contacts: &'a [Contact],
+}
+
+/// The warnings of a finished analysis, in words: the case's own, then every flag and
+/// residual a person must know of to trust the numbers.
+fn warnings(case: &Case, st: &Statics, v: &Validity) -> Vec<String> {
+    let (section_flags, soil_flags, seas, contacts) =
+        (v.section_flags, v.soil_flags, v.seas, v.contacts);
+    let (worst_closure, min_rcond) = (v.worst_closure, v.min_rcond);
+    let grid = &case.grid;
+    let s = &case.ship;
     let mut warnings: Vec<String> = case.warnings.iter().map(|w| format!("case: {w}")).collect();
     let n_omegas = grid.omegas.len().max(1);
     for (b, what) in SECTION_FLAG_TEXT.iter().enumerate() {
@@ -866,7 +1021,7 @@ pub fn run(case: &Case) -> Result<Results, AnalysisError> {
             "motions: the 6×6 system is nearly singular somewhere on the grid (rcond {min_rcond:.1e})"
         ));
     }
-    if g.n == 0 && case.grounding.is_none() && case.roll_damping_fraction == 0.0 {
+    if contacts.is_empty() && case.grounding.is_none() && case.roll_damping_fraction == 0.0 {
         warnings.push(
             "free floating without viscous roll damping: the roll peak is potential-flow only (set waves.roll_damping_fraction)"
                 .into(),
@@ -877,7 +1032,7 @@ pub fn run(case: &Case) -> Result<Results, AnalysisError> {
         .filter(|sr| {
             sr.ground
                 .iter()
-                .zip(&contacts)
+                .zip(contacts)
                 .any(|(st, c)| st.most_probable_maximum > c.static_reaction_n)
         })
         .map(|sr| {
@@ -903,35 +1058,5 @@ pub fn run(case: &Case) -> Result<Results, AnalysisError> {
     if case.grounding.is_some() && st.refloat_m.is_none() {
         warnings.push("refloat level: not found".into());
     }
-    Ok(Results {
-        grounded: case.grounding.is_some(),
-        design,
-        contacts,
-        soil_flags,
-        soil_static,
-        reference: (cond.reference_x_m, r_z),
-        axis_m,
-        grid,
-        hydro,
-        resp,
-        loads,
-        at_cog,
-        peaks,
-        seas,
-        bm_vs_hs,
-        lift_off_hs,
-        ground_vs_hs,
-        added_mass_infinite,
-        added_mass_zero,
-        restoring,
-        allowables,
-        strength_hs,
-        crossing,
-        section_flags,
-        station_depths,
-        worst_closure,
-        min_rcond,
-        warnings,
-        statics: st,
-    })
+    warnings
 }

@@ -406,8 +406,8 @@ pub struct Case {
     pub ship: Ship,
     /// Hull description for the report.
     pub hull_description: String,
-    /// Loading items for the report: name, mass kg, x_start, x_end.
-    pub items: Vec<(String, f64, f64, f64)>,
+    /// The loading's items, as the case names them (for the report).
+    pub items: Vec<Item>,
     /// The grounding (None: free floating).
     pub grounding: Option<Grounding>,
     /// The observation as written, for the report.
@@ -1651,7 +1651,20 @@ fn stations_hull(cx: &Ctx, h: &S<RawHull>) -> Result<(Box<Hull>, String), CaseEr
     Ok((Box::new(hull), text))
 }
 
-type Items = Vec<(String, f64, f64, f64)>;
+/// A loading item of the case: a mass spread evenly from `x_start_m` to `x_end_m`.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Item {
+    /// Its name (or "item i").
+    pub name: String,
+    /// Its mass, kg.
+    pub mass_kg: f64,
+    /// Where it starts, m from the hull datum.
+    pub x_start_m: f64,
+    /// Where it ends, m.
+    pub x_end_m: f64,
+}
+
+type Items = Vec<Item>;
 
 fn loading(
     cx: &Ctx,
@@ -1730,7 +1743,12 @@ fn loading(
             .name
             .as_ref()
             .map_or_else(|| format!("item {i}"), |n| n.get_ref().clone());
-        items.push((name, m, a, b));
+        items.push(Item {
+            name,
+            mass_kg: m,
+            x_start_m: a,
+            x_end_m: b,
+        });
     }
     if let Some((i, w)) = loading
         .mass_per_length

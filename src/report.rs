@@ -84,12 +84,33 @@ fn write_report(
     r: &Results,
     summary: &crate::summary::Summary,
 ) -> std::fmt::Result {
+    write_head(o, case, summary)?;
+    write_inputs(o, case, r)?;
+    write_equilibrium(o, case, r)?;
+    write_ground_reaction(o, case, r)?;
+    write_still_water(o, case, r)?;
+    write_rule_values(o, case, r)?;
+    write_salvage(o, case, r)?;
+    write_raos(o, case, r)?;
+    write_sea_states(o, case, r)?;
+    write_bm_vs_hs(o, case, r)?;
+    write_strength(o, case, r)?;
+    write_validity(o, case, r)?;
+    Ok(())
+}
+
+/// The rule under each section's title.
+const RULE_LINE: &str =
+    "------------------------------------------------------------------------------";
+
+/// The header: program, case, date, the files read, units and axes; then the summary of
+/// the salvor's questions (the same figures as `results.json`).
+fn write_head(o: &mut String, case: &Case, summary: &crate::summary::Summary) -> std::fmt::Result {
     let u = case.units;
-    let (l, m, f, mo) = (u.length(), u.mass(), u.force(), u.moment());
-    let s = &case.ship;
-    let h = &s.hull;
-    let g = s.env.gravity_m_s2;
-    let rule_line = "-".repeat(78);
+    let l = u.length();
+    let m = u.mass();
+    let f = u.force();
+    let mo = u.moment();
     writeln!(o, "ssmlp {} report", env!("CARGO_PKG_VERSION"))?;
     writeln!(o, "case:  {}", case.title)?;
     writeln!(o, "file:  {}", case.file.display())?;
@@ -109,17 +130,33 @@ fn write_report(
     writeln!(o, "axes:  x forward from the hull datum, y to port, z up from the baseline; headings 0° following, 90° travelling to port, 180° head")?;
     // The decisions first: the same figures as results.json.
     write!(o, "\n{}", summary.text())?;
+    Ok(())
+}
 
-    writeln!(o, "\n1. INPUTS\n{rule_line}")?;
+/// Section 1: the inputs echoed in the case's units.
+fn write_inputs(o: &mut String, case: &Case, r: &Results) -> std::fmt::Result {
+    let u = case.units;
+    let l = u.length();
+    let m = u.mass();
+    let f = u.force();
+    let s = &case.ship;
+    let g = s.env.gravity_m_s2;
+    let h = &case.ship.hull;
+    writeln!(o, "\n1. INPUTS\n{RULE_LINE}")?;
     writeln!(o, "hull            {}", case.hull_description)?;
     writeln!(
         o,
-        "water           density {:.6} {} ({:.1} kg/m³), gravity {:.4} {}, deep",
+        "water           density {:.6} {} ({:.1} kg/m³), gravity {:.4} {}, {}",
         s.env.water_density_kg_m3 / u.density_kg_m3(),
         u.density(),
         s.env.water_density_kg_m3,
         g / u.acceleration_m_s2(),
-        u.acceleration()
+        u.acceleration(),
+        if s.env.is_deep() {
+            "deep".to_string()
+        } else {
+            format!("depth {:.3} {l}", u.len(s.env.water_depth_m))
+        }
     )?;
     let mass = s.loading.total_mass(h);
     writeln!(
@@ -137,13 +174,14 @@ fn write_report(
         u.len(s.loading.gyradius[1]),
         u.len(s.loading.gyradius[2])
     )?;
-    for (name, mass, a, b) in &case.items {
+    for it in &case.items {
         writeln!(
             o,
-            "                item \"{name}\": {:.2} {m} from {:.3} to {:.3} {l}",
-            u.mass_of(*mass),
-            u.len(*a),
-            u.len(*b)
+            "                item \"{}\": {:.2} {m} from {:.3} to {:.3} {l}",
+            it.name,
+            u.mass_of(it.mass_kg),
+            u.len(it.x_start_m),
+            u.len(it.x_end_m)
         )?;
     }
     match &case.grounding {
@@ -247,8 +285,16 @@ fn write_report(
             sea_text(case, i)
         )?;
     }
+    Ok(())
+}
 
-    writeln!(o, "\n2. EQUILIBRIUM\n{rule_line}")?;
+/// Section 2: the equilibrium: drafts, displacement, hydrostatics, the solution.
+fn write_equilibrium(o: &mut String, case: &Case, r: &Results) -> std::fmt::Result {
+    let u = case.units;
+    let l = u.length();
+    let m = u.mass();
+    let f = u.force();
+    writeln!(o, "\n2. EQUILIBRIUM\n{RULE_LINE}")?;
     let e = &r.statics.eq;
     writeln!(o, "basis           {}", basis_text(case, &r.statics))?;
     writeln!(
@@ -287,8 +333,17 @@ fn write_report(
             e.iterations, e.residual
         )?;
     }
+    Ok(())
+}
 
-    writeln!(o, "\n3. GROUND REACTION\n{rule_line}")?;
+/// Section 3: the ground reaction, its distribution and each contact's soil.
+fn write_ground_reaction(o: &mut String, case: &Case, r: &Results) -> std::fmt::Result {
+    let u = case.units;
+    let l = u.length();
+    let f = u.force();
+    let mo = u.moment();
+    let e = &r.statics.eq;
+    writeln!(o, "\n3. GROUND REACTION\n{RULE_LINE}")?;
     if !r.grounded {
         writeln!(o, "none: the ship floats free")?;
     } else {
@@ -346,10 +401,19 @@ fn write_report(
             )?;
         }
     }
+    Ok(())
+}
 
+/// Section 4: still-water shear and bending at every station.
+fn write_still_water(o: &mut String, case: &Case, r: &Results) -> std::fmt::Result {
+    let u = case.units;
+    let l = u.length();
+    let f = u.force();
+    let mo = u.moment();
+    let h = &case.ship.hull;
     writeln!(
         o,
-        "\n4. STILL-WATER SHEAR AND BENDING (hogging positive)\n{rule_line}"
+        "\n4. STILL-WATER SHEAR AND BENDING (hogging positive)\n{RULE_LINE}"
     )?;
     writeln!(
         o,
@@ -376,10 +440,18 @@ fn write_report(
         sw.closure_shear,
         sw.closure_moment
     )?;
+    Ok(())
+}
 
+/// Section 5: the rule values amidships and Paik–Pedersen's grounding moment.
+fn write_rule_values(o: &mut String, case: &Case, r: &Results) -> std::fmt::Result {
+    let u = case.units;
+    let l = u.length();
+    let f = u.force();
+    let mo = u.moment();
     writeln!(
         o,
-        "\n5. RULE VALUES (IACS UR S11 / ABS, amidships)\n{rule_line}"
+        "\n5. RULE VALUES (IACS UR S11 / ABS, amidships)\n{RULE_LINE}"
     )?;
     let ru = &r.statics.rule;
     writeln!(o, "C1 {:.3}, Cb {:.3}", ru.c1, ru.cb)?;
@@ -415,15 +487,25 @@ fn write_report(
             u.moment_of(mm)
         )?;
     }
+    Ok(())
+}
 
-    writeln!(o, "\n6. SALVAGE\n{rule_line}")?;
+/// Section 6: salvage.
+fn write_salvage(o: &mut String, case: &Case, r: &Results) -> std::fmt::Result {
+    writeln!(o, "\n6. SALVAGE\n{RULE_LINE}")?;
     if r.grounded {
         o.push_str(&salvage_text(case, &r.statics));
     } else {
         writeln!(o, "afloat          no ground reaction, nothing to free")?;
     }
+    Ok(())
+}
 
-    writeln!(o, "\n7. MOTION RAOs AT THE CENTRE OF GRAVITY (peaks over the grid; per unit wave amplitude)\n{rule_line}")?;
+/// Section 7: the sections' method and depths, and the motion RAOs' peaks per heading.
+fn write_raos(o: &mut String, case: &Case, r: &Results) -> std::fmt::Result {
+    let u = case.units;
+    let l = u.length();
+    writeln!(o, "\n7. MOTION RAOs AT THE CENTRE OF GRAVITY (peaks over the grid; per unit wave amplitude)\n{RULE_LINE}")?;
     write_sections(o, case, r)?;
     writeln!(
         o,
@@ -461,10 +543,20 @@ fn write_report(
         writeln!(o, "{:>7.0}°  {cells}", r.grid.headings[ih].to_degrees())?;
     }
     writeln!(o, "(@ frequency of the peak, rad/s)")?;
+    Ok(())
+}
 
+/// Section 8: significant and maximum values per sea and heading.
+fn write_sea_states(o: &mut String, case: &Case, r: &Results) -> std::fmt::Result {
+    let u = case.units;
+    let l = u.length();
+    let f = u.force();
+    let mo = u.moment();
+    let h = &case.ship.hull;
+    let sw = &r.statics.still;
     writeln!(
         o,
-        "\n8. SEA STATES: significant and maximum values ({}, {:.2} h)\n{rule_line}",
+        "\n8. SEA STATES: significant and maximum values ({}, {:.2} h)\n{RULE_LINE}",
         statistic_name(case.statistic),
         case.duration_s / 3600.0
     )?;
@@ -524,10 +616,18 @@ fn write_report(
     if case.seas.is_empty() {
         writeln!(o, "no [[sea]] given")?;
     }
+    Ok(())
+}
 
+/// Section 9: the largest total bending moment against Hs, and where the design is reached.
+fn write_bm_vs_hs(o: &mut String, case: &Case, r: &Results) -> std::fmt::Result {
+    let u = case.units;
+    let l = u.length();
+    let mo = u.moment();
+    let h = &case.ship.hull;
     writeln!(
         o,
-        "\n9. BENDING MOMENT AGAINST Hs ({} family, {})\n{rule_line}",
+        "\n9. BENDING MOMENT AGAINST Hs ({} family, {})\n{RULE_LINE}",
         case.seas.first().map_or("no sea", |s| s.name.as_str()),
         statistic_name(case.statistic)
     )?;
@@ -579,10 +679,12 @@ fn write_report(
             }
         }
     }
+    Ok(())
+}
 
-    write_strength(o, case, r)?;
-
-    writeln!(o, "\n11. VALIDITY FLAGS AND WARNINGS\n{rule_line}")?;
+/// Section 11: validity flags and warnings.
+fn write_validity(o: &mut String, case: &Case, r: &Results) -> std::fmt::Result {
+    writeln!(o, "\n11. VALIDITY FLAGS AND WARNINGS\n{RULE_LINE}")?;
     writeln!(
         o,
         "sectional loads: worst closure residual at the bow {:.2e} (relative)",

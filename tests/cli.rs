@@ -1048,6 +1048,20 @@ fn finite_depth_exports_the_zero_frequency_limit() {
         recs.iter().take_while(|q| q.period < 0.0).count() > 0,
         "the limits come first"
     );
+    // The report's inputs say the water is 14 m deep, not deep (and the deep case says deep).
+    let report = ssmlp::report::report(&case, &r);
+    let water = report.lines().find(|l| l.starts_with("water ")).unwrap();
+    assert!(water.ends_with(", depth 14.000 m"), "{water}");
+    let deep = Case::from_str(
+        &toml.replace("water_depth = 14.0", "water_depth = 0"),
+        "deep.toml",
+        root(),
+    )
+    .unwrap();
+    let rd = ssmlp::analysis::run(&deep).unwrap();
+    let report = ssmlp::report::report(&deep, &rd);
+    let water = report.lines().find(|l| l.starts_with("water ")).unwrap();
+    assert!(water.ends_with(", deep"), "{water}");
 }
 
 /// Drafts read at marks away from the perpendiculars (docs: cases/README.md): carried along
