@@ -189,8 +189,8 @@ pub struct Results {
     pub worst_closure: f64,
     /// Smallest reciprocal condition number of the motion solves.
     pub min_rcond: f64,
-    /// Warnings in words.
-    pub warnings: Vec<String>,
+    /// Warnings, as data (`Display` gives the words).
+    pub warnings: Vec<Warning>,
 }
 
 /// What each 2-D section flag (`ssmlp_core::section::FLAG_*`, bit by bit) means for the
@@ -969,13 +969,146 @@ struct Validity<'a> {
 
 /// The warnings of a finished analysis, in words: the case's own, then every flag and
 /// residual a person must know of to trust the numbers.
-fn warnings(case: &Case, st: &Statics, v: &Validity) -> Vec<String> {
+/// A warning of a finished analysis: what a person must know to trust the numbers, as
+/// data; the report and `results.json` render it in words (`Display`).
+#[derive(Debug, Clone, PartialEq)]
+pub enum Warning {
+    /// A plausibility warning of the case file, with its file, line and field.
+    Case(crate::case::CaseError),
+    /// A section flag that depends on the frequency (the asymptote, poor convergence):
+    /// `count` of `solved` section-frequencies, from `from_omega` rad/s, at the stations `at`.
+    SectionsByFrequency {
+        /// What the flag says, in words.
+        what: &'static str,
+        /// Section-frequencies flagged.
+        count: usize,
+        /// Section-frequencies solved.
+        solved: usize,
+        /// The lowest flagged frequency, rad/s.
+        from_omega: f64,
+        /// The stations, in words and the case's units.
+        at: String,
+    },
+    /// A section flag of the shape: `count` of `stations` stations, at `at`.
+    SectionsByShape {
+        /// What the flag says, in words.
+        what: &'static str,
+        /// Stations flagged.
+        count: usize,
+        /// Stations solved.
+        stations: usize,
+        /// The stations, in words and the case's units.
+        at: String,
+    },
+    /// The hull is outside the rule's 90–500 m: its C1 is extrapolated.
+    RuleLength {
+        /// L, m.
+        lpp_m: f64,
+        /// The extrapolated C1.
+        c1: f64,
+    },
+    /// A soil validity flag of a contact (1-based).
+    Soil {
+        /// The contact, from 1.
+        contact: usize,
+        /// The flag in words.
+        what: &'static str,
+    },
+    /// The sectional loads do not close at the bow.
+    Closure {
+        /// The worst relative residual.
+        residual: f64,
+    },
+    /// The motion system is nearly singular somewhere on the grid.
+    NearlySingular {
+        /// The smallest reciprocal condition number.
+        rcond: f64,
+    },
+    /// Free floating without viscous roll damping.
+    NoRollDamping,
+    /// The linear ground force would pull in these seas and headings (sea name, degrees).
+    LiftOff(Vec<(String, f64)>),
+    /// The equilibrium's moment residual after its iterations.
+    Equilibrium {
+        /// The residual, relative to W·L.
+        residual: f64,
+        /// Newton iterations.
+        iterations: u32,
+    },
+    /// No refloat level was found.
+    NoRefloat,
+}
+
+impl std::fmt::Display for Warning {
+    fn fmt(&self, o: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        match self {
+            Warning::Case(w) => write!(o, "case: {w}"),
+            Warning::SectionsByFrequency {
+                what,
+                count,
+                solved,
+                from_omega,
+                at,
+            } => write!(
+                o,
+                "section hydrodynamics: {count} of {solved} section-frequencies {what}, from ω = {from_omega:.2} rad/s, {at}"
+            ),
+            Warning::SectionsByShape {
+                what,
+                count,
+                stations,
+                at,
+            } => write!(
+                o,
+                "section hydrodynamics: {count} of {stations} stations {what}: {at}"
+            ),
+            Warning::RuleLength { lpp_m, c1 } => write!(
+                o,
+                "rule: L = {lpp_m:.1} m is outside the 90–500 m of the IACS/ABS C1 formula; C1 = {c1:.3} is extrapolated"
+            ),
+            Warning::Soil { contact, what } => write!(o, "soil, contact {contact}: {what}"),
+            Warning::Closure { residual } => write!(
+                o,
+                "sectional loads: the shear or moment does not close at the bow (residual {residual:.2e}): the rigid body disagrees with the loading"
+            ),
+            Warning::NearlySingular { rcond } => write!(
+                o,
+                "motions: the 6×6 system is nearly singular somewhere on the grid (rcond {rcond:.1e})"
+            ),
+            Warning::NoRollDamping => write!(
+                o,
+                "free floating without viscous roll damping: the roll peak is potential-flow only (set waves.roll_damping_fraction)"
+            ),
+            Warning::LiftOff(cases) => {
+                let cases: Vec<String> = cases
+                    .iter()
+                    .map(|(sea, deg)| format!("\"{sea}\" at {deg:.0}°"))
+                    .collect();
+                write!(
+                    o,
+                    "ground contact: the most probable maximum dynamic ground force exceeds the static reaction (the hull would lift off, outside the linear model) in {}",
+                    cases.join(", ")
+                )
+            }
+            Warning::Equilibrium {
+                residual,
+                iterations,
+            } => write!(
+                o,
+                "equilibrium: moment residual {residual:.1e} of W·L after {iterations} iterations"
+            ),
+            Warning::NoRefloat => write!(o, "refloat level: not found"),
+        }
+    }
+}
+
+/// The warnings of a finished analysis: the case's own, then every flag and residual a
+/// person must know of to trust the numbers.
+fn warnings(case: &Case, st: &Statics, v: &Validity) -> Vec<Warning> {
     let (section_flags, soil_flags, seas, contacts) =
         (v.section_flags, v.soil_flags, v.seas, v.contacts);
-    let (worst_closure, min_rcond) = (v.worst_closure, v.min_rcond);
     let grid = &case.grid;
-    let s = &case.ship;
-    let mut warnings: Vec<String> = case.warnings.iter().map(|w| format!("case: {w}")).collect();
+    let mut warnings: Vec<Warning> = case.warnings.iter().cloned().map(Warning::Case).collect();
     let n_omegas = grid.omegas.len().max(1);
     for (b, what) in SECTION_FLAG_TEXT.iter().enumerate() {
         let n = section_flags.count[b];
@@ -987,47 +1120,48 @@ fn warnings(case: &Case, st: &Statics, v: &Validity) -> Vec<String> {
         let by_frequency = (1 << b) & (FLAG_ASYMPTOTE | FLAG_POOR_CONVERGENCE) != 0;
         let at = stations_text(case, section_flags.stations[b]);
         warnings.push(if by_frequency {
-            format!(
-                "section hydrodynamics: {n} of {} section-frequencies {what}, from ω = {:.2} rad/s, {at}",
-                section_flags.solved, section_flags.from_omega[b]
-            )
+            Warning::SectionsByFrequency {
+                what,
+                count: n,
+                solved: section_flags.solved,
+                from_omega: section_flags.from_omega[b],
+                at,
+            }
         } else {
-            format!(
-                "section hydrodynamics: {} of {} stations {what}: {at}",
-                n.div_ceil(n_omegas),
-                section_flags.solved / n_omegas
-            )
+            Warning::SectionsByShape {
+                what,
+                count: n.div_ceil(n_omegas),
+                stations: section_flags.solved / n_omegas,
+                at,
+            }
         });
     }
     if st.rule.flags & ssmlp_core::rules::FLAG_LENGTH_OUT_OF_RANGE != 0 {
-        warnings.push(format!(
-            "rule: L = {:.1} m is outside the 90–500 m of the IACS/ABS C1 formula; C1 = {:.3} is extrapolated",
-            s.hull.lpp(),
-            st.rule.c1
-        ));
+        warnings.push(Warning::RuleLength {
+            lpp_m: case.ship.hull.lpp(),
+            c1: st.rule.c1,
+        });
     }
     for (i, &f) in soil_flags.iter().enumerate() {
-        for text in soil_flag_words(f) {
-            warnings.push(format!("soil, contact {}: {text}", i + 1));
+        for what in soil_flag_words(f) {
+            warnings.push(Warning::Soil {
+                contact: i + 1,
+                what,
+            });
         }
     }
-    if worst_closure > 1e-6 {
-        warnings.push(format!(
-            "sectional loads: the shear or moment does not close at the bow (residual {worst_closure:.2e}): the rigid body disagrees with the loading"
-        ));
+    if v.worst_closure > 1e-6 {
+        warnings.push(Warning::Closure {
+            residual: v.worst_closure,
+        });
     }
-    if min_rcond < 1e-10 {
-        warnings.push(format!(
-            "motions: the 6×6 system is nearly singular somewhere on the grid (rcond {min_rcond:.1e})"
-        ));
+    if v.min_rcond < 1e-10 {
+        warnings.push(Warning::NearlySingular { rcond: v.min_rcond });
     }
     if contacts.is_empty() && case.grounding.is_none() && case.roll_damping_fraction == 0.0 {
-        warnings.push(
-            "free floating without viscous roll damping: the roll peak is potential-flow only (set waves.roll_damping_fraction)"
-                .into(),
-        );
+        warnings.push(Warning::NoRollDamping);
     }
-    let lifts: Vec<String> = seas
+    let lifts: Vec<(String, f64)> = seas
         .iter()
         .filter(|sr| {
             sr.ground
@@ -1036,27 +1170,23 @@ fn warnings(case: &Case, st: &Statics, v: &Validity) -> Vec<String> {
                 .any(|(st, c)| st.most_probable_maximum > c.static_reaction_n)
         })
         .map(|sr| {
-            format!(
-                "\"{}\" at {:.0}°",
-                case.seas[sr.sea].name,
-                grid.headings[sr.heading].to_degrees()
+            (
+                case.seas[sr.sea].name.clone(),
+                grid.headings[sr.heading].to_degrees(),
             )
         })
         .collect();
     if !lifts.is_empty() {
-        warnings.push(format!(
-            "ground contact: the most probable maximum dynamic ground force exceeds the static reaction (the hull would lift off, outside the linear model) in {}",
-            lifts.join(", ")
-        ));
+        warnings.push(Warning::LiftOff(lifts));
     }
     if st.eq.residual > 1e-9 {
-        warnings.push(format!(
-            "equilibrium: moment residual {:.1e} of W·L after {} iterations",
-            st.eq.residual, st.eq.iterations
-        ));
+        warnings.push(Warning::Equilibrium {
+            residual: st.eq.residual,
+            iterations: st.eq.iterations,
+        });
     }
     if case.grounding.is_some() && st.refloat_m.is_none() {
-        warnings.push("refloat level: not found".into());
+        warnings.push(Warning::NoRefloat);
     }
     warnings
 }

@@ -378,7 +378,7 @@ impl Summary {
             strength_hs,
             lift_off,
             lift_off_hs,
-            warnings: r.warnings.clone(),
+            warnings: r.warnings.iter().map(ToString::to_string).collect(),
         }
     }
 

@@ -1048,8 +1048,13 @@ fn finite_depth_exports_the_zero_frequency_limit() {
         recs.iter().take_while(|q| q.period < 0.0).count() > 0,
         "the limits come first"
     );
-    // The report's inputs say the water is 14 m deep, not deep (and the deep case says deep).
+    // The report's inputs say the water is 14 m deep, not deep (and the deep case says deep);
+    // its warnings are the analysis's, each rendered on its own line.
     let report = ssmlp::report::report(&case, &r);
+    assert!(!r.warnings.is_empty());
+    for w in &r.warnings {
+        assert!(report.contains(&format!("\nwarning: {w}\n")), "{w:?}");
+    }
     let water = report.lines().find(|l| l.starts_with("water ")).unwrap();
     assert!(water.ends_with(", depth 14.000 m"), "{water}");
     let deep = Case::from_str(
