@@ -66,14 +66,7 @@ for pair in "aarch64-unknown-linux-gnu aarch64-linux-gnu qemu-aarch64" \
     fi
   done
   echo "=== $triple: no panic path in the library"
-  CROSS_TARGET_DIR=target/debian-panic-never cross_cargo rustc -p ssmlp-ffi --locked \
-      --profile release-lto --features panic-never --crate-type staticlib --target "$triple" -q
-  symbols=$(readelf -sW "target/debian-panic-never/$triple/release-lto/libssmlp_ffi.a")
-  if grep -q ssmlp_ffi_panic_path_reachable <<<"$symbols"; then
-    echo "FAIL: a panic path is reachable on $triple" >&2
-    exit 1
-  fi
-  echo "no reference to ssmlp_ffi_panic_path_reachable"
+  cross_panic_never "$triple"
   echo "=== $triple: installed as a C library, an example built with pkg-config only"
   xprefix=$(mktemp -d)
   bash scripts/install-c-library.sh --target "$triple" --prefix "$xprefix" | tail -1

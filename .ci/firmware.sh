@@ -58,15 +58,7 @@ echo "firmware size: text=$text data=$data bss=$bss bytes"
 # The C library for the same target, as scripts/install-c-library.sh installs it: no panic
 # path (the panic-never build), and linked with every header function kept it needs nothing
 # at all from outside (core's mem* come with it on bare metal).
-CROSS_TARGET_DIR=target/debian-panic-never cross_cargo rustc -p ssmlp-ffi --locked \
-    --profile release-lto --features panic-never --crate-type staticlib \
-    --target thumbv7em-none-eabihf -Z build-std=core -q
-symbols=$(readelf -sW target/debian-panic-never/thumbv7em-none-eabihf/release-lto/libssmlp_ffi.a)
-if grep -q ssmlp_ffi_panic_path_reachable <<<"$symbols"; then
-  echo "FAIL: a panic path is reachable on thumbv7em-none-eabihf" >&2
-  exit 1
-fi
-echo "bare-metal library: no reference to ssmlp_ffi_panic_path_reachable"
+cross_panic_never thumbv7em-none-eabihf
 xprefix=$(mktemp -d)
 bash scripts/install-c-library.sh --target thumbv7em-none-eabihf --prefix "$xprefix" | tail -1
 attrs=$(readelf -A "$xprefix/lib/libssmlp.a")

@@ -10,6 +10,8 @@
 #   cross_cargo ARGS...       Debian's cargo on its own target folder (target/debian, or
 #                             $CROSS_TARGET_DIR)
 #   cross_cc TRIPLE           the target's C compiler (empty for bare metal)
+#   cross_panic_never TRIPLE  build the library with the panic-never handler for the triple
+#                             (after cross_env) and fail if a panic path survives
 #   CROSS_TRIPLES             the triples these recipes know
 
 CROSS_TRIPLES="aarch64-unknown-linux-gnu armv7-unknown-linux-gnueabihf thumbv7em-none-eabihf"
@@ -104,4 +106,22 @@ cross_cargo() { /usr/bin/cargo "$@" --target-dir "${CROSS_TARGET_DIR:-$CROSS_ROO
 # Extra cargo flags a triple's build needs (bare metal builds its own core).
 cross_build_std() {
   [ "$1" != thumbv7em-none-eabihf ] || echo "-Z build-std=core"
+}
+
+# The panic-never proof (docs/c-abi.md §2 item 4) for a cross target: the library built with
+# a panic handler that calls an undefined symbol, in its own target folder, must not refer to
+# it.
+cross_panic_never() {
+  local lib symbols
+  # shellcheck disable=SC2046
+  CROSS_TARGET_DIR=target/debian-panic-never cross_cargo rustc -p ssmlp-ffi --locked \
+      --profile release-lto --features panic-never --crate-type staticlib --target "$1" \
+      $(cross_build_std "$1") -q
+  lib=target/debian-panic-never/$1/release-lto/libssmlp_ffi.a
+  symbols=$(readelf -sW "$lib")
+  if grep -q ssmlp_ffi_panic_path_reachable <<<"$symbols"; then
+    echo "FAIL: a panic path is reachable on $1" >&2
+    return 1
+  fi
+  echo "$1: no reference to ssmlp_ffi_panic_path_reachable"
 }

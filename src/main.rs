@@ -70,7 +70,7 @@ fn after_help() -> String {
 }
 
 /// Where a command writes its folder, and whether it may replace another run's.
-#[derive(clap::Args)]
+#[derive(clap::Args, Default)]
 struct OutArgs {
     /// Output folder (default: ssmlp-out/<case name>, with -sweep, -tide or -simulate for
     /// those commands). It is replaced whole when it is empty or holds this same command's
@@ -443,14 +443,7 @@ fn main() -> ExitCode {
     };
     let quiet = cli.quiet;
     let r = match cli.command {
-        None => run(
-            None,
-            OutArgs {
-                out: None,
-                force: false,
-            },
-            quiet,
-        ),
+        None => run(None, OutArgs::default(), quiet),
         Some(Command::Run { case, out }) => run(case, out, quiet),
         Some(Command::Check { case }) => check(case, quiet),
         Some(Command::Sweep { case, out }) => sweep(case, out, quiet),
