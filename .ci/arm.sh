@@ -85,7 +85,7 @@ for pair in "aarch64-unknown-linux-gnu aarch64-linux-gnu qemu-aarch64" \
       { echo "FAIL: $kind barge_aground on $triple differs from x86_64" >&2; exit 1; }
   done
   needs=$("$prefix-readelf" -d "target/arm/installed-$triple")
-  grep -q 'NEEDED.*libssmlp.so.1' <<<"$needs" || { echo "FAIL: not linked to libssmlp.so" >&2; exit 1; }
+  grep -q 'NEEDED.*libssmlp.so.2' <<<"$needs" || { echo "FAIL: not linked to libssmlp.so" >&2; exit 1; }
   # On 32-bit ARM the unwind index of the precompiled compiler_builtins names the EHABI
   # personality routines; nothing ever unwinds (panic = abort, and no panic path), and
   # libgcc, which gcc links into every program, defines them.

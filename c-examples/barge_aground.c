@@ -50,6 +50,9 @@ static int waves(const SsmlpEnvironment *env, SsmlpGrounding g) {
     int32_t st;
 
     for (i = 0; i < N_OMEGA; i++) omegas[i] = 0.1 + 0.05 * (double)i;
+    /* One grid for the strips, the motions and the loads; the loads take the whole sweep. */
+    SsmlpWaveGrid grid = {.omegas_rad_s = omegas, .n_omegas = N_OMEGA, .headings_rad = &heading, .n_headings = 1};
+    SsmlpWaveSweep sweep = {0};
     g.scenario = SSMLP_GROUNDING_PENETRABLE;
     g.embedment_m = 1.0 * FT;
     g.draft_fwd_m = 5.70 * FT;
@@ -62,10 +65,9 @@ static int waves(const SsmlpEnvironment *env, SsmlpGrounding g) {
     cond.sections = SSMLP_SECTIONS_LEWIS; /* the paper's method, as its tables */
     st = ssmlp_wave_workspace_init(SSMLP_ABI_VERSION_MAJOR, sizeof ws, &ws, NULL);
     if (st != SSMLP_STATUS_OK) { fprintf(stderr, "workspace: %s\n", ssmlp_status_str(st)); return 1; }
-    st = ssmlp_wave_hydrodynamics(&hull, &cond, omegas, N_OMEGA, &heading, 1, &ws, hydro, N_OMEGA, &n,
-                                  &diag);
+    st = ssmlp_wave_hydrodynamics(&hull, &cond, &grid, &ws, hydro, N_OMEGA, &n, NULL, &diag);
     if (st != SSMLP_STATUS_OK) { fprintf(stderr, "hydrodynamics: %s\n", ssmlp_status_str(st)); return 1; }
-    st = ssmlp_wave_responses(&hull, &cond, omegas, N_OMEGA, 1, hydro, resp, N_OMEGA, &n, &diag);
+    st = ssmlp_wave_responses(&hull, &cond, &grid, hydro, resp, N_OMEGA, &n, &diag);
     if (st != SSMLP_STATUS_OK) { fprintf(stderr, "responses: %s\n", ssmlp_status_str(st)); return 1; }
     for (i = 0; i < N_OMEGA; i++) {
         SsmlpComplex gm[6];
@@ -75,8 +77,10 @@ static int waves(const SsmlpEnvironment *env, SsmlpGrounding g) {
                hypot(resp[i].contact_force[0][2].re, resp[i].contact_force[0][2].im) / 1e3);
     }
     /* Moments about the axis on the free-floating waterline (8.98 ft above the keel). */
-    st = ssmlp_wave_loads(&hull, &loading, &cond, omegas, N_OMEGA, &heading, 1, hydro, resp, 8.98 * FT,
-                          &ws, loads, N_OMEGA, &n, &diag);
+    sweep.grid = grid;
+    sweep.hydro = hydro;
+    sweep.responses = resp; /* no record: the sections are solved again in ws */
+    st = ssmlp_wave_loads(&hull, &loading, &cond, &sweep, 8.98 * FT, &ws, loads, N_OMEGA, &n, &diag);
     if (st != SSMLP_STATUS_OK) { fprintf(stderr, "wave loads: %s\n", ssmlp_status_str(st)); return 1; }
     {
         /* The same loads from a recorded sweep: equal to the re-solving path's (same arithmetic). */
@@ -84,11 +88,14 @@ static int waves(const SsmlpEnvironment *env, SsmlpGrounding g) {
         double worst = 0.0, peak = 0.0;
         st = ssmlp_wave_record_lengths(hull.n_stations, N_OMEGA, 1, &ls, &lf, NULL);
         if (st != SSMLP_STATUS_OK || ls > N_RECORD || lf > N_RECORD) { fprintf(stderr, "record lengths\n"); return 1; }
-        st = ssmlp_wave_hydro_recorded(&hull, &cond, omegas, N_OMEGA, &heading, 1, &ws, hydro_rec, N_OMEGA, &n,
-                                       strips, N_RECORD, forces, N_RECORD, &diag);
+        SsmlpWaveRecord record = {strips, N_RECORD, forces, N_RECORD};
+        st = ssmlp_wave_hydrodynamics(&hull, &cond, &grid, &ws, hydro_rec, N_OMEGA, &n, &record, &diag);
         if (st != SSMLP_STATUS_OK) { fprintf(stderr, "recorded hydrodynamics: %s\n", ssmlp_status_str(st)); return 1; }
-        st = ssmlp_wave_loads_recorded(&hull, &loading, &cond, omegas, N_OMEGA, &heading, 1, hydro_rec, resp, strips,
-                                       ls, forces, lf, 8.98 * FT, loads_rec, N_OMEGA, &n, &diag);
+        record.n_strips = ls; /* the record's lengths, exactly */
+        record.n_forces = lf;
+        sweep.hydro = hydro_rec;
+        sweep.record = record;
+        st = ssmlp_wave_loads(&hull, &loading, &cond, &sweep, 8.98 * FT, NULL, loads_rec, N_OMEGA, &n, &diag);
         if (st != SSMLP_STATUS_OK) { fprintf(stderr, "recorded loads: %s\n", ssmlp_status_str(st)); return 1; }
         for (i = 0; i < N_OMEGA; i++)
             for (k = 0; k < loads[i].n_stations; k++) {

@@ -41,6 +41,7 @@ int main(int argc, char **argv) {
 
     for (i = 0; i < N_OMEGA; i++) omegas[i] = 0.1 + 0.05 * (double)i;
     for (j = 0; j < N_HEADING; j++) headings[j] = headings_deg[j] * pi / 180.0;
+    SsmlpWaveGrid grid = {.omegas_rad_s = omegas, .n_omegas = N_OMEGA, .headings_rad = headings, .n_headings = N_HEADING};
     ssmlp_environment_default(&env, NULL);
     if (argc > 1) env.water_depth_m = strtod(argv[1], NULL);
     st = ssmlp_hull_box(length, breadth, 13.153 * FT, 41, &hull, NULL);
@@ -55,15 +56,13 @@ int main(int argc, char **argv) {
     if (st != SSMLP_STATUS_OK) { fprintf(stderr, "condition: %s\n", ssmlp_status_str(st)); return 1; }
     st = ssmlp_wave_workspace_init(SSMLP_ABI_VERSION_MAJOR, sizeof ws, &ws, NULL);
     if (st != SSMLP_STATUS_OK) { fprintf(stderr, "workspace: %s\n", ssmlp_status_str(st)); return 1; }
-    st = ssmlp_wave_hydrodynamics(&hull, &cond, omegas, N_OMEGA, headings, N_HEADING, &ws, hydro,
-                                  N_OMEGA * N_HEADING, &n, &diag);
+    st = ssmlp_wave_hydrodynamics(&hull, &cond, &grid, &ws, hydro, N_OMEGA * N_HEADING, &n, NULL, &diag);
     if (st != SSMLP_STATUS_OK) {
         fprintf(stderr, "hydrodynamics: %s (arg %u index %u value %g)\n", ssmlp_status_str(st),
                 diag.arg_index, diag.index, diag.value);
         return 1;
     }
-    st = ssmlp_wave_responses(&hull, &cond, omegas, N_OMEGA, N_HEADING, hydro, resp,
-                              N_OMEGA * N_HEADING, &n, &diag);
+    st = ssmlp_wave_responses(&hull, &cond, &grid, hydro, resp, N_OMEGA * N_HEADING, &n, &diag);
     if (st != SSMLP_STATUS_OK) { fprintf(stderr, "responses: %s\n", ssmlp_status_str(st)); return 1; }
     for (i = 0; i < N_OMEGA; i++) {
         for (j = 0; j < N_HEADING; j++) {

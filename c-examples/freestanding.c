@@ -114,6 +114,8 @@ static int analysis(void) {
     SsmlpResponse r;
     SsmlpSectionalLoads l;
     double gyr[3], shear[SSMLP_MAX_STATIONS], moment[SSMLP_MAX_STATIONS], omega = 1.0, mu = 0.0;
+    SsmlpWaveGrid grid;
+    SsmlpWaveSweep sweep;
     size_t n;
     long heave_micro, bm_kn_m;
     ssmlp_environment_default(&env, NULL);
@@ -139,11 +141,17 @@ static int analysis(void) {
     if (ssmlp_soil_preset(SSMLP_SOIL_CLAY, &clay, NULL) != SSMLP_STATUS_OK) return 14;
     if (ssmlp_condition_grounded(&hull, &loading, &env, &eq, &clay, &cond, NULL) != SSMLP_STATUS_OK) return 15;
     if (ssmlp_wave_workspace_init(SSMLP_ABI_VERSION_MAJOR, sizeof ws, &ws, NULL) != SSMLP_STATUS_OK) return 16;
-    if (ssmlp_wave_hydrodynamics(&hull, &cond, &omega, 1, &mu, 1, &ws, &h, 1, &n, NULL) != SSMLP_STATUS_OK)
-        return 17;
-    if (ssmlp_wave_responses(&hull, &cond, &omega, 1, 1, &h, &r, 1, &n, NULL) != SSMLP_STATUS_OK) return 18;
-    if (ssmlp_wave_loads(&hull, &loading, &cond, &omega, 1, &mu, 1, &h, &r, 8.98 * ft, &ws, &l, 1, &n, NULL) !=
-        SSMLP_STATUS_OK)
+    grid.omegas_rad_s = &omega;
+    grid.n_omegas = 1;
+    grid.headings_rad = &mu;
+    grid.n_headings = 1;
+    if (ssmlp_wave_hydrodynamics(&hull, &cond, &grid, &ws, &h, 1, &n, NULL, NULL) != SSMLP_STATUS_OK) return 17;
+    if (ssmlp_wave_responses(&hull, &cond, &grid, &h, &r, 1, &n, NULL) != SSMLP_STATUS_OK) return 18;
+    memset(&sweep, 0, sizeof sweep);
+    sweep.grid = grid;
+    sweep.hydro = &h;
+    sweep.responses = &r;
+    if (ssmlp_wave_loads(&hull, &loading, &cond, &sweep, 8.98 * ft, &ws, &l, 1, &n, NULL) != SSMLP_STATUS_OK)
         return 19;
     heave_micro = (long)((r.motion[2].re * r.motion[2].re + r.motion[2].im * r.motion[2].im) * 1e12);
     bm_kn_m = (long)((l.vertical_moment[20].re * l.vertical_moment[20].re +

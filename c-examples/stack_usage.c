@@ -111,6 +111,7 @@ static SsmlpHydrodynamics hydro[4];
 static SsmlpResponse resp[4];
 static SsmlpSectionalLoads wl[4];
 static const double omegas[2] = {0.6, 1.2}, headings[2] = {0.0, 1.5707963267948966};
+static const SsmlpWaveGrid grid = {omegas, 2, headings, 2};
 
 static void *wave_setup(void *arg) {
     SsmlpGrounding g;
@@ -132,7 +133,7 @@ static void *wave_setup(void *arg) {
 static void *wave_hydrodynamics(void *arg) {
     size_t n;
     (void)arg;
-    ssmlp_wave_hydrodynamics(&hull, &cond, omegas, 2, headings, 2, &ws, hydro, 4, &n, NULL);
+    ssmlp_wave_hydrodynamics(&hull, &cond, &grid, &ws, hydro, 4, &n, NULL, NULL);
     sink = hydro[0].added_mass[2][2];
     return NULL;
 }
@@ -141,7 +142,7 @@ static void *wave_responses(void *arg) {
     size_t n;
     SsmlpComplex g[6];
     (void)arg;
-    ssmlp_wave_responses(&hull, &cond, omegas, 2, 2, hydro, resp, 4, &n, NULL);
+    ssmlp_wave_responses(&hull, &cond, &grid, hydro, resp, 4, &n, NULL);
     ssmlp_wave_motion_at(&hull, &cond, &resp[0], 0.0, 0.0, 2.0, g, NULL);
     sink = g[2].re;
     return NULL;
@@ -150,8 +151,8 @@ static void *wave_responses(void *arg) {
 static void *wave_loads(void *arg) {
     size_t n;
     (void)arg;
-    ssmlp_wave_loads(&hull, &loading, &cond, omegas, 2, headings, 2, hydro, resp, 2.7, &ws, wl, 4, &n,
-                     NULL);
+    SsmlpWaveSweep sweep = {grid, hydro, resp, {NULL, 0, NULL, 0}};
+    ssmlp_wave_loads(&hull, &loading, &cond, &sweep, 2.7, &ws, wl, 4, &n, NULL);
     sink = wl[0].vertical_moment[20].re;
     return NULL;
 }
@@ -164,10 +165,12 @@ static void *wave_recorded(void *arg) {
     size_t n, ls = 0, lf = 0;
     (void)arg;
     ssmlp_wave_record_lengths(hull.n_stations, 2, 2, &ls, &lf, NULL);
-    ssmlp_wave_hydro_recorded(&hull, &cond, omegas, 2, headings, 2, &ws, hydro, 4, &n, strips, 256, forces,
-                              256, NULL);
-    ssmlp_wave_loads_recorded(&hull, &loading, &cond, omegas, 2, headings, 2, hydro, resp, strips, ls,
-                              forces, lf, 2.7, wl, 4, &n, NULL);
+    SsmlpWaveRecord record = {strips, 256, forces, 256};
+    ssmlp_wave_hydrodynamics(&hull, &cond, &grid, &ws, hydro, 4, &n, &record, NULL);
+    record.n_strips = ls;
+    record.n_forces = lf;
+    SsmlpWaveSweep sweep = {grid, hydro, resp, record};
+    ssmlp_wave_loads(&hull, &loading, &cond, &sweep, 2.7, NULL, wl, 4, &n, NULL);
     sink = wl[0].vertical_moment[20].re;
     return NULL;
 }

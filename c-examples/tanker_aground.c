@@ -53,6 +53,7 @@ int main(void) {
     int32_t st;
 
     for (i = 0; i < N_OMEGA; i++) omegas[i] = 0.1 + 0.05 * (double)i;
+    SsmlpWaveGrid grid = {.omegas_rad_s = omegas, .n_omegas = N_OMEGA, .headings_rad = headings, .n_headings = N_HEADING};
     ssmlp_environment_default(&env, NULL);
     st = ssmlp_hull_ship_form(L, B, D, T, 0.8316, 0.84, 0.995, 41, &hull, NULL);
     CHECK("hull");
@@ -96,8 +97,7 @@ int main(void) {
     st = ssmlp_condition_grounded(&hull, &loading, &env, &eq, &clay, &cond, &diag);
     CHECK("condition");
     cond.sections = SSMLP_SECTIONS_LEWIS; /* the paper's method, as its tables */
-    st = ssmlp_wave_hydrodynamics(&hull, &cond, omegas, N_OMEGA, headings, N_HEADING, &ws, hydro,
-                                  N_OMEGA * N_HEADING, &n, &diag);
+    st = ssmlp_wave_hydrodynamics(&hull, &cond, &grid, &ws, hydro, N_OMEGA * N_HEADING, &n, NULL, &diag);
     CHECK("hydrodynamics");
     for (e = 3; e >= 0; e--) {
         SsmlpEquilibrium eq_e = eq;
@@ -106,8 +106,7 @@ int main(void) {
         st = ssmlp_condition_grounded(&hull, &loading, &env, &eq_e, &clay, &cond, &diag);
         CHECK("condition");
         cond.sections = SSMLP_SECTIONS_LEWIS; /* the paper's method, as its tables */
-        st = ssmlp_wave_responses(&hull, &cond, omegas, N_OMEGA, N_HEADING, hydro, resp,
-                                  N_OMEGA * N_HEADING, &n, &diag);
+        st = ssmlp_wave_responses(&hull, &cond, &grid, hydro, resp, N_OMEGA * N_HEADING, &n, &diag);
         CHECK("responses");
         for (i = 0; i < N_OMEGA; i++) {
             SsmlpComplex gm[6];
@@ -126,11 +125,12 @@ int main(void) {
     st = ssmlp_condition_grounded(&hull, &loading, &env, &eq, &clay, &cond, &diag);
     CHECK("condition");
     cond.sections = SSMLP_SECTIONS_LEWIS; /* the paper's method, as its tables */
-    st = ssmlp_wave_responses(&hull, &cond, omegas, N_OMEGA, N_HEADING, hydro, resp, N_OMEGA * N_HEADING,
-                              &n, &diag);
+    st = ssmlp_wave_responses(&hull, &cond, &grid, hydro, resp, N_OMEGA * N_HEADING, &n, &diag);
     CHECK("responses");
-    st = ssmlp_wave_loads(&hull, &loading, &cond, omegas, N_OMEGA, headings, N_HEADING, hydro, resp, T, &ws,
-                          loads, N_OMEGA * N_HEADING, &n, &diag);
+    {
+        SsmlpWaveSweep sweep = {.grid = grid, .hydro = hydro, .responses = resp};
+        st = ssmlp_wave_loads(&hull, &loading, &cond, &sweep, T, &ws, loads, N_OMEGA * N_HEADING, &n, &diag);
+    }
     CHECK("wave loads");
     st = ssmlp_still_water_loads(&hull, &loading, &env, &eq, shear, still, SSMLP_MAX_STATIONS, &ns, NULL, NULL);
     CHECK("still water");

@@ -45,12 +45,12 @@ static double waves(int id, int round) {
     /* Both section methods, each thread with its own workspace: close-fit (the builders'
        choice) in the first round, Lewis after it (quick under valgrind). */
     if (round > 0) cond.sections = SSMLP_SECTIONS_LEWIS;
-    if (ssmlp_wave_hydrodynamics(&small, &cond, &omega, 1, &heading, 1, &ws[id], &h, 1, &n, NULL) !=
-        SSMLP_STATUS_OK)
+    SsmlpWaveGrid grid = {&omega, 1, &heading, 1};
+    if (ssmlp_wave_hydrodynamics(&small, &cond, &grid, &ws[id], &h, 1, &n, NULL, NULL) != SSMLP_STATUS_OK)
         return -3.0;
-    if (ssmlp_wave_responses(&small, &cond, &omega, 1, 1, &h, &r, 1, &n, NULL) != SSMLP_STATUS_OK) return -4.0;
-    if (ssmlp_wave_loads(&small, &small_loading, &cond, &omega, 1, &heading, 1, &h, &r, 2.7, &ws[id], &l, 1,
-                         &n, NULL) != SSMLP_STATUS_OK)
+    if (ssmlp_wave_responses(&small, &cond, &grid, &h, &r, 1, &n, NULL) != SSMLP_STATUS_OK) return -4.0;
+    SsmlpWaveSweep sweep = {grid, &h, &r, {NULL, 0, NULL, 0}};
+    if (ssmlp_wave_loads(&small, &small_loading, &cond, &sweep, 2.7, &ws[id], &l, 1, &n, NULL) != SSMLP_STATUS_OK)
         return -5.0;
     return r.motion[2].re + r.motion[4].im + l.vertical_moment[4].re + r.contact_force[0][2].im;
 }

@@ -19,12 +19,12 @@
  Major ABI version: changes when a signature or struct layout changes incompatibly (while
  it is 0, as semver has it, the minor version changes instead).
  */
-#define SSMLP_ABI_VERSION_MAJOR 1
+#define SSMLP_ABI_VERSION_MAJOR 2
 
 /*
  Minor ABI version: additions only (at major 0: any change, breaking ones included).
  */
-#define SSMLP_ABI_VERSION_MINOR 1
+#define SSMLP_ABI_VERSION_MINOR 0
 
 /*
  International foot, m.
@@ -442,7 +442,7 @@ enum SsmlpStatus
     /*
      shape.draft_m must be finite and >= 0
      */
-    SSMLP_STATUS_INVALID_DRAFT = -24,
+    SSMLP_STATUS_INVALID_SECTION_DRAFT = -24,
     /*
      shape.area_m2 must be finite and >= 0
      */
@@ -492,9 +492,9 @@ enum SsmlpStatus
      */
     SSMLP_STATUS_INVALID_PERPENDICULARS = -36,
     /*
-     draft_m must be finite
+     a hull draft (aft, forward, observed, waterline) must be finite
      */
-    SSMLP_STATUS_INVALID_DRAFT_VALUE = -37,
+    SSMLP_STATUS_INVALID_HULL_DRAFT = -37,
     /*
      mass_kg must be finite and > 0
      */
@@ -1486,6 +1486,29 @@ typedef struct SsmlpCondition {
 } SsmlpCondition;
 
 /*
+ The frequencies and headings of a sweep. The strips, the motions and the loads take the
+ same grid, and lay their results out `[i_omega * n_headings + i_heading]`.
+ */
+typedef struct SsmlpWaveGrid {
+    /*
+     Wave frequencies, rad/s, each finite and > 0 (`n_omegas` of them).
+     */
+    const double *omegas_rad_s;
+    /*
+     Number of frequencies.
+     */
+    size_t n_omegas;
+    /*
+     Wave headings, rad (π: head seas), each finite (`n_headings` of them).
+     */
+    const double *headings_rad;
+    /*
+     Number of headings.
+     */
+    size_t n_headings;
+} SsmlpWaveGrid;
+
+/*
  Added mass, damping (about R, SI, row-major `[j][k]`) and the wave exciting force and
  moment per unit wave amplitude at one frequency and heading.
  */
@@ -1506,7 +1529,7 @@ typedef struct SsmlpHydrodynamics {
 
 /*
  One station's strip coefficients at one frequency (roll about the level of R), as a
- recorded sweep keeps them for the sectional loads (`ssmlp_wave_hydro_recorded`).
+ recorded sweep keeps them for the sectional loads (`SsmlpWaveRecord`).
  Layout of the core's `StripRecord`.
  */
 typedef struct SsmlpStripRecord {
@@ -1576,6 +1599,32 @@ typedef struct SsmlpStationForce {
 } SsmlpStationForce;
 
 /*
+ What a sweep keeps per station for the sectional loads: `strips[i_station · n_omegas +
+ i_omega]` and `forces[(i_station · n_omegas + i_omega) · n_headings + i_heading]`, lengths
+ from `ssmlp_wave_record_lengths`. `ssmlp_wave_hydrodynamics` fills the buffers when handed a
+ record (`n_strips`, `n_forces` are then their capacities); `ssmlp_wave_loads` reads them
+ in place of solving the sections again (the counts are then the lengths, exactly).
+ */
+typedef struct SsmlpWaveRecord {
+    /*
+     The strip records.
+     */
+    struct SsmlpStripRecord *strips;
+    /*
+     Number of strip records.
+     */
+    size_t n_strips;
+    /*
+     The station forces.
+     */
+    struct SsmlpStationForce *forces;
+    /*
+     Number of station forces.
+     */
+    size_t n_forces;
+} SsmlpWaveRecord;
+
+/*
  Motions at R and contact forces at one frequency and heading, per unit wave amplitude.
  */
 typedef struct SsmlpResponse {
@@ -1601,6 +1650,32 @@ typedef struct SsmlpResponse {
      */
     double rcond;
 } SsmlpResponse;
+
+/*
+ A sweep as the sectional loads take it: its grid, the hydrodynamics and responses of
+ every case of the grid (`n_omegas · n_headings` each, from `ssmlp_wave_hydrodynamics` and
+ `ssmlp_wave_responses` on the same hull, drafts and R), and its record: with
+ `record.strips` NULL the sections are prepared and solved again in a workspace; with the
+ record of the same sweep, nothing is solved and no workspace is needed.
+ */
+typedef struct SsmlpWaveSweep {
+    /*
+     The frequencies and headings.
+     */
+    struct SsmlpWaveGrid grid;
+    /*
+     Hydrodynamics of every case.
+     */
+    const struct SsmlpHydrodynamics *hydro;
+    /*
+     Responses of every case.
+     */
+    const struct SsmlpResponse *responses;
+    /*
+     The sweep's record (`strips` NULL: none).
+     */
+    struct SsmlpWaveRecord record;
+} SsmlpWaveSweep;
 
 /*
  Sectional loads at every station, per unit wave amplitude (hydrodynamics.md §8): vertical shear
@@ -2640,7 +2715,7 @@ SsmlpStatus ssmlp_condition_grounded(const struct SsmlpHull *hull,
                                      struct SsmlpDiagnostics *diag);
 
 /*
- The lengths of the record buffers of `ssmlp_wave_hydro_recorded` for a hull of
+ The lengths of the buffers of an `SsmlpWaveRecord` for a hull of
  `n_stations` stations on a grid of `n_omegas` × `n_headings`: `*strips_len` strip
  records (`n_stations · n_omegas`) and `*forces_len` station forces (`· n_headings`).
 
@@ -2654,70 +2729,45 @@ SsmlpStatus ssmlp_wave_record_lengths(size_t n_stations,
                                       struct SsmlpDiagnostics *diag);
 
 /*
- Hydrodynamics of the condition for every frequency and heading:
+ Hydrodynamics of the condition for every case of the grid:
  `out[i_omega * n_headings + i_heading]`, `capacity` entries; `*out_len` = the number
- needed (also on `SSMLP_STATUS_BUFFER_TOO_SMALL`). Headings in radians (180° head seas).
- Each section is prepared once for the whole grid: pass every frequency in one call. The
- bulk output is filled in place; on failure it holds zeros.
+ needed (also on `SSMLP_STATUS_BUFFER_TOO_SMALL`). Each section is prepared once for the
+ whole grid: pass every frequency in one call. With a `record`, also keeps per station what
+ the sectional loads need, so that `ssmlp_wave_loads` computes them without solving any
+ section again (the loads then cost a few per cent of the sweep instead of a second sweep).
+ Filled in place; on failure every output holds zeros.
 
- Pointers: `hull`, `cond` NULL or readable; `omegas_rad_s`, `headings_rad` NULL or valid for their
- counts; `ws` NULL or an initialised workspace not used concurrently; `out` NULL or valid
- for `capacity` writes and overlapping no input; `out_len`, `diag` NULL or writable.
+ Pointers: `hull`, `cond`, `grid` NULL or readable, the grid's arrays valid for their counts;
+ `ws` NULL or an initialised workspace not used concurrently; `out` NULL or valid for
+ `capacity` writes and overlapping no input; `out_len`, `diag` NULL or writable; `record`
+ NULL (no record) or readable, its buffers valid for their capacities of writes and
+ overlapping no input or output.
  */
 SsmlpStatus ssmlp_wave_hydrodynamics(const struct SsmlpHull *hull,
                                      const struct SsmlpCondition *cond,
-                                     const double *omegas_rad_s,
-                                     size_t n_omegas,
-                                     const double *headings_rad,
-                                     size_t n_headings,
+                                     const struct SsmlpWaveGrid *grid,
                                      struct SsmlpWaveWorkspace *ws,
                                      struct SsmlpHydrodynamics *out,
                                      size_t capacity,
                                      size_t *out_len,
+                                     const struct SsmlpWaveRecord *record,
                                      struct SsmlpDiagnostics *diag);
 
 /*
- `ssmlp_wave_hydrodynamics` that also keeps, per station, what the sectional loads need
- (`strips`, `forces`, lengths from `ssmlp_wave_record_lengths`), so that
- `ssmlp_wave_loads_recorded` computes the loads without solving any section again (the
- loads then cost about 2 % of the sweep instead of a second sweep). Filled in place; on
- failure every output holds zeros.
+ Responses (motions at R, contact forces) for every case of the grid from `hydro` (from
+ `ssmlp_wave_hydrodynamics` on the same hull, drafts, R and grid): `out[i_omega *
+ n_headings + i_heading]`. Only the grid's frequencies and its count of headings are read
+ (the headings are in `hydro`'s exciting forces). The condition's soils, embedments and
+ reactions may differ from those the hydrodynamics were computed with (reuse across soils).
+ Filled in place; on failure the output holds zeros.
 
- Pointers: as `ssmlp_wave_hydrodynamics`; `strips`, `forces` NULL or valid for their capacities of
- writes and overlapping no input or output.
- */
-SsmlpStatus ssmlp_wave_hydro_recorded(const struct SsmlpHull *hull,
-                                      const struct SsmlpCondition *cond,
-                                      const double *omegas_rad_s,
-                                      size_t n_omegas,
-                                      const double *headings_rad,
-                                      size_t n_headings,
-                                      struct SsmlpWaveWorkspace *ws,
-                                      struct SsmlpHydrodynamics *out,
-                                      size_t capacity,
-                                      size_t *out_len,
-                                      struct SsmlpStripRecord *strips,
-                                      size_t strips_capacity,
-                                      struct SsmlpStationForce *forces,
-                                      size_t forces_capacity,
-                                      struct SsmlpDiagnostics *diag);
-
-/*
- Responses (motions at R, contact forces) for every entry of `hydro` (from
- `ssmlp_wave_hydrodynamics` on the same hull, drafts and R): `out[i]` at frequency
- `omegas_rad_s[i / n_headings]`. The condition's soils, embedments and reactions may differ
- from those the hydrodynamics were computed with (reuse across soils). Filled in place; on
- failure the output holds zeros.
-
- Pointers: `hull`, `cond` NULL or readable; `omegas_rad_s` NULL or valid for `n_omegas` reads;
+ Pointers: `hull`, `cond`, `grid` NULL or readable, the grid's arrays valid for their counts;
  `hydro` NULL or valid for `n_omegas·n_headings` reads; `out` NULL or valid for `capacity`
  writes and overlapping no input; `out_len`, `diag` NULL or writable.
  */
 SsmlpStatus ssmlp_wave_responses(const struct SsmlpHull *hull,
                                  const struct SsmlpCondition *cond,
-                                 const double *omegas_rad_s,
-                                 size_t n_omegas,
-                                 size_t n_headings,
+                                 const struct SsmlpWaveGrid *grid,
                                  const struct SsmlpHydrodynamics *hydro,
                                  struct SsmlpResponse *out,
                                  size_t capacity,
@@ -2740,61 +2790,26 @@ SsmlpStatus ssmlp_wave_motion_at(const struct SsmlpHull *hull,
                                  struct SsmlpDiagnostics *diag);
 
 /*
- Sectional loads for every entry of a sweep (hydrodynamics and responses of the same grid),
- moments about the axis `axis_z_m` above the baseline: `out[i_omega * n_headings +
- i_heading]`. Each section is prepared once for the grid. Filled in place; on failure the
- output holds zeros.
+ Sectional loads for every case of a sweep, moments about the axis `axis_z_m` above the
+ baseline: `out[i_omega * n_headings + i_heading]`. Without the sweep's record, each
+ section is prepared once for the grid and solved again in `ws`; with it, nothing is solved
+ (`ws` may be NULL) and the record's counts must be its lengths from
+ `ssmlp_wave_record_lengths`. Filled in place; on failure the output holds zeros.
 
- Pointers: `hull`, `loading`, `cond` NULL or readable; arrays NULL or valid for their counts
- (`hydro`, `responses`: `n_omegas·n_headings`); `ws` an initialised workspace not used
- concurrently; `out` NULL or valid for `capacity` writes and overlapping no input;
- `out_len`, `diag` NULL or writable.
+ Pointers: `hull`, `loading`, `cond`, `sweep` NULL or readable, the sweep's arrays valid for
+ their counts; `ws` NULL or an initialised workspace not used concurrently; `out` NULL or
+ valid for `capacity` writes and overlapping no input; `out_len`, `diag` NULL or writable.
  */
 SsmlpStatus ssmlp_wave_loads(const struct SsmlpHull *hull,
                              const struct SsmlpLoading *loading,
                              const struct SsmlpCondition *cond,
-                             const double *omegas_rad_s,
-                             size_t n_omegas,
-                             const double *headings_rad,
-                             size_t n_headings,
-                             const struct SsmlpHydrodynamics *hydro,
-                             const struct SsmlpResponse *responses,
+                             const struct SsmlpWaveSweep *sweep,
                              double axis_z_m,
                              struct SsmlpWaveWorkspace *ws,
                              struct SsmlpSectionalLoads *out,
                              size_t capacity,
                              size_t *out_len,
                              struct SsmlpDiagnostics *diag);
-
-/*
- `ssmlp_wave_loads` from the record of `ssmlp_wave_hydro_recorded` on the same
- hull, drafts, R and grid: no section is prepared or solved (no workspace needed).
- `strips` and `forces` hold exactly the lengths of `ssmlp_wave_record_lengths`. Filled in
- place; on failure the output holds zeros.
-
- Pointers: `hull`, `loading`, `cond` NULL or readable; arrays NULL or valid for their counts
- (`hydro`, `responses`: `n_omegas·n_headings`; `strips`: `n_strips`; `forces`:
- `n_forces`); `out` NULL or valid for `capacity` writes and overlapping no input;
- `out_len`, `diag` NULL or writable.
- */
-SsmlpStatus ssmlp_wave_loads_recorded(const struct SsmlpHull *hull,
-                                      const struct SsmlpLoading *loading,
-                                      const struct SsmlpCondition *cond,
-                                      const double *omegas_rad_s,
-                                      size_t n_omegas,
-                                      const double *headings_rad,
-                                      size_t n_headings,
-                                      const struct SsmlpHydrodynamics *hydro,
-                                      const struct SsmlpResponse *responses,
-                                      const struct SsmlpStripRecord *strips,
-                                      size_t n_strips,
-                                      const struct SsmlpStationForce *forces,
-                                      size_t n_forces,
-                                      double axis_z_m,
-                                      struct SsmlpSectionalLoads *out,
-                                      size_t capacity,
-                                      size_t *out_len,
-                                      struct SsmlpDiagnostics *diag);
 
 /*
  Spectral density of `spectrum` at `omega_rad_s` (m²·s/rad). `table_omega`,
@@ -2938,7 +2953,7 @@ SsmlpStatus ssmlp_simulation_init(uint32_t abi_major,
  */
 SsmlpStatus ssmlp_simulation_step(const struct SsmlpSimModel *model,
                                   struct SsmlpSimulation *sim,
-                                  uint32_t n_steps,
+                                  size_t n_steps,
                                   struct SsmlpSimSample *sample,
                                   struct SsmlpDiagnostics *diag);
 

@@ -16,7 +16,7 @@ use ssmlp_core::statics::salvage::{
     contact_equilibrium, freeing_force, lightened, neutral_loading_point, refloat_rise,
     stability_aground, tide_equilibrium, FreeingForce, Removal, StabilityAground,
 };
-use ssmlp_core::statics::{equilibrium, still_water_loads, Grounding, Scenario, SectionLoads};
+use ssmlp_core::statics::{equilibrium, still_water_loads, Grounding, Scenario, StillWaterLoads};
 use ssmlp_core::strips::{station_depth, StationDepth};
 use ssmlp_core::wave_loads::SectionalLoads;
 use ssmlp_core::Error;
@@ -320,7 +320,7 @@ pub struct Statics {
     /// How `eq` was obtained.
     pub basis: Basis,
     /// Still-water loads.
-    pub still: SectionLoads,
+    pub still: StillWaterLoads,
     /// Rule moments.
     pub rule: RuleBending,
     /// Paik–Pedersen (k, R, largest moment).

@@ -57,6 +57,36 @@ fn zeroed<T>() -> Box<T> {
     unsafe { common::heap_zeroed() }
 }
 
+/// The grid of `om` × `mu`.
+fn grid(om: &[f64], mu: &[f64]) -> SsmlpWaveGrid {
+    SsmlpWaveGrid {
+        omegas_rad_s: om.as_ptr(),
+        n_omegas: om.len(),
+        headings_rad: mu.as_ptr(),
+        n_headings: mu.len(),
+    }
+}
+
+/// A sweep of grid `g` with its hydrodynamics, responses and perhaps a record.
+fn sweep(
+    g: SsmlpWaveGrid,
+    hydro: &[SsmlpHydrodynamics],
+    resp: &[SsmlpResponse],
+    record: Option<SsmlpWaveRecord>,
+) -> SsmlpWaveSweep {
+    SsmlpWaveSweep {
+        grid: g,
+        hydro: hydro.as_ptr(),
+        responses: resp.as_ptr(),
+        record: record.unwrap_or(SsmlpWaveRecord {
+            strips: null_mut(),
+            n_strips: 0,
+            forces: null_mut(),
+            n_forces: 0,
+        }),
+    }
+}
+
 #[test]
 fn wave_stage_survives_adversarial_input() {
     let mut rng = Rng(0x005e_ed0f_5ea5);
@@ -76,14 +106,12 @@ fn wave_stage_survives_adversarial_input() {
             ssmlp_wave_hydrodynamics(
                 &*hull,
                 &cond,
-                om.as_ptr(),
-                1,
-                mu.as_ptr(),
-                1,
+                &grid(&om, &mu),
                 &mut *ws,
                 h.as_mut_ptr(),
                 4,
                 &mut len,
+                null(),
                 null_mut(),
             )
         },
@@ -221,18 +249,17 @@ fn wave_stage_survives_adversarial_input() {
         let cap = if rng.next() % 6 == 0 { need - 1 } else { need };
         let mut hydro = vec![*zeroed::<SsmlpHydrodynamics>(); need];
         let mut diag = SsmlpDiagnostics::default();
+        let gr = grid(&omegas, &heads);
         let st = unsafe {
             ssmlp_wave_hydrodynamics(
                 &*hull,
                 &cond,
-                omegas.as_ptr(),
-                nw,
-                heads.as_ptr(),
-                nh,
+                &gr,
                 &mut *ws,
                 hydro.as_mut_ptr(),
                 cap,
                 &mut len,
+                null(),
                 &mut diag,
             )
         };
@@ -261,9 +288,7 @@ fn wave_stage_survives_adversarial_input() {
             ssmlp_wave_responses(
                 &*hull,
                 &cond,
-                omegas.as_ptr(),
-                nw,
-                nh,
+                &gr,
                 hydro.as_ptr(),
                 resp.as_mut_ptr(),
                 need,
@@ -302,12 +327,7 @@ fn wave_stage_survives_adversarial_input() {
                 &*hull,
                 &*loading,
                 &cond,
-                omegas.as_ptr(),
-                nw,
-                heads.as_ptr(),
-                nh,
-                hydro.as_ptr(),
-                resp.as_ptr(),
+                &sweep(gr, &hydro, &resp, None),
                 rng.value(0.0, d, 10),
                 &mut *ws,
                 loads.as_mut_ptr(),
@@ -344,21 +364,20 @@ fn wave_stage_survives_adversarial_input() {
         let mut forces = vec![SsmlpStationForce::default(); lf];
         let mut hydro_rec = vec![*zeroed::<SsmlpHydrodynamics>(); need];
         let st_rec = unsafe {
-            ssmlp_wave_hydro_recorded(
+            ssmlp_wave_hydrodynamics(
                 &*hull,
                 &cond,
-                omegas.as_ptr(),
-                nw,
-                heads.as_ptr(),
-                nh,
+                &gr,
                 &mut *ws,
                 hydro_rec.as_mut_ptr(),
                 need,
                 &mut len,
-                strips.as_mut_ptr(),
-                if short { ls.saturating_sub(1) } else { ls },
-                forces.as_mut_ptr(),
-                lf,
+                &SsmlpWaveRecord {
+                    strips: strips.as_mut_ptr(),
+                    n_strips: if short { ls.saturating_sub(1) } else { ls },
+                    forces: forces.as_mut_ptr(),
+                    n_forces: lf,
+                },
                 &mut diag,
             )
         };
@@ -370,8 +389,14 @@ fn wave_stage_survives_adversarial_input() {
         assert_eq!(hydro_rec, hydro, "recording changed the hydrodynamics");
         let mut fast = vec![*zeroed::<SsmlpSectionalLoads>(); need];
         let mut again = vec![*zeroed::<SsmlpSectionalLoads>(); need];
-        // Both load paths at one load axis: (status, diagnostics) of ssmlp_wave_loads (into
-        // `again`) and of ssmlp_wave_loads_recorded (into `fast`).
+        // Both load paths at one load axis: (status, diagnostics) of ssmlp_wave_loads solving
+        // again (into `again`) and from the record (into `fast`).
+        let record = SsmlpWaveRecord {
+            strips: strips.as_mut_ptr(),
+            n_strips: ls,
+            forces: forces.as_mut_ptr(),
+            n_forces: lf,
+        };
         let mut both_paths =
             |axis: f64, again: &mut [SsmlpSectionalLoads], fast: &mut [SsmlpSectionalLoads]| {
                 let (mut d_solve, mut d_rec) =
@@ -382,12 +407,7 @@ fn wave_stage_survives_adversarial_input() {
                         &*hull,
                         &*loading,
                         &cond,
-                        omegas.as_ptr(),
-                        nw,
-                        heads.as_ptr(),
-                        nh,
-                        hydro.as_ptr(),
-                        resp.as_ptr(),
+                        &sweep(gr, &hydro, &resp, None),
                         axis,
                         &mut *ws,
                         again.as_mut_ptr(),
@@ -397,21 +417,13 @@ fn wave_stage_survives_adversarial_input() {
                     )
                 };
                 let st_rec = unsafe {
-                    ssmlp_wave_loads_recorded(
+                    ssmlp_wave_loads(
                         &*hull,
                         &*loading,
                         &cond,
-                        omegas.as_ptr(),
-                        nw,
-                        heads.as_ptr(),
-                        nh,
-                        hydro.as_ptr(),
-                        resp.as_ptr(),
-                        strips.as_ptr(),
-                        ls,
-                        forces.as_ptr(),
-                        lf,
+                        &sweep(gr, &hydro, &resp, Some(record)),
                         axis,
+                        null_mut(),
                         fast.as_mut_ptr(),
                         need,
                         &mut len,
@@ -437,15 +449,14 @@ fn wave_stage_survives_adversarial_input() {
                     assert!((p.re - q.re).hypot(p.im - q.im) <= 1e-12 * peak + 1e-300);
                 }
             }
-            // A non-finite load axis is refused by both paths, each naming its own
-            // axis_z_m argument (10th of ssmlp_wave_loads, 14th of the recorded variant).
+            // A non-finite load axis is refused by both paths, naming axis_z_m (5th).
             for bad in [f64::NAN, f64::INFINITY] {
                 let ((st_solve, d_solve), (st_rec, d_rec)) = both_paths(bad, &mut again, &mut fast);
                 assert_eq!(
                     (st_solve, st_rec),
                     (SsmlpStatus::InvalidLoadAxis, SsmlpStatus::InvalidLoadAxis)
                 );
-                assert_eq!((d_solve.arg_index, d_rec.arg_index), (10, 14));
+                assert_eq!((d_solve.arg_index, d_rec.arg_index), (5, 5));
             }
         } else {
             assert!(fast.iter().all(|x| x.n_stations == 0));
@@ -453,23 +464,23 @@ fn wave_stage_survives_adversarial_input() {
     }
     assert!(successes > 5, "too few successful rounds: {successes}");
     // NULLs are refused, not dereferenced.
+    let empty = grid(&[], &[]);
     assert_eq!(
         unsafe {
-            ssmlp_wave_hydro_recorded(
+            ssmlp_wave_hydrodynamics(
                 null(),
                 null(),
-                null(),
-                0,
-                null(),
-                0,
+                &empty,
                 null_mut(),
                 null_mut(),
                 0,
                 null_mut(),
-                null_mut(),
-                0,
-                null_mut(),
-                0,
+                &SsmlpWaveRecord {
+                    strips: null_mut(),
+                    n_strips: 0,
+                    forces: null_mut(),
+                    n_forces: 0,
+                },
                 null_mut(),
             )
         },
@@ -477,21 +488,13 @@ fn wave_stage_survives_adversarial_input() {
     );
     assert_eq!(
         unsafe {
-            ssmlp_wave_loads_recorded(
+            ssmlp_wave_loads(
                 null(),
                 null(),
                 null(),
                 null(),
-                0,
-                null(),
-                0,
-                null(),
-                null(),
-                null(),
-                0,
-                null(),
-                0,
                 0.0,
+                null_mut(),
                 null_mut(),
                 0,
                 null_mut(),
@@ -512,28 +515,6 @@ fn wave_stage_survives_adversarial_input() {
             ssmlp_wave_record_lengths(usize::MAX, 2, 2, &mut a, &mut b, std::ptr::null_mut())
         },
         SsmlpStatus::InvalidCount
-    );
-    assert_eq!(
-        unsafe {
-            ssmlp_wave_loads(
-                null(),
-                null(),
-                null(),
-                null(),
-                0,
-                null(),
-                0,
-                null(),
-                null(),
-                0.0,
-                null_mut(),
-                null_mut(),
-                0,
-                null_mut(),
-                null_mut(),
-            )
-        },
-        SsmlpStatus::NullArgument
     );
     assert_eq!(
         unsafe { ssmlp_wave_workspace_init(0, 0, null_mut(), std::ptr::null_mut()) },

@@ -162,7 +162,7 @@ fn section_coefficients_example_matches_the_core() {
     let bad = lines.iter().find(|m| m.contains_key("bad")).unwrap();
     assert_eq!(
         num(bad, "status") as i32,
-        ssmlp_ffi::SsmlpStatus::InvalidDraft as i32
+        ssmlp_ffi::SsmlpStatus::InvalidSectionDraft as i32
     );
     assert_eq!(bad["arg_index"], "2");
     assert!(bad["message"].contains("shape.draft_m"));

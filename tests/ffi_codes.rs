@@ -13,7 +13,7 @@ mod common;
 
 use common::abi_env as env;
 use ssmlp_ffi::*;
-use std::ptr::null_mut;
+use std::ptr::{null, null_mut};
 
 const FT: f64 = 0.3048;
 
@@ -185,7 +185,7 @@ fn conditions_blame_the_argument_that_is_wrong() {
     named(
         "floating, fwd draft",
         (s, &d),
-        SsmlpStatus::InvalidDraftValue,
+        SsmlpStatus::InvalidHullDraft,
         5,
     );
     let mut bad_env = e;
@@ -250,7 +250,7 @@ fn conditions_blame_the_argument_that_is_wrong() {
             &mut d,
         )
     };
-    named("tide, rise", (s, &d), SsmlpStatus::InvalidDraftValue, 5);
+    named("tide, rise", (s, &d), SsmlpStatus::InvalidHullDraft, 5);
     assert_eq!(d.index, 2);
     let s = unsafe {
         ssmlp_tide_reaction(
@@ -299,6 +299,12 @@ fn wave_motion_and_loads_blame_the_response_they_were_given() {
         SsmlpStatus::Ok
     );
     let (om, mu) = ([0.7], [2.5]);
+    let grid = SsmlpWaveGrid {
+        omegas_rad_s: om.as_ptr(),
+        n_omegas: 1,
+        headings_rad: mu.as_ptr(),
+        n_headings: 1,
+    };
     let mut hy: Vec<SsmlpHydrodynamics> = vec![unsafe { std::mem::zeroed() }; 1];
     let mut len = 0usize;
     let mut d = SsmlpDiagnostics::default();
@@ -306,14 +312,12 @@ fn wave_motion_and_loads_blame_the_response_they_were_given() {
         ssmlp_wave_hydrodynamics(
             &*hull,
             &c,
-            om.as_ptr(),
-            1,
-            mu.as_ptr(),
-            1,
+            &grid,
             &mut *ws,
             hy.as_mut_ptr(),
             1,
             &mut len,
+            null(),
             &mut d,
         )
     };
@@ -323,9 +327,7 @@ fn wave_motion_and_loads_blame_the_response_they_were_given() {
         ssmlp_wave_responses(
             &*hull,
             &c,
-            om.as_ptr(),
-            1,
-            1,
+            &grid,
             hy.as_ptr(),
             rs.as_mut_ptr(),
             1,
@@ -378,20 +380,31 @@ fn wave_motion_and_loads_blame_the_response_they_were_given() {
         )
     };
     assert_eq!(s, SsmlpStatus::InvalidStationPosition);
-    // The loads: a bad motion is argument 9 (the responses), not 4 (the frequencies).
+    // The loads: a bad motion is the sweep's (argument 4), case 0.
     let mut loads: Vec<SsmlpSectionalLoads> = vec![unsafe { std::mem::zeroed() }; 1];
     let bad_rs = [bad];
+    let no_record = SsmlpWaveRecord {
+        strips: null_mut(),
+        n_strips: 0,
+        forces: null_mut(),
+        n_forces: 0,
+    };
+    let bad_sweep = SsmlpWaveSweep {
+        grid,
+        hydro: hy.as_ptr(),
+        responses: bad_rs.as_ptr(),
+        record: no_record,
+    };
+    let sweep = SsmlpWaveSweep {
+        responses: rs.as_ptr(),
+        ..bad_sweep
+    };
     let s = unsafe {
         ssmlp_wave_loads(
             &*hull,
             &*loading,
             &c,
-            om.as_ptr(),
-            1,
-            mu.as_ptr(),
-            1,
-            hy.as_ptr(),
-            bad_rs.as_ptr(),
+            &bad_sweep,
             t,
             &mut *ws,
             loads.as_mut_ptr(),
@@ -400,18 +413,14 @@ fn wave_motion_and_loads_blame_the_response_they_were_given() {
             &mut d,
         )
     };
-    named("loads, motion", (s, &d), SsmlpStatus::InvalidMotion, 9);
+    named("loads, motion", (s, &d), SsmlpStatus::InvalidMotion, 4);
+    assert_eq!(d.index, 0, "loads, motion: the case");
     let s = unsafe {
         ssmlp_wave_loads(
             &bad_hull,
             &*loading,
             &c,
-            om.as_ptr(),
-            1,
-            mu.as_ptr(),
-            1,
-            hy.as_ptr(),
-            rs.as_ptr(),
+            &sweep,
             t,
             &mut *ws,
             loads.as_mut_ptr(),

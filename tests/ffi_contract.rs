@@ -468,7 +468,7 @@ fn surge_through_the_abi_equals_the_core() {
     };
     assert_eq!(
         (st, d.arg_index, d.index),
-        (SsmlpStatus::InvalidDraft, 3, 4)
+        (SsmlpStatus::InvalidSectionDraft, 3, 4)
     );
     assert_eq!(
         unsafe {

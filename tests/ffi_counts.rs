@@ -158,29 +158,38 @@ fn absurd_counts_are_refused_before_a_slice_is_made() {
             )
         };
         refused("tide_reaction", s, &d, 6, n);
+        // A grid's counts are refused naming the argument that holds it and, as the index,
+        // the count's place in the struct.
+        let grid = SsmlpWaveGrid {
+            omegas_rad_s: four.as_ptr(),
+            n_omegas: n,
+            headings_rad: four.as_ptr(),
+            n_headings: 1,
+        };
         let s = unsafe {
             ssmlp_wave_hydrodynamics(
                 null(),
                 null(),
-                four.as_ptr(),
-                n,
-                four.as_ptr(),
-                1,
+                &grid,
                 null_mut(),
                 null_mut(),
                 0,
                 null_mut(),
+                null(),
                 &mut d,
             )
         };
-        refused("wave_hydrodynamics n_omegas", s, &d, 4, n);
+        refused("wave_hydrodynamics n_omegas", s, &d, 3, n);
+        assert_eq!(d.index, 1, "the member n_omegas");
+        let grid = SsmlpWaveGrid {
+            n_omegas: 4,
+            ..grid
+        };
         let s = unsafe {
             ssmlp_wave_responses(
                 null(),
                 null(),
-                four.as_ptr(),
-                4,
-                1,
+                &grid,
                 null(),
                 null_mut(),
                 n,
@@ -188,7 +197,7 @@ fn absurd_counts_are_refused_before_a_slice_is_made() {
                 &mut d,
             )
         };
-        refused("wave_responses capacity", s, &d, 8, n);
+        refused("wave_responses capacity", s, &d, 6, n);
     }
     // The surge integrals need 2 ..= SSMLP_MAX_STATIONS stations.
     let e = env();

@@ -115,6 +115,200 @@ impl Spoiler {
     }
 }
 
+/// Overwrite word `w` of the plain-number array `v` with NaN's bits.
+fn spoil_word<T: Copy>(v: &mut [T], w: usize) {
+    assert!(w < std::mem::size_of_val(v) / 8);
+    // SAFETY: `w` is inside the array; every such array is plain numbers.
+    unsafe {
+        v.as_mut_ptr()
+            .cast::<u64>()
+            .add(w)
+            .write(f64::NAN.to_bits())
+    };
+}
+
+/// Words of a plain-number array.
+fn words_of<T>(v: &[T]) -> usize {
+    std::mem::size_of_val(v) / 8
+}
+
+/// A grid's arrays and counts. Spoiled as one input: each element in turn, then each count
+/// set to `SIZE_MAX` (the pointers themselves are never spoiled: no library can check a
+/// pointer to nowhere).
+struct GridIn {
+    om: Vec<f64>,
+    mu: Vec<f64>,
+    n: [usize; 2],
+}
+
+impl GridIn {
+    fn new(om: &[f64], mu: &[f64]) -> GridIn {
+        GridIn {
+            om: om.to_vec(),
+            mu: mu.to_vec(),
+            n: [om.len(), mu.len()],
+        }
+    }
+    fn words(&self) -> usize {
+        self.om.len() + self.mu.len() + 2
+    }
+    fn spoil(&mut self, w: usize) {
+        let (no, nm) = (self.om.len(), self.mu.len());
+        match w {
+            w if w < no => self.om[w] = f64::NAN,
+            w if w < no + nm => self.mu[w - no] = f64::NAN,
+            w => self.n[w - no - nm] = usize::MAX,
+        }
+    }
+    fn grid(&self) -> SsmlpWaveGrid {
+        SsmlpWaveGrid {
+            omegas_rad_s: self.om.as_ptr(),
+            n_omegas: self.n[0],
+            headings_rad: self.mu.as_ptr(),
+            n_headings: self.n[1],
+        }
+    }
+}
+
+/// A sweep's arrays (a grid, hydrodynamics, responses and perhaps a record), spoiled as one
+/// input: the grid's words, the record's counts, then each array's words.
+struct SweepIn {
+    grid: GridIn,
+    hydro: Vec<SsmlpHydrodynamics>,
+    resp: Vec<SsmlpResponse>,
+    strips: Vec<SsmlpStripRecord>,
+    forces: Vec<SsmlpStationForce>,
+    n: [usize; 2],
+}
+
+impl SweepIn {
+    fn words(&self) -> usize {
+        let recorded = if self.strips.is_empty() { 0 } else { 2 };
+        self.grid.words()
+            + words_of(&self.hydro)
+            + words_of(&self.resp)
+            + words_of(&self.strips)
+            + words_of(&self.forces)
+            + recorded
+    }
+    fn spoil(&mut self, mut w: usize) {
+        if w < self.grid.words() {
+            return self.grid.spoil(w);
+        }
+        w -= self.grid.words();
+        // The record's counts next, so that a sample of a large sweep tries them.
+        let counts = if self.strips.is_empty() { 0 } else { 2 };
+        if w < counts {
+            self.n[w] = usize::MAX;
+            return;
+        }
+        w -= counts;
+        if w < words_of(&self.hydro) {
+            return spoil_word(&mut self.hydro, w);
+        }
+        w -= words_of(&self.hydro);
+        if w < words_of(&self.resp) {
+            return spoil_word(&mut self.resp, w);
+        }
+        w -= words_of(&self.resp);
+        if w < words_of(&self.strips) {
+            return spoil_word(&mut self.strips, w);
+        }
+        spoil_word(&mut self.forces, w - words_of(&self.strips));
+    }
+    fn sweep(&mut self) -> SsmlpWaveSweep {
+        let record = if self.strips.is_empty() {
+            SsmlpWaveRecord {
+                strips: std::ptr::null_mut(),
+                n_strips: 0,
+                forces: std::ptr::null_mut(),
+                n_forces: 0,
+            }
+        } else {
+            SsmlpWaveRecord {
+                strips: self.strips.as_mut_ptr(),
+                n_strips: self.n[0],
+                forces: self.forces.as_mut_ptr(),
+                n_forces: self.n[1],
+            }
+        };
+        SsmlpWaveSweep {
+            grid: self.grid.grid(),
+            hydro: self.hydro.as_ptr(),
+            responses: self.resp.as_ptr(),
+            record,
+        }
+    }
+}
+
+impl Spoiler {
+    /// A grid input.
+    fn grid(&mut self, position: u32, om: &[f64], mu: &[f64]) -> GridIn {
+        let mut g = GridIn::new(om, mu);
+        if let Some(w) = self.hit(position, g.words(), false) {
+            g.spoil(w);
+        }
+        g
+    }
+
+    /// A sweep input; `record` the strips and forces of its record, or none.
+    fn sweep(
+        &mut self,
+        position: u32,
+        grid: GridIn,
+        hydro: &[SsmlpHydrodynamics],
+        resp: &[SsmlpResponse],
+        record: Option<(&[SsmlpStripRecord], &[SsmlpStationForce])>,
+    ) -> SweepIn {
+        let (strips, forces) = record.map_or((vec![], vec![]), |(s, f)| (s.to_vec(), f.to_vec()));
+        let n = [strips.len(), forces.len()];
+        let mut s = SweepIn {
+            grid,
+            hydro: hydro.to_vec(),
+            resp: resp.to_vec(),
+            strips,
+            forces,
+            n,
+        };
+        if let Some(w) = self.hit(position, s.words(), false) {
+            s.spoil(w);
+        }
+        s
+    }
+
+    /// A record's buffers for output: its two capacities are the input (each set to
+    /// `SIZE_MAX` in turn).
+    fn record_out(&mut self, position: u32, ls: usize, lf: usize) -> RecordOut {
+        let mut r = RecordOut {
+            strips: vec![SsmlpStripRecord::default(); ls],
+            forces: vec![SsmlpStationForce::default(); lf],
+            n: [ls, lf],
+        };
+        if let Some(w) = self.hit(position, 2, false) {
+            r.n[w] = usize::MAX;
+        }
+        r
+    }
+}
+
+/// Output buffers of a record and their capacities.
+struct RecordOut {
+    strips: Vec<SsmlpStripRecord>,
+    forces: Vec<SsmlpStationForce>,
+    n: [usize; 2],
+}
+
+impl RecordOut {
+    fn record(&mut self) -> SsmlpWaveRecord {
+        SsmlpWaveRecord {
+            strips: self.strips.as_mut_ptr(),
+            n_strips: self.n[0],
+            forces: self.forces.as_mut_ptr(),
+            n_forces: self.n[1],
+        }
+    }
+}
+
 /// One entry point: its name and its call with every input passed through the spoiler.
 type Call<'a> = Box<dyn Fn(&mut Spoiler) -> (SsmlpStatus, SsmlpDiagnostics) + 'a>;
 
@@ -229,20 +423,20 @@ fn spoil_every_input() {
     let omegas = [0.6, 1.0];
     let headings = [std::f64::consts::PI];
     let nw = omegas.len() * headings.len();
+    let grid_in = GridIn::new(&omegas, &headings);
+    let grid0 = grid_in.grid();
     let mut hydro = vec![unsafe { std::mem::zeroed::<SsmlpHydrodynamics>() }; nw];
     let mut n = 0usize;
     let st = unsafe {
         ssmlp_wave_hydrodynamics(
             &*hull,
             &*cond,
-            omegas.as_ptr(),
-            2,
-            headings.as_ptr(),
-            1,
+            &grid0,
             &mut **ws.borrow_mut(),
             hydro.as_mut_ptr(),
             nw,
             &mut n,
+            std::ptr::null(),
             std::ptr::null_mut(),
         )
     };
@@ -252,9 +446,7 @@ fn spoil_every_input() {
         ssmlp_wave_responses(
             &*hull,
             &*cond,
-            omegas.as_ptr(),
-            2,
-            1,
+            &grid0,
             hydro.as_ptr(),
             resp.as_mut_ptr(),
             nw,
@@ -270,21 +462,20 @@ fn spoil_every_input() {
     let mut forces: Vec<SsmlpStationForce> = vec![unsafe { std::mem::zeroed() }; lf];
     let mut hydro_rec = vec![unsafe { std::mem::zeroed::<SsmlpHydrodynamics>() }; nw];
     let st = unsafe {
-        ssmlp_wave_hydro_recorded(
+        ssmlp_wave_hydrodynamics(
             &*hull,
             &*cond,
-            omegas.as_ptr(),
-            2,
-            headings.as_ptr(),
-            1,
+            &grid0,
             &mut **ws.borrow_mut(),
             hydro_rec.as_mut_ptr(),
             nw,
             &mut n,
-            strips.as_mut_ptr(),
-            ls,
-            forces.as_mut_ptr(),
-            lf,
+            &SsmlpWaveRecord {
+                strips: strips.as_mut_ptr(),
+                n_strips: ls,
+                forces: forces.as_mut_ptr(),
+                n_forces: lf,
+            },
             std::ptr::null_mut(),
         )
     };
@@ -816,21 +1007,19 @@ fn spoil_every_input() {
     });
     call!("wave_hydrodynamics", |p, dg| {
         let (h, c) = (p.s(1, &*hull), p.s(2, &*cond));
-        let (om, mu) = (p.a(3, &omegas), p.a(5, &headings));
+        let g = p.grid(3, &omegas, &headings);
         let mut out = vec![unsafe { std::mem::zeroed::<SsmlpHydrodynamics>() }; nw];
         let mut len = 0;
         unsafe {
             ssmlp_wave_hydrodynamics(
                 &*h,
                 &*c,
-                om.as_ptr(),
-                p.n(4, 2),
-                mu.as_ptr(),
-                p.n(6, 1),
+                &g.grid(),
                 &mut **ws.borrow_mut(),
                 out.as_mut_ptr(),
-                p.n(9, nw),
+                p.n(6, nw),
                 &mut len,
+                std::ptr::null(),
                 &mut dg,
             )
         }
@@ -846,49 +1035,40 @@ fn spoil_every_input() {
             )
         }
     });
-    call!("wave_hydro_recorded", |p, dg| {
+    call!("wave_hydrodynamics recorded", |p, dg| {
         let (h, c) = (p.s(1, &*hull), p.s(2, &*cond));
-        let (om, mu) = (p.a(3, &omegas), p.a(5, &headings));
+        let g = p.grid(3, &omegas, &headings);
         let mut out = vec![unsafe { std::mem::zeroed::<SsmlpHydrodynamics>() }; nw];
-        let mut st: Vec<SsmlpStripRecord> = vec![unsafe { std::mem::zeroed() }; ls];
-        let mut fo: Vec<SsmlpStationForce> = vec![unsafe { std::mem::zeroed() }; lf];
+        let mut rec = p.record_out(8, ls, lf);
         let mut len = 0;
         unsafe {
-            ssmlp_wave_hydro_recorded(
+            ssmlp_wave_hydrodynamics(
                 &*h,
                 &*c,
-                om.as_ptr(),
-                p.n(4, 2),
-                mu.as_ptr(),
-                p.n(6, 1),
+                &g.grid(),
                 &mut **ws.borrow_mut(),
                 out.as_mut_ptr(),
-                p.n(9, nw),
+                p.n(6, nw),
                 &mut len,
-                st.as_mut_ptr(),
-                p.n(12, ls),
-                fo.as_mut_ptr(),
-                p.n(14, lf),
+                &rec.record(),
                 &mut dg,
             )
         }
     });
     call!("wave_responses", |p, dg| {
         let (h, c) = (p.s(1, &*hull), p.s(2, &*cond));
-        let om = p.a(3, &omegas);
-        let hy = p.sa(6, &hydro);
+        let g = p.grid(3, &omegas, &headings);
+        let hy = p.sa(4, &hydro);
         let mut out: Vec<SsmlpResponse> = vec![unsafe { std::mem::zeroed() }; nw];
         let mut len = 0;
         unsafe {
             ssmlp_wave_responses(
                 &*h,
                 &*c,
-                om.as_ptr(),
-                p.n(4, 2),
-                p.n(5, 1),
+                &g.grid(),
                 hy.as_ptr(),
                 out.as_mut_ptr(),
-                p.n(8, nw),
+                p.n(6, nw),
                 &mut len,
                 &mut dg,
             )
@@ -912,8 +1092,8 @@ fn spoil_every_input() {
     });
     call!("wave_loads", |p, dg| {
         let (h, l, c) = (p.s(1, &*hull), p.s(2, &*loading), p.s(3, &*cond));
-        let (om, mu) = (p.a(4, &omegas), p.a(6, &headings));
-        let (hy, rs) = (p.sa(8, &hydro), p.sa(9, &resp));
+        let g = GridIn::new(&omegas, &headings);
+        let mut sw = p.sweep(4, g, &hydro, &resp, None);
         let mut out: Vec<SsmlpSectionalLoads> = vec![unsafe { std::mem::zeroed() }; nw];
         let mut len = 0;
         unsafe {
@@ -921,46 +1101,32 @@ fn spoil_every_input() {
                 &*h,
                 &*l,
                 &*c,
-                om.as_ptr(),
-                p.n(5, 2),
-                mu.as_ptr(),
-                p.n(7, 1),
-                hy.as_ptr(),
-                rs.as_ptr(),
-                p.f(10, 2.7),
+                &sw.sweep(),
+                p.f(5, 2.7),
                 &mut **ws.borrow_mut(),
                 out.as_mut_ptr(),
-                p.n(13, nw),
+                p.n(8, nw),
                 &mut len,
                 &mut dg,
             )
         }
     });
-    call!("wave_loads_recorded", |p, dg| {
+    call!("wave_loads recorded", |p, dg| {
         let (h, l, c) = (p.s(1, &*hull), p.s(2, &*loading), p.s(3, &*cond));
-        let (om, mu) = (p.a(4, &omegas), p.a(6, &headings));
-        let (hy, rs) = (p.sa(8, &hydro_rec), p.sa(9, &resp));
-        let (st, fo) = (p.sa(10, &strips), p.sa(12, &forces));
+        let g = GridIn::new(&omegas, &headings);
+        let mut sw = p.sweep(4, g, &hydro_rec, &resp, Some((&strips, &forces)));
         let mut out: Vec<SsmlpSectionalLoads> = vec![unsafe { std::mem::zeroed() }; nw];
         let mut len = 0;
         unsafe {
-            ssmlp_wave_loads_recorded(
+            ssmlp_wave_loads(
                 &*h,
                 &*l,
                 &*c,
-                om.as_ptr(),
-                p.n(5, 2),
-                mu.as_ptr(),
-                p.n(7, 1),
-                hy.as_ptr(),
-                rs.as_ptr(),
-                st.as_ptr(),
-                p.n(11, ls),
-                fo.as_ptr(),
-                p.n(13, lf),
-                p.f(14, 2.7),
+                &sw.sweep(),
+                p.f(5, 2.7),
+                std::ptr::null_mut(),
                 out.as_mut_ptr(),
-                p.n(16, nw),
+                p.n(8, nw),
                 &mut len,
                 &mut dg,
             )

@@ -180,7 +180,7 @@ fn init(m: &SsmlpSimModel, lift_off: u32) -> Box<SsmlpSimulation> {
     }
 }
 
-fn step(m: &SsmlpSimModel, s: &mut SsmlpSimulation, n: u32) -> SsmlpSimSample {
+fn step(m: &SsmlpSimModel, s: &mut SsmlpSimulation, n: usize) -> SsmlpSimSample {
     let mut out = SsmlpSimSample::default();
     // SAFETY: live boxes and locals.
     let st = unsafe { ssmlp_simulation_step(m, s, n, &mut out, null_mut()) };
@@ -667,7 +667,7 @@ fn random_and_nasty_simulations_never_succeed_with_nonsense() {
         }
         for _ in 0..4 {
             let mut sample = SsmlpSimSample::default();
-            let n = (rng.next() % 400) as u32;
+            let n = (rng.next() % 400) as usize;
             // SAFETY: live boxes.
             let st = unsafe { ssmlp_simulation_step(&*m, &mut *s, n, &mut sample, null_mut()) };
             if st != SsmlpStatus::Ok {

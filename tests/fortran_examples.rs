@@ -111,7 +111,7 @@ fn fortran_program_runs_the_barge() {
         assert!((h / heave - 1.0).abs() < 1e-7, "{h} vs {heave}");
         assert!((b / bm - 1.0).abs() < 1e-7, "{b} vs {bm}");
     }
-    // The recorded path (ssmlp_wave_hydro_recorded + ssmlp_wave_loads_recorded) prints the
+    // The recorded path (ssmlp_wave_hydrodynamics and ssmlp_wave_loads with a record) prints the
     // same midships moments as the re-solving one, to the printed digits.
     let recorded: Vec<_> = lines
         .iter()

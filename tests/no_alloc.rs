@@ -263,19 +263,29 @@ fn wave_workload(hull: &SsmlpHull, loading: &SsmlpLoading, b: &mut WaveBuffers) 
             SsmlpStatus::Ok
         );
         let (om, mu) = ([0.5, 1.1], [0.0, 1.2]);
+        let grid = SsmlpWaveGrid {
+            omegas_rad_s: om.as_ptr(),
+            n_omegas: 2,
+            headings_rad: mu.as_ptr(),
+            n_headings: 2,
+        };
+        let no_record = SsmlpWaveRecord {
+            strips: std::ptr::null_mut(),
+            n_strips: 0,
+            forces: std::ptr::null_mut(),
+            n_forces: 0,
+        };
         let mut n = 0;
         assert_eq!(
             ssmlp_wave_hydrodynamics(
                 hull,
                 &cond,
-                om.as_ptr(),
-                2,
-                mu.as_ptr(),
-                2,
+                &grid,
                 &mut *b.ws,
                 b.hydro.as_mut_ptr(),
                 4,
                 &mut n,
+                std::ptr::null(),
                 null
             ),
             SsmlpStatus::Ok
@@ -284,9 +294,7 @@ fn wave_workload(hull: &SsmlpHull, loading: &SsmlpLoading, b: &mut WaveBuffers) 
             ssmlp_wave_responses(
                 hull,
                 &cond,
-                om.as_ptr(),
-                2,
-                2,
+                &grid,
                 b.hydro.as_ptr(),
                 b.resp.as_mut_ptr(),
                 4,
@@ -315,12 +323,12 @@ fn wave_workload(hull: &SsmlpHull, loading: &SsmlpLoading, b: &mut WaveBuffers) 
                 hull,
                 loading,
                 &cond,
-                om.as_ptr(),
-                2,
-                mu.as_ptr(),
-                2,
-                b.hydro.as_ptr(),
-                b.resp.as_ptr(),
+                &SsmlpWaveSweep {
+                    grid,
+                    hydro: b.hydro.as_ptr(),
+                    responses: b.resp.as_ptr(),
+                    record: no_record,
+                },
                 2.7,
                 &mut *b.ws,
                 b.loads.as_mut_ptr(),
@@ -345,41 +353,42 @@ fn wave_workload(hull: &SsmlpHull, loading: &SsmlpLoading, b: &mut WaveBuffers) 
             SsmlpStatus::Ok
         );
         assert_eq!(
-            ssmlp_wave_hydro_recorded(
+            ssmlp_wave_hydrodynamics(
                 hull,
                 &cond,
-                om.as_ptr(),
-                2,
-                mu.as_ptr(),
-                2,
+                &grid,
                 &mut *b.ws,
                 b.hydro.as_mut_ptr(),
                 4,
                 &mut n,
-                b.strips.as_mut_ptr(),
-                b.strips.len(),
-                b.forces.as_mut_ptr(),
-                b.forces.len(),
+                &SsmlpWaveRecord {
+                    strips: b.strips.as_mut_ptr(),
+                    n_strips: b.strips.len(),
+                    forces: b.forces.as_mut_ptr(),
+                    n_forces: b.forces.len(),
+                },
                 null
             ),
             SsmlpStatus::Ok
         );
         assert_eq!(
-            ssmlp_wave_loads_recorded(
+            ssmlp_wave_loads(
                 hull,
                 loading,
                 &cond,
-                om.as_ptr(),
-                2,
-                mu.as_ptr(),
-                2,
-                b.hydro.as_ptr(),
-                b.resp.as_ptr(),
-                b.strips.as_ptr(),
-                ls,
-                b.forces.as_ptr(),
-                lf,
+                &SsmlpWaveSweep {
+                    grid,
+                    hydro: b.hydro.as_ptr(),
+                    responses: b.resp.as_ptr(),
+                    record: SsmlpWaveRecord {
+                        strips: b.strips.as_mut_ptr(),
+                        n_strips: ls,
+                        forces: b.forces.as_mut_ptr(),
+                        n_forces: lf,
+                    },
+                },
                 2.7,
+                std::ptr::null_mut(),
                 b.loads.as_mut_ptr(),
                 4,
                 &mut n,

@@ -325,7 +325,7 @@ fn hogging_box() -> Barge {
 }
 
 /// Still-water shear and moment of a free-floating condition (no reaction).
-fn still_water(b: &Barge, t: f64) -> ssmlp_core::statics::loads::SectionLoads {
+fn still_water(b: &Barge, t: f64) -> ssmlp_core::statics::loads::StillWaterLoads {
     use ssmlp_core::hull::MAX_STATIONS;
     use ssmlp_core::statics::distribution::Distribution;
     let rho_g = b.env.water_density_kg_m3 * b.env.gravity_m_s2;

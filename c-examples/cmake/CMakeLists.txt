@@ -3,7 +3,7 @@
 # (PREFIX as given to scripts/install-c-library.sh). CI builds and runs both programs.
 cmake_minimum_required(VERSION 3.16)
 project(ssmlp_cmake_example C)
-find_package(ssmlp 1.1 REQUIRED)
+find_package(ssmlp 2.0 REQUIRED)
 # ssmlp::ssmlp is the shared library where the platform has one; ssmlp::static the archive.
 add_executable(soil_impedance_shared ../soil_impedance.c)
 target_link_libraries(soil_impedance_shared PRIVATE ssmlp::ssmlp)

@@ -18,15 +18,18 @@ program barge
   type(ssmlp_rule_bending_t) :: rule
   type(ssmlp_diagnostics_t), target :: diag
   type(ssmlp_condition_t) :: cond
-  type(ssmlp_wave_workspace_t), save :: ws
-  type(ssmlp_hydrodynamics_t) :: hydro(3)
-  type(ssmlp_response_t) :: resp(3)
+  type(ssmlp_wave_workspace_t), save, target :: ws
+  type(ssmlp_hydrodynamics_t), target :: hydro(3)
+  type(ssmlp_response_t), target :: resp(3)
   type(ssmlp_sectional_loads_t), save :: wl(3), wl_rec(3)
-  type(ssmlp_strip_record_t), save :: strips(41 * 3)
-  type(ssmlp_station_force_t), save :: forces(41 * 3)
-  type(ssmlp_hydrodynamics_t), save :: hydro_rec(3)
+  type(ssmlp_strip_record_t), save, target :: strips(41 * 3)
+  type(ssmlp_station_force_t), save, target :: forces(41 * 3)
+  type(ssmlp_hydrodynamics_t), save, target :: hydro_rec(3)
+  type(ssmlp_wave_grid_t) :: grid
+  type(ssmlp_wave_record_t), target :: record
+  type(ssmlp_wave_sweep_t) :: sweep
   integer(c_size_t) :: n_strips, n_forces
-  real(c_double) :: omegas(3), headings(1)
+  real(c_double), target :: omegas(3), headings(1)
   integer :: i
   real(c_double) :: gyr(3), shear(SSMLP_MAX_STATIONS), moment(SSMLP_MAX_STATIONS)
   real(c_double), parameter :: ft = SSMLP_FOOT_M
@@ -78,24 +81,27 @@ program barge
   call check(st, "workspace")
   omegas = [0.5d0, 1.0d0, 1.5d0]
   headings = [0d0]
-  st = ssmlp_wave_hydrodynamics(hull, cond, omegas, 3_c_size_t, headings, 1_c_size_t, ws, hydro, &
-      3_c_size_t, n, c_loc(diag))
+  grid = ssmlp_wave_grid_t(c_loc(omegas), 3_c_size_t, c_loc(headings), 1_c_size_t)
+  st = ssmlp_wave_hydrodynamics(hull, cond, grid, ws, hydro, 3_c_size_t, n, c_null_ptr, c_loc(diag))
   call check(st, "hydrodynamics")
-  st = ssmlp_wave_responses(hull, cond, omegas, 3_c_size_t, 1_c_size_t, hydro, resp, 3_c_size_t, n, &
-      c_loc(diag))
+  st = ssmlp_wave_responses(hull, cond, grid, hydro, resp, 3_c_size_t, n, c_loc(diag))
   call check(st, "responses")
-  st = ssmlp_wave_loads(hull, loading, cond, omegas, 3_c_size_t, headings, 1_c_size_t, hydro, resp, &
-      8.98d0 * ft, ws, wl, 3_c_size_t, n, c_loc(diag))
+  sweep = ssmlp_wave_sweep_t(grid, c_loc(hydro), c_loc(resp), &
+      ssmlp_wave_record_t(c_null_ptr, 0_c_size_t, c_null_ptr, 0_c_size_t))
+  st = ssmlp_wave_loads(hull, loading, cond, sweep, 8.98d0 * ft, c_loc(ws), wl, 3_c_size_t, n, &
+      c_loc(diag))
   call check(st, "wave loads")
-  ! The same loads from a recorded sweep (no section solved twice).
+  ! The same loads from a recorded sweep (no section solved twice, no workspace).
   st = ssmlp_wave_record_lengths(41_c_size_t, 3_c_size_t, 1_c_size_t, n_strips, n_forces, &
       c_null_ptr)
   call check(st, "record lengths")
-  st = ssmlp_wave_hydro_recorded(hull, cond, omegas, 3_c_size_t, headings, 1_c_size_t, ws, hydro_rec, &
-      3_c_size_t, n, strips, n_strips, forces, n_forces, c_loc(diag))
+  record = ssmlp_wave_record_t(c_loc(strips), n_strips, c_loc(forces), n_forces)
+  st = ssmlp_wave_hydrodynamics(hull, cond, grid, ws, hydro_rec, 3_c_size_t, n, c_loc(record), &
+      c_loc(diag))
   call check(st, "recorded hydrodynamics")
-  st = ssmlp_wave_loads_recorded(hull, loading, cond, omegas, 3_c_size_t, headings, 1_c_size_t, hydro_rec, &
-      resp, strips, n_strips, forces, n_forces, 8.98d0 * ft, wl_rec, 3_c_size_t, n, c_loc(diag))
+  sweep = ssmlp_wave_sweep_t(grid, c_loc(hydro_rec), c_loc(resp), record)
+  st = ssmlp_wave_loads(hull, loading, cond, sweep, 8.98d0 * ft, c_null_ptr, wl_rec, 3_c_size_t, n, &
+      c_loc(diag))
   call check(st, "recorded loads")
   do i = 1, 3
     write (*, '(a, f4.2, a, es16.9)') 'fortran recorded omega=', omegas(i), &

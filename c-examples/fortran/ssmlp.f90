@@ -66,8 +66,8 @@ module ssmlp
   integer(c_int32_t), parameter :: SSMLP_BOTTOM_GRAVEL = 2
   integer(c_int32_t), parameter :: SSMLP_BOTTOM_CORAL = 3
   integer(c_int32_t), parameter :: SSMLP_BOTTOM_ROCK = 4
-  integer(c_int32_t), parameter :: SSMLP_ABI_VERSION_MAJOR = 1
-  integer(c_int32_t), parameter :: SSMLP_ABI_VERSION_MINOR = 1
+  integer(c_int32_t), parameter :: SSMLP_ABI_VERSION_MAJOR = 2
+  integer(c_int32_t), parameter :: SSMLP_ABI_VERSION_MINOR = 0
   real(c_double), parameter :: SSMLP_FOOT_M = 0.3048_c_double
   real(c_double), parameter :: SSMLP_KIP_N = 4448.2216152605_c_double
   real(c_double), parameter :: SSMLP_LONG_TON_FORCE_N = 9964.01641818352_c_double
@@ -97,7 +97,7 @@ module ssmlp
   integer(c_int32_t), parameter :: SSMLP_STATUS_INVALID_GRAVITY = -21
   integer(c_int32_t), parameter :: SSMLP_STATUS_INVALID_WATER_DEPTH = -22
   integer(c_int32_t), parameter :: SSMLP_STATUS_INVALID_BEAM = -23
-  integer(c_int32_t), parameter :: SSMLP_STATUS_INVALID_DRAFT = -24
+  integer(c_int32_t), parameter :: SSMLP_STATUS_INVALID_SECTION_DRAFT = -24
   integer(c_int32_t), parameter :: SSMLP_STATUS_INVALID_AREA = -25
   integer(c_int32_t), parameter :: SSMLP_STATUS_INVALID_MULTIPOLE_COUNT = -26
   integer(c_int32_t), parameter :: SSMLP_STATUS_INVALID_MATRIX = -27
@@ -110,7 +110,7 @@ module ssmlp
   integer(c_int32_t), parameter :: SSMLP_STATUS_INVALID_OFFSET_HEIGHT = -34
   integer(c_int32_t), parameter :: SSMLP_STATUS_INVALID_HALF_BREADTH = -35
   integer(c_int32_t), parameter :: SSMLP_STATUS_INVALID_PERPENDICULARS = -36
-  integer(c_int32_t), parameter :: SSMLP_STATUS_INVALID_DRAFT_VALUE = -37
+  integer(c_int32_t), parameter :: SSMLP_STATUS_INVALID_HULL_DRAFT = -37
   integer(c_int32_t), parameter :: SSMLP_STATUS_INVALID_MASS = -38
   integer(c_int32_t), parameter :: SSMLP_STATUS_INVALID_CENTRE_OF_GRAVITY = -39
   integer(c_int32_t), parameter :: SSMLP_STATUS_INVALID_SCENARIO = -40
@@ -271,7 +271,7 @@ module ssmlp
     complex(c_double_complex) :: exciting(6)
   end type
 
-  ! One station's strip coefficients at one frequency (the record of ssmlp_wave_hydro_recorded).
+  ! One station's strip coefficients at one frequency (a sweep's record).
   type, bind(c) :: ssmlp_strip_record_t
     real(c_double) :: a22, b22, a24, b24, a44, b44, a33, b33
     integer(c_int32_t) :: flags
@@ -283,12 +283,36 @@ module ssmlp
     complex(c_double_complex) :: surge, sway, heave, roll
   end type
 
+  ! A sweep's frequencies and headings: c_loc of target arrays and their counts.
+  type, bind(c) :: ssmlp_wave_grid_t
+    type(c_ptr) :: omegas_rad_s
+    integer(c_size_t) :: n_omegas
+    type(c_ptr) :: headings_rad
+    integer(c_size_t) :: n_headings
+  end type
+
+  ! A sweep's record: c_loc of ssmlp_strip_record_t and ssmlp_station_force_t arrays.
+  type, bind(c) :: ssmlp_wave_record_t
+    type(c_ptr) :: strips
+    integer(c_size_t) :: n_strips
+    type(c_ptr) :: forces
+    integer(c_size_t) :: n_forces
+  end type
+
   type, bind(c) :: ssmlp_response_t
     complex(c_double_complex) :: motion(6)
     complex(c_double_complex) :: contact_force(6, SSMLP_MAX_CONTACTS)
     integer(c_int32_t) :: n_contacts
     integer(c_int32_t) :: reserved   ! padding, written 0
     real(c_double) :: rcond
+  end type
+
+  ! A sweep as the loads take it: grid, c_loc of the hydrodynamics and responses, record
+  ! (record%strips = c_null_ptr: none).
+  type, bind(c) :: ssmlp_wave_sweep_t
+    type(ssmlp_wave_grid_t) :: grid
+    type(c_ptr) :: hydro, responses
+    type(ssmlp_wave_record_t) :: record
   end type
 
   type, bind(c) :: ssmlp_sectional_loads_t
@@ -744,28 +768,27 @@ module ssmlp
       type(ssmlp_condition_t), intent(out) :: out
       type(c_ptr), value :: diag
     end function
-    integer(c_int32_t) function ssmlp_wave_hydrodynamics(hull, cond, omegas, n_omegas, headings, &
-        n_headings, ws, out, capacity, out_len, diag) bind(c, name="ssmlp_wave_hydrodynamics")
-      import :: c_int32_t, c_double, c_size_t, c_ptr, ssmlp_hull_t, ssmlp_condition_t, &
+    integer(c_int32_t) function ssmlp_wave_hydrodynamics(hull, cond, grid, ws, out, capacity, &
+        out_len, record, diag) bind(c, name="ssmlp_wave_hydrodynamics")
+      import :: c_int32_t, c_size_t, c_ptr, ssmlp_hull_t, ssmlp_condition_t, ssmlp_wave_grid_t, &
           ssmlp_wave_workspace_t, ssmlp_hydrodynamics_t
       type(ssmlp_hull_t), intent(in) :: hull
       type(ssmlp_condition_t), intent(in) :: cond
-      real(c_double), intent(in) :: omegas(*), headings(*)
-      integer(c_size_t), value :: n_omegas, n_headings
+      type(ssmlp_wave_grid_t), intent(in) :: grid
       type(ssmlp_wave_workspace_t), intent(inout) :: ws
       type(ssmlp_hydrodynamics_t), intent(out) :: out(*)
       integer(c_size_t), value :: capacity
       integer(c_size_t), intent(out) :: out_len
+      type(c_ptr), value :: record   ! c_loc of an ssmlp_wave_record_t, or c_null_ptr
       type(c_ptr), value :: diag
     end function
-    integer(c_int32_t) function ssmlp_wave_responses(hull, cond, omegas, n_omegas, n_headings, hydro, &
-        out, capacity, out_len, diag) bind(c, name="ssmlp_wave_responses")
-      import :: c_int32_t, c_double, c_size_t, c_ptr, ssmlp_hull_t, ssmlp_condition_t, &
+    integer(c_int32_t) function ssmlp_wave_responses(hull, cond, grid, hydro, out, capacity, &
+        out_len, diag) bind(c, name="ssmlp_wave_responses")
+      import :: c_int32_t, c_size_t, c_ptr, ssmlp_hull_t, ssmlp_condition_t, ssmlp_wave_grid_t, &
           ssmlp_hydrodynamics_t, ssmlp_response_t
       type(ssmlp_hull_t), intent(in) :: hull
       type(ssmlp_condition_t), intent(in) :: cond
-      real(c_double), intent(in) :: omegas(*)
-      integer(c_size_t), value :: n_omegas, n_headings
+      type(ssmlp_wave_grid_t), intent(in) :: grid
       type(ssmlp_hydrodynamics_t), intent(in) :: hydro(*)
       type(ssmlp_response_t), intent(out) :: out(*)
       integer(c_size_t), value :: capacity
@@ -782,20 +805,16 @@ module ssmlp
       complex(c_double_complex), intent(out) :: out(6)
       type(c_ptr), value :: diag
     end function
-    integer(c_int32_t) function ssmlp_wave_loads(hull, loading, cond, omegas, n_omegas, headings, &
-        n_headings, hydro, responses, axis_z_m, ws, out, capacity, out_len, diag) &
-        bind(c, name="ssmlp_wave_loads")
+    integer(c_int32_t) function ssmlp_wave_loads(hull, loading, cond, sweep, axis_z_m, ws, out, &
+        capacity, out_len, diag) bind(c, name="ssmlp_wave_loads")
       import :: c_int32_t, c_double, c_size_t, c_ptr, ssmlp_hull_t, ssmlp_loading_t, ssmlp_condition_t, &
-          ssmlp_hydrodynamics_t, ssmlp_response_t, ssmlp_wave_workspace_t, ssmlp_sectional_loads_t
+          ssmlp_wave_sweep_t, ssmlp_sectional_loads_t
       type(ssmlp_hull_t), intent(in) :: hull
       type(ssmlp_loading_t), intent(in) :: loading
       type(ssmlp_condition_t), intent(in) :: cond
-      real(c_double), intent(in) :: omegas(*), headings(*)
-      integer(c_size_t), value :: n_omegas, n_headings
-      type(ssmlp_hydrodynamics_t), intent(in) :: hydro(*)
-      type(ssmlp_response_t), intent(in) :: responses(*)
+      type(ssmlp_wave_sweep_t), intent(in) :: sweep
       real(c_double), value :: axis_z_m
-      type(ssmlp_wave_workspace_t), intent(inout) :: ws
+      type(c_ptr), value :: ws   ! c_loc of an ssmlp_wave_workspace_t; c_null_ptr with a record
       type(ssmlp_sectional_loads_t), intent(out) :: out(*)
       integer(c_size_t), value :: capacity
       integer(c_size_t), intent(out) :: out_len
@@ -806,48 +825,6 @@ module ssmlp
       import :: c_ptr, c_int32_t, c_size_t
       integer(c_size_t), value :: n_stations, n_omegas, n_headings
       integer(c_size_t), intent(out) :: strips_len, forces_len
-      type(c_ptr), value :: diag
-    end function
-    integer(c_int32_t) function ssmlp_wave_hydro_recorded(hull, cond, omegas, n_omegas, headings, &
-        n_headings, ws, out, capacity, out_len, strips, strips_capacity, forces, forces_capacity, &
-        diag) bind(c, name="ssmlp_wave_hydro_recorded")
-      import :: c_int32_t, c_double, c_size_t, c_ptr, ssmlp_hull_t, ssmlp_condition_t, &
-          ssmlp_wave_workspace_t, ssmlp_hydrodynamics_t, ssmlp_strip_record_t, ssmlp_station_force_t
-      type(ssmlp_hull_t), intent(in) :: hull
-      type(ssmlp_condition_t), intent(in) :: cond
-      real(c_double), intent(in) :: omegas(*), headings(*)
-      integer(c_size_t), value :: n_omegas, n_headings
-      type(ssmlp_wave_workspace_t), intent(inout) :: ws
-      type(ssmlp_hydrodynamics_t), intent(out) :: out(*)
-      integer(c_size_t), value :: capacity
-      integer(c_size_t), intent(out) :: out_len
-      type(ssmlp_strip_record_t), intent(out) :: strips(*)
-      integer(c_size_t), value :: strips_capacity
-      type(ssmlp_station_force_t), intent(out) :: forces(*)
-      integer(c_size_t), value :: forces_capacity
-      type(c_ptr), value :: diag
-    end function
-    integer(c_int32_t) function ssmlp_wave_loads_recorded(hull, loading, cond, omegas, n_omegas, &
-        headings, n_headings, hydro, responses, strips, n_strips, forces, n_forces, axis_z_m, out, &
-        capacity, out_len, diag) bind(c, name="ssmlp_wave_loads_recorded")
-      import :: c_int32_t, c_double, c_size_t, c_ptr, ssmlp_hull_t, ssmlp_loading_t, ssmlp_condition_t, &
-          ssmlp_hydrodynamics_t, ssmlp_response_t, ssmlp_strip_record_t, ssmlp_station_force_t, &
-          ssmlp_sectional_loads_t
-      type(ssmlp_hull_t), intent(in) :: hull
-      type(ssmlp_loading_t), intent(in) :: loading
-      type(ssmlp_condition_t), intent(in) :: cond
-      real(c_double), intent(in) :: omegas(*), headings(*)
-      integer(c_size_t), value :: n_omegas, n_headings
-      type(ssmlp_hydrodynamics_t), intent(in) :: hydro(*)
-      type(ssmlp_response_t), intent(in) :: responses(*)
-      type(ssmlp_strip_record_t), intent(in) :: strips(*)
-      integer(c_size_t), value :: n_strips
-      type(ssmlp_station_force_t), intent(in) :: forces(*)
-      integer(c_size_t), value :: n_forces
-      real(c_double), value :: axis_z_m
-      type(ssmlp_sectional_loads_t), intent(out) :: out(*)
-      integer(c_size_t), value :: capacity
-      integer(c_size_t), intent(out) :: out_len
       type(c_ptr), value :: diag
     end function
     integer(c_int32_t) function ssmlp_spectrum_density(spectrum, table_omega, table_density, &
@@ -936,10 +913,10 @@ module ssmlp
     end function
     integer(c_int32_t) function ssmlp_simulation_step(model, sim, n_steps, sample, diag) &
         bind(c, name="ssmlp_simulation_step")
-      import :: c_ptr, c_int32_t, ssmlp_sim_model_t, ssmlp_simulation_t
+      import :: c_ptr, c_int32_t, c_size_t, ssmlp_sim_model_t, ssmlp_simulation_t
       type(ssmlp_sim_model_t), intent(in) :: model
       type(ssmlp_simulation_t), intent(inout) :: sim
-      integer(c_int32_t), value :: n_steps
+      integer(c_size_t), value :: n_steps
       type(c_ptr), value :: sample   ! c_loc of an ssmlp_sim_sample_t, or c_null_ptr
       type(c_ptr), value :: diag
     end function

@@ -6,7 +6,7 @@ use crate::environment::Environment;
 use crate::error::{positive, Field, Result};
 use crate::hull::{Hull, MAX_STATIONS};
 use crate::statics::distribution::Distribution;
-use crate::statics::loads::{integrate, SectionLoads};
+use crate::statics::loads::{integrate, StillWaterLoads};
 
 /// Flag: L outside 90–500 m, the range of the IACS/ABS C1 formula (the formula was
 /// extrapolated, as the paper did for its 54 m barge).
@@ -154,7 +154,7 @@ pub fn paik_pedersen(
     t_f: f64,
     x_g: f64,
     z: f64,
-) -> Result<(f64, f64, SectionLoads)> {
+) -> Result<(f64, f64, StillWaterLoads)> {
     let h = hull.hydrostatics(env, t_a, t_f)?;
     crate::error::finite(Field::ContactPosition, x_g)?;
     crate::error::finite(Field::Draft, z)?;

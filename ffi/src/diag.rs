@@ -44,6 +44,18 @@ impl Diag {
         self.write(SsmlpStatus::NullArgument, arg, 0, f64::NAN)
     }
 
+    /// A status that names a member of a struct argument: the argument's position, the
+    /// member's place in the struct (`index`) and a value (a count, a capacity, an address).
+    pub(crate) fn refuse_member(
+        self,
+        status: SsmlpStatus,
+        arg: u32,
+        member: u32,
+        value: f64,
+    ) -> SsmlpStatus {
+        self.write(status, arg, member, value)
+    }
+
     /// A status that names an argument with a value (a count, a capacity, an address).
     pub(crate) fn refuse(self, status: SsmlpStatus, arg: u32, value: f64) -> SsmlpStatus {
         self.write(status, arg, 0, value)

@@ -963,7 +963,7 @@ unsafe fn model_and_simulation<'a>(
 pub unsafe extern "C" fn ssmlp_simulation_step(
     model: *const SsmlpSimModel,
     sim: *mut SsmlpSimulation,
-    n_steps: u32,
+    n_steps: usize,
     sample: *mut SsmlpSimSample,
     diag: *mut SsmlpDiagnostics,
 ) -> SsmlpStatus {

@@ -56,7 +56,7 @@ pub enum SsmlpStatus {
     /// shape.beam_m must be finite and >= 0
     InvalidBeam = -23,
     /// shape.draft_m must be finite and >= 0
-    InvalidDraft = -24,
+    InvalidSectionDraft = -24,
     /// shape.area_m2 must be finite and >= 0
     InvalidArea = -25,
     /// n_multipoles must be 0 (default) or 1..SSMLP_MAX_MULTIPOLES
@@ -81,8 +81,8 @@ pub enum SsmlpStatus {
     InvalidHalfBreadth = -35,
     /// hull x_ap_m/x_fp_m: finite, with x_fp_m > x_ap_m
     InvalidPerpendiculars = -36,
-    /// draft_m must be finite
-    InvalidDraftValue = -37,
+    /// a hull draft (aft, forward, observed, waterline) must be finite
+    InvalidHullDraft = -37,
     /// mass_kg must be finite and > 0
     InvalidMass = -38,
     /// kg_m and radii of gyration must be finite and > 0
@@ -183,7 +183,7 @@ impl SsmlpStatus {
             Field::Gravity => SsmlpStatus::InvalidGravity,
             Field::WaterDepth => SsmlpStatus::InvalidWaterDepth,
             Field::SectionBeam => SsmlpStatus::InvalidBeam,
-            Field::SectionDraft => SsmlpStatus::InvalidDraft,
+            Field::SectionDraft => SsmlpStatus::InvalidSectionDraft,
             Field::SectionArea => SsmlpStatus::InvalidArea,
             Field::MultipoleCount => SsmlpStatus::InvalidMultipoleCount,
             Field::MatrixEntry => SsmlpStatus::InvalidMatrix,
@@ -196,7 +196,7 @@ impl SsmlpStatus {
             Field::OffsetHeight => SsmlpStatus::InvalidOffsetHeight,
             Field::HalfBreadth => SsmlpStatus::InvalidHalfBreadth,
             Field::Perpendiculars => SsmlpStatus::InvalidPerpendiculars,
-            Field::Draft => SsmlpStatus::InvalidDraftValue,
+            Field::Draft => SsmlpStatus::InvalidHullDraft,
             Field::Mass => SsmlpStatus::InvalidMass,
             Field::CentreOfGravity => SsmlpStatus::InvalidCentreOfGravity,
             Field::Scenario => SsmlpStatus::InvalidScenario,

@@ -138,18 +138,28 @@ fuzz_target!(|data: &[u8]| {
     let cap = need - usize::from(i.u8() < 20);
     let mut hydro: Vec<SsmlpHydrodynamics> = vec![unsafe { std::mem::zeroed() }; need];
     let mut len = 0;
+    let grid = SsmlpWaveGrid {
+        omegas_rad_s: omegas.as_ptr(),
+        n_omegas: nw,
+        headings_rad: heads.as_ptr(),
+        n_headings: nh,
+    };
+    let no_record = SsmlpWaveRecord {
+        strips: null_mut(),
+        n_strips: 0,
+        forces: null_mut(),
+        n_forces: 0,
+    };
     if unsafe {
         ssmlp_wave_hydrodynamics(
             &*hull,
             &cond,
-            omegas.as_ptr(),
-            nw,
-            heads.as_ptr(),
-            nh,
+            &grid,
             &mut **ws,
             hydro.as_mut_ptr(),
             cap,
             &mut len,
+            std::ptr::null(),
             &mut diag,
         )
     } != SsmlpStatus::Ok
@@ -170,9 +180,7 @@ fuzz_target!(|data: &[u8]| {
         ssmlp_wave_responses(
             &*hull,
             &cond,
-            omegas.as_ptr(),
-            nw,
-            nh,
+            &grid,
             hydro.as_ptr(),
             resp.as_mut_ptr(),
             need,
@@ -212,12 +220,12 @@ fuzz_target!(|data: &[u8]| {
             &*hull,
             &*loading,
             &cond,
-            omegas.as_ptr(),
-            nw,
-            heads.as_ptr(),
-            nh,
-            hydro.as_ptr(),
-            resp.as_ptr(),
+            &SsmlpWaveSweep {
+                grid,
+                hydro: hydro.as_ptr(),
+                responses: resp.as_ptr(),
+                record: no_record,
+            },
             i.value(-d, 2.0 * d),
             &mut **ws,
             loads.as_mut_ptr(),
@@ -258,21 +266,20 @@ fuzz_target!(|data: &[u8]| {
         let short = usize::from(i.u8() < 20);
         let mut hydro_rec: Vec<SsmlpHydrodynamics> = vec![unsafe { std::mem::zeroed() }; need];
         if unsafe {
-            ssmlp_wave_hydro_recorded(
+            ssmlp_wave_hydrodynamics(
                 &*hull,
                 &cond,
-                omegas.as_ptr(),
-                nw,
-                heads.as_ptr(),
-                nh,
+                &grid,
                 &mut **ws,
                 hydro_rec.as_mut_ptr(),
                 need,
                 &mut len,
-                strips.as_mut_ptr(),
-                ls - short.min(ls),
-                forces.as_mut_ptr(),
-                lf,
+                &SsmlpWaveRecord {
+                    strips: strips.as_mut_ptr(),
+                    n_strips: ls - short.min(ls),
+                    forces: forces.as_mut_ptr(),
+                    n_forces: lf,
+                },
                 null_mut(),
             )
         } == SsmlpStatus::Ok
@@ -280,21 +287,23 @@ fuzz_target!(|data: &[u8]| {
             let wrong = usize::from(i.u8() < 20);
             let mut fast: Vec<SsmlpSectionalLoads> = vec![unsafe { std::mem::zeroed() }; need];
             if unsafe {
-                ssmlp_wave_loads_recorded(
+                ssmlp_wave_loads(
                     &*hull,
                     &*loading,
                     &cond,
-                    omegas.as_ptr(),
-                    nw,
-                    heads.as_ptr(),
-                    nh,
-                    hydro_rec.as_ptr(),
-                    resp.as_ptr(),
-                    strips.as_ptr(),
-                    ls,
-                    forces.as_ptr(),
-                    lf - wrong.min(lf),
+                    &SsmlpWaveSweep {
+                        grid,
+                        hydro: hydro_rec.as_ptr(),
+                        responses: resp.as_ptr(),
+                        record: SsmlpWaveRecord {
+                            strips: strips.as_mut_ptr(),
+                            n_strips: ls,
+                            forces: forces.as_mut_ptr(),
+                            n_forces: lf - wrong.min(lf),
+                        },
+                    },
                     i.value(-d, 2.0 * d),
+                    null_mut(),
                     fast.as_mut_ptr(),
                     need,
                     &mut len,

@@ -13,7 +13,7 @@ use crate::loading::Loading;
 
 /// Shear force and bending moment at every station.
 #[derive(Debug, Clone, Copy, PartialEq)]
-pub struct SectionLoads {
+pub struct StillWaterLoads {
     /// Stations used.
     pub n: usize,
     /// Shear force at each station, N.
@@ -28,7 +28,7 @@ pub struct SectionLoads {
     pub max_index: usize,
 }
 
-impl SectionLoads {
+impl StillWaterLoads {
     /// The largest |M| with its sign, N·m.
     pub fn max_moment(&self) -> f64 {
         self.moment[self.max_index.min(MAX_STATIONS - 1)]
@@ -43,10 +43,10 @@ pub fn integrate(
     con: &[f64; MAX_STATIONS],
     reaction: &Distribution,
     scale_force: f64,
-) -> SectionLoads {
+) -> StillWaterLoads {
     let xs = hull.stations();
     let n = xs.len();
-    let mut out = SectionLoads {
+    let mut out = StillWaterLoads {
         n,
         shear: [0.0; MAX_STATIONS],
         moment: [0.0; MAX_STATIONS],
@@ -116,7 +116,7 @@ pub fn still_water_loads(
     loading: &Loading,
     env: &Environment,
     eq: &Equilibrium,
-) -> Result<SectionLoads> {
+) -> Result<StillWaterLoads> {
     hull.validate()?;
     loading.validate(hull)?;
     env.validate()?;

@@ -15,7 +15,7 @@ pub mod salvage;
 
 pub use distribution::Distribution;
 pub use grounding::{equilibrium, free_floating, Equilibrium, Grounding, Observation, Scenario};
-pub use loads::{still_water_loads, SectionLoads};
+pub use loads::{still_water_loads, StillWaterLoads};
 
 #[cfg(test)]
 mod tests;

@@ -480,7 +480,7 @@ pub unsafe extern "C" fn ssmlp_hull_section(
     if !(waterline_m.is_finite() && c.beam.is_finite() && c.draft.is_finite() && c.area.is_finite())
     {
         // A waterline so far from the hull that the area overflows.
-        return diag.refuse(SsmlpStatus::InvalidDraftValue, at::waterline_m, waterline_m);
+        return diag.refuse(SsmlpStatus::InvalidHullDraft, at::waterline_m, waterline_m);
     }
     // SAFETY: non-NULL, writable.
     unsafe {

@@ -18,7 +18,7 @@ pub struct SsmlpHydrodynamics {
 }
 
 /// One station's strip coefficients at one frequency (roll about the level of R), as a
-/// recorded sweep keeps them for the sectional loads (`ssmlp_wave_hydro_recorded`).
+/// recorded sweep keeps them for the sectional loads (`SsmlpWaveRecord`).
 /// Layout of the core's `StripRecord`.
 #[repr(C)]
 #[derive(Debug, Clone, Copy, PartialEq, Default)]
@@ -60,34 +60,39 @@ pub struct SsmlpStationForce {
     pub roll: SsmlpComplex,
 }
 
-/// The positions of the arguments the two hydrodynamics entry points share (the same
-/// names in both).
-struct SweepAt {
-    hull: u32,
-    cond: u32,
-    omegas_rad_s: u32,
-    headings_rad: u32,
-    n_headings: u32,
-    ws: u32,
-    out: [u32; 3],
+/// What a sweep keeps per station for the sectional loads: `strips[i_station · n_omegas +
+/// i_omega]` and `forces[(i_station · n_omegas + i_omega) · n_headings + i_heading]`, lengths
+/// from `ssmlp_wave_record_lengths`. `ssmlp_wave_hydrodynamics` fills the buffers when handed a
+/// record (`n_strips`, `n_forces` are then their capacities); `ssmlp_wave_loads` reads them
+/// in place of solving the sections again (the counts are then the lengths, exactly).
+#[repr(C)]
+#[derive(Debug, Clone, Copy)]
+pub struct SsmlpWaveRecord {
+    /// The strip records.
+    pub strips: *mut SsmlpStripRecord,
+    /// Number of strip records.
+    pub n_strips: usize,
+    /// The station forces.
+    pub forces: *mut SsmlpStationForce,
+    /// Number of station forces.
+    pub n_forces: usize,
 }
 
-/// The `SweepAt` of the calling entry point, from its `at` module.
-macro_rules! sweep_at {
-    () => {
-        SweepAt {
-            hull: at::hull,
-            cond: at::cond,
-            omegas_rad_s: at::omegas_rad_s,
-            headings_rad: at::headings_rad,
-            n_headings: at::n_headings,
-            ws: at::ws,
-            out: [at::out, at::capacity, at::out_len],
-        }
-    };
+const _: () = assert!(core::mem::size_of::<SsmlpWaveRecord>() == 4 * core::mem::size_of::<usize>());
+
+/// The places of a record's members in the argument that holds it, from `base`: strips,
+/// n_strips, forces, n_forces.
+pub(crate) fn record_members(base: u32) -> [u32; 4] {
+    use core::mem::offset_of;
+    [
+        base + member(offset_of!(SsmlpWaveRecord, strips)),
+        base + member(offset_of!(SsmlpWaveRecord, n_strips)),
+        base + member(offset_of!(SsmlpWaveRecord, forces)),
+        base + member(offset_of!(SsmlpWaveRecord, n_forces)),
+    ]
 }
 
-/// The lengths of the record buffers of `ssmlp_wave_hydro_recorded` for a hull of
+/// The lengths of the buffers of an `SsmlpWaveRecord` for a hull of
 /// `n_stations` stations on a grid of `n_omegas` × `n_headings`: `*strips_len` strip
 /// records (`n_stations · n_omegas`) and `*forces_len` station forces (`· n_headings`).
 ///
@@ -132,143 +137,68 @@ pub unsafe extern "C" fn ssmlp_wave_record_lengths(
     diag.succeed()
 }
 
-/// Hydrodynamics of the condition for every frequency and heading:
+/// Hydrodynamics of the condition for every case of the grid:
 /// `out[i_omega * n_headings + i_heading]`, `capacity` entries; `*out_len` = the number
-/// needed (also on `SSMLP_STATUS_BUFFER_TOO_SMALL`). Headings in radians (180° head seas).
-/// Each section is prepared once for the whole grid: pass every frequency in one call. The
-/// bulk output is filled in place; on failure it holds zeros.
+/// needed (also on `SSMLP_STATUS_BUFFER_TOO_SMALL`). Each section is prepared once for the
+/// whole grid: pass every frequency in one call. With a `record`, also keeps per station what
+/// the sectional loads need, so that `ssmlp_wave_loads` computes them without solving any
+/// section again (the loads then cost a few per cent of the sweep instead of a second sweep).
+/// Filled in place; on failure every output holds zeros.
 ///
-/// Pointers: `hull`, `cond` NULL or readable; `omegas_rad_s`, `headings_rad` NULL or valid for their
-/// counts; `ws` NULL or an initialised workspace not used concurrently; `out` NULL or valid
-/// for `capacity` writes and overlapping no input; `out_len`, `diag` NULL or writable.
+/// Pointers: `hull`, `cond`, `grid` NULL or readable, the grid's arrays valid for their counts;
+/// `ws` NULL or an initialised workspace not used concurrently; `out` NULL or valid for
+/// `capacity` writes and overlapping no input; `out_len`, `diag` NULL or writable; `record`
+/// NULL (no record) or readable, its buffers valid for their capacities of writes and
+/// overlapping no input or output.
 #[no_mangle]
 pub unsafe extern "C" fn ssmlp_wave_hydrodynamics(
     hull: *const SsmlpHull,
     cond: *const SsmlpCondition,
-    omegas_rad_s: *const f64,
-    n_omegas: usize,
-    headings_rad: *const f64,
-    n_headings: usize,
+    grid: *const SsmlpWaveGrid,
     ws: *mut SsmlpWaveWorkspace,
     out: *mut SsmlpHydrodynamics,
     capacity: usize,
     out_len: *mut usize,
+    record: *const SsmlpWaveRecord,
     diag: *mut SsmlpDiagnostics,
 ) -> SsmlpStatus {
-    positions!(
-        hull,
-        cond,
-        omegas_rad_s,
-        n_omegas,
-        headings_rad,
-        n_headings,
-        ws,
-        out,
-        capacity,
-        out_len,
-        diag
-    );
+    positions!(hull, cond, grid, ws, out, capacity, out_len, record, diag);
+    let args = [
+        arg!(hull),
+        arg!(cond),
+        arg!(grid),
+        arg!(ws),
+        arg!(out),
+        arg!(out_len),
+        arg!(record),
+        arg!(diag),
+    ];
     // SAFETY: addresses are only compared; `diag` is NULL or writable per the contract.
-    let diag = match unsafe {
-        ptr::enter(
-            diag,
-            &[
-                arg!(hull),
-                arg!(cond),
-                arg!(omegas_rad_s),
-                arg!(headings_rad),
-                arg!(ws),
-                arg!(out),
-                arg!(out_len),
-                arg!(diag),
-            ],
-        )
-    } {
+    let diag = match unsafe { ptr::enter(diag, &args) } {
         Ok(d) => d,
         Err(s) => return s,
     };
     if let Err(s) = ptr::counts(
         diag,
-        &[
-            count!(f64, n_omegas, 0..=usize::MAX),
-            count!(f64, n_headings, 0..=usize::MAX),
-            count!(SsmlpHydrodynamics, capacity, 0..=usize::MAX),
-        ],
+        &[count!(SsmlpHydrodynamics, capacity, 0..=usize::MAX)],
     ) {
         return s;
     }
+    // The grid's counts are checked before any NULL is reported, as every count.
     // SAFETY: forwarded contract.
-    unsafe {
-        hydrodynamics_into(
-            hull,
-            cond,
-            omegas_rad_s,
-            n_omegas,
-            headings_rad,
-            n_headings,
-            ws,
-            out,
-            capacity,
-            out_len,
-            None,
-            sweep_at!(),
-            diag,
-        )
-    }
-}
-
-/// The record buffers of `ssmlp_wave_hydro_recorded` as passed, with their positions.
-struct RecordArgs {
-    strips: *mut SsmlpStripRecord,
-    strips_capacity: usize,
-    forces: *mut SsmlpStationForce,
-    forces_capacity: usize,
-    at: [u32; 4],
-}
-
-/// `ssmlp_wave_hydrodynamics`, and with `record` also the per-station record.
-///
-/// Pointers: as `ssmlp_wave_hydro_recorded`.
-#[allow(clippy::too_many_arguments)]
-unsafe fn hydrodynamics_into(
-    hull: *const SsmlpHull,
-    cond: *const SsmlpCondition,
-    omegas_rad_s: *const f64,
-    n_omegas: usize,
-    headings_rad: *const f64,
-    n_headings: usize,
-    ws: *mut SsmlpWaveWorkspace,
-    out: *mut SsmlpHydrodynamics,
-    capacity: usize,
-    out_len: *mut usize,
-    record: Option<RecordArgs>,
-    at: SweepAt,
-    diag: Diag,
-) -> SsmlpStatus {
-    // SAFETY: forwarded contract.
-    let (h, c, om, mu) = unsafe {
-        (
-            hull.as_ref(),
-            cond.as_ref(),
-            ptr::slice(omegas_rad_s, n_omegas),
-            ptr::slice(headings_rad, n_headings),
-        )
+    let g = match unsafe { grid.as_ref().map(|g| read_grid(g, at::grid, 0, diag)) } {
+        Some(Ok(g)) => Some(g),
+        Some(Err(st)) => return st,
+        None => None,
     };
-    let (Some(h), Some(c), Some(om), Some(mu)) = (h, c, om, mu) else {
-        let k = ptr::first_null(&[
-            (hull.is_null(), at.hull),
-            (cond.is_null(), at.cond),
-            (omegas_rad_s.is_null(), at.omegas_rad_s),
-        ]);
-        return diag.null(k.unwrap_or(at.headings_rad));
+    // SAFETY: forwarded contract.
+    let (Some(h), Some(c), Some(g)) = (unsafe { (hull.as_ref(), cond.as_ref(), g) }) else {
+        return diag.null(null!(hull, cond, grid).unwrap_or(0));
     };
     // SAFETY: forwarded contract.
     let ws = match unsafe { workspace(ws) } {
         Ok(w) => w,
-        Err(st) => return diag.refuse(st, at.ws, f64::NAN),
-    };
-    let Some(needed) = n_omegas.checked_mul(n_headings) else {
-        return diag.refuse(SsmlpStatus::InvalidCount, at.n_headings, n_headings as f64);
+        Err(st) => return diag.refuse(st, at::ws, f64::NAN),
     };
     // SAFETY: forwarded contract; `SsmlpHydrodynamics` has the layout of `Hydrodynamics`.
     let out = match unsafe {
@@ -276,8 +206,8 @@ unsafe fn hydrodynamics_into(
             out.cast::<Hydrodynamics>(),
             capacity,
             out_len,
-            needed,
-            at.out,
+            g.cases,
+            [at::out, at::capacity, at::out_len],
             diag,
         )
     } {
@@ -287,49 +217,27 @@ unsafe fn hydrodynamics_into(
     let hull = core_hull(h);
     if let Err(e) = hull.validate() {
         out.fill(Hydrodynamics::ZERO);
-        return diag.fail_at(e, at.hull);
+        return diag.fail_at(e, at::hull);
     }
-    // The record: strips[i_station · n_omegas + i_omega], forces[… · n_headings + i_heading].
-    let (ls, lf) = SweepRecord::lengths(hull.stations().len(), n_omegas, n_headings);
-    let rec = match record {
+    let (ls, lf) = SweepRecord::lengths(hull.stations().len(), g.omegas.len(), g.headings.len());
+    // SAFETY: forwarded contract.
+    let rec = match unsafe { record.as_ref() } {
         None => None,
-        Some(a) => {
-            let [at_strips, at_strips_capacity, at_forces, at_forces_capacity] = a.at;
-            // SAFETY: forwarded contract; the layouts are the core's (asserted above).
-            let parts = unsafe {
-                record_output(
-                    a.strips.cast::<StripRecord>(),
-                    a.strips_capacity,
-                    ls,
-                    [at_strips, at_strips_capacity],
-                    diag,
-                )
-                .and_then(|st| {
-                    record_output(
-                        a.forces.cast::<[C64; 4]>(),
-                        a.forces_capacity,
-                        lf,
-                        [at_forces, at_forces_capacity],
-                        diag,
-                    )
-                    .map(|f| (st, f))
-                })
-            };
-            match parts {
-                Ok(p) => Some(p),
-                Err(st) => {
-                    out.fill(Hydrodynamics::ZERO);
-                    return st;
-                }
+        // SAFETY: forwarded contract.
+        Some(r) => match unsafe { record_output(r, ls, lf, at::record, diag) } {
+            Ok(p) => Some(p),
+            Err(st) => {
+                out.fill(Hydrodynamics::ZERO);
+                return st;
             }
-        }
+        },
     };
     let mut buf = [PLACEHOLDER; MAX_CONTACTS];
     let arg = |f: Field| match f {
-        Field::Frequency => at.omegas_rad_s,
-        Field::Heading => at.headings_rad,
-        f => condition_field(f, at.hull, at.cond),
+        Field::Frequency | Field::Heading => at::grid,
+        f => condition_field(f, at::hull, at::cond),
     };
+    let (om, mu) = (g.omegas, g.headings);
     let r = condition(hull, c, &mut buf).and_then(|cond| match rec {
         None => dynamics::hydrodynamics_sweep(&cond, om, mu, &mut ws.view(), out),
         Some((strips, forces)) => {
@@ -358,110 +266,37 @@ unsafe fn hydrodynamics_into(
     }
 }
 
-/// `ssmlp_wave_hydrodynamics` that also keeps, per station, what the sectional loads need
-/// (`strips`, `forces`, lengths from `ssmlp_wave_record_lengths`), so that
-/// `ssmlp_wave_loads_recorded` computes the loads without solving any section again (the
-/// loads then cost about 2 % of the sweep instead of a second sweep). Filled in place; on
-/// failure every output holds zeros.
+/// The buffers of record `r` (held by the argument at `at`) as the core's types, `ls` strip
+/// records and `lf` station forces long.
 ///
-/// Pointers: as `ssmlp_wave_hydrodynamics`; `strips`, `forces` NULL or valid for their capacities of
-/// writes and overlapping no input or output.
-#[no_mangle]
-pub unsafe extern "C" fn ssmlp_wave_hydro_recorded(
-    hull: *const SsmlpHull,
-    cond: *const SsmlpCondition,
-    omegas_rad_s: *const f64,
-    n_omegas: usize,
-    headings_rad: *const f64,
-    n_headings: usize,
-    ws: *mut SsmlpWaveWorkspace,
-    out: *mut SsmlpHydrodynamics,
-    capacity: usize,
-    out_len: *mut usize,
-    strips: *mut SsmlpStripRecord,
-    strips_capacity: usize,
-    forces: *mut SsmlpStationForce,
-    forces_capacity: usize,
-    diag: *mut SsmlpDiagnostics,
-) -> SsmlpStatus {
-    positions!(
-        hull,
-        cond,
-        omegas_rad_s,
-        n_omegas,
-        headings_rad,
-        n_headings,
-        ws,
-        out,
-        capacity,
-        out_len,
-        strips,
-        strips_capacity,
-        forces,
-        forces_capacity,
-        diag
-    );
-    // SAFETY: addresses are only compared; `diag` is NULL or writable per the contract.
-    let diag = match unsafe {
-        ptr::enter(
-            diag,
-            &[
-                arg!(hull),
-                arg!(cond),
-                arg!(omegas_rad_s),
-                arg!(headings_rad),
-                arg!(ws),
-                arg!(out),
-                arg!(out_len),
-                arg!(strips),
-                arg!(forces),
-                arg!(diag),
-            ],
-        )
-    } {
-        Ok(d) => d,
-        Err(s) => return s,
-    };
-    if let Err(s) = ptr::counts(
-        diag,
-        &[
-            count!(f64, n_omegas, 0..=usize::MAX),
-            count!(f64, n_headings, 0..=usize::MAX),
-            count!(SsmlpHydrodynamics, capacity, 0..=usize::MAX),
-            count!(SsmlpStripRecord, strips_capacity, 0..=usize::MAX),
-            count!(SsmlpStationForce, forces_capacity, 0..=usize::MAX),
-        ],
-    ) {
-        return s;
-    }
-    let record = RecordArgs {
-        strips,
-        strips_capacity,
-        forces,
-        forces_capacity,
-        at: [
-            at::strips,
-            at::strips_capacity,
-            at::forces,
-            at::forces_capacity,
-        ],
-    };
-    // SAFETY: forwarded contract.
+/// Pointers: `r`'s buffers NULL or valid for their capacities of writes, overlapping nothing.
+unsafe fn record_output<'a>(
+    r: &SsmlpWaveRecord,
+    ls: usize,
+    lf: usize,
+    at: u32,
+    diag: Diag,
+) -> Result<(&'a mut [StripRecord], &'a mut [[C64; 4]]), SsmlpStatus> {
+    let [strips, n_strips, forces, n_forces] = record_members(0);
+    // SAFETY: forwarded contract; `SsmlpStripRecord` and `SsmlpStationForce` have the
+    // layouts of `StripRecord` and `[C64; 4]`.
     unsafe {
-        hydrodynamics_into(
-            hull,
-            cond,
-            omegas_rad_s,
-            n_omegas,
-            headings_rad,
-            n_headings,
-            ws,
-            out,
-            capacity,
-            out_len,
-            Some(record),
-            sweep_at!(),
+        let st = member_output(
+            r.strips.cast::<StripRecord>(),
+            r.n_strips,
+            ls,
+            at,
+            [strips, n_strips],
             diag,
-        )
+        )?;
+        let fo = member_output(
+            r.forces.cast::<[C64; 4]>(),
+            r.n_forces,
+            lf,
+            at,
+            [forces, n_forces],
+            diag,
+        )?;
+        Ok((st, fo))
     }
 }

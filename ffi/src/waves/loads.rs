@@ -31,61 +31,115 @@ pub struct SsmlpSectionalLoads {
 pub const SSMLP_MAX_STATIONS_LOADS: usize = 64;
 const _: () = assert!(SSMLP_MAX_STATIONS_LOADS == MAX_STATIONS);
 
-/// The positions of the arguments the two loads entry points share (the same names in
-/// both).
-struct LoadsAt {
-    hull: u32,
-    loading: u32,
-    cond: u32,
-    omegas_rad_s: u32,
-    n_omegas: u32,
-    headings_rad: u32,
-    n_headings: u32,
-    hydro: u32,
-    responses: u32,
-    axis_z_m: u32,
-    out: [u32; 3],
+/// A sweep as the sectional loads take it: its grid, the hydrodynamics and responses of
+/// every case of the grid (`n_omegas · n_headings` each, from `ssmlp_wave_hydrodynamics` and
+/// `ssmlp_wave_responses` on the same hull, drafts and R), and its record: with
+/// `record.strips` NULL the sections are prepared and solved again in a workspace; with the
+/// record of the same sweep, nothing is solved and no workspace is needed.
+#[repr(C)]
+#[derive(Debug, Clone, Copy)]
+pub struct SsmlpWaveSweep {
+    /// The frequencies and headings.
+    pub grid: SsmlpWaveGrid,
+    /// Hydrodynamics of every case.
+    pub hydro: *const SsmlpHydrodynamics,
+    /// Responses of every case.
+    pub responses: *const SsmlpResponse,
+    /// The sweep's record (`strips` NULL: none).
+    pub record: SsmlpWaveRecord,
 }
 
-/// The `LoadsAt` of the calling entry point, from its `at` module.
-macro_rules! loads_at {
-    () => {
-        LoadsAt {
-            hull: at::hull,
-            loading: at::loading,
-            cond: at::cond,
-            omegas_rad_s: at::omegas_rad_s,
-            n_omegas: at::n_omegas,
-            headings_rad: at::headings_rad,
-            n_headings: at::n_headings,
-            hydro: at::hydro,
-            responses: at::responses,
-            axis_z_m: at::axis_z_m,
-            out: [at::out, at::capacity, at::out_len],
+const _: () = assert!(core::mem::size_of::<SsmlpWaveSweep>() == 10 * core::mem::size_of::<usize>());
+
+/// A sweep's arrays, checked.
+struct Sweep<'a> {
+    grid: Grid<'a>,
+    hydro: &'a [Hydrodynamics],
+    responses: &'a [Response],
+    /// The record's strips and forces, when there is one.
+    record: Option<(&'a [StripRecord], &'a [[C64; 4]])>,
+}
+
+/// The arrays of sweep `s`, held by the argument at `at`, and the places of its record's
+/// members.
+///
+/// Pointers: `s`'s arrays NULL or valid for reads of their counts.
+unsafe fn read_sweep<'a>(
+    s: &SsmlpWaveSweep,
+    at: u32,
+    diag: Diag,
+) -> Result<Sweep<'a>, SsmlpStatus> {
+    use core::mem::offset_of;
+    let place = |offset: usize| member(offset);
+    // SAFETY: forwarded contract.
+    let grid = unsafe { read_grid(&s.grid, at, place(offset_of!(SsmlpWaveSweep, grid)), diag)? };
+    let n = grid.cases;
+    let at_hydro = place(offset_of!(SsmlpWaveSweep, hydro));
+    let at_responses = place(offset_of!(SsmlpWaveSweep, responses));
+    // SAFETY: forwarded contract; `SsmlpHydrodynamics` and `SsmlpResponse` have the layouts
+    // of `Hydrodynamics` and `Response` (asserted in the module); the count fits (the grid).
+    let (hydro, responses) = unsafe {
+        (
+            member_slice(s.hydro.cast::<Hydrodynamics>(), n, at, [at_hydro; 2], diag)?,
+            member_slice(
+                s.responses.cast::<Response>(),
+                n,
+                at,
+                [at_responses; 2],
+                diag,
+            )?,
+        )
+    };
+    let r = &s.record;
+    let [strips, n_strips, forces, n_forces] =
+        record_members(place(offset_of!(SsmlpWaveSweep, record)));
+    let record = if r.strips.is_null() && r.forces.is_null() {
+        None
+    } else {
+        // SAFETY: forwarded contract; `SsmlpStripRecord` and `SsmlpStationForce` have the
+        // layouts of `StripRecord` and `[C64; 4]`.
+        unsafe {
+            Some((
+                member_slice(
+                    r.strips.cast_const().cast::<StripRecord>(),
+                    r.n_strips,
+                    at,
+                    [strips, n_strips],
+                    diag,
+                )?,
+                member_slice(
+                    r.forces.cast_const().cast::<[C64; 4]>(),
+                    r.n_forces,
+                    at,
+                    [forces, n_forces],
+                    diag,
+                )?,
+            ))
         }
     };
+    Ok(Sweep {
+        grid,
+        hydro,
+        responses,
+        record,
+    })
 }
 
-/// Sectional loads for every entry of a sweep (hydrodynamics and responses of the same grid),
-/// moments about the axis `axis_z_m` above the baseline: `out[i_omega * n_headings +
-/// i_heading]`. Each section is prepared once for the grid. Filled in place; on failure the
-/// output holds zeros.
+/// Sectional loads for every case of a sweep, moments about the axis `axis_z_m` above the
+/// baseline: `out[i_omega * n_headings + i_heading]`. Without the sweep's record, each
+/// section is prepared once for the grid and solved again in `ws`; with it, nothing is solved
+/// (`ws` may be NULL) and the record's counts must be its lengths from
+/// `ssmlp_wave_record_lengths`. Filled in place; on failure the output holds zeros.
 ///
-/// Pointers: `hull`, `loading`, `cond` NULL or readable; arrays NULL or valid for their counts
-/// (`hydro`, `responses`: `n_omegas·n_headings`); `ws` an initialised workspace not used
-/// concurrently; `out` NULL or valid for `capacity` writes and overlapping no input;
-/// `out_len`, `diag` NULL or writable.
+/// Pointers: `hull`, `loading`, `cond`, `sweep` NULL or readable, the sweep's arrays valid for
+/// their counts; `ws` NULL or an initialised workspace not used concurrently; `out` NULL or
+/// valid for `capacity` writes and overlapping no input; `out_len`, `diag` NULL or writable.
 #[no_mangle]
 pub unsafe extern "C" fn ssmlp_wave_loads(
     hull: *const SsmlpHull,
     loading: *const SsmlpLoading,
     cond: *const SsmlpCondition,
-    omegas_rad_s: *const f64,
-    n_omegas: usize,
-    headings_rad: *const f64,
-    n_headings: usize,
-    hydro: *const SsmlpHydrodynamics,
-    responses: *const SsmlpResponse,
+    sweep: *const SsmlpWaveSweep,
     axis_z_m: f64,
     ws: *mut SsmlpWaveWorkspace,
     out: *mut SsmlpSectionalLoads,
@@ -93,308 +147,60 @@ pub unsafe extern "C" fn ssmlp_wave_loads(
     out_len: *mut usize,
     diag: *mut SsmlpDiagnostics,
 ) -> SsmlpStatus {
-    positions!(
-        hull,
-        loading,
-        cond,
-        omegas_rad_s,
-        n_omegas,
-        headings_rad,
-        n_headings,
-        hydro,
-        responses,
-        axis_z_m,
-        ws,
-        out,
-        capacity,
-        out_len,
-        diag
-    );
+    positions!(hull, loading, cond, sweep, axis_z_m, ws, out, capacity, out_len, diag);
+    let args = [
+        arg!(hull),
+        arg!(loading),
+        arg!(cond),
+        arg!(sweep),
+        arg!(ws),
+        arg!(out),
+        arg!(out_len),
+        arg!(diag),
+    ];
     // SAFETY: addresses are only compared; `diag` is NULL or writable per the contract.
-    let diag = match unsafe {
-        ptr::enter(
-            diag,
-            &[
-                arg!(hull),
-                arg!(loading),
-                arg!(cond),
-                arg!(omegas_rad_s),
-                arg!(headings_rad),
-                arg!(hydro),
-                arg!(responses),
-                arg!(ws),
-                arg!(out),
-                arg!(out_len),
-                arg!(diag),
-            ],
-        )
-    } {
+    let diag = match unsafe { ptr::enter(diag, &args) } {
         Ok(d) => d,
         Err(s) => return s,
     };
     if let Err(s) = ptr::counts(
         diag,
-        &[
-            count!(f64, n_omegas, 0..=usize::MAX),
-            count!(f64, n_headings, 0..=usize::MAX),
-            count!(SsmlpSectionalLoads, capacity, 0..=usize::MAX),
-        ],
+        &[count!(SsmlpSectionalLoads, capacity, 0..=usize::MAX)],
     ) {
         return s;
     }
+    // The sweep's counts are checked before any NULL is reported, as every count.
     // SAFETY: forwarded contract.
-    unsafe {
-        loads_into(
-            hull,
-            loading,
-            cond,
-            omegas_rad_s,
-            n_omegas,
-            headings_rad,
-            n_headings,
-            hydro,
-            responses,
-            axis_z_m,
-            LoadSource::Solve(ws, at::ws),
-            out,
-            capacity,
-            out_len,
-            loads_at!(),
-            diag,
-        )
-    }
-}
-
-/// `ssmlp_wave_loads` from the record of `ssmlp_wave_hydro_recorded` on the same
-/// hull, drafts, R and grid: no section is prepared or solved (no workspace needed).
-/// `strips` and `forces` hold exactly the lengths of `ssmlp_wave_record_lengths`. Filled in
-/// place; on failure the output holds zeros.
-///
-/// Pointers: `hull`, `loading`, `cond` NULL or readable; arrays NULL or valid for their counts
-/// (`hydro`, `responses`: `n_omegas·n_headings`; `strips`: `n_strips`; `forces`:
-/// `n_forces`); `out` NULL or valid for `capacity` writes and overlapping no input;
-/// `out_len`, `diag` NULL or writable.
-#[no_mangle]
-pub unsafe extern "C" fn ssmlp_wave_loads_recorded(
-    hull: *const SsmlpHull,
-    loading: *const SsmlpLoading,
-    cond: *const SsmlpCondition,
-    omegas_rad_s: *const f64,
-    n_omegas: usize,
-    headings_rad: *const f64,
-    n_headings: usize,
-    hydro: *const SsmlpHydrodynamics,
-    responses: *const SsmlpResponse,
-    strips: *const SsmlpStripRecord,
-    n_strips: usize,
-    forces: *const SsmlpStationForce,
-    n_forces: usize,
-    axis_z_m: f64,
-    out: *mut SsmlpSectionalLoads,
-    capacity: usize,
-    out_len: *mut usize,
-    diag: *mut SsmlpDiagnostics,
-) -> SsmlpStatus {
-    positions!(
-        hull,
-        loading,
-        cond,
-        omegas_rad_s,
-        n_omegas,
-        headings_rad,
-        n_headings,
-        hydro,
-        responses,
-        strips,
-        n_strips,
-        forces,
-        n_forces,
-        axis_z_m,
-        out,
-        capacity,
-        out_len,
-        diag
-    );
-    // SAFETY: addresses are only compared; `diag` is NULL or writable per the contract.
-    let diag = match unsafe {
-        ptr::enter(
-            diag,
-            &[
-                arg!(hull),
-                arg!(loading),
-                arg!(cond),
-                arg!(omegas_rad_s),
-                arg!(headings_rad),
-                arg!(hydro),
-                arg!(responses),
-                arg!(strips),
-                arg!(forces),
-                arg!(out),
-                arg!(out_len),
-                arg!(diag),
-            ],
-        )
-    } {
-        Ok(d) => d,
-        Err(s) => return s,
-    };
-    if let Err(s) = ptr::counts(
-        diag,
-        &[
-            count!(f64, n_omegas, 0..=usize::MAX),
-            count!(f64, n_headings, 0..=usize::MAX),
-            count!(SsmlpStripRecord, n_strips, 0..=usize::MAX),
-            count!(SsmlpStationForce, n_forces, 0..=usize::MAX),
-            count!(SsmlpSectionalLoads, capacity, 0..=usize::MAX),
-        ],
-    ) {
-        return s;
-    }
-    let source = LoadSource::Record {
-        strips,
-        n_strips,
-        forces,
-        n_forces,
-        at: [at::strips, at::n_strips, at::forces, at::n_forces],
+    let sw = match unsafe { sweep.as_ref().map(|s| read_sweep(s, at::sweep, diag)) } {
+        Some(Ok(s)) => Some(s),
+        Some(Err(st)) => return st,
+        None => None,
     };
     // SAFETY: forwarded contract.
-    unsafe {
-        loads_into(
-            hull,
-            loading,
-            cond,
-            omegas_rad_s,
-            n_omegas,
-            headings_rad,
-            n_headings,
-            hydro,
-            responses,
-            axis_z_m,
-            source,
-            out,
-            capacity,
-            out_len,
-            loads_at!(),
-            diag,
-        )
-    }
-}
-
-/// Where the sectional loads' strips come from, with the positions of the arguments that
-/// hold it: solved again in the workspace, or a record.
-enum LoadSource {
-    /// Prepare and solve every section again in the workspace.
-    Solve(*mut SsmlpWaveWorkspace, u32),
-    /// A recorded sweep's strips and forces.
-    Record {
-        strips: *const SsmlpStripRecord,
-        n_strips: usize,
-        forces: *const SsmlpStationForce,
-        n_forces: usize,
-        at: [u32; 4],
-    },
-}
-
-/// The checked form of a `LoadSource`.
-enum Engine<'a> {
-    Solve(&'a mut WaveScratch),
-    /// The record's strips and forces, and the positions of their lengths.
-    Record(&'a [StripRecord], &'a [[C64; 4]], [u32; 2]),
-}
-
-/// The engine of `ssmlp_wave_loads` and `ssmlp_wave_loads_recorded`, which share their
-/// first nine arguments and `axis_z_m`; the argument positions reported for the outputs and
-/// for `source` are each entry point's own.
-///
-/// Pointers: as `ssmlp_wave_loads` for the shared arguments; `source` as its entry point says.
-#[allow(clippy::too_many_arguments)]
-unsafe fn loads_into(
-    hull: *const SsmlpHull,
-    loading: *const SsmlpLoading,
-    cond: *const SsmlpCondition,
-    omegas_rad_s: *const f64,
-    n_omegas: usize,
-    headings_rad: *const f64,
-    n_headings: usize,
-    hydro: *const SsmlpHydrodynamics,
-    responses: *const SsmlpResponse,
-    axis_z_m: f64,
-    source: LoadSource,
-    out: *mut SsmlpSectionalLoads,
-    capacity: usize,
-    out_len: *mut usize,
-    at: LoadsAt,
-    diag: Diag,
-) -> SsmlpStatus {
-    let needed = n_omegas.checked_mul(n_headings);
-    let Some(needed) = needed.filter(|&n| ptr::fits::<SsmlpHydrodynamics>(n)) else {
-        return diag.refuse(SsmlpStatus::InvalidCount, at.n_headings, n_headings as f64);
+    let parts = unsafe { (hull.as_ref(), loading.as_ref(), cond.as_ref(), sw) };
+    let (Some(h), Some(l), Some(c), Some(sw)) = parts else {
+        return diag.null(null!(hull, loading, cond, sweep).unwrap_or(0));
     };
-    // SAFETY: forwarded contract; layouts asserted above.
-    let parts = unsafe {
-        (
-            hull.as_ref(),
-            loading.as_ref(),
-            cond.as_ref(),
-            ptr::slice(omegas_rad_s, n_omegas),
-            ptr::slice(headings_rad, n_headings),
-            ptr::slice(hydro.cast::<Hydrodynamics>(), needed),
-            ptr::slice(responses.cast::<Response>(), needed),
-        )
-    };
-    let (Some(h), Some(l), Some(c), Some(om), Some(mu), Some(hy), Some(rs)) = parts else {
-        let k = ptr::first_null(&[
-            (hull.is_null(), at.hull),
-            (loading.is_null(), at.loading),
-            (cond.is_null(), at.cond),
-            (omegas_rad_s.is_null(), at.omegas_rad_s),
-            (headings_rad.is_null(), at.headings_rad),
-            (hydro.is_null(), at.hydro),
-        ]);
-        return diag.null(k.unwrap_or(at.responses));
-    };
-    // Where the strips come from, checked (a record's slices are present or NULL).
-    let engine = match source {
-        // SAFETY: forwarded contract.
-        LoadSource::Solve(ws, at_ws) => match unsafe { workspace(ws) } {
-            Ok(w) => Engine::Solve(w),
-            Err(st) => return diag.refuse(st, at_ws, f64::NAN),
-        },
-        LoadSource::Record {
-            strips,
-            n_strips,
-            forces,
-            n_forces,
-            at: [at_strips, at_n_strips, at_forces, at_n_forces],
-        } => {
-            // SAFETY: forwarded contract; layouts asserted above.
-            let r = unsafe {
-                (
-                    ptr::slice(strips.cast::<StripRecord>(), n_strips),
-                    ptr::slice(forces.cast::<[C64; 4]>(), n_forces),
-                )
-            };
-            let forces_ok = |fo: &[[C64; 4]]| {
-                let values = fo.iter().flatten().flat_map(|z| [z.re, z.im]);
-                ssmlp_core::error::all_finite(values, Field::SectionCoefficient, f64::NAN)
-            };
-            match r {
-                (Some(st), Some(fo)) => {
-                    let strips_ok = st
-                        .iter()
-                        .enumerate()
-                        .try_for_each(|(i, s)| s.validate().map_err(|e| e.at_index(i)));
-                    if let Some((k, e)) =
-                        first_invalid([(at_strips, strips_ok), (at_forces, forces_ok(fo))])
-                    {
-                        return diag.fail_at(e, k);
-                    }
-                    Engine::Record(st, fo, [at_n_strips, at_n_forces])
-                }
-                (None, _) => return diag.null(at_strips),
-                (_, None) => return diag.null(at_forces),
+    // Where the strips come from: the record, values checked, or the workspace.
+    let engine = match sw.record {
+        Some((st, fo)) => {
+            let strips_ok = st
+                .iter()
+                .enumerate()
+                .try_for_each(|(i, s)| s.validate().map_err(|e| e.at_index(i)));
+            let values = fo.iter().flatten().flat_map(|z| [z.re, z.im]);
+            let forces_ok =
+                ssmlp_core::error::all_finite(values, Field::SectionCoefficient, f64::NAN);
+            if let Err(e) = strips_ok.and(forces_ok) {
+                return diag.fail_at(e, at::sweep);
             }
+            Engine::Record(st, fo)
         }
+        // SAFETY: forwarded contract.
+        None => match unsafe { workspace(ws) } {
+            Ok(w) => Engine::Solve(w),
+            Err(st) => return diag.refuse(st, at::ws, f64::NAN),
+        },
     };
     // SAFETY: forwarded contract; `SsmlpSectionalLoads` has the layout of `SectionalLoads`.
     let out = match unsafe {
@@ -402,14 +208,55 @@ unsafe fn loads_into(
             out.cast::<SectionalLoads>(),
             capacity,
             out_len,
-            needed,
-            at.out,
+            sw.grid.cases,
+            [at::out, at::capacity, at::out_len],
             diag,
         )
     } {
         Ok(o) => o,
         Err(status) => return status,
     };
+    let at = LoadsAt {
+        hull: at::hull,
+        loading: at::loading,
+        cond: at::cond,
+        sweep: at::sweep,
+        axis_z_m: at::axis_z_m,
+    };
+    loads_into(h, l, c, &sw, axis_z_m, engine, out, at, diag)
+}
+
+/// The positions of `ssmlp_wave_loads`' inputs, for the checks after the pointers'.
+struct LoadsAt {
+    hull: u32,
+    loading: u32,
+    cond: u32,
+    sweep: u32,
+    axis_z_m: u32,
+}
+
+/// Where the sectional loads' strips come from, checked.
+enum Engine<'a> {
+    /// Prepare and solve every section again in the workspace.
+    Solve(&'a mut WaveScratch),
+    /// A recorded sweep's strips and forces.
+    Record(&'a [StripRecord], &'a [[C64; 4]]),
+}
+
+/// The engine of `ssmlp_wave_loads`, after the pointers' checks.
+#[allow(clippy::too_many_arguments)]
+fn loads_into(
+    h: &SsmlpHull,
+    l: &SsmlpLoading,
+    c: &SsmlpCondition,
+    sw: &Sweep,
+    axis_z_m: f64,
+    engine: Engine,
+    out: &mut [SectionalLoads],
+    at: LoadsAt,
+    diag: Diag,
+) -> SsmlpStatus {
+    let (om, mu, hy, rs) = (sw.grid.omegas, sw.grid.headings, sw.hydro, sw.responses);
     let hull = core_hull(h);
     let loading: Loading = l.into();
     let mut buf = [PLACEHOLDER; MAX_CONTACTS];
@@ -433,8 +280,8 @@ unsafe fn loads_into(
         (at.hull, hull.validate()),
         (at.loading, loading.validate(hull)),
         (at.cond, checked_cond),
-        (at.hydro, hydro_ok),
-        (at.responses, responses_ok),
+        (at.sweep, hydro_ok),
+        (at.sweep, responses_ok),
         (
             at.axis_z_m,
             ssmlp_core::error::finite(Field::LoadAxis, axis_z_m).map(drop),
@@ -444,63 +291,63 @@ unsafe fn loads_into(
         return diag.fail_at(err, k);
     }
     let r = match engine {
-        Engine::Solve(ws) => condition(hull, c, &mut buf)
-            .and_then(|cond| {
-                wave_loads::sectional_loads_sweep(
-                    &cond,
-                    &loading,
-                    om,
-                    mu,
-                    hy,
-                    rs,
-                    axis_z_m,
-                    &mut ws.view(),
-                    out,
-                )
-            })
-            .map_err(|e| (e, None)),
-        Engine::Record(st, fo, [at_n_strips, at_n_forces]) => {
+        Engine::Solve(ws) => condition(hull, c, &mut buf).and_then(|cond| {
+            wave_loads::sectional_loads_sweep(
+                &cond,
+                &loading,
+                om,
+                mu,
+                hy,
+                rs,
+                axis_z_m,
+                &mut ws.view(),
+                out,
+            )
+        }),
+        Engine::Record(st, fo) => {
             // The record's lengths are checked first: a record of another grid is the
             // record's error.
-            let (ls, lf) = SweepRecord::lengths(hull.stations().len(), n_omegas, n_headings);
+            let (ls, lf) = SweepRecord::lengths(hull.stations().len(), om.len(), mu.len());
+            let at_record = member(core::mem::offset_of!(SsmlpWaveSweep, record));
+            let [_, at_n_strips, _, at_n_forces] = record_members(at_record);
             if st.len() != ls {
-                Err((
-                    Error::invalid(Field::Count, st.len() as f64),
-                    Some(at_n_strips),
-                ))
-            } else if fo.len() != lf {
-                Err((
-                    Error::invalid(Field::Count, fo.len() as f64),
-                    Some(at_n_forces),
-                ))
-            } else {
-                condition(hull, c, &mut buf)
-                    .and_then(|cond| {
-                        wave_loads::sectional_loads_recorded(
-                            &cond, &loading, om, mu, hy, rs, st, fo, axis_z_m, out,
-                        )
-                    })
-                    .map_err(|e| (e, None))
+                return fail_count(out, diag, at.sweep, at_n_strips, st.len());
             }
+            if fo.len() != lf {
+                return fail_count(out, diag, at.sweep, at_n_forces, fo.len());
+            }
+            condition(hull, c, &mut buf).and_then(|cond| {
+                wave_loads::sectional_loads_recorded(
+                    &cond, &loading, om, mu, hy, rs, st, fo, axis_z_m, out,
+                )
+            })
         }
     };
     let arg = |f: Field| match f {
         Field::Mass | Field::CentreOfGravity => at.loading,
-        Field::Frequency => at.omegas_rad_s,
-        Field::Heading => at.headings_rad,
-        Field::Count => at.n_omegas,
+        Field::Frequency | Field::Heading | Field::Count => at.sweep,
         Field::ReferencePoint => at.cond,
         Field::LoadAxis => at.axis_z_m,
         f => condition_field(f, at.hull, at.cond),
     };
     match r {
         Ok(()) => diag.succeed(),
-        Err((e, k)) => {
+        Err(e) => {
             out.fill(SectionalLoads::ZERO);
-            match k {
-                Some(k) => diag.fail_at(e, k),
-                None => diag.fail(e, arg),
-            }
+            diag.fail(e, arg)
         }
     }
+}
+
+/// A record whose count `n` (member `place` of the argument at `at`) is not the length the
+/// sweep needs: `INVALID_COUNT`, the output zeroed.
+fn fail_count(
+    out: &mut [SectionalLoads],
+    diag: Diag,
+    at: u32,
+    place: u32,
+    n: usize,
+) -> SsmlpStatus {
+    out.fill(SectionalLoads::ZERO);
+    diag.refuse_member(SsmlpStatus::InvalidCount, at, place, n as f64)
 }

@@ -182,31 +182,10 @@ unsafe fn bulk_output<'a, T>(
     Ok(unsafe { core::slice::from_raw_parts_mut(out, needed) })
 }
 
-/// A caller's record buffer (no length output): NULL refused, a `capacity` below `needed`
-/// refused as `SSMLP_STATUS_BUFFER_TOO_SMALL`; `at` = the positions of the buffer and its
-/// capacity.
-///
-/// Pointers: `buf` NULL or valid for `capacity` writes of `T` and overlapping no input.
-unsafe fn record_output<'a, T>(
-    buf: *mut T,
-    capacity: usize,
-    needed: usize,
-    at: [u32; 2],
-    diag: Diag,
-) -> Result<&'a mut [T], SsmlpStatus> {
-    let [at_buf, at_capacity] = at;
-    if buf.is_null() {
-        return Err(diag.null(at_buf));
-    }
-    if capacity < needed {
-        return Err(diag.refuse(SsmlpStatus::BufferTooSmall, at_capacity, needed as f64));
-    }
-    // SAFETY: valid for `needed` ≤ `capacity` writes, no overlap (the contract).
-    Ok(unsafe { core::slice::from_raw_parts_mut(buf, needed) })
-}
-
-// Along the pipeline (and so in the header): condition, strips, motions, loads.
+// Along the pipeline (and so in the header): condition, grid, strips, motions, loads.
 pub mod condition;
+// The frequency × heading grid and the checks of the arrays structs hand in.
+pub mod grid;
 // The strip integrals of a condition.
 pub mod hydrodynamics;
 // The motions from them.
@@ -215,6 +194,7 @@ pub mod motions;
 pub mod loads;
 
 pub use condition::*;
+pub use grid::*;
 pub use hydrodynamics::*;
 pub use loads::*;
 pub use motions::*;

@@ -36,84 +36,61 @@ impl From<&SsmlpResponse> for Response {
     }
 }
 
-/// Responses (motions at R, contact forces) for every entry of `hydro` (from
-/// `ssmlp_wave_hydrodynamics` on the same hull, drafts and R): `out[i]` at frequency
-/// `omegas_rad_s[i / n_headings]`. The condition's soils, embedments and reactions may differ
-/// from those the hydrodynamics were computed with (reuse across soils). Filled in place; on
-/// failure the output holds zeros.
+/// Responses (motions at R, contact forces) for every case of the grid from `hydro` (from
+/// `ssmlp_wave_hydrodynamics` on the same hull, drafts, R and grid): `out[i_omega *
+/// n_headings + i_heading]`. Only the grid's frequencies and its count of headings are read
+/// (the headings are in `hydro`'s exciting forces). The condition's soils, embedments and
+/// reactions may differ from those the hydrodynamics were computed with (reuse across soils).
+/// Filled in place; on failure the output holds zeros.
 ///
-/// Pointers: `hull`, `cond` NULL or readable; `omegas_rad_s` NULL or valid for `n_omegas` reads;
+/// Pointers: `hull`, `cond`, `grid` NULL or readable, the grid's arrays valid for their counts;
 /// `hydro` NULL or valid for `n_omegas·n_headings` reads; `out` NULL or valid for `capacity`
 /// writes and overlapping no input; `out_len`, `diag` NULL or writable.
 #[no_mangle]
 pub unsafe extern "C" fn ssmlp_wave_responses(
     hull: *const SsmlpHull,
     cond: *const SsmlpCondition,
-    omegas_rad_s: *const f64,
-    n_omegas: usize,
-    n_headings: usize,
+    grid: *const SsmlpWaveGrid,
     hydro: *const SsmlpHydrodynamics,
     out: *mut SsmlpResponse,
     capacity: usize,
     out_len: *mut usize,
     diag: *mut SsmlpDiagnostics,
 ) -> SsmlpStatus {
-    positions!(
-        hull,
-        cond,
-        omegas_rad_s,
-        n_omegas,
-        n_headings,
-        hydro,
-        out,
-        capacity,
-        out_len,
-        diag
-    );
+    positions!(hull, cond, grid, hydro, out, capacity, out_len, diag);
+    let args = [
+        arg!(hull),
+        arg!(cond),
+        arg!(grid),
+        arg!(hydro),
+        arg!(out),
+        arg!(out_len),
+        arg!(diag),
+    ];
     // SAFETY: addresses are only compared; `diag` is NULL or writable per the contract.
-    let diag = match unsafe {
-        ptr::enter(
-            diag,
-            &[
-                arg!(hull),
-                arg!(cond),
-                arg!(omegas_rad_s),
-                arg!(hydro),
-                arg!(out),
-                arg!(out_len),
-                arg!(diag),
-            ],
-        )
-    } {
+    let diag = match unsafe { ptr::enter(diag, &args) } {
         Ok(d) => d,
         Err(s) => return s,
     };
-    if let Err(s) = ptr::counts(
-        diag,
-        &[
-            count!(f64, n_omegas, 0..=usize::MAX),
-            count!(SsmlpHydrodynamics, n_headings, 0..=usize::MAX),
-            count!(SsmlpResponse, capacity, 0..=usize::MAX),
-        ],
-    ) {
+    if let Err(s) = ptr::counts(diag, &[count!(SsmlpResponse, capacity, 0..=usize::MAX)]) {
         return s;
     }
-    let needed = n_omegas.checked_mul(n_headings);
-    let Some(needed) = needed.filter(|&n| ptr::fits::<SsmlpHydrodynamics>(n)) else {
-        return diag.refuse(SsmlpStatus::InvalidCount, at::n_headings, n_headings as f64);
+    // The grid's counts are checked before any NULL is reported, as every count.
+    // SAFETY: forwarded contract.
+    let g = match unsafe { grid.as_ref().map(|g| read_grid(g, at::grid, 0, diag)) } {
+        Some(Ok(g)) => Some(g),
+        Some(Err(st)) => return st,
+        None => None,
+    };
+    // SAFETY: forwarded contract.
+    let (Some(h), Some(c), Some(g)) = (unsafe { (hull.as_ref(), cond.as_ref(), g) }) else {
+        return diag.null(null!(hull, cond, grid).unwrap_or(0));
     };
     // SAFETY: forwarded contract; `SsmlpHydrodynamics` has the layout of `Hydrodynamics`.
-    let (h, c, om, hy) = unsafe {
-        (
-            hull.as_ref(),
-            cond.as_ref(),
-            ptr::slice(omegas_rad_s, n_omegas),
-            ptr::slice(hydro.cast::<Hydrodynamics>(), needed),
-        )
+    let Some(hy) = (unsafe { ptr::slice(hydro.cast::<Hydrodynamics>(), g.cases) }) else {
+        return diag.null(at::hydro);
     };
-    let (Some(h), Some(c), Some(om), Some(hy)) = (h, c, om, hy) else {
-        return diag.null(null!(hull, cond, omegas_rad_s, hydro).unwrap_or(0));
-    };
+    let (om, n_headings) = (g.omegas, g.headings.len());
     let at_out = [at::out, at::capacity, at::out_len];
     // SAFETY: forwarded contract; `SsmlpResponse` has the layout of `Response`.
     let out = match unsafe {
@@ -121,7 +98,7 @@ pub unsafe extern "C" fn ssmlp_wave_responses(
             out.cast::<Response>(),
             capacity,
             out_len,
-            needed,
+            g.cases,
             at_out,
             diag,
         )
@@ -136,7 +113,7 @@ pub unsafe extern "C" fn ssmlp_wave_responses(
     }
     let mut buf = [PLACEHOLDER; MAX_CONTACTS];
     let arg = |f: Field| match f {
-        Field::Frequency => at::omegas_rad_s,
+        Field::Frequency => at::grid,
         Field::MatrixEntry | Field::RightHandSide => at::hydro,
         f => condition_field(f, at::hull, at::cond),
     };
