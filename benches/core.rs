@@ -405,6 +405,7 @@ fn floating_barge(
         reference_height_m: 0.0,
         multipoles: 0,
         roll_damping_fraction: 0.0,
+        extra: ssmlp_core::dynamics::ExtraTerms::NONE,
         sections: SectionMethod::Lewis,
         seabed: Seabed::NONE,
     }

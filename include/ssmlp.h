@@ -333,7 +333,7 @@
  Size of the model in 64-bit words (`sizeof(SsmlpSimModel)` adds its 16-byte header).
  Exactly the model of a 64-bit target; 32-bit targets use a little less of it.
  */
-#define SSMLP_SIM_MODEL_WORDS 34984
+#define SSMLP_SIM_MODEL_WORDS 35080
 
 /*
  Size of the building scratch in 64-bit words (`sizeof(SsmlpSimBuildWorkspace)` adds its
@@ -624,6 +624,14 @@ enum SsmlpStatus
      min_gap_m must be finite and >= 0
      */
     SSMLP_STATUS_INVALID_MIN_GAP = -69,
+    /*
+     every entry of extra_damping must be finite (diagnostics: index row*6+col)
+     */
+    SSMLP_STATUS_INVALID_EXTRA_DAMPING = -70,
+    /*
+     every entry of extra_stiffness must be finite (diagnostics: index row*6+col)
+     */
+    SSMLP_STATUS_INVALID_EXTRA_STIFFNESS = -71,
     /*
      centre of ground reaction outside the contact: observations inconsistent with the
      scenario
@@ -1483,6 +1491,17 @@ typedef struct SsmlpCondition {
      Forward end of the shelf, m.
      */
     double shelf_fwd_x_m;
+    /*
+     Damping from outside the model about R, SI, row-major `[j][k]`: the load in mode j
+     per unit velocity in mode k (a measured viscous damping; the builders' zeros: none).
+     It acts at R, and the sectional loads take it there.
+     */
+    double extra_damping[6][6];
+    /*
+     Stiffness from outside the model about R, SI, row-major (a towline, moorings, beach
+     gear; zeros: none).
+     */
+    double extra_stiffness[6][6];
 } SsmlpCondition;
 
 /*

@@ -259,10 +259,11 @@ pub fn grounded_parts(case: &Case, eq: Equilibrium, soil: soil::Soil, e: f64) ->
     case.ship.grounded(eq, soil, e)
 }
 
-/// The condition for `g`, with the case's reference point and roll damping.
+/// The condition for `g`, with the case's reference point, roll damping and extra terms.
 pub fn condition<'a>(case: &'a Case, g: &'a Grounded) -> Result<Condition<'a>, AnalysisError> {
     let mut c = case.ship.condition(g).at("condition")?;
     c.roll_damping_fraction = case.roll_damping_fraction;
+    c.extra = case.extra;
     c.sections = case.sections;
     c.seabed = seabed(case);
     if case.reference == Reference::CentreOfGravity {

@@ -16,7 +16,7 @@ use toml::Spanned;
 use crate::paper::Ship;
 use crate::pipeline::Grid;
 use crate::unit_system::UnitSystem;
-use ssmlp_core::dynamics::SectionMethod;
+use ssmlp_core::dynamics::{ExtraTerms, SectionMethod};
 use ssmlp_core::environment::Environment;
 use ssmlp_core::hull::{Hull, MAX_OFFSETS, MAX_STATIONS};
 use ssmlp_core::loading::Loading;
@@ -198,6 +198,8 @@ struct RawWaves {
     statistic: Option<S<String>>,
     sections: Option<S<String>>,
     min_gap: Num,
+    extra_damping_si: Option<S<Vec<Vec<f64>>>>,
+    extra_stiffness_si: Option<S<Vec<Vec<f64>>>>,
 }
 
 #[derive(Debug, Deserialize)]
@@ -426,6 +428,8 @@ pub struct Case {
     pub sections: SectionMethod,
     /// The smallest keel gap, m (0: 5 % of each station's draft).
     pub min_gap_m: f64,
+    /// Damping and stiffness from outside the model, about R, SI.
+    pub extra: ExtraTerms,
     /// Height of the bending-moment axis above the baseline, m (None: the waterline at R).
     pub moment_axis_m: Option<f64>,
     /// Storm duration, s.
@@ -1076,6 +1080,7 @@ fn build(cx: &Ctx, raw: &RawCase) -> Result<Case, CaseError> {
     // Waves.
     let (grid, reference, zeta, axis, duration_s, statistic) = waves(cx, raw)?;
     let (sections, min_gap_m) = sections(cx, raw, &ship.env)?;
+    let extra = extra_terms(cx, raw)?;
     let warnings = plausibility(cx, raw, &ship, &grounding);
     let seas = seas(cx, &raw.sea, lm)?;
 
@@ -1177,6 +1182,7 @@ fn build(cx: &Ctx, raw: &RawCase) -> Result<Case, CaseError> {
         roll_damping_fraction: zeta,
         sections,
         min_gap_m,
+        extra,
         moment_axis_m: axis,
         duration_s,
         statistic,
@@ -2134,6 +2140,47 @@ fn sections(cx: &Ctx, raw: &RawCase, env: &Environment) -> Result<(SectionMethod
         .opt(&r.min_gap, "waves.min_gap", Rule::Positive, lm)?
         .unwrap_or(0.0);
     Ok((method, gap))
+}
+
+/// `waves.extra_damping_si` and `waves.extra_stiffness_si`: 6 rows of 6 finite numbers each,
+/// SI about R whatever the case's units (hydrodynamics.md §4.1); absent: none.
+fn extra_terms(cx: &Ctx, raw: &RawCase) -> Result<ExtraTerms, CaseError> {
+    let mut extra = ExtraTerms::NONE;
+    let Some(w) = &raw.waves else {
+        return Ok(extra);
+    };
+    let r = w.get_ref();
+    for (given, field, out) in [
+        (
+            &r.extra_damping_si,
+            "waves.extra_damping_si",
+            &mut extra.damping,
+        ),
+        (
+            &r.extra_stiffness_si,
+            "waves.extra_stiffness_si",
+            &mut extra.stiffness,
+        ),
+    ] {
+        let Some(m) = given else {
+            continue;
+        };
+        let rows = m.get_ref();
+        let square = rows.len() == 6 && rows.iter().all(|row| row.len() == 6);
+        if !square || rows.iter().flatten().any(|v| !v.is_finite()) {
+            return Err(cx.err(
+                &m.span(),
+                field,
+                "give 6 rows of 6 finite numbers, SI about the reference point R: row j is the load in mode j (surge, sway, heave, roll, pitch, yaw) per unit motion (stiffness) or velocity (damping) in each mode",
+            ));
+        }
+        for (o, row) in out.iter_mut().zip(rows) {
+            for (v, &x) in o.iter_mut().zip(row) {
+                *v = x;
+            }
+        }
+    }
+    Ok(extra)
 }
 
 fn waves(cx: &Ctx, raw: &RawCase) -> Result<WavesOut, CaseError> {

@@ -69,6 +69,7 @@ impl Ship {
             reference_height_m: 0.0,
             multipoles: 0,
             roll_damping_fraction: 0.0,
+            extra: ssmlp_core::dynamics::ExtraTerms::NONE,
             sections: SectionMethod::Lewis,
             seabed: Seabed::NONE,
         })

@@ -277,6 +277,7 @@ fn write_inputs(o: &mut String, case: &Case, r: &Results) -> std::fmt::Result {
         case.duration_s / 3600.0,
         statistic_name(case.statistic)
     )?;
+    write_extra_terms(o, case)?;
     for i in 0..case.seas.len() {
         writeln!(
             o,
@@ -1177,4 +1178,37 @@ pub fn first_freeing_level(
     };
     let k = st.tide.iter().rposition(|t| !frees(t)).map_or(0, |i| i + 1);
     st.tide.get(k)
+}
+
+/// The condition's extra damping and stiffness at R, entry by entry (SI, 1-based modes), or
+/// nothing when there are none.
+fn write_extra_terms(o: &mut String, case: &Case) -> std::fmt::Result {
+    for (name, m, unit) in [
+        (
+            "damping",
+            &case.extra.damping,
+            "N·s/m, N·s or N·m·s per unit velocity",
+        ),
+        (
+            "stiffness",
+            &case.extra.stiffness,
+            "N/m, N or N·m per unit motion",
+        ),
+    ] {
+        let entries: Vec<String> = m
+            .iter()
+            .enumerate()
+            .flat_map(|(j, row)| row.iter().enumerate().map(move |(k, &v)| (j, k, v)))
+            .filter(|&(_, _, v)| v != 0.0)
+            .map(|(j, k, v)| format!("{}{} = {v:.4e}", j + 1, k + 1))
+            .collect();
+        if !entries.is_empty() {
+            writeln!(
+                o,
+                "                extra {name} at R (SI, {unit}): {}",
+                entries.join(", ")
+            )?;
+        }
+    }
+    Ok(())
 }

@@ -67,6 +67,7 @@ fn check_free_floating_barge(out: &str, depth: f64) {
         reference_height_m: 0.0,
         multipoles: 0,
         roll_damping_fraction: 0.0,
+        extra: ssmlp_core::dynamics::ExtraTerms::NONE,
         sections: ssmlp_core::dynamics::SectionMethod::CloseFit,
         seabed: ssmlp_core::dynamics::Seabed::NONE,
     };

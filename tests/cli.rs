@@ -2096,3 +2096,66 @@ fn paper_prints_both_cases_with_the_library_values() {
         n_to_long_tons(mu * eq.reaction)
     );
 }
+
+#[test]
+fn extra_terms_reach_the_motions_and_the_report() {
+    // `waves.extra_stiffness_si` and `waves.extra_damping_si` (hydrodynamics.md §4.1): read
+    // as given (SI about R whatever the case's units), echoed in the report entry by entry,
+    // and in the condition the motions are solved with; a matrix that is not 6 × 6 finite
+    // numbers is refused at its line.
+    let dir = scratch("extra_terms");
+    let base = coarse_barge();
+    let row = |j: usize, v: f64| {
+        let r: Vec<String> = (0..6)
+            .map(|k| {
+                if k == j {
+                    format!("{v:e}")
+                } else {
+                    "0.0".into()
+                }
+            })
+            .collect();
+        format!("[{}]", r.join(", "))
+    };
+    let matrix = |v: [f64; 6]| {
+        let rows: Vec<String> = (0..6).map(|j| row(j, v[j])).collect();
+        format!("[{}]", rows.join(", "))
+    };
+    let with = base.replace(
+        "[waves]",
+        &format!(
+            "[waves]\nextra_stiffness_si = {}\nextra_damping_si = {}",
+            matrix([0.0, 0.0, 2.0e6, 0.0, 0.0, 0.0]),
+            matrix([0.0, 0.0, 0.0, 5.0e7, 0.0, 0.0])
+        ),
+    );
+    let case = Case::from_str(&with, "extra.toml", &dir).unwrap();
+    assert_eq!(case.extra.stiffness[2][2], 2.0e6);
+    assert_eq!(case.extra.damping[3][3], 5.0e7);
+    let plain = Case::from_str(&base, "plain.toml", &dir).unwrap();
+    let (a, b) = (
+        ssmlp::analysis::run(&case).unwrap(),
+        ssmlp::analysis::run(&plain).unwrap(),
+    );
+    let differs = a
+        .at_cog
+        .iter()
+        .zip(&b.at_cog)
+        .any(|(x, y)| (x[2] - y[2]).norm() > 1e-3 * y[2].norm().max(1e-9));
+    assert!(differs, "the heave spring changed no heave");
+    std::fs::write(dir.join("extra.toml"), &with).unwrap();
+    let out = ssmlp(&["run", "extra.toml", "--out", "out", "-q"], &dir);
+    assert!(out.status.success(), "{}", text(&out.stderr));
+    let report = std::fs::read_to_string(dir.join("out/report.txt")).unwrap();
+    assert!(
+        report.contains("extra stiffness at R (SI, N/m, N or N·m per unit motion): 33 = 2.0000e6"),
+        "{report}"
+    );
+    assert!(report
+        .contains("extra damping at R (SI, N·s/m, N·s or N·m·s per unit velocity): 44 = 5.0000e7"));
+    let bad = base.replace("[waves]", "[waves]\nextra_damping_si = [[1.0, 2.0]]");
+    let e = Case::from_str(&bad, "bad.toml", &dir).unwrap_err();
+    assert_eq!(e.field, "waves.extra_damping_si", "{e}");
+    assert!(e.message.contains("6 rows of 6"), "{e}");
+    assert!(e.line > 1);
+}

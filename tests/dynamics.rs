@@ -4,7 +4,8 @@
 
 use ssmlp_core::conventions::Vec3;
 use ssmlp_core::dynamics::{
-    hydrodynamics, solve_motions, Condition, Contact, RigidBody, Workspace,
+    extra_load, hydrodynamics, mass_matrix, restoring, solve_motions, solve_with, Condition,
+    Contact, RigidBody, Workspace,
 };
 use ssmlp_core::environment::Environment;
 use ssmlp_core::hull::Hull;
@@ -56,6 +57,7 @@ fn floating<'a>(b: &'a Barge, reference_x: f64) -> Condition<'a> {
         reference_height_m: 0.0,
         multipoles: 0,
         roll_damping_fraction: 0.0,
+        extra: ssmlp_core::dynamics::ExtraTerms::NONE,
         sections: ssmlp_core::dynamics::SectionMethod::Lewis,
         seabed: ssmlp_core::dynamics::Seabed::NONE,
     }
@@ -421,7 +423,7 @@ fn hydrodynamics_are_reused_across_soils() {
 
 #[test]
 fn viscous_roll_damping_lowers_the_roll_peak_and_nothing_else() {
-    // Issue 5 item 6: a fraction of critical on roll. The undamped barge's roll peak (only
+    // hydrodynamics.md §4.1: a fraction of critical on roll. The undamped barge's roll peak (only
     // wave radiation damps it) must come down, heave (uncoupled from roll on a symmetric
     // hull) must not move at all, and ζ = 0 is the default path exactly.
     let b = barge();
@@ -650,4 +652,89 @@ fn roll_restoring_aground_is_the_salvage_righting_moment() {
         checked += 1;
     }
     assert_eq!(checked, 4);
+}
+
+#[test]
+fn extra_damping_at_one_frequency_is_the_fraction_of_critical() {
+    // hydrodynamics.md §4.1: ζ of critical is B_v44 = 2ζ √((M44 + A44(ω)) C44) on the roll
+    // diagonal; the same number handed in as extra damping is the same equation, so the
+    // motions agree to round-off (1e-12 of the largest), and so do the loads at R.
+    let b = barge();
+    let mid = b.hull.x_ap + 0.5 * b.length;
+    let mut scratch = workspace();
+    let mut ws = scratch.view();
+    let mut by_zeta = floating(&b, mid);
+    by_zeta.roll_damping_fraction = 0.1;
+    // At the undamped roll peak, where the damping matters.
+    let mu = 60f64.to_radians();
+    let roll = |w: f64, ws: &mut Workspace| {
+        let h = hydrodynamics(&floating(&b, mid), w, mu, ws).unwrap();
+        solve_with(&floating(&b, mid), w, &h).unwrap().motion[3].norm()
+    };
+    let w = (0..40)
+        .map(|i| 0.3 + 0.03 * i as f64)
+        .max_by(|&a, &c| roll(a, &mut ws).total_cmp(&roll(c, &mut ws)))
+        .unwrap();
+    let h = hydrodynamics(&by_zeta, w, mu, &mut ws).unwrap();
+    let (m, c) = (mass_matrix(&by_zeta), restoring(&by_zeta).unwrap());
+    let b44 = 2.0 * 0.1 * ((m[3][3] + h.added_mass[3][3]) * c[3][3]).sqrt();
+    let mut by_matrix = floating(&b, mid);
+    by_matrix.extra.damping[3][3] = b44;
+    let x1 = solve_with(&by_zeta, w, &h).unwrap().motion;
+    let x2 = solve_with(&by_matrix, w, &h).unwrap().motion;
+    let undamped = solve_with(&floating(&b, mid), w, &h).unwrap().motion;
+    let peak = x1.iter().map(|z| z.norm()).fold(0.0, f64::max);
+    for k in 0..6 {
+        assert!(
+            (x1[k] - x2[k]).norm() <= 1e-12 * peak,
+            "mode {}: {} vs {}",
+            k + 1,
+            x1[k],
+            x2[k]
+        );
+    }
+    assert!(
+        x1[3].norm() < 0.9 * undamped[3].norm(),
+        "the damping is not inert"
+    );
+    let (f1, f2) = (
+        extra_load(&by_zeta, w, &h, &x1).unwrap(),
+        extra_load(&by_matrix, w, &h, &x2).unwrap(),
+    );
+    assert!((f1[3] - f2[3]).norm() <= 1e-12 * f1[3].norm() && f1[3].norm() > 0.0);
+}
+
+#[test]
+fn a_heave_spring_at_r_shares_the_long_wave_heave_with_the_water() {
+    // ω → 0 (hydrodynamics.md §4.1): the equation becomes [C + C_e] x = F with F3 → C33 per
+    // unit amplitude; with R amidships on the box C35 = 0, so a spring k at R leaves the heave
+    // C33/(C33 + k). At ω = 0.02 rad/s the inertia is (ω/ω_n)² ≈ 1e-3 of the stiffness: 1 %.
+    let b = barge();
+    let mid = b.hull.x_ap + 0.5 * b.length;
+    let mut scratch = workspace();
+    let mut ws = scratch.view();
+    let mut cond = floating(&b, mid);
+    let c33 = restoring(&cond).unwrap()[2][2];
+    for ratio in [0.5, 1.0, 3.0] {
+        cond.extra.stiffness[2][2] = ratio * c33;
+        let heave = solve_motions(&cond, 0.02, std::f64::consts::PI, &mut ws)
+            .unwrap()
+            .motion[2];
+        let expected = 1.0 / (1.0 + ratio);
+        assert!(
+            (heave.norm() / expected - 1.0).abs() < 0.01,
+            "k = {ratio} C33: heave {} vs {expected}",
+            heave.norm()
+        );
+    }
+    // A non-finite entry is refused, naming the matrix and the entry.
+    cond.extra.stiffness[4][1] = f64::NAN;
+    assert!(matches!(
+        solve_motions(&cond, 0.5, 0.0, &mut ws),
+        Err(Error::Invalid {
+            field: Field::ExtraStiffness,
+            index: 25,
+            ..
+        })
+    ));
 }

@@ -336,6 +336,54 @@ fn wave_motion_and_loads_blame_the_response_they_were_given() {
         )
     };
     assert_eq!(s, SsmlpStatus::Ok);
+    // The condition's extra terms (hydrodynamics.md §4.1) reach the motions, and a bad entry
+    // is named: the condition (argument 2) and the entry row*6+col.
+    for (v, expected) in [
+        (f64::NAN, SsmlpStatus::InvalidExtraStiffness),
+        (5e6, SsmlpStatus::Ok),
+    ] {
+        let mut c2 = c;
+        c2.extra_stiffness[2][3] = v;
+        let mut r2: Vec<SsmlpResponse> = vec![unsafe { std::mem::zeroed() }; 1];
+        let s = unsafe {
+            ssmlp_wave_responses(
+                &*hull,
+                &c2,
+                &grid,
+                hy.as_ptr(),
+                r2.as_mut_ptr(),
+                1,
+                &mut len,
+                &mut d,
+            )
+        };
+        assert_eq!(s, expected);
+        if s == SsmlpStatus::Ok {
+            let (a, b) = (r2[0].motion[2], rs[0].motion[2]);
+            assert!(((a.re - b.re).hypot(a.im - b.im)) > 1e-3 * b.re.hypot(b.im));
+        } else {
+            assert_eq!((d.arg_index, d.index), (2, 15));
+        }
+    }
+    let mut c2 = c;
+    c2.extra_damping[0][0] = f64::INFINITY;
+    let s = unsafe {
+        ssmlp_wave_hydrodynamics(
+            &*hull,
+            &c2,
+            &grid,
+            &mut *ws,
+            hy.as_mut_ptr(),
+            1,
+            &mut len,
+            null(),
+            &mut d,
+        )
+    };
+    assert_eq!(
+        (s, d.arg_index, d.index),
+        (SsmlpStatus::InvalidExtraDamping, 2, 0)
+    );
     let mut bad = rs[0];
     bad.motion[2].re = f64::NAN;
     let mut m = [SsmlpComplex::default(); 6];

@@ -226,6 +226,7 @@ fn core_model() -> Box<Model> {
         reference_height_m: 0.0,
         multipoles: 0,
         roll_damping_fraction: 0.0,
+        extra: ssmlp_core::dynamics::ExtraTerms::NONE,
         sections: SectionMethod::Lewis,
         seabed: Seabed::NONE,
     };

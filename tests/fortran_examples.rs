@@ -171,6 +171,7 @@ fn core_barge_waves(omegas: &[f64]) -> Vec<(f64, f64)> {
         reference_height_m: 0.0,
         multipoles: 0,
         roll_damping_fraction: 0.0,
+        extra: ssmlp_core::dynamics::ExtraTerms::NONE,
         sections: ssmlp_core::dynamics::SectionMethod::Lewis,
         seabed: ssmlp_core::dynamics::Seabed::NONE,
     };

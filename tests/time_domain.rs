@@ -69,6 +69,7 @@ fn condition(b: &Barge) -> Condition<'_> {
         reference_height_m: 0.0,
         multipoles: 0,
         roll_damping_fraction: 0.0,
+        extra: ssmlp_core::dynamics::ExtraTerms::NONE,
         sections: SectionMethod::CloseFit,
         seabed: Seabed::NONE,
     }
@@ -83,7 +84,19 @@ fn model_with(b: &Barge, sea: &Sea, heading_deg: f64, friction: f64) -> Box<Mode
 }
 
 fn model_of(cond: &Condition, b: &Barge, sea: &Sea, heading_deg: f64, friction: f64) -> Box<Model> {
-    let cuts = [10usize];
+    model_cut_at(cond, b, sea, heading_deg, friction, 10)
+}
+
+/// The model with its one cut at `station`.
+fn model_cut_at(
+    cond: &Condition,
+    b: &Barge,
+    sea: &Sea,
+    heading_deg: f64,
+    friction: f64,
+    station: usize,
+) -> Box<Model> {
+    let cuts = [station];
     let setup = Setup {
         cond,
         loading: &b.loading,
@@ -209,6 +222,62 @@ fn a_regular_wave_reaches_the_frequency_domain_amplitude_and_phase() {
             assert!(da < 0.01 && dp < 0.01, "{bm} vs {}", m.cuts[0].linear[1][0]);
         }
     }
+}
+
+#[test]
+fn terms_at_r_are_the_same_in_the_time_domain() {
+    // hydrodynamics.md §4.1: a spring and a dashpot at R (heave, pitch and their coupling)
+    // are constant terms of the time domain's equation, and the cuts forward of R carry their
+    // load. The contact cannot open, so the problem is linear: after the transient a regular
+    // head wave gives the frequency domain's heave, pitch and bending moment at a cut forward
+    // of R within 1 % and 0.01 rad (the tolerance of the test without them), and the terms
+    // change the frequency-domain answer by far more than that.
+    let b = barge();
+    let omega = 0.8;
+    let sea = Sea::regular(0.5, omega).unwrap();
+    let plain = condition(&b);
+    let c33 = ssmlp_core::dynamics::restoring(&plain).unwrap()[2][2];
+    let mut cond = condition(&b);
+    cond.extra.stiffness[2][2] = 0.5 * c33;
+    cond.extra.stiffness[4][4] = 0.5 * c33 * (0.2 * b.hull.lpp()).powi(2);
+    cond.extra.stiffness[2][4] = -0.1 * c33 * b.hull.lpp();
+    cond.extra.stiffness[4][2] = -0.1 * c33 * b.hull.lpp();
+    cond.extra.damping[2][2] = 0.3 * c33 / omega;
+    cond.extra.damping[4][4] = 0.3 * c33 * (0.2 * b.hull.lpp()).powi(2) / omega;
+    let fwd = 15; // forward of R (midships) on the 21-station hull
+    assert!(b.hull.stations()[fwd] > cond.reference_x_m);
+    let m = model_cut_at(&cond, &b, &sea, 180.0, 0.0, fwd);
+    let without = model_cut_at(&plain, &b, &sea, 180.0, 0.0, fwd);
+    let (td, bm, _) = steady_amplitudes(&m, omega, ContactLaw { lift_off: false });
+    for j in [2, 4] {
+        let (da, dp) = close(td[j], m.linear_motion[0][j]);
+        let change = (m.linear_motion[0][j] / without.linear_motion[0][j] - 1.0).norm();
+        eprintln!(
+            "mode {}: amplitude {da:.2e} phase {dp:.2e}; the terms change it by {change:.2}",
+            j + 1
+        );
+        assert!(
+            da < 0.01 && dp < 0.01,
+            "mode {}: {} vs {}",
+            j + 1,
+            td[j],
+            m.linear_motion[0][j]
+        );
+        assert!(change > 0.05, "mode {}: the terms changed nothing", j + 1);
+    }
+    let fd = m.cuts[0].linear[1][0];
+    let (da, dp) = close(bm, fd);
+    let change = (fd / without.cuts[0].linear[1][0] - 1.0).norm();
+    eprintln!("moment at station {fwd}: amplitude {da:.2e} phase {dp:.2e}; change {change:.2}");
+    assert!(da < 0.01 && dp < 0.01, "{bm} vs {fd}");
+    assert!(change > 0.05);
+    // The cut's damping operator is the dashpot's load at R: the shear per unit heave
+    // velocity is −B_e33 (R is aft of the cut, the heave dashpot pushes down on a rising ship).
+    let d = m.cuts[0].damping;
+    assert!(
+        (d[0][2] + cond.extra.damping[2][2]).abs() < 1e-9 * cond.extra.damping[2][2],
+        "{d:?}"
+    );
 }
 
 fn linear_rms(values: impl Iterator<Item = num_complex::Complex64>) -> f64 {

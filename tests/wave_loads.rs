@@ -49,6 +49,7 @@ fn floating(b: &Barge, reference_x: f64, reference_height: f64) -> Condition<'_>
         reference_height_m: reference_height,
         multipoles: 0,
         roll_damping_fraction: 0.0,
+        extra: ssmlp_core::dynamics::ExtraTerms::NONE,
         sections: ssmlp_core::dynamics::SectionMethod::Lewis,
         seabed: ssmlp_core::dynamics::Seabed::NONE,
     }
@@ -82,6 +83,7 @@ fn grounded<'a>(b: &'a Barge, eq: &Equilibrium, contacts: &'a [Contact], rx: f64
         reference_height_m: 0.0,
         multipoles: 0,
         roll_damping_fraction: 0.0,
+        extra: ssmlp_core::dynamics::ExtraTerms::NONE,
         sections: ssmlp_core::dynamics::SectionMethod::Lewis,
         seabed: ssmlp_core::dynamics::Seabed::NONE,
     }
@@ -142,6 +144,42 @@ fn free_floating_loads_close_at_the_bow() {
             .map(|z| z.norm())
             .fold(0.0, f64::max);
         assert!(peak > 1e3, "case {i}: peak {peak}");
+    }
+}
+
+#[test]
+fn terms_at_r_are_inside_the_closure() {
+    // hydrodynamics.md §4.1 and §8: the extra stiffness and damping and the viscous roll
+    // damping act at R, the loads take them there, and the loads still close to round-off
+    // (the tolerance of the case without them), with R off the centre and off a station.
+    // The terms are not inert: the midship moment changes.
+    let b = barge(None);
+    let x_r = 7.3;
+    let plain = floating(&b, x_r, 0.0);
+    let c33 = ssmlp_core::dynamics::restoring(&plain).unwrap()[2][2];
+    let l = b.hull.lpp();
+    let mut cond = floating(&b, x_r, 0.0);
+    cond.roll_damping_fraction = 0.05;
+    cond.extra.stiffness[2][2] = 0.4 * c33;
+    cond.extra.stiffness[4][4] = 0.4 * c33 * (0.2 * l).powi(2);
+    cond.extra.stiffness[1][5] = 0.1 * c33 * l;
+    cond.extra.stiffness[5][1] = 0.1 * c33 * l;
+    cond.extra.stiffness[0][0] = 0.2 * c33;
+    cond.extra.damping[2][2] = 0.2 * c33;
+    cond.extra.damping[4][2] = 0.05 * c33 * l;
+    cond.extra.damping[3][3] = 0.01 * c33 * l * l;
+    let (_, loads) = run(&cond, &b.loading, &OMEGAS, &HEADINGS, ft_to_m(8.98));
+    let (_, before) = run(&plain, &b.loading, &OMEGAS, &HEADINGS, ft_to_m(8.98));
+    let mid = b.hull.stations().len() / 2;
+    for (i, (l, p)) in loads.iter().zip(&before).enumerate() {
+        assert!(l.worst_closure() < 1e-10, "case {i}: {:?}", l.closure);
+        if HEADINGS[i % HEADINGS.len()] == 180.0 {
+            let change = (l.vertical_moment[mid] / p.vertical_moment[mid] - 1.0).norm();
+            assert!(
+                change > 0.05,
+                "case {i}: the terms changed the moment by {change}"
+            );
+        }
     }
 }
 
@@ -353,6 +391,7 @@ fn box_floating(b: &Barge, t: f64) -> Condition<'_> {
         reference_height_m: 0.0,
         multipoles: 0,
         roll_damping_fraction: 0.0,
+        extra: ssmlp_core::dynamics::ExtraTerms::NONE,
         sections: ssmlp_core::dynamics::SectionMethod::Lewis,
         seabed: ssmlp_core::dynamics::Seabed::NONE,
     }

@@ -45,7 +45,7 @@ module ssmlp
   integer(c_int32_t), parameter :: SSMLP_MAX_POLES = 16
   integer(c_int32_t), parameter :: SSMLP_SIM_SEA_IRREGULAR = 0
   integer(c_int32_t), parameter :: SSMLP_SIM_SEA_REGULAR = 1
-  integer(c_int32_t), parameter :: SSMLP_SIM_MODEL_WORDS = 34984
+  integer(c_int32_t), parameter :: SSMLP_SIM_MODEL_WORDS = 35080
   integer(c_int32_t), parameter :: SSMLP_SIM_BUILD_WORDS = 385861
   integer(c_int32_t), parameter :: SSMLP_SIMULATION_WORDS = 2949
   integer(c_int32_t), parameter :: SSMLP_MAX_STATIONS_LOADS = 64
@@ -143,6 +143,8 @@ module ssmlp
   integer(c_int32_t), parameter :: SSMLP_STATUS_INVALID_MOTION_POINT = -67
   integer(c_int32_t), parameter :: SSMLP_STATUS_INVALID_SECTION_METHOD = -68
   integer(c_int32_t), parameter :: SSMLP_STATUS_INVALID_MIN_GAP = -69
+  integer(c_int32_t), parameter :: SSMLP_STATUS_INVALID_EXTRA_DAMPING = -70
+  integer(c_int32_t), parameter :: SSMLP_STATUS_INVALID_EXTRA_STIFFNESS = -71
   integer(c_int32_t), parameter :: SSMLP_STATUS_REACTION_OUTSIDE_CONTACT = 4
   integer(c_int32_t), parameter :: SSMLP_STATUS_NOT_AGROUND = 5
   integer(c_int32_t), parameter :: SSMLP_STATUS_NO_NEUTRAL_POINT = 6
@@ -264,6 +266,7 @@ module ssmlp
     type(ssmlp_contact_t) :: contacts(SSMLP_MAX_CONTACTS)
     real(c_double) :: reference_x_m, reference_height_m, roll_damping_fraction
     real(c_double) :: min_gap_m, shelf_aft_x_m, shelf_fwd_x_m
+    real(c_double) :: extra_damping(6, 6), extra_stiffness(6, 6)   ! (k, j) = C [j-1][k-1]
   end type
 
   type, bind(c) :: ssmlp_hydrodynamics_t

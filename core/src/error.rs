@@ -126,6 +126,10 @@ pub enum Field {
     SectionMethod,
     /// The smallest keel gap of the wave stage, m: finite and ≥ 0.
     MinGap,
+    /// An entry of the extra damping matrix of a condition: finite.
+    ExtraDamping,
+    /// An entry of the extra stiffness matrix of a condition: finite.
+    ExtraStiffness,
 }
 
 impl Field {
@@ -192,6 +196,8 @@ impl Field {
             Field::MotionPoint => "x_m/y_m/z_m (point)",
             Field::SectionMethod => "sections",
             Field::MinGap => "min_gap_m",
+            Field::ExtraDamping => "extra_damping",
+            Field::ExtraStiffness => "extra_stiffness",
         }
     }
 }

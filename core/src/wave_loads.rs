@@ -17,6 +17,8 @@
 //!   `ω² m k_roll² ξ4`;
 //! - each contact's dynamic force and moment (`Response::contact_force`) spread uniformly
 //!   over its length, as the static reaction is (hydrodynamics.md §8);
+//! - the load of the terms that act at R ([`crate::dynamics::extra_load`]: the condition's
+//!   extra damping and stiffness and the viscous roll damping), on the part that holds R;
 //! - the lever changes of the static vertical forces (buoyancy at the centroid, weight at KG,
 //!   static reactions at the contact base) under the rotation, relative to the cut: the
 //!   terms that make C44, C55 and C46 (hydrodynamics.md §4) and that give, e.g., torsion = yaw ×
@@ -39,7 +41,7 @@
 
 use crate::conventions::Vec3;
 use crate::dynamics::{
-    hull_integrals, reference_z, relative_to_r, station, validate, xi_max, Condition,
+    extra_load, hull_integrals, reference_z, relative_to_r, station, validate, xi_max, Condition,
     Hydrodynamics, Response, StripRecord, SweepRecord, Workspace,
 };
 use crate::error::{all_finite, finite, Error, Field, Result};
@@ -382,6 +384,12 @@ struct Setup<'a> {
     a11_over_mass: f64,
     hydro: &'a [Hydrodynamics],
     responses: &'a [Response],
+    omegas: &'a [f64],
+    /// Headings per frequency.
+    nh: usize,
+    /// The station whose cut is the first with R aft of it: the terms that act at R join the
+    /// resultant there (the last station when R is forward of every station).
+    station_of_r: usize,
 }
 
 impl<'a> Setup<'a> {
@@ -389,7 +397,7 @@ impl<'a> Setup<'a> {
     fn new(
         cond: &Condition,
         loading: &Loading,
-        omegas: &[f64],
+        omegas: &'a [f64],
         headings: &[f64],
         hydro: &'a [Hydrodynamics],
         responses: &'a [Response],
@@ -442,6 +450,13 @@ impl<'a> Setup<'a> {
             a11_over_mass,
             hydro,
             responses,
+            omegas,
+            nh: headings.len(),
+            station_of_r: hull
+                .stations()
+                .iter()
+                .position(|&x| x >= cond.reference_x_m)
+                .unwrap_or(n.saturating_sub(1)),
         })
     }
 
@@ -464,8 +479,40 @@ impl<'a> Setup<'a> {
             let end = usize::min(start + CASE_CHUNK, n_cases);
             let mut res = [Resultant::ZERO; CASE_CHUNK];
             for i in 0..self.n {
+                if i == self.station_of_r {
+                    self.add_extra_loads(cond, start..end, &mut res)?;
+                }
                 visit(&self.station(cond, i), start..end, &mut res)?;
             }
+        }
+        Ok(())
+    }
+
+    /// The load of the terms that act at R ([`extra_load`]) of each case of `cases`, added
+    /// to its resultant at R.
+    fn add_extra_loads(
+        &self,
+        cond: &Condition,
+        cases: core::ops::Range<usize>,
+        res: &mut [Resultant; CASE_CHUNK],
+    ) -> Result<()> {
+        if cond.extra.is_none() && cond.roll_damping_fraction == 0.0 {
+            return Ok(());
+        }
+        let at_r = Vec3 {
+            x: 0.0,
+            y: 0.0,
+            z: 0.0,
+        };
+        for (case, r) in cases.zip(res.iter_mut()) {
+            let omega = self.omegas.get(case / self.nh.max(1)).copied();
+            let (Some(w), Some(h), Some(resp)) =
+                (omega, self.hydro.get(case), self.responses.get(case))
+            else {
+                continue;
+            };
+            let f = extra_load(cond, w, h, &resp.motion)?;
+            r.add(at_r, &f, 0.0, &rotation(&resp.motion));
         }
         Ok(())
     }

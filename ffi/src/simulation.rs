@@ -47,7 +47,7 @@ pub const SSMLP_SIM_SEA_REGULAR: u32 = 1;
 
 /// Size of the model in 64-bit words (`sizeof(SsmlpSimModel)` adds its 16-byte header).
 /// Exactly the model of a 64-bit target; 32-bit targets use a little less of it.
-pub const SSMLP_SIM_MODEL_WORDS: usize = 34984;
+pub const SSMLP_SIM_MODEL_WORDS: usize = 35080;
 /// Size of the building scratch in 64-bit words (`sizeof(SsmlpSimBuildWorkspace)` adds its
 /// 8-byte tag).
 pub const SSMLP_SIM_BUILD_WORDS: usize = 385861;

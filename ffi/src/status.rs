@@ -148,6 +148,10 @@ pub enum SsmlpStatus {
     InvalidSectionMethod = -68,
     /// min_gap_m must be finite and >= 0
     InvalidMinGap = -69,
+    /// every entry of extra_damping must be finite (diagnostics: index row*6+col)
+    InvalidExtraDamping = -70,
+    /// every entry of extra_stiffness must be finite (diagnostics: index row*6+col)
+    InvalidExtraStiffness = -71,
     /// centre of ground reaction outside the contact: observations inconsistent with the
     /// scenario
     ReactionOutsideContact = 4,
@@ -229,6 +233,8 @@ impl SsmlpStatus {
             Field::MotionPoint => SsmlpStatus::InvalidMotionPoint,
             Field::SectionMethod => SsmlpStatus::InvalidSectionMethod,
             Field::MinGap => SsmlpStatus::InvalidMinGap,
+            Field::ExtraDamping => SsmlpStatus::InvalidExtraDamping,
+            Field::ExtraStiffness => SsmlpStatus::InvalidExtraStiffness,
         }
     }
 

@@ -101,6 +101,7 @@ pub fn run(out: &mut impl Write, lewis: &mut LewisWorkspace) -> Result<(), ssmlp
         reference_height_m: 0.0,
         multipoles: 0,
         roll_damping_fraction: 0.0,
+        extra: ssmlp_core::dynamics::ExtraTerms::NONE,
         sections: SectionMethod::Lewis,
         seabed: Seabed::NONE,
     };
@@ -193,6 +194,7 @@ pub fn simulate(out: &mut impl Write, parts: TimeDomainParts) -> Result<(), ssml
         reference_height_m: 0.0,
         multipoles: 0,
         roll_damping_fraction: 0.0,
+        extra: ssmlp_core::dynamics::ExtraTerms::NONE,
         sections: SectionMethod::Lewis,
         seabed: Seabed::NONE,
     };

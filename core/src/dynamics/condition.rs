@@ -114,6 +114,49 @@ impl Contact {
     }
 }
 
+/// Terms of the equation of motion that the strips, the hydrostatics and the soil do not
+/// give, about R in SI units, row-major `[j][k]` (the load in mode j per unit motion or
+/// velocity in mode k): a towline's, a mooring's or a beach gear's stiffness, a damping
+/// measured on the ship or estimated outside the program (hydrodynamics.md §4.1). They act on
+/// the ship at R, and the sectional loads take them there.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct ExtraTerms {
+    /// Damping `B_e` (N·s/m, N·s, N·m·s per unit velocity).
+    pub damping: [[f64; 6]; 6],
+    /// Stiffness `C_e` (N/m, N, N·m per unit displacement).
+    pub stiffness: [[f64; 6]; 6],
+}
+
+impl ExtraTerms {
+    /// None.
+    pub const NONE: ExtraTerms = ExtraTerms {
+        damping: [[0.0; 6]; 6],
+        stiffness: [[0.0; 6]; 6],
+    };
+
+    /// True when every entry is 0.
+    pub fn is_none(&self) -> bool {
+        self.damping
+            .iter()
+            .chain(self.stiffness.iter())
+            .flatten()
+            .all(|&v| v == 0.0)
+    }
+
+    /// Every entry finite, naming the matrix and the entry `row * 6 + col`.
+    pub fn validate(&self) -> Result<()> {
+        for (m, field) in [
+            (&self.damping, Field::ExtraDamping),
+            (&self.stiffness, Field::ExtraStiffness),
+        ] {
+            for (k, &v) in m.iter().flatten().enumerate() {
+                finite(field, v).map_err(|e| e.at_index(k))?;
+            }
+        }
+        Ok(())
+    }
+}
+
 /// One loading condition of the ship in waves.
 #[derive(Debug, Clone, Copy)]
 pub struct Condition<'a> {
@@ -140,6 +183,8 @@ pub struct Condition<'a> {
     /// the default, 0 ≤ ζ < 1): `B44_v = 2ζ √((M44 + A44(ω)) C44)` about R, with C44 the
     /// hydrostatic plus the soil's real roll stiffness at ω.
     pub roll_damping_fraction: f64,
+    /// Damping and stiffness from outside the model, added to the equation of motion.
+    pub extra: ExtraTerms,
     /// How the 2-D sections are solved.
     pub sections: SectionMethod,
     /// The sea bed under the ship beyond `env.water_depth_m`: a shelf, the smallest keel gap.
@@ -182,6 +227,7 @@ pub fn validate(cond: &Condition) -> Result<()> {
         return Err(Error::invalid(Field::RollDamping, z));
     }
     cond.seabed.validate()?;
+    cond.extra.validate()?;
     // The Lewis forms and their multipoles are a deep-water solution (hydrodynamics.md §2).
     if cond.sections == SectionMethod::Lewis && !cond.env.is_deep() {
         return Err(Error::invalid(Field::SectionMethod, cond.env.water_depth_m));

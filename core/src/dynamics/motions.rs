@@ -94,8 +94,9 @@ pub fn solve_headings(
     Ok(())
 }
 
-/// The factored motion system of one frequency: `[−ω²(M + A) + iωB + C + Kd]` (hydrodynamics.md §4)
-/// with its LU factors, and each contact's impedance for the contact forces.
+/// The factored motion system of one frequency: `[−ω²(M + A) + iω(B + B_e + B_v) + C + C_e +
+/// Kd]` (hydrodynamics.md §4, §4.1) with its LU factors, and each contact's impedance for the
+/// contact forces.
 struct MotionSystem {
     lu: Lu6,
     rcond: f64,
@@ -118,18 +119,17 @@ impl MotionSystem {
                 ) + kd[i][j];
             }
         }
-        // Viscous roll damping: a fraction of critical on the roll diagonal.
-        let zeta = cond.roll_damping_fraction;
-        if zeta > 0.0 {
-            let stiffness = c[3][3] + kd[3][3].re;
-            let inertia = m[3][3] + h.added_mass[3][3];
-            if !(stiffness > 0.0 && inertia > 0.0) {
-                return Err(Error::invalid(Field::RollDamping, stiffness));
+        // The terms from outside the model (none: the system is untouched, bit for bit).
+        let extra = &cond.extra;
+        if !extra.is_none() {
+            for i in 0..6 {
+                for j in 0..6 {
+                    z[i][j] += C64::new(extra.stiffness[i][j], omega_rad_s * extra.damping[i][j]);
+                }
             }
-            z[3][3] += C64::new(
-                0.0,
-                omega_rad_s * 2.0 * zeta * libm::sqrt(inertia * stiffness),
-            );
+        }
+        if cond.roll_damping_fraction > 0.0 {
+            z[3][3] += C64::new(0.0, omega_rad_s * roll_damping(cond, &m, &c, h, &kd)?);
         }
         let lu = Lu6::factor(&z)?;
         let rcond = lu.rcond();
@@ -162,4 +162,51 @@ impl MotionSystem {
         }
         Ok(out)
     }
+}
+
+/// The viscous roll damping `B_v = 2ζ √((M44 + A44) K44)` about R (hydrodynamics.md §4.1):
+/// ζ the condition's fraction of critical, K44 = C44 + C_e44 + Re Kd44 the roll stiffness at
+/// this frequency; 0 when ζ = 0. A ship with no roll inertia or stiffness has no critical
+/// damping to take a fraction of: refused.
+fn roll_damping(
+    cond: &Condition,
+    m: &[[f64; 6]; 6],
+    c: &[[f64; 6]; 6],
+    h: &Hydrodynamics,
+    kd: &Mat6,
+) -> Result<f64> {
+    let zeta = cond.roll_damping_fraction;
+    if zeta == 0.0 {
+        return Ok(0.0);
+    }
+    let stiffness = c[3][3] + cond.extra.stiffness[3][3] + kd[3][3].re;
+    let inertia = m[3][3] + h.added_mass[3][3];
+    if !(stiffness > 0.0 && inertia > 0.0) {
+        return Err(Error::invalid(Field::RollDamping, stiffness));
+    }
+    Ok(2.0 * zeta * libm::sqrt(inertia * stiffness))
+}
+
+/// The load on the ship at R, per unit wave amplitude, of the terms that act there
+/// (hydrodynamics.md §4.1): `−[iω(B_e + B_v) + C_e] x` for the motion `x` at `omega_rad_s`,
+/// with the hydrodynamics `h` the motion was solved with. The sectional loads add it to the
+/// part of the ship that holds R; zero for a condition without such terms.
+pub fn extra_load(cond: &Condition, omega_rad_s: f64, h: &Hydrodynamics, x: &Vec6) -> Result<Vec6> {
+    if cond.extra.is_none() && cond.roll_damping_fraction == 0.0 {
+        return Ok(VEC6_ZERO);
+    }
+    let b_v = if cond.roll_damping_fraction == 0.0 {
+        0.0
+    } else {
+        let (kd, _) = soil_impedances(cond, omega_rad_s)?;
+        roll_damping(cond, &mass_matrix(cond), &restoring(cond)?, h, &kd)?
+    };
+    let mut f = VEC6_ZERO;
+    for (j, fj) in f.iter_mut().enumerate() {
+        for (k, xk) in x.iter().enumerate() {
+            let b = cond.extra.damping[j][k] + if (j, k) == (3, 3) { b_v } else { 0.0 };
+            *fj -= C64::new(cond.extra.stiffness[j][k], omega_rad_s * b) * *xk;
+        }
+    }
+    Ok(f)
 }

@@ -85,6 +85,9 @@ pub struct Cut {
     pub stiffness: [[f64; 6]; 2],
     /// Per motion mode, the load per unit acceleration at the infinite frequency.
     pub inertia: [[f64; 6]; 2],
+    /// Per motion mode, the load per unit velocity of the condition's extra damping, which
+    /// acts at R (hydrodynamics.md §4.1).
+    pub damping: [[f64; 6]; 2],
     /// Per contact and direction of its dynamic force at the base, the load per unit force.
     pub contact: [[[f64; 6]; MAX_CONTACTS]; 2],
     /// Memory residues per mode.
@@ -102,6 +105,7 @@ impl Cut {
         x_m: 0.0,
         stiffness: [[0.0; 6]; 2],
         inertia: [[0.0; 6]; 2],
+        damping: [[0.0; 6]; 2],
         contact: [[[0.0; 6]; MAX_CONTACTS]; 2],
         memory: [[[C64::new(0.0, 0.0); MAX_POLES]; 6]; 2],
         wave: [[C64::new(0.0, 0.0); MAX_COMPONENTS]; 2],
@@ -256,6 +260,14 @@ impl Model {
             }
         }
         self.stiffness = c;
+        let extra = &cond.extra;
+        if !extra.is_none() {
+            for i in 0..6 {
+                for j in 0..6 {
+                    self.stiffness[i][j] += extra.stiffness[i][j];
+                }
+            }
+        }
         let omega_design = design_frequency(setup);
         self.n_contacts = cond.contacts.len().min(MAX_CONTACTS);
         for (row, contact) in self.contacts.iter_mut().zip(cond.contacts) {
@@ -267,15 +279,15 @@ impl Model {
                 setup.friction,
             )?;
         }
-        self.damping = [[0.0; 6]; 6];
+        self.damping = extra.damping;
         let zeta = cond.roll_damping_fraction;
         if zeta > 0.0 {
-            let k44 = c[3][3] + self.row_stiffness()[3][3];
+            let k44 = self.stiffness[3][3] + self.row_stiffness()[3][3];
             let inertia = self.mass[3][3];
             if !(k44 > 0.0 && inertia > 0.0) {
                 return Err(Error::invalid(Field::RollDamping, k44));
             }
-            self.damping[3][3] = 2.0 * zeta * libm::sqrt(inertia * k44);
+            self.damping[3][3] += 2.0 * zeta * libm::sqrt(inertia * k44);
         }
         self.shortest_period_s = self.shortest_period();
         self.n_cuts = setup.cuts.len();
@@ -353,15 +365,20 @@ impl Model {
                 }
             }
         }
-        let loads = unit_loads(setup, &omegas, &hydro, None, &mut s.ops)?;
+        // With the extra damping: its load at R is the only imaginary part here (real unit
+        // motions, infinite-frequency sections without damping), iω times the load per unit
+        // velocity.
+        let with_damping = loads_condition(cond, true);
+        let loads = unit_loads(setup, &with_damping, &omegas, &hydro, None, &mut s.ops)?;
         for cut in self.cuts.iter_mut().take(self.n_cuts) {
             for q in 0..2 {
                 for j in 0..6 {
-                    let l1 = load_of(loads, CASES, 0, j, q, cut.station).re;
+                    let l1 = load_of(loads, CASES, 0, j, q, cut.station);
                     let l2 = load_of(loads, CASES, 1, j, q, cut.station).re;
-                    let lm = (l1 - l2) / 3.0;
+                    let lm = (l1.re - l2) / 3.0;
                     cut.inertia[q][j] = lm;
-                    cut.stiffness[q][j] = l1 + lm;
+                    cut.stiffness[q][j] = l1.re + lm;
+                    cut.damping[q][j] = l1.im / omegas[0];
                 }
                 for (ci, row) in cut.contact[q].iter_mut().enumerate() {
                     for (d, v) in row.iter_mut().enumerate() {
@@ -411,7 +428,10 @@ impl Model {
             }
             s.ops
                 .take_strips(&s.record, omegas.len(), k, n_stations(setup));
-            let loads = unit_loads(setup, &[w], &h, None, &mut s.ops)?;
+            // The memory's channels: without the constant extra damping, which the cuts carry
+            // on their own (`Cut::damping`).
+            let quiet = loads_condition(setup.cond, false);
+            let loads = unit_loads(setup, &quiet, &[w], &h, None, &mut s.ops)?;
             for (ci, cut) in self.cuts.iter().enumerate().take(self.n_cuts) {
                 for q in 0..2 {
                     for j in 0..6 {
@@ -621,7 +641,8 @@ impl Model {
                     .copied()
                     .unwrap_or_default();
             }
-            let loads = unit_loads(setup, &[w], &h, Some(&s.wave), &mut s.ops)?;
+            let with_damping = loads_condition(setup.cond, true);
+            let loads = unit_loads(setup, &with_damping, &[w], &h, Some(&s.wave), &mut s.ops)?;
             let cases = CASES + 1;
             for cut in self.cuts.iter_mut().take(self.n_cuts) {
                 for q in 0..2 {
@@ -889,12 +910,12 @@ fn sweep(setup: &Setup, omegas: &[f64], ws: &mut Workspace, r: &mut Record) -> R
 /// `wave` and the exciting force of `hydro` (one frequency).
 fn unit_loads<'s>(
     setup: &Setup,
+    cond: &Condition,
     omegas: &[f64],
     hydro: &Hydrodynamics,
     wave: Option<&[[C64; 4]; MAX_STATIONS]>,
     ops: &'s mut Operators,
 ) -> Result<&'s [SectionalLoads]> {
-    let cond = setup.cond;
     let n_st = n_stations(setup);
     let cases = CASES + usize::from(wave.is_some());
     let headings = [setup.heading_rad; CASES + 1];
@@ -952,6 +973,18 @@ fn unit_loads<'s>(
         out,
     )?;
     Ok(ops.loads.get(..n).unwrap_or(&[]))
+}
+
+/// The condition the cut operators' unit loads are computed on: the time domain's own, its
+/// extra damping kept or not, and without the viscous roll damping (the model carries its
+/// own, `Model::damping`; a roll moment at R loads no vertical cut).
+fn loads_condition<'c>(cond: &Condition<'c>, with_damping: bool) -> Condition<'c> {
+    let mut c = *cond;
+    c.roll_damping_fraction = 0.0;
+    if !with_damping {
+        c.extra.damping = [[0.0; 6]; 6];
+    }
+    c
 }
 
 /// Quantity `q` (0 vertical shear, 1 vertical moment) at `station` of case `case` at the

@@ -855,6 +855,7 @@ impl Simulation {
                 let mut l = r * waves.get(7 + 2 * ci + q).copied().unwrap_or(0.0);
                 for j in 0..6 {
                     l += cut.stiffness[q][j] * self.x[j] + cut.inertia[q][j] * self.a[j];
+                    l += cut.damping[q][j] * self.v[j];
                     l += Planes1::of(&cut.memory[q][j], model.poles.n).dot(&self.z, j);
                 }
                 for (c, f) in cs.at_base.iter().enumerate().take(model.n_contacts) {

@@ -88,6 +88,13 @@ pub struct SsmlpCondition {
     pub shelf_aft_x_m: f64,
     /// Forward end of the shelf, m.
     pub shelf_fwd_x_m: f64,
+    /// Damping from outside the model about R, SI, row-major `[j][k]`: the load in mode j
+    /// per unit velocity in mode k (a measured viscous damping; the builders' zeros: none).
+    /// It acts at R, and the sectional loads take it there.
+    pub extra_damping: [[f64; 6]; 6],
+    /// Stiffness from outside the model about R, SI, row-major (a towline, moorings, beach
+    /// gear; zeros: none).
+    pub extra_stiffness: [[f64; 6]; 6],
 }
 
 /// Sections by the close-fit hybrid method on the stations' own offsets, in each station's
@@ -217,6 +224,10 @@ pub(crate) fn condition<'a>(
         reference_height_m: c.reference_height_m,
         multipoles: c.n_multipoles,
         roll_damping_fraction: c.roll_damping_fraction,
+        extra: ExtraTerms {
+            damping: c.extra_damping,
+            stiffness: c.extra_stiffness,
+        },
         sections: section_method(c.sections)?,
         seabed: Seabed {
             shelf_aft_x_m: c.shelf_aft_x_m,
@@ -260,6 +271,8 @@ fn empty_condition(env: SsmlpEnvironment) -> SsmlpCondition {
         min_gap_m: 0.0,
         shelf_aft_x_m: 0.0,
         shelf_fwd_x_m: 0.0,
+        extra_damping: [[0.0; 6]; 6],
+        extra_stiffness: [[0.0; 6]; 6],
     }
 }
 

@@ -16,8 +16,8 @@ use crate::status::{first_invalid, SsmlpStatus};
 use crate::types::{SsmlpComplex, SsmlpDiagnostics};
 use ssmlp_core::conventions::Vec3;
 use ssmlp_core::dynamics::{
-    self, Condition, Contact, Hydrodynamics, Response, RigidBody, Seabed, SectionMethod,
-    StripRecord, SweepRecord, Workspace, MAX_CONTACTS,
+    self, Condition, Contact, ExtraTerms, Hydrodynamics, Response, RigidBody, Seabed,
+    SectionMethod, StripRecord, SweepRecord, Workspace, MAX_CONTACTS,
 };
 use ssmlp_core::hull::{Hull, MAX_STATIONS};
 use ssmlp_core::linalg::{Vec6, C64};

@@ -118,6 +118,9 @@ pub unsafe extern "C" fn ssmlp_wave_responses(
         f => condition_field(f, at::hull, at::cond),
     };
     let r = condition(hull, c, &mut buf).and_then(|cond| {
+        // The condition first, so that its errors keep their own index (a matrix entry, a
+        // contact), not a case's.
+        dynamics::validate(&cond)?;
         // One factored system per frequency for its headings; on an error, the frequency's
         // cases one by one, to name the case that failed.
         let nh = n_headings.max(1);
