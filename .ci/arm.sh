@@ -12,13 +12,15 @@ cross_prepare aarch64-unknown-linux-gnu armv7-unknown-linux-gnueabihf
 /usr/bin/rustc --version
 
 examples=(bits soil_impedance section_coefficients section_close_fit barge_aground barge_free_floating tanker_aground abi_layout)
+# An example of c-examples/, or a program of the tests (tests/c/: bits, abi_layout).
+src_of() { if [ -f "c-examples/$1.c" ]; then echo "c-examples/$1.c"; else echo "tests/c/$1.c"; fi; }
 mkdir -p target/arm
 # Reference outputs on x86_64 (the same release-lto library the tests use).
 cargo rustc -p ssmlp-ffi --locked --profile release-lto --features panic-handler --crate-type staticlib -q
 for e in "${examples[@]}"; do
   # -ffp-contract=off: the examples' own arithmetic (a heading in radians, say) must not be
   # fused into FMAs on one side only, or the inputs the library sees differ by an ulp.
-  cc -O2 -ffp-contract=off -Iinclude "c-examples/$e.c" target/release-lto/libssmlp_ffi.a -lm -o "target/arm/$e-x86_64"
+  cc -O2 -ffp-contract=off -Iinclude "$(src_of "$e")" target/release-lto/libssmlp_ffi.a -lm -o "target/arm/$e-x86_64"
   "target/arm/$e-x86_64" > "target/arm/$e-x86_64.txt"
 done
 
@@ -48,7 +50,7 @@ for pair in "aarch64-unknown-linux-gnu aarch64-linux-gnu qemu-aarch64" \
     # libm before the library: on armv7 Rust's compiler_builtins also defines sqrt (with
     # unwind tables that want rust_eh_personality), and the first archive that defines a
     # symbol wins.
-    "$prefix-gcc" -O2 -ffp-contract=off -Iinclude "c-examples/$e.c" -lm "$lib" -lm -o "target/arm/$e-$triple"
+    "$prefix-gcc" -O2 -ffp-contract=off -Iinclude "$(src_of "$e")" -lm "$lib" -lm -o "target/arm/$e-$triple"
     t0=$(date +%s)
     "$qemu" -L "/usr/$prefix" "target/arm/$e-$triple" > "target/arm/$e-$triple.txt"
     t=$(($(date +%s) - t0))

@@ -5,9 +5,11 @@
 //! with its statistics ([`pipeline`]), and the command-line program's parts: case files
 //! ([`case`]), the analysis of one case ([`analysis`]), its report, tables and plots
 //! ([`report`], [`tables`], [`plots`]), WAMIT exports ([`wamit`]), the files of a run ([`output`])
-//! sweeps ([`sweep`]) and the time-domain simulation ([`simulate`]). The physics lives in `ssmlp-core` (no_std, no heap); this crate
+//! sweeps ([`sweep`]) and the time-domain simulation ([`simulate`]); and the adversarial input
+//! the fuzz targets and the seeded tests share ([`adversarial`]). The physics lives in `ssmlp-core` (no_std, no heap); this crate
 //! only owns the buffers, files and strings around it.
 
+pub mod adversarial;
 pub mod analysis;
 pub mod case;
 pub mod input;

@@ -6,46 +6,9 @@
 // Every unsafe block below passes pointers to live locals of the right size.
 #![allow(clippy::undocumented_unsafe_blocks)]
 
+use ssmlp::adversarial::Input;
 use ssmlp_ffi::*;
 use std::ptr::{null, null_mut};
-
-struct Rng(u64);
-impl Rng {
-    fn next(&mut self) -> u64 {
-        self.0 = self.0.wrapping_add(0x9E37_79B9_7F4A_7C15);
-        let mut z = self.0;
-        z = (z ^ (z >> 30)).wrapping_mul(0xBF58_476D_1CE4_E5B9);
-        z = (z ^ (z >> 27)).wrapping_mul(0x94D0_49BB_1331_11EB);
-        z ^ (z >> 31)
-    }
-    fn uniform(&mut self) -> f64 {
-        (self.next() >> 11) as f64 / (1u64 << 53) as f64
-    }
-    /// Mostly plausible values in [lo, hi], sometimes something nasty.
-    fn value(&mut self, lo: f64, hi: f64) -> f64 {
-        const NASTY: [f64; 14] = [
-            0.0,
-            -0.0,
-            -1.0,
-            1e-300,
-            5e-324,
-            1e300,
-            f64::MAX,
-            f64::MIN,
-            f64::MIN_POSITIVE,
-            f64::NAN,
-            f64::INFINITY,
-            f64::NEG_INFINITY,
-            1e-12,
-            -1e12,
-        ];
-        if self.next() % 8 == 0 {
-            NASTY[(self.next() % NASTY.len() as u64) as usize]
-        } else {
-            lo + (hi - lo) * self.uniform()
-        }
-    }
-}
 
 fn finite(v: &[f64]) -> bool {
     v.iter().all(|x| x.is_finite())
@@ -59,7 +22,7 @@ fn mat_values(m: &SsmlpMat6) -> Vec<f64> {
 
 #[test]
 fn soil_lu_and_sections_survive_adversarial_input() {
-    let mut rng = Rng(0x5eed);
+    let mut rng = Input::seeded(0x5eed);
     for _ in 0..3000 {
         let soil = SsmlpSoil {
             shear_modulus_pa: rng.value(1e6, 1e10),
@@ -141,7 +104,7 @@ fn soil_lu_and_sections_survive_adversarial_input() {
             area_m2: rng.value(0.0, 800.0),
         };
         let omega = rng.value(0.01, 6.0);
-        let n = (rng.next() % 64) as usize;
+        let n = (rng.u64() % 64) as usize;
         let sentinel = SsmlpSectionCoefficients {
             a33: 123.0,
             ..Default::default()
@@ -172,7 +135,7 @@ fn soil_lu_and_sections_survive_adversarial_input() {
 
 #[test]
 fn statics_survive_adversarial_input() {
-    let mut rng = Rng(0xfeed);
+    let mut rng = Input::seeded(0xfeed);
     let mut env = SsmlpEnvironment {
         water_density_kg_m3: 0.0,
         gravity_m_s2: 0.0,
@@ -183,17 +146,17 @@ fn statics_survive_adversarial_input() {
     let mut loading: Box<SsmlpLoading> = Box::new(unsafe { std::mem::zeroed() });
     for _ in 0..400 {
         // A random hull from arrays (sometimes broken).
-        let n = 2 + (rng.next() % 20) as usize;
+        let n = 2 + (rng.u64() % 20) as usize;
         let l = rng.value(10.0, 300.0);
         let x: Vec<f64> = (0..n)
             .map(|i| {
                 -0.5 * l
                     + l * i as f64 / (n - 1) as f64
-                    + if rng.next() % 50 == 0 { f64::NAN } else { 0.0 }
+                    + if rng.u64() % 50 == 0 { f64::NAN } else { 0.0 }
             })
             .collect();
         let np: Vec<usize> = (0..n)
-            .map(|_| if rng.next() % 60 == 0 { 1 } else { 3 })
+            .map(|_| if rng.u64() % 60 == 0 { 1 } else { 3 })
             .collect();
         let total: usize = np.iter().sum();
         let depth = rng.value(2.0, 30.0);
@@ -229,7 +192,7 @@ fn statics_survive_adversarial_input() {
                 &env,
                 t,
                 t,
-                (rng.next() % 2) as i32,
+                (rng.u64() % 2) as i32,
                 rng.value(0.5, depth),
                 gyr.as_ptr(),
                 &mut *loading,
@@ -258,8 +221,8 @@ fn statics_survive_adversarial_input() {
             ]));
         }
         for _ in 0..4 {
-            let scenario = (rng.next() % 5) as i32;
-            let observation = (rng.next() % 3) as i32;
+            let scenario = (rng.u64() % 5) as i32;
+            let observation = (rng.u64() % 3) as i32;
             let g = SsmlpGrounding {
                 scenario,
                 observation,
@@ -296,7 +259,7 @@ fn statics_survive_adversarial_input() {
             let mut shear = [0.0; 64];
             let mut moment = [0.0; 64];
             let mut len = 0;
-            let cap = (rng.next() % 70) as usize;
+            let cap = (rng.u64() % 70) as usize;
             let st = unsafe {
                 ssmlp_still_water_loads(
                     &*hull,
@@ -387,7 +350,7 @@ fn statics_survive_adversarial_input() {
         let st = unsafe {
             ssmlp_freeing_force(
                 rng.value(0.0, 1e8),
-                (rng.next() % 7) as i32 - 1,
+                (rng.u64() % 7) as i32 - 1,
                 rng.value(0.0, 2.0),
                 rng.value(-1.0, 1.0),
                 rng.value(0.0, 1e5),

@@ -9,44 +9,9 @@
 
 mod common;
 
+use ssmlp::adversarial::Input;
 use ssmlp_ffi::*;
 use std::ptr::{null, null_mut};
-
-struct Rng(u64);
-impl Rng {
-    fn next(&mut self) -> u64 {
-        self.0 = self.0.wrapping_add(0x9E37_79B9_7F4A_7C15);
-        let mut z = self.0;
-        z = (z ^ (z >> 30)).wrapping_mul(0xBF58_476D_1CE4_E5B9);
-        z = (z ^ (z >> 27)).wrapping_mul(0x94D0_49BB_1331_11EB);
-        z ^ (z >> 31)
-    }
-    fn uniform(&mut self) -> f64 {
-        (self.next() >> 11) as f64 / (1u64 << 53) as f64
-    }
-    /// Mostly plausible values in [lo, hi], one in `odds` something nasty.
-    fn value(&mut self, lo: f64, hi: f64, odds: u64) -> f64 {
-        const NASTY: [f64; 12] = [
-            0.0,
-            -0.0,
-            -1.0,
-            5e-324,
-            1e300,
-            f64::MAX,
-            f64::MIN_POSITIVE,
-            f64::NAN,
-            f64::INFINITY,
-            f64::NEG_INFINITY,
-            1e-12,
-            -1e12,
-        ];
-        if self.next() % odds == 0 {
-            NASTY[(self.next() % NASTY.len() as u64) as usize]
-        } else {
-            lo + (hi - lo) * self.uniform()
-        }
-    }
-}
 
 fn c_finite(z: &SsmlpComplex) -> bool {
     z.re.is_finite() && z.im.is_finite()
@@ -89,7 +54,7 @@ fn sweep(
 
 #[test]
 fn wave_stage_survives_adversarial_input() {
-    let mut rng = Rng(0x005e_ed0f_5ea5);
+    let mut rng = Input::seeded(0x005e_ed0f_5ea5);
     let mut env: SsmlpEnvironment = *zeroed();
     unsafe { ssmlp_environment_default(&mut env, std::ptr::null_mut()) };
     let mut hull: Box<SsmlpHull> = zeroed();
@@ -149,21 +114,21 @@ fn wave_stage_survives_adversarial_input() {
     for round in 0..60 {
         // A small box hull (fast in debug builds), sometimes a ship form.
         let (l, b, d) = (
-            rng.value(5.0, 200.0, 40),
-            rng.value(2.0, 40.0, 40),
-            rng.value(2.0, 25.0, 40),
+            rng.value_or_nasty(5.0, 200.0, 40),
+            rng.value_or_nasty(2.0, 40.0, 40),
+            rng.value_or_nasty(2.0, 25.0, 40),
         );
-        let n_st = 3 + (rng.next() % 9) as usize;
+        let n_st = 3 + (rng.u64() % 9) as usize;
         let st = if round % 3 == 0 {
             unsafe {
                 ssmlp_hull_ship_form(
                     l,
                     b,
                     d,
-                    rng.value(0.2, 0.9, 20) * d,
-                    rng.value(0.5, 0.9, 20),
-                    rng.value(0.6, 0.95, 20),
-                    rng.value(0.9, 0.999, 20),
+                    rng.value_or_nasty(0.2, 0.9, 20) * d,
+                    rng.value_or_nasty(0.5, 0.9, 20),
+                    rng.value_or_nasty(0.6, 0.95, 20),
+                    rng.value_or_nasty(0.9, 0.999, 20),
                     n_st,
                     &mut *hull,
                     std::ptr::null_mut(),
@@ -175,11 +140,11 @@ fn wave_stage_survives_adversarial_input() {
         if st != SsmlpStatus::Ok {
             continue;
         }
-        let t = rng.value(0.1, 0.9, 30) * d;
+        let t = rng.value_or_nasty(0.1, 0.9, 30) * d;
         let gyr = [
-            rng.value(0.1, 0.5, 30) * b,
-            rng.value(0.1, 0.4, 30) * l,
-            rng.value(0.1, 0.4, 30) * l,
+            rng.value_or_nasty(0.1, 0.5, 30) * b,
+            rng.value_or_nasty(0.1, 0.4, 30) * l,
+            rng.value_or_nasty(0.1, 0.4, 30) * l,
         ];
         let st = unsafe {
             ssmlp_loading_displacement(
@@ -188,7 +153,7 @@ fn wave_stage_survives_adversarial_input() {
                 t,
                 t,
                 1,
-                rng.value(0.1, 1.0, 30) * d,
+                rng.value_or_nasty(0.1, 1.0, 30) * d,
                 gyr.as_ptr(),
                 &mut *loading,
                 std::ptr::null_mut(),
@@ -204,49 +169,49 @@ fn wave_stage_survives_adversarial_input() {
             continue;
         }
         // Perturb the condition: contacts, reference point, damping, multipoles.
-        let n_c = (rng.next() % 4) as u32; // 3 is too many
+        let n_c = (rng.u64() % 4) as u32; // 3 is too many
         cond.n_contacts = n_c;
         for c in cond.contacts.iter_mut() {
-            let kind = (rng.next() % 5) as i32 - 1; // -1 and 4 invalid
+            let kind = (rng.u64() % 5) as i32 - 1; // -1 and 4 invalid
             if unsafe { ssmlp_soil_preset(kind, &mut c.soil, std::ptr::null_mut()) }
                 != SsmlpStatus::Ok
             {
-                c.soil.shear_modulus_pa = rng.value(1e5, 1e9, 4);
-                c.soil.poisson_ratio = rng.value(0.0, 0.49, 4);
-                c.soil.density_kg_m3 = rng.value(1000.0, 3000.0, 4);
+                c.soil.shear_modulus_pa = rng.value_or_nasty(1e5, 1e9, 4);
+                c.soil.poisson_ratio = rng.value_or_nasty(0.0, 0.49, 4);
+                c.soil.density_kg_m3 = rng.value_or_nasty(1000.0, 3000.0, 4);
             }
-            c.length_m = rng.value(0.5, 0.3 * l, 10);
-            c.breadth_m = rng.value(0.5, b, 10);
-            c.embedment_m = rng.value(0.0, 3.0, 10);
-            c.x_m = rng.value(-0.5 * l, 0.5 * l, 10);
-            c.y_m = if rng.next() % 4 == 0 {
-                rng.value(-b, b, 10)
+            c.length_m = rng.value_or_nasty(0.5, 0.3 * l, 10);
+            c.breadth_m = rng.value_or_nasty(0.5, b, 10);
+            c.embedment_m = rng.value_or_nasty(0.0, 3.0, 10);
+            c.x_m = rng.value_or_nasty(-0.5 * l, 0.5 * l, 10);
+            c.y_m = if rng.u64() % 4 == 0 {
+                rng.value_or_nasty(-b, b, 10)
             } else {
                 0.0
             };
-            c.z_m = rng.value(0.0, 1.0, 10);
-            c.static_reaction_n = rng.value(0.0, 0.2, 10) * cond.body.mass_kg * 9.81;
-            c.static_reaction_x_m = c.x_m + rng.value(-0.5, 0.5, 10) * c.length_m;
+            c.z_m = rng.value_or_nasty(0.0, 1.0, 10);
+            c.static_reaction_n = rng.value_or_nasty(0.0, 0.2, 10) * cond.body.mass_kg * 9.81;
+            c.static_reaction_x_m = c.x_m + rng.value_or_nasty(-0.5, 0.5, 10) * c.length_m;
         }
-        cond.reference_x_m = rng.value(-0.5 * l, 0.5 * l, 20);
-        cond.reference_height_m = rng.value(-d, d, 20);
-        cond.roll_damping_fraction = if rng.next() % 3 == 0 {
-            rng.value(0.0, 0.3, 5)
+        cond.reference_x_m = rng.value_or_nasty(-0.5 * l, 0.5 * l, 20);
+        cond.reference_height_m = rng.value_or_nasty(-d, d, 20);
+        cond.roll_damping_fraction = if rng.u64() % 3 == 0 {
+            rng.value_or_nasty(0.0, 0.3, 5)
         } else {
             0.0
         };
-        cond.n_multipoles = if rng.next() % 5 == 0 {
-            (rng.next() % 80) as u32
+        cond.n_multipoles = if rng.u64() % 5 == 0 {
+            (rng.u64() % 80) as u32
         } else {
             0
         };
-        cond.draft_aft_m = rng.value(0.5, 1.2, 20) * t;
-        let nw = 1 + (rng.next() % 3) as usize;
-        let nh = 1 + (rng.next() % 3) as usize;
-        let omegas: Vec<f64> = (0..nw).map(|_| rng.value(0.05, 5.0, 15)).collect();
-        let heads: Vec<f64> = (0..nh).map(|_| rng.value(-7.0, 7.0, 15)).collect();
+        cond.draft_aft_m = rng.value_or_nasty(0.5, 1.2, 20) * t;
+        let nw = 1 + (rng.u64() % 3) as usize;
+        let nh = 1 + (rng.u64() % 3) as usize;
+        let omegas: Vec<f64> = (0..nw).map(|_| rng.value_or_nasty(0.05, 5.0, 15)).collect();
+        let heads: Vec<f64> = (0..nh).map(|_| rng.value_or_nasty(-7.0, 7.0, 15)).collect();
         let need = nw * nh;
-        let cap = if rng.next() % 6 == 0 { need - 1 } else { need };
+        let cap = if rng.u64() % 6 == 0 { need - 1 } else { need };
         let mut hydro = vec![*zeroed::<SsmlpHydrodynamics>(); need];
         let mut diag = SsmlpDiagnostics::default();
         let gr = grid(&omegas, &heads);
@@ -311,9 +276,9 @@ fn wave_stage_survives_adversarial_input() {
                 &*hull,
                 &cond,
                 &resp[0],
-                rng.value(-l, l, 5),
+                rng.value_or_nasty(-l, l, 5),
                 0.0,
-                rng.value(0.0, d, 5),
+                rng.value_or_nasty(0.0, d, 5),
                 g.as_mut_ptr(),
                 std::ptr::null_mut(),
             )
@@ -328,7 +293,7 @@ fn wave_stage_survives_adversarial_input() {
                 &*loading,
                 &cond,
                 &sweep(gr, &hydro, &resp, None),
-                rng.value(0.0, d, 10),
+                rng.value_or_nasty(0.0, d, 10),
                 &mut *ws,
                 loads.as_mut_ptr(),
                 need,
@@ -359,7 +324,7 @@ fn wave_stage_survives_adversarial_input() {
             },
             SsmlpStatus::Ok
         );
-        let short = rng.next() % 8 == 0;
+        let short = rng.u64() % 8 == 0;
         let mut strips = vec![SsmlpStripRecord::default(); ls];
         let mut forces = vec![SsmlpStationForce::default(); lf];
         let mut hydro_rec = vec![*zeroed::<SsmlpHydrodynamics>(); need];
@@ -432,7 +397,7 @@ fn wave_stage_survives_adversarial_input() {
                 };
                 ((st_solve, d_solve), (st_rec, d_rec))
             };
-        let axis = rng.value(0.0, d, 10);
+        let axis = rng.value_or_nasty(0.0, d, 10);
         let ((st_again, _), (st_fast, _)) = both_paths(axis, &mut again, &mut fast);
         assert_eq!(
             st_fast, st_again,
@@ -524,26 +489,26 @@ fn wave_stage_survives_adversarial_input() {
 
 #[test]
 fn spectra_and_statistics_survive_adversarial_input() {
-    let mut rng = Rng(0xabcdef);
+    let mut rng = Input::seeded(0xabcdef);
     for _ in 0..3000 {
         let spectrum = SsmlpSpectrum {
-            kind: (rng.next() % 9) as i32 - 1,
+            kind: (rng.u64() % 9) as i32 - 1,
             reserved: 0,
-            hs_m: rng.value(0.1, 15.0, 6),
-            period_s: rng.value(2.0, 20.0, 6),
-            gamma: rng.value(1.0, 7.0, 6),
-            wind_speed_m_s: rng.value(1.0, 40.0, 6),
+            hs_m: rng.value_or_nasty(0.1, 15.0, 6),
+            period_s: rng.value_or_nasty(2.0, 20.0, 6),
+            gamma: rng.value_or_nasty(1.0, 7.0, 6),
+            wind_speed_m_s: rng.value_or_nasty(1.0, 40.0, 6),
         };
-        let n = (rng.next() % 12) as usize;
+        let n = (rng.u64() % 12) as usize;
         let omegas: Vec<f64> = (0..n)
-            .map(|i| 0.1 + 0.3 * i as f64 + if rng.next() % 30 == 0 { f64::NAN } else { 0.0 })
+            .map(|i| 0.1 + 0.3 * i as f64 + if rng.u64() % 30 == 0 { f64::NAN } else { 0.0 })
             .collect();
-        let rao: Vec<f64> = (0..n).map(|_| rng.value(0.0, 5.0, 10)).collect();
-        let tn = (rng.next() % 6) as usize;
+        let rao: Vec<f64> = (0..n).map(|_| rng.value_or_nasty(0.0, 5.0, 10)).collect();
+        let tn = (rng.u64() % 6) as usize;
         let tw: Vec<f64> = (0..tn)
-            .map(|i| rng.value(0.0, 1.0, 10) + i as f64)
+            .map(|i| rng.value_or_nasty(0.0, 1.0, 10) + i as f64)
             .collect();
-        let td: Vec<f64> = (0..tn).map(|_| rng.value(0.0, 3.0, 10)).collect();
+        let td: Vec<f64> = (0..tn).map(|_| rng.value_or_nasty(0.0, 3.0, 10)).collect();
         let mut s = SsmlpStatistics {
             rms: -7.0,
             ..Default::default()
@@ -558,8 +523,8 @@ fn spectra_and_statistics_survive_adversarial_input() {
                 tw.as_ptr(),
                 td.as_ptr(),
                 tn,
-                rng.value(9.0, 10.0, 20),
-                rng.value(100.0, 1e5, 10),
+                rng.value_or_nasty(9.0, 10.0, 20),
+                rng.value_or_nasty(100.0, 1e5, 10),
                 &mut s,
                 &mut d,
             )
@@ -589,7 +554,7 @@ fn spectra_and_statistics_survive_adversarial_input() {
                 tw.as_ptr(),
                 td.as_ptr(),
                 tn,
-                rng.value(0.0, 5.0, 5),
+                rng.value_or_nasty(0.0, 5.0, 5),
                 9.81,
                 &mut density,
                 std::ptr::null_mut(),
@@ -608,11 +573,11 @@ fn spectra_and_statistics_survive_adversarial_input() {
                 n,
                 &spectrum,
                 9.81,
-                rng.value(100.0, 1e5, 10),
-                (rng.next() % 4) as i32,
-                rng.value(-5.0, 5.0, 10),
-                rng.value(-20.0, 20.0, 10),
-                rng.value(0.1, 30.0, 10),
+                rng.value_or_nasty(100.0, 1e5, 10),
+                (rng.u64() % 4) as i32,
+                rng.value_or_nasty(-5.0, 5.0, 10),
+                rng.value_or_nasty(-20.0, 20.0, 10),
+                rng.value_or_nasty(0.1, 30.0, 10),
                 &mut hs,
                 &mut found,
                 &mut d,

@@ -229,7 +229,7 @@ fn barge_aground_example_reproduces_table2() {
     }
 }
 
-/// `c-examples/bits.c` prints exact results (%a) for the ARM comparison of `.ci/arm.sh`; here it
+/// `tests/c/bits.c` prints exact results (%a) for the ARM comparison of `.ci/arm.sh`; here it
 /// must run cleanly and agree with the core's own values, bit for bit.
 #[test]
 fn bits_example_prints_the_core_values_exactly() {

@@ -172,7 +172,7 @@ fn built_in_run_reports_the_library_values() {
         "{hs_ft} vs {}",
         m_to_ft(hs)
     );
-    // The paper: 4–5 ft (its Lewis forms); ours with close-fit sections, see the README.
+    // The paper: 4–5 ft (its Lewis forms); ours with close-fit sections (docs/verification.md §1).
     assert!((4.0..6.0).contains(&hs_ft));
 
     // The 5 ft sea at 0°: the largest total bending moment and its station.

@@ -6,6 +6,7 @@
 mod common;
 
 use common::{abi_barge, abi_env, heap_zeroed};
+use ssmlp::adversarial::Input;
 use ssmlp_core::dynamics::{Condition, Contact, RigidBody, Seabed, SectionMethod};
 use ssmlp_core::environment::Environment;
 use ssmlp_core::hull::Hull;
@@ -529,38 +530,6 @@ fn spoiled_arguments_are_refused_naming_them() {
     assert_eq!(r.events[0].least_force_n, 0.0);
 }
 
-/// SplitMix64 for the seeded fuzz below.
-struct Rng(u64);
-
-impl Rng {
-    fn next(&mut self) -> u64 {
-        self.0 = self.0.wrapping_add(0x9E37_79B9_7F4A_7C15);
-        let mut z = self.0;
-        z = (z ^ (z >> 30)).wrapping_mul(0xBF58_476D_1CE4_E5B9);
-        z = (z ^ (z >> 27)).wrapping_mul(0x94D0_49BB_1331_11EB);
-        z ^ (z >> 31)
-    }
-
-    /// Mostly a value in [lo, hi], one in four something nasty.
-    fn value(&mut self, lo: f64, hi: f64) -> f64 {
-        const NASTY: [f64; 8] = [
-            0.0,
-            -1.0,
-            5e-324,
-            1e300,
-            f64::NAN,
-            f64::INFINITY,
-            f64::NEG_INFINITY,
-            1e-12,
-        ];
-        if self.next() % 4 == 0 {
-            NASTY[(self.next() % NASTY.len() as u64) as usize]
-        } else {
-            lo + (hi - lo) * ((self.next() >> 11) as f64 / (1u64 << 53) as f64)
-        }
-    }
-}
-
 fn sample_finite(s: &SsmlpSimSample) -> bool {
     let mut v = vec![s.time_s, s.elevation_m];
     v.extend(s.motion);
@@ -598,29 +567,29 @@ fn random_and_nasty_simulations_never_succeed_with_nonsense() {
     // with finite figures; a refused build leaves the model unbuilt, and an unbuilt model is
     // refused by every later call.
     let mut a = abi();
-    let mut rng = Rng(0x51u64 << 40 | 7);
+    let mut rng = Input::seeded(0x51u64 << 40 | 7);
     // SAFETY: all-zero bytes are a valid unbuilt model and simulation.
     let (mut m, mut s): (Box<SsmlpSimModel>, Box<SsmlpSimulation>) =
         unsafe { (heap_zeroed(), heap_zeroed()) };
     let (mut built_models, mut runs) = (0, 0);
     for round in 0..24 {
         let mut sea = sea();
-        if rng.next() % 3 == 0 {
+        if rng.u64() % 3 == 0 {
             sea.kind = SSMLP_SIM_SEA_REGULAR;
-            sea.amplitude_m = rng.value(0.01, 2.0);
-            sea.omega_rad_s = rng.value(0.2, 3.0);
+            sea.amplitude_m = rng.value_or_nasty(0.01, 2.0, 4);
+            sea.omega_rad_s = rng.value_or_nasty(0.2, 3.0, 4);
         } else {
-            sea.n_components = 1 + (rng.next() % 24) as u32;
-            sea.seed = rng.next();
-            sea.spectrum.hs_m = rng.value(0.1, 4.0);
+            sea.n_components = 1 + (rng.u64() % 24) as u32;
+            sea.seed = rng.u64();
+            sea.spectrum.hs_m = rng.value_or_nasty(0.1, 4.0, 4);
         }
         let mut u = setup();
-        u.heading_rad = rng.value(0.0, 6.3);
-        u.friction = rng.value(0.0, 0.8);
-        u.omega_design_rad_s = rng.value(0.0, 2.0);
-        u.n_kernel = [8, 12, 16, 24][(rng.next() % 4) as usize];
-        u.n_poles = (rng.next() % 17) as u32;
-        u.axis_z_m = rng.value(0.0, 5.0);
+        u.heading_rad = rng.value_or_nasty(0.0, 6.3, 4);
+        u.friction = rng.value_or_nasty(0.0, 0.8, 4);
+        u.omega_design_rad_s = rng.value_or_nasty(0.0, 2.0, 4);
+        u.n_kernel = [8, 12, 16, 24][(rng.u64() % 4) as usize];
+        u.n_poles = (rng.u64() % 17) as u32;
+        u.axis_z_m = rng.value_or_nasty(0.0, 5.0, 4);
         let (st, d) = build(&mut a, &sea, &u, &mut m);
         let code = st as i32;
         assert!(code <= 0, "round {round}: build {st:?} {d:?}");
@@ -642,13 +611,13 @@ fn random_and_nasty_simulations_never_succeed_with_nonsense() {
         } else {
             assert!((st as i32) < 0, "round {round}: info {st:?}");
         }
-        let step_s = if rng.next() % 2 == 0 {
+        let step_s = if rng.u64() % 2 == 0 {
             0.0
         } else {
-            rng.value(0.001, 0.05)
+            rng.value_or_nasty(0.001, 0.05, 4)
         };
-        let ramp_s = rng.value(0.0, 5.0);
-        let law = (rng.next() % 2) as u32;
+        let ramp_s = rng.value_or_nasty(0.0, 5.0, 4);
+        let law = (rng.u64() % 2) as u32;
         // SAFETY: live boxes.
         let st = unsafe {
             ssmlp_simulation_init(
@@ -668,7 +637,7 @@ fn random_and_nasty_simulations_never_succeed_with_nonsense() {
         }
         for _ in 0..4 {
             let mut sample = SsmlpSimSample::default();
-            let n = (rng.next() % 400) as usize;
+            let n = (rng.u64() % 400) as usize;
             // SAFETY: live boxes.
             let st = unsafe { ssmlp_simulation_step(&*m, &mut *s, n, &mut sample, null_mut()) };
             if st != SsmlpStatus::Ok {

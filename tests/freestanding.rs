@@ -29,7 +29,7 @@ fn freestanding_program_links_and_runs_without_libc() {
             "-I",
         ])
         .arg(root().join("include"))
-        .arg(root().join("c-examples/freestanding.c"))
+        .arg(root().join("tests/c/freestanding.c"))
         .arg(staticlib())
         .arg("-lgcc")
         .arg("-o")

@@ -1,6 +1,7 @@
-//! The paper's two cases end to end: the trends the paper reports, asserted, and
-//! where the bending moment crosses the rule design value, recorded (printed; run with
-//! `--nocapture`, or `cargo run --release --example paper_cases` for the full tables).
+//! The paper's two cases end to end: the trends the paper reports and where the bending
+//! moment crosses the rule design value, asserted within stated bands (the values are
+//! printed with `--nocapture`; `cargo run --release -- paper` prints the full tables), and
+//! the paper barge's roll restoring aground against the salvage handbook's.
 //!
 //! Trends (paper pp. 8–10): heave falls with embedment; the resonance moves up from clay to
 //! sand to rock and rock leaves very little heave; the maximum bending moment lies close to
@@ -162,7 +163,10 @@ fn barge_bending_in_stern_seas_grows_near_the_ground_reaction() {
         20.0,
     )
     .unwrap();
-    // Recorded, not asserted: the paper finds the design value crossed at 4–5 ft.
+    // The paper finds the design value crossed at Hs 4–5 ft. Its range is read off a figure
+    // and its statistic and period law are not stated (we infer a one-parameter sea and the
+    // most probable maximum in 3 h, docs/verification.md §1), so the band is the paper's
+    // range widened by 20 % at each end (PAPER_BAND).
     let (k, hs) = crossing.expect("crossed below 20 m");
     eprintln!(
         "RECORD barge design {:.0} LT·ft crossed at Hs = {:.2} ft (x = {:.1} ft); paper: 4–5 ft",
@@ -170,6 +174,20 @@ fn barge_bending_in_stern_seas_grows_near_the_ground_reaction() {
         m_to_ft(hs),
         m_to_ft(barge.hull.x[k])
     );
+    assert!(
+        within_paper_band(m_to_ft(hs), 4.0, 5.0),
+        "barge: Hs {} ft",
+        m_to_ft(hs)
+    );
+}
+
+/// How far outside the paper's stated range a design crossing may fall, as a fraction of the
+/// range's ends.
+const PAPER_BAND: f64 = 0.2;
+
+/// True when `hs` lies in the paper's range [lo, hi] widened by [`PAPER_BAND`].
+fn within_paper_band(hs: f64, lo: f64, hi: f64) -> bool {
+    ((1.0 - PAPER_BAND) * lo..=(1.0 + PAPER_BAND) * hi).contains(&hs)
 }
 
 #[test]
@@ -243,6 +261,9 @@ fn tanker_heave_falls_with_embedment_and_bending_crosses_the_design_value() {
         design / 1e6,
         tanker.hull.x[k]
     );
+    // The paper: 3–4 m, in the band of the barge's crossing; our tanker is also a parametric
+    // form of the paper's Table 3 (paper.rs), not the ship's own lines.
+    assert!(within_paper_band(hs, 3.0, 4.0), "tanker: Hs {hs} m");
 }
 
 #[test]
@@ -284,4 +305,51 @@ fn barge_study_matrix_heave_falls_with_embedment_at_every_heading() {
             }
         }
     }
+}
+
+/// The roll restoring of the equation of motion about R, with its ground-reaction term
+/// (hydrodynamics.md §4: `C44 = ρg[∫b³/12 dx + ∇z_B] − W z_G + R z_g`), is the salvage
+/// handbook's righting moment aground, `(W − R)·GM_v` with the virtual `KG_v = W·KG/(W − R)`
+/// (statics.md §2.5): two derivations in two modules that must meet for a level ship on the
+/// ground, whatever the reaction. Afloat (R = 0) both are `W·GM`.
+#[test]
+fn roll_restoring_aground_is_the_salvage_righting_moment() {
+    use ssmlp_core::dynamics::restoring;
+    use ssmlp_core::statics::grounding::equilibrium;
+    use ssmlp_core::statics::salvage::stability_aground;
+    use ssmlp_core::statics::{Grounding, Observation, Scenario};
+    let ship = paper::barge().unwrap();
+    let kg = ship.loading.kg;
+    let (l, b, _, t) = paper::barge_dimensions();
+    let mut checked = 0;
+    for draft_ft in [8.9, 8.5, 7.0, 5.0] {
+        // Level on a shelf under the whole bottom: the reaction's centre is amidships.
+        let g = Grounding {
+            scenario: Scenario::Shelf {
+                x_start: ship.hull.x_ap,
+                x_end: ship.hull.x_ap + l,
+            },
+            observation: Observation::Drafts {
+                aft: ft_to_m(draft_ft),
+                fwd: ft_to_m(draft_ft),
+            },
+            contact_breadth: b,
+        };
+        let eq = equilibrium(&ship.hull, &ship.loading, &ship.env, &g).unwrap();
+        assert!(eq.reaction > 0.0 && ft_to_m(draft_ft) < t);
+        let grounded = ship.grounded(eq, Soil::preset(SoilKind::Clay), 0.0);
+        let cond = ship.condition(&grounded).unwrap();
+        let c44 = restoring(&cond).unwrap()[3][3];
+        let aground = stability_aground(&eq, kg).unwrap();
+        // Both integrate the same box on the same stations: round-off apart.
+        let rel = (c44 / aground.righting_per_rad - 1.0).abs();
+        assert!(
+            rel < 1e-9,
+            "draft {draft_ft} ft, R {} N: C44 {c44} vs (W − R)GM_v {}",
+            eq.reaction,
+            aground.righting_per_rad
+        );
+        checked += 1;
+    }
+    assert_eq!(checked, 4);
 }

@@ -8,7 +8,7 @@
 //! reentrant. The header `include/ssmlp.h` is generated from this crate by cbindgen.
 //!
 //! The C static library is this crate built with `--features panic-handler` under the
-//! `release-lto` profile (panic = "abort"): see the README.
+//! `release-lto` profile (panic = "abort"): see docs/c-abi.md §3.
 #![no_std]
 #![deny(missing_docs)]
 // The doc comments of the exported items become the C header's comments, written for C: each

@@ -22,7 +22,7 @@ thread_local! {
 }
 
 fuzz_target!(|data: &[u8]| {
-    let mut i = Input(data);
+    let mut i = Input::bytes(data);
     let mut env = SsmlpEnvironment {
         water_density_kg_m3: 1025.0,
         gravity_m_s2: 9.80665,

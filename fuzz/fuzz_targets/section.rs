@@ -6,7 +6,7 @@ use ssmlp_fuzz::{finite, Input};
 use std::ptr::null_mut;
 
 fuzz_target!(|data: &[u8]| {
-    let mut i = Input(data);
+    let mut i = Input::bytes(data);
     let mut env = SsmlpEnvironment {
         water_density_kg_m3: 0.0,
         gravity_m_s2: 0.0,

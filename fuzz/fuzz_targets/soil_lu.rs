@@ -10,7 +10,7 @@ fn mat(m: &SsmlpMat6) -> Vec<f64> {
 }
 
 fuzz_target!(|data: &[u8]| {
-    let mut i = Input(data);
+    let mut i = Input::bytes(data);
     let mut soil = SsmlpSoil {
         shear_modulus_pa: 0.0,
         poisson_ratio: 0.0,

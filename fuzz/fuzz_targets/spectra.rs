@@ -5,7 +5,7 @@ use ssmlp_ffi::*;
 use ssmlp_fuzz::{finite, Input};
 
 fuzz_target!(|data: &[u8]| {
-    let mut i = Input(data);
+    let mut i = Input::bytes(data);
     let sp = SsmlpSpectrum {
         kind: i.code(6),
         reserved: 0,

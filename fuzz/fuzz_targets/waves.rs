@@ -16,7 +16,7 @@ fn ok(z: &SsmlpComplex) -> bool {
 static WS: Mutex<Option<Box<SsmlpWaveWorkspace>>> = Mutex::new(None);
 
 fuzz_target!(|data: &[u8]| {
-    let mut i = Input(data);
+    let mut i = Input::bytes(data);
     let mut guard = WS.lock().unwrap_or_else(|e| e.into_inner());
     let ws = guard.get_or_insert_with(|| {
         let mut w: Box<SsmlpWaveWorkspace> = unsafe { Box::new_zeroed().assume_init() };
@@ -40,7 +40,7 @@ fuzz_target!(|data: &[u8]| {
     let mut hull: Box<SsmlpHull> = Box::new(unsafe { std::mem::zeroed() });
     let (l, b, d) = (i.value(2.0, 200.0), i.value(1.0, 40.0), i.value(1.0, 25.0));
     let n_st = 2 + i.count(7);
-    let st = if i.u8() % 2 == 0 {
+    let st = if i.u8().is_multiple_of(2) {
         unsafe { ssmlp_hull_box(l, b, d, n_st, &mut *hull, std::ptr::null_mut()) }
     } else {
         unsafe {

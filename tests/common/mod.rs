@@ -90,10 +90,22 @@ pub fn out_dir() -> PathBuf {
     d
 }
 
-/// Compile `c-examples/<name>` (C, with `-std=c99 -Wall -Wextra -Werror -pedantic`) plus
-/// `extra` flags into `target/c-examples/<stem><suffix>`, linked with the static library.
+/// The source of C program `name`: an example of `c-examples/`, or a program the tests build
+/// for themselves in `tests/c/` (the ABI layout probe, the bit-exact printout, the
+/// freestanding link, the stack painter, the threads).
+pub fn c_source(name: &str) -> PathBuf {
+    let example = root().join("c-examples").join(name);
+    if example.exists() {
+        example
+    } else {
+        root().join("tests/c").join(name)
+    }
+}
+
+/// Compile C program `name` ([`c_source`]; with `-std=c99 -Wall -Wextra -Werror -pedantic`)
+/// plus `extra` flags into `target/c-examples/<stem><suffix>`, linked with the static library.
 pub fn build_c(name: &str, suffix: &str, extra: &[&str]) -> PathBuf {
-    let src = root().join("c-examples").join(name);
+    let src = c_source(name);
     let stem = Path::new(name)
         .file_stem()
         .unwrap()

@@ -2,6 +2,19 @@
 //! end, independence of the reference point, the long-wave limit, and the diagnostic when
 //! the rigid body and the loading disagree.
 
+// A test is a std program: it unwraps (a failure is the test's), uses std, and compares
+// floats exactly where the identity is exact.
+#![allow(
+    clippy::unwrap_used,
+    clippy::expect_used,
+    clippy::panic,
+    clippy::std_instead_of_core,
+    clippy::float_cmp,
+    missing_docs
+)]
+
+mod common;
+
 use ssmlp_core::dynamics::{
     hydrodynamics_sweep, hydrodynamics_sweep_recorded, solve_with, Condition, Contact,
     Hydrodynamics, Response, RigidBody, StripRecord, SweepRecord,
@@ -98,7 +111,7 @@ fn run(
     headings_deg: &[f64],
     axis_z: f64,
 ) -> (Vec<Response>, Vec<SectionalLoads>) {
-    let mut scratch = ssmlp::pipeline::WaveScratch::new();
+    let mut scratch = common::WaveScratch::new();
     let mut ws = scratch.view();
     let mu: Vec<f64> = headings_deg.iter().map(|d| d.to_radians()).collect();
     let n = omegas.len() * mu.len();
@@ -277,7 +290,7 @@ fn recorded_sweep_gives_the_same_loads_without_solving_again() {
         [0.4, 0.9, 1.6],
         [0.0f64, 60f64.to_radians(), 180f64.to_radians()],
     );
-    let mut scratch = ssmlp::pipeline::WaveScratch::new();
+    let mut scratch = common::WaveScratch::new();
     let mut ws = scratch.view();
     let cases = omegas.len() * mu.len();
     let mut h = vec![Hydrodynamics::ZERO; cases];
@@ -475,7 +488,7 @@ fn a_denormal_water_density_gives_finite_loads_or_an_error() {
     let mut b = barge(None);
     let mu = [150f64.to_radians()];
     let cond0 = floating(&b, 0.0, 0.0);
-    let mut scratch = ssmlp::pipeline::WaveScratch::new();
+    let mut scratch = common::WaveScratch::new();
     let mut ws = scratch.view();
     let mut h = vec![Hydrodynamics::ZERO; 1];
     hydrodynamics_sweep(&cond0, &[0.7], &mu, &mut ws, &mut h).unwrap();

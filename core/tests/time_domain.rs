@@ -3,7 +3,20 @@
 //! frequency domain, the RMS of a 3-hour irregular record against the linear prediction,
 //! free decay, and the lift-off threshold.
 
-use ssmlp::pipeline::WaveScratch;
+// A test is a std program: it unwraps (a failure is the test's), uses std, and compares
+// floats exactly where the identity is exact.
+#![allow(
+    clippy::unwrap_used,
+    clippy::expect_used,
+    clippy::panic,
+    clippy::std_instead_of_core,
+    clippy::float_cmp,
+    missing_docs
+)]
+
+mod common;
+
+use common::WaveScratch;
 use ssmlp_core::dynamics::{Condition, Contact, RigidBody, Seabed, SectionMethod};
 use ssmlp_core::environment::Environment;
 use ssmlp_core::hull::Hull;
@@ -109,8 +122,8 @@ fn model_cut_at(
         friction,
         omega_design: 0.0,
     };
-    let mut m = ssmlp::pipeline::time_domain_model();
-    let mut scratch = ssmlp::pipeline::time_domain_scratch();
+    let mut m = common::time_domain_model();
+    let mut scratch = common::time_domain_scratch();
     let mut ws = WaveScratch::new();
     let t = std::time::Instant::now();
     m.build(&setup, &mut ws.view(), &mut scratch).unwrap();
@@ -647,8 +660,8 @@ fn spoiled_inputs_are_refused_naming_the_field() {
         omega_design: 0.0,
     };
     let build = |setup: Setup| {
-        let mut m = ssmlp::pipeline::time_domain_model();
-        let mut scratch = ssmlp::pipeline::time_domain_scratch();
+        let mut m = common::time_domain_model();
+        let mut scratch = common::time_domain_scratch();
         let mut ws = WaveScratch::new();
         m.build(&setup, &mut ws.view(), &mut scratch).map(|_| ())
     };

@@ -2,6 +2,19 @@
 //! assembly and the motion solve, on the paper's box barge (177.15 × 59.06 × 13.153 ft,
 //! draft 8.98 ft).
 
+// A test is a std program: it unwraps (a failure is the test's), uses std, and compares
+// floats exactly where the identity is exact.
+#![allow(
+    clippy::unwrap_used,
+    clippy::expect_used,
+    clippy::panic,
+    clippy::std_instead_of_core,
+    clippy::float_cmp,
+    missing_docs
+)]
+
+mod common;
+
 use ssmlp_core::conventions::Vec3;
 use ssmlp_core::dynamics::{
     extra_load, hydrodynamics, mass_matrix, restoring, solve_motions, solve_with, Condition,
@@ -63,8 +76,8 @@ fn floating<'a>(b: &'a Barge, reference_x: f64) -> Condition<'a> {
     }
 }
 
-fn workspace() -> ssmlp::pipeline::WaveScratch {
-    ssmlp::pipeline::WaveScratch::new()
+fn workspace() -> common::WaveScratch {
+    common::WaveScratch::new()
 }
 
 fn abs6(x: &Vec6) -> [f64; 6] {
@@ -605,53 +618,6 @@ fn close_fit_strips_in_deep_finite_depth_are_deep_water() {
         }) => {}
         other => panic!("{other:?}"),
     }
-}
-
-/// The roll restoring of the equation of motion about R, with its ground-reaction term
-/// (hydrodynamics.md §4: `C44 = ρg[∫b³/12 dx + ∇z_B] − W z_G + R z_g`), is the salvage
-/// handbook's righting moment aground, `(W − R)·GM_v` with the virtual `KG_v = W·KG/(W − R)`
-/// (statics.md §2.5): two derivations in two modules that must meet for a level ship on the
-/// ground, whatever the reaction. Afloat (R = 0) both are `W·GM`.
-#[test]
-fn roll_restoring_aground_is_the_salvage_righting_moment() {
-    use ssmlp_core::dynamics::restoring;
-    use ssmlp_core::statics::grounding::equilibrium;
-    use ssmlp_core::statics::salvage::stability_aground;
-    use ssmlp_core::statics::{Grounding, Observation, Scenario};
-    let ship = ssmlp::paper::barge().unwrap();
-    let kg = ship.loading.kg;
-    let (l, b, _, t) = ssmlp::paper::barge_dimensions();
-    let mut checked = 0;
-    for draft_ft in [8.9, 8.5, 7.0, 5.0] {
-        // Level on a shelf under the whole bottom: the reaction's centre is amidships.
-        let g = Grounding {
-            scenario: Scenario::Shelf {
-                x_start: ship.hull.x_ap,
-                x_end: ship.hull.x_ap + l,
-            },
-            observation: Observation::Drafts {
-                aft: ft_to_m(draft_ft),
-                fwd: ft_to_m(draft_ft),
-            },
-            contact_breadth: b,
-        };
-        let eq = equilibrium(&ship.hull, &ship.loading, &ship.env, &g).unwrap();
-        assert!(eq.reaction > 0.0 && ft_to_m(draft_ft) < t);
-        let grounded = ship.grounded(eq, Soil::preset(SoilKind::Clay), 0.0);
-        let cond = ship.condition(&grounded).unwrap();
-        let c44 = restoring(&cond).unwrap()[3][3];
-        let aground = stability_aground(&eq, kg).unwrap();
-        // Both integrate the same box on the same stations: round-off apart.
-        let rel = (c44 / aground.righting_per_rad - 1.0).abs();
-        assert!(
-            rel < 1e-9,
-            "draft {draft_ft} ft, R {} N: C44 {c44} vs (W − R)GM_v {}",
-            eq.reaction,
-            aground.righting_per_rad
-        );
-        checked += 1;
-    }
-    assert_eq!(checked, 4);
 }
 
 #[test]
