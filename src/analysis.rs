@@ -262,11 +262,11 @@ pub fn grounded_parts(case: &Case, eq: Equilibrium, soil: soil::Soil, e: f64) ->
 /// The condition for `g`, with the case's reference point, roll damping and extra terms.
 pub fn condition<'a>(case: &'a Case, g: &'a Grounded) -> Result<Condition<'a>, AnalysisError> {
     let mut c = case.ship.condition(g).at("condition")?;
-    c.roll_damping_fraction = case.roll_damping_fraction;
-    c.extra = case.extra;
-    c.sections = case.sections;
+    c.roll_damping_fraction = case.waves.roll_damping_fraction;
+    c.extra = case.waves.extra;
+    c.sections = case.waves.sections;
     c.seabed = seabed(case);
-    if case.reference == Reference::CentreOfGravity {
+    if case.waves.reference == Reference::CentreOfGravity {
         c.reference_x_m = c.body.cog_x_m;
         let wl = case
             .ship
@@ -287,13 +287,13 @@ pub fn seabed(case: &Case) -> Seabed {
     Seabed {
         shelf_aft_x_m,
         shelf_fwd_x_m,
-        min_gap_m: case.min_gap_m,
+        min_gap_m: case.waves.min_gap_m,
     }
 }
 
 /// The design values (sagging negative, hogging positive) of the case's rule.
 pub fn design_values(case: &Case, rule: &RuleBending) -> (f64, f64) {
-    if case.design_includes_still_water {
+    if case.design.includes_still_water {
         (rule.total_sag(), rule.total_hog())
     } else {
         (rule.wave_sag, rule.wave_hog)
@@ -361,7 +361,8 @@ pub fn statics(case: &Case) -> Result<Statics, AnalysisError> {
         }
     };
     let still = still_water_loads(&s.hull, &s.loading, &s.env, &eq).at("still water")?;
-    let rule = rule_bending(s.hull.lpp(), 2.0 * max_half_breadth(case), case.rule_cb).at("rule")?;
+    let cb = rule_block_coefficient(case)?;
+    let rule = rule_bending(s.hull.lpp(), 2.0 * max_half_breadth(case), cb).at("rule")?;
     let mut out = Statics {
         eq,
         observed,
@@ -505,31 +506,64 @@ fn lighten_row(
     })
 }
 
-/// The stations of a bit set (bit i: station i), 1-based as a case file counts them, with
-/// their positions in the case's units: "stations 39, 40, 41 (x 79.718, 84.146, 88.575 ft)";
-/// past eight, the first and the last.
-pub fn stations_text(case: &Case, mask: u64) -> String {
-    let u = case.units;
-    let xs = case.ship.hull.stations();
-    let picked: Vec<usize> = (0..64).filter(|i| mask & (1u64 << i) != 0).collect();
-    let show: Vec<usize> = if picked.len() > 8 {
-        vec![picked[0], picked[picked.len() - 1]]
-    } else {
-        picked.clone()
-    };
-    let sep = if picked.len() > 8 { " … " } else { ", " };
-    let numbers: Vec<String> = show.iter().map(|i| (i + 1).to_string()).collect();
-    let positions: Vec<String> = show
-        .iter()
-        .map(|&i| format!("{:.3}", u.len(xs.get(i).copied().unwrap_or(0.0))))
-        .collect();
-    format!(
-        "station{} {} (x {} {})",
-        if picked.len() == 1 { "" } else { "s" },
-        numbers.join(sep),
-        positions.join(sep),
-        u.length()
-    )
+/// The stations a warning names, as data: their indices and positions (SI), and the units
+/// they are written in.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Stations {
+    /// Hull station indices, from 0.
+    pub indices: Vec<usize>,
+    /// Their x in the hull's datum, m.
+    pub x_m: Vec<f64>,
+    /// The case's units, which the text speaks.
+    pub units: crate::unit_system::UnitSystem,
+}
+
+impl Stations {
+    /// The stations of `mask` (bit i: station i) of the case's hull.
+    pub fn of(case: &Case, mask: u64) -> Stations {
+        let xs = case.ship.hull.stations();
+        let indices: Vec<usize> = (0..64).filter(|i| mask & (1u64 << i) != 0).collect();
+        let x_m = indices
+            .iter()
+            .map(|&i| xs.get(i).copied().unwrap_or(0.0))
+            .collect();
+        Stations {
+            indices,
+            x_m,
+            units: case.units,
+        }
+    }
+}
+
+/// "stations 3, 4 (x 12.000, 16.000 ft)", numbered from 1; more than eight give the first
+/// and the last ("stations 1 … 41").
+impl std::fmt::Display for Stations {
+    fn fmt(&self, o: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        let u = self.units;
+        let n = self.indices.len();
+        let show: Vec<usize> = if n > 8 {
+            vec![0, n - 1]
+        } else {
+            (0..n).collect()
+        };
+        let sep = if n > 8 { " … " } else { ", " };
+        let numbers: Vec<String> = show
+            .iter()
+            .map(|&k| (self.indices[k] + 1).to_string())
+            .collect();
+        let positions: Vec<String> = show
+            .iter()
+            .map(|&k| format!("{:.3}", u.len(self.x_m[k])))
+            .collect();
+        write!(
+            o,
+            "station{} {} (x {} {})",
+            if n == 1 { "" } else { "s" },
+            numbers.join(sep),
+            positions.join(sep),
+            u.length()
+        )
+    }
 }
 
 /// The soil model's validity flags in words.
@@ -573,17 +607,17 @@ pub fn max_half_breadth(case: &Case) -> f64 {
 pub fn run(case: &Case) -> Result<Results, AnalysisError> {
     let st = statics(case)?;
     let s = &case.ship;
-    let g = grounded_parts(case, st.eq, case.soil.1, case.embedment_m);
+    let g = grounded_parts(case, st.eq, case.soil.soil, case.soil.embedment_m);
     let cond = condition(case, &g)?;
     let station_depths: Vec<StationDepth> = (0..s.hull.stations().len())
-        .map(|i| match case.sections {
+        .map(|i| match case.waves.sections {
             SectionMethod::CloseFit => station_depth(&cond, i),
             SectionMethod::Lewis => StationDepth::default(),
         })
         .collect();
-    let grid = case.grid.clone();
+    let grid = case.waves.grid.clone();
     let hydro = pipeline::hydrodynamics(&cond, &grid).at("hydrodynamics")?;
-    let (added_mass_infinite, added_mass_zero) = if case.wamit {
+    let (added_mass_infinite, added_mass_zero) = if case.export.wamit {
         (
             Some(pipeline::added_mass_infinite(&cond).at("infinite-frequency added mass")?),
             pipeline::added_mass_zero(&cond).at("zero-frequency added mass")?,
@@ -597,7 +631,7 @@ pub fn run(case: &Case) -> Result<Results, AnalysisError> {
         .hull
         .waterline_at(cond.reference_x_m, cond.draft_aft_m, cond.draft_fwd_m)
         + cond.reference_height_m;
-    let axis_m = case.moment_axis_m.unwrap_or(s.hull.waterline_at(
+    let axis_m = case.waves.moment_axis_m.unwrap_or(s.hull.waterline_at(
         cond.reference_x_m,
         cond.draft_aft_m,
         cond.draft_fwd_m,
@@ -763,7 +797,7 @@ impl WaveStage<'_> {
             self.still,
             spec,
             self.case.ship.env.gravity_m_s2,
-            self.case.duration_s,
+            self.case.waves.duration_s,
             which,
         )
     }
@@ -785,11 +819,11 @@ impl WaveStage<'_> {
             let statistic = pipeline::SeaStatistic {
                 spectrum: &spec,
                 gravity: gacc,
-                duration_s: case.duration_s,
-                which: case.statistic,
+                duration_s: case.waves.duration_s,
+                which: case.waves.statistic,
             };
             for ih in 0..nh {
-                let moment = in_sea(ih, &spec, case.statistic).at("statistics")?;
+                let moment = in_sea(ih, &spec, case.waves.statistic).at("statistics")?;
                 let shear = pipeline::load_in_sea(
                     grid,
                     loads,
@@ -807,7 +841,7 @@ impl WaveStage<'_> {
                     .at("statistics")?
                     .wave;
                 let stat = |rao: Vec<f64>| {
-                    response_statistics(&grid.omegas, &rao, &spec, gacc, case.duration_s)
+                    response_statistics(&grid.omegas, &rao, &spec, gacc, case.waves.duration_s)
                         .at("statistics")
                 };
                 let mode = |m: usize| -> Vec<f64> {
@@ -859,8 +893,8 @@ impl WaveStage<'_> {
             let statistic = pipeline::SeaStatistic {
                 spectrum: &base,
                 gravity: gacc,
-                duration_s: case.duration_s,
-                which: case.statistic,
+                duration_s: case.waves.duration_s,
+                which: case.waves.statistic,
             };
             for ih in 0..nh {
                 let reached = |load, still: &[f64]| {
@@ -873,7 +907,7 @@ impl WaveStage<'_> {
                         load,
                         &base,
                         &statistic,
-                        case.hs_max_m,
+                        case.design.hs_max_m,
                     )
                     .at("allowable Hs")
                 };
@@ -882,9 +916,9 @@ impl WaveStage<'_> {
                     reached(pipeline::VerticalLoad::Shear, still_shear)?,
                 ]);
                 let mut row = Vec::new();
-                for &hs in &case.hs_table_m {
+                for &hs in &case.design.hs_table_m {
                     let spec = base.with_hs(hs).at("BM vs Hs")?;
-                    let m = in_sea(ih, &spec, case.statistic).at("BM vs Hs")?;
+                    let m = in_sea(ih, &spec, case.waves.statistic).at("BM vs Hs")?;
                     row.push((m.max_total, m.max_station));
                 }
                 bm_vs_hs.push(row);
@@ -897,10 +931,10 @@ impl WaveStage<'_> {
                         still,
                         &base,
                         gacc,
-                        case.duration_s,
-                        case.statistic,
+                        case.waves.duration_s,
+                        case.waves.statistic,
                         d,
-                        case.hs_max_m,
+                        case.design.hs_max_m,
                     )
                     .at("design crossing")?;
                     if let Some((k, hs)) = c {
@@ -917,12 +951,17 @@ impl WaveStage<'_> {
                         .map(|io| resp[grid.index(io, ih)].contact_force[c][2].norm())
                         .collect();
                     let mut by_hs = Vec::new();
-                    for &hs in &case.hs_table_m {
+                    for &hs in &case.design.hs_table_m {
                         let spec = base.with_hs(hs).at("ground force vs Hs")?;
-                        let st =
-                            response_statistics(&grid.omegas, &rao, &spec, gacc, case.duration_s)
-                                .at("ground force vs Hs")?;
-                        by_hs.push(st.amplitude(case.statistic));
+                        let st = response_statistics(
+                            &grid.omegas,
+                            &rao,
+                            &spec,
+                            gacc,
+                            case.waves.duration_s,
+                        )
+                        .at("ground force vs Hs")?;
+                        by_hs.push(st.amplitude(case.waves.statistic));
                     }
                     force_by_hs.push(by_hs);
                     // A contact that carries nothing opens in any sea.
@@ -932,11 +971,11 @@ impl WaveStage<'_> {
                             &rao,
                             &base,
                             gacc,
-                            case.duration_s,
-                            case.statistic,
+                            case.waves.duration_s,
+                            case.waves.statistic,
                             0.0,
                             contact.static_reaction_n,
-                            case.hs_max_m,
+                            case.design.hs_max_m,
                         )
                         .at("lift-off Hs")?
                     } else {
@@ -968,8 +1007,6 @@ struct Validity<'a> {
     contacts: &'a [Contact],
 }
 
-/// The warnings of a finished analysis, in words: the case's own, then every flag and
-/// residual a person must know of to trust the numbers.
 /// A warning of a finished analysis: what a person must know to trust the numbers, as
 /// data; the report and `results.json` render it in words (`Display`).
 #[derive(Debug, Clone, PartialEq)]
@@ -987,8 +1024,8 @@ pub enum Warning {
         solved: usize,
         /// The lowest flagged frequency, rad/s.
         from_omega: f64,
-        /// The stations, in words and the case's units.
-        at: String,
+        /// The stations.
+        at: Stations,
     },
     /// A section flag of the shape: `count` of `stations` stations, at `at`.
     SectionsByShape {
@@ -998,8 +1035,8 @@ pub enum Warning {
         count: usize,
         /// Stations solved.
         stations: usize,
-        /// The stations, in words and the case's units.
-        at: String,
+        /// The stations.
+        at: Stations,
     },
     /// The hull is outside the rule's 90–500 m: its C1 is extrapolated.
     RuleLength {
@@ -1108,7 +1145,7 @@ impl std::fmt::Display for Warning {
 fn warnings(case: &Case, st: &Statics, v: &Validity) -> Vec<Warning> {
     let (section_flags, soil_flags, seas, contacts) =
         (v.section_flags, v.soil_flags, v.seas, v.contacts);
-    let grid = &case.grid;
+    let grid = &case.waves.grid;
     let mut warnings: Vec<Warning> = case.warnings.iter().cloned().map(Warning::Case).collect();
     let n_omegas = grid.omegas.len().max(1);
     for (b, what) in SECTION_FLAG_TEXT.iter().enumerate() {
@@ -1119,7 +1156,7 @@ fn warnings(case: &Case, st: &Statics, v: &Validity) -> Vec<Warning> {
         // σ, concavity, tumblehome and draft belong to the shape: count stations; the
         // asymptote and the convergence depend on the frequency.
         let by_frequency = (1 << b) & (FLAG_ASYMPTOTE | FLAG_POOR_CONVERGENCE) != 0;
-        let at = stations_text(case, section_flags.stations[b]);
+        let at = Stations::of(case, section_flags.stations[b]);
         warnings.push(if by_frequency {
             Warning::SectionsByFrequency {
                 what,
@@ -1159,7 +1196,7 @@ fn warnings(case: &Case, st: &Statics, v: &Validity) -> Vec<Warning> {
     if v.min_rcond < 1e-10 {
         warnings.push(Warning::NearlySingular { rcond: v.min_rcond });
     }
-    if contacts.is_empty() && case.grounding.is_none() && case.roll_damping_fraction == 0.0 {
+    if contacts.is_empty() && case.grounding.is_none() && case.waves.roll_damping_fraction == 0.0 {
         warnings.push(Warning::NoRollDamping);
     }
     let lifts: Vec<(String, f64)> = seas
@@ -1190,4 +1227,41 @@ fn warnings(case: &Case, st: &Statics, v: &Validity) -> Vec<Warning> {
         warnings.push(Warning::NoRefloat);
     }
     warnings
+}
+
+/// The block coefficient of the rule moments (statics.md §4): the case's
+/// `design.block_coefficient`, or the hull's own at the drafts the statics start from (the
+/// observed drafts, else the loading's free-floating drafts): ∇/(L B T), B the midship beam
+/// at the deeper draft and T the mean draft.
+pub fn rule_block_coefficient(case: &Case) -> Result<f64, AnalysisError> {
+    if let Some(cb) = case.design.block_coefficient {
+        return Ok(cb);
+    }
+    let ship = &case.ship;
+    let (aft, fwd) = starting_drafts(case);
+    let hydro = ship.hull.hydrostatics(&ship.env, aft, fwd).at("hull")?;
+    let deeper = hydro.draft_aft.max(hydro.draft_fwd);
+    let b = 2.0
+        * ship
+            .hull
+            .half_breadth(ship.hull.stations().len() / 2, deeper);
+    let t = 0.5 * (hydro.draft_aft + hydro.draft_fwd);
+    Ok((hydro.volume / (ship.hull.lpp() * b * t)).clamp(0.0, 1.0))
+}
+
+/// The drafts the statics start from: the observed ones, else the loading's free-floating
+/// drafts (half the depth if there are none).
+fn starting_drafts(case: &Case) -> (f64, f64) {
+    if let Some(Grounding {
+        observation: ssmlp_core::statics::Observation::Drafts { aft, fwd },
+        ..
+    }) = case.grounding
+    {
+        return (aft, fwd);
+    }
+    let ship = &case.ship;
+    let w = ship.loading.total_mass(&ship.hull) * ship.env.gravity_m_s2;
+    free_floating(&ship.hull, &ship.env, w, ship.loading.lcg(&ship.hull))
+        .map(|(a, f, _)| (a, f))
+        .unwrap_or((0.5 * ship.hull.depth, 0.5 * ship.hull.depth))
 }

@@ -414,10 +414,41 @@ pub struct Case {
     pub grounding: Option<Grounding>,
     /// The observation as written, for the report.
     pub observation_text: String,
-    /// The soil and its name.
-    pub soil: (String, Soil),
+    /// `[soil]`: the soil under the contacts and the embedment.
+    pub soil: SoilChoice,
+    /// `[waves]`: the grid and how the wave stage runs.
+    pub waves: Waves,
+    /// Sea states.
+    pub seas: Vec<Sea>,
+    /// `[design]`: what the totals are compared with.
+    pub design: Design,
+    /// Salvage inputs.
+    pub salvage: Salvage,
+    /// Sweep axes.
+    pub sweep: SweepAxes,
+    /// `[export]`: the WAMIT files.
+    pub export: Export,
+    /// The time-domain simulation's settings (`ssmlp simulate`).
+    pub simulation: Simulation,
+    /// What is possible but unusual in the case (a unit mistake, most often), at its line.
+    pub warnings: Vec<CaseWarning>,
+}
+
+/// The `[soil]` table: the soil under the contacts, as the report names it, and the
+/// embedment.
+#[derive(Debug, Clone, PartialEq)]
+pub struct SoilChoice {
+    /// The soil's name for the report (a preset's, or "custom", or the default's reason).
+    pub name: String,
+    /// The soil.
+    pub soil: Soil,
     /// Depth of the soil patch (embedment E), m.
     pub embedment_m: f64,
+}
+
+/// The `[waves]` table: the frequency × heading grid and how the wave stage runs.
+#[derive(Debug, Clone)]
+pub struct Waves {
     /// Frequencies and headings.
     pub grid: Grid,
     /// Reference point.
@@ -436,13 +467,17 @@ pub struct Case {
     pub duration_s: f64,
     /// The statistic the totals and the design check use.
     pub statistic: Statistic,
-    /// Sea states.
-    pub seas: Vec<Sea>,
-    /// Block coefficient for the rule moments.
-    pub rule_cb: f64,
+}
+
+/// The `[design]` table: the design values the totals are compared with.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Design {
+    /// Block coefficient for the rule moments (None: the hull's own, which the analysis
+    /// computes, `analysis::rule_block_coefficient`).
+    pub block_coefficient: Option<f64>,
     /// The design value the totals are compared with: the rule's wave plus design
     /// still-water moment (true), or its wave moment alone (false, the paper's barge).
-    pub design_includes_still_water: bool,
+    pub includes_still_water: bool,
     /// Upper end of the design-crossing search, m.
     pub hs_max_m: f64,
     /// Hs values of the BM-versus-Hs table, m.
@@ -450,18 +485,15 @@ pub struct Case {
     /// The permissible seagoing loads along the length (`[[design.allowable]]`, in increasing
     /// x; empty: the rule's values distributed as the rule distributes them).
     pub allowables: Vec<AllowableRow>,
-    /// Salvage inputs.
-    pub salvage: Salvage,
-    /// Sweep axes.
-    pub sweep: SweepAxes,
+}
+
+/// The `[export]` table.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Export {
     /// Write the WAMIT files.
     pub wamit: bool,
     /// WAMIT's ULEN, m.
     pub ulen_m: f64,
-    /// The time-domain simulation's settings (`ssmlp simulate`).
-    pub simulation: Simulation,
-    /// What is possible but unusual in the case (a unit mistake, most often), at its line.
-    pub warnings: Vec<CaseWarning>,
 }
 
 /// The `[simulation]` table: what `ssmlp simulate` runs (docs/time-domain.md).
@@ -1085,37 +1117,17 @@ fn build(cx: &Ctx, raw: &RawCase) -> Result<Case, CaseError> {
     let seas = seas(cx, &raw.sea, lm)?;
 
     // Design.
-    let (guess_aft, guess_fwd) = draft_guess(&ship, &grounding);
-    let hydro = ship
-        .hull
-        .hydrostatics(&ship.env, guess_aft, guess_fwd)
-        .map_err(|e| cx.core(&raw.hull.span(), "hull", e))?;
-    let cb_default = {
-        let b = ship.hull.half_breadth(
-            ship.hull.stations().len() / 2,
-            hydro.draft_aft.max(hydro.draft_fwd),
-        ) * 2.0;
-        let t = 0.5 * (hydro.draft_aft + hydro.draft_fwd);
-        (hydro.volume / (ship.hull.lpp() * b * t)).clamp(0.0, 1.0)
-    };
     let allowables = allowables(cx, raw)?;
     let (rule_cb, hs_max_m, hs_table_m, with_sw) = match &raw.design {
-        None => (
-            cb_default,
-            20.0,
-            (1..=8).map(|h| h as f64 * lm).collect(),
-            true,
-        ),
+        None => (None, 20.0, (1..=8).map(|h| h as f64 * lm).collect(), true),
         Some(d) => {
             let dd = d.get_ref();
-            let cb = cx
-                .opt(
-                    &dd.block_coefficient,
-                    "design.block_coefficient",
-                    Rule::Within(0.0, 1.0001),
-                    1.0,
-                )?
-                .unwrap_or(cb_default);
+            let cb = cx.opt(
+                &dd.block_coefficient,
+                "design.block_coefficient",
+                Rule::Within(0.0, 1.0001),
+                1.0,
+            )?;
             let hmax = cx
                 .opt(&dd.hs_max, "design.hs_max", Rule::Positive, lm)?
                 .unwrap_or(20.0);
@@ -1175,27 +1187,33 @@ fn build(cx: &Ctx, raw: &RawCase) -> Result<Case, CaseError> {
         items,
         grounding,
         observation_text,
-        soil,
-        embedment_m,
-        grid,
-        reference,
-        roll_damping_fraction: zeta,
-        sections,
-        min_gap_m,
-        extra,
-        moment_axis_m: axis,
-        duration_s,
-        statistic,
+        soil: SoilChoice {
+            name: soil.0,
+            soil: soil.1,
+            embedment_m,
+        },
+        waves: Waves {
+            grid,
+            reference,
+            roll_damping_fraction: zeta,
+            sections,
+            min_gap_m,
+            extra,
+            moment_axis_m: axis,
+            duration_s,
+            statistic,
+        },
         seas,
-        rule_cb,
-        design_includes_still_water: with_sw,
-        hs_max_m,
-        hs_table_m,
-        allowables,
+        design: Design {
+            block_coefficient: rule_cb,
+            includes_still_water: with_sw,
+            hs_max_m,
+            hs_table_m,
+            allowables,
+        },
         salvage,
         sweep,
-        wamit,
-        ulen_m,
+        export: Export { wamit, ulen_m },
         simulation,
         warnings,
     })
@@ -1383,25 +1401,6 @@ fn plausibility(
 
 /// Drafts for the block coefficient: the observed drafts if given, else the loading's
 /// free-floating ones, else the hull's mid-depth.
-fn draft_guess(ship: &Ship, g: &Option<Grounding>) -> (f64, f64) {
-    if let Some(Grounding {
-        observation: Observation::Drafts { aft, fwd },
-        ..
-    }) = g
-    {
-        return (*aft, *fwd);
-    }
-    let w = ship.loading.total_mass(&ship.hull) * ship.env.gravity_m_s2;
-    ssmlp_core::statics::grounding::free_floating(
-        &ship.hull,
-        &ship.env,
-        w,
-        ship.loading.lcg(&ship.hull),
-    )
-    .map(|(a, f, _)| (a, f))
-    .unwrap_or((0.5 * ship.hull.depth, 0.5 * ship.hull.depth))
-}
-
 fn environment(cx: &Ctx, raw: &RawCase) -> Result<Environment, CaseError> {
     let mut env = Environment::default();
     if let Some(e) = &raw.environment {
@@ -2001,28 +2000,9 @@ fn grounding(cx: &Ctx, g: &S<RawGrounding>, ship: &Ship) -> Result<(Grounding, S
         )
     } else {
         let rise = cx.need(&osp, &o.rise, "grounding.observed.rise", Rule::Finite, lm)?;
-        let w = ship.loading.total_mass(&ship.hull) * ship.env.gravity_m_s2;
-        let (ta, tf, _) = ssmlp_core::statics::grounding::free_floating(
-            &ship.hull,
-            &ship.env,
-            w,
-            ship.loading.lcg(&ship.hull),
-        )
-        .map_err(|e| cx.core(&osp, "grounding.observed.rise", e))?;
-        let points = match scenario {
-            Scenario::Pinnacle { x, .. } => [x, x],
-            _ => [a, b],
-        };
-        let d = |x: f64| ship.hull.waterline_at(x, ta, tf) - rise;
         (
-            Observation::Depths {
-                first: d(points[0]),
-                second: if matches!(scenario, Scenario::Pinnacle { .. }) {
-                    0.0
-                } else {
-                    d(points[1])
-                },
-            },
+            Observation::from_keel_rise(&ship.hull, &ship.loading, &ship.env, &scenario, rise)
+                .map_err(|e| cx.core(&osp, "grounding.observed.rise", e))?,
             format!(
                 "keel raised {:.3} {lu} above its free-floating height at the contact",
                 cx.units.len(rise)

@@ -211,8 +211,8 @@ fn check(path: PathBuf, quiet: bool) -> Result<(), ExitCode> {
         } else {
             "free floating"
         },
-        case.grid.omegas.len(),
-        case.grid.headings.len(),
+        case.waves.grid.omegas.len(),
+        case.waves.grid.headings.len(),
         case.seas.len(),
         ssmlp::sweep::count(&case)
     );
@@ -391,7 +391,7 @@ fn simulate(
     let heading_rad = match args.heading {
         Some(h) if h.is_finite() => h.to_radians(),
         Some(h) => return Err(invalid(format!("--heading {h}: give degrees"))),
-        None => case.grid.headings.first().copied().unwrap_or(0.0),
+        None => case.waves.grid.headings.first().copied().unwrap_or(0.0),
     };
     let duration_s = match args.hours {
         Some(h) if h.is_finite() && h > 0.0 && h <= 1000.0 => h * 3600.0,

@@ -31,11 +31,11 @@ pub fn run_files(case: &Case, r: &Results) -> Result<Vec<(String, Vec<u8>)>, Str
             .into_iter()
             .map(|(n, s)| (n, s.into_bytes())),
     );
-    if case.wamit {
+    if case.export.wamit {
         let sc = Scales {
             rho: case.ship.env.water_density_kg_m3,
             g: case.ship.env.gravity_m_s2,
-            ulen: case.ulen_m,
+            ulen: case.export.ulen_m,
         };
         files.push((
             "ssmlp.1".into(),

@@ -323,7 +323,7 @@ pub fn bm_distribution(case: &Case, r: &Results) -> Result<Plot, PlotError> {
             COLOURS[0],
         ));
         curves.push((
-            format!("still ± {}", statistic_name(case.statistic)),
+            format!("still ± {}", statistic_name(case.waves.statistic)),
             still.iter().zip(&max).map(|(s, a)| s + a).collect(),
             COLOURS[1],
         ));
@@ -393,7 +393,7 @@ pub fn bm_distribution(case: &Case, r: &Results) -> Result<Plot, PlotError> {
 pub fn bm_vs_hs(case: &Case, r: &Results) -> Result<Plot, PlotError> {
     let u = case.units;
     let (l, mo) = (u.length(), u.moment());
-    let hs: Vec<f64> = case.hs_table_m.iter().map(|v| u.len(*v)).collect();
+    let hs: Vec<f64> = case.design.hs_table_m.iter().map(|v| u.len(*v)).collect();
     let (dsag, dhog) = (u.moment_of(r.design.0), u.moment_of(r.design.1));
     let all = r.bm_vs_hs.iter().flatten().map(|(t, _)| u.moment_of(*t));
     let sagging = r
@@ -416,7 +416,7 @@ pub fn bm_vs_hs(case: &Case, r: &Results) -> Result<Plot, PlotError> {
             format!(
                 "Largest total bending moment against Hs ({}, {})",
                 case.seas.first().map_or("", |s| s.name.as_str()),
-                statistic_name(case.statistic)
+                statistic_name(case.waves.statistic)
             ),
             h0..h1,
             lo..hi,

@@ -232,11 +232,11 @@ fn write_inputs(o: &mut String, case: &Case, r: &Results) -> std::fmt::Result {
             }
         }
     }
-    let soil = &case.soil.1;
+    let soil = &case.soil.soil;
     writeln!(
         o,
         "soil            {}: G {:.4e} {}, ν {:.3}, ρ {:.5} {}, Vs {:.1} {l}/s, hysteretic damping {:.3}; embedment {:.3} {l}",
-        case.soil.0,
+        case.soil.name,
         soil.shear_modulus_pa / u.stress_pa(),
         u.stress(),
         soil.poisson_ratio,
@@ -244,9 +244,9 @@ fn write_inputs(o: &mut String, case: &Case, r: &Results) -> std::fmt::Result {
         u.density(),
         u.len(soil.shear_wave_velocity_m_s()),
         soil.hysteretic_damping,
-        u.len(case.embedment_m)
+        u.len(case.soil.embedment_m)
     )?;
-    let gr = &case.grid;
+    let gr = &case.waves.grid;
     writeln!(
         o,
         "waves           {} frequencies {:.3}–{:.3} rad/s; headings {} deg",
@@ -262,7 +262,7 @@ fn write_inputs(o: &mut String, case: &Case, r: &Results) -> std::fmt::Result {
     writeln!(
         o,
         "                reference point R: {} (x {:.3} {l}, {:.3} {l} above the baseline); moment axis {:.3} {l} above the baseline",
-        match case.reference {
+        match case.waves.reference {
             Reference::Reaction => "on the waterline above the centre of ground reaction",
             Reference::CentreOfGravity => "at the centre of gravity",
         },
@@ -273,9 +273,9 @@ fn write_inputs(o: &mut String, case: &Case, r: &Results) -> std::fmt::Result {
     writeln!(
         o,
         "                viscous roll damping {:.3} of critical; storm {:.2} h; statistic: {}",
-        case.roll_damping_fraction,
-        case.duration_s / 3600.0,
-        statistic_name(case.statistic)
+        case.waves.roll_damping_fraction,
+        case.waves.duration_s / 3600.0,
+        statistic_name(case.waves.statistic)
     )?;
     write_extra_terms(o, case)?;
     for i in 0..case.seas.len() {
@@ -473,7 +473,7 @@ fn write_rule_values(o: &mut String, case: &Case, r: &Results) -> std::fmt::Resu
         "design values used hogging {:>12.1}  sagging {:>12.1} {mo} ({}), compared with still water ± wave",
         u.moment_of(r.design.1),
         u.moment_of(r.design.0),
-        if case.design_includes_still_water {
+        if case.design.includes_still_water {
             "wave + still-water design"
         } else {
             "wave moment alone"
@@ -558,8 +558,8 @@ fn write_sea_states(o: &mut String, case: &Case, r: &Results) -> std::fmt::Resul
     writeln!(
         o,
         "\n8. SEA STATES: significant and maximum values ({}, {:.2} h)\n{RULE_LINE}",
-        statistic_name(case.statistic),
-        case.duration_s / 3600.0
+        statistic_name(case.waves.statistic),
+        case.waves.duration_s / 3600.0
     )?;
     for sr in &r.seas {
         let hd = r.grid.headings[sr.heading].to_degrees();
@@ -607,7 +607,7 @@ fn write_sea_states(o: &mut String, case: &Case, r: &Results) -> std::fmt::Resul
             u.moment_of(mm.max_total),
             u.len(h.x[k]),
             u.moment_of(sw.moment[k]),
-            statistic_name(case.statistic),
+            statistic_name(case.waves.statistic),
             u.moment_of(mm.wave[k]),
             u.moment_of(sr.moment_significant[k]),
             u.moment_of(if mm.max_total < 0.0 { r.design.0 } else { r.design.1 }),
@@ -630,7 +630,7 @@ fn write_bm_vs_hs(o: &mut String, case: &Case, r: &Results) -> std::fmt::Result 
         o,
         "\n9. BENDING MOMENT AGAINST Hs ({} family, {})\n{RULE_LINE}",
         case.seas.first().map_or("no sea", |s| s.name.as_str()),
-        statistic_name(case.statistic)
+        statistic_name(case.waves.statistic)
     )?;
     writeln!(
         o,
@@ -649,7 +649,7 @@ fn write_bm_vs_hs(o: &mut String, case: &Case, r: &Results) -> std::fmt::Result 
             })
             .collect();
         writeln!(o, "{:>8}{head}", format!("Hs {l}"))?;
-        for (j, hs) in case.hs_table_m.iter().enumerate() {
+        for (j, hs) in case.design.hs_table_m.iter().enumerate() {
             let cells: String = r
                 .bm_vs_hs
                 .iter()
@@ -675,7 +675,7 @@ fn write_bm_vs_hs(o: &mut String, case: &Case, r: &Results) -> std::fmt::Result 
                 None => writeln!(
                     o,
                     "design reached at heading {hd:.0}°: not below Hs {:.2} {l}",
-                    u.len(case.hs_max_m)
+                    u.len(case.design.hs_max_m)
                 )?,
             }
         }
@@ -743,7 +743,7 @@ fn write_validity(o: &mut String, case: &Case, r: &Results) -> std::fmt::Result 
     for w in &r.warnings {
         writeln!(o, "warning: {w}")?;
     }
-    let method = match case.sections {
+    let method = match case.waves.sections {
         ssmlp_core::dynamics::SectionMethod::CloseFit => "close-fit sections on the hull's offsets",
         ssmlp_core::dynamics::SectionMethod::Lewis => "Lewis forms",
     };
@@ -764,7 +764,7 @@ fn write_strength(o: &mut String, case: &Case, r: &Results) -> std::fmt::Result 
     writeln!(
         o,
         "\n10. STRENGTH ALONG THE LENGTH (still water ± {}, every sea and heading)\n{}",
-        statistic_name(case.statistic),
+        statistic_name(case.waves.statistic),
         "-".repeat(78)
     )?;
     writeln!(
@@ -840,7 +840,7 @@ fn write_strength(o: &mut String, case: &Case, r: &Results) -> std::fmt::Result 
                 u.len(*hs),
                 u.len(case.ship.hull.x[*k])
             ),
-            None => format!("not below Hs {:.2} {l}", u.len(case.hs_max_m)),
+            None => format!("not below Hs {:.2} {l}", u.len(case.design.hs_max_m)),
         };
         writeln!(
             o,
@@ -862,14 +862,14 @@ fn write_sections(o: &mut String, case: &Case, r: &Results) -> std::fmt::Result 
     } else {
         format!("water depth {:.3} {l}", u.len(env.water_depth_m))
     };
-    match case.sections {
+    match case.waves.sections {
         SectionMethod::Lewis => {
             return writeln!(o, "sections: Lewis forms (the paper's method), {water}\n");
         }
         SectionMethod::CloseFit => {}
     }
-    let gap = if case.min_gap_m > 0.0 {
-        format!("{:.3} {l}", u.len(case.min_gap_m))
+    let gap = if case.waves.min_gap_m > 0.0 {
+        format!("{:.3} {l}", u.len(case.waves.min_gap_m))
     } else {
         format!(
             "{:.0} % of each station's draft (the default)",
@@ -1186,12 +1186,12 @@ fn write_extra_terms(o: &mut String, case: &Case) -> std::fmt::Result {
     for (name, m, unit) in [
         (
             "damping",
-            &case.extra.damping,
+            &case.waves.extra.damping,
             "N·s/m, N·s or N·m·s per unit velocity",
         ),
         (
             "stiffness",
-            &case.extra.stiffness,
+            &case.waves.extra.stiffness,
             "N/m, N or N·m per unit motion",
         ),
     ] {

@@ -86,7 +86,7 @@ pub struct Run {
 /// Build the model of `case` for `req`.
 pub fn model(case: &Case, req: &Request) -> Result<(Box<Model>, analysis::Statics), AnalysisError> {
     let st = analysis::statics(case)?;
-    let g = analysis::grounded_parts(case, st.eq, case.soil.1, case.embedment_m);
+    let g = analysis::grounded_parts(case, st.eq, case.soil.soil, case.soil.embedment_m);
     let cond = analysis::condition(case, &g)?;
     let spec_sea = case.seas.get(req.sea).ok_or(AnalysisError {
         stage: "simulation",
@@ -95,11 +95,14 @@ pub fn model(case: &Case, req: &Request) -> Result<(Box<Model>, analysis::Static
     let spectrum = spec_sea.spectrum();
     let g_acc = case.ship.env.gravity_m_s2;
     let sea = Sea::new(&spectrum, g_acc, case.simulation.components, req.seed).at("sea")?;
-    let axis_m = case.moment_axis_m.unwrap_or(case.ship.hull.waterline_at(
-        cond.reference_x_m,
-        cond.draft_aft_m,
-        cond.draft_fwd_m,
-    ));
+    let axis_m = case
+        .waves
+        .moment_axis_m
+        .unwrap_or(case.ship.hull.waterline_at(
+            cond.reference_x_m,
+            cond.draft_aft_m,
+            cond.draft_fwd_m,
+        ));
     let setup = Setup {
         cond: &cond,
         loading: &case.ship.loading,

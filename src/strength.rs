@@ -53,10 +53,10 @@ impl Allowables {
 pub fn allowables(case: &Case, rule: &RuleBending, design: (f64, f64)) -> Result<Allowables> {
     let hull = &case.ship.hull;
     let xs = hull.stations();
-    if !case.allowables.is_empty() {
+    if !case.design.allowables.is_empty() {
         let at = |f: fn(&AllowableRow) -> f64| -> Vec<f64> {
             xs.iter()
-                .map(|&x| interpolate(&case.allowables, x, f))
+                .map(|&x| interpolate(&case.design.allowables, x, f))
                 .collect()
         };
         return Ok(Allowables {

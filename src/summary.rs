@@ -320,11 +320,11 @@ impl Summary {
         let allowables = match r.allowables.source {
             crate::strength::AllowableSource::Table => format!(
                 "the case's permissible seagoing moments and shear ({} read-out points, linear between)",
-                case.allowables.len()
+                case.design.allowables.len()
             ),
             crate::strength::AllowableSource::Rule => format!(
                 "the rule's (IACS UR S11) {} and wave shear, distributed along the length as the rule distributes them (0 at the ends)",
-                if case.design_includes_still_water {
+                if case.design.includes_still_water {
                     "wave + design still-water moments"
                 } else {
                     "wave moments"
@@ -335,7 +335,7 @@ impl Summary {
         for sr in &r.seas {
             for (c, g) in sr.ground.iter().enumerate() {
                 let r0 = r.contacts.get(c).map_or(0.0, |k| k.static_reaction_n);
-                let dynamic = g.amplitude(case.statistic);
+                let dynamic = g.amplitude(case.waves.statistic);
                 lift_off.push(LiftOff {
                     sea: sea_name(sr.sea),
                     heading_deg: heading(sr.heading),
@@ -369,8 +369,8 @@ impl Summary {
                 moment: u.moment().to_string(),
             },
             grounded: r.grounded,
-            statistic: statistic_name(case.statistic).to_string(),
-            duration_h: case.duration_s / 3600.0,
+            statistic: statistic_name(case.waves.statistic).to_string(),
+            duration_h: case.waves.duration_s / 3600.0,
             pull_off,
             stability,
             allowables,

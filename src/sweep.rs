@@ -59,7 +59,7 @@ pub fn count(case: &Case) -> usize {
 pub fn run(case: &Case, tick: &(dyn Fn() + Sync)) -> Result<Vec<Row>, AnalysisError> {
     let a = &case.sweep;
     let grid = Grid {
-        omegas: case.grid.omegas.clone(),
+        omegas: case.waves.grid.omegas.clone(),
         headings: a.headings_rad.clone(),
     };
     let base = analysis::statics(case)?;
@@ -85,8 +85,8 @@ pub fn run(case: &Case, tick: &(dyn Fn() + Sync)) -> Result<Vec<Row>, AnalysisEr
                 },
             };
             let aground = analysis::is_aground(case, &eq);
-            let soil0 = a.soils.first().map_or(case.soil.1, |x| x.1);
-            let g = analysis::grounded_parts(case, eq, soil0, case.embedment_m);
+            let soil0 = a.soils.first().map_or(case.soil.soil, |x| x.1);
+            let g = analysis::grounded_parts(case, eq, soil0, case.soil.embedment_m);
             let cond = analysis::condition(case, &g)?;
             let hydro = pipeline::hydrodynamics(&cond, &grid).at("hydrodynamics")?;
             let still = still_water_loads(&s.hull, &s.loading, &s.env, &eq).at("still water")?;
@@ -110,7 +110,7 @@ pub fn run(case: &Case, tick: &(dyn Fn() + Sync)) -> Result<Vec<Row>, AnalysisEr
             let g = analysis::grounded_parts(case, *eq, *soil, e);
             let cond = analysis::condition(case, &g)?;
             let resp = pipeline::responses(&cond, &grid, hydro).at("motions")?;
-            let axis = case.moment_axis_m.unwrap_or(s.hull.waterline_at(
+            let axis = case.waves.moment_axis_m.unwrap_or(s.hull.waterline_at(
                 cond.reference_x_m,
                 cond.draft_aft_m,
                 cond.draft_fwd_m,
@@ -130,8 +130,8 @@ pub fn run(case: &Case, tick: &(dyn Fn() + Sync)) -> Result<Vec<Row>, AnalysisEr
                         still,
                         &spec,
                         gacc,
-                        case.duration_s,
-                        case.statistic,
+                        case.waves.duration_s,
+                        case.waves.statistic,
                     )
                     .at("statistics")?;
                     // Each contact's dynamic vertical force against its static reaction:
@@ -142,9 +142,15 @@ pub fn run(case: &Case, tick: &(dyn Fn() + Sync)) -> Result<Vec<Row>, AnalysisEr
                             .map(|io| resp[grid.index(io, ih)].contact_force[c][2].norm())
                             .collect();
                         forces.push(
-                            response_statistics(&grid.omegas, &rao, &spec, gacc, case.duration_s)
-                                .at("statistics")?
-                                .amplitude(case.statistic),
+                            response_statistics(
+                                &grid.omegas,
+                                &rao,
+                                &spec,
+                                gacc,
+                                case.waves.duration_s,
+                            )
+                            .at("statistics")?
+                            .amplitude(case.waves.statistic),
                         );
                     }
                     let gf = forces.first().copied().unwrap_or(0.0);

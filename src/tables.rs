@@ -272,7 +272,7 @@ pub fn bm_vs_hs(case: &Case, r: &Results) -> Result<Table, csv::Error> {
     for (ih, row) in r.bm_vs_hs.iter().enumerate() {
         for (j, (t, k)) in row.iter().enumerate() {
             w.write_record([
-                format!("{:.4}", u.len(case.hs_table_m[j])),
+                format!("{:.4}", u.len(case.design.hs_table_m[j])),
                 format!("{:.1}", r.grid.headings[ih].to_degrees()),
                 f(u.moment_of(*t)),
                 format!("{:.4}", u.len(case.ship.hull.x[*k])),

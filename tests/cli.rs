@@ -459,7 +459,7 @@ fn wamit_exports_read_back_to_the_library_values() {
         case.ship.env.gravity_m_s2,
         10.0,
     );
-    assert!((case.ulen_m - l).abs() < 1e-9);
+    assert!((case.export.ulen_m - l).abs() < 1e-9);
     let read = |f: &str| std::fs::read_to_string(dir.join("out").join(f)).unwrap();
     let close = |a: f64, b: f64, scale: f64| (a - b).abs() <= 2e-6 * scale.max(1e-300);
 
@@ -789,7 +789,7 @@ fn si_units_give_the_us_results() {
     );
     assert!(rel(a.still.max_moment(), b.still.max_moment()) < 2e-5);
     assert!(rel(a.lighten[0].change_n, b.lighten[0].change_n) < 2e-5);
-    assert_eq!(us.grid, si.grid);
+    assert_eq!(us.waves.grid, si.waves.grid);
     // The report prints the same reaction in each system's unit.
     let ra = ssmlp::analysis::run(&us).unwrap();
     let rb = ssmlp::analysis::run(&si).unwrap();
@@ -951,7 +951,7 @@ fn allowables_along_the_length_meet_the_midship_check_where_they_are_the_same() 
     );
     let with_table = coarse_barge().replacen("[salvage]", &table, 1);
     let t = Case::from_str(&with_table, "t.toml", root()).unwrap();
-    assert_eq!(t.allowables.len(), 2);
+    assert_eq!(t.design.allowables.len(), 2);
     let rt = ssmlp::analysis::run(&t).unwrap();
     assert_eq!(
         rt.allowables.source,
@@ -1012,7 +1012,8 @@ fn finite_depth_exports_the_zero_frequency_limit() {
     let case = Case::from_str(&toml, "deep.toml", root()).unwrap();
     let r = ssmlp::analysis::run(&case).unwrap();
     let zero = r.added_mass_zero.expect("the limit exists in finite depth");
-    let g = ssmlp::analysis::grounded_parts(&case, r.statics.eq, case.soil.1, case.embedment_m);
+    let g =
+        ssmlp::analysis::grounded_parts(&case, r.statics.eq, case.soil.soil, case.soil.embedment_m);
     let cond = ssmlp::analysis::condition(&case, &g).unwrap();
     let w = 2e-4 * (case.ship.env.gravity_m_s2 / 14.0).sqrt();
     let grid = ssmlp::pipeline::Grid {
@@ -1125,11 +1126,14 @@ fn reference_point_does_not_change_the_results() {
     // amplitude by e^{−ik(x_a − x_b)cos μ} and leaves every amplitude as it was.
     let g = a.ship.env.gravity_m_s2;
     let shift = |i: usize| {
-        let (io, ih) = (i / a.grid.headings.len(), i % a.grid.headings.len());
-        let k = a.grid.omegas[io].powi(2) / g;
+        let (io, ih) = (
+            i / a.waves.grid.headings.len(),
+            i % a.waves.grid.headings.len(),
+        );
+        let k = a.waves.grid.omegas[io].powi(2) / g;
         num_complex::Complex64::from_polar(
             1.0,
-            -k * (ra.reference.0 - rb.reference.0) * a.grid.headings[ih].cos(),
+            -k * (ra.reference.0 - rb.reference.0) * a.waves.grid.headings[ih].cos(),
         )
     };
     let scale = ra
@@ -1229,13 +1233,14 @@ fn free_floating_case() {
     let r = ssmlp::analysis::run(&case).unwrap();
     assert!(r.contacts.is_empty() && r.statics.eq.reaction == 0.0);
     let ih = case
+        .waves
         .grid
         .headings
         .iter()
         .position(|h| (h.to_degrees() - 90.0).abs() < 1e-9)
         .unwrap();
     // At ω = 0.05 rad/s the wave is 25 km long on a 54 m barge: heave RAO 1 within 1 %.
-    let heave = r.at_cog[case.grid.index(0, ih)][2].norm();
+    let heave = r.at_cog[case.waves.grid.index(0, ih)][2].norm();
     assert!((heave - 1.0).abs() < 0.01, "{heave}");
     // A free barge in still water carries its own weight: still-water moment ≈ 0.
     assert!(r.statics.still.max_moment().abs() < 1e-6 * r.statics.eq.weight * case.ship.hull.lpp());
@@ -2130,8 +2135,8 @@ fn extra_terms_reach_the_motions_and_the_report() {
         ),
     );
     let case = Case::from_str(&with, "extra.toml", &dir).unwrap();
-    assert_eq!(case.extra.stiffness[2][2], 2.0e6);
-    assert_eq!(case.extra.damping[3][3], 5.0e7);
+    assert_eq!(case.waves.extra.stiffness[2][2], 2.0e6);
+    assert_eq!(case.waves.extra.damping[3][3], 5.0e7);
     let plain = Case::from_str(&base, "plain.toml", &dir).unwrap();
     let (a, b) = (
         ssmlp::analysis::run(&case).unwrap(),

@@ -119,7 +119,7 @@ fn the_plots_show_what_they_should() {
         .crossing
         .iter()
         .all(|c| c.is_some_and(|(_, hs)| hs < ssmlp_core::units::ft_to_m(7.0))));
-    for ih in 0..case.grid.headings.len() {
+    for ih in 0..case.waves.grid.headings.len() {
         let px = img.matches(COLOURS[ih]);
         assert!(px.len() > 200, "heading {ih}: curve missing");
         // Sagging totals grow downwards: small Hs above the line, large Hs below.
@@ -156,14 +156,17 @@ fn the_plots_show_what_they_should() {
 
     // RAOs: all four headings; the beam-seas heave peak where the RAO table puts it.
     let img = render(&dir, "raos.svg", get("raos.svg"));
-    for ih in 0..case.grid.headings.len() {
+    for ih in 0..case.waves.grid.headings.len() {
         assert!(img.matches(COLOURS[ih]).len() > 300, "heading {ih} missing");
     }
     let beam = img.matches(COLOURS[3]);
     let heave_panel: Vec<_> = beam.iter().filter(|p| p.1 < img.h / 3).collect();
     let &&(x_top, _) = heave_panel.iter().min_by_key(|p| p.1).unwrap();
     let peak = r.peaks[3][2].omega; // 1.64 rad/s in clay
-    let (w0, w1) = (case.grid.omegas[0], *case.grid.omegas.last().unwrap());
+    let (w0, w1) = (
+        case.waves.grid.omegas[0],
+        *case.waves.grid.omegas.last().unwrap(),
+    );
     // The chart spans the plot area from about x = 70 px to the right margin: within 8 %.
     let frac = x_top as f64 / img.w as f64;
     let expect = (70.0 + (peak - w0) / (w1 - w0) * (img.w as f64 - 80.0)) / img.w as f64;
@@ -306,7 +309,7 @@ fn the_plots_show_what_they_should() {
     let rows = img.rows_of(DESIGN, 0.4);
     assert!(!rows.is_empty(), "no lift-off line");
     let yl = rows[0];
-    for ih in 0..case.grid.headings.len() {
+    for ih in 0..case.waves.grid.headings.len() {
         let hs = r.lift_off_hs[ih][0].expect("lifts off");
         assert!(hs < ssmlp_core::units::ft_to_m(7.0), "heading {ih}: {hs} m");
         let px = img.matches(COLOURS[ih]);
@@ -318,7 +321,7 @@ fn the_plots_show_what_they_should() {
 
     // The ground-reaction RAOs: every heading in each of the three panels.
     let img = render(&dir, "ground_raos.svg", get("ground_raos.svg"));
-    for ih in 0..case.grid.headings.len() {
+    for ih in 0..case.waves.grid.headings.len() {
         let px = img.matches(COLOURS[ih]);
         // Following seas (0°) push nothing across: its Fy is a line on the axis.
         assert!(

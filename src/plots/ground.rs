@@ -106,7 +106,7 @@ pub fn ground_raos(case: &Case, r: &Results) -> Result<Plot, PlotError> {
 pub fn ground_vs_hs(case: &Case, r: &Results) -> Result<Plot, PlotError> {
     let u = case.units;
     let (l, f) = (u.length(), u.force());
-    let hs: Vec<f64> = case.hs_table_m.iter().map(|v| u.len(*v)).collect();
+    let hs: Vec<f64> = case.design.hs_table_m.iter().map(|v| u.len(*v)).collect();
     let reactions: Vec<f64> = r
         .contacts
         .iter()
@@ -131,7 +131,7 @@ pub fn ground_vs_hs(case: &Case, r: &Results) -> Result<Plot, PlotError> {
             format!(
                 "Dynamic ground force against Hs ({}, {}): the contact opens above its reaction",
                 case.seas.first().map_or("", |s| s.name.as_str()),
-                statistic_name(case.statistic)
+                statistic_name(case.waves.statistic)
             ),
             h0..h1,
             0.0..hi.max(1e-9),

@@ -52,7 +52,7 @@ pub fn strength(case: &Case, r: &Results) -> Result<Plot, PlotError> {
             .titled(
                 &format!(
                     "Strength along the length: still water ± wave ({}) against the allowables",
-                    crate::report::statistic_name(case.statistic)
+                    crate::report::statistic_name(case.waves.statistic)
                 ),
                 ("sans-serif", 18),
             )

@@ -68,6 +68,38 @@ pub enum Observation {
     },
 }
 
+impl Observation {
+    /// The depths at the contact points of `scenario` when the keel has risen `rise` (m)
+    /// above its free-floating height there (statics.md §2.2, "From a keel rise"): the
+    /// loading's free-floating waterline less the rise, at the pinnacle (`second` 0), at the
+    /// two pinnacles, or at the two ends of a shelf.
+    pub fn from_keel_rise(
+        hull: &Hull,
+        loading: &Loading,
+        env: &Environment,
+        scenario: &Scenario,
+        rise: f64,
+    ) -> Result<Observation> {
+        crate::error::finite(Field::ContactDepth, rise)?;
+        let w = loading.total_mass(hull) * env.gravity_m_s2;
+        let (ta, tf, _) = free_floating(hull, env, w, loading.lcg(hull))?;
+        let depth = |x: f64| hull.waterline_at(x, ta, tf) - rise;
+        Ok(match *scenario {
+            Scenario::Pinnacle { x, .. } => Observation::Depths {
+                first: depth(x),
+                second: 0.0,
+            },
+            _ => {
+                let (a, b) = scenario.contact();
+                Observation::Depths {
+                    first: depth(a),
+                    second: depth(b),
+                }
+            }
+        })
+    }
+}
+
 /// A grounding: scenario, observation and the contact breadth for the soil patch (0: the
 /// hull's bottom breadth at the centre of the contact).
 #[derive(Debug, Clone, Copy, PartialEq)]
