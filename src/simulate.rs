@@ -404,15 +404,22 @@ fn g(v: f64) -> String {
 /// The text of a simulation: what was run, how well the model holds, the statistics beside
 /// the linear prediction, the lift-offs and impacts.
 pub fn report(case: &Case, r: &Run) -> String {
+    let mut s = String::new();
+    report_run(&mut s, case, r);
+    report_model(&mut s, case, r);
+    report_statistics(&mut s, case, r);
+    report_lift_off(&mut s, case, r);
+    s
+}
+
+/// THE RUN: the sea, the record, the contact law, the time taken.
+fn report_run(s: &mut String, case: &Case, r: &Run) {
     use std::fmt::Write;
-    let u = case.units;
-    let (l, f, mo) = (u.length(), u.force(), u.moment());
     let m = &r.model;
     let sea = case
         .seas
         .get(r.request.sea)
         .map_or("?", |s| s.name.as_str());
-    let mut s = String::new();
     let _ = writeln!(s, "ssmlp simulate — {}", case.title);
     let _ = writeln!(s, "\nTHE RUN");
     let _ = writeln!(
@@ -452,6 +459,14 @@ pub fn report(case: &Case, r: &Run) -> String {
         "  took {:.2} s to build the model, {:.2} s to simulate, {:.2} s to check the step",
         r.seconds[0], r.seconds[1], r.seconds[2]
     );
+}
+
+/// THE MODEL: the memory's fit, surge, the contact rows, the step halving.
+fn report_model(s: &mut String, case: &Case, r: &Run) {
+    use std::fmt::Write;
+    let u = case.units;
+    let (l, f) = (u.length(), u.force());
+    let m = &r.model;
     let fit = &m.fit;
     let _ = writeln!(s, "\nTHE MODEL (docs/time-domain.md)");
     let _ = writeln!(
@@ -503,6 +518,14 @@ pub fn report(case: &Case, r: &Run) -> String {
             ssmlp_core::time_domain::simulation::MAX_ITERATIONS
         );
     }
+}
+
+/// STATISTICS beside the linear prediction, channel by channel.
+fn report_statistics(s: &mut String, case: &Case, r: &Run) {
+    use std::fmt::Write;
+    let u = case.units;
+    let (l, f, mo) = (u.length(), u.force(), u.moment());
+    let m = &r.model;
     let _ = writeln!(
         s,
         "\nSTATISTICS beside the linear prediction (same sea, same contact, no lift-off)"
@@ -532,11 +555,11 @@ pub fn report(case: &Case, r: &Run) -> String {
         } else {
             ("deg", 1.0f64.to_degrees())
         };
-        row(&mut s, format!("{} at R ({unit})", names[j]), c, scale);
+        row(s, format!("{} at R ({unit})", names[j]), c, scale);
     }
     for (k, c) in r.contact.iter().enumerate() {
         row(
-            &mut s,
+            s,
             format!("contact {} force ({f})", k + 1),
             c,
             u.force_of(1.0),
@@ -545,18 +568,26 @@ pub fn report(case: &Case, r: &Run) -> String {
     for (k, c) in r.cuts.iter().enumerate() {
         let x = m.cuts[k].x_m;
         row(
-            &mut s,
+            s,
             format!("shear at x {} ({f})", g(u.len(x))),
             &c[0],
             u.force_of(1.0),
         );
         row(
-            &mut s,
+            s,
             format!("moment at x {} ({mo})", g(u.len(x))),
             &c[1],
             u.moment_of(1.0),
         );
     }
+}
+
+/// LIFT-OFF AND POUNDING, per contact, and the bending moments at the cuts.
+fn report_lift_off(s: &mut String, case: &Case, r: &Run) {
+    use std::fmt::Write;
+    let u = case.units;
+    let (l, f, mo) = (u.length(), u.force(), u.moment());
+    let m = &r.model;
     let _ = writeln!(s, "\nLIFT-OFF AND POUNDING");
     for (c, ev) in r.stats.events.iter().enumerate().take(m.n_contacts) {
         let p = r.lift_off_prediction.get(c).copied().unwrap_or_default();
@@ -599,7 +630,6 @@ pub fn report(case: &Case, r: &Run) -> String {
             g(u.moment_of(c[1].linear.most_probable_maximum))
         );
     }
-    s
 }
 
 /// The record as CSV: one header row with units, then one row per sample.

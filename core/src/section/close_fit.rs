@@ -1405,156 +1405,150 @@ impl CloseFitWorkspace {
         } else {
             self.matching_map(big_k, k)?
         };
-        let n = self.mesh.n;
-
-        // Incident beam sea to +y: φ_I = (ig/ω) Z₀(z) e^{−iky}, split into its even and odd
-        // parts in y with their gradients.
-        let c = grav / omega;
-        let incident = |p: (f64, f64), sym: Symmetry| -> (C64, C64, C64) {
-            let (y, z) = p;
-            let (s, co) = (libm::sin(k * y), libm::cos(k * y));
-            let (z0, dz0) = (vertical.z0(z), vertical.dz0(z));
-            match sym {
-                Symmetry::Even => (
-                    C64::new(0.0, c * z0 * co),
-                    C64::new(0.0, -c * k * z0 * s),
-                    C64::new(0.0, c * dz0 * co),
-                ),
-                Symmetry::Odd => (
-                    C64::new(c * z0 * s, 0.0),
-                    C64::new(c * k * z0 * co, 0.0),
-                    C64::new(c * dz0 * s, 0.0),
-                ),
-            }
+        let incident = Incident {
+            c: grav / omega,
+            k,
+            vertical: &vertical,
         };
-
         let mut out = CloseFitCoefficients {
             wave_number: k,
-            panels: n,
+            panels: self.mesh.n,
             ..CloseFitCoefficients::default()
         };
-        let cg = vertical.group_velocity(omega);
-        // Even problem: heave radiation (slot 0) and the even diffraction (slot 1).
-        self.factor(Symmetry::Even, big_k, nm)?;
+        let f = Frequency {
+            rho,
+            grav,
+            omega,
+            big_k,
+            cg: vertical.group_velocity(omega),
+            vertical: &vertical,
+            first_m,
+            nm,
+        };
+        self.solve_even(&f, &incident, &mut out)?;
+        if deep {
+            self.circle_map(Symmetry::Odd, Some(big_k))?;
+        }
+        self.solve_odd(&f, &incident, &mut out)?;
+        check_resolved(&out, omega)?;
+        (self.omega, self.vertical, self.solved) = (omega, vertical, true);
+        Ok(out)
+    }
+
+    /// The even problem: heave radiation (slot 0) and the even diffraction (slot 1), and
+    /// their integrals into `out` (a33, b33, the heave exciting force directly and by
+    /// Haskind, the far-field heave damping).
+    fn solve_even(
+        &mut self,
+        f: &Frequency,
+        incident: &Incident,
+        out: &mut CloseFitCoefficients,
+    ) -> Result<()> {
+        let big_k = f.big_k;
+        self.factor(Symmetry::Even, big_k, f.nm)?;
         self.rhs_from(1, |p| {
-            let (_, gy, gz) = incident(p.mid, Symmetry::Even);
+            let (_, gy, gz) = incident.at(p.mid, Symmetry::Even);
             -(gy * p.normal.0 + gz * p.normal.1)
         });
         self.apply(Symmetry::Even, big_k, 0, Some(0));
         self.apply(Symmetry::Even, big_k, 1, None);
         self.heave = self.rhs[0];
+        let (mut i33, mut fk, mut fd, mut hk) = (C0, C0, C0, C0);
+        let [heave, diffraction, _] = &self.rhs;
+        for (p, (&phi3, &phi_d)) in self
+            .mesh
+            .panels()
+            .iter()
+            .zip(heave.iter().zip(diffraction.iter()))
         {
-            let (mut i33, mut fk, mut fd, mut hk) = (C0, C0, C0, C0);
-            let [heave, diffraction, _] = &self.rhs;
-            for (p, (&phi3, &phi_d)) in self
-                .mesh
-                .panels()
-                .iter()
-                .zip(heave.iter().zip(diffraction.iter()))
-            {
-                if p.part != Part::Body {
-                    continue;
-                }
-                let nz = p.body_normal().1;
-                let (phi_i, gy, gz) = incident(p.mid, Symmetry::Even);
-                let dphi_i = gy * p.body_normal().0 + gz * nz;
-                i33 += phi3 * (nz * p.len);
-                fk += phi_i * (nz * p.len);
-                fd += phi_d * (nz * p.len);
-                hk += (phi_i * nz - phi3 * dphi_i) * p.len;
+            if p.part != Part::Body {
+                continue;
             }
-            out.a33 = -2.0 * rho * i33.re;
-            out.b33 = 2.0 * rho * omega * i33.im;
-            let iw = C64::new(0.0, omega * rho * 2.0);
-            out.exciting[1] = iw * (fk + fd);
-            out.exciting_haskind[1] = iw * hk;
-            let a0 = self.far_amplitude(&vertical, 0, first_m, nm);
-            out.far_field_damping[1] = 2.0 * rho * omega * omega * cg * a0.norm_sqr() / grav;
+            let nz = p.body_normal().1;
+            let (phi_i, gy, gz) = incident.at(p.mid, Symmetry::Even);
+            let dphi_i = gy * p.body_normal().0 + gz * nz;
+            i33 += phi3 * (nz * p.len);
+            fk += phi_i * (nz * p.len);
+            fd += phi_d * (nz * p.len);
+            hk += (phi_i * nz - phi3 * dphi_i) * p.len;
         }
-        // Odd problem: sway (slot 0), roll (slot 1), odd diffraction (slot 2).
-        if deep {
-            self.circle_map(Symmetry::Odd, Some(big_k))?;
-        }
-        self.factor(Symmetry::Odd, big_k, nm)?;
+        out.a33 = -2.0 * f.rho * i33.re;
+        out.b33 = 2.0 * f.rho * f.omega * i33.im;
+        let iw = C64::new(0.0, f.omega * f.rho * 2.0);
+        out.exciting[1] = iw * (fk + fd);
+        out.exciting_haskind[1] = iw * hk;
+        let a0 = self.far_amplitude(f.vertical, 0, f.first_m, f.nm);
+        out.far_field_damping[1] = 2.0 * f.rho * f.omega * f.omega * f.cg * a0.norm_sqr() / f.grav;
+        Ok(())
+    }
+
+    /// The odd problem: sway (slot 0), roll (slot 1) and the odd diffraction (slot 2), and
+    /// their integrals into `out` (the sway–roll added mass and damping, the sway force and
+    /// roll moment directly and by Haskind, the far-field sway and roll dampings).
+    fn solve_odd(
+        &mut self,
+        f: &Frequency,
+        incident: &Incident,
+        out: &mut CloseFitCoefficients,
+    ) -> Result<()> {
+        let big_k = f.big_k;
+        self.factor(Symmetry::Odd, big_k, f.nm)?;
         self.rhs_from(2, |p| {
-            let (_, gy, gz) = incident(p.mid, Symmetry::Odd);
+            let (_, gy, gz) = incident.at(p.mid, Symmetry::Odd);
             -(gy * p.normal.0 + gz * p.normal.1)
         });
         self.apply(Symmetry::Odd, big_k, 0, Some(1));
         self.apply(Symmetry::Odd, big_k, 1, Some(2));
         self.apply(Symmetry::Odd, big_k, 2, None);
-        {
-            let mut ints = [[C0; 2]; 2];
-            let (mut fk, mut fd, mut hk) = ([C0; 2], [C0; 2], [C0; 2]);
-            let [sway, roll, diffraction] = &self.rhs;
-            let potentials = sway.iter().zip(roll.iter()).zip(diffraction.iter());
-            for (p, ((&phi2, &phi4), &phi_d)) in self.mesh.panels().iter().zip(potentials) {
-                if p.part != Part::Body {
-                    continue;
-                }
-                let (ny, nz) = p.body_normal();
-                let n4 = p.mid.0 * nz - p.mid.1 * ny;
-                let (phi_i, gy, gz) = incident(p.mid, Symmetry::Odd);
-                let dphi_i = gy * ny + gz * nz;
-                let radiation = [phi2, phi4];
-                for (((na, row), (fk, fd)), (hk, phi_a)) in [ny, n4]
-                    .iter()
-                    .zip(ints.iter_mut())
-                    .zip(fk.iter_mut().zip(fd.iter_mut()))
-                    .zip(hk.iter_mut().zip(radiation))
-                {
-                    for (v, phi_m) in row.iter_mut().zip(radiation) {
-                        // ∫ φ_mode n_a ds: force a per unit velocity of the mode.
-                        *v += phi_m * (na * p.len);
-                    }
-                    *fk += phi_i * (na * p.len);
-                    *fd += phi_d * (na * p.len);
-                    *hk += (phi_i * *na - phi_a * dphi_i) * p.len;
-                }
+        let mut ints = [[C0; 2]; 2];
+        let (mut fk, mut fd, mut hk) = ([C0; 2], [C0; 2], [C0; 2]);
+        let [sway, roll, diffraction] = &self.rhs;
+        let potentials = sway.iter().zip(roll.iter()).zip(diffraction.iter());
+        for (p, ((&phi2, &phi4), &phi_d)) in self.mesh.panels().iter().zip(potentials) {
+            if p.part != Part::Body {
+                continue;
             }
-            let am = |v: C64| -2.0 * rho * v.re;
-            let bm = |v: C64| 2.0 * rho * omega * v.im;
-            out.a22 = am(ints[0][0]);
-            out.b22 = bm(ints[0][0]);
-            out.a44 = am(ints[1][1]);
-            out.b44 = bm(ints[1][1]);
-            out.a24 = am(ints[0][1]);
-            out.b24 = bm(ints[0][1]);
-            out.a42 = am(ints[1][0]);
-            out.b42 = bm(ints[1][0]);
-            let iw = C64::new(0.0, omega * rho * 2.0);
-            out.exciting[0] = iw * (fk[0] + fd[0]);
-            out.exciting[2] = iw * (fk[1] + fd[1]);
-            out.exciting_haskind[0] = iw * hk[0];
-            out.exciting_haskind[2] = iw * hk[1];
-            for (slot, r) in [(0, 0), (2, 1)] {
-                let a0 = self.far_amplitude(&vertical, r, first_m, nm);
-                out.far_field_damping[slot] = 2.0 * rho * omega * omega * cg * a0.norm_sqr() / grav;
+            let (ny, nz) = p.body_normal();
+            let n4 = p.mid.0 * nz - p.mid.1 * ny;
+            let (phi_i, gy, gz) = incident.at(p.mid, Symmetry::Odd);
+            let dphi_i = gy * ny + gz * nz;
+            let radiation = [phi2, phi4];
+            for (((na, row), (fk, fd)), (hk, phi_a)) in [ny, n4]
+                .iter()
+                .zip(ints.iter_mut())
+                .zip(fk.iter_mut().zip(fd.iter_mut()))
+                .zip(hk.iter_mut().zip(radiation))
+            {
+                for (v, phi_m) in row.iter_mut().zip(radiation) {
+                    // ∫ φ_mode n_a ds: force a per unit velocity of the mode.
+                    *v += phi_m * (na * p.len);
+                }
+                *fk += phi_i * (na * p.len);
+                *fd += phi_d * (na * p.len);
+                *hk += (phi_i * *na - phi_a * dphi_i) * p.len;
             }
         }
-        let all = [
-            out.a22, out.b22, out.a33, out.b33, out.a44, out.b44, out.a24, out.b24,
-        ];
-        crate::error::all_finite(all, Field::SectionCoefficient, omega)?;
-        // A section radiates energy: its dampings are positive and equal the energy flux of
-        // its waves. A solution that breaks either is one the panels did not resolve.
-        let pairs = [
-            (out.b22, out.far_field_damping[0], out.a22),
-            (out.b33, out.far_field_damping[1], out.a33),
-            (out.b44, out.far_field_damping[2], out.a44),
-        ];
-        for (b, flux, a) in pairs {
-            let scale = b.abs().max(flux.abs()).max(a.abs());
-            // Near a zero of a damping (roll of a wide section, say) both estimates scatter
-            // about 0 by the panels' error: that is relative to the mode's added mass too.
-            if b < -1e-3 * scale || (b - flux).abs() > MAX_ENERGY_RESIDUAL * scale {
-                return Err(Error::SectionUnresolved {
-                    residual: (b - flux).abs() / scale.max(f64::MIN_POSITIVE),
-                });
-            }
+        let am = |v: C64| -2.0 * f.rho * v.re;
+        let bm = |v: C64| 2.0 * f.rho * f.omega * v.im;
+        out.a22 = am(ints[0][0]);
+        out.b22 = bm(ints[0][0]);
+        out.a44 = am(ints[1][1]);
+        out.b44 = bm(ints[1][1]);
+        out.a24 = am(ints[0][1]);
+        out.b24 = bm(ints[0][1]);
+        out.a42 = am(ints[1][0]);
+        out.b42 = bm(ints[1][0]);
+        let iw = C64::new(0.0, f.omega * f.rho * 2.0);
+        out.exciting[0] = iw * (fk[0] + fd[0]);
+        out.exciting[2] = iw * (fk[1] + fd[1]);
+        out.exciting_haskind[0] = iw * hk[0];
+        out.exciting_haskind[2] = iw * hk[1];
+        for (slot, r) in [(0, 0), (2, 1)] {
+            let a0 = self.far_amplitude(f.vertical, r, f.first_m, f.nm);
+            out.far_field_damping[slot] =
+                2.0 * f.rho * f.omega * f.omega * f.cg * a0.norm_sqr() / f.grav;
         }
-        (self.omega, self.vertical, self.solved) = (omega, vertical, true);
-        Ok(out)
+        Ok(())
     }
 
     /// The added masses of the prepared section at the infinite frequency, where the free
@@ -1721,3 +1715,77 @@ impl CloseFitWorkspace {
 
 #[cfg(test)]
 mod tests;
+
+/// What the even and odd problems of one frequency share.
+struct Frequency<'v> {
+    rho: f64,
+    grav: f64,
+    omega: f64,
+    /// K = ω²/g.
+    big_k: f64,
+    /// The group velocity of the waves at this depth.
+    cg: f64,
+    vertical: &'v Vertical,
+    /// The outer region's first mode and its number of modes.
+    first_m: usize,
+    nm: usize,
+}
+
+/// The incident beam sea to +y, φ_I = (ig/ω) Z₀(z) e^{−iky}, split into its even and odd
+/// parts in y.
+struct Incident<'v> {
+    /// g/ω.
+    c: f64,
+    /// The wave number.
+    k: f64,
+    vertical: &'v Vertical,
+}
+
+impl Incident<'_> {
+    /// (φ_I, ∂φ_I/∂y, ∂φ_I/∂z) of the part of symmetry `sym` at the point `p` = (y, z).
+    fn at(&self, p: (f64, f64), sym: Symmetry) -> (C64, C64, C64) {
+        let (c, k) = (self.c, self.k);
+        let (y, z) = p;
+        let (s, co) = (libm::sin(k * y), libm::cos(k * y));
+        let (z0, dz0) = (self.vertical.z0(z), self.vertical.dz0(z));
+        match sym {
+            Symmetry::Even => (
+                C64::new(0.0, c * z0 * co),
+                C64::new(0.0, -c * k * z0 * s),
+                C64::new(0.0, c * dz0 * co),
+            ),
+            Symmetry::Odd => (
+                C64::new(c * z0 * s, 0.0),
+                C64::new(c * k * z0 * co, 0.0),
+                C64::new(c * dz0 * s, 0.0),
+            ),
+        }
+    }
+}
+
+/// Refuse a solution the panels did not resolve: every coefficient finite, and each damping
+/// positive and equal to the energy flux of its waves.
+fn check_resolved(out: &CloseFitCoefficients, omega: f64) -> Result<()> {
+    let all = [
+        out.a22, out.b22, out.a33, out.b33, out.a44, out.b44, out.a24, out.b24,
+    ];
+    crate::error::all_finite(all, Field::SectionCoefficient, omega)?;
+    // A section radiates energy: its dampings are positive and equal the energy flux of
+    // its waves. A solution that breaks either is one the panels did not resolve.
+    let pairs = [
+        (out.b22, out.far_field_damping[0], out.a22),
+        (out.b33, out.far_field_damping[1], out.a33),
+        (out.b44, out.far_field_damping[2], out.a44),
+    ];
+    for (b, flux, a) in pairs {
+        let scale = b.abs().max(flux.abs()).max(a.abs());
+        // Near a zero of a damping (roll of a wide section, say) both estimates scatter
+        // about 0 by the panels' error: that is relative to the mode's added mass too.
+        if b < -1e-3 * scale || (b - flux).abs() > MAX_ENERGY_RESIDUAL * scale {
+            return Err(Error::SectionUnresolved {
+                residual: (b - flux).abs() / scale.max(f64::MIN_POSITIVE),
+            });
+        }
+    }
+    Ok(())
+}
