@@ -1290,7 +1290,7 @@ typedef struct SsmlpSectionChecks {
 } SsmlpSectionChecks;
 
 /*
- Caller-owned memory of the close-fit section solver (about 2.2 MB: give it static or heap
+ Caller-owned memory of the close-fit section solver (`SSMLP_SECTION_WORKSPACE_WORDS` words: give it static or heap
  storage, never the stack). Initialise once with `ssmlp_section_workspace_init`; one per
  thread; it keeps the last section's frequency-independent work, so solving one section at
  many frequencies in a row costs one preparation.
@@ -1332,7 +1332,7 @@ typedef struct SsmlpSectionOffsets {
 } SsmlpSectionOffsets;
 
 /*
- Caller-owned scratch of the wave stage (about 400 kB). Initialise once with
+ Caller-owned scratch of the wave stage (`SSMLP_WAVE_WORKSPACE_WORDS` words). Initialise once with
  `ssmlp_wave_workspace_init`; one per thread; never shared between concurrent calls.
  */
 typedef struct SsmlpWaveWorkspace {
@@ -1817,7 +1817,7 @@ typedef struct SsmlpStatistics {
 } SsmlpStatistics;
 
 /*
- Caller-owned scratch of `ssmlp_sim_model_build` (about 3 MB). Initialise once with
+ Caller-owned scratch of `ssmlp_sim_model_build` (`SSMLP_SIM_BUILD_WORDS` words). Initialise once with
  `ssmlp_sim_build_workspace_init`; one per thread; never shared between concurrent calls.
  */
 typedef struct SsmlpSimBuildWorkspace {
@@ -1912,7 +1912,7 @@ typedef struct SsmlpSimSetup {
 } SsmlpSimSetup;
 
 /*
- A time-domain model of one condition in one sea (about 280 kB), written by
+ A time-domain model of one condition in one sea (`SSMLP_SIM_MODEL_WORDS` words), written by
  `ssmlp_sim_model_build`; read-only afterwards, so any number of simulations (on any
  number of threads) may share it.
  */
@@ -2073,7 +2073,7 @@ typedef struct SsmlpSimModelInfo {
 } SsmlpSimModelInfo;
 
 /*
- The state of one simulation (about 23 kB), written by `ssmlp_simulation_init`.
+ The state of one simulation (`SSMLP_SIMULATION_WORDS` words), written by `ssmlp_simulation_init`.
  */
 typedef struct SsmlpSimulation {
     /*

@@ -414,6 +414,8 @@ pub struct Case {
     pub grounding: Option<Grounding>,
     /// The observation as written, for the report.
     pub observation_text: String,
+    /// The line of `[grounding.observed]` (0: none), where [`Case::check`] reports.
+    pub observed_line: usize,
     /// `[soil]`: the soil under the contacts and the embedment.
     pub soil: SoilChoice,
     /// `[waves]`: the grid and how the wave stage runs.
@@ -952,6 +954,25 @@ impl Case {
         Case::from_str(&src, &file, &dir)
     }
 
+    /// What reading cannot check: that the statics stand, i.e. the grounded equilibrium
+    /// solves for the observation (aground, the reaction's centre within the contact). An
+    /// error is the case file's, at its `[grounding.observed]` table; every command runs it
+    /// before anything else.
+    pub fn check(&self) -> Result<(), CaseError> {
+        let Some(g) = &self.grounding else {
+            return Ok(());
+        };
+        let s = &self.ship;
+        ssmlp_core::statics::equilibrium(&s.hull, &s.loading, &s.env, g)
+            .map(drop)
+            .map_err(|e| CaseError {
+                file: self.file.display().to_string(),
+                line: self.observed_line,
+                field: "grounding.observed".into(),
+                message: describe_in(&e, self.units),
+            })
+    }
+
     /// The built-in paper barge.
     pub fn built_in() -> Result<Case, CaseError> {
         Case::from_str(
@@ -1079,11 +1100,11 @@ fn build(cx: &Ctx, raw: &RawCase) -> Result<Case, CaseError> {
     let (loading, items) = loading(cx, &raw.loading, &hull, &env)?;
     let ship = Ship { hull, loading, env };
 
-    let (grounding, observation_text) = match &raw.grounding {
-        None => (None, "none: free floating".to_string()),
+    let (grounding, observation_text, observed_line) = match &raw.grounding {
+        None => (None, "none: free floating".to_string(), 0),
         Some(g) => {
-            let (gr, text) = grounding(cx, g, &ship)?;
-            (Some(gr), text)
+            let (gr, text, line) = grounding(cx, g, &ship)?;
+            (Some(gr), text, line)
         }
     };
 
@@ -1187,6 +1208,7 @@ fn build(cx: &Ctx, raw: &RawCase) -> Result<Case, CaseError> {
         items,
         grounding,
         observation_text,
+        observed_line,
         soil: SoilChoice {
             name: soil.0,
             soil: soil.1,
@@ -1798,7 +1820,13 @@ fn loading(
 
 const SCENARIOS: [&str; 4] = ["pinnacle", "two-pinnacles", "shelf", "penetrable-shelf"];
 
-fn grounding(cx: &Ctx, g: &S<RawGrounding>, ship: &Ship) -> Result<(Grounding, String), CaseError> {
+/// The `[grounding]` table: the grounding, its observation in words, and the line of its
+/// `[grounding.observed]` table (where [`Case::check`] names a statics that does not stand).
+fn grounding(
+    cx: &Ctx,
+    g: &S<RawGrounding>,
+    ship: &Ship,
+) -> Result<(Grounding, String, usize), CaseError> {
     let lm = cx.units.length_m();
     let r = g.get_ref();
     let sp = g.span();
@@ -1862,10 +1890,7 @@ fn grounding(cx: &Ctx, g: &S<RawGrounding>, ship: &Ship) -> Result<(Grounding, S
         observation,
         contact_breadth: breadth,
     };
-    // The statics must stand before anything runs on them.
-    ssmlp_core::statics::equilibrium(&ship.hull, &ship.loading, &ship.env, &g)
-        .map_err(|e| cx.core(&osp, "grounding.observed", e))?;
-    Ok((g, text))
+    Ok((g, text, cx.line(&osp)))
 }
 
 /// The `[grounding]` scenario `name` and its contact, which must run forward within the

@@ -129,7 +129,8 @@ fn load(case: &Option<PathBuf>) -> Result<Case, ExitCode> {
     let c = match case {
         Some(p) => Case::load(p),
         None => Case::built_in(),
-    };
+    }
+    .and_then(|c| c.check().map(|()| c));
     let c = c.map_err(|e| {
         eprintln!("error: {e}");
         ExitCode::from(EXIT_INVALID_CASE)

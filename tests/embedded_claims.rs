@@ -35,8 +35,8 @@ fn stack_use_is_measured_and_the_pipeline_fits_64_kib() {
         );
     }
     assert!(entry("section_coefficients_n60") - base < 56.0 * 1024.0);
-    // The wave stage keeps its 453 kB workspace and bulk outputs in the caller's memory;
-    // what is left on the stack is per-section scratch (measured 37 / 29 / 39 kB).
+    // The wave stage keeps its workspace and bulk outputs in the caller's memory; what is
+    // left on the stack is per-section scratch (the test prints it).
     for name in [
         "wave_hydrodynamics",
         "wave_responses_and_motion_at",
@@ -59,8 +59,8 @@ fn stack_use_is_measured_and_the_pipeline_fits_64_kib() {
         status["simulation_status"], "0",
         "the measured calls succeeded"
     );
-    // The time domain: building a model keeps its 3 MB scratch, the wave stage's workspace
-    // and the 280 kB model in the caller's memory, and the stack holds what one section and
+    // The time domain: building a model keeps its scratch, the wave stage's workspace and
+    // the model in the caller's memory, and the stack holds what one section and
     // one load case need on top of the build's own bookkeeping; a simulation's state is the
     // caller's too, so stepping needs little.
     assert!(

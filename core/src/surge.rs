@@ -32,6 +32,87 @@ pub fn soding_added_mass(water_density_kg_m3: f64, volume_m3: f64, length_m: f64
     crate::error::finite(Field::Volume, a11).map_err(|_| Error::invalid(Field::Volume, volume_m3))
 }
 
+/// The increase of the surge added mass over its deep-water value in water of depth
+/// `depth_m`, by slender-body theory with the bottom's images (hydrodynamics.md §3.1):
+///
+/// `ΔA11 = (ρ/2π) (1 + α)² Σ_i Σ_j Q_i Q_j K(x_i − x_j)`,
+/// `K(d) = 2 Σ_{n≥1} [1/√(d² + (2nh)²) − 1/(2nh)]`,
+///
+/// with `Q` the sources of the sectional area `areas` at the stations `xs` (its step at each
+/// end, its change over each interval at the interval's middle) and `α` the deep-water ratio
+/// A11/(ρ∇), which makes the far field the body's whole dipole. `depth_m` 0 is deep water
+/// (no increase).
+pub fn shallow_water_increase(
+    water_density_kg_m3: f64,
+    xs: &[f64],
+    areas: &[f64],
+    depth_m: f64,
+    deep_ratio: f64,
+) -> Result<f64> {
+    positive(Field::WaterDensity, water_density_kg_m3)?;
+    crate::error::finite(Field::WaterDepth, depth_m)?;
+    if depth_m == 0.0 {
+        return Ok(0.0);
+    }
+    positive(Field::WaterDepth, depth_m)?;
+    let n = xs.len().min(areas.len()).min(MAX_STATIONS);
+    if n < 2 {
+        return Ok(0.0);
+    }
+    // The sources: +A at the aft end, the change over each interval at its middle, −A at
+    // the forward end (they sum to zero: a closed body).
+    let mut at = [0.0; MAX_STATIONS + 1];
+    let mut q = [0.0; MAX_STATIONS + 1];
+    let (Some(&a0), Some(&an), Some(&x0), Some(&xn)) =
+        (areas.first(), areas.get(n - 1), xs.first(), xs.get(n - 1))
+    else {
+        return Ok(0.0);
+    };
+    (at[0], q[0]) = (x0, a0);
+    for k in 0..n - 1 {
+        if let (Some(o), Some(v), Some(w)) =
+            (at.get_mut(k + 1), xs.get(k..k + 2), areas.get(k..k + 2))
+        {
+            *o = 0.5 * (v[0] + v[1]);
+            q[k + 1] = w[1] - w[0];
+        }
+    }
+    (at[n], q[n]) = (xn, -an);
+    let mut sum = 0.0;
+    for i in 0..=n {
+        for j in 0..i {
+            sum += 2.0 * q[i] * q[j] * image_kernel(at[i] - at[j], depth_m);
+        }
+    }
+    let increase = water_density_kg_m3 / (2.0 * PI) * (1.0 + deep_ratio) * (1.0 + deep_ratio) * sum;
+    crate::error::finite(Field::WaterDepth, increase)
+}
+
+/// Terms of the image sum taken one by one; the rest as its integral.
+const IMAGE_TERMS: usize = 256;
+
+/// `K(d) = 2 Σ_{n≥1} [1/√(d² + (2nh)²) − 1/(2nh)]`, the potential of the bottom's and the
+/// lid's images of a unit source at the distance `d` along the ship, less a constant (which the
+/// closed body's sources cancel). Past [`IMAGE_TERMS`] (or d/h, when more) terms the sum is its
+/// integral from N + ½, `(1/2h) ln(2t / (t + √(t² + 1)))` with t = 2h(N + ½)/d.
+fn image_kernel(d: f64, h: f64) -> f64 {
+    let d = d.abs();
+    if d == 0.0 {
+        return 0.0;
+    }
+    let terms = IMAGE_TERMS
+        .max(libm::ceil(4.0 * d / h) as usize)
+        .min(1 << 16);
+    let mut k = 0.0;
+    for m in 1..=terms {
+        let z = 2.0 * m as f64 * h;
+        k += 1.0 / libm::sqrt(d * d + z * z) - 1.0 / z;
+    }
+    let t = 2.0 * h * (terms as f64 + 0.5) / d;
+    let tail = libm::log(2.0 * t / (t + libm::sqrt(t * t + 1.0))) / (2.0 * h);
+    2.0 * (k + tail)
+}
+
 /// Nodes of the contour quadrature of the section pressure integral.
 const NODES: usize = 32;
 /// Nodes of the pressure rule, for the callers that keep pressure weights.
@@ -571,6 +652,62 @@ mod tests {
                 assert!((a - b).norm() <= 1e-12 * a.norm().max(1e-300));
             }
         }
+    }
+
+    /// A box's stations and areas: 41 stations over L, area B·T.
+    fn box_areas(l: f64, b: f64, t: f64) -> ([f64; 41], [f64; 41]) {
+        let xs = core::array::from_fn(|i| -0.5 * l + l * i as f64 / 40.0);
+        (xs, [b * t; 41])
+    }
+
+    #[test]
+    fn the_image_kernel_is_its_sum() {
+        // The kernel's tail is the sum's integral from N + 1/2: against 2^20 terms summed
+        // one by one, 1e-9 of the kernel (the midpoint rule's error is O(f''(N))).
+        for (d, h) in [(0.5, 3.0), (54.0, 3.3), (54.0, 30.0), (10.0, 0.5)] {
+            let mut brute = 0.0;
+            for m in (1..=(1u32 << 20)).rev() {
+                let z = 2.0 * f64::from(m) * h;
+                brute += 1.0 / (d * d + z * z).sqrt() - 1.0 / z;
+            }
+            // The terms past 2^20 are −d²/(16 h³ n³) to first order.
+            let rest = -d * d / (16.0 * h * h * h) / (2.0 * (f64::from(1u32 << 20)).powi(2));
+            let brute = 2.0 * (brute + rest);
+            let k = image_kernel(d, h);
+            assert!(
+                (k - brute).abs() <= 1e-9 * brute.abs(),
+                "d {d} h {h}: {k} vs {brute}"
+            );
+        }
+    }
+
+    #[test]
+    fn shallow_water_surge_added_mass_has_its_limits() {
+        // hydrodynamics.md §3.1 on the paper's barge (54 × 18 × 2.74 m): none in deep water;
+        // deep finite water is the far field of the body's dipole and its images,
+        // ρ (1 + α)² ζ(3) ∇² / (8π h³), within 1 % at h = 20 L (the next term is O((L/h)²));
+        // positive and growing as the water shoals.
+        let (l, b, t) = (54.0, 18.0, 2.74);
+        let (xs, areas) = box_areas(l, b, t);
+        let rho = 1025.0;
+        let volume = l * b * t;
+        let alpha = soding_added_mass(rho, volume, l).unwrap() / (rho * volume);
+        assert_eq!(
+            shallow_water_increase(rho, &xs, &areas, 0.0, alpha).unwrap(),
+            0.0
+        );
+        let zeta3 = 1.202_056_903_159_594_3;
+        let h = 20.0 * l;
+        let far = rho * (1.0 + alpha).powi(2) * zeta3 * volume * volume / (8.0 * PI * h.powi(3));
+        let got = shallow_water_increase(rho, &xs, &areas, h, alpha).unwrap();
+        assert!((got / far - 1.0).abs() < 0.01, "{got} vs {far}");
+        let mut last = 0.0;
+        for ratio in [10.0, 5.0, 2.0, 1.5, 1.2, 1.05] {
+            let da = shallow_water_increase(rho, &xs, &areas, ratio * t, alpha).unwrap();
+            assert!(da > last, "h/T {ratio}: {da} after {last}");
+            last = da;
+        }
+        assert!(shallow_water_increase(rho, &xs, &areas, -1.0, alpha).is_err());
     }
 
     #[test]

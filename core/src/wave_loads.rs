@@ -51,7 +51,7 @@ use crate::linalg::{Vec6, C64};
 use crate::loading::Loading;
 use crate::section::transfer_roll;
 use crate::strips::{StationForce, Strip};
-use crate::surge::{soding_added_mass, PressureRule};
+use crate::surge::PressureRule;
 
 /// Sectional loads at every station for one frequency and heading, per unit wave amplitude
 /// (N/m and N·m/m), complex amplitudes (e^{iωt}). `repr(C)`: the C ABI passes arrays of
@@ -427,7 +427,7 @@ impl<'a> Setup<'a> {
         let z_r = reference_z(cond);
         let hi = hull_integrals(cond);
         let (volume, waterplane, z_bar) = (hi.volume, hi.waterplane, hi.z_bar());
-        let a11 = soding_added_mass(rho, volume, hull.lpp())?;
+        let a11 = crate::dynamics::surge_added_mass(cond, volume)?;
         let a11_over_mass = if volume > 0.0 {
             a11 / (rho * volume)
         } else {

@@ -704,3 +704,33 @@ fn a_heave_spring_at_r_shares_the_long_wave_heave_with_the_water() {
         })
     ));
 }
+
+#[test]
+fn surge_added_mass_grows_in_shallow_water_from_soding_s() {
+    // hydrodynamics.md §3.1 on the barge: deep water is Söding's A11 exactly; finite depth
+    // adds the bottom's images, more as the water shoals; the assembled A11 is that value.
+    use ssmlp_core::dynamics::{hydrodynamics, surge_added_mass, SectionMethod};
+    use ssmlp_core::surge::soding_added_mass;
+    let b = barge();
+    let mid = b.hull.x_ap + 0.5 * b.length;
+    let volume = b.length * b.breadth * b.draft;
+    let mut cond = floating(&b, mid);
+    let soding = soding_added_mass(b.env.water_density_kg_m3, volume, b.length).unwrap();
+    let deep = surge_added_mass(&cond, volume).unwrap();
+    assert_eq!(deep, soding);
+    cond.sections = SectionMethod::CloseFit;
+    let mut last = deep;
+    for ratio in [10.0, 3.0, 1.5, 1.2] {
+        cond.env.water_depth_m = ratio * b.draft;
+        let a11 = surge_added_mass(&cond, volume).unwrap();
+        eprintln!(
+            "h/T {ratio}: A11 {a11:.4e} kg, {:.3} of Söding's",
+            a11 / soding
+        );
+        assert!(a11 > last, "h/T {ratio}: {a11} after {last}");
+        last = a11;
+    }
+    let mut scratch = workspace();
+    let h = hydrodynamics(&cond, 0.6, 0.0, &mut scratch.view()).unwrap();
+    assert_eq!(h.added_mass[0][0], last);
+}

@@ -574,7 +574,7 @@ unsafe impl crate::workspace::Tagged for SsmlpSectionWorkspace {
     }
 }
 
-/// Caller-owned memory of the close-fit section solver (about 2.2 MB: give it static or heap
+/// Caller-owned memory of the close-fit section solver (`SSMLP_SECTION_WORKSPACE_WORDS` words: give it static or heap
 /// storage, never the stack). Initialise once with `ssmlp_section_workspace_init`; one per
 /// thread; it keeps the last section's frequency-independent work, so solving one section at
 /// many frequencies in a row costs one preparation.

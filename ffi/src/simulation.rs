@@ -4,9 +4,10 @@
 //! (`ssmlp_simulation_step`, which can hand back the state as a sample) and summed up at any
 //! time (`ssmlp_simulation_results`).
 //!
-//! Everything is caller-owned: the building scratch `SsmlpSimBuildWorkspace` (about 3 MB,
-//! needed only while a model is built), the model `SsmlpSimModel` (about 280 kB) and the
-//! simulation state `SsmlpSimulation` (about 23 kB). C structs here are field-by-field twins
+//! Everything is caller-owned: the building scratch `SsmlpSimBuildWorkspace`
+//! (`SSMLP_SIM_BUILD_WORDS` words, needed only while a model is built), the model
+//! `SsmlpSimModel` (`SSMLP_SIM_MODEL_WORDS`) and the simulation state `SsmlpSimulation`
+//! (`SSMLP_SIMULATION_WORDS`). C structs here are field-by-field twins
 //! of the core's, converted with `From` (the opaque ones hold the core's types in place).
 
 use crate::ptr;
@@ -103,7 +104,7 @@ unsafe impl crate::workspace::Tagged for SsmlpSimBuildWorkspace {
     }
 }
 
-/// Caller-owned scratch of `ssmlp_sim_model_build` (about 3 MB). Initialise once with
+/// Caller-owned scratch of `ssmlp_sim_model_build` (`SSMLP_SIM_BUILD_WORDS` words). Initialise once with
 /// `ssmlp_sim_build_workspace_init`; one per thread; never shared between concurrent calls.
 #[repr(C)]
 pub struct SsmlpSimBuildWorkspace {
@@ -113,7 +114,7 @@ pub struct SsmlpSimBuildWorkspace {
     pub opaque: [u64; SSMLP_SIM_BUILD_WORDS],
 }
 
-/// A time-domain model of one condition in one sea (about 280 kB), written by
+/// A time-domain model of one condition in one sea (`SSMLP_SIM_MODEL_WORDS` words), written by
 /// `ssmlp_sim_model_build`; read-only afterwards, so any number of simulations (on any
 /// number of threads) may share it.
 #[repr(C)]
@@ -126,7 +127,7 @@ pub struct SsmlpSimModel {
     pub opaque: [u64; SSMLP_SIM_MODEL_WORDS],
 }
 
-/// The state of one simulation (about 23 kB), written by `ssmlp_simulation_init`.
+/// The state of one simulation (`SSMLP_SIMULATION_WORDS` words), written by `ssmlp_simulation_init`.
 #[repr(C)]
 pub struct SsmlpSimulation {
     /// Set by `ssmlp_simulation_init`.

@@ -108,7 +108,7 @@ pub fn infinite_frequency_added_mass(
         i = end;
     }
     let hi = hull_integrals(cond);
-    let a11 = soding_added_mass(cond.env.water_density_kg_m3, hi.volume, cond.hull.lpp())?;
+    let a11 = surge_added_mass(cond, hi.volume)?;
     let z_b = hi.z_bar();
     let m = &mut h.added_mass;
     for r in 0..6 {
@@ -374,7 +374,7 @@ fn add_surge(
 ) -> Result<()> {
     let env = &cond.env;
     let stations = FittedStations::fit(&SurgeStations { cond })?;
-    let a11 = soding_added_mass(env.water_density_kg_m3, hi.volume, cond.hull.lpp())?;
+    let a11 = surge_added_mass(cond, hi.volume)?;
     let displaced = env.water_density_kg_m3 * hi.volume;
     let z_b = hi.z_bar();
     for (&omega, outs) in omegas.iter().zip(out.chunks_exact_mut(nh.max(1))) {
@@ -449,4 +449,39 @@ pub(crate) fn max_beam(cond: &Condition) -> f64 {
     (0..cond.hull.stations().len())
         .map(|i| station(cond, i).2.beam)
         .fold(0.0, f64::max)
+}
+
+/// The surge added mass of the condition, kg (hydrodynamics.md §3): Söding's deep-water value
+/// for the displaced `volume`, and in water of finite depth the increase the bottom causes
+/// ([`crate::surge::shallow_water_increase`], §3.1), in the open water's depth but never less
+/// than the deepest draft and the default smallest keel gap.
+pub fn surge_added_mass(cond: &Condition, volume: f64) -> Result<f64> {
+    let rho = cond.env.water_density_kg_m3;
+    let deep = soding_added_mass(rho, volume, cond.hull.lpp())?;
+    if cond.env.is_deep() {
+        return Ok(deep);
+    }
+    let n = cond.hull.stations().len();
+    let (mut xs, mut areas) = (
+        [0.0; crate::hull::MAX_STATIONS],
+        [0.0; crate::hull::MAX_STATIONS],
+    );
+    for (i, (x, a)) in xs.iter_mut().zip(areas.iter_mut()).enumerate().take(n) {
+        let (xi, _, cut) = station(cond, i);
+        (*x, *a) = (xi, cut.area);
+    }
+    let deepest = cond.draft_aft_m.max(cond.draft_fwd_m);
+    let depth = cond
+        .env
+        .water_depth_m
+        .max(deepest * (1.0 + crate::strips::DEFAULT_MIN_GAP));
+    let ratio = deep / (rho * volume);
+    let increase = crate::surge::shallow_water_increase(
+        rho,
+        xs.get(..n).unwrap_or(&[]),
+        areas.get(..n).unwrap_or(&[]),
+        depth,
+        ratio,
+    )?;
+    Ok(deep + increase)
 }

@@ -74,7 +74,7 @@ unsafe impl crate::workspace::Tagged for SsmlpWaveWorkspace {
     }
 }
 
-/// Caller-owned scratch of the wave stage (about 400 kB). Initialise once with
+/// Caller-owned scratch of the wave stage (`SSMLP_WAVE_WORKSPACE_WORDS` words). Initialise once with
 /// `ssmlp_wave_workspace_init`; one per thread; never shared between concurrent calls.
 #[repr(C)]
 pub struct SsmlpWaveWorkspace {
