@@ -130,7 +130,7 @@ fn load(case: &Option<PathBuf>) -> Result<Case, ExitCode> {
         Some(p) => Case::load(p),
         None => Case::built_in(),
     }
-    .and_then(|c| c.check().map(|()| c));
+    .and_then(|mut c| c.check().map(|()| c));
     let c = c.map_err(|e| {
         eprintln!("error: {e}");
         ExitCode::from(EXIT_INVALID_CASE)

@@ -428,8 +428,8 @@ pub struct Case {
     pub grounding: Option<Grounding>,
     /// The observation as written, for the report.
     pub observation_text: String,
-    /// The line of `[grounding.observed]` (0: none), where [`Case::check`] reports.
-    pub observed_line: usize,
+    /// Where in the case file [`Case::check`] reports.
+    pub lines: SourceLines,
     /// `[soil]`: the soil under the contacts and the embedment.
     pub soil: SoilChoice,
     /// `[waves]`: the grid and how the wave stage runs.
@@ -448,6 +448,17 @@ pub struct Case {
     pub simulation: Simulation,
     /// What is possible but unusual in the case (a unit mistake, most often), at its line.
     pub warnings: Vec<CaseWarning>,
+}
+
+/// The lines of the case file that [`Case::check`] names (0: not in the file).
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
+pub struct SourceLines {
+    /// `[grounding.observed]`.
+    pub observed: usize,
+    /// `loading.kg`.
+    pub kg: usize,
+    /// `environment.water_depth`.
+    pub water_depth: usize,
 }
 
 /// The `[soil]` table: the soil under the contacts, as the report names it, and the
@@ -788,23 +799,26 @@ impl Case {
         Case::from_str(&src, &file, &dir)
     }
 
-    /// What reading cannot check: that the statics stand, i.e. the grounded equilibrium
-    /// solves for the observation (aground, the reaction's centre within the contact). An
-    /// error is the case file's, at its `[grounding.observed]` table; every command runs it
-    /// before anything else.
-    pub fn check(&self) -> Result<(), CaseError> {
-        let Some(g) = &self.grounding else {
-            return Ok(());
-        };
-        let s = &self.ship;
-        ssmlp_core::statics::equilibrium(&s.hull, &s.loading, &s.env, g)
-            .map(drop)
-            .map_err(|e| CaseError {
-                file: self.file.display().to_string(),
-                line: self.observed_line,
-                field: "grounding.observed".into(),
-                message: describe_in(&e, self.units),
-            })
+    /// What reading cannot check, the statics: the grounded equilibrium must solve for the
+    /// observation (aground, the reaction's centre within the contact), else an error at the
+    /// case's `[grounding.observed]` table; and the unusual values only the statics show
+    /// join the warnings (a negative GM afloat, water shallower than a draft). Every command
+    /// runs it before anything else.
+    pub fn check(&mut self) -> Result<(), CaseError> {
+        if let Some(g) = &self.grounding {
+            let s = &self.ship;
+            ssmlp_core::statics::equilibrium(&s.hull, &s.loading, &s.env, g).map_err(|e| {
+                CaseError {
+                    file: self.file.display().to_string(),
+                    line: self.lines.observed,
+                    field: "grounding.observed".into(),
+                    message: describe_in(&e, self.units),
+                }
+            })?;
+        }
+        let more = statics_warnings(self);
+        self.warnings.extend(more);
+        Ok(())
     }
 
     /// The built-in paper barge.
@@ -968,7 +982,16 @@ fn build(cx: &Ctx, raw: &RawCase) -> Result<Case, CaseError> {
     let (grid, reference, zeta, axis, duration_s, statistic) = waves(cx, raw)?;
     let (sections, min_gap_m) = sections(cx, raw, &ship.env)?;
     let extra = extra_terms(cx, raw)?;
-    let warnings = plausibility(cx, raw, &ship, &grounding);
+    let warnings = plausibility(cx, raw, &ship);
+    let lines = SourceLines {
+        observed: observed_line,
+        kg: cx.line(&raw.loading.get_ref().kg.span()),
+        water_depth: raw
+            .environment
+            .as_ref()
+            .and_then(|e| e.get_ref().water_depth.as_ref())
+            .map_or(0, |d| cx.line(&d.span())),
+    };
     let seas = seas(cx, &raw.sea, lm)?;
 
     // Design.
@@ -1042,7 +1065,7 @@ fn build(cx: &Ctx, raw: &RawCase) -> Result<Case, CaseError> {
         items,
         grounding,
         observation_text,
-        observed_line,
+        lines,
         soil: SoilChoice {
             name: soil.0,
             soil: soil.1,

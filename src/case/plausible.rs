@@ -108,12 +108,7 @@ impl Plausible {
 
 /// Values that are possible but unusual, each a likely unit mistake (feet typed as metres, a
 /// KG from the keel of another ship): the case runs, and `check`, `run` and the report say so.
-pub(super) fn plausibility(
-    cx: &Ctx,
-    raw: &RawCase,
-    ship: &Ship,
-    grounding: &Option<Grounding>,
-) -> Vec<CaseWarning> {
+pub(super) fn plausibility(cx: &Ctx, raw: &RawCase, ship: &Ship) -> Vec<CaseWarning> {
     let u = cx.units;
     let l = u.length();
     let mut out = Vec::new();
@@ -131,7 +126,23 @@ pub(super) fn plausibility(
             ),
         ));
     }
-    // GM afloat at the loading's own free-floating drafts: negative, she would capsize.
+    out
+}
+
+/// The unusual values only the statics show, which [`Case::check`] adds to the reader's: a
+/// negative GM at the loading's free-floating drafts (she would capsize afloat), and a water
+/// depth less than a draft the case gives.
+pub(super) fn statics_warnings(case: &Case) -> Vec<CaseWarning> {
+    let (u, ship, lines) = (case.units, &case.ship, &case.lines);
+    let l = u.length();
+    let warn = |line: usize, field: &str, message: String| CaseError {
+        file: case.file.display().to_string(),
+        line,
+        field: field.into(),
+        message,
+    };
+    let mut out = Vec::new();
+    let kg = ship.loading.kg;
     let w = ship.loading.total_mass(&ship.hull) * ship.env.gravity_m_s2;
     let afloat = ssmlp_core::statics::grounding::free_floating(
         &ship.hull,
@@ -143,8 +154,8 @@ pub(super) fn plausibility(
     if let Ok(h) = &afloat {
         let gm = h.km_t - kg;
         if gm < 0.0 {
-            out.push(cx.err(
-                &kg_span,
+            out.push(warn(
+                lines.kg,
                 "loading.kg",
                 format!(
                     "GM afloat is {:.3} {l} (KM {:.3} {l} at drafts {:.3}/{:.3} {l}): she would be unstable afloat; is KG right?",
@@ -156,12 +167,11 @@ pub(super) fn plausibility(
             ));
         }
     }
-    // A water depth less than a draft the case gives.
     let depth = ship.env.water_depth_m;
     if depth > 0.0 {
         // Afloat, her free-floating drafts; aground, the drafts observed (a grounded ship
         // floats less deep than she would afloat, so those are the ones to compare).
-        let drafts: Vec<f64> = match grounding {
+        let drafts: Vec<f64> = match &case.grounding {
             None => afloat
                 .iter()
                 .flat_map(|h| [h.draft_aft, h.draft_fwd])
@@ -182,13 +192,8 @@ pub(super) fn plausibility(
         };
         let deepest = drafts.iter().copied().fold(0.0, f64::max);
         if deepest > depth {
-            let span = raw
-                .environment
-                .as_ref()
-                .and_then(|e| e.get_ref().water_depth.as_ref().map(|d| d.span()))
-                .unwrap_or_default();
-            out.push(cx.err(
-                &span,
+            out.push(warn(
+                lines.water_depth,
                 "environment.water_depth",
                 format!(
                     "{:.3} {l} is less than the keel's depth {:.3} {l} the case gives (a depth in another unit?); the sections there are solved with the smallest keel gap",
