@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # ARM Linux proof (docs/embedded.md, recipe A): cross-build the static library for aarch64 and
-# armv7hf with Debian's rustc-web (scripts/cross.sh), run the core's tests under qemu-user,
+# armv7hf with Debian's rustc-web (scripts/cross.sh), run the core's unit tests under qemu-user,
 # link the C examples with the cross gcc, run them under qemu and compare their output with
 # the x86_64 run; then the panic-never build, and the library as scripts/install-c-library.sh
 # installs it for the triple, linked with pkg-config only.
@@ -31,10 +31,13 @@ for pair in "aarch64-unknown-linux-gnu aarch64-linux-gnu qemu-aarch64" \
   cross_env "$triple"
   echo "=== $triple: core tests under $qemu"
   t0=$(date +%s)
-  cross_cargo test -p ssmlp-core --locked --target "$triple" --no-run -q
+  # The core's unit tests (its integration tests in core/tests/ run natively: under
+  # emulation their time-domain records would take most of CI's budget; the C examples below
+  # compare ARM with x86_64 on the whole pipeline).
+  cross_cargo test -p ssmlp-core --lib --locked --target "$triple" --no-run -q
   t1=$(date +%s)
   set +e
-  cross_cargo test -p ssmlp-core --locked --target "$triple" -q > "target/arm/test-$triple.log" 2>&1
+  cross_cargo test -p ssmlp-core --lib --locked --target "$triple" -q > "target/arm/test-$triple.log" 2>&1
   rc=$?
   set -e
   echo "built in $((t1 - t0)) s, ran in $(($(date +%s) - t1)) s"
