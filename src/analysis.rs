@@ -11,7 +11,7 @@ use ssmlp_core::section::{FLAG_ASYMPTOTE, FLAG_POOR_CONVERGENCE};
 use ssmlp_core::soil::{self, foundation};
 use ssmlp_core::spectra::{hs_at_design, response_statistics, Statistic, Statistics};
 use ssmlp_core::statics::distribution::Distribution;
-use ssmlp_core::statics::grounding::{free_floating, Equilibrium};
+use ssmlp_core::statics::grounding::{free_floating, loading_afloat, Equilibrium};
 use ssmlp_core::statics::salvage::{
     contact_equilibrium, freeing_force, lightened, neutral_loading_point, refloat_rise,
     stability_aground, tide_equilibrium, FreeingForce, Removal, StabilityAground,
@@ -208,9 +208,11 @@ pub const SECTION_FLAG_TEXT: [&str; pipeline::SECTION_FLAGS] = [
 /// The equilibrium of a free-floating ship in the grounded format (R = 0 at G).
 pub fn floating_equilibrium(case: &Case) -> Result<Equilibrium, AnalysisError> {
     let s = &case.ship;
-    let w = s.loading.total_mass(&s.hull) * s.env.gravity_m_s2;
-    let xg = s.loading.lcg(&s.hull);
-    let (ta, tf, iterations) = free_floating(&s.hull, &s.env, w, xg).at("free floating")?;
+    let (w, xg) = (
+        s.loading.total_mass(&s.hull) * s.env.gravity_m_s2,
+        s.loading.lcg(&s.hull),
+    );
+    let (ta, tf, iterations) = loading_afloat(&s.hull, &s.loading, &s.env).at("free floating")?;
     let hydro = s.hull.hydrostatics(&s.env, ta, tf).at("hydrostatics")?;
     Ok(Equilibrium {
         hydro,
@@ -1260,8 +1262,7 @@ fn starting_drafts(case: &Case) -> (f64, f64) {
         return (aft, fwd);
     }
     let ship = &case.ship;
-    let w = ship.loading.total_mass(&ship.hull) * ship.env.gravity_m_s2;
-    free_floating(&ship.hull, &ship.env, w, ship.loading.lcg(&ship.hull))
+    loading_afloat(&ship.hull, &ship.loading, &ship.env)
         .map(|(a, f, _)| (a, f))
         .unwrap_or((0.5 * ship.hull.depth, 0.5 * ship.hull.depth))
 }

@@ -23,7 +23,7 @@ use ssmlp_core::environment::Environment;
 use ssmlp_core::hull::Hull;
 use ssmlp_core::loading::Loading;
 use ssmlp_core::soil::Soil;
-use ssmlp_core::statics::grounding::{equilibrium, free_floating, Equilibrium};
+use ssmlp_core::statics::grounding::{equilibrium, loading_afloat, Equilibrium};
 use ssmlp_core::statics::{Grounding, Observation, Scenario};
 use ssmlp_core::units::ft_to_m;
 use ssmlp_core::Result;
@@ -145,8 +145,7 @@ pub fn tanker() -> Result<Ship> {
 /// free-floating depth there.
 pub fn tanker_equilibrium(ship: &Ship, rise_m: f64) -> Result<Equilibrium> {
     let (l, b, _, _) = TANKER_DIMENSIONS;
-    let weight = ship.loading.total_mass(&ship.hull) * ship.env.gravity_m_s2;
-    let (ta, tf, _) = free_floating(&ship.hull, &ship.env, weight, ship.loading.lcg(&ship.hull))?;
+    let (ta, tf, _) = loading_afloat(&ship.hull, &ship.loading, &ship.env)?;
     let x = 0.5 * l - 9.525;
     let depth = ship.hull.waterline_at(x, ta, tf) - rise_m;
     let g = Grounding {

@@ -41,8 +41,8 @@
 
 use crate::conventions::Vec3;
 use crate::dynamics::{
-    extra_load, hull_integrals, reference_z, relative_to_r, station, validate, xi_max, Condition,
-    Hydrodynamics, Response, StripRecord, SweepRecord, Workspace,
+    extra_impedance, hull_integrals, load_at_r, reference_z, relative_to_r, station, validate,
+    xi_max, Condition, Hydrodynamics, Response, StripRecord, SweepRecord, Workspace,
 };
 use crate::error::{all_finite, finite, Error, Field, Result};
 use crate::hull::MAX_STATIONS;
@@ -496,7 +496,7 @@ impl<'a> Setup<'a> {
         cases: core::ops::Range<usize>,
         res: &mut [Resultant; CASE_CHUNK],
     ) -> Result<()> {
-        if cond.extra.is_none() && cond.roll_damping_fraction == 0.0 {
+        if !cond.has_terms_at_r() {
             return Ok(());
         }
         let at_r = Vec3 {
@@ -504,15 +504,32 @@ impl<'a> Setup<'a> {
             y: 0.0,
             z: 0.0,
         };
+        // The impedance once per frequency: the headings of one frequency share it (and
+        // the roll added inertia it depends on).
+        let mut last: Option<(usize, u64, Option<crate::linalg::Mat6>)> = None;
         for (case, r) in cases.zip(res.iter_mut()) {
-            let omega = self.omegas.get(case / self.nh.max(1)).copied();
-            let (Some(w), Some(h), Some(resp)) =
-                (omega, self.hydro.get(case), self.responses.get(case))
-            else {
+            let io = case / self.nh.max(1);
+            let (Some(&w), Some(h), Some(resp)) = (
+                self.omegas.get(io),
+                self.hydro.get(case),
+                self.responses.get(case),
+            ) else {
                 continue;
             };
-            let f = extra_load(cond, w, h, &resp.motion)?;
-            r.add(at_r, &f, 0.0, &rotation(&resp.motion));
+            let a44 = h.added_mass[3][3].to_bits();
+            let z = match last {
+                Some((i, a, z)) if i == io && a == a44 => z,
+                _ => extra_impedance(cond, w, h)?,
+            };
+            last = Some((io, a44, z));
+            if let Some(z) = z {
+                r.add(
+                    at_r,
+                    &load_at_r(&z, &resp.motion),
+                    0.0,
+                    &rotation(&resp.motion),
+                );
+            }
         }
         Ok(())
     }

@@ -87,6 +87,11 @@ pub(crate) unsafe fn slice<'a, T>(p: *const T, n: usize) -> Option<&'a [T]> {
     }
 }
 
+/// True when address `address` is not a multiple of `align` (a power of two).
+pub(crate) fn misaligned(address: usize, align: usize) -> bool {
+    address & align.wrapping_sub(1) != 0
+}
+
 /// A pointer argument as the alignment check sees it: its address, the alignment its type
 /// needs, and its 1-based position in the function's parameter list.
 pub(crate) struct PtrArg {
@@ -115,8 +120,6 @@ pub(crate) unsafe fn enter(
     diag: *mut crate::types::SsmlpDiagnostics,
     args: &[PtrArg],
 ) -> Result<Diag, crate::status::SsmlpStatus> {
-    // Alignments are powers of two.
-    let misaligned = |address: usize, align: usize| address & align.wrapping_sub(1) != 0;
     let diag_ok = !misaligned(
         diag as usize,
         core::mem::align_of::<crate::types::SsmlpDiagnostics>(),

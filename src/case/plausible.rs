@@ -143,14 +143,9 @@ pub(super) fn statics_warnings(case: &Case) -> Vec<CaseWarning> {
     };
     let mut out = Vec::new();
     let kg = ship.loading.kg;
-    let w = ship.loading.total_mass(&ship.hull) * ship.env.gravity_m_s2;
-    let afloat = ssmlp_core::statics::grounding::free_floating(
-        &ship.hull,
-        &ship.env,
-        w,
-        ship.loading.lcg(&ship.hull),
-    )
-    .and_then(|(a, f, _)| ship.hull.hydrostatics(&ship.env, a, f));
+    let afloat =
+        ssmlp_core::statics::grounding::loading_afloat(&ship.hull, &ship.loading, &ship.env)
+            .and_then(|(a, f, _)| ship.hull.hydrostatics(&ship.env, a, f));
     if let Ok(h) = &afloat {
         let gm = h.km_t - kg;
         if gm < 0.0 {

@@ -191,6 +191,14 @@ pub struct Condition<'a> {
     pub seabed: Seabed,
 }
 
+impl Condition<'_> {
+    /// True when a load acts at R beyond the strips and the soil: extra damping or stiffness,
+    /// or viscous roll damping (hydrodynamics.md §4.1).
+    pub fn has_terms_at_r(&self) -> bool {
+        !self.extra.is_none() || self.roll_damping_fraction != 0.0
+    }
+}
+
 /// Height of the waterline at R above the baseline.
 pub(crate) fn reference_z(cond: &Condition) -> f64 {
     cond.hull

@@ -187,13 +187,16 @@ fn roll_damping(
     Ok(2.0 * zeta * libm::sqrt(inertia * stiffness))
 }
 
-/// The load on the ship at R, per unit wave amplitude, of the terms that act there
-/// (hydrodynamics.md §4.1): `−[iω(B_e + B_v) + C_e] x` for the motion `x` at `omega_rad_s`,
-/// with the hydrodynamics `h` the motion was solved with. The sectional loads add it to the
-/// part of the ship that holds R; zero for a condition without such terms.
-pub fn extra_load(cond: &Condition, omega_rad_s: f64, h: &Hydrodynamics, x: &Vec6) -> Result<Vec6> {
-    if cond.extra.is_none() && cond.roll_damping_fraction == 0.0 {
-        return Ok(VEC6_ZERO);
+/// The impedance of the terms that act at R at `omega_rad_s` (hydrodynamics.md §4.1),
+/// `C_e + iω(B_e + B_v)`, with the hydrodynamics `h` of that frequency (B_v depends on A44);
+/// `None` for a condition without such terms ([`Condition::has_terms_at_r`]).
+pub fn extra_impedance(
+    cond: &Condition,
+    omega_rad_s: f64,
+    h: &Hydrodynamics,
+) -> Result<Option<Mat6>> {
+    if !cond.has_terms_at_r() {
+        return Ok(None);
     }
     let b_v = if cond.roll_damping_fraction == 0.0 {
         0.0
@@ -201,12 +204,31 @@ pub fn extra_load(cond: &Condition, omega_rad_s: f64, h: &Hydrodynamics, x: &Vec
         let (kd, _) = soil_impedances(cond, omega_rad_s)?;
         roll_damping(cond, &mass_matrix(cond), &restoring(cond)?, h, &kd)?
     };
-    let mut f = VEC6_ZERO;
-    for (j, fj) in f.iter_mut().enumerate() {
-        for (k, xk) in x.iter().enumerate() {
+    let mut z = MAT6_ZERO;
+    for (j, row) in z.iter_mut().enumerate() {
+        for (k, zjk) in row.iter_mut().enumerate() {
             let b = cond.extra.damping[j][k] + if (j, k) == (3, 3) { b_v } else { 0.0 };
-            *fj -= C64::new(cond.extra.stiffness[j][k], omega_rad_s * b) * *xk;
+            *zjk = C64::new(cond.extra.stiffness[j][k], omega_rad_s * b);
         }
     }
-    Ok(f)
+    Ok(Some(z))
+}
+
+/// The load on the ship at R of the terms that act there for the motion `x`, given their
+/// impedance `z` ([`extra_impedance`]): `−z x`. The sectional loads add it to the part of the
+/// ship that holds R.
+pub fn load_at_r(z: &Mat6, x: &Vec6) -> Vec6 {
+    let mut f = VEC6_ZERO;
+    for (fj, row) in f.iter_mut().zip(z.iter()) {
+        for (zjk, xk) in row.iter().zip(x.iter()) {
+            *fj -= *zjk * *xk;
+        }
+    }
+    f
+}
+
+/// [`load_at_r`] at `omega_rad_s` with the hydrodynamics `h` the motion `x` was solved with;
+/// zero for a condition without terms at R.
+pub fn extra_load(cond: &Condition, omega_rad_s: f64, h: &Hydrodynamics, x: &Vec6) -> Result<Vec6> {
+    Ok(extra_impedance(cond, omega_rad_s, h)?.map_or(VEC6_ZERO, |z| load_at_r(&z, x)))
 }

@@ -81,8 +81,7 @@ impl Observation {
         rise: f64,
     ) -> Result<Observation> {
         crate::error::finite(Field::ContactDepth, rise)?;
-        let w = loading.total_mass(hull) * env.gravity_m_s2;
-        let (ta, tf, _) = free_floating(hull, env, w, loading.lcg(hull))?;
+        let (ta, tf, _) = loading_afloat(hull, loading, env)?;
         let depth = |x: f64| hull.waterline_at(x, ta, tf) - rise;
         Ok(match *scenario {
             Scenario::Pinnacle { x, .. } => Observation::Depths {
@@ -309,6 +308,17 @@ pub fn pinned_trim(
     Err(Error::NoConvergence {
         index: MAX_ITERATIONS,
     })
+}
+
+/// The free-floating drafts of `loading` itself: [`free_floating`] for its weight and its
+/// LCG (aft draft, forward draft, iterations).
+pub fn loading_afloat(
+    hull: &Hull,
+    loading: &Loading,
+    env: &Environment,
+) -> Result<(f64, f64, u32)> {
+    let w = loading.total_mass(hull) * env.gravity_m_s2;
+    free_floating(hull, env, w, loading.lcg(hull))
 }
 
 /// The free-floating waterline (no contact): Δ = m and LCB = LCG, by Newton's method on the

@@ -93,6 +93,24 @@ pub(crate) unsafe fn read_grid<'a>(
     })
 }
 
+/// The grid argument `grid` at position `at`, its arrays checked ([`read_grid`]); `None`
+/// when it is NULL. Called before the entry point reports any NULL, since counts are
+/// checked first.
+///
+/// Pointers: `grid` NULL or readable, its arrays NULL or valid for their counts.
+pub(crate) unsafe fn grid_arg<'a>(
+    grid: *const SsmlpWaveGrid,
+    at: u32,
+    diag: Diag,
+) -> Result<Option<Grid<'a>>, SsmlpStatus> {
+    // SAFETY: forwarded contract.
+    match unsafe { grid.as_ref() } {
+        None => Ok(None),
+        // SAFETY: forwarded contract.
+        Some(g) => unsafe { read_grid(g, at, 0, diag) }.map(Some),
+    }
+}
+
 /// Refuse a member pointer `p` misaligned for `T` (`MISALIGNED_ARGUMENT`, its address) or
 /// a count `n` of `T` that no array can have (`INVALID_COUNT`); `members` = the places of
 /// the pointer and of its count.
@@ -104,7 +122,7 @@ fn member_check<T>(
     diag: Diag,
 ) -> Result<(), SsmlpStatus> {
     let [at_p, at_n] = members;
-    if (p as usize) % core::mem::align_of::<T>() != 0 {
+    if ptr::misaligned(p as usize, core::mem::align_of::<T>()) {
         return Err(diag.refuse_member(
             SsmlpStatus::MisalignedArgument,
             at,

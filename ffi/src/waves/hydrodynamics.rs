@@ -186,10 +186,9 @@ pub unsafe extern "C" fn ssmlp_wave_hydrodynamics(
     }
     // The grid's counts are checked before any NULL is reported, as every count.
     // SAFETY: forwarded contract.
-    let g = match unsafe { grid.as_ref().map(|g| read_grid(g, at::grid, 0, diag)) } {
-        Some(Ok(g)) => Some(g),
-        Some(Err(st)) => return st,
-        None => None,
+    let g = match unsafe { grid_arg(grid, at::grid, diag) } {
+        Ok(g) => g,
+        Err(st) => return st,
     };
     // SAFETY: forwarded contract.
     let (Some(h), Some(c), Some(g)) = (unsafe { (hull.as_ref(), cond.as_ref(), g) }) else {
